@@ -1,0 +1,38 @@
+# The two commands of the quick start, and a few for developers.
+#   make demo   install what is missing, build, run the main job
+#   make test   the same set-up, then every test (ctest)
+BUILD ?= build
+JOBS ?= $(shell nproc)
+SHADELAB = $(BUILD)/src/cli/shadelab
+DEMO = $(BUILD)/demo
+
+.PHONY: all deps build demo test sanitize bench clean
+
+all: build
+
+deps:
+	@bash .ci/install-deps
+
+$(BUILD)/CMakeCache.txt: | deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+build: deps $(BUILD)/CMakeCache.txt
+	@cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	@bash .ci/demo $(SHADELAB) $(DEMO)
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer.
+sanitize: deps
+	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADELAB_SANITIZE=ON -DSHADELAB_BUILD_BENCHMARKS=OFF >/dev/null
+	@cmake --build $(BUILD)-asan -j $(JOBS)
+	@cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L unit
+
+bench: build
+	@bash .ci/bench $(BUILD)
+
+clean:
+	rm -rf $(BUILD) $(BUILD)-asan

@@ -1,0 +1,12 @@
+# The shadelab executable: a thin CLI over the libraries (parse, call, print).
+add_executable(shadelab
+  main.cpp
+  cmd_scene.cpp
+  cmd_inspect.cpp
+  cmd_render.cpp
+  cmd_diff.cpp
+  cmd_artefacts.cpp
+  cmd_report.cpp
+  cmd_tradeoff.cpp)
+target_link_libraries(shadelab PRIVATE shadelab::core shadelab::raster shadelab::tracer
+  shadelab_warnings CLI11::CLI11 TBB::tbb)

@@ -1,0 +1,49 @@
+// The subcommands of `shadelab`. Each file cmd_<name>.cpp registers one subcommand on the app
+// and runs it from its callback; the command only parses options, calls the libraries and
+// prints. main.cpp turns exceptions into messages and exit codes:
+//   InputError -> "shadelab <cmd>: error: <file>: <json path>: <what>", exit 2
+//   other std::exception -> the same, exit 2
+// Commands with richer codes (diff: idiff's 0..4) set CommandResult::exitCode themselves.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "camera/camera.h"
+#include "scene/scene.h"
+
+
+namespace shadelab::cli {
+
+struct CommandResult {
+  int exitCode = 0;
+};
+
+void addSceneCommand(CLI::App& app, CommandResult& result);
+void addInspectCommand(CLI::App& app, CommandResult& result);
+void addRenderCommand(CLI::App& app, CommandResult& result);
+void addDiffCommand(CLI::App& app, CommandResult& result);
+void addArtefactsCommand(CLI::App& app, CommandResult& result);
+void addReportCommand(CLI::App& app, CommandResult& result);
+void addTradeoffCommand(CLI::App& app, CommandResult& result);
+
+// Options every rendering command shares.
+struct ViewOptions {
+  std::string size = "512x512";
+  std::string camera;
+  int threads = 0;
+};
+void addViewOptions(CLI::App* command, ViewOptions& view);
+
+// "WxH" -> Viewport; throws InputError naming `option`.
+Viewport parseSize(const std::string& text, const std::string& option = "--size");
+
+// Loads a scene for a command, printing the loader's warnings to stderr.
+Scene loadSceneForCommand(const std::string& path, const ViewOptions& view);
+
+// Limits TBB to n threads for the command's lifetime (n <= 0: no limit).
+std::shared_ptr<void> limitThreads(int n);
+
+}  // namespace shadelab::cli

@@ -1,0 +1,99 @@
+// shadelab: the command line. Everything it does lives in the libraries; see commands.h.
+#include <cstdio>
+#include <exception>
+#include <new>
+
+#include <CLI/CLI.hpp>
+#include <oneapi/tbb/global_control.h>
+
+#include "cli/commands.h"
+#include "scene/gltf_loader.h"
+#include "util/error.h"
+
+namespace shadelab::cli {
+
+void addViewOptions(CLI::App* command, ViewOptions& view) {
+  command->add_option("--size", view.size, "Image size WxH in pixels")->capture_default_str();
+  command->add_option("--camera", view.camera,
+                      "Name of the camera node to use (default: the first camera depth-first)");
+  command->add_option("--threads", view.threads,
+                      "Worker threads (0: all cores); output is identical for any count")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+}
+
+Viewport parseSize(const std::string& text, const std::string& option) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    throw InputError("", option, "'" + text + "' is not a size; write WxH, for example 512x512");
+  if (w < 1 || h < 1 || w > 32768 || h > 32768)
+    throw InputError("", option, "'" + text + "': width and height must be 1 to 32768 pixels");
+  return {w, h};
+}
+
+Scene loadSceneForCommand(const std::string& path, const ViewOptions& view) {
+  LoadOptions options;
+  options.cameraName = view.camera;
+  options.viewport = parseSize(view.size);
+  Scene scene = loadScene(path, options);
+  for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
+  return scene;
+}
+
+std::shared_ptr<void> limitThreads(int n) {
+  if (n <= 0) return nullptr;
+  return std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                               std::size_t(n));
+}
+
+}  // namespace shadelab::cli
+
+int main(int argc, char** argv) {
+  using namespace shadelab;
+  CLI::App app{
+      "shadelab: how wrong are flat, Gouraud and Phong shading, where, and why.\n"
+      "Renders glTF scenes (SCENE_FORMAT.md) with an exact ray tracer and a GL-style scanline\n"
+      "rasterizer, and measures the difference.",
+      "shadelab"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "shadelab 0.1.0");
+  app.footer(
+      "Exit codes: 0 success; 1 a comparison passed with warnings; 2 failure or bad input;\n"
+      "diff also uses 3 (size or channel mismatch) and 4 (file error), as idiff.");
+  cli::CommandResult result;
+  cli::addSceneCommand(app, result);
+  cli::addInspectCommand(app, result);
+  cli::addRenderCommand(app, result);
+  cli::addDiffCommand(app, result);
+  cli::addArtefactsCommand(app, result);
+  cli::addReportCommand(app, result);
+  cli::addTradeoffCommand(app, result);
+
+  std::string command = argc > 1 ? argv[1] : "";
+  try {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+      return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      app.exit(e);
+      return int(ExitCode::Failure);
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "shadelab %s: error: %s\n", command.c_str(), e.what());
+    return result.exitCode > int(ExitCode::Failure) ? result.exitCode : int(ExitCode::Failure);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "shadelab %s: error: out of memory; try a smaller --size or --spp\n",
+                 command.c_str());
+    return int(ExitCode::Failure);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shadelab %s: error: %s\n", command.c_str(), e.what());
+    return int(ExitCode::Failure);
+  }
+  return result.exitCode;
+}

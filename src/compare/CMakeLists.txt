@@ -1,0 +1,1 @@
+# comparison: metrics, heatmaps (filled by the comparison work)

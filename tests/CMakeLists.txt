@@ -1,0 +1,26 @@
+# Every test is registered with CTest, so `ctest` (and `make test`) runs everything.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# shadelab_add_gtest(NAME SOURCES... [LIBS libs...]): one GoogleTest binary, its tests
+# discovered into CTest, run from the build folder with SHADELAB_TEST_DATA pointing at tests/data.
+function(shadelab_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE shadelab::core ${ARG_LIBS} shadelab_warnings GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SHADELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+add_subdirectory(unit)
+foreach(area scene generate tracer raster compare oracle cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
+if(SHADELAB_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,4 @@
+shadelab_add_gtest(unit_tests SOURCES
+  lighting_model_test.cpp
+  camera_test.cpp
+  image_io_test.cpp)

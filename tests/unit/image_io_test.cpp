@@ -1,0 +1,73 @@
+// Image files: 8-bit quantisation, float EXR round trips, atomic writes.
+#include "image/image_io.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "util/error.h"
+
+namespace shadelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path tempDir() {
+  fs::path d = fs::temp_directory_path() / ("shadelab_io_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(ImageIo, QuantizeRoundsAndClamps) {
+  EXPECT_EQ(quantize8(0.0f), 0);
+  EXPECT_EQ(quantize8(1.0f), 255);
+  EXPECT_EQ(quantize8(-3.0f), 0);
+  EXPECT_EQ(quantize8(7.0f), 255);
+  EXPECT_EQ(quantize8(0.5f), 128);  // round(127.5) = 128
+  EXPECT_EQ(quantize8(0.499f / 255.0f), 0);
+  EXPECT_EQ(quantize8(0.501f / 255.0f), 1);
+  EXPECT_EQ(quantize8(std::nanf("")), 0);
+}
+
+TEST(ImageIo, PngHasNoGamma) {
+  Image img = Image::rgb(2, 1);
+  img.at(0, 0, 0) = 0.5f;
+  img.at(1, 0, 2) = 0.2f;
+  const std::string path = (tempDir() / "nogamma.png").string();
+  writeImage(path, img);
+  const Image back = readImage(path);
+  EXPECT_NEAR(back.at(0, 0, 0), 128.0f / 255.0f, 1e-6);
+  EXPECT_NEAR(back.at(1, 0, 2), 51.0f / 255.0f, 1e-6);
+}
+
+TEST(ImageIo, ExrRoundTripsFloatsAndChannelNames) {
+  Image img(3, 2, {"R", "G", "B", "Z"});
+  for (std::size_t i = 0; i < img.data().size(); ++i) img.data()[i] = float(i) * 0.37f - 1.0f;
+  const std::string path = (tempDir() / "round.exr").string();
+  writeImage(path, img);
+  const Image back = readImage(path);
+  ASSERT_EQ(back.channels(), 4);
+  EXPECT_EQ(back.channelIndex("Z"), 3);
+  EXPECT_EQ(back.data(), img.data());
+  EXPECT_EQ(back.at(2, 1, 3), img.at(2, 1, 3));  // rows keep their order
+}
+
+TEST(ImageIo, FailedWriteLeavesNothingBehind) {
+  const fs::path dir = tempDir() / "atomic";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const Image img = Image::rgb(2, 2, 0.25f);
+  EXPECT_THROW(writeImage((dir / "out.unknownext").string(), img), InputError);
+  EXPECT_THROW(writeImage((dir / "missing" / "out.png").string(), img), InputError);
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(ImageIo, MissingFileIsAnInputError) {
+  EXPECT_THROW(readImage("/nonexistent/file.exr"), InputError);
+}
+
+}  // namespace
+}  // namespace shadelab

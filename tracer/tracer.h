@@ -1,0 +1,44 @@
+// The ground truth: an Embree 3 per-pixel ray tracer of the exact local lighting model.
+//
+// For every sample it intersects the scene (triangles, or the exact surfaces of
+// SCENE_FORMAT.md §2.2), re-solves the hit in double precision, and evaluates the shared
+// lighting model (shading/lighting_model.h) with the true normal; area lights are integrated
+// adaptively to a tolerance. Samples are the camera.h pattern (pixel centre, or the stratified
+// k x k grid), box-filtered.
+//
+// What it does not do: global illumination, reflections, refraction, textures; shadows only on
+// request (the local model has none).
+#pragma once
+
+#include <string>
+
+#include "image/aov.h"
+#include "image/image.h"
+#include "scene/scene.h"
+
+namespace shadelab::tracer {
+
+enum class Geometry { Auto, Exact, Mesh };  // Auto: exact where the scene declares a surface
+enum class Precision { Double, Float };     // the scalar type of the lighting evaluation
+
+struct TraceOptions {
+  Viewport viewport;
+  int spp = 1;
+  Geometry geometry = Geometry::Auto;
+  Precision precision = Precision::Double;
+  int threads = 0;  // 0: all cores (the caller sets TBB's global limit)
+  AovRequest aovs;
+  double areaTolerance = 1e-4;
+  bool shadows = false;
+  int subdivisionLevel = 16;  // Embree subdivision tessellation rate for Catmull-Clark cages
+  bool progress = true;       // a progress bar on a terminal for long renders
+};
+
+RenderOutput render(const Scene& scene, const TraceOptions& options);
+
+// Every term of the model at the centre sample of pixel (x, y) (x from the left, y the file
+// row from the top), as human-readable text: the hit (primitive, eye-space position and
+// normal), then per light att, spot, ambient, diffuse, specular, and the fog.
+std::string inspectPixel(const Scene& scene, const TraceOptions& options, int x, int y);
+
+}  // namespace shadelab::tracer
