@@ -1,5 +1,11 @@
 # shadelab::tracer — the Embree 3 ground truth. Never includes raster/.
-add_library(shadelab_tracer STATIC tracer.cpp)
+#   embree_scene     device, scene, triangle filter, user-geometry callbacks
+#   exact_surfaces   sphere / cylinder / torus / bilinear patch intersection in double
+#   shading          hit -> colour through the shared lighting model
+#   area_light       adaptive integration of rectangle lights
+#   tracer           the tile loop, render() and inspectPixel()
+add_library(shadelab_tracer STATIC
+  tracer.cpp embree_scene.cpp exact_surfaces.cpp shading.cpp area_light.cpp)
 add_library(shadelab::tracer ALIAS shadelab_tracer)
 target_include_directories(shadelab_tracer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(shadelab_tracer PUBLIC shadelab::core PRIVATE shadelab_warnings embree TBB::tbb)
+target_link_libraries(shadelab_tracer PUBLIC shadelab::core embree PRIVATE shadelab_warnings TBB::tbb)

@@ -1,15 +1,335 @@
+// The tile loop of the ground truth: primary rays per 16 x 16 tile, traced as Embree streams
+// (rtcIntersect1M, one call per tile row), shaded per sample, box-filtered per pixel.
+//
+// Determinism: every pixel is computed from its own samples only, in the fixed order of
+// samplePattern(), with no cross-pixel reduction, so the output is bit-identical for any
+// thread count and any tile schedule. The ray count is an integer sum (order-free).
+//
+// Floating-point environment: every tile task (and inspectPixel) runs with flush-to-zero and
+// denormals-are-zero set, as Embree recommends for speed, and restores the caller's MXCSR
+// afterwards, so all workers use one denormal policy.
 #include "tracer/tracer.h"
 
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "camera/camera.h"
+#include "tracer/embree_scene.h"
+#include "tracer/shading.h"
 #include "util/error.h"
+#include "util/progress.h"
 
 namespace shadelab::tracer {
 
-RenderOutput render(const Scene&, const TraceOptions&) {
-  throw InputError("", "--method", "the tracer is not built yet (issue: the ground truth)");
+namespace {
+
+constexpr int kTileSize = 16;
+
+// One denormal policy for every worker; the caller's state is restored on exit.
+class ScopedFlushDenormals {
+ public:
+  ScopedFlushDenormals() : saved_(_mm_getcsr()) {
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+  }
+  ~ScopedFlushDenormals() { _mm_setcsr(saved_); }
+
+ private:
+  unsigned saved_;
+};
+
+void validateOptions(const TraceOptions& o) {
+  if (o.viewport.width < 1 || o.viewport.height < 1)
+    throw InputError("", "--size", "the image must be at least 1 x 1 pixels");
+  if (!isValidSampleCount(o.spp))
+    throw InputError("", "--spp", std::to_string(o.spp) +
+                                      " samples: use 1 or a square k*k up to 4096 (4, 9, 16, ...)");
+  if (!(o.areaTolerance >= kMinAreaTolerance) || !(o.areaTolerance <= 1.0)) {
+    std::ostringstream s;
+    s << "area tolerance " << o.areaTolerance << " cannot be met: use a value in ["
+      << kMinAreaTolerance << ", 1] (below that the adaptive integration would need more than "
+      << kMaxAreaEvaluations << " evaluations per sample, or drown in rounding)";
+    throw InputError("", "--area-tolerance", s.str());
+  }
+  if (o.subdivisionLevel < 1 || o.subdivisionLevel > 256)
+    throw InputError("", "--subdivision-level", "use a tessellation rate in [1, 256]");
 }
 
-std::string inspectPixel(const Scene&, const TraceOptions&, int, int) {
-  throw InputError("", "--pixel", "the tracer is not built yet (issue: the ground truth)");
+// The primary ray of window sample (xw, yw) as a float Embree ray plus its exact record.
+void makePrimaryRay(const Camera& camera, const Viewport& vp, double xw, double yw, unsigned id,
+                    RTCRayHit* rh, RayRecord* rec) {
+  const EyeRay eye = eyeRayThroughWindow(camera, vp, xw, yw);
+  *rec = RayRecord{};
+  rec->eye = {eye.origin, eye.direction};
+  // direction.z = -1: t is the eye-plane depth, so GL's near and far planes are t bounds.
+  rec->tMin = camera.znear;
+  rec->tMax = camera.zfar;
+  RTCRay& r = rh->ray;
+  r.org_x = float(eye.origin.x);
+  r.org_y = float(eye.origin.y);
+  r.org_z = float(eye.origin.z);
+  r.dir_x = float(eye.direction.x);
+  r.dir_y = float(eye.direction.y);
+  r.dir_z = float(eye.direction.z);
+  // A little wider than [znear, zfar] in float: the filters and exact intersectors decide the
+  // bounds in double.
+  r.tnear = float(camera.znear * (1.0 - 1e-6));
+  r.tfar = camera.hasFarPlane() ? float(camera.zfar * (1.0 + 1e-6)) : std::numeric_limits<float>::infinity();
+  r.time = 0.0f;
+  r.mask = 0xFFFFFFFFu;
+  r.id = id;
+  r.flags = 0;
+  rh->hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh->hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rh->hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+}
+
+template <typename T>
+struct ThreadScratch {
+  std::vector<RTCRayHit> rays;
+  std::vector<RayRecord> records;
+  ShadingScratch<T> shading;
+};
+
+struct Channels {
+  int z = -1, nx = -1, primid = -1, coverage = -1;
+};
+
+template <typename T>
+RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeScene& es) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const ShadingSetup<T> setup = makeShadingSetup<T>(scene, es, o);
+  const Viewport vp = o.viewport;
+  const int W = vp.width, H = vp.height;
+  const std::vector<glm::dvec2> pattern = samplePattern(o.spp);
+  const int spp = int(pattern.size());
+
+  RenderOutput out;
+  out.color = Image::rgb(W, H);
+  Channels ch;
+  if (o.aovs.any()) {
+    out.aovs = Image(W, H, o.aovs.channelNames());
+    ch.z = out.aovs.channelIndex("Z");
+    ch.nx = out.aovs.channelIndex("N.X");
+    ch.primid = out.aovs.channelIndex("primid");
+    ch.coverage = out.aovs.channelIndex("coverage");
+  }
+
+  if (o.colorDouble) o.colorDouble->assign(std::size_t(W) * H, glm::dvec3(0.0));
+  const int tilesX = (W + kTileSize - 1) / kTileSize, tilesY = (H + kTileSize - 1) / kTileSize;
+  std::unique_ptr<ProgressBar> progress;
+  if (o.progress) progress = std::make_unique<ProgressBar>("trace", std::int64_t(tilesX) * tilesY);
+  tbb::enumerable_thread_specific<ThreadScratch<T>> scratchPerThread;
+  std::atomic<std::int64_t> shadowRays{0}, unconverged{0};
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& range) {
+    ScopedFlushDenormals denormals;
+    ThreadScratch<T>& scratch = scratchPerThread.local();
+    const std::int64_t shadowBefore = scratch.shading.shadowRays;
+    const std::int64_t unconvergedBefore = scratch.shading.unconvergedAreaSamples;
+    for (int tile = range.begin(); tile != range.end(); ++tile) {
+      const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+      const int x1 = std::min(W, x0 + kTileSize), y1 = std::min(H, y0 + kTileSize);
+      const int rowPixels = x1 - x0;
+      const unsigned m = unsigned(rowPixels * spp);
+      scratch.rays.resize(m);
+      scratch.records.resize(m);
+      for (int glRow = y0; glRow < y1; ++glRow) {
+        for (int px = 0; px < rowPixels; ++px)
+          for (int s = 0; s < spp; ++s) {
+            const unsigned id = unsigned(px * spp + s);
+            makePrimaryRay(scene.camera, vp, x0 + px + pattern[s].x, glRow + pattern[s].y, id,
+                           &scratch.rays[id], &scratch.records[id]);
+          }
+        TraceContext ctx;
+        initTraceContext(&ctx, scratch.records.data(), true);
+        rtcIntersect1M(es.handle(), &ctx.rtc, scratch.rays.data(), m, sizeof(RTCRayHit));
+
+        const int fileRow = fileRowFromGlRow(glRow, H);
+        for (int px = 0; px < rowPixels; ++px) {
+          glm::dvec3 colorSum(0.0), normalSum(0.0);
+          double depthSum = 0.0;
+          int hits = 0;
+          std::int64_t primid = -1;
+          for (int s = 0; s < spp; ++s) {
+            const unsigned id = unsigned(px * spp + s);
+            SurfaceSample hit;
+            if (!resolveHit(es, scratch.rays[id], scratch.records[id], &hit)) {
+              colorSum += scene.state.background;
+              continue;
+            }
+            const ShadeResult r = shadeSample(setup, hit, scratch.shading);
+            colorSum += r.color;
+            normalSum += r.normalUsed;
+            depthSum += glm::length(hit.pEye);
+            if (hits == 0) primid = hit.sceneTriangle;
+            ++hits;
+          }
+          const int x = x0 + px;
+          float* c = out.color.pixel(x, fileRow);
+          const glm::dvec3 mean = colorSum / double(spp);
+          c[0] = float(mean.x);
+          c[1] = float(mean.y);
+          c[2] = float(mean.z);
+          if (o.colorDouble) (*o.colorDouble)[std::size_t(fileRow) * W + x] = mean;
+          if (!out.aovs.empty()) {
+            float* a = out.aovs.pixel(x, fileRow);
+            if (ch.z >= 0)
+              a[ch.z] = hits ? float(depthSum / hits) : std::numeric_limits<float>::infinity();
+            if (ch.nx >= 0) {
+              const glm::dvec3 n = normalizeOrZero(normalSum);
+              a[ch.nx] = float(n.x);
+              a[ch.nx + 1] = float(n.y);
+              a[ch.nx + 2] = float(n.z);
+            }
+            if (ch.primid >= 0) a[ch.primid] = float(primid);
+            if (ch.coverage >= 0) a[ch.coverage] = float(double(hits) / double(spp));
+          }
+        }
+      }
+      if (progress) progress->advance();
+    }
+    shadowRays += scratch.shading.shadowRays - shadowBefore;
+    unconverged += scratch.shading.unconvergedAreaSamples - unconvergedBefore;
+  });
+  if (progress) progress->done();
+
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const std::int64_t rays = std::int64_t(W) * H * spp + shadowRays.load();
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "trace: %dx%d, spp %d, geometry %s, precision %s, %lld rays in %.3f s (%.2f Mrays/s)",
+                W, H, spp, es.usesExactSurfaces() || es.usesSubdivision() ? "exact" : "mesh",
+                o.precision == Precision::Float ? "float" : "double", static_cast<long long>(rays), seconds,
+                seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0);
+  out.summary = buf;
+  if (es.usesSubdivision()) out.summary += ", subdivision level " + std::to_string(o.subdivisionLevel);
+  if (!scene.areaLights.empty()) {
+    std::snprintf(buf, sizeof buf, ", area tolerance %g", o.areaTolerance);
+    out.summary += buf;
+  }
+  if (unconverged.load() > 0)
+    out.summary += "; warning: " + std::to_string(unconverged.load()) +
+                   " samples stopped at the area-integration cap before reaching the tolerance";
+  return out;
+}
+
+std::string fmt(const glm::dvec3& v) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "(%.9g, %.9g, %.9g)", v.x, v.y, v.z);
+  return buf;
+}
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+template <typename T>
+std::string inspectWith(const Scene& scene, const TraceOptions& o, const EmbreeScene& es, int x, int y) {
+  ScopedFlushDenormals denormals;
+  const Viewport vp = o.viewport;
+  const int glRow = fileRowFromGlRow(y, vp.height);
+  std::ostringstream s;
+  s << "pixel (" << x << ", " << y << ") file row, GL row " << glRow << ": centre sample at window ("
+    << x + 0.5 << ", " << glRow + 0.5 << ")\n";
+  RTCRayHit rh;
+  RayRecord rec;
+  makePrimaryRay(scene.camera, vp, x + 0.5, glRow + 0.5, 0, &rh, &rec);
+  s << "ray: origin " << fmt(rec.eye.origin) << " direction " << fmt(rec.eye.direction)
+    << ", t in [" << fmt(rec.tMin) << ", " << fmt(rec.tMax) << "]\n";
+  TraceContext ctx;
+  initTraceContext(&ctx, &rec, false);
+  rtcIntersect1(es.handle(), &ctx.rtc, &rh);
+  SurfaceSample hit;
+  if (!resolveHit(es, rh, rec, &hit)) {
+    s << "no hit: background " << fmt(scene.state.background) << "\n";
+    return s.str();
+  }
+  const ShadingSetup<T> setup = makeShadingSetup<T>(scene, es, o);
+  ShadingScratch<T> scratch;
+  ShadeLog log;
+  const ShadeResult r = shadeSample(setup, hit, scratch, &log);
+  const GeomInfo& g = *hit.geom;
+  s << "hit: " << g.mesh->name << ", " << geomKindName(g.kind) << " " << hit.primID
+    << " (primid " << hit.sceneTriangle << "), t " << fmt(hit.t) << "\n";
+  s << "  pEye " << fmt(hit.pEye) << ", |pEye| " << fmt(glm::length(hit.pEye)) << "\n";
+  s << "  nEye " << fmt(hit.nEye) << " (front side), facing " << (hit.front ? "front" : "back") << "\n";
+  if (g.kind == GeomKind::Triangles) s << "  barycentrics " << fmt(hit.barycentric) << "\n";
+  if (g.mesh->hasVertexColors() && g.kind == GeomKind::Triangles)
+    s << "  vertex colour " << fmt(glm::dvec3(hit.vertexColor)) << " alpha " << hit.vertexColor.w << "\n";
+  s << "precision " << (o.precision == Precision::Float ? "float" : "double") << ", features "
+    << scene.features.describe() << "\n";
+  if (!log.lighting) {
+    s << "lighting off: unlit colour " << fmt(log.unclamped) << ", clamped " << fmt(log.clamped) << "\n";
+  } else {
+    const Material& mat = materialOf(scene, *g.materialMesh);
+    s << "material '" << mat.name << "', face " << (log.face == Face::Back ? "back" : "front")
+      << (mat.doubleSided ? ", double-sided" : "") << "; normal used " << fmt(log.normalUsed) << "\n";
+    s << "  ambient " << fmt(log.material.ambient) << " diffuse " << fmt(log.material.diffuse) << "\n";
+    s << "  specular " << fmt(log.material.specular) << " emission " << fmt(log.material.emission)
+      << " shininess " << fmt(log.material.shininess) << "\n";
+    s << "global: emission + ambient * lightModelAmbient = "
+      << fmt(log.material.emission + log.material.ambient * glm::dvec3(scene.state.lightModelAmbient)) << "\n";
+    for (std::size_t i = 0; i < log.lights.size(); ++i) {
+      const gl::LightTerms<double>& t = log.lights[i];
+      s << "light " << i << " '" << (i < scene.lights.size() ? scene.lights[i].name : "") << "'";
+      if (i < log.lightVisible.size()) s << (log.lightVisible[i] ? " (visible)" : " (shadowed)");
+      s << ": distance " << fmt(t.distance) << ", att " << fmt(t.attenuation) << ", spot " << fmt(t.spot)
+        << ", nDotL " << fmt(t.nDotL) << ", specular factor " << fmt(t.specularFactor) << "\n";
+      s << "  ambient " << fmt(t.ambient) << " diffuse " << fmt(t.diffuse) << " specular " << fmt(t.specular) << "\n";
+      s << "  contribution " << fmt(t.contribution()) << "\n";
+    }
+    for (std::size_t i = 0; i < log.areas.size(); ++i) {
+      const AreaIntegral& a = log.areas[i];
+      s << "area light " << i << " '" << scene.areaLights[i].name << "' (integrated, tolerance "
+        << o.areaTolerance << "): ambient " << fmt(a.ambient) << " diffuse " << fmt(a.diffuse)
+        << " specular " << fmt(a.specular) << "\n";
+      s << "  contribution " << fmt(a.contribution()) << ", error estimate " << fmt(a.errorEstimate)
+        << ", " << a.evaluations << " evaluations" << (a.converged ? "" : " (CAP REACHED, not converged)") << "\n";
+    }
+    s << "unclamped " << fmt(log.unclamped) << ", clamped " << fmt(log.clamped) << "\n";
+  }
+  if (setup.fog.kind != gl::FogKind::None)
+    s << "fog: distance " << fmt(log.fogDistance) << " ("
+      << (setup.fog.radial ? "radial" : "eye plane") << "), factor " << fmt(log.fogFactor) << "\n";
+  else
+    s << "fog: none\n";
+  s << "colour " << fmt(r.color) << "\n";
+  return s.str();
+}
+
+}  // namespace
+
+RenderOutput render(const Scene& scene, const TraceOptions& options) {
+  validateOptions(options);
+  const EmbreeScene es(scene, options.geometry != Geometry::Mesh, options.subdivisionLevel);
+  if (options.precision == Precision::Float) return renderWith<float>(scene, options, es);
+  return renderWith<double>(scene, options, es);
+}
+
+std::string inspectPixel(const Scene& scene, const TraceOptions& options, int x, int y) {
+  validateOptions(options);
+  if (x < 0 || y < 0 || x >= options.viewport.width || y >= options.viewport.height)
+    throw InputError("", "--pixel", "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                        ") is outside the " + std::to_string(options.viewport.width) +
+                                        "x" + std::to_string(options.viewport.height) + " image");
+  const EmbreeScene es(scene, options.geometry != Geometry::Mesh, options.subdivisionLevel);
+  if (options.precision == Precision::Float) return inspectWith<float>(scene, options, es, x, y);
+  return inspectWith<double>(scene, options, es, x, y);
 }
 
 }  // namespace shadelab::tracer

@@ -6,11 +6,21 @@
 // adaptively to a tolerance. Samples are the camera.h pattern (pixel centre, or the stratified
 // k x k grid), box-filtered.
 //
+// AOVs (RenderOutput in image.h): Z is the mean |pEye| over the samples that hit (+inf if none);
+// N the normalised mean of the hit samples' shading normals (after two-sided negation; zero if
+// none); primid the concatenated-mesh triangle index of the first sample in samplePattern()
+// order that hit (the centre sample for spp 1; -1 if none), for exact surfaces the first
+// triangle of the mesh (bilinear: of the quad; subdivision: of the cage face); coverage the
+// fraction of samples that hit.
+//
 // What it does not do: global illumination, reflections, refraction, textures; shadows only on
 // request (the local model has none).
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
 
 #include "image/aov.h"
 #include "image/image.h"
@@ -32,6 +42,9 @@ struct TraceOptions {
   bool shadows = false;
   int subdivisionLevel = 16;  // Embree subdivision tessellation rate for Catmull-Clark cages
   bool progress = true;       // a progress bar on a terminal for long renders
+  // Tests and tools: when set, receives every pixel's colour before rounding to float (W * H
+  // entries, file rows top first), so closed forms can be checked in double.
+  std::vector<glm::dvec3>* colorDouble = nullptr;
 };
 
 RenderOutput render(const Scene& scene, const TraceOptions& options);

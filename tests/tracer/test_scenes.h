@@ -1,0 +1,192 @@
+// Hand-built scenes for the tracer tests, and the tests' own closed forms.
+//
+// The reference functions here are written independently of the shared lighting model on
+// purpose: a closed-form image is only a check if the formula is derived a second time. They
+// follow GL 2.1 §2.14.1 (eq. 2.1 to 2.5) and §3.10 fog literally.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "scene/scene.h"
+
+namespace shadelab::tracer::testing {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A UV-tessellated sphere in model space (centre c, radius r) with exact vertex normals,
+// placed in eye space by eyeFromModel; counter-clockwise seen from outside. Declares the exact
+// sphere surface.
+inline Mesh makeSphereMesh(const glm::dvec3& c, double r, const glm::dmat4& eyeFromModel,
+                           int segments, int rings, int material = 0) {
+  Mesh m;
+  m.name = "sphere";
+  m.eyeFromModel = eyeFromModel;
+  m.normalEyeFromModel = glm::transpose(glm::inverse(glm::dmat3(eyeFromModel)));
+  m.material = material;
+  for (int j = 0; j <= rings; ++j) {
+    const double theta = kPi * j / rings;  // from +Y down
+    for (int i = 0; i <= segments; ++i) {
+      const double phi = 2.0 * kPi * i / segments;
+      const glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
+      m.positionsEye.push_back(glm::dvec3(eyeFromModel * glm::dvec4(c + r * n, 1.0)));
+      m.normalsEye.push_back(glm::normalize(m.normalEyeFromModel * n));
+    }
+  }
+  auto idx = [&](int i, int j) { return std::uint32_t(j * (segments + 1) + i); };
+  for (int j = 0; j < rings; ++j)
+    for (int i = 0; i < segments; ++i) {
+      const std::uint32_t a = idx(i, j), b = idx(i, j + 1), cc = idx(i + 1, j + 1), d = idx(i + 1, j);
+      if (j != 0) m.triangles.push_back({{a, b, cc}, 2});
+      if (j != rings - 1) m.triangles.push_back({{a, cc, d}, 2});
+    }
+  for (const Triangle& t : m.triangles) {
+    const glm::dvec3 n = glm::cross(m.positionsEye[t.v[1]] - m.positionsEye[t.v[0]],
+                                    m.positionsEye[t.v[2]] - m.positionsEye[t.v[0]]);
+    m.facetNormalsEye.push_back(glm::normalize(n));
+  }
+  Surface s;
+  s.type = Surface::Type::Sphere;
+  s.center = c;
+  s.radius = r;
+  m.surface = s;
+  return m;
+}
+
+// A rectangle in eye space: corner + a u + b v for (a, b) in [0, 1]^2, two triangles, CCW
+// seen from the side `normal = u x v` points to. Optional vertex colours at the corners.
+inline Mesh makeQuadMesh(const glm::dvec3& corner, const glm::dvec3& u, const glm::dvec3& v,
+                         int material = 0, std::vector<glm::dvec4> colors = {}) {
+  Mesh m;
+  m.name = "quad";
+  m.material = material;
+  m.positionsEye = {corner, corner + u, corner + u + v, corner + v};
+  const glm::dvec3 n = glm::normalize(glm::cross(u, v));
+  m.normalsEye = {n, n, n, n};
+  m.colors = std::move(colors);
+  m.triangles = {{{0, 1, 2}, 2}, {{0, 2, 3}, 2}};
+  m.facetNormalsEye = {n, n};
+  return m;
+}
+
+inline Material makeMaterial(const glm::dvec3& ambient, const glm::dvec3& diffuse,
+                             const glm::dvec3& specular, double shininess,
+                             const glm::dvec3& emission = glm::dvec3(0.0)) {
+  Material mat;
+  mat.name = "test";
+  mat.hasExtension = true;
+  MaterialFace f;
+  f.ambient = glm::dvec4(ambient, 1.0);
+  f.diffuse = glm::dvec4(diffuse, 1.0);
+  f.specular = glm::dvec4(specular, 1.0);
+  f.emission = glm::dvec4(emission, 1.0);
+  f.shininess = shininess;
+  mat.front = mat.back = f;
+  return mat;
+}
+
+// ---- the tests' own derivations ----
+
+struct TestRay {
+  glm::dvec3 origin, direction;
+};
+
+// The ray through window point (xw, yw) derived from the projection's definition: the sample's
+// NDC point on the near plane (perspective, through the eye) or a -Z ray (orthographic).
+inline TestRay testRay(const Camera& cam, int W, int H, double xw, double yw) {
+  const double xn = 2.0 * xw / W - 1.0, yn = 2.0 * yw / H - 1.0;
+  if (cam.projection == Camera::Projection::Orthographic)
+    return {{xn * cam.xmag, yn * cam.ymag, 0.0}, {0.0, 0.0, -1.0}};
+  const double aspect = cam.aspectRatio > 0.0 ? cam.aspectRatio : double(W) / H;
+  const double top = std::tan(cam.yfovRadians / 2.0);
+  return {{0.0, 0.0, 0.0}, {xn * top * aspect, yn * top, -1.0}};
+}
+
+// Nearest ray-sphere root with t >= tMin (the sphere seen from outside), and how close the ray
+// is to tangency (|closest approach| - r, relative to r) so tests can skip silhouette pixels.
+inline std::optional<double> testRaySphere(const TestRay& ray, const glm::dvec3& c, double r,
+                                           double* tangency = nullptr) {
+  const double dd = glm::dot(ray.direction, ray.direction);
+  const double tc = glm::dot(c - ray.origin, ray.direction) / dd;
+  const glm::dvec3 closest = ray.origin + tc * ray.direction - c;
+  const double h2 = r * r - glm::dot(closest, closest);
+  if (tangency) *tangency = (std::sqrt(glm::dot(closest, closest)) - r) / r;
+  if (h2 < 0.0) return std::nullopt;
+  return tc - std::sqrt(h2 / dd);
+}
+
+// What a closed-form evaluation must avoid: points within `margin` of a discontinuity.
+struct Discontinuity {
+  double spotEdge = std::numeric_limits<double>::infinity();  // min |cos - cos cutoff|
+  double horizon = std::numeric_limits<double>::infinity();   // min |n . L|
+};
+
+// GL 2.1 eq. 2.1 at an eye-space point with unit normal n, unclamped.
+inline glm::dvec3 testLightingUnclamped(const Scene& s, const MaterialFace& m, const glm::dvec3& p,
+                                        const glm::dvec3& n, Discontinuity* disc = nullptr) {
+  const glm::dvec3 ma(m.ambient), md(m.diffuse), ms(m.specular), me(m.emission);
+  glm::dvec3 c = me + ma * glm::dvec3(s.state.lightModelAmbient);
+  for (const Light& L : s.lights) {
+    glm::dvec3 l;
+    double att = 1.0;
+    if (L.positionEye.w != 0.0) {
+      const glm::dvec3 toLight = glm::dvec3(L.positionEye) / L.positionEye.w - p;
+      const double d = glm::length(toLight);
+      l = toLight / d;
+      att = 1.0 / (L.attenuation.x + L.attenuation.y * d + L.attenuation.z * d * d);
+    } else {
+      l = glm::normalize(glm::dvec3(L.positionEye));
+    }
+    double spot = 1.0;
+    if (L.spotCutoffDegrees != 180.0) {
+      const double cosAngle = glm::dot(-l, glm::normalize(L.spotDirectionEye));
+      const double cosCutoff = std::cos(L.spotCutoffDegrees * kPi / 180.0);
+      if (disc) disc->spotEdge = std::min(disc->spotEdge, std::abs(cosAngle - cosCutoff));
+      spot = cosAngle >= cosCutoff ? (L.spotExponent == 0.0 ? 1.0 : std::pow(std::max(cosAngle, 0.0), L.spotExponent)) : 0.0;
+    }
+    const double nl = glm::dot(n, l);
+    if (disc) disc->horizon = std::min(disc->horizon, std::abs(nl));
+    glm::dvec3 term = ma * glm::dvec3(L.ambient) + std::max(nl, 0.0) * md * glm::dvec3(L.diffuse);
+    if (nl > 0.0) {
+      const glm::dvec3 v = s.state.localViewer ? glm::normalize(-p) : glm::dvec3(0, 0, 1);
+      double base;
+      if (s.state.specular == SpecularModel::Phong) base = glm::dot(2.0 * nl * n - l, v);
+      else base = glm::dot(n, glm::normalize(l + v));
+      const double sf = m.shininess == 0.0 ? 1.0 : std::pow(std::max(base, 0.0), m.shininess);
+      term += sf * ms * glm::dvec3(L.specular);
+    }
+    c += att * spot * term;
+  }
+  return c;
+}
+
+inline glm::dvec3 testClamp(const glm::dvec3& c) { return glm::clamp(c, glm::dvec3(0.0), glm::dvec3(1.0)); }
+
+// GL 2.1 §3.10: the fog blend at eye-space point p.
+inline glm::dvec3 testFog(const Fog& fog, const glm::dvec3& color, const glm::dvec3& p) {
+  if (fog.mode == FogMode::None) return color;
+  const double c = fog.distance == FogDistance::Radial ? glm::length(p) : std::abs(p.z);
+  double f = 1.0;
+  switch (fog.mode) {
+    case FogMode::Linear: f = (fog.end - c) / (fog.end - fog.start); break;
+    case FogMode::Exp: f = std::exp(-fog.density * c); break;
+    case FogMode::Exp2: f = std::exp(-std::pow(fog.density * c, 2.0)); break;
+    case FogMode::DepthCue:
+      if (c <= fog.nearDistance) f = fog.nearScale;
+      else if (c >= fog.farDistance) f = fog.farScale;
+      else
+        f = fog.nearScale + (fog.farScale - fog.nearScale) * (c - fog.nearDistance) / (fog.farDistance - fog.nearDistance);
+      break;
+    case FogMode::None: break;
+  }
+  f = std::clamp(f, 0.0, 1.0);
+  return f * color + (1.0 - f) * fog.color;
+}
+
+}  // namespace shadelab::tracer::testing

@@ -1,0 +1,260 @@
+#include "tracer/shading.h"
+
+#include <cmath>
+#include <limits>
+
+#include "shading/shading_context.h"
+#include "util/check.h"
+
+namespace shadelab::tracer {
+
+bool resolveHit(const EmbreeScene& es, const RTCRayHit& rayhit, const RayRecord& rec,
+                SurfaceSample* out) {
+  if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  const GeomInfo& g = es.geometry(rayhit.hit.geomID);
+  out->geom = &g;
+  out->geomID = rayhit.hit.geomID;
+  out->primID = rayhit.hit.primID;
+  const RayD& ray = rec.eye;
+  switch (g.kind) {
+    case GeomKind::Triangles: {
+      // The exact hit of the double ray with the double triangle; its barycentrics are
+      // perspective-correct by construction (they are those of the 3D point).
+      TriangleSolve s;
+      const bool ok = solveTriangle(*g.mesh, out->primID, ray, &s);
+      SHADELAB_CHECK(ok);  // the filter accepted only solvable hits
+      out->t = s.t;
+      out->pEye = ray.at(s.t);
+      out->front = s.front;
+      const double b0 = 1.0 - s.b1 - s.b2;
+      out->barycentric = glm::dvec3(b0, s.b1, s.b2);
+      const Mesh& mesh = *g.mesh;
+      const std::size_t t = out->primID;
+      out->nEye = normalizeOrZero(b0 * mesh.cornerNormalEye(t, 0) + s.b1 * mesh.cornerNormalEye(t, 1) +
+                                  s.b2 * mesh.cornerNormalEye(t, 2));
+      if (mesh.hasVertexColors()) {
+        const Triangle& tri = mesh.triangles[t];
+        out->vertexColor = b0 * mesh.colors[tri.v[0]] + s.b1 * mesh.colors[tri.v[1]] +
+                           s.b2 * mesh.colors[tri.v[2]];
+      }
+      out->sceneTriangle = std::int64_t(g.triangleOffset + t);
+      return true;
+    }
+    case GeomKind::Sphere:
+    case GeomKind::Cylinder:
+    case GeomKind::Torus:
+    case GeomKind::Bilinear: {
+      SHADELAB_CHECK(rec.exactHit && rec.geomID == out->geomID && rec.primID == out->primID);
+      out->t = rec.root.t;
+      out->pEye = ray.at(rec.root.t);
+      out->front = rec.front;
+      if (g.kind == GeomKind::Bilinear) {
+        out->nEye = normalizeOrZero(rec.root.normal);  // solved in eye space
+        out->barycentric = glm::dvec3(rec.root.u, rec.root.v, 0.0);
+        out->sceneTriangle = std::int64_t(g.triangleOffset + g.quadFirstTriangle[out->primID]);
+      } else {
+        out->nEye = normalizeOrZero(transformNormal(g.mesh->normalEyeFromModel, rec.root.normal));
+        out->sceneTriangle = std::int64_t(g.triangleOffset);
+      }
+      return true;
+    }
+    case GeomKind::Subdivision: {
+      // Embree's tessellated hit: t is float, the normal the limit surface's at (u, v).
+      out->t = double(rayhit.ray.tfar);
+      out->pEye = ray.at(out->t);
+      const SubdivisionSurfacePoint sp = evaluateSubdivision(g, out->primID, rayhit.hit.u, rayhit.hit.v);
+      out->nEye = sp.normalEye;
+      out->front = glm::dot(sp.normalEye, ray.direction) < 0.0;
+      out->barycentric = glm::dvec3(rayhit.hit.u, rayhit.hit.v, 0.0);
+      out->sceneTriangle = std::int64_t(g.triangleOffset + g.faceFirstTriangle[out->primID]);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool occluded(const EmbreeScene& es, RayRecord& record, const glm::dvec3& pEye,
+              const glm::dvec3& direction, double tMin, double tMax) {
+  record = RayRecord{};
+  record.eye = {pEye, direction};
+  record.tMin = tMin;
+  record.tMax = tMax;
+  record.occlusion = true;
+  TraceContext ctx;
+  initTraceContext(&ctx, &record, false);
+  RTCRay ray;
+  ray.org_x = float(pEye.x);
+  ray.org_y = float(pEye.y);
+  ray.org_z = float(pEye.z);
+  ray.dir_x = float(direction.x);
+  ray.dir_y = float(direction.y);
+  ray.dir_z = float(direction.z);
+  // Float bounds a little wider than the double range: the filters decide in double.
+  ray.tnear = float(tMin * 0.999);
+  ray.tfar = std::isfinite(tMax) ? float(tMax * 1.001) : std::numeric_limits<float>::infinity();
+  ray.time = 0.0f;
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = 0;
+  ray.flags = 0;
+  rtcOccluded1(es.handle(), &ctx.rtc, &ray);
+  return ray.tfar == -std::numeric_limits<float>::infinity();
+}
+
+namespace {
+
+// The start of a shadow ray: far enough along it that the surface it leaves, re-solved in
+// double, is not found again.
+double shadowTMin(const glm::dvec3& pEye, const glm::dvec3& direction) {
+  const double len = glm::length(direction);
+  return std::max(1e-7, 1e-9 * (1.0 + glm::length(pEye)) / len);
+}
+
+struct AreaVisibilityContext {
+  const EmbreeScene* es;
+  RayRecord* record;
+  glm::dvec3 pEye;
+  std::int64_t* rays;
+};
+
+bool areaPointVisible(void* context, const glm::dvec3& pLightEye) {
+  auto* c = static_cast<AreaVisibilityContext*>(context);
+  const glm::dvec3 dir = pLightEye - c->pEye;
+  if (!(glm::dot(dir, dir) > 0.0)) return true;
+  ++*c->rays;
+  return !occluded(*c->es, *c->record, c->pEye, dir, shadowTMin(c->pEye, dir), 1.0 - 1e-7);
+}
+
+template <typename T>
+gl::LightTerms<double> toDouble(const gl::LightTerms<T>& t) {
+  gl::LightTerms<double> d;
+  d.distance = double(t.distance);
+  d.attenuation = double(t.attenuation);
+  d.spot = double(t.spot);
+  d.nDotL = double(t.nDotL);
+  d.specularFactor = double(t.specularFactor);
+  d.ambient = glm::dvec3(t.ambient);
+  d.diffuse = glm::dvec3(t.diffuse);
+  d.specular = glm::dvec3(t.specular);
+  return d;
+}
+
+}  // namespace
+
+template <typename T>
+ShadingSetup<T> makeShadingSetup(const Scene& scene, const EmbreeScene& es, const TraceOptions& o) {
+  ShadingSetup<T> s;
+  s.scene = &scene;
+  s.embree = &es;
+  s.punctual = makeLightingParams<T>(scene, false);
+  s.fog = makeFogParams<T>(scene.state.fog);
+  s.shade = gl::selectShade<T>(scene.features);
+  for (const AreaLight& a : scene.areaLights) s.areas.push_back(makeAreaLightSetup<T>(a));
+  s.areaTolerance = o.areaTolerance;
+  s.shadows = o.shadows;
+  return s;
+}
+
+template <typename T>
+ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit,
+                        ShadingScratch<T>& scratch, ShadeLog* log) {
+  const Scene& scene = *setup.scene;
+  const Mesh& materialMesh = *hit.geom->materialMesh;
+  const Vec3<T> p = Vec3<T>(hit.pEye);
+  ShadeResult result;
+  Vec3<T> color;
+  if (!scene.state.lighting) {
+    color = clamp01(unlitColor<T>(scene, materialMesh, hit.vertexColor));
+    result.normalUsed = hit.nEye;
+    if (log) {
+      log->lighting = false;
+      log->unclamped = glm::dvec3(unlitColor<T>(scene, materialMesh, hit.vertexColor));
+    }
+  } else {
+    const Face face = lightingFace(scene.state, hit.front);
+    result.normalUsed = face == Face::Back ? -hit.nEye : hit.nEye;
+    const Vec3<T> n = Vec3<T>(result.normalUsed);
+    const gl::MaterialParams<T> m = resolveMaterial<T>(scene, materialMesh, face, hit.vertexColor);
+    const bool general = !setup.areas.empty() || setup.shadows;
+    const gl::LightingParams<T>* params = &setup.punctual;
+    if (setup.shadows) {
+      // Shadowed lights keep their ambient term: the model's params are darkened, the
+      // formula stays the shared one.
+      scratch.params = setup.punctual;
+      if (log) log->lightVisible.assign(scene.lights.size(), true);
+      for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        glm::dvec3 dir;
+        double tMax;
+        if (light.isPositional()) {
+          dir = glm::dvec3(light.positionEye) - hit.pEye;
+          tMax = 1.0 - 1e-7;
+        } else {
+          dir = normalizeOrZero(glm::dvec3(light.positionEye));
+          tMax = std::numeric_limits<double>::infinity();
+        }
+        if (!(glm::dot(dir, result.normalUsed) > 0.0)) continue;  // unlit side: nothing to hide
+        ++scratch.shadowRays;
+        if (occluded(*setup.embree, scratch.shadowRecord, hit.pEye, dir, shadowTMin(hit.pEye, dir), tMax)) {
+          scratch.params.lights[i].diffuse = Vec3<T>(T(0));
+          scratch.params.lights[i].specular = Vec3<T>(T(0));
+          if (log) log->lightVisible[i] = false;
+        }
+      }
+      params = &scratch.params;
+    }
+    Vec3<T> unclamped;
+    if (general) {
+      unclamped = gl::evaluateUnclamped<gl::kAllFeatures>(*params, m, p, n);
+      const Vec3<T> vEye = gl::viewerDirection<gl::kAllFeatures>(*params, p);
+      AreaVisibilityContext visContext{setup.embree, &scratch.shadowRecord, hit.pEye, &scratch.shadowRays};
+      Visibility visibility;
+      if (setup.shadows) visibility = {&areaPointVisible, &visContext};
+      for (const AreaLightSetup<T>& area : setup.areas) {
+        const AreaIntegral integral = integrateAreaLight(area, m, *params, p, n, vEye, setup.areaTolerance,
+                                                         kMaxAreaEvaluations, visibility, *scratch.area);
+        if (!integral.converged) ++scratch.unconvergedAreaSamples;
+        unclamped += Vec3<T>(integral.contribution());
+        if (log) log->areas.push_back(integral);
+      }
+      color = clamp01(unclamped);
+    } else {
+      color = setup.shade(*params, m, p, n);
+      if (log) unclamped = gl::evaluateUnclamped<gl::kAllFeatures>(*params, m, p, n);
+    }
+    if (log) {
+      log->face = face;
+      log->normalUsed = result.normalUsed;
+      log->material.ambient = glm::dvec3(m.ambient);
+      log->material.diffuse = glm::dvec3(m.diffuse);
+      log->material.specular = glm::dvec3(m.specular);
+      log->material.emission = glm::dvec3(m.emission);
+      log->material.shininess = double(m.shininess);
+      const Vec3<T> vEye = gl::viewerDirection<gl::kAllFeatures>(*params, p);
+      for (const gl::LightParams<T>& l : params->lights)
+        log->lights.push_back(toDouble(gl::evaluateLight<gl::kAllFeatures>(l, m, *params, p, n, vEye)));
+      log->unclamped = glm::dvec3(unclamped);
+    }
+  }
+  if (log) log->clamped = glm::dvec3(color);
+  if (setup.fog.kind != gl::FogKind::None) {
+    const T distance = gl::fogDistance(setup.fog, p);
+    const T f = gl::fogFactor(setup.fog, distance);
+    color = gl::applyFog(setup.fog, color, f);
+    if (log) {
+      log->fogDistance = double(distance);
+      log->fogFactor = double(f);
+    }
+  }
+  result.color = glm::dvec3(color);
+  if (log) log->color = result.color;
+  return result;
+}
+
+template ShadingSetup<double> makeShadingSetup<double>(const Scene&, const EmbreeScene&, const TraceOptions&);
+template ShadingSetup<float> makeShadingSetup<float>(const Scene&, const EmbreeScene&, const TraceOptions&);
+template ShadeResult shadeSample<double>(const ShadingSetup<double>&, const SurfaceSample&,
+                                         ShadingScratch<double>&, ShadeLog*);
+template ShadeResult shadeSample<float>(const ShadingSetup<float>&, const SurfaceSample&,
+                                        ShadingScratch<float>&, ShadeLog*);
+
+}  // namespace shadelab::tracer

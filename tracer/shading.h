@@ -1,0 +1,97 @@
+// From an Embree hit to a colour: the hit re-solved in double, the normal, facing, material,
+// then the shared lighting model (shading/lighting_model.h via shading/shading_context.h) and
+// fog. No lighting formula lives here: per-light terms come from gl::evaluateLight, the
+// punctual sum from gl::evaluateUnclamped (or the scene's selectShade specialisation when
+// nothing is added to it), area lights from area_light.h.
+//
+// Order of operations at a visible hit (GL 2.1 §2.14.1 and §3.10):
+//   facing from the geometric normal against the ray (front = CCW), two-sided lighting picks
+//   the face and negates the normal for back faces, resolveMaterial applies colour material
+//   from the barycentric vertex colour (triangles only), unclamped = punctual + area terms,
+//   clamp01, fog from the exact eye-space point. Lighting off: unlitColor, clamped, fogged.
+//
+// What this does not do: tracing primary rays (tracer.cpp) or building geometry.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shading/lighting_model.h"
+#include "tracer/area_light.h"
+#include "tracer/embree_scene.h"
+#include "tracer/tracer.h"
+
+namespace shadelab::tracer {
+
+// A visible hit, resolved in double.
+struct SurfaceSample {
+  const GeomInfo* geom = nullptr;
+  unsigned geomID = 0, primID = 0;
+  double t = 0.0;                // ray parameter = eye-plane depth for primary rays
+  glm::dvec3 pEye{0.0};
+  glm::dvec3 nEye{0.0};          // unit shading normal of the front side (zero if degenerate)
+  bool front = true;             // the ray sees the front (CCW) side
+  glm::dvec4 vertexColor{1.0};   // barycentric vertex colour (triangles with COLOR_0)
+  std::int64_t sceneTriangle = -1;  // primid AOV
+  glm::dvec3 barycentric{0.0};   // triangles: weights of v0, v1, v2; patches: (u, v, 0)
+};
+
+// False when the ray hit nothing.
+bool resolveHit(const EmbreeScene& es, const RTCRayHit& rayhit, const RayRecord& record,
+                SurfaceSample* out);
+
+template <typename T>
+struct ShadingSetup {
+  const Scene* scene = nullptr;
+  const EmbreeScene* embree = nullptr;
+  gl::LightingParams<T> punctual;  // scene lights only: area lights are integrated
+  gl::FogParams<T> fog;
+  gl::ShadeFunction<T> shade = nullptr;  // selectShade(scene.features)
+  std::vector<AreaLightSetup<T>> areas;
+  double areaTolerance = 1e-4;
+  bool shadows = false;
+};
+
+template <typename T>
+ShadingSetup<T> makeShadingSetup(const Scene& scene, const EmbreeScene& es, const TraceOptions& o);
+
+// Everything that went into one sample's colour, for `inspect`.
+struct ShadeLog {
+  bool lighting = true;
+  Face face = Face::Front;
+  glm::dvec3 normalUsed{0.0};
+  gl::MaterialParams<double> material;
+  std::vector<gl::LightTerms<double>> lights;  // per punctual light
+  std::vector<bool> lightVisible;              // with --shadows
+  std::vector<AreaIntegral> areas;
+  glm::dvec3 unclamped{0.0}, clamped{0.0};
+  double fogDistance = 0.0, fogFactor = 1.0;
+  glm::dvec3 color{0.0};
+};
+
+// Per-thread scratch: reused between samples, never shared.
+template <typename T>
+struct ShadingScratch {
+  gl::LightingParams<T> params;  // punctual lights with shadowed ones darkened
+  std::unique_ptr<AreaScratch, AreaScratchDeleter> area{newAreaScratch()};
+  RayRecord shadowRecord;
+  std::int64_t shadowRays = 0;
+  std::int64_t unconvergedAreaSamples = 0;
+};
+
+struct ShadeResult {
+  glm::dvec3 color{0.0};
+  glm::dvec3 normalUsed{0.0};  // after two-sided negation: the normal the model saw
+};
+
+template <typename T>
+ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit,
+                        ShadingScratch<T>& scratch, ShadeLog* log = nullptr);
+
+// A shadow ray from pEye along `direction` for t in [tMin, tMax]: true when blocked.
+bool occluded(const EmbreeScene& es, RayRecord& record, const glm::dvec3& pEye,
+              const glm::dvec3& direction, double tMin, double tMax);
+
+}  // namespace shadelab::tracer
