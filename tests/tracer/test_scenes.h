@@ -14,7 +14,10 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <gtest/gtest.h>
+
 #include "scene/scene.h"
+#include "tracer/tracer.h"
 
 namespace shadelab::tracer::testing {
 
@@ -187,6 +190,60 @@ inline glm::dvec3 testFog(const Fog& fog, const glm::dvec3& color, const glm::dv
   }
   f = std::clamp(f, 0.0, 1.0);
   return f * color + (1.0 - f) * fog.color;
+}
+
+// Compares every pixel of a render of `s` with the test's own evaluation. Returns the largest
+// difference; `compared` counts the pixels checked.
+inline double compareSphereImage(const Scene& s, const glm::dvec3& centerEye, double radiusEye, int W, int H,
+                          int* compared, int* hits, double tolerance, Precision precision = Precision::Double,
+                                 double margin = 1e-7, Geometry geometry = Geometry::Auto) {
+  TraceOptions o;
+  o.viewport = {W, H};
+  o.progress = false;
+  o.precision = precision;
+  o.geometry = geometry;
+  std::vector<glm::dvec3> color;
+  o.colorDouble = &color;
+  const RenderOutput out = render(s, o);
+  EXPECT_EQ(out.color.width(), W);
+  double worst = 0.0;
+  *compared = 0;
+  *hits = 0;
+  const MaterialFace& m = s.materials[0].front;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const int glRow = H - 1 - y;
+      const TestRay ray = testRay(s.camera, W, H, x + 0.5, glRow + 0.5);
+      double tangency;
+      const std::optional<double> t = testRaySphere(ray, centerEye, radiusEye, &tangency);
+      if (std::abs(tangency) < margin) continue;
+      glm::dvec3 expected = s.state.background;
+      if (t && *t >= s.camera.znear && *t <= s.camera.zfar) {
+        const glm::dvec3 p = ray.origin + *t * ray.direction;
+        const glm::dvec3 n = glm::normalize(p - centerEye);
+        Discontinuity d;
+        if (s.state.lighting) {
+          expected = testClamp(testLightingUnclamped(s, m, p, n, &d));
+        } else {
+          expected = testClamp(glm::dvec3(m.diffuse));
+        }
+        if (d.spotEdge < margin || d.horizon < margin) continue;
+        expected = testFog(s.state.fog, expected, p);
+        ++*hits;
+      }
+      const glm::dvec3 got = color[std::size_t(y) * W + x];
+      const double diff = glm::length(got - expected);
+      worst = std::max(worst, diff);
+      EXPECT_LE(diff, tolerance) << "pixel (" << x << ", " << y << "): got (" << got.x << ", " << got.y
+                                 << ", " << got.z << ") expected (" << expected.x << ", " << expected.y
+                                 << ", " << expected.z << ")";
+      // The float image is the double colour rounded once.
+      EXPECT_EQ(out.color.at(x, y, 0), float(got.x));
+      EXPECT_LE(std::abs(double(out.color.at(x, y, 1)) - expected.y), tolerance + 6e-8);
+      ++*compared;
+      if (diff > tolerance) return worst;  // one report per image is enough
+    }
+  return worst;
 }
 
 }  // namespace shadelab::tracer::testing
