@@ -7,4 +7,5 @@ shadelab_add_gtest(tracer_tests SOURCES
   determinism_test.cpp
   exact_surfaces_test.cpp
   bad_input_test.cpp
+  subdivision_test.cpp
   LIBS shadelab::tracer TBB::tbb)
