@@ -145,7 +145,9 @@ void exactIntersect(const RTCIntersectFunctionNArguments* args) {
     RayRecord& rec = ctx->records[RTCRayN_id(ray, args->N, i)];
     SurfaceRoot roots[kMaxSurfaceRoots];
     RayD frameRay;
-    const int n = solveExactPrimitive(g, args->primID, rec.eye, rec.tMin, rec.tMax, roots, &frameRay);
+    // A re-trace past a rejected triangle starts at its float t: nothing before it may count.
+    const double tLo = std::max(rec.tMin, double(RTCRayN_tnear(ray, args->N, i)));
+    const int n = solveExactPrimitive(g, args->primID, rec.eye, tLo, rec.tMax, roots, &frameRay);
     const double tFar = currentTFar(rec, RTCRayN_tfar(ray, args->N, i));
     for (int k = 0; k < n; ++k) {
       const SurfaceRoot& r = roots[k];
@@ -184,7 +186,7 @@ void exactOccluded(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
-// Decides triangle hits in double: depth range and culling from the exact ray.
+// Decides triangle hits of shadow rays in double: depth range from the exact ray.
 void triangleFilter(const RTCFilterFunctionNArguments* args) {
   const GeomInfo& g = *static_cast<const GeomInfo*>(args->geometryUserPtr);
   TraceContext* ctx = traceContext(args->context);
@@ -388,7 +390,9 @@ EmbreeScene::EmbreeScene(const Scene& scene, bool useExactSurfaces, int subdivis
           geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), mesh.triangles.size()));
       for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
         for (int k = 0; k < 3; ++k) index[3 * t + k] = mesh.triangles[t].v[k];
-      rtcSetGeometryIntersectFilterFunction(geom, &triangleFilter);
+      // Closest hits are checked after traversal (finishClosestHit): a filter on every
+      // candidate costs more than re-tracing the rare rejected one. Shadow rays take any hit,
+      // so there the filter decides.
       rtcSetGeometryOccludedFilterFunction(geom, &triangleFilter);
     }
     rtcSetGeometryUserData(geom, info.get());
@@ -401,6 +405,34 @@ EmbreeScene::EmbreeScene(const Scene& scene, bool useExactSurfaces, int subdivis
   }
   rtcCommitScene(scene_);
   checkNoError("building the Embree scene");
+}
+
+bool finishClosestHit(const EmbreeScene& es, RTCRayHit& rh, RayRecord& rec, RTCIntersectContext* context) {
+  bool retraced = false;
+  const float tfarStart = rec.tMax == std::numeric_limits<double>::infinity()
+                              ? std::numeric_limits<float>::infinity()
+                              : float(rec.tMax * (1.0 + 1e-6));
+  while (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+    const GeomInfo& g = es.geometry(rh.hit.geomID);
+    if (g.kind != GeomKind::Triangles) return retraced;  // decided exactly during traversal
+    TriangleSolve s;
+    const bool solved = solveTriangle(*g.mesh, rh.hit.primID, rec.eye, &s);
+    if (solved && s.t > rec.tMax) {
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;  // beyond the far plane: so is everything after
+      return retraced;
+    }
+    if (solved && s.t >= rec.tMin && !(g.cullBackFaces && !s.front)) return retraced;
+    // Rejected (nearer than znear, a culled back face, or degenerate): continue past it.
+    retraced = true;
+    rh.ray.tnear = std::nextafter(rh.ray.tfar, std::numeric_limits<float>::infinity());
+    rh.ray.tfar = tfarStart;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rec.exactHit = false;
+    if (!(rh.ray.tnear <= rh.ray.tfar)) return retraced;
+    rtcIntersect1(es.handle(), context, &rh);
+  }
+  return retraced;
 }
 
 EmbreeScene::~EmbreeScene() {

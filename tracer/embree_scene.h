@@ -3,9 +3,10 @@
 //
 //  * Triangles (every mesh in --geometry mesh, meshes without a surface otherwise) are
 //    Embree triangle meshes built from Mesh::positionsEye rounded to float, for traversal
-//    only. An intersection filter re-solves each candidate hit against the triangle's double
-//    eye-space vertices (solveTriangle) and rejects it when its double t is outside the depth
-//    range, or when it is a back face of a single-sided material.
+//    only. The closest hit is re-solved against the triangle's double eye-space vertices
+//    (solveTriangle) and, when its double t is outside the depth range or it is a back face
+//    of a single-sided material, the ray is traced again from just past it
+//    (finishClosestHit). Shadow rays use an occlusion filter doing the same test per hit.
 //  * Sphere, cylinder, torus and bilinear patches are user geometry intersected in double
 //    (exact_surfaces.h) with the exact ray of the sample, which every Embree ray carries by
 //    index (RTCRay::id into the TraceContext's RayRecord array). The accepted root is stashed
@@ -97,6 +98,13 @@ struct SubdivisionSurfacePoint {
   glm::dvec3 pEye{0.0};       // limit surface point at the hit's (u, v)
 };
 SubdivisionSurfacePoint evaluateSubdivision(const GeomInfo& g, unsigned primID, float u, float v);
+
+class EmbreeScene;
+
+// After rtcIntersect*: accepts the closest hit or re-traces past rejected triangle hits until
+// one is accepted or the ray misses. Returns whether it had to re-trace.
+bool finishClosestHit(const EmbreeScene& es, RTCRayHit& rayhit, RayRecord& record,
+                      RTCIntersectContext* context);
 
 class EmbreeScene {
  public:

@@ -27,6 +27,7 @@
 
 #include "camera/camera.h"
 #include "tracer/embree_scene.h"
+#include "tracer/render_loop.h"
 #include "tracer/shading.h"
 #include "util/error.h"
 #include "util/progress.h"
@@ -50,7 +51,9 @@ class ScopedFlushDenormals {
   unsigned saved_;
 };
 
-void validateOptions(const TraceOptions& o) {
+}  // namespace
+
+void validateTraceOptions(const TraceOptions& o) {
   if (o.viewport.width < 1 || o.viewport.height < 1)
     throw InputError("", "--size", "the image must be at least 1 x 1 pixels");
   if (!isValidSampleCount(o.spp))
@@ -66,6 +69,8 @@ void validateOptions(const TraceOptions& o) {
   if (o.subdivisionLevel < 1 || o.subdivisionLevel > 256)
     throw InputError("", "--subdivision-level", "use a tessellation rate in [1, 256]");
 }
+
+namespace {
 
 // The primary ray of window sample (xw, yw) as a float Embree ray plus its exact record.
 void makePrimaryRay(const Camera& camera, const Viewport& vp, double xw, double yw, unsigned id,
@@ -133,13 +138,14 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
   std::unique_ptr<ProgressBar> progress;
   if (o.progress) progress = std::make_unique<ProgressBar>("trace", std::int64_t(tilesX) * tilesY);
   tbb::enumerable_thread_specific<ThreadScratch<T>> scratchPerThread;
-  std::atomic<std::int64_t> shadowRays{0}, unconverged{0};
+  std::atomic<std::int64_t> shadowRays{0}, unconverged{0}, retracedRays{0};
 
   tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& range) {
     ScopedFlushDenormals denormals;
     ThreadScratch<T>& scratch = scratchPerThread.local();
     const std::int64_t shadowBefore = scratch.shading.shadowRays;
     const std::int64_t unconvergedBefore = scratch.shading.unconvergedAreaSamples;
+    std::int64_t retraces = 0;
     for (int tile = range.begin(); tile != range.end(); ++tile) {
       const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
       const int x1 = std::min(W, x0 + kTileSize), y1 = std::min(H, y0 + kTileSize);
@@ -157,6 +163,8 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
         TraceContext ctx;
         initTraceContext(&ctx, scratch.records.data(), true);
         rtcIntersect1M(es.handle(), &ctx.rtc, scratch.rays.data(), m, sizeof(RTCRayHit));
+        for (unsigned k = 0; k < m; ++k)
+          retraces += finishClosestHit(es, scratch.rays[k], scratch.records[k], &ctx.rtc);
 
         const int fileRow = fileRowFromGlRow(glRow, H);
         for (int px = 0; px < rowPixels; ++px) {
@@ -204,11 +212,13 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
     }
     shadowRays += scratch.shading.shadowRays - shadowBefore;
     unconverged += scratch.shading.unconvergedAreaSamples - unconvergedBefore;
+    retracedRays += retraces;
   });
   if (progress) progress->done();
 
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  const std::int64_t rays = std::int64_t(W) * H * spp + shadowRays.load();
+  // Re-traces past rejected triangle hits count as rays too.
+  const std::int64_t rays = std::int64_t(W) * H * spp + shadowRays.load() + retracedRays.load();
   char buf[512];
   std::snprintf(buf, sizeof buf, "trace: %dx%d, spp %d, geometry %s, precision %s, %lld rays in %.3f s (%.2f Mrays/s)",
                 W, H, spp, es.usesExactSurfaces() || es.usesSubdivision() ? "exact" : "mesh",
@@ -254,6 +264,7 @@ std::string inspectWith(const Scene& scene, const TraceOptions& o, const EmbreeS
   TraceContext ctx;
   initTraceContext(&ctx, &rec, false);
   rtcIntersect1(es.handle(), &ctx.rtc, &rh);
+  finishClosestHit(es, rh, rec, &ctx.rtc);
   SurfaceSample hit;
   if (!resolveHit(es, rh, rec, &hit)) {
     s << "no hit: background " << fmt(scene.state.background) << "\n";
@@ -314,15 +325,19 @@ std::string inspectWith(const Scene& scene, const TraceOptions& o, const EmbreeS
 
 }  // namespace
 
-RenderOutput render(const Scene& scene, const TraceOptions& options) {
-  validateOptions(options);
-  const EmbreeScene es(scene, options.geometry != Geometry::Mesh, options.subdivisionLevel);
+RenderOutput traceImage(const Scene& scene, const TraceOptions& options, const EmbreeScene& es) {
   if (options.precision == Precision::Float) return renderWith<float>(scene, options, es);
   return renderWith<double>(scene, options, es);
 }
 
+RenderOutput render(const Scene& scene, const TraceOptions& options) {
+  validateTraceOptions(options);
+  const EmbreeScene es(scene, options.geometry != Geometry::Mesh, options.subdivisionLevel);
+  return traceImage(scene, options, es);
+}
+
 std::string inspectPixel(const Scene& scene, const TraceOptions& options, int x, int y) {
-  validateOptions(options);
+  validateTraceOptions(options);
   if (x < 0 || y < 0 || x >= options.viewport.width || y >= options.viewport.height)
     throw InputError("", "--pixel", "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
                                         ") is outside the " + std::to_string(options.viewport.width) +

@@ -36,7 +36,7 @@ std::string inputErrorOf(F&& f) {
   return "";
 }
 
-TEST(BadInput, SamplesAreaToleranceAndSubdivisionLevel) {
+TEST(tracerBadInput, SamplesAreaToleranceAndSubdivisionLevel) {
   const Scene s = simpleScene();
   TraceOptions o;
   o.viewport = {8, 8};
@@ -59,7 +59,7 @@ TEST(BadInput, SamplesAreaToleranceAndSubdivisionLevel) {
   EXPECT_NE(msg.find("--pixel"), std::string::npos) << msg;
 }
 
-TEST(BadInput, BilinearSurfaceWithoutQuads) {
+TEST(tracerBadInput, BilinearSurfaceWithoutQuads) {
   Scene s = simpleScene();
   Mesh& m = s.meshes[0];
   m.surface->type = Surface::Type::Bilinear;
@@ -73,7 +73,7 @@ TEST(BadInput, BilinearSurfaceWithoutQuads) {
   EXPECT_NE(msg.find("bilinear"), std::string::npos) << msg;
 }
 
-TEST(Inspect, EveryTermOfTheCentreSample) {
+TEST(tracerInspect, EveryTermOfTheCentreSample) {
   const Scene s = simpleScene();
   TraceOptions o;
   o.viewport = {9, 9};

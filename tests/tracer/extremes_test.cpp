@@ -36,7 +36,7 @@ Scene farSphereScene(const glm::dvec3& centerEye, double yfovRadians, double zne
   return s;
 }
 
-TEST(Extremes, SmallSphereFarFromTheOriginCameraNear) {
+TEST(tracerExtremes, SmallSphereFarFromTheOriginCameraNear) {
   // World far away, eye space near: the model-to-eye transform carries the 3000.
   const Scene s = farSphereScene({0.004, 0.01, -0.3}, 45.0 * kPi / 180.0, 0.01);
   int compared, hits;
@@ -45,7 +45,7 @@ TEST(Extremes, SmallSphereFarFromTheOriginCameraNear) {
   EXPECT_GT(hits, 250);
 }
 
-TEST(Extremes, SmallSphereFarFromTheOriginCameraFar) {
+TEST(tracerExtremes, SmallSphereFarFromTheOriginCameraFar) {
   // Eye space far too: the sphere is 3000 units down the view axis, seen with a narrow lens.
   const glm::dvec3 c(0.002, -0.001, -3000.0);
   const Scene s = farSphereScene(c, 2.0 * std::atan(0.07 / 3000.0), 1.0);
@@ -55,7 +55,7 @@ TEST(Extremes, SmallSphereFarFromTheOriginCameraFar) {
   EXPECT_GT(hits, 500);
 }
 
-TEST(Extremes, SmallQuadFarFromTheOriginIsSolvedInDouble) {
+TEST(tracerExtremes, SmallQuadFarFromTheOriginIsSolvedInDouble) {
   // Triangles 3000 units away whose float vertices are 2e-4 off: the hit is re-solved on the
   // double triangle, so a linear colour across it still matches its closed form.
   Scene s;
@@ -89,7 +89,7 @@ TEST(Extremes, SmallQuadFarFromTheOriginIsSolvedInDouble) {
   EXPECT_LE(worst, 1e-5);
 }
 
-TEST(Extremes, ShininessZeroHugeAndLarge) {
+TEST(tracerExtremes, ShininessZeroHugeAndLarge) {
   for (double shininess : {0.0, 128.0, 1e6}) {
     Scene s;
     s.camera.yfovRadians = 45.0 * kPi / 180.0;
@@ -106,7 +106,7 @@ TEST(Extremes, ShininessZeroHugeAndLarge) {
   }
 }
 
-TEST(Extremes, LightOnTheSurfaceAndGrazingRays) {
+TEST(tracerExtremes, LightOnTheSurfaceAndGrazingRays) {
   // A point light exactly on the sphere, at the point the eye sees head-on; pixels near the
   // silhouette (grazing rays down to 1e-7 of tangency) are all compared.
   Scene s;
@@ -128,7 +128,7 @@ TEST(Extremes, LightOnTheSurfaceAndGrazingRays) {
   EXPECT_GT(hits, 1500);
 }
 
-TEST(Extremes, TinyNearPlaneAndHugeFarPlane) {
+TEST(tracerExtremes, TinyNearPlaneAndHugeFarPlane) {
   Scene s;
   s.camera.yfovRadians = 30.0 * kPi / 180.0;
   s.camera.znear = 1e-4;
@@ -146,7 +146,7 @@ TEST(Extremes, TinyNearPlaneAndHugeFarPlane) {
   EXPECT_GT(hits, 300);
 }
 
-TEST(Extremes, NearAndFarPlanesClipExactly) {
+TEST(tracerExtremes, NearAndFarPlanesClipExactly) {
   // A single-sided sphere cut by the near plane: where its front root is nearer than znear the
   // ray would see the inside (back faces, culled): background. Likewise beyond zfar.
   for (bool nearCase : {true, false}) {
@@ -185,7 +185,48 @@ TEST(Extremes, NearAndFarPlanesClipExactly) {
   }
 }
 
-TEST(Extremes, FloatPrecisionIsWorseByABoundedAmount) {
+TEST(tracerExtremes, TrianglesClipAtTheNearAndFarPlanesInDouble) {
+  // A tilted plane crossing both planes, with a second plane behind it: where the first is
+  // nearer than znear or beyond zfar, the ray goes on to the second (or to nothing).
+  Scene s;
+  s.camera.yfovRadians = 90.0 * kPi / 180.0;
+  s.camera.znear = 2.0;
+  s.camera.zfar = 6.0;
+  s.state.lighting = false;
+  s.state.background = glm::dvec3(0.25);
+  s.materials.push_back(makeMaterial({0, 0, 0}, {1, 0.5, 0}, {0, 0, 0}, 0));
+  s.materials.push_back(makeMaterial({0, 0, 0}, {0, 0.5, 1}, {0, 0, 0}, 0));
+  const glm::dvec3 corner(-3, -8, 1), u(6, 0, -12), v(0, 16, 0);  // z = -5 - 2x
+  s.meshes.push_back(makeQuadMesh(corner, u, v, 0));
+  const glm::dvec3 corner2(-8, -8, -5), u2(16, 0, 0), v2(0, 16, 0);  // z = -5
+  s.meshes.push_back(makeQuadMesh(corner2, u2, v2, 1));
+  updateFeatureMask(s);
+  TraceOptions o;
+  o.viewport = {40, 40};
+  o.progress = false;
+  std::vector<glm::dvec3> color;
+  o.colorDouble = &color;
+  render(s, o);
+  const glm::dvec3 n = glm::normalize(glm::cross(u, v));
+  int nearClipped = 0, farClipped = 0;
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const TestRay ray = testRay(s.camera, 40, 40, x + 0.5, 39 - y + 0.5);
+      const double t1 = glm::dot(corner - ray.origin, n) / glm::dot(ray.direction, n);
+      const double t2 = 5.0;  // the back plane at z = -5, t = eye-plane depth
+      if (std::abs(t1 - s.camera.znear) < 1e-9 || std::abs(t1 - s.camera.zfar) < 1e-9 || std::abs(t1 - t2) < 1e-9) continue;
+      glm::dvec3 expected(0.25);
+      if (t1 >= s.camera.znear && t1 <= s.camera.zfar && t1 < t2) expected = glm::dvec3(1, 0.5, 0);
+      else expected = glm::dvec3(0, 0.5, 1);
+      if (t1 < s.camera.znear) ++nearClipped;
+      if (t1 > s.camera.zfar) ++farClipped;
+      ASSERT_EQ(color[std::size_t(y) * 40 + x], expected) << x << "," << y << " t1 " << t1;
+    }
+  EXPECT_GT(nearClipped, 50);
+  EXPECT_GT(farClipped, 50);
+}
+
+TEST(tracerExtremes, FloatPrecisionIsWorseByABoundedAmount) {
   // Measured on this scene: the float lighting evaluation differs from the closed form by at
   // most 4.6e-6 (float rounding of positions, normals and pow, against ~1e-14 in double); the
   // bound 2e-5 leaves about 4x headroom.
