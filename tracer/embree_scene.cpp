@@ -421,7 +421,11 @@ bool finishClosestHit(const EmbreeScene& es, RTCRayHit& rh, RayRecord& rec, RTCI
       rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;  // beyond the far plane: so is everything after
       return retraced;
     }
-    if (solved && s.t >= rec.tMin && !(g.cullBackFaces && !s.front)) return retraced;
+    if (solved && s.t >= rec.tMin && !(g.cullBackFaces && !s.front)) {
+      rec.triangle = s;
+      rec.triangleAccepted = true;
+      return retraced;
+    }
     // Rejected (nearer than znear, a culled back face, or degenerate): continue past it.
     retraced = true;
     rh.ray.tnear = std::nextafter(rh.ray.tfar, std::numeric_limits<float>::infinity());

@@ -39,6 +39,13 @@ namespace shadelab::tracer {
 enum class GeomKind { Triangles, Sphere, Cylinder, Torus, Bilinear, Subdivision };
 const char* geomKindName(GeomKind kind);
 
+// The double solution of a ray against one triangle (solveTriangle below).
+struct TriangleSolve {
+  double t = 0.0, b1 = 0.0, b2 = 0.0;  // hit = (1 - b1 - b2) v0 + b1 v1 + b2 v2
+  glm::dvec3 geometricNormal{0.0};     // (v1 - v0) x (v2 - v0)
+  bool front = true;
+};
+
 // One ray's exact data, indexed by RTCRay::id.
 struct RayRecord {
   RayD eye;                  // the double eye-space ray (direction z = -1 for primary rays)
@@ -49,6 +56,9 @@ struct RayRecord {
   unsigned geomID = RTC_INVALID_GEOMETRY_ID, primID = 0;
   SurfaceRoot root;          // t, normal in the surface's frame (model or eye), u, v
   bool front = true;
+  // Written by finishClosestHit for an accepted triangle hit, so shading does not solve again.
+  TriangleSolve triangle;
+  bool triangleAccepted = false;
 };
 
 // Passed to every rtcIntersect/rtcOccluded call; Embree hands the same pointer to callbacks.
@@ -82,11 +92,6 @@ struct GeomInfo {
 
 // Möller-Trumbore in double against the triangle's eye-space vertices, relative to v0.
 // Returns false for a degenerate triangle or a ray in its plane.
-struct TriangleSolve {
-  double t = 0.0, b1 = 0.0, b2 = 0.0;  // hit = (1 - b1 - b2) v0 + b1 v1 + b2 v2
-  glm::dvec3 geometricNormal{0.0};     // (v1 - v0) x (v2 - v0)
-  bool front = true;
-};
 bool solveTriangle(const Mesh& mesh, std::size_t triangle, const RayD& ray, TriangleSolve* out);
 
 // The exact roots of one user-geometry primitive for a ray, in the surface's frame.

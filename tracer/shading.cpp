@@ -20,9 +20,8 @@ bool resolveHit(const EmbreeScene& es, const RTCRayHit& rayhit, const RayRecord&
     case GeomKind::Triangles: {
       // The exact hit of the double ray with the double triangle; its barycentrics are
       // perspective-correct by construction (they are those of the 3D point).
-      TriangleSolve s;
-      const bool ok = solveTriangle(*g.mesh, out->primID, ray, &s);
-      SHADELAB_CHECK(ok);  // the filter accepted only solvable hits
+      SHADELAB_CHECK(rec.triangleAccepted);  // finishClosestHit solved it when accepting it
+      const TriangleSolve& s = rec.triangle;
       out->t = s.t;
       out->pEye = ray.at(s.t);
       out->front = s.front;
