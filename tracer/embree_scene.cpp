@@ -255,6 +255,17 @@ void EmbreeScene::checkNoError(const char* what) {
 }
 
 EmbreeScene::EmbreeScene(const Scene& scene, bool useExactSurfaces, int subdivisionLevel) {
+  try {
+    build(scene, useExactSurfaces, subdivisionLevel);
+  } catch (...) {
+    // A constructor that throws runs no destructor: release what Embree already holds.
+    if (scene_) rtcReleaseScene(scene_);
+    if (device_) rtcReleaseDevice(device_);
+    throw;
+  }
+}
+
+void EmbreeScene::build(const Scene& scene, bool useExactSurfaces, int subdivisionLevel) {
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw std::runtime_error("Embree: rtcNewDevice failed (error " +
                                          std::to_string(int(rtcGetDeviceError(nullptr))) + ")");

@@ -129,6 +129,7 @@ class EmbreeScene {
   std::int64_t currentBytes() const { return currentBytes_.load(); }
 
  private:
+  void build(const Scene& scene, bool useExactSurfaces, int subdivisionLevel);
   static void errorCallback(void* self, RTCError code, const char* message);
   static bool memoryCallback(void* self, ssize_t bytes, bool post);
   void checkNoError(const char* what);

@@ -6,6 +6,17 @@
 // adaptively to a tolerance. Samples are the camera.h pattern (pixel centre, or the stratified
 // k x k grid), box-filtered.
 //
+// Files: embree_scene.h (device, geometry, double hit decisions), exact_surfaces.h (sphere,
+// cylinder, torus, bilinear patch in double), shading.h (hit -> colour), area_light.h
+// (adaptive integration), render_loop.h + tracer.cpp (tiles, threads, summary, inspect).
+//
+// Depth range: a sample sees a surface only at eye-plane depth t in [znear, zfar], decided in
+// double (GL's near and far clip planes for perspective). Precision::Float evaluates the
+// lighting model and fog in float; hits are still solved in double. Geometry::Exact and Auto
+// are the same: exact where a mesh declares a surface, triangles elsewhere.
+// Shadows (TraceOptions::shadows): an occluded light keeps its ambient term and loses its
+// diffuse and specular ones; area lights test visibility per integration point.
+//
 // AOVs (RenderOutput in image.h): Z is the mean |pEye| over the samples that hit (+inf if none);
 // N the normalised mean of the hit samples' shading normals (after two-sided negation; zero if
 // none); primid the concatenated-mesh triangle index of the first sample in samplePattern()

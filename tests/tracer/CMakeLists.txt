@@ -8,4 +8,5 @@ shadelab_add_gtest(tracer_tests SOURCES
   exact_surfaces_test.cpp
   bad_input_test.cpp
   subdivision_test.cpp
+  shadows_test.cpp
   LIBS shadelab::tracer TBB::tbb)
