@@ -3,3 +3,4 @@ shadelab_add_gtest(unit_tests SOURCES
   camera_test.cpp
   image_io_test.cpp)
 shadelab_add_gtest(report_unit_tests SOURCES svg_plot_test.cpp pareto_test.cpp)
+shadelab_add_gtest(artefact_measures_tests SOURCES artefact_measures_test.cpp)

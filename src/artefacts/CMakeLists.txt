@@ -1,0 +1,1 @@
+target_sources(shadelab_core PRIVATE measures.cpp)
