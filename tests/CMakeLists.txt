@@ -2,8 +2,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# shadelab_add_gtest(NAME SOURCES... [LIBS libs...]): one GoogleTest binary, its tests
-# discovered into CTest, run from the build folder with SHADELAB_TEST_DATA pointing at tests/data.
+# shadelab_add_gtest(NAME SOURCES... [LIBS libs...]): one GoogleTest binary registered as one
+# CTest (the binary links OpenImageIO's ~260 shared libraries, so one process per test case
+# would spend most of the suite in the dynamic loader), with SHADELAB_TEST_DATA pointing at
+# tests/data. Run a single case with `NAME --gtest_filter=Suite.Case`.
 function(shadelab_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -12,7 +14,8 @@ function(shadelab_add_gtest name)
     SHADELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
+  set_tests_properties(${name} PROPERTIES LABELS unit)
 endfunction()
 
 add_subdirectory(unit)
