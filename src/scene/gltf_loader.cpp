@@ -191,6 +191,7 @@ class Loader {
     readCameras();
     readLights();
     readNodes();
+    checkNoCycles();
     checkMeshes();
     const std::vector<std::size_t> roots = sceneRoots();
 
@@ -281,6 +282,14 @@ class Loader {
     }
     if (!ok) {
       while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+      // tinygltf quotes whole data URIs; keep the message readable.
+      for (std::size_t at = err.find("data:"); at != std::string::npos; at = err.find("data:", at + 1)) {
+        std::size_t end = err.find_first_of(" \n", at);
+        end = end == std::string::npos ? err.size() : end;
+        const std::size_t comma = err.find(',', at);
+        if (comma != std::string::npos && comma < end && end - comma > 16)
+          err.replace(comma + 1, end - comma - 1, "...");
+      }
       for (char& c : err)
         if (c == '\n') c = ';';
       const std::string where = err.find("uffer") != std::string::npos ? "buffers" : "(glTF)";
@@ -397,6 +406,26 @@ class Loader {
           info.areaLight = gltf::readAreaLight(ff["areaLight"], scene_.warnings);
       }
     }
+  }
+
+  // With one parent per node, a node unreachable from every parentless node lies on (or
+  // below) a cycle of children, which glTF forbids and a traversal would never leave.
+  void checkNoCycles() {
+    std::vector<bool> reached(nodes_.size(), false);
+    std::vector<std::size_t> stack;
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      if (nodes_[i].parent < 0) stack.push_back(i);
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      reached[i] = true;
+      for (std::size_t c : nodes_[i].children) stack.push_back(c);
+    }
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      if (!reached[i])
+        throw InputError(file_, idx("nodes", i),
+                         "is part of a cycle of children (it is its own ancestor); glTF nodes "
+                         "form trees");
   }
 
   // Structure and types of every primitive, before any byte is read.

@@ -1,2 +1,3 @@
 shadelab_add_gtest(scene_tests SOURCES
-  loader_geometry_test.cpp)
+  loader_geometry_test.cpp
+  loader_broken_test.cpp)
