@@ -117,7 +117,10 @@ PunctualLightInfo readPunctualLight(const JsonNode& o, std::vector<std::string>&
   double outerConeDegrees = 45.0;
   if (l.type == LightType::Spot) {
     const JsonNode spot = o["spot"];
-    spot.expectObjectIfPresent();
+    if (!spot.present())
+      spot.fail("missing; KHR_lights_punctual requires a spot object on a spot light (write "
+                "\"spot\": {} for the default cone of pi/4)");
+    spot.expectObject();
     if (spot["innerConeAngle"].present())
       spot["innerConeAngle"].numberIn(0.0, kPi / 2, "in [0, pi/2] radians");
     if (spot["outerConeAngle"].present())

@@ -1,3 +1,6 @@
 shadelab_add_gtest(scene_tests SOURCES
   loader_geometry_test.cpp
+  loader_camera_test.cpp
+  loader_lights_test.cpp
+  loader_material_state_test.cpp
   loader_broken_test.cpp)

@@ -326,6 +326,8 @@ def main():
            setter("extensions.KHR_lights_punctual.lights[0].color", [1, 1]))
     mutate("light_index_out_of_range.gltf", "nodes[4].extensions.KHR_lights_punctual.light",
            setter("nodes[4].extensions.KHR_lights_punctual.light", 5))
+    mutate("light_spot_object_missing.gltf", "extensions.KHR_lights_punctual.lights[1].spot",
+           setter("extensions.KHR_lights_punctual.lights[1].spot", None))
     mutate("light_outer_cone_too_wide.gltf", "extensions.KHR_lights_punctual.lights[1].spot.outerConeAngle",
            setter("extensions.KHR_lights_punctual.lights[1].spot.outerConeAngle", 2.0))
 
