@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# CTest generate_khronos_validator: writes every kind of `shadelab scene` with default and
+# non-default options, and runs the Khronos glTF validator on all of them. Also checks that
+# the validator step can fail at all, on a hand-written file with a wrong POSITION max.
+# Usage: validate_generated.sh SHADELAB NODE NODE_DIR OUT_DIR DATA_DIR
+set -uo pipefail
+shadelab="$1"; node="$2"; node_dir="$3"; out="$4"; data="$5"
+
+if [ -z "$node" ] || [[ "$node" == *NOTFOUND ]] || ! command -v "$node" >/dev/null 2>&1; then
+  echo "FAIL: node (Node.js) was not found; install it (.ci/install-deps) and re-run cmake" >&2
+  exit 1
+fi
+if [ ! -d "$node_dir/node_modules/gltf-validator" ]; then
+  echo "FAIL: the gltf-validator package is missing; run 'npm install' in $node_dir (or .ci/install-deps)" >&2
+  exit 1
+fi
+
+rm -rf "$out"
+mkdir -p "$out"
+status=0
+gen() {  # gen NAME KIND ARGS...
+  local name="$1"; shift
+  if ! "$shadelab" scene "$@" -o "$out/$name.gltf" >/dev/null; then
+    echo "FAIL: shadelab scene $* did not write $name.gltf" >&2
+    status=1
+  fi
+}
+gen sphere sphere
+gen sphere_coarse sphere --segments 5 --rings 3 --radius 2 --ortho 2.5,2.5 --light "spot:0,0,4:0,0,-1:30:4" --light point:2,2,2 --light-attenuation 1,0.1,0.01
+gen grid grid
+gen grid_tilted grid --cells 3x5 --size 4,2 --normal 1,1,1 --rotate 10,20,30 --double-sided --back-diffuse 0,0,1 --two-side
+gen polygon polygon
+gen polygon_values polygon --vertices "-1,-1;1,-1;1,1;-1,1" --values 1,0,1,0 --rotate 15 --no-lighting
+gen polygon_hexagon polygon --sides 6 --fog linear:1:10 --fog-color 0.5,0.5,0.5 --fog-distance radial
+gen tvertex tvertex
+gen tvertex_values tvertex --t-position 0.3 --t-value 1 --base-value 0.2 --light none --emission 0.2,0.2,0.2
+gen strip strip
+gen strip_deep strip --quads 3 --quad-size 1 --depth 1 --light directional:-1,0,-1 --specular-model phong --local-viewer
+gen receding receding
+gen receding_checker receding --cells 8x80 --size 4,80 --pattern checker --pattern-values 0.2,0.8 --zfar 200 --provoking first --color-material diffuse
+gen receding_plain receding --pattern none --light point:0,1,-5 --fog depthcue:1:30:1:0.2 --background 0.2,0.3,0.4 --global-ambient 0,0,0
+
+files=("$out"/*.gltf)
+echo "validating ${#files[@]} generated files"
+if ! "$node" "$node_dir/validate_gltf.mjs" "${files[@]}"; then
+  echo "FAIL: the Khronos validator found errors in generated scenes" >&2
+  status=1
+fi
+# The check must be able to fail: a known-bad file must be refused.
+if "$node" "$node_dir/validate_gltf.mjs" "$data/bad_position_max.gltf" >/dev/null 2>&1; then
+  echo "FAIL: the validator accepted data/bad_position_max.gltf, whose POSITION max is wrong" >&2
+  status=1
+fi
+exit $status

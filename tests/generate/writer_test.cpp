@@ -1,0 +1,71 @@
+// The glTF builder on its own: base64, buffer layout, accessor bounds, extension bookkeeping.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "generate/gltf_writer.h"
+#include "gltf_reader.h"
+
+namespace shadelab {
+namespace {
+
+using generate::GltfWriter;
+using test::Json;
+
+std::vector<std::uint8_t> bytes(const std::string& s) { return {s.begin(), s.end()}; }
+
+TEST(generateWriter, Base64MatchesRfc4648Vectors) {
+  EXPECT_EQ(generate::base64Encode(bytes("")), "");
+  EXPECT_EQ(generate::base64Encode(bytes("f")), "Zg==");
+  EXPECT_EQ(generate::base64Encode(bytes("fo")), "Zm8=");
+  EXPECT_EQ(generate::base64Encode(bytes("foo")), "Zm9v");
+  EXPECT_EQ(generate::base64Encode(bytes("foob")), "Zm9vYg==");
+  EXPECT_EQ(generate::base64Encode(bytes("fooba")), "Zm9vYmE=");
+  EXPECT_EQ(generate::base64Encode(bytes("foobar")), "Zm9vYmFy");
+  const std::vector<std::uint8_t> all = [] {
+    std::vector<std::uint8_t> v;
+    for (int i = 0; i < 256; ++i) v.push_back(std::uint8_t(i));
+    return v;
+  }();
+  EXPECT_EQ(test::base64Decode(generate::base64Encode(all)), all);
+}
+
+TEST(generateWriter, AccessorsViewsAndBounds) {
+  GltfWriter w("test");
+  // 0.1 is not a float: the bounds must be the stored float's value, not the double's.
+  const int pos = w.addPositions({{0.1, -2.0, 3.0}, {-0.5, 7.25, 1.0 / 3.0}});
+  const int idx = w.addIndices({0, 1, 0});
+  const int counts = w.addScalarUints({3});
+  const int mesh = w.addMesh({{"primitives", Json::array({{{"attributes", {{"POSITION", pos}}}, {"indices", idx}}})}});
+  w.addNode({{"mesh", mesh}});
+  w.addNode({{"name", "child"}}, false);
+  const test::GltfDoc doc(w.finish());
+  const Json& j = doc.json;
+  EXPECT_EQ(j["asset"]["version"], "2.0");
+  EXPECT_EQ(j["scenes"][0]["nodes"], Json::array({0}));
+  EXPECT_EQ(j["nodes"].size(), 2u);
+  EXPECT_FALSE(j.contains("extensionsUsed")) << "no extension used, none listed";
+  EXPECT_EQ(doc.accessor(pos)["min"], Json({double(-0.5f), -2.0, double(float(1.0 / 3.0))}));
+  EXPECT_EQ(doc.accessor(pos)["max"], Json({double(0.1f), 7.25, 3.0}));
+  EXPECT_EQ(j["bufferViews"][doc.accessor(pos)["bufferView"].get<int>()]["target"], 34962);
+  EXPECT_EQ(j["bufferViews"][doc.accessor(idx)["bufferView"].get<int>()]["target"], 34963);
+  EXPECT_FALSE(j["bufferViews"][doc.accessor(counts)["bufferView"].get<int>()].contains("target"));
+  for (const Json& view : j["bufferViews"]) EXPECT_EQ(view["byteOffset"].get<int>() % 4, 0);
+  EXPECT_EQ(doc.uints(idx), (std::vector<std::uint32_t>{0, 1, 0}));
+  EXPECT_EQ(doc.uints(counts), std::vector<std::uint32_t>{3});
+  EXPECT_EQ(doc.vec3s(pos)[1], glm::dvec3(-0.5, 7.25, double(float(1.0 / 3.0))));
+}
+
+TEST(generateWriter, ExtensionsAreUsedNeverRequired) {
+  GltfWriter w("test");
+  w.addLight({{"type", "point"}});
+  w.rootFixedFunction()["lighting"] = false;
+  const Json j = w.finish();
+  EXPECT_EQ(j["extensionsUsed"], Json({"KHR_lights_punctual", "SHADELAB_fixed_function"}));
+  EXPECT_FALSE(j.contains("extensionsRequired"));
+  EXPECT_EQ(j["extensions"]["KHR_lights_punctual"]["lights"].size(), 1u);
+  EXPECT_EQ(j["extensions"]["SHADELAB_fixed_function"]["lighting"], false);
+}
+
+}  // namespace
+}  // namespace shadelab
