@@ -46,6 +46,53 @@ void expectCentred(const Scene& s, const glm::dvec3& centerWorld) {
   EXPECT_LT(cEye.z, 0.0);
 }
 
+// The default camera frames the object: every vertex projects inside the image, and the
+// object spans a good part of it (not a speck in the middle).
+void expectFramed(const Scene& s) {
+  const Viewport vp;
+  glm::dvec2 lo(1e300), hi(-1e300);
+  for (const glm::dvec3& p : s.meshes[0].positionsEye) {
+    ASSERT_LT(p.z, -s.camera.znear);
+    const glm::dvec3 w = windowFromEye(s.camera, vp, p);
+    lo = glm::min(lo, glm::dvec2(w));
+    hi = glm::max(hi, glm::dvec2(w));
+  }
+  EXPECT_GE(lo.x, 0.0);
+  EXPECT_GE(lo.y, 0.0);
+  EXPECT_LE(hi.x, vp.width);
+  EXPECT_LE(hi.y, vp.height);
+  EXPECT_GT(std::max(hi.x - lo.x, hi.y - lo.y), 0.5 * vp.width);
+}
+
+TEST(generateLoadBack, DefaultCamerasFrameTheirObjects) {
+  expectFramed(writeAndLoad(generate::makeSphereScene({}, {}), "frame_sphere"));
+  expectFramed(writeAndLoad(generate::makeGridScene({}, {}), "frame_grid"));
+  expectFramed(writeAndLoad(generate::makePolygonScene({}, {}), "frame_polygon"));
+  expectFramed(writeAndLoad(generate::makeTVertexScene({}, {}), "frame_tvertex"));
+  expectFramed(writeAndLoad(generate::makeStripScene({}, {}), "frame_strip"));
+  generate::CommonOptions ortho;
+  ortho.camera.orthoMag = glm::dvec2(1.2, 1.2);
+  expectFramed(writeAndLoad(generate::makeSphereScene({}, ortho), "frame_ortho"));
+}
+
+TEST(generateLoadBack, RecedingFloorFillsTheLowerImageUpToTheHorizon) {
+  const Scene s = writeAndLoad(generate::makeRecedingScene({}, {}), "frame_receding");
+  const Viewport vp;
+  // The eye looks slightly down at the floor's middle, so the far edge (near the horizon) lies
+  // just above the image's middle; the floor runs out of the image at the bottom and the sides.
+  double farY = -1e300;
+  int inside = 0;
+  for (const glm::dvec3& p : s.meshes[0].positionsEye) {
+    if (!(p.z < -s.camera.znear)) continue;
+    const glm::dvec3 w = windowFromEye(s.camera, vp, p);
+    if (w.x >= 0 && w.x <= vp.width && w.y >= 0 && w.y <= vp.height) ++inside;
+    farY = std::max(farY, w.y);
+  }
+  EXPECT_GT(inside, 20);
+  EXPECT_GT(farY, 0.5 * vp.height);
+  EXPECT_LT(farY, 0.6 * vp.height);
+}
+
 TEST(generateLoadBack, Sphere) {
   const Scene s = writeAndLoad(generate::makeSphereScene({}, {}), "sphere");
   expectCommon(s, 482, 960);
