@@ -28,6 +28,7 @@ gen() {  # gen NAME KIND ARGS...
 gen sphere sphere
 gen sphere_coarse sphere --segments 5 --rings 3 --radius 2 --ortho 2.5,2.5 --light "spot:0,0,4:0,0,-1:30:4" --light point:2,2,2 --light-attenuation 1,0.1,0.01
 gen grid grid
+gen grid_from_above grid --normal 0,1,0 --camera-pos 0,5,0 --light "spot:0,2,0:0,-1,0:90:0" --light "spot:1,2,0:0,-1,0:0:1"
 gen grid_tilted grid --cells 3x5 --size 4,2 --normal 1,1,1 --rotate 10,20,30 --double-sided --back-diffuse 0,0,1 --two-side
 gen polygon polygon
 gen polygon_values polygon --vertices "-1,-1;1,-1;1,1;-1,1" --values 1,0,1,0 --rotate 15 --no-lighting
