@@ -217,7 +217,7 @@ void addCamera(GltfWriter& writer, const CameraSpec& spec, const Framing& framin
   glm::dvec3 position;
   if (spec.position) {
     position = *spec.position;
-  } else if (framing.cameraPosition && !spec.lookAt) {
+  } else if (framing.cameraPosition) {
     position = *framing.cameraPosition;
   } else {
     // Far enough on +Z that the bounding sphere fits the vertical field of view, with a margin.

@@ -380,6 +380,14 @@ TEST(generateReceding, GrazingViewOfAStripedFloor) {
   }
 }
 
+TEST(generateReceding, LookAtKeepsTheGrazingEye) {
+  CommonOptions c;
+  c.camera.lookAt = glm::dvec3(1.0, 0.0, -10.0);
+  const GltfDoc doc(generate::makeRecedingScene({}, c));
+  EXPECT_EQ(test::vec3Of((*doc.nodeNamed("camera"))["translation"]), glm::dvec3(0.0, 0.3, 0.5));
+  expectCameraLooksAt(doc, glm::dvec3(1.0, 0.0, -10.0));
+}
+
 TEST(generateReceding, CheckerAndPlain) {
   generate::RecedingOptions o;
   o.pattern = generate::Pattern::Checker;
