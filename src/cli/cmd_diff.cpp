@@ -1,15 +1,238 @@
-// shadelab diff: not built yet; a later issue fills it in.
+// shadelab diff REF TEST: idiff-compatible numeric comparison plus perceptual metrics, masks,
+// a heatmap and a JSON record. Everything is computed by src/compare/; this file parses,
+// prints and sets the exit code (idiff's: 0 pass, 1 warning, 2 failure, 3 size or channel
+// mismatch, 4 file error; see compare/idiff.h for where and why it differs from idiff).
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
 #include "cli/commands.h"
+#include "compare/heatmap.h"
+#include "compare/idiff.h"
+#include "compare/masks.h"
+#include "compare/metrics.h"
+#include "image/image_io.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace shadelab::cli {
 
+namespace {
+
+struct DiffArgs {
+  std::string ref, test;
+  compare::Thresholds t;
+  std::vector<std::string> metrics;
+  std::string mask, heatmap, heatmapMetric, colormap = "magma", scale = "auto", json;
+  int threads = 0;
+  bool quiet = false;
+};
+
+// JSON has no infinity or NaN: such values are written as the strings "inf", "-inf", "nan".
+nlohmann::json number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return v;
+}
+
+int fileError(const std::exception& e) {
+  std::fprintf(stderr, "shadelab diff: error: %s\n", e.what());
+  return int(compare::DiffExit::FileError);
+}
+
+int runDiff(const DiffArgs& a) {
+  using namespace compare;
+  for (const std::string& m : a.metrics)
+    if (!isMetricName(m))
+      throw InputError("", "--metric", "unknown metric '" + m + "'; use abs, rms, psnr, deltae2000, ssim or flip");
+  const std::string heatmapMetric =
+      !a.heatmapMetric.empty() ? a.heatmapMetric : (a.metrics.empty() ? "abs" : a.metrics.front());
+  if (!isMetricName(heatmapMetric))
+    throw InputError("", "--heatmap-metric", "unknown metric '" + heatmapMetric + "'");
+  const std::optional<Colormap> colormap = parseColormap(a.colormap);
+  if (!colormap) throw InputError("", "--colormap", "'" + a.colormap + "': use magma, viridis, inferno or gray");
+  double scaleMax = 0;
+  if (a.scale != "auto") {
+    char* end = nullptr;
+    scaleMax = std::strtod(a.scale.c_str(), &end);
+    if (end == a.scale.c_str() || *end != '\0' || !(scaleMax > 0) || !std::isfinite(scaleMax))
+      throw InputError("", "--scale", "'" + a.scale + "': use auto or a positive number");
+  }
+
+  if (!a.quiet) std::printf("Comparing \"%s\" and \"%s\"\n", a.ref.c_str(), a.test.c_str());
+  std::fflush(stdout);
+  Image ref, test;
+  try {
+    ref = readImage(a.ref);
+    test = readImage(a.test);
+  } catch (const InputError& e) {
+    return fileError(e);
+  }
+  if (auto why = incompatibility(ref, test)) {
+    std::fprintf(stderr, "shadelab diff: error: %s and %s: %s; compare images rendered at the same --size\n",
+                 a.ref.c_str(), a.test.c_str(), why->c_str());
+    return int(DiffExit::SizeMismatch);
+  }
+  if (ref.channelNames() != test.channelNames())
+    std::fprintf(stderr, "shadelab diff: warning: channel names differ; channels are compared by position\n");
+
+  PixelMask mask;
+  if (!a.mask.empty()) {
+    if (auto kind = parseMaskKind(a.mask)) {
+      const std::string refAov = aovSidePath(a.ref), testAov = aovSidePath(a.test);
+      Image ra, ta;
+      try {
+        ra = readImage(refAov);
+        ta = readImage(testAov);
+      } catch (const InputError& e) {
+        std::fprintf(stderr, "shadelab diff: error: %s (--mask %s needs the AOV side files; render with --aov coverage,primid)\n",
+                     e.what(), a.mask.c_str());
+        return int(DiffExit::FileError);
+      }
+      if (ra.width() != ref.width() || ra.height() != ref.height())
+        throw InputError(refAov, "--mask", "the AOV file's size differs from " + a.ref + "'s");
+      mask = maskFromAovs(*kind, ra, refAov, ta, testAov);
+    } else {
+      Image m;
+      try {
+        m = readImage(a.mask);
+      } catch (const InputError& e) {
+        return fileError(e);
+      }
+      mask = maskFromImage(m, ref.width(), ref.height(), a.mask);
+    }
+  }
+
+  const DiffStats stats = compareImages(ref, test, a.t, mask);
+  const DiffExit verdict = judge(stats, a.t);
+
+  std::vector<MetricResult> results;
+  for (const std::string& m : a.metrics) results.push_back(computeMetric(m, ref, test, mask, stats));
+
+  if (!a.quiet) {
+    std::fputs(formatIdiffReport(stats, a.t, ref, test).c_str(), stdout);
+    if (!mask.empty())
+      std::printf("  Mask %s: %lld of %lld pixels\n", a.mask.c_str(), (long long)stats.npixels,
+                  (long long)ref.width() * ref.height());
+    if (stats.nonfinite)
+      std::printf("  %lld values are NaN or infinite in one image only (counted as failing)\n",
+                  (long long)stats.nonfinite);
+    for (const MetricResult& r : results) {
+      std::printf("  %s:", r.name.c_str());
+      for (std::size_t i = 0; i < r.values.size(); ++i)
+        std::printf("%s %s = %s", i ? "," : "", r.values[i].first.c_str(), formatG(r.values[i].second).c_str());
+      std::printf("\n");
+    }
+  }
+
+  if (!a.heatmap.empty()) {
+    const MetricResult* source = nullptr;
+    for (const MetricResult& r : results)
+      if (r.name == heatmapMetric) source = &r;
+    MetricResult own;
+    if (!source) {
+      own = computeMetric(heatmapMetric, ref, test, mask, stats);
+      source = &own;
+    }
+    HeatmapLayout layout;
+    const Image picture = renderHeatmap(source->errorMap, {*colormap, scaleMax, source->mapTitle}, mask, &layout);
+    writeImage(a.heatmap, picture);
+    if (!a.quiet)
+      std::printf("  Heatmap %s: %s, scale 0..%s\n", a.heatmap.c_str(), source->mapTitle.c_str(),
+                  tickLabel(layout.scaleMax).c_str());
+  }
+
+  if (!a.json.empty()) {
+    nlohmann::json j;
+    j["reference"] = a.ref;
+    j["test"] = a.test;
+    j["width"] = ref.width();
+    j["height"] = ref.height();
+    j["channels"] = ref.channelNames();
+    j["npixels"] = stats.npixels;
+    j["mask"] = a.mask.empty() ? nlohmann::json() : nlohmann::json(a.mask);
+    j["mean_error"] = number(stats.meanError);
+    j["rms_error"] = number(stats.rmsError);
+    j["psnr"] = number(stats.psnr);
+    j["max_error"] = number(stats.maxError);
+    j["max_x"] = stats.maxX;
+    j["max_y"] = stats.maxY;
+    j["max_channel"] = ref.channelNames()[std::size_t(stats.maxChannel)];
+    j["nwarn"] = stats.nwarn;
+    j["nfail"] = stats.nfail;
+    j["warn_percent"] = stats.warnPercent();
+    j["fail_percent"] = stats.failPercent();
+    j["nonfinite"] = stats.nonfinite;
+    j["thresholds"] = {{"fail", number(a.t.fail)},           {"failpercent", number(a.t.failPercent)},
+                       {"hardfail", number(a.t.hardFail)},   {"failrelative", number(a.t.failRelative)},
+                       {"warn", number(a.t.warn)},           {"warnpercent", number(a.t.warnPercent)},
+                       {"hardwarn", number(a.t.hardWarn)},   {"warnrelative", number(a.t.warnRelative)},
+                       {"allowfailures", a.t.allowFailures}};
+    j["result"] = verdict == DiffExit::Pass ? "pass" : verdict == DiffExit::Warning ? "warning" : "failure";
+    j["exit_code"] = int(verdict);
+    nlohmann::json metrics = nlohmann::json::object();
+    for (const MetricResult& r : results) {
+      nlohmann::json m = nlohmann::json::object();
+      for (const auto& [k, v] : r.values) m[k] = number(v);
+      metrics[r.name] = m;
+    }
+    j["metrics"] = metrics;
+    writeTextFileAtomically(a.json, j.dump(2) + "\n");
+  }
+
+  if (!a.quiet || verdict == DiffExit::Failure)
+    std::fprintf(a.quiet ? stderr : stdout, "%s\n", verdictWord(verdict));
+  return int(verdict);
+}
+
+}  // namespace
+
 void addDiffCommand(CLI::App& app, CommandResult& result) {
-  CLI::App* cmd = app.add_subcommand("diff", "(not built yet) see the project's issues");
-  cmd->allow_extras();
-  cmd->callback([&result] {
-    std::fprintf(stderr, "shadelab diff: not built yet; see the project's open issues\n");
-    result.exitCode = 2;
+  auto a = std::make_shared<DiffArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "diff",
+      "Compare two images as OpenImageIO's idiff does (same figures, thresholds and exit codes:\n"
+      "0 pass, 1 warning, 2 failure, 3 size or channel mismatch, 4 file error), with optional\n"
+      "perceptual metrics, masks, a heatmap and a JSON record");
+  cmd->add_option("ref", a->ref, "Reference image")->required();
+  cmd->add_option("test", a->test, "Test image")->required();
+  auto* th = cmd->add_option_group("thresholds", "idiff's thresholds (per-channel absolute difference)");
+  th->add_option("--fail", a->t.fail, "A pixel fails when any channel differs by more")->capture_default_str();
+  th->add_option("--failpercent", a->t.failPercent, "Pass when at most this percentage (0-100) of pixels fail")
+      ->capture_default_str();
+  th->add_option("--hardfail", a->t.hardFail, "Fail when any value differs by more, whatever the count")
+      ->capture_default_str();
+  th->add_option("--failrelative", a->t.failRelative,
+                 "A pixel fails only when the difference relative to the mean magnitude also exceeds this")
+      ->capture_default_str();
+  th->add_option("--allowfailures", a->t.allowFailures, "Pass when at most this many pixels fail")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  th->add_option("--warn", a->t.warn, "A pixel warns when any channel differs by more")->capture_default_str();
+  th->add_option("--warnpercent", a->t.warnPercent, "No warning when at most this percentage of pixels warn")
+      ->capture_default_str();
+  th->add_option("--hardwarn", a->t.hardWarn, "Warn when any value differs by more")->capture_default_str();
+  th->add_option("--warnrelative", a->t.warnRelative, "Relative threshold for warnings")->capture_default_str();
+  cmd->add_option("--metric", a->metrics, "Extra metrics: abs, rms, psnr, deltae2000, ssim, flip (repeat or comma-separate)")
+      ->delimiter(',');
+  cmd->add_option("--mask", a->mask,
+                  "Only these pixels: FILE (first channel > 0.5), or silhouette | interior | edges "
+                  "from the <stem>.aov.exr side files (coverage, primid) of REF and TEST");
+  cmd->add_option("--heatmap", a->heatmap, "Write a heatmap PNG of the first --metric (default abs)");
+  cmd->add_option("--heatmap-metric", a->heatmapMetric, "Metric shown by --heatmap");
+  cmd->add_option("--colormap", a->colormap, "magma | viridis | inferno | gray")->capture_default_str();
+  cmd->add_option("--scale", a->scale, "Heatmap scale maximum: auto (the largest error) or a number")
+      ->capture_default_str();
+  cmd->add_option("--json", a->json, "Write the figures as JSON");
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores); figures are identical for any count")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("-q,--quiet", a->quiet, "Print nothing but FAILURE (to stderr) on failure");
+  cmd->callback([a, &result] {
+    auto limit = limitThreads(a->threads);
+    result.exitCode = runDiff(*a);
   });
 }
 
