@@ -1,5 +1,6 @@
 #include "compare/ssim.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -17,41 +18,33 @@ constexpr int kRadius = 5;  // 11x11 window
 constexpr double kSigma = 1.5;
 constexpr double kC1 = 0.01 * 0.01, kC2 = 0.03 * 0.03;
 
-// Separable Gaussian blur of several planes at once, window cut at the border and
-// renormalised. Each output value depends only on its neighbourhood: deterministic.
-void blurPlanes(std::vector<std::vector<double>>& planes, int w, int h) {
+// Separable Gaussian blur of one plane, window cut at the border and renormalised. Each
+// output value depends only on its neighbourhood, so the result is the same for any
+// scheduling. Planes are float (memory: 4096^2 images), sums are double.
+void blurPlane(std::vector<float>& plane, std::vector<float>& tmp, int w, int h) {
   double weight[2 * kRadius + 1];
   for (int i = -kRadius; i <= kRadius; ++i) weight[i + kRadius] = std::exp(-(i * i) / (2 * kSigma * kSigma));
-  const std::size_t n = planes.size();
-  std::vector<std::vector<double>> tmp(n, std::vector<double>(std::size_t(w) * std::size_t(h)));
+  tmp.resize(plane.size());
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y != rows.end(); ++y)
       for (int x = 0; x < w; ++x) {
-        double wsum = 0;
-        std::vector<double> acc(n, 0.0);
-        for (int i = -kRadius; i <= kRadius; ++i) {
-          const int xx = x + i;
-          if (xx < 0 || xx >= w) continue;
-          const double wt = weight[i + kRadius];
-          wsum += wt;
-          for (std::size_t p = 0; p < n; ++p) acc[p] += wt * planes[p][std::size_t(y) * w + xx];
+        double wsum = 0, acc = 0;
+        for (int i = std::max(-kRadius, -x); i <= std::min(kRadius, w - 1 - x); ++i) {
+          wsum += weight[i + kRadius];
+          acc += weight[i + kRadius] * double(plane[std::size_t(y) * std::size_t(w) + std::size_t(x + i)]);
         }
-        for (std::size_t p = 0; p < n; ++p) tmp[p][std::size_t(y) * w + x] = acc[p] / wsum;
+        tmp[std::size_t(y) * std::size_t(w) + std::size_t(x)] = float(acc / wsum);
       }
   });
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y != rows.end(); ++y)
       for (int x = 0; x < w; ++x) {
-        double wsum = 0;
-        std::vector<double> acc(n, 0.0);
-        for (int i = -kRadius; i <= kRadius; ++i) {
-          const int yy = y + i;
-          if (yy < 0 || yy >= h) continue;
-          const double wt = weight[i + kRadius];
-          wsum += wt;
-          for (std::size_t p = 0; p < n; ++p) acc[p] += wt * tmp[p][std::size_t(yy) * w + x];
+        double wsum = 0, acc = 0;
+        for (int i = std::max(-kRadius, -y); i <= std::min(kRadius, h - 1 - y); ++i) {
+          wsum += weight[i + kRadius];
+          acc += weight[i + kRadius] * double(tmp[std::size_t(y + i) * std::size_t(w) + std::size_t(x)]);
         }
-        for (std::size_t p = 0; p < n; ++p) planes[p][std::size_t(y) * w + x] = acc[p] / wsum;
+        plane[std::size_t(y) * std::size_t(w) + std::size_t(x)] = float(acc / wsum);
       }
   });
 }
@@ -71,18 +64,19 @@ SsimResult computeSsim(const Image& ref, const Image& test, const PixelMask& mas
   std::vector<double> mapSum(np, 0.0);
   for (int c = 0; c < nChannels; ++c) {
     // planes: x, y, x^2, y^2, xy -> after blurring: mu_x, mu_y, E[x^2], E[y^2], E[xy]
-    std::vector<std::vector<double>> planes(5, std::vector<double>(np));
+    std::vector<std::vector<float>> planes(5, std::vector<float>(np));
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const std::size_t i = std::size_t(y) * w + x;
         const double a = ref.at(x, y, refCh[c]), b = test.at(x, y, testCh[c]);
-        planes[0][i] = a;
-        planes[1][i] = b;
-        planes[2][i] = a * a;
-        planes[3][i] = b * b;
-        planes[4][i] = a * b;
+        planes[0][i] = float(a);
+        planes[1][i] = float(b);
+        planes[2][i] = float(a * a);
+        planes[3][i] = float(b * b);
+        planes[4][i] = float(a * b);
       }
-    blurPlanes(planes, w, h);
+    std::vector<float> tmp;
+    for (auto& p : planes) blurPlane(p, tmp, w, h);
     double sum = 0;
     std::int64_t count = 0;
     for (int y = 0; y < h; ++y) {
@@ -90,8 +84,8 @@ SsimResult computeSsim(const Image& ref, const Image& test, const PixelMask& mas
       for (int x = 0; x < w; ++x) {
         const std::size_t i = std::size_t(y) * w + x;
         const double mx = planes[0][i], my = planes[1][i];
-        const double vx = planes[2][i] - mx * mx, vy = planes[3][i] - my * my;
-        const double cxy = planes[4][i] - mx * my;
+        const double vx = double(planes[2][i]) - mx * mx, vy = double(planes[3][i]) - my * my;
+        const double cxy = double(planes[4][i]) - mx * my;
         const double s = ((2 * mx * my + kC1) * (2 * cxy + kC2)) /
                          ((mx * mx + my * my + kC1) * (vx + vy + kC2));
         mapSum[i] += s;

@@ -45,6 +45,15 @@ TEST(Flip, ColourShiftIsSeen) {
   EXPECT_GT(computeFlip(g, t).mean, 0.05);
 }
 
+TEST(Flip, MatchesTheReferenceImplementation) {
+  // Oracle: NVlabs/flip's FLIP.h (LDR, 67 ppd) on this exact pair, its input sRGB-decoded as
+  // computeFlip does, gave mean 0.073770 and max 0.223533 (float arithmetic; ours is double).
+  const Image g = gradientImage(64, 32);
+  const FlipResult f = computeFlip(g, withNoise(g, 0.05f));
+  EXPECT_NEAR(f.mean, 0.073770, 1e-4);
+  EXPECT_NEAR(f.max, 0.223533, 1e-4);
+}
+
 TEST(Flip, WeightedPercentile) {
   // values 1, 1, 2: total 4; half the error (2) is reached at the second 1
   EXPECT_EQ(weightedPercentile({2.0f, 1.0f, 1.0f}, 0.5), 1.0);

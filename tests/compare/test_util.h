@@ -8,15 +8,27 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "image/image.h"
 
 namespace shadelab::compare::testing {
 
+// A folder unique to this process, removed when the test binary exits (each CTest test is
+// its own process, so parallel runs do not share folders).
 inline std::filesystem::path tempDir(const std::string& name) {
+  struct Cleanup {
+    std::vector<std::filesystem::path> dirs;
+    ~Cleanup() {
+      std::error_code ec;
+      for (const auto& d : dirs) std::filesystem::remove_all(d, ec);
+    }
+  };
+  static Cleanup cleanup;
   const auto dir = std::filesystem::temp_directory_path() /
                    ("shadelab_compare_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
+  cleanup.dirs.push_back(dir);
   return dir;
 }
 
