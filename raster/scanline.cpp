@@ -1,0 +1,128 @@
+#include "raster/scanline.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/check.h"
+
+namespace shadelab::raster {
+
+std::int64_t SampleGrid::snap(double windowCoordinate) const {
+  const double scaled = std::ldexp(windowCoordinate, subpixelBits);
+  return std::int64_t(std::llround(scaled)) * 2 * std::int64_t(k);
+}
+
+Int128 twiceSignedArea(const FixedPoint* v, int n) {
+  Int128 sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const FixedPoint& a = v[i];
+    const FixedPoint& b = v[(i + 1) % n];
+    sum += Int128(a.x) * Int128(b.y) - Int128(b.x) * Int128(a.y);
+  }
+  return sum;
+}
+
+SpanWalker::SpanWalker(const SampleGrid& grid, const FixedPoint* v, int n) : grid_(grid) {
+  std::int64_t yMin = v[0].y, yMax = v[0].y;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    const FixedPoint& a = v[i];
+    const FixedPoint& b = v[j];
+    yMin = std::min(yMin, a.y);
+    yMax = std::max(yMax, a.y);
+    const Edge e{a.x, a.y, b.x, b.y, std::min(a.y, b.y), std::max(a.y, b.y), i, j};
+    if (b.y < a.y) left_.push_back(e);        // going down: the interior is to its right
+    else if (b.y > a.y) right_.push_back(e);  // going up: the interior is to its left
+    else if (b.x > a.x) bottomEdgeY_.push_back(a.y);  // interior above: excludes its samples
+    // b.x < a.x is a top edge (inclusive, no constraint); b == a a repeated vertex.
+  }
+  // The vertices sorted by y, as the edges' lower ends: each side is walked bottom to top.
+  auto byLow = [](const Edge& p, const Edge& q) { return p.yLow < q.yLow || (p.yLow == q.yLow && p.yHigh < q.yHigh); };
+  std::sort(left_.begin(), left_.end(), byLow);
+  std::sort(right_.begin(), right_.end(), byLow);
+
+  const Int128 u = grid_.halfSampleUnits();
+  const Int128 first = ceilDiv(ceilDiv(yMin, u) - 1, 2);
+  const Int128 last = floorDiv(floorDiv(yMax, u) - 1, 2);
+  firstRow_ = int(std::max<Int128>(first, 0));
+  lastRow_ = int(std::min<Int128>(last, grid_.rows() - 1));
+  if (first > grid_.rows() - 1 || last < 0) {
+    firstRow_ = 0;
+    lastRow_ = -1;
+  }
+}
+
+// Left edge (dy < 0, inclusive): the sample X = (2c + 1) U is inside when
+// E = dx (Y - ya) - dy (X - xa) >= 0, i.e. D X >= D xa - dx (Y - ya) with D = -dy > 0.
+std::int64_t SpanWalker::leftBound(const Edge& e, std::int64_t ys) const {
+  const Int128 u = grid_.halfSampleUnits();
+  const Int128 d = Int128(e.ya) - Int128(e.yb);
+  const Int128 m = d * Int128(e.xa) - Int128(e.xb - e.xa) * Int128(ys - e.ya);
+  const Int128 q = ceilDiv(m, d * u);  // smallest odd-or-even 2c + 1 allowed
+  const Int128 c = ceilDiv(q - 1, 2);
+  return std::int64_t(std::clamp<Int128>(c, 0, grid_.columns()));
+}
+
+// Right edge (dy > 0, exclusive): inside when E > 0, i.e. dy X < dy xa + dx (Y - ya).
+std::int64_t SpanWalker::rightBound(const Edge& e, std::int64_t ys) const {
+  const Int128 u = grid_.halfSampleUnits();
+  const Int128 dy = Int128(e.yb) - Int128(e.ya);
+  const Int128 m = dy * Int128(e.xa) + Int128(e.xb - e.xa) * Int128(ys - e.ya);
+  const Int128 q = ceilDiv(m, dy * u);  // 2c + 1 must be < q
+  const Int128 end = floorDiv(q - 2, 2) + 1;
+  return std::int64_t(std::clamp<Int128>(end, 0, grid_.columns()));
+}
+
+Span SpanWalker::span(int row, int* leftEdge, int* rightEdge) {
+  const std::int64_t ys = (2 * std::int64_t(row) + 1) * grid_.halfSampleUnits();
+  for (std::int64_t y : bottomEdgeY_)
+    if (y == ys) return {};
+  while (leftNext_ < left_.size() && left_[leftNext_].yHigh < ys) ++leftNext_;
+  while (rightNext_ < right_.size() && right_[rightNext_].yHigh < ys) ++rightNext_;
+
+  std::int64_t begin = 0, end = grid_.columns();
+  bool anyLeft = false, anyRight = false;
+  for (std::size_t j = leftNext_; j < left_.size() && left_[j].yLow <= ys; ++j) {
+    const Edge& e = left_[j];
+    if (e.yHigh < ys) continue;
+    begin = std::max(begin, leftBound(e, ys));
+    if (leftEdge && (!anyLeft || ys < e.yHigh)) leftEdge[0] = e.a, leftEdge[1] = e.b;
+    anyLeft = true;
+  }
+  for (std::size_t j = rightNext_; j < right_.size() && right_[j].yLow <= ys; ++j) {
+    const Edge& e = right_[j];
+    if (e.yHigh < ys) continue;
+    end = std::min(end, rightBound(e, ys));
+    if (rightEdge && (!anyRight || ys < e.yHigh)) rightEdge[0] = e.a, rightEdge[1] = e.b;
+    anyRight = true;
+  }
+  if (!anyLeft || !anyRight) return {};
+  return {int(begin), int(end)};
+}
+
+std::vector<int> coverageCounts(const std::vector<std::vector<glm::dvec2>>& windowPolygons,
+                                int width, int height, int subpixelBits, int spp) {
+  SampleGrid grid;
+  grid.width = width;
+  grid.height = height;
+  grid.k = int(std::lround(std::sqrt(double(spp))));
+  SHADELAB_CHECK_EQ(grid.k * grid.k, spp);
+  grid.subpixelBits = subpixelBits;
+  std::vector<int> counts(std::size_t(grid.columns()) * std::size_t(grid.rows()), 0);
+  std::vector<FixedPoint> v;
+  for (const std::vector<glm::dvec2>& polygon : windowPolygons) {
+    v.clear();
+    for (const glm::dvec2& p : polygon) v.push_back({grid.snap(p.x), grid.snap(p.y)});
+    const Int128 area = twiceSignedArea(v.data(), int(v.size()));
+    if (area == 0) continue;
+    if (area < 0) std::reverse(v.begin(), v.end());
+    SpanWalker walker(grid, v.data(), int(v.size()));
+    for (int r = walker.firstRow(); r <= walker.lastRow(); ++r) {
+      const Span s = walker.span(r);
+      for (int c = s.begin; c < s.end; ++c) ++counts[std::size_t(r) * std::size_t(grid.columns()) + std::size_t(c)];
+    }
+  }
+  return counts;
+}
+
+}  // namespace shadelab::raster

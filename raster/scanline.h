@@ -1,0 +1,127 @@
+// Scan conversion: the fixed-point sample grid, the fill rule and the per-scanline spans.
+//
+// Conventions, stated once here:
+//  * The sample grid. With spp = k*k samples per pixel (camera.h samplePattern: a stratified
+//    k x k grid, a fastest), the framebuffer is a (k W) x (k H) grid of samples; sample column c
+//    belongs to pixel c / k and sits at x_w = (c + 0.5) / k, likewise rows (GL rows, from the
+//    bottom). spp = 1 is the pixel centre (+0.5).
+//  * Fixed point. A vertex is snapped to B subpixel bits (RasterOptions::subpixelBits), i.e. to
+//    a multiple of 2^-B pixel, and stored in integer units of 2^-B / (2k) pixel, so that the
+//    vertex is X = round(x_w 2^B) * 2k and sample column c is exactly (2c + 1) 2^B. Every
+//    coverage decision is then an exact integer comparison (products in 128 bits).
+//  * Fill rule: top-left, in GL's y-up window space, on polygons normalised to counter-clockwise
+//    order. A sample exactly on an edge belongs to the primitive when the edge is a left edge
+//    (interior to its right, +x; for CCW order that is an edge going down, dy < 0) or a top edge
+//    (horizontal with the interior below it; dx < 0). Right and bottom edges exclude their
+//    samples. Two primitives sharing an edge see it with opposite directions, so exactly one
+//    of them owns its samples: no cracks, no double hits. A sample exactly on a vertex follows
+//    the two edges that meet there.
+//
+// The span walker is an active edge table: the polygon's non-horizontal edges are split into
+// left edges and right edges, each list sorted by its lower end (the vertices sorted by y), and
+// walked upwards scanline by scanline; at each sample row every edge whose closed y-range holds
+// the row bounds the span, so a row through a vertex uses both edges meeting there.
+//
+// What this does not do: non-convex polygons (a polygon is the intersection of its edges'
+// half-planes; the snapped image of a convex polygon may be slightly non-convex, and then
+// coverage is that intersection), anti-aliasing beyond the sample grid, line or point
+// primitives.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace shadelab::raster {
+
+__extension__ typedef __int128 Int128;
+
+// floor(a / b) and ceil(a / b) for b > 0.
+inline Int128 floorDiv(Int128 a, Int128 b) {
+  Int128 q = a / b;
+  if ((a % b != 0) && (a < 0)) --q;
+  return q;
+}
+inline Int128 ceilDiv(Int128 a, Int128 b) {
+  Int128 q = a / b;
+  if ((a % b != 0) && (a > 0)) ++q;
+  return q;
+}
+
+// The fixed-point sample grid of one render.
+struct SampleGrid {
+  int width = 0, height = 0;  // in pixels
+  int k = 1;                  // samples per pixel along each axis (spp = k * k)
+  int subpixelBits = 8;
+
+  int columns() const { return width * k; }
+  int rows() const { return height * k; }
+  // 2^B: half the distance between two sample centres, in fixed-point units.
+  std::int64_t halfSampleUnits() const { return std::int64_t(1) << subpixelBits; }
+  std::int64_t unitsPerPixel() const { return 2 * std::int64_t(k) * halfSampleUnits(); }
+  // A window coordinate (pixels) snapped to B bits, in fixed-point units.
+  std::int64_t snap(double windowCoordinate) const;
+  // Fixed-point units back to window pixels.
+  double toWindow(std::int64_t units) const { return double(units) / double(unitsPerPixel()); }
+  // The window coordinate of sample column (or row) c.
+  double sampleCentre(int c) const { return (double(c) + 0.5) / double(k); }
+  // The largest |window coordinate| the fixed-point path accepts; the clipper keeps every
+  // vertex inside it (a guard band), so no product overflows.
+  static constexpr double kMaxWindowCoordinate = double(1 << 24);
+};
+
+struct FixedPoint {
+  std::int64_t x, y;
+};
+
+// Twice the signed area of a fixed-point polygon (> 0: counter-clockwise in y-up window space,
+// a front face in GL's default CCW convention).
+Int128 twiceSignedArea(const FixedPoint* v, int n);
+
+// [begin, end) sample columns covered on one sample row; empty when begin >= end.
+struct Span {
+  int begin = 0, end = 0;
+  bool empty() const { return begin >= end; }
+};
+
+// The active edge table of one counter-clockwise convex polygon (see the header comment).
+class SpanWalker {
+ public:
+  SpanWalker(const SampleGrid& grid, const FixedPoint* v, int n);
+
+  // The sample rows the polygon's y-range touches, clamped to the grid; empty if first > last.
+  int firstRow() const { return firstRow_; }
+  int lastRow() const { return lastRow_; }
+
+  // The covered columns of sample row `row`, clamped to [0, columns). Rows must be visited in
+  // increasing order. leftEdge/rightEdge (optional) receive the vertex indices (a, b) of the
+  // edge bounding the span on each side (the one whose half-open y-range [low, high) holds the
+  // row, else the last one holding it), for native polygon interpolation.
+  Span span(int row, int* leftEdge = nullptr, int* rightEdge = nullptr);
+
+ private:
+  struct Edge {
+    std::int64_t xa, ya, xb, yb;  // in polygon order a -> b
+    std::int64_t yLow, yHigh;
+    int a, b;
+  };
+  // First column at or right of a left edge, one past the last column left of a right edge.
+  std::int64_t leftBound(const Edge& e, std::int64_t ys) const;
+  std::int64_t rightBound(const Edge& e, std::int64_t ys) const;
+
+  SampleGrid grid_;
+  std::vector<Edge> left_, right_;
+  std::vector<std::int64_t> bottomEdgeY_;  // horizontal edges with the interior above
+  std::size_t leftNext_ = 0, rightNext_ = 0;
+  int firstRow_ = 0, lastRow_ = -1;
+};
+
+// Test hook for the fill rule: draws window-space triangles (either orientation; pixels) with
+// additive counting and returns the number of times each sample was covered, row-major over
+// the (k W) x (k H) sample grid, GL rows (row 0 at the bottom). Uses the renderer's snapping and
+// span walker.
+std::vector<int> coverageCounts(const std::vector<std::vector<glm::dvec2>>& windowPolygons,
+                                int width, int height, int subpixelBits, int spp);
+
+}  // namespace shadelab::raster

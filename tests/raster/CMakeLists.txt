@@ -1,0 +1,3 @@
+shadelab_add_gtest(raster_tests SOURCES
+  fill_rule_test.cpp
+  LIBS shadelab::raster)
