@@ -1,11 +1,161 @@
+// The rasterizer's driver: vertex stage and setup in parallel over primitives, scan conversion
+// in parallel over bands of sample rows, in chunks of primitives to bound memory.
+//
+// Determinism: the chunks are processed in submission order; within a chunk, setup writes one
+// slot per primitive, then each band task (a fixed band of sample rows, independent of the
+// thread count) draws every primitive that touches it, in submission order, and is the only
+// writer of its rows. Depth ties therefore resolve identically and the output is bit-identical
+// for any number of threads.
 #include "raster/rasterizer.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+
+#include "raster/framebuffer.h"
+#include "raster/polygon.h"
+#include "raster/setup.h"
+#include "raster/shading.h"
+#include "raster/triangle.h"
+#include "raster/vertex_stage.h"
 #include "util/error.h"
+#include "util/progress.h"
 
 namespace shadelab::raster {
 
-RenderOutput render(const Scene&, const RasterOptions&) {
-  throw InputError("", "--method", "the rasterizer is not built yet (issue: the scanline rasterizer)");
+namespace {
+
+constexpr std::size_t kChunkPrimitives = 16384;
+constexpr int kBandPixelRows = 8;
+
+const char* name(Shading s) {
+  switch (s) {
+    case Shading::Flat: return "flat";
+    case Shading::Gouraud: return "gouraud";
+    case Shading::Phong: return "phong";
+  }
+  return "?";
+}
+
+void validate(const RasterOptions& o) {
+  if (o.viewport.width < 1 || o.viewport.height < 1 || o.viewport.width > 65536 ||
+      o.viewport.height > 65536)
+    throw InputError("", "--size", "the image must be between 1x1 and 65536x65536 pixels");
+  if (!isValidSampleCount(o.spp))
+    throw InputError("", "--spp", std::to_string(o.spp) +
+                                      " samples: use 1 or a square k*k up to 4096 (4, 9, 16, ...)");
+  if (o.subpixelBits < 0 || o.subpixelBits > 16)
+    throw InputError("", "--subpixel-bits", "must be between 0 and 16");
+}
+
+RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  SampleGrid grid;
+  grid.width = options.viewport.width;
+  grid.height = options.viewport.height;
+  grid.k = int(std::lround(std::sqrt(double(options.spp))));
+  grid.subpixelBits = options.subpixelBits;
+
+  const VertexStage stage(scene, options);
+  const PrimitiveSetup setup(stage, grid, options.viewport);
+  Framebuffer framebuffer(grid, scene.state.background, options.aovs);
+  const FragmentShader shader(stage);
+  ScanContext ctx;
+  ctx.grid = grid;
+  ctx.perspective = options.interpolation == Interpolation::Perspective;
+  ctx.incremental = options.evaluation == Evaluation::Incremental;
+  ctx.attributeCount = stage.layout().count;
+
+  const int bandRows = kBandPixelRows * grid.k;
+  const int bands = (grid.rows() + bandRows - 1) / bandRows;
+  std::vector<Primitive> primitives(kChunkPrimitives);
+  std::vector<std::vector<std::uint32_t>> bins(static_cast<std::size_t>(bands));
+
+  auto nativeFor = [&](const Mesh& m) {
+    return !m.polygons.empty() && options.polygons == PolygonMode::Native;
+  };
+  std::int64_t total = 0;
+  for (const Mesh& m : scene.meshes) total += std::int64_t(nativeFor(m) ? m.polygons.size() : m.triangles.size());
+  std::unique_ptr<ProgressBar> progress;
+  if (options.progress) progress = std::make_unique<ProgressBar>("raster", total);
+
+  std::uint32_t primBase = 0;
+  for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
+    const Mesh& mesh = scene.meshes[mi];
+    const bool native = nativeFor(mesh);
+    const std::size_t count = native ? mesh.polygons.size() : mesh.triangles.size();
+    for (std::size_t first = 0; first < count; first += kChunkPrimitives) {
+      const std::size_t n = std::min(kChunkPrimitives, count - first);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
+                        [&](const tbb::blocked_range<std::size_t>& range) {
+                          std::vector<ClipVertex> work, scratch;
+                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                            const std::size_t p = first + i;
+                            if (native)
+                              setup.polygon(mi, p, primBase + mesh.polygons[p].firstTriangle,
+                                            primitives[i], work, scratch);
+                            else
+                              setup.triangle(mi, p, primBase + std::uint32_t(p), primitives[i],
+                                             work, scratch);
+                          }
+                        });
+      for (auto& bin : bins) bin.clear();
+      for (std::size_t i = 0; i < n; ++i) {
+        const Primitive& p = primitives[i];
+        if (!p.visible()) continue;
+        for (int b = p.firstRow / bandRows; b <= p.lastRow / bandRows; ++b)
+          bins[std::size_t(b)].push_back(std::uint32_t(i));
+      }
+      tbb::parallel_for(
+          tbb::blocked_range<int>(0, bands, 1),
+          [&](const tbb::blocked_range<int>& range) {
+            FragmentSink sink(framebuffer, shader, ctx.attributeCount, ctx.perspective);
+            for (int b = range.begin(); b != range.end(); ++b) {
+              const int rowBegin = b * bandRows, rowEnd = std::min(rowBegin + bandRows, grid.rows());
+              for (std::uint32_t i : bins[std::size_t(b)]) {
+                const Primitive& p = primitives[i];
+                if (p.native) drawNativePolygon(p, rowBegin, rowEnd, ctx, sink);
+                else drawTriangleFan(p, rowBegin, rowEnd, ctx, sink);
+              }
+            }
+          },
+          tbb::simple_partitioner());
+      if (progress) progress->advance(std::int64_t(n));
+    }
+    primBase += std::uint32_t(mesh.triangles.size());
+  }
+  if (progress) progress->done();
+
+  RenderOutput out;
+  framebuffer.resolve(&out.color, &out.aovs);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  char line[256];
+  std::snprintf(line, sizeof line, "%s (%s, %s): %dx%d, spp %d, %zu triangles in %.3f s",
+                name(options.shading),
+                ctx.perspective ? "perspective" : "screen",
+                ctx.incremental ? "incremental" : "direct", grid.width, grid.height, options.spp,
+                scene.triangleCount(), seconds);
+  out.summary = line;
+  return out;
+}
+
+}  // namespace
+
+RenderOutput render(const Scene& scene, const RasterOptions& options) {
+  validate(options);
+  if (options.threads > 0) {
+    tbb::task_arena arena(options.threads);
+    return arena.execute([&] { return renderInArena(scene, options); });
+  }
+  return renderInArena(scene, options);
 }
 
 }  // namespace shadelab::raster

@@ -41,15 +41,17 @@ SpanWalker::SpanWalker(const SampleGrid& grid, const FixedPoint* v, int n) : gri
   std::sort(left_.begin(), left_.end(), byLow);
   std::sort(right_.begin(), right_.end(), byLow);
 
-  const Int128 u = grid_.halfSampleUnits();
-  const Int128 first = ceilDiv(ceilDiv(yMin, u) - 1, 2);
-  const Int128 last = floorDiv(floorDiv(yMax, u) - 1, 2);
-  firstRow_ = int(std::max<Int128>(first, 0));
-  lastRow_ = int(std::min<Int128>(last, grid_.rows() - 1));
-  if (first > grid_.rows() - 1 || last < 0) {
-    firstRow_ = 0;
-    lastRow_ = -1;
-  }
+  sampleRowRange(grid_, yMin, yMax, &firstRow_, &lastRow_);
+}
+
+void sampleRowRange(const SampleGrid& grid, std::int64_t yMin, std::int64_t yMax, int* first,
+                    int* last) {
+  // Row r's centre is (2r + 1) U: yMin <= (2r + 1) U <= yMax.
+  const Int128 u = grid.halfSampleUnits();
+  const Int128 f = ceilDiv(ceilDiv(yMin, u) - 1, 2);
+  const Int128 l = floorDiv(floorDiv(yMax, u) - 1, 2);
+  *first = int(std::clamp<Int128>(f, 0, grid.rows()));
+  *last = int(std::clamp<Int128>(l, -1, grid.rows() - 1));
 }
 
 // Left edge (dy < 0, inclusive): the sample X = (2c + 1) U is inside when

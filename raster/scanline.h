@@ -79,6 +79,11 @@ struct FixedPoint {
 // a front face in GL's default CCW convention).
 Int128 twiceSignedArea(const FixedPoint* v, int n);
 
+// The sample rows whose centres lie in [yMin, yMax] (fixed point), clamped to the grid; none
+// when *first > *last.
+void sampleRowRange(const SampleGrid& grid, std::int64_t yMin, std::int64_t yMax, int* first,
+                    int* last);
+
 // [begin, end) sample columns covered on one sample row; empty when begin >= end.
 struct Span {
   int begin = 0, end = 0;

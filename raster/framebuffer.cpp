@@ -1,0 +1,75 @@
+#include "raster/framebuffer.h"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "camera/camera.h"
+#include "math/vecmath.h"
+
+namespace shadelab::raster {
+
+Framebuffer::Framebuffer(const SampleGrid& grid, const glm::dvec3& background, const AovRequest& aovs)
+    : grid_(grid), aovs_(aovs) {
+  const std::size_t n = std::size_t(grid.columns()) * std::size_t(grid.rows());
+  depth_.assign(n, std::numeric_limits<float>::infinity());
+  color_.resize(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    color_[3 * i] = float(background.x);
+    color_[3 * i + 1] = float(background.y);
+    color_[3 * i + 2] = float(background.z);
+  }
+  if (aovs.depth) eyeDistance_.assign(n, std::numeric_limits<float>::infinity());
+  if (aovs.normal) normal_.assign(3 * n, 0.0f);
+  primid_.assign(n, -1);
+}
+
+void Framebuffer::resolve(Image* color, Image* aovImage) const {
+  const int w = grid_.width, h = grid_.height, k = grid_.k;
+  *color = Image::rgb(w, h);
+  const std::vector<std::string> names = aovs_.channelNames();
+  *aovImage = names.empty() ? Image() : Image(w, h, names);
+  // Samples of a pixel ordered by distance to its centre (stable: pattern order among equals).
+  std::vector<int> byDistance(std::size_t(k) * std::size_t(k));
+  std::iota(byDistance.begin(), byDistance.end(), 0);
+  auto d2 = [k](int s) {
+    const double dx = (s % k + 0.5) / k - 0.5, dy = (s / k + 0.5) / k - 0.5;
+    return dx * dx + dy * dy;
+  };
+  std::stable_sort(byDistance.begin(), byDistance.end(), [&](int a, int b) { return d2(a) < d2(b); });
+  const double inv = 1.0 / double(k * k);
+  for (int j = 0; j < h; ++j) {
+    const int fileRow = fileRowFromGlRow(j, h);
+    for (int i = 0; i < w; ++i) {
+      double rgb[3] = {0, 0, 0}, z = 0, n[3] = {0, 0, 0};
+      int hits = 0;
+      std::int32_t id = -1;
+      for (int s : byDistance) {
+        const std::size_t x = index(k * i + s % k, k * j + s / k);
+        for (int c = 0; c < 3; ++c) rgb[c] += color_[3 * x + c];
+        if (primid_[x] < 0) continue;
+        ++hits;
+        if (id < 0) id = primid_[x];
+        if (aovs_.depth) z += eyeDistance_[x];
+        if (aovs_.normal)
+          for (int c = 0; c < 3; ++c) n[c] += normal_[3 * x + c];
+      }
+      float* out = color->pixel(i, fileRow);
+      for (int c = 0; c < 3; ++c) out[c] = float(rgb[c] * inv);
+      if (names.empty()) continue;
+      float* a = aovImage->pixel(i, fileRow);
+      int ch = 0;
+      if (aovs_.depth) a[ch++] = hits ? float(z / hits) : std::numeric_limits<float>::infinity();
+      if (aovs_.normal) {
+        const glm::dvec3 mean = normalizeOrZero(glm::dvec3(n[0], n[1], n[2]));
+        a[ch++] = float(mean.x);
+        a[ch++] = float(mean.y);
+        a[ch++] = float(mean.z);
+      }
+      if (aovs_.primid) a[ch++] = float(id);
+      if (aovs_.coverage) a[ch++] = float(hits * inv);
+    }
+  }
+}
+
+}  // namespace shadelab::raster

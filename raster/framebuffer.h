@@ -1,0 +1,63 @@
+// The sample framebuffer: colour, a float depth buffer with the LESS test, and the AOVs, one
+// entry per sample of the (k W) x (k H) sample grid (scanline.h), then the box-filter resolve.
+//
+//  * Depth is window z (z_ndc + 1) / 2, stored as float, tested with LESS. The buffer clears
+//    to +infinity rather than GL's 1.0, so a fragment whose depth rounds to 1.0f in float (a
+//    far object under a huge far/near ratio) is still drawn; otherwise as GL.
+//  * Colour clears to scene.state.background.
+//  * Resolve (box filter): colour = mean of the pixel's samples; coverage = fraction of its
+//    samples hit; Z = mean |pEye| over the hit samples (+inf when none); N = normalised mean of
+//    the hit samples' normals; primid = that of the hit sample nearest the pixel centre (first
+//    in pattern order among equals), -1 when none. GL rows become file rows (top first).
+//
+// Each sample is written by exactly one band task (rasterizer.cpp), so no locking.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "image/aov.h"
+#include "image/image.h"
+#include "raster/scanline.h"
+
+namespace shadelab::raster {
+
+class Framebuffer {
+ public:
+  Framebuffer(const SampleGrid& grid, const glm::dvec3& background, const AovRequest& aovs);
+
+  std::size_t index(int column, int row) const {
+    return std::size_t(row) * std::size_t(grid_.columns()) + std::size_t(column);
+  }
+  // The LESS test; on success the caller writes the sample.
+  bool depthPasses(std::size_t i, float z) const { return z < depth_[i]; }
+  void write(std::size_t i, float z, const glm::dvec3& color) {
+    depth_[i] = z;
+    float* c = &color_[3 * i];
+    c[0] = float(color.x);
+    c[1] = float(color.y);
+    c[2] = float(color.z);
+  }
+  void writeAovs(std::size_t i, float eyeDistance, const glm::dvec3& normal, std::int32_t primid) {
+    if (aovs_.depth) eyeDistance_[i] = eyeDistance;
+    if (aovs_.normal) {
+      normal_[3 * i] = float(normal.x);
+      normal_[3 * i + 1] = float(normal.y);
+      normal_[3 * i + 2] = float(normal.z);
+    }
+    primid_[i] = primid;  // always kept: it also marks hit samples for coverage
+  }
+  const AovRequest& aovs() const { return aovs_; }
+  const SampleGrid& grid() const { return grid_; }
+
+  // The box-filtered colour image and the AOV image (empty when none were requested).
+  void resolve(Image* color, Image* aovs) const;
+
+ private:
+  SampleGrid grid_;
+  AovRequest aovs_;
+  std::vector<float> depth_, color_, eyeDistance_, normal_;
+  std::vector<std::int32_t> primid_;
+};
+
+}  // namespace shadelab::raster

@@ -1,0 +1,71 @@
+// Primitive setup: the perspective divide, the window mapping, snapping to the fixed-point
+// grid, facing, culling and the choice of colours.
+//
+//  * Facing is the sign of the window-space signed area (GL 2.1 eq. 2.6) of the snapped
+//    vertices, computed exactly in integers: counter-clockwise (area > 0, y up) is a front face.
+//    A zero-area primitive draws nothing.
+//  * Back faces are culled unless the material is doubleSided (glTF). A back face that is drawn
+//    is reversed to counter-clockwise order, so the scan converter sees one orientation and the
+//    fill rule is a property of the geometric edge, not of the winding.
+//  * Two-sided lighting: a back face takes the back colours (lightingFace).
+//  * Flat shading takes the provoking vertex's colour (Triangle::provoking; a native polygon's
+//    first vertex). It is computed before clipping and before any reordering (reversal here,
+//    sorting by y in the span walker), so neither can lose it: GL's flat colour belongs to the
+//    primitive, not to the clipped vertices.
+//
+// What this does not do: polygon offset, polygon stipple, GL_CULL_FACE modes other than
+// "cull back faces of single-sided materials".
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "raster/clipper.h"
+#include "raster/scanline.h"
+#include "raster/vertex_stage.h"
+
+namespace shadelab::raster {
+
+struct RasterVertex {
+  FixedPoint fixed;  // snapped, in fixed-point units (scanline.h)
+  double x = 0, y = 0;  // the snapped position in window pixels
+  double z = 0;         // window depth (z_ndc + 1) / 2
+  double invW = 1;      // 1 / w_clip
+  double attr[kMaxAttributes] = {};
+};
+
+// A primitive ready for scan conversion: a convex CCW polygon in window space.
+struct Primitive {
+  std::vector<RasterVertex> vertices;
+  bool native = false;  // scan-convert whole (polygon mode native) instead of as a fan
+  bool frontFacing = true;
+  int mesh = -1;
+  std::uint32_t primid = 0;  // global triangle index (a native polygon: its first triangle)
+  glm::dvec3 flatColor{0.0};  // flat shading: the provoking vertex's colour for this facing
+  int colorAttribute = -1;    // Gouraud: the attribute offset of the colour this facing uses
+  int firstRow = 0, lastRow = -1;  // sample rows its y-range touches
+  bool visible() const { return firstRow <= lastRow; }
+};
+
+class PrimitiveSetup {
+ public:
+  PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid, const Viewport& viewport);
+
+  // Triangle t of mesh `mesh` (as one of the fan triangles, not a native polygon).
+  void triangle(std::size_t mesh, std::size_t t, std::uint32_t primid, Primitive& out,
+                std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const;
+  // Polygon p of mesh `mesh`, scan-converted whole.
+  void polygon(std::size_t mesh, std::size_t p, std::uint32_t primid, Primitive& out,
+               std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const;
+
+ private:
+  void finish(std::vector<ClipVertex>& polygon, const VertexColors& provoking, std::size_t mesh,
+              Primitive& out, std::vector<ClipVertex>& scratch) const;
+
+  const VertexStage& stage_;
+  SampleGrid grid_;
+  Viewport viewport_;
+  std::vector<ClipPlane> planes_;
+};
+
+}  // namespace shadelab::raster

@@ -1,0 +1,72 @@
+// Fragment colour: flat, Gouraud or Phong, then fog, then the depth-tested write.
+//
+//  * Flat: the primitive's provoking-vertex colour (setup.h), fogged by the fragment's
+//    interpolated per-vertex fog factor.
+//  * Gouraud: the interpolated vertex colour of the primitive's facing (front or back), fogged
+//    by the interpolated fog factor.
+//  * Phong: the interpolated eye-space normal (normalizeOrZero: a zero interpolated normal
+//    lights only ambient and emission, never NaN) and eye position go through the shared model
+//    (selectShade<double>) per fragment, the material resolved with colour material from the
+//    interpolated vertex colour; two-sided lighting negates the normal and takes the back
+//    material on back faces. Fog per fragment from the exact eye distance of the interpolated
+//    eye position. Lighting off: the interpolated unlit colour.
+// The result is clamped to [0, 1] (GL's fixed-point colour buffer; interpolation drift could
+// step slightly outside).
+//
+// AOVs per sample: Z = |pEye| of the interpolated eye position; N = the normalised
+// interpolated normal, negated on back faces under two-sided lighting (the side that was lit);
+// primid = the primitive's global triangle index.
+#pragma once
+
+#include "raster/framebuffer.h"
+#include "raster/interpolation.h"
+#include "raster/setup.h"
+#include "raster/vertex_stage.h"
+
+namespace shadelab::raster {
+
+class FragmentShader {
+ public:
+  explicit FragmentShader(const VertexStage& stage) : stage_(stage) {}
+  glm::dvec3 color(const Primitive& p, const double* attr) const;
+  glm::dvec3 normal(const Primitive& p, const double* attr) const;
+  double eyeDistance(const double* attr) const;
+
+ private:
+  const VertexStage& stage_;
+};
+
+// Where the scan converters send samples: depth test, attribute recovery, shading, writes.
+class FragmentSink {
+ public:
+  FragmentSink(Framebuffer& framebuffer, const FragmentShader& shader, int attributeCount,
+               bool perspective)
+      : fb_(framebuffer), shader_(shader), attributeCount_(attributeCount),
+        perspective_(perspective), aovs_(framebuffer.aovs().depth || framebuffer.aovs().normal) {}
+
+  // One sample (column, row) of primitive p with interpolated quantities q (interpolation.h).
+  template <typename Q>
+  void sample(const Primitive& p, int column, int row, const Q* q) {
+    const std::size_t i = fb_.index(column, row);
+    const float z = float(q[0]);
+    if (!fb_.depthPasses(i, z)) return;
+    double attr[kMaxAttributes];
+    attributesFromQuantities(q, attributeCount_, perspective_, attr);
+    fb_.write(i, z, shader_.color(p, attr));
+    if (aovs_)
+      fb_.writeAovs(i, float(fb_.aovs().depth ? shader_.eyeDistance(attr) : 0.0),
+                    fb_.aovs().normal ? shader_.normal(p, attr) : glm::dvec3(0.0),
+                    std::int32_t(p.primid));
+    else
+      fb_.writeAovs(i, 0.0f, glm::dvec3(0.0), std::int32_t(p.primid));
+  }
+
+ private:
+  Framebuffer& fb_;
+  const FragmentShader& shader_;
+  int attributeCount_;
+  bool perspective_;
+  bool aovs_;
+};
+
+}  // namespace shadelab::raster

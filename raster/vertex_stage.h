@@ -1,0 +1,103 @@
+// The vertex stage: eye space to clip space, and per-vertex lighting with the shared model.
+//
+// For flat and Gouraud shading every vertex is lit in eye space by gl::selectShade<double>
+// (lighting_model.h) with makeLightingParams(scene, includeAreaEmulation = true) and the
+// material resolveMaterial gives (colour material from the vertex colour); shade() clamps the
+// colour per vertex, as GL does. With two-sided lighting both colours are computed, the front
+// one with n and the front material, the back one with -n and the back material; the
+// primitive's window-space facing picks one later (setup.h). Lighting off: unlitColor.
+//
+// Fog, flat and Gouraud: the fog factor f is computed per vertex from the vertex's eye position
+// (fogDistance, fogFactor) and interpolated like any attribute; each fragment then mixes its
+// colour (for flat shading the provoking vertex's colour) with the fog colour by its
+// interpolated f. This is GL's per-vertex fog coordinate scheme. Phong computes f per fragment
+// from the interpolated eye position instead (shading.h).
+//
+// Phong carries the eye-space position, the normal and the vertex colour (for colour material;
+// the unlit colour when lighting is off) to the fragments instead of a lit colour.
+//
+// What this does not do: texture coordinates, user clip planes, vertex programs.
+#pragma once
+
+#include <cstdint>
+
+#include "raster/rasterizer.h"
+#include "shading/shading_context.h"
+
+namespace shadelab::raster {
+
+inline constexpr int kMaxAttributes = 16;
+
+// Where each per-vertex quantity sits in a vertex's attribute array; -1 when not carried.
+// One layout for the whole render, chosen from the shading mode and the requested AOVs.
+struct AttributeLayout {
+  int count = 0;
+  int colorFront = -1, colorBack = -1;  // lit (or unlit) colours, 3 each; Gouraud
+  int fog = -1;                         // fog factor, 1; flat and Gouraud with fog
+  int pEye = -1;                        // eye position, 3; Phong or the depth AOV
+  int nEye = -1;                        // eye normal, 3; Phong or the normal AOV
+  int vertexColor = -1;                 // vertex colour (or unlit colour), 3; Phong
+};
+
+// A vertex in clip space with its attributes: what the clipper interpolates.
+struct ClipVertex {
+  glm::dvec4 clip{0.0};
+  double attr[kMaxAttributes] = {};
+};
+
+// The two colours of one vertex (back == front unless two-sided lighting is on).
+struct VertexColors {
+  glm::dvec3 front{0.0}, back{0.0};
+};
+
+// Per-mesh constants of the lighting: the materials when they do not depend on a vertex
+// colour, so fragments (Phong) do not resolve them again.
+struct MeshShading {
+  gl::MaterialParams<double> front, back;
+  bool materialPerVertex = false;  // colour material applies: resolve per vertex / fragment
+  bool doubleSided = false;
+};
+
+class VertexStage {
+ public:
+  VertexStage(const Scene& scene, const RasterOptions& options);
+
+  const Scene& scene() const { return scene_; }
+  const AttributeLayout& layout() const { return layout_; }
+  const gl::LightingParams<double>& lighting() const { return lighting_; }
+  gl::ShadeFunction<double> shadeFunction() const { return shade_; }
+  const gl::FogParams<double>& fog() const { return fog_; }
+  bool fogEnabled() const { return fog_.kind != gl::FogKind::None; }
+  bool lightingEnabled() const { return scene_.state.lighting; }
+  Shading shading() const { return options_.shading; }
+  const MeshShading& meshShading(std::size_t mesh) const { return meshes_[mesh]; }
+
+  // The material of `face` for a sample with vertex colour rgb `color`.
+  gl::MaterialParams<double> material(std::size_t mesh, Face face, const glm::dvec3& color) const;
+
+  // The lit (or unlit) colours of a vertex at pEye with normal nEye (as given: GL does not
+  // renormalise unless the scene asks, which the loader has already applied).
+  VertexColors colors(std::size_t mesh, const glm::dvec3& pEye, const glm::dvec3& nEye,
+                      const glm::dvec4& vertexColor) const;
+
+  // The clip-space vertex with every attribute of the layout.
+  ClipVertex vertex(std::size_t mesh, const glm::dvec3& pEye, const glm::dvec3& nEye,
+                    const glm::dvec4& vertexColor) const;
+
+ private:
+  const Scene& scene_;
+  RasterOptions options_;
+  glm::dmat4 clipFromEye_;
+  gl::LightingParams<double> lighting_;
+  gl::ShadeFunction<double> shade_;
+  gl::FogParams<double> fog_;
+  AttributeLayout layout_;
+  std::vector<MeshShading> meshes_;
+};
+
+// The vertex colour of vertex v of a mesh (opaque white when it has none).
+inline glm::dvec4 vertexColorOf(const Mesh& mesh, std::uint32_t v) {
+  return mesh.hasVertexColors() ? mesh.colors[v] : glm::dvec4(1.0);
+}
+
+}  // namespace shadelab::raster
