@@ -73,6 +73,8 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
   ctx.incremental = options.evaluation == Evaluation::Incremental;
   ctx.attributeCount = stage.layout().count;
 
+  if (options.sampleHitCounts)
+    options.sampleHitCounts->assign(std::size_t(grid.columns()) * std::size_t(grid.rows()), 0);
   const int bandRows = kBandPixelRows * grid.k;
   const int bands = (grid.rows() + bandRows - 1) / bandRows;
   std::vector<Primitive> primitives(kChunkPrimitives);
@@ -117,6 +119,7 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
           tbb::blocked_range<int>(0, bands, 1),
           [&](const tbb::blocked_range<int>& range) {
             FragmentSink sink(framebuffer, shader, ctx.attributeCount, ctx.perspective);
+            sink.countHits(options.sampleHitCounts);
             for (int b = range.begin(); b != range.end(); ++b) {
               const int rowBegin = b * bandRows, rowEnd = std::min(rowBegin + bandRows, grid.rows());
               for (std::uint32_t i : bins[std::size_t(b)]) {

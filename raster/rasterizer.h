@@ -1,11 +1,19 @@
 // The scanline rasterizer: flat, Gouraud and Phong shading as an OpenGL 2.1 implementation
 // draws them, for comparison against the tracer's ground truth.
 //
+// The pieces, by file: vertex_stage.h (transform, per-vertex lighting and fog), clipper.h
+// (homogeneous clipping), setup.h (snapping, facing, culling, colour choice), scanline.h (fixed
+// point, fill rule, spans), interpolation.h (perspective vs screen, incremental vs direct),
+// triangle.h and polygon.h (scan conversion of triangles and native polygons), shading.h
+// (fragment colour), framebuffer.h (samples, depth, resolve, AOVs).
+//
 // Pipeline: per-vertex lighting in eye space with the shared model (flat, Gouraud), clipping in
 // homogeneous coordinates, window mapping, facing from the signed area, culling, scanline scan
 // conversion with B subpixel bits and a top-left fill rule, perspective-correct or screen-space
 // interpolation, evaluated incrementally or directly, float depth buffer with LESS.
 #pragma once
+
+#include <vector>
 
 #include "image/aov.h"
 #include "image/image.h"
@@ -29,6 +37,10 @@ struct RasterOptions {
   int threads = 0;
   AovRequest aovs;
   bool progress = true;
+  // Test hook (fill rule through the whole pipeline): when set, receives the number of
+  // fragments generated at each sample before the depth test, row-major over the
+  // (k W) x (k H) sample grid in GL rows (raster/scanline.h). Resized by render().
+  std::vector<int>* sampleHitCounts = nullptr;
 };
 
 RenderOutput render(const Scene& scene, const RasterOptions& options);

@@ -45,9 +45,13 @@ class FragmentSink {
         perspective_(perspective), aovs_(framebuffer.aovs().depth || framebuffer.aovs().normal) {}
 
   // One sample (column, row) of primitive p with interpolated quantities q (interpolation.h).
+  // Test hook: counts every fragment per sample (RasterOptions::sampleHitCounts).
+  void countHits(std::vector<int>* counts) { hitCounts_ = counts; }
+
   template <typename Q>
   void sample(const Primitive& p, int column, int row, const Q* q) {
     const std::size_t i = fb_.index(column, row);
+    if (hitCounts_) ++(*hitCounts_)[i];
     const float z = float(q[0]);
     if (!fb_.depthPasses(i, z)) return;
     double attr[kMaxAttributes];
@@ -67,6 +71,7 @@ class FragmentSink {
   int attributeCount_;
   bool perspective_;
   bool aovs_;
+  std::vector<int>* hitCounts_ = nullptr;
 };
 
 }  // namespace shadelab::raster

@@ -1,3 +1,4 @@
 shadelab_add_gtest(raster_tests SOURCES
   fill_rule_test.cpp
+  render_test.cpp
   LIBS shadelab::raster)
