@@ -2,4 +2,5 @@ shadelab_add_gtest(raster_tests SOURCES
   fill_rule_test.cpp
   render_test.cpp
   clipping_test.cpp
+  shading_test.cpp
   LIBS shadelab::raster)
