@@ -3,4 +3,6 @@ shadelab_add_gtest(raster_tests SOURCES
   render_test.cpp
   clipping_test.cpp
   shading_test.cpp
+  interpolation_test.cpp
+  polygon_test.cpp
   LIBS shadelab::raster)
