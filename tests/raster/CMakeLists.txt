@@ -5,4 +5,5 @@ shadelab_add_gtest(raster_tests SOURCES
   shading_test.cpp
   interpolation_test.cpp
   polygon_test.cpp
+  extremes_test.cpp
   LIBS shadelab::raster)

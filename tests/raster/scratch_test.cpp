@@ -3,7 +3,7 @@
 #include "test_scenes.h"
 namespace shadelab::raster {
 using namespace testing;
-TEST(Scratch, Dump) {
+TEST(raster_Scratch, Dump) {
   Scene s = emptyScene();
   Light l; l.positionEye = {2, 2, 0, 1}; l.specular = {1,1,1,1};
   s.lights.push_back(l);
