@@ -28,7 +28,7 @@ Mesh floorGrid(int nx, int nz) {
   return makeMesh(p, idx);
 }
 
-TEST(raster_Clipping, FloorThroughTheNearPlaneAndBehindTheEye) {
+TEST(Clipping, FloorThroughTheNearPlaneAndBehindTheEye) {
   Scene s = emptyScene();
   s.meshes.push_back(floorGrid(7, 13));
   s.materials.push_back(Material{});
@@ -65,7 +65,7 @@ TEST(raster_Clipping, FloorThroughTheNearPlaneAndBehindTheEye) {
   }
 }
 
-TEST(raster_Clipping, TriangleEntirelyBehindTheEyeDrawsNothing) {
+TEST(Clipping, TriangleEntirelyBehindTheEyeDrawsNothing) {
   Scene s = emptyScene();
   s.meshes.push_back(makeMesh({{-1, -1, 2}, {1, -1, 2}, {0, 1, 3}}, {0, 1, 2}));
   s.meshes.push_back(makeMesh({{-1, -1, 2}, {0, 1, 3}, {1, -1, 2}}, {0, 1, 2}));  // both windings
@@ -79,7 +79,7 @@ TEST(raster_Clipping, TriangleEntirelyBehindTheEyeDrawsNothing) {
 
 // A triangle with one vertex on the eye plane (w = 0) and one behind the eye: what remains in
 // front of the near plane is drawn exactly where the rays hit it, with the right depth.
-TEST(raster_Clipping, TriangleThroughWZero) {
+TEST(Clipping, TriangleThroughWZero) {
   for (double zBack : {0.0, 1.5}) {
     Scene s = emptyScene();
     const glm::dvec3 a{-2, -1, -4}, b{2, -1.5, -5}, c{0.3, -0.5, zBack};
@@ -113,7 +113,7 @@ TEST(raster_Clipping, TriangleThroughWZero) {
   }
 }
 
-TEST(raster_Clipping, FarPlaneAndInfiniteFar) {
+TEST(Clipping, FarPlaneAndInfiniteFar) {
   Scene s = emptyScene();
   s.meshes.push_back(quad(0, 0, 5e5, 5e5, -5e5));
   updateFeatureMask(s);

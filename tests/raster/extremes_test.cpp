@@ -23,7 +23,7 @@ void expectFiniteInRange(const RenderOutput& out) {
   }
 }
 
-TEST(raster_Extremes, TriangleAMillionPixelsWide) {
+TEST(Extremes, TriangleAMillionPixelsWide) {
   Scene s = emptyScene();
   s.lights.push_back(directionalLight({0, 0, 1}));
   // At depth 1 a pixel of a 64-pixel-high image is 2 tan(22.5 deg) / 64 = 0.0129 units.
@@ -43,7 +43,7 @@ TEST(raster_Extremes, TriangleAMillionPixelsWide) {
     }
 }
 
-TEST(raster_Extremes, SliversAndDegenerates) {
+TEST(Extremes, SliversAndDegenerates) {
   Scene s = emptyScene();
   s.lights.push_back(directionalLight({0, 0, 1}));
   std::vector<glm::dvec3> p;
@@ -74,7 +74,7 @@ TEST(raster_Extremes, SliversAndDegenerates) {
   }
 }
 
-TEST(raster_Extremes, FarAwayUnderAHugeDepthRatio) {
+TEST(Extremes, FarAwayUnderAHugeDepthRatio) {
   Scene s = emptyScene();
   s.camera.znear = 0.1;
   s.camera.zfar = 1e6;  // far / near = 1e7
@@ -107,7 +107,7 @@ TEST(raster_Extremes, FarAwayUnderAHugeDepthRatio) {
   }
 }
 
-TEST(raster_Extremes, ShininessAMillionUnderPhong) {
+TEST(Extremes, ShininessAMillionUnderPhong) {
   Scene s = emptyScene();
   Light l;
   l.positionEye = {0, 0, 0, 1};  // at the eye: the highlight is where the normal faces the eye
@@ -134,7 +134,7 @@ TEST(raster_Extremes, ShininessAMillionUnderPhong) {
 
 // A closed sphere through the whole pipeline: front faces cover its silhouette exactly once;
 // drawn double-sided, back faces cover it exactly once more; nothing is hit outside.
-TEST(raster_Watertight, ClosedSphereThroughThePipeline) {
+TEST(Watertight, ClosedSphereThroughThePipeline) {
   for (int spp : {1, 4}) {
     Scene s = emptyScene();
     s.meshes.push_back(sphere({0.1, -0.05, -4}, 1.3, 40, 80));  // 6320 triangles

@@ -59,7 +59,7 @@ void expectExactlyOnceInside(const std::vector<int>& counts, int w, int h, int k
   EXPECT_EQ(wrong, 0);
 }
 
-TEST(raster_FillRule, JitteredGridCoversEverySampleOnce) {
+TEST(FillRule, JitteredGridCoversEverySampleOnce) {
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const Polygons tris = jitteredGrid(40, 30, 3.3, 2.7, 93.1, 61.9, 0.25, seed);
     ASSERT_EQ(tris.size(), 2400u);
@@ -68,7 +68,7 @@ TEST(raster_FillRule, JitteredGridCoversEverySampleOnce) {
   }
 }
 
-TEST(raster_FillRule, SupersampledAndOtherSubpixelBits) {
+TEST(FillRule, SupersampledAndOtherSubpixelBits) {
   const Polygons tris = jitteredGrid(20, 20, 1.1, 1.3, 38.7, 37.9, 0.25, 7);
   for (int bits : {0, 4, 8, 12})
     for (int spp : {1, 4, 9}) {
@@ -86,7 +86,7 @@ TEST(raster_FillRule, SupersampledAndOtherSubpixelBits) {
 // positions, horizontal and vertical edges lie on sample rows and columns, and the diagonal
 // edges hit samples exactly; the whole closed square [0.5, 40.5]^2 counts each sample once
 // except the boundary, which follows the fill rule (left and top in, right and bottom out).
-TEST(raster_FillRule, VerticesOnPixelCentres) {
+TEST(FillRule, VerticesOnPixelCentres) {
   Polygons tris;
   for (int j = 0; j < 40; ++j)
     for (int i = 0; i < 40; ++i) {
@@ -111,7 +111,7 @@ TEST(raster_FillRule, VerticesOnPixelCentres) {
 
 // A fan around a centre: every slope from 0 to 2 pi meets at a vertex inside a pixel and on a
 // pixel centre.
-TEST(raster_FillRule, FanAtEverySlope) {
+TEST(FillRule, FanAtEverySlope) {
   for (glm::dvec2 centre : {glm::dvec2{50.5, 50.5}, glm::dvec2{50.37, 49.81}}) {
     Polygons tris;
     const int n = 997;
@@ -136,7 +136,7 @@ TEST(raster_FillRule, FanAtEverySlope) {
   }
 }
 
-TEST(raster_FillRule, TinyTrianglesAndHugeOnes) {
+TEST(FillRule, TinyTrianglesAndHugeOnes) {
   // 0.01-pixel triangles tiling a 3 x 3 pixel square around sample centres.
   const Polygons tiny = jitteredGrid(300, 300, 10.0, 10.0, 13.0, 13.0, 0.25, 11);
   expectExactlyOnceInside(coverageCounts(tiny, 24, 24, 8, 1), 24, 24, 1, 10.0, 10.0, 13.0, 13.0);
@@ -146,7 +146,7 @@ TEST(raster_FillRule, TinyTrianglesAndHugeOnes) {
   for (int n : counts) EXPECT_EQ(n, 1);
 }
 
-TEST(raster_FillRule, SliverProducesNoDoubleHitsWithItsNeighbours) {
+TEST(FillRule, SliverProducesNoDoubleHitsWithItsNeighbours) {
   // A sliver one hundredth of a pixel thick between two large triangles.
   const glm::dvec2 a{1.0, 1.0}, b{60.0, 30.0}, b2{60.0, 30.01};
   const Polygons tris = {{a, b, {60.0, 1.0}}, {a, b2, b}, {a, {1.0, 60.0}, b2}, {b2, {1.0, 60.0}, {60.0, 60.0}}, {b, b2, {60.0, 60.0}}};

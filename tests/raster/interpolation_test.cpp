@@ -48,7 +48,7 @@ ColumnErrors columnErrors(const Scene& s, const RenderOutput& out, const Viewpor
   return e;
 }
 
-TEST(raster_Interpolation, PerspectiveCorrectMatchesTheEyeSpaceParameter) {
+TEST(Interpolation, PerspectiveCorrectMatchesTheEyeSpaceParameter) {
   const double w0 = 1.5, w1 = 12.0;
   const Scene s = recedingStrip(w0, w1);
   for (Evaluation ev : {Evaluation::Direct, Evaluation::Incremental}) {
@@ -69,7 +69,7 @@ TEST(raster_Interpolation, PerspectiveCorrectMatchesTheEyeSpaceParameter) {
 
 // For a segment with end depths w0, w1 (r = w1 / w0) the screen-affine parameter s and the
 // true parameter t differ by at most (sqrt(r) - 1) / (sqrt(r) + 1), reached inside the segment.
-TEST(raster_Interpolation, ScreenErrorIsTheAnalyticWorstCase) {
+TEST(Interpolation, ScreenErrorIsTheAnalyticWorstCase) {
   for (double r : {2.0, 8.0, 30.0}) {
     const double w0 = 1.5, w1 = w0 * r;
     const Scene s = recedingStrip(w0, w1);
@@ -89,7 +89,7 @@ TEST(raster_Interpolation, ScreenErrorIsTheAnalyticWorstCase) {
 // Stated bound: each float addition rounds by at most half an ulp of the running value, so
 // after n steps the drift is below n * 2^-24 * max|q| (about 1e-3 for n = 16384 and values in
 // [0, 1]), plus the start's rounding. The measured drift is printed.
-TEST(raster_Interpolation, IncrementalDriftOverLongSpansIsBounded) {
+TEST(Interpolation, IncrementalDriftOverLongSpansIsBounded) {
   const int width = 16384, height = 4;
   for (Interpolation in : {Interpolation::Screen, Interpolation::Perspective})
     for (bool receding : {false, true}) {

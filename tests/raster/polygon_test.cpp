@@ -43,7 +43,7 @@ double centreValue(const Scene& s, PolygonMode mode, Evaluation ev) {
   return pixel(render(s, o), 32, 32).x;
 }
 
-TEST(raster_NativePolygon, QuadCentreDependsOnScreenOrientation) {
+TEST(NativePolygon, QuadCentreDependsOnScreenOrientation) {
   for (Evaluation ev : {Evaluation::Direct, Evaluation::Incremental}) {
     const std::vector<double> v = {1, 0, 1, 0};
     // Axis-aligned (corners at 45 deg): every row meets one 1-0 edge on each side: 0.5.
@@ -57,7 +57,7 @@ TEST(raster_NativePolygon, QuadCentreDependsOnScreenOrientation) {
   }
 }
 
-TEST(raster_NativePolygon, TriangleDoesNotDependOnOrientation) {
+TEST(NativePolygon, TriangleDoesNotDependOnOrientation) {
   const std::vector<double> v = {1, 0, 0.25};
   double lo = 1e9, hi = -1e9;
   for (double deg = 0; deg < 360; deg += 17) {
@@ -74,7 +74,7 @@ TEST(raster_NativePolygon, TriangleDoesNotDependOnOrientation) {
   EXPECT_NEAR(hi, 5.0 / 12.0, 2e-4);
 }
 
-TEST(raster_NativePolygon, TriangulateDrawsTheFan) {
+TEST(NativePolygon, TriangulateDrawsTheFan) {
   const std::vector<double> v = {1, 0, 1, 0};
   // The fan's diagonal runs through the centre from vertex 0 (1) to vertex 2 (1): 1 there, in
   // any orientation.
@@ -82,7 +82,7 @@ TEST(raster_NativePolygon, TriangulateDrawsTheFan) {
     EXPECT_NEAR(centreValue(rotatedPolygon(v, deg), PolygonMode::Triangulate, Evaluation::Direct), 1.0, 1e-3);
 }
 
-TEST(raster_NativePolygon, HexagonCoversWhatItsFanCovers) {
+TEST(NativePolygon, HexagonCoversWhatItsFanCovers) {
   const Scene s = rotatedPolygon({1, 0, 1, 0, 0.5, 0.2}, 13.0);
   RasterOptions o = options(64, 64);
   std::vector<int> nativeHits, fanHits;

@@ -23,7 +23,7 @@ glm::dvec3 modelColor(const Scene& s, const glm::dvec3& pEye, const glm::dvec3& 
   return gl::shade<gl::kAllFeatures>(params, m, pEye, n);
 }
 
-TEST(raster_Render, FacingQuadHasTheModelColourEverywhere) {
+TEST(Render, FacingQuadHasTheModelColourEverywhere) {
   Scene s = emptyScene();
   s.lights.push_back(directionalLight({0.3, 0.2, 1.0}));
   s.meshes.push_back(quad(0.0, 0.0, 1.0, 1.0, -3.0));
@@ -37,7 +37,7 @@ TEST(raster_Render, FacingQuadHasTheModelColourEverywhere) {
   }
 }
 
-TEST(raster_Render, SummaryNamesTheMethod) {
+TEST(Render, SummaryNamesTheMethod) {
   Scene s = emptyScene();
   s.meshes.push_back(quad(0.0, 0.0, 1.0, 1.0, -3.0));
   updateFeatureMask(s);
@@ -47,7 +47,7 @@ TEST(raster_Render, SummaryNamesTheMethod) {
       << out.summary;
 }
 
-TEST(raster_Render, BadOptionsAreInputErrors) {
+TEST(Render, BadOptionsAreInputErrors) {
   Scene s = emptyScene();
   RasterOptions o = options(16, 16);
   o.spp = 3;
@@ -60,7 +60,7 @@ TEST(raster_Render, BadOptionsAreInputErrors) {
 }
 
 // Determinism across thread counts: identical bytes for 1, 2 and 3 threads.
-TEST(raster_Render, IdenticalForAnyThreadCount) {
+TEST(Render, IdenticalForAnyThreadCount) {
   Scene s = emptyScene();
   s.lights.push_back(directionalLight({0.3, 0.5, 1.0}));
   std::mt19937 rng(5);

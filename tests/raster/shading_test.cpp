@@ -23,7 +23,7 @@ glm::dvec3 at(const RenderOutput& out, const glm::dvec2& w) { return pixel(out, 
 // Flat shading takes Triangle::provoking's colour, for every provoking index and for lists,
 // strips and fans expanded the way the loader expands them; clipping away the provoking vertex
 // does not change it.
-TEST(raster_Provoking, ListsStripsFans) {
+TEST(Provoking, ListsStripsFans) {
   const std::vector<glm::dvec3> p = {{-2, -1, -5}, {-1, 1, -5}, {0, -1, -5}, {1, 1, -5}, {2, -1, -5}, {3, 1, -5}};
   std::vector<glm::dvec4> colors;
   for (int i = 0; i < 6; ++i) colors.push_back({i / 5.0, 1.0 - i / 5.0, (i % 2) * 0.5 + 0.25, 1.0});
@@ -76,7 +76,7 @@ TEST(raster_Provoking, ListsStripsFans) {
   }
 }
 
-TEST(raster_Provoking, SurvivesClippingOfThatVertex) {
+TEST(Provoking, SurvivesClippingOfThatVertex) {
   Scene s = emptyScene();
   s.state.lighting = false;
   // Vertex 2 is behind the eye and provoking.
@@ -98,7 +98,7 @@ TEST(raster_Provoking, SurvivesClippingOfThatVertex) {
 // A clockwise (back-facing) quad with normals away from the viewer: culled for a single-sided
 // material; drawn for a double-sided one, with the back material and -n under two-sided
 // lighting and the front material and n without it.
-TEST(raster_Facing, CullingAndTwoSidedColours) {
+TEST(Facing, CullingAndTwoSidedColours) {
   Mesh back = makeMesh({{-1, -1, -4}, {-1, 1, -4}, {1, 1, -4}, {1, -1, -4}}, {0, 1, 2, 0, 2, 3},
                        std::vector<glm::dvec3>(4, glm::dvec3(0, 0, -1)));
   for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
@@ -134,7 +134,7 @@ TEST(raster_Facing, CullingAndTwoSidedColours) {
     }
 }
 
-TEST(raster_Fog, PerVertexFactorForGouraudAndFlatPerPixelForPhong) {
+TEST(Fog, PerVertexFactorForGouraudAndFlatPerPixelForPhong) {
   Scene s = emptyScene();
   s.lights.push_back(directionalLight({0, 0, 1}));
   // A quad receding from z = -2 to z = -8 (its far end up on screen).
@@ -164,7 +164,7 @@ TEST(raster_Fog, PerVertexFactorForGouraudAndFlatPerPixelForPhong) {
   }
 }
 
-TEST(raster_Phong, ZeroInterpolatedNormalGivesAmbientAndEmissionNotNaN) {
+TEST(Phong, ZeroInterpolatedNormalGivesAmbientAndEmissionNotNaN) {
   Scene s = emptyScene();
   s.lights.push_back(directionalLight({0, 0, 1}));
   // Normals +z on the left edge and -z on the right: zero halfway.
@@ -194,7 +194,7 @@ TEST(raster_Phong, ZeroInterpolatedNormalGivesAmbientAndEmissionNotNaN) {
   }
 }
 
-TEST(raster_Aovs, PrimidCoverageAndSupersampling) {
+TEST(Aovs, PrimidCoverageAndSupersampling) {
   Scene s = emptyScene();
   useOrthographic(s, 8.0, 8.0);  // 16 x 16 pixels: one eye unit per pixel
   s.state.background = {1.0, 1.0, 1.0};
