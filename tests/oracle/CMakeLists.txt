@@ -1,0 +1,18 @@
+# Mesa (OSMesa, Gallium llvmpipe) as an oracle for the rasterizer and the shared lighting model.
+# Link libOSMesa only: with libGL beside it, GL calls would resolve to libGL's dispatch and
+# draw nowhere.
+find_library(OSMESA_LIB OSMesa)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
+if(NOT OSMESA_LIB OR NOT OSMESA_INCLUDE_DIR)
+  message(WARNING "OSMesa not found (libosmesa6-dev): the oracle tests are not built")
+  return()
+endif()
+
+add_library(shadelab_mesa_oracle STATIC mesa_renderer.cpp oracle_scenes.cpp)
+target_include_directories(shadelab_mesa_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${OSMESA_INCLUDE_DIR})
+target_link_libraries(shadelab_mesa_oracle PUBLIC shadelab::core ${OSMESA_LIB} PRIVATE shadelab_warnings)
+
+shadelab_add_gtest(oracle_tests SOURCES
+  mesa_model_test.cpp
+  oracle_test.cpp
+  LIBS shadelab::raster shadelab_mesa_oracle ${OSMESA_LIB})

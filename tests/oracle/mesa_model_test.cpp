@@ -1,0 +1,486 @@
+// Mesa's per-vertex fixed-function results against the shared lighting model.
+//
+// A flat-shaded triangle takes the colour of its provoking vertex everywhere, so one pixel
+// inside a large flat triangle is GL's lit colour of that vertex. Each probe scene draws 8 x 8
+// such triangles (one per 32 x 32 cell, each with its own random material, normal, vertex
+// colour, depth and facing) under one random light and state configuration, and every probe's
+// pixel must equal the shared model's gl::shade at the provoking vertex, quantised to 8 bits,
+// within 1/255. The triangles lie in planes of constant eye z, so the fog coordinate (the
+// eye-plane distance, interpolated by Mesa per fragment) is the vertex's too.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "oracle/mesa_renderer.h"
+#include "oracle/oracle_scenes.h"
+#include "shading/shading_context.h"
+
+namespace shadelab::oracle {
+namespace {
+
+constexpr int kCells = 8;
+constexpr int kCellPixels = 32;
+constexpr int kSize = kCells * kCellPixels;
+constexpr int kLegPixels = 24;
+
+// Deterministic uniform numbers from a fixed-seed engine (no std distributions, whose output
+// differs between standard libraries).
+class Random {
+ public:
+  explicit Random(std::uint32_t seed) : engine_(seed) {}
+  double uniform(double lo = 0.0, double hi = 1.0) {
+    const double u = double(engine_() >> 8) * (1.0 / 16777216.0);
+    return lo + (hi - lo) * u;
+  }
+  bool chance(double p) { return uniform() < p; }
+  glm::dvec3 color(double lo = 0.0, double hi = 1.0) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
+  glm::dvec3 unit() {
+    for (;;) {
+      const glm::dvec3 v{uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)};
+      const double l = glm::length(v);
+      if (l > 0.1 && l <= 1.0) return v / l;
+    }
+  }
+
+ private:
+  std::mt19937 engine_;
+};
+
+struct ProbeConfig {
+  int directional = 0, point = 0, spot = 0;
+  bool attenuation = false;
+  bool localViewer = false;
+  bool twoSide = false;
+  bool backFacing = false;     // some probes face away (double-sided materials)
+  bool vertexColors = false;
+  bool colorMaterial = false;  // random mode and face per scene
+  bool gltfRule = false;       // Mesh::vertexColorDrivesMaterial
+  bool lighting = true;
+  bool unnormalized = false;   // normalize off, normals of random length
+  bool emission = false;
+  FogMode fog = FogMode::None;
+};
+
+struct Probe {
+  std::size_t mesh;
+  int pixelX, glRow;  // the pixel read, GL row counted from the bottom
+  bool frontFacing;
+};
+
+double pick(Random& r, std::initializer_list<double> values) {
+  const std::size_t i = std::min(values.size() - 1, std::size_t(r.uniform() * double(values.size())));
+  return *(values.begin() + i);
+}
+
+MaterialFace randomFace(Random& r, const ProbeConfig& cfg) {
+  MaterialFace f;
+  f.diffuse = glm::dvec4(r.color(), 1.0);
+  f.ambient = glm::dvec4(r.color(0.0, 0.5), 1.0);
+  f.specular = glm::dvec4(r.color(), 1.0);
+  f.emission = cfg.emission ? glm::dvec4(r.color(0.0, 0.3), 1.0) : glm::dvec4(0, 0, 0, 1);
+  f.shininess = r.chance(0.15) ? pick(r, {0.0, 1.0, 128.0}) : r.uniform(0.0, 128.0);
+  return f;
+}
+
+// A random scene of kCells^2 probe triangles for `cfg`.
+Scene probeScene(Random& r, const ProbeConfig& cfg, std::vector<Probe>* probes) {
+  Scene s;
+  s.sourceFile = "(probe scene)";
+  s.camera = oracleCamera();
+  s.camera.znear = 0.5;
+  s.camera.zfar = 40.0;
+  s.state.lighting = cfg.lighting;
+  s.state.localViewer = cfg.localViewer;
+  s.state.twoSide = cfg.twoSide;
+  s.state.normalize = !cfg.unnormalized;
+  s.state.lightModelAmbient = glm::dvec4(r.color(0.0, 0.3), 1.0);
+  s.state.background = {0.0, 0.0, 0.0};
+  if (cfg.colorMaterial) {
+    s.state.colorMaterial.enabled = true;
+    s.state.colorMaterial.face = Face(int(r.uniform(0, 3)));
+    s.state.colorMaterial.mode = ColorMaterialMode(int(r.uniform(0, 5)));
+  }
+  if (cfg.fog != FogMode::None) {
+    Fog& f = s.state.fog;
+    f.mode = cfg.fog;
+    f.color = r.color();
+    f.start = r.uniform(0.0, 4.0);
+    f.end = f.start + r.uniform(3.0, 12.0);
+    f.density = r.uniform(0.03, 0.3);
+  }
+  auto lightColors = [&](Light& l) {
+    l.diffuse = glm::dvec4(r.color(0.2, 1.0), 1.0);
+    l.specular = glm::dvec4(r.color(0.2, 1.0), 1.0);
+    l.ambient = glm::dvec4(r.color(0.0, 0.2), 1.0);
+  };
+  for (int i = 0; i < cfg.directional; ++i) {
+    Light l;
+    l.name = "directional " + std::to_string(i);
+    l.type = LightType::Directional;
+    glm::dvec3 d = r.unit();
+    d.z = std::abs(d.z) + 0.2;  // mostly toward the viewer's side, so the probes are lit
+    l.positionEye = glm::dvec4(glm::normalize(d), 0.0);
+    lightColors(l);
+    s.lights.push_back(l);
+  }
+  for (int i = 0; i < cfg.point + cfg.spot; ++i) {
+    Light l;
+    l.name = (i < cfg.point ? "point " : "spot ") + std::to_string(i);
+    l.type = i < cfg.point ? LightType::Point : LightType::Spot;
+    const glm::dvec3 p{r.uniform(-4, 4), r.uniform(-3, 3), r.uniform(-8, 1)};
+    l.positionEye = glm::dvec4(p, 1.0);
+    lightColors(l);
+    if (cfg.attenuation)
+      l.attenuation = {r.uniform(0.2, 2.0), r.chance(0.7) ? r.uniform(0.0, 0.5) : 0.0,
+                       r.chance(0.7) ? r.uniform(0.0, 0.2) : 0.0};
+    if (l.type == LightType::Spot) {
+      // Aim at a random point of the probes' volume: some probes in the cone, some outside.
+      const glm::dvec3 target{r.uniform(-3, 3), r.uniform(-2, 2), r.uniform(-10, -2)};
+      l.spotDirectionEye = glm::normalize(target - p);
+      l.spotCutoffDegrees = r.chance(0.1) ? 90.0 : r.uniform(5.0, 89.0);
+      l.spotExponent = r.chance(0.15) ? pick(r, {0.0, 128.0}) : r.uniform(0.0, 128.0);
+    }
+    s.lights.push_back(l);
+  }
+
+  const double tanHalf = std::tan(0.5 * s.camera.yfovRadians);
+  const Viewport vp{kSize, kSize};
+  for (int cj = 0; cj < kCells; ++cj)
+    for (int ci = 0; ci < kCells; ++ci) {
+      Material m;
+      m.name = "probe " + std::to_string(ci) + "," + std::to_string(cj);
+      m.hasExtension = !cfg.gltfRule;
+      m.front = randomFace(r, cfg);
+      m.back = cfg.twoSide ? randomFace(r, cfg) : m.front;
+      m.doubleSided = cfg.backFacing;
+      s.materials.push_back(m);
+
+      Mesh mesh;
+      mesh.name = m.name;
+      mesh.material = int(s.materials.size()) - 1;
+      const bool front = !cfg.backFacing || r.chance(0.5);
+      const double depth = r.uniform(1.5, 12.0);
+      // Window position of the provoking corner, and the pixel read inside the triangle.
+      const double xw = ci * kCellPixels + 4.0, yw = cj * kCellPixels + 4.0;
+      auto eyeAt = [&](double x, double y) {
+        const double xNdc = 2.0 * x / vp.width - 1.0, yNdc = 2.0 * y / vp.height - 1.0;
+        return glm::dvec3(xNdc * tanHalf * vp.aspect() * depth, yNdc * tanHalf * depth, -depth);
+      };
+      glm::dvec3 n = r.unit();
+      if (!cfg.unnormalized || r.chance(0.2)) n = glm::normalize(n);
+      else n *= r.uniform(0.5, 1.6);
+      // Normals toward the viewer's half mostly, so diffuse and specular are exercised.
+      if (n.z < 0.0 && r.chance(0.7)) n.z = -n.z;
+      if (!front) n = -n;  // the back side's lighting uses -n: keep it lit as often
+      const glm::dvec4 vc(r.color(), r.uniform());
+      auto color = [&](const glm::dvec3&) { return vc; };
+      const ColorFunction cf = cfg.vertexColors ? ColorFunction(color) : ColorFunction();
+      const std::uint32_t a = addVertex(mesh, eyeAt(xw, yw), n, cf);
+      const std::uint32_t b = addVertex(mesh, eyeAt(xw + kLegPixels, yw), r.unit(), cf);
+      const std::uint32_t c = addVertex(mesh, eyeAt(xw, yw + kLegPixels), r.unit(), cf);
+      if (cfg.vertexColors) {  // the other corners' colours must not matter
+        mesh.colors[b] = glm::dvec4(r.color(), 1.0);
+        mesh.colors[c] = glm::dvec4(r.color(), 1.0);
+      }
+      if (front) mesh.triangles.push_back({{a, b, c}, 0});
+      else mesh.triangles.push_back({{a, c, b}, 0});
+      mesh.vertexColorDrivesMaterial = cfg.gltfRule && cfg.vertexColors && !cfg.colorMaterial;
+      computeFacetNormals(mesh);
+      probes->push_back({s.meshes.size(), ci * kCellPixels + 12, cj * kCellPixels + 12, front});
+      s.meshes.push_back(std::move(mesh));
+    }
+  updateFeatureMask(s);
+  return s;
+}
+
+// The shared model's colour of the probe's provoking vertex, exactly as a renderer of the
+// shared model would compute it (shading_context.h), before quantisation.
+glm::dvec3 expectedColor(const Scene& s, const Probe& probe) {
+  const Mesh& mesh = s.meshes[probe.mesh];
+  const Triangle& t = mesh.triangles[0];
+  const std::uint32_t v = t.v[t.provoking];
+  const glm::dvec3 pEye = mesh.positionsEye[v];
+  const glm::dvec4 vc = mesh.hasVertexColors() ? mesh.colors[v] : glm::dvec4(1.0);
+  glm::dvec3 c;
+  if (s.state.lighting) {
+    const Face face = lightingFace(s.state, probe.frontFacing);
+    glm::dvec3 n = mesh.cornerNormalEye(0, int(t.provoking));
+    if (face == Face::Back) n = -n;
+    const gl::LightingParams<double> params = makeLightingParams<double>(s, true);
+    const gl::MaterialParams<double> m = resolveMaterial<double>(s, mesh, face, vc);
+    c = gl::shade<gl::kAllFeatures>(params, m, pEye, n);
+  } else {
+    c = unlitColor<double>(s, mesh, vc);
+  }
+  const gl::FogParams<double> fog = makeFogParams<double>(s.state.fog);
+  if (fog.kind != gl::FogKind::None) c = gl::applyFog(fog, c, gl::fogFactor(fog, gl::fogDistance(fog, pEye)));
+  return c;
+}
+
+int quantize(double c) { return int(std::lround(std::clamp(c, 0.0, 1.0) * 255.0)); }
+
+std::string describe(const Scene& s, const Probe& p) {
+  const Mesh& mesh = s.meshes[p.mesh];
+  const Triangle& t = mesh.triangles[0];
+  const std::uint32_t v = t.v[t.provoking];
+  const Material& m = materialOf(s, mesh);
+  const glm::dvec3 pe = mesh.positionsEye[v], n = mesh.normalsEye[v];
+  std::ostringstream o;
+  o << mesh.name << (p.frontFacing ? " front" : " back") << " p=(" << pe.x << "," << pe.y << ","
+    << pe.z << ") n=(" << n.x << "," << n.y << "," << n.z << ") shininess front "
+    << m.front.shininess << " back " << m.back.shininess;
+  if (s.state.colorMaterial.enabled)
+    o << " colorMaterial face " << int(s.state.colorMaterial.face) << " mode " << int(s.state.colorMaterial.mode);
+  if (mesh.hasVertexColors()) {
+    const glm::dvec4 c = mesh.colors[v];
+    o << " colour (" << c.x << "," << c.y << "," << c.z << "," << c.w << ")";
+  }
+  return o.str();
+}
+
+struct ProbeStats {
+  int probes = 0, failures = 0, maxDiff = 0, exact = 0;
+};
+
+// Runs `scenes` random probe scenes of `cfg`; every probe must agree within `tolerance` (in
+// 1/255 steps) on every channel. Prints the agreement figures and the worst probes.
+ProbeStats runProbes(const std::string& label, const ProbeConfig& cfg, int scenes, std::uint32_t seed,
+                     int tolerance = 1) {
+  Random r(seed);
+  ProbeStats stats;
+  std::vector<std::pair<int, std::string>> worst;
+  for (int k = 0; k < scenes; ++k) {
+    std::vector<Probe> probes;
+    const Scene s = probeScene(r, cfg, &probes);
+    const Image img = renderWithMesa(s, Viewport{kSize, kSize}, /*flat=*/true);
+    for (const Probe& p : probes) {
+      const glm::dvec3 want = expectedColor(s, p);
+      const float* got = img.pixel(p.pixelX, fileRowFromGlRow(p.glRow, kSize));
+      int diff = 0;
+      int w[3], g[3];
+      for (int c = 0; c < 3; ++c) {
+        w[c] = quantize(want[c]);
+        g[c] = quantize(got[c]);
+        diff = std::max(diff, std::abs(w[c] - g[c]));
+      }
+      ++stats.probes;
+      if (diff == 0) ++stats.exact;
+      stats.maxDiff = std::max(stats.maxDiff, diff);
+      if (diff > tolerance) {
+        ++stats.failures;
+        std::ostringstream o;
+        o << "scene " << k << " " << describe(s, p) << ": model (" << w[0] << "," << w[1] << ","
+          << w[2] << ") Mesa (" << g[0] << "," << g[1] << "," << g[2] << ")";
+        worst.push_back({diff, o.str()});
+      }
+    }
+  }
+  std::sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::printf("[%s] %d probes: %d exact, %d off by 1..tol, %d beyond %d/255, max diff %d/255\n",
+              label.c_str(), stats.probes, stats.exact, stats.probes - stats.failures - stats.exact,
+              stats.failures, tolerance, stats.maxDiff);
+  for (std::size_t i = 0; i < std::min<std::size_t>(worst.size(), 8); ++i)
+    std::printf("  diff %d: %s\n", worst[i].first, worst[i].second.c_str());
+  return stats;
+}
+
+TEST(MesaOracle, DescribesContext) {
+  const std::string d = mesaDescription();
+  std::printf("Mesa: %s\n", d.c_str());
+  EXPECT_FALSE(d.empty());
+}
+
+// The brief's first sanity check: a flat quad facing the viewer under one directional light
+// is one colour, the shared model's at its normal.
+TEST(MesaOracle, DirectionalDiffuseQuadEqualsSharedModel) {
+  Scene s;
+  s.camera = oracleCamera();
+  Light l;
+  l.name = "sun";
+  l.type = LightType::Directional;
+  l.positionEye = glm::dvec4(glm::normalize(glm::dvec3(0.3, 0.5, 1.0)), 0.0);
+  l.diffuse = {0.9, 0.8, 0.7, 1.0};
+  l.specular = {0.0, 0.0, 0.0, 1.0};
+  s.lights.push_back(l);
+  Material m;
+  m.name = "diffuse";
+  m.hasExtension = true;
+  m.front.diffuse = m.back.diffuse = {0.6, 0.4, 0.9, 1.0};
+  s.materials.push_back(m);
+  Mesh q;
+  q.name = "quad";
+  q.material = 0;
+  appendGrid(q, {-1.0, -1.0, -3.0}, {2.0, 0.0, 0.0}, {0.0, 2.0, 0.0}, 1, 1);
+  computeFacetNormals(q);
+  s.meshes.push_back(q);
+  updateFeatureMask(s);
+
+  const gl::LightingParams<double> params = makeLightingParams<double>(s, true);
+  const gl::MaterialParams<double> mp = resolveMaterial<double>(s, s.meshes[0], Face::Front, glm::dvec4(1.0));
+  const glm::dvec3 want = gl::shade<gl::kAllFeatures>(params, mp, glm::dvec3(0, 0, -3), glm::dvec3(0, 0, 1));
+  for (bool flat : {true, false}) {
+    const Image img = renderWithMesa(s, Viewport{64, 64}, flat);
+    for (int y = 16; y < 48; ++y)
+      for (int x = 16; x < 48; ++x)
+        for (int c = 0; c < 3; ++c)
+          ASSERT_LE(std::abs(quantize(img.at(x, y, c)) - quantize(want[c])), 1)
+              << "pixel " << x << "," << y << " channel " << c << (flat ? " flat" : " smooth");
+  }
+  // And the background is the clear colour where the quad is not.
+  const Image img = renderWithMesa(s, Viewport{64, 64}, true);
+  EXPECT_EQ(img.at(0, 0, 0), 0.0f);
+}
+
+// File rows are top first: a quad in the upper half of the view lands in the first rows.
+TEST(MesaOracle, TopRowFirst) {
+  Scene s;
+  s.camera = oracleCamera();
+  s.state.lighting = false;
+  Material m;
+  m.name = "white";
+  m.front.diffuse = {1, 1, 1, 1};
+  s.materials.push_back(m);
+  Mesh q;
+  q.name = "upper quad";
+  q.material = 0;
+  appendGrid(q, {-5.0, 0.0, -3.0}, {10.0, 0.0, 0.0}, {0.0, 5.0, 0.0}, 1, 1);
+  computeFacetNormals(q);
+  s.meshes.push_back(q);
+  updateFeatureMask(s);
+  const Image img = renderWithMesa(s, Viewport{16, 16}, true);
+  EXPECT_EQ(img.at(8, 2, 0), 1.0f);
+  EXPECT_EQ(img.at(8, 13, 0), 0.0f);
+}
+
+// GL refuses shininess above 128; the oracle must say so instead of drawing with the old value.
+TEST(MesaOracle, RefusesParametersOutsideGlRange) {
+  std::vector<OracleScene> scenes = oracleScenes();
+  Scene s = scenes[0].scene;
+  s.materials[0].front.shininess = 200.0;
+  EXPECT_THROW(renderWithMesa(s, Viewport{32, 32}, false), std::invalid_argument);
+  s = scenes[0].scene;
+  s.state.specular = SpecularModel::Phong;
+  EXPECT_THROW(renderWithMesa(s, Viewport{32, 32}, false), std::invalid_argument);
+}
+
+TEST(MesaVsSharedModel, DirectionalLights) {
+  ProbeConfig c;
+  c.directional = 3;
+  EXPECT_EQ(runProbes("directional", c, 6, 101).failures, 0);
+}
+
+TEST(MesaVsSharedModel, PointLightsWithAttenuation) {
+  ProbeConfig c;
+  c.point = 3;
+  c.attenuation = true;
+  EXPECT_EQ(runProbes("point+attenuation", c, 6, 202).failures, 0);
+}
+
+TEST(MesaVsSharedModel, SpotLights) {
+  ProbeConfig c;
+  c.spot = 4;
+  c.attenuation = true;
+  EXPECT_EQ(runProbes("spot", c, 8, 303).failures, 0);
+}
+
+TEST(MesaVsSharedModel, LocalViewer) {
+  ProbeConfig c;
+  c.directional = 1;
+  c.point = 2;
+  c.localViewer = true;
+  EXPECT_EQ(runProbes("local viewer", c, 6, 404).failures, 0);
+}
+
+TEST(MesaVsSharedModel, TwoSidedLightingBothFaces) {
+  ProbeConfig c;
+  c.directional = 1;
+  c.point = 2;
+  c.twoSide = true;
+  c.backFacing = true;
+  c.emission = true;
+  EXPECT_EQ(runProbes("two-side", c, 6, 505).failures, 0);
+}
+
+TEST(MesaVsSharedModel, BackFacesWithoutTwoSideUseFrontMaterial) {
+  ProbeConfig c;
+  c.directional = 1;
+  c.point = 1;
+  c.backFacing = true;
+  EXPECT_EQ(runProbes("back faces, one-sided lighting", c, 4, 606).failures, 0);
+}
+
+TEST(MesaVsSharedModel, ColorMaterialEveryModeAndFace) {
+  ProbeConfig c;
+  c.directional = 1;
+  c.point = 2;
+  c.vertexColors = true;
+  c.colorMaterial = true;
+  c.twoSide = true;
+  c.backFacing = true;
+  c.emission = true;
+  EXPECT_EQ(runProbes("colour material", c, 16, 707).failures, 0);
+}
+
+TEST(MesaVsSharedModel, GltfVertexColorRule) {
+  ProbeConfig c;
+  c.directional = 2;
+  c.vertexColors = true;
+  c.gltfRule = true;
+  c.twoSide = true;
+  c.backFacing = true;
+  EXPECT_EQ(runProbes("glTF vertex colour rule", c, 4, 808).failures, 0);
+}
+
+TEST(MesaVsSharedModel, UnlitVertexColorsAndMaterialDiffuse) {
+  ProbeConfig c;
+  c.lighting = false;
+  c.vertexColors = true;
+  EXPECT_EQ(runProbes("unlit, vertex colours", c, 2, 909).failures, 0);
+  c.vertexColors = false;
+  EXPECT_EQ(runProbes("unlit, material diffuse", c, 2, 910).failures, 0);
+}
+
+TEST(MesaVsSharedModel, UnnormalizedNormals) {
+  ProbeConfig c;
+  c.directional = 1;
+  c.point = 2;
+  c.unnormalized = true;
+  EXPECT_EQ(runProbes("normalize off", c, 4, 1001).failures, 0);
+}
+
+TEST(MesaVsSharedModel, FogFactors) {
+  for (FogMode mode : {FogMode::Linear, FogMode::Exp, FogMode::Exp2}) {
+    ProbeConfig c;
+    c.directional = 1;
+    c.point = 1;
+    c.fog = mode;
+    const char* name = mode == FogMode::Linear ? "fog linear" : mode == FogMode::Exp ? "fog exp" : "fog exp2";
+    EXPECT_EQ(runProbes(name, c, 4, 1100 + std::uint32_t(mode)).failures, 0) << name;
+  }
+}
+
+TEST(MesaVsSharedModel, EverythingAtOnce) {
+  ProbeConfig c;
+  c.directional = 2;
+  c.point = 3;
+  c.spot = 3;
+  c.attenuation = true;
+  c.localViewer = true;
+  c.twoSide = true;
+  c.backFacing = true;
+  c.vertexColors = true;
+  c.colorMaterial = true;
+  c.emission = true;
+  c.fog = FogMode::Exp;
+  EXPECT_EQ(runProbes("everything", c, 12, 1200).failures, 0);
+}
+
+}  // namespace
+}  // namespace shadelab::oracle

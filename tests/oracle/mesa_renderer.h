@@ -1,0 +1,47 @@
+// Mesa as an oracle: draws a render-ready Scene with OpenGL 2.1 fixed-function state through
+// OSMesa (Gallium llvmpipe on Debian 12), so shadelab's rasterizer and the shared lighting
+// model can be checked against a real GL implementation.
+//
+// How the Scene maps onto GL:
+//  * GL_PROJECTION is camera.clipFromEye(viewport); GL_MODELVIEW is the identity, because the
+//    scene is already in eye space. Light positions and spot directions are therefore given in
+//    eye space too.
+//  * Each Triangle is drawn as an independent GL triangle with its corners rotated cyclically
+//    so that Triangle::provoking comes last (GL's provoking vertex for GL_TRIANGLES), which
+//    keeps the winding. Triangle::provoking is authoritative: the scene's
+//    SceneState::provokingVertex is already folded into it, so glProvokingVertex stays at its
+//    default (last) — using both would apply the choice twice.
+//  * Colour material is enabled per mesh, only where colorMaterialApplies() says so
+//    (shading_context.h): GL's colour material would otherwise take the current colour of a
+//    mesh without vertex colours.
+//  * Culling is per mesh: GL_CULL_FACE unless the material is double-sided.
+//  * Area lights are drawn as their m x n point-light emulation, as local-model renderers do.
+//
+// What this does not do (throws std::invalid_argument instead of drawing something else):
+// the Phong specular model and the depth-cue fog (not in GL), more lights than
+// GL_MAX_LIGHTS, parameters outside GL's ranges (shininess or spot exponent above 128; GL
+// would keep the previous value silently), radial fog when GL_NV_fog_distance is missing.
+// Any GL error after setup or drawing throws std::runtime_error.
+#pragma once
+
+#include <string>
+
+#include "image/image.h"
+#include "scene/scene.h"
+
+namespace shadelab::oracle {
+
+struct MesaTiming {
+  double setupSeconds = 0.0;  // context creation and state
+  double drawSeconds = 0.0;   // clear, vertex submission and glFinish
+};
+
+// The scene drawn by Mesa into an RGB float image (file rows top first, values k/255).
+// flat: GL_FLAT, else GL_SMOOTH (Gouraud, perspective-correct as GL interpolates colours).
+Image renderWithMesa(const Scene& scene, const Viewport& viewport, bool flat,
+                     MesaTiming* timing = nullptr);
+
+// GL_RENDERER and GL_VERSION of the OSMesa context, for messages.
+std::string mesaDescription();
+
+}  // namespace shadelab::oracle

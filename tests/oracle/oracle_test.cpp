@@ -1,0 +1,289 @@
+// shadelab's scanline rasterizer against Mesa's fixed-function GL on the oracle scenes.
+//
+// For each scene and for flat and Gouraud shading (perspective-correct interpolation, one
+// sample per pixel), both images are quantised to 8 bits and must agree within 1/255 on every
+// channel for at least 99.5% of the pixels (edges and depth ties may differ by a pixel's
+// coverage; shading may not). On failure the worst pixels are printed and the two images and a
+// difference image are written side by side to oracle_evidence/ in the test's build folder.
+//
+// Also here: Mesa-only checks on the same scenes (they draw, they are not empty, the strips and
+// fans expanded to triangles draw exactly as GL's own strips and fans), and the llvmpipe frame
+// time of a ~100k-triangle Gouraud scene at 1024 x 1024 (printed, never asserted).
+#include <gtest/gtest.h>
+
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "image/image_io.h"
+#include "oracle/mesa_renderer.h"
+#include "oracle/oracle_scenes.h"
+#include "raster/rasterizer.h"
+
+namespace shadelab::oracle {
+namespace {
+
+constexpr double kRequiredAgreement = 0.995;
+
+struct Agreement {
+  long pixels = 0, agreeing = 0;
+  int maxDiff = 0;
+  double fraction() const { return pixels ? double(agreeing) / double(pixels) : 0.0; }
+};
+
+int channelDiff(const Image& a, const Image& b, int x, int y) {
+  int d = 0;
+  for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(quantize8(a.at(x, y, c))) - int(quantize8(b.at(x, y, c)))));
+  return d;
+}
+
+Agreement compare(const Image& a, const Image& b) {
+  Agreement r;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      const int d = channelDiff(a, b, x, y);
+      ++r.pixels;
+      if (d <= 1) ++r.agreeing;
+      r.maxDiff = std::max(r.maxDiff, d);
+    }
+  return r;
+}
+
+// shadelab | Mesa | difference (black: equal; grey: 1/255; red ramp: larger, x8).
+void writeEvidence(const std::string& stem, const Image& ours, const Image& mesa) {
+  const int w = ours.width(), h = ours.height();
+  Image side = Image::rgb(3 * w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int d = channelDiff(ours, mesa, x, y);
+      for (int c = 0; c < 3; ++c) {
+        side.at(x, y, c) = ours.at(x, y, c);
+        side.at(w + x, y, c) = mesa.at(x, y, c);
+      }
+      float* p = side.pixel(2 * w + x, y);
+      if (d == 1) p[0] = p[1] = p[2] = 0.25f;
+      else if (d > 1) p[0] = std::min(1.0f, 0.3f + float(d) * 8.0f / 255.0f);
+    }
+  std::filesystem::create_directories("oracle_evidence");
+  writeImage("oracle_evidence/" + stem + "_raster.png", ours);
+  writeImage("oracle_evidence/" + stem + "_mesa.png", mesa);
+  writeImage("oracle_evidence/" + stem + "_raster_mesa_diff.png", side);
+  std::printf("evidence: %s/oracle_evidence/%s_raster_mesa_diff.png\n",
+              std::filesystem::current_path().c_str(), stem.c_str());
+}
+
+void printWorstPixels(const Image& ours, const Image& mesa, int count) {
+  struct P { int d, x, y; };
+  std::vector<P> all;
+  for (int y = 0; y < ours.height(); ++y)
+    for (int x = 0; x < ours.width(); ++x)
+      if (int d = channelDiff(ours, mesa, x, y); d > 1) all.push_back({d, x, y});
+  std::stable_sort(all.begin(), all.end(), [](const P& a, const P& b) { return a.d > b.d; });
+  for (std::size_t i = 0; i < std::min<std::size_t>(all.size(), std::size_t(count)); ++i) {
+    const P& p = all[i];
+    auto q = [&](const Image& im, int c) { return int(quantize8(im.at(p.x, p.y, c))); };
+    std::printf("  pixel (%d, file row %d): shadelab (%d,%d,%d) Mesa (%d,%d,%d) diff %d\n", p.x, p.y,
+                q(ours, 0), q(ours, 1), q(ours, 2), q(mesa, 0), q(mesa, 1), q(mesa, 2), p.d);
+  }
+}
+
+class RasterVsMesa : public testing::TestWithParam<std::tuple<std::string, bool>> {};
+
+// DISABLED_ until the scanline rasterizer lands on main: until then raster::render throws
+// ("the rasterizer is not built yet"). Enable by removing the prefix after `git merge main`.
+TEST_P(RasterVsMesa, DISABLED_AgreesWithin1On995PercentOfPixels) {
+  const auto& [name, flat] = GetParam();
+  const std::vector<OracleScene> scenes = oracleScenes();
+  const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const OracleScene& s) { return s.name == name; });
+  ASSERT_NE(it, scenes.end());
+  raster::RasterOptions options;
+  options.viewport = it->viewport;
+  options.shading = flat ? raster::Shading::Flat : raster::Shading::Gouraud;
+  options.interpolation = raster::Interpolation::Perspective;
+  options.spp = 1;
+  options.progress = false;
+  const Image ours = raster::render(it->scene, options).color;
+  const Image mesa = renderWithMesa(it->scene, it->viewport, flat);
+  ASSERT_EQ(ours.width(), mesa.width());
+  ASSERT_EQ(ours.height(), mesa.height());
+  const Agreement a = compare(ours, mesa);
+  std::printf("[%s %s] %.4f%% of %ld pixels within 1/255, max diff %d/255\n", name.c_str(),
+              flat ? "flat" : "gouraud", 100.0 * a.fraction(), a.pixels, a.maxDiff);
+  if (a.fraction() < kRequiredAgreement) {
+    printWorstPixels(ours, mesa, 12);
+    writeEvidence(name + (flat ? "_flat" : "_gouraud"), ours, mesa);
+  }
+  EXPECT_GE(a.fraction(), kRequiredAgreement) << name << (flat ? " flat" : " gouraud");
+}
+
+std::vector<std::string> sceneNames() {
+  std::vector<std::string> names;
+  for (const OracleScene& s : oracleScenes()) names.push_back(s.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, RasterVsMesa,
+                         testing::Combine(testing::ValuesIn(sceneNames()), testing::Bool()),
+                         [](const testing::TestParamInfo<RasterVsMesa::ParamType>& info) {
+                           return std::get<0>(info.param) + (std::get<1>(info.param) ? "_flat" : "_gouraud");
+                         });
+
+// Every oracle scene draws in Mesa without a GL error and shows more than the background.
+TEST(OracleScenes, DrawInMesaAndAreNotEmpty) {
+  const std::vector<OracleScene> scenes = oracleScenes();
+  ASSERT_GE(scenes.size(), 6u);
+  for (const OracleScene& s : scenes) {
+    for (bool flat : {true, false}) {
+      const Image img = renderWithMesa(s.scene, s.viewport, flat);
+      long covered = 0;
+      const glm::dvec3 bg = s.scene.state.background;
+      for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+          bool differs = false;
+          for (int c = 0; c < 3; ++c)
+            differs |= std::abs(int(quantize8(img.at(x, y, c))) - int(quantize8(float(bg[c])))) > 1;
+          covered += differs;
+        }
+      const double fraction = double(covered) / double(img.width() * img.height());
+      std::printf("[%s %s] %.1f%% of pixels not background\n", s.name.c_str(), flat ? "flat" : "gouraud",
+                  100.0 * fraction);
+      EXPECT_GT(fraction, 0.05) << s.name;
+    }
+  }
+}
+
+// The two-sided scene's culled shell has a magenta back material that must never be drawn,
+// while the double-sided shell's blue back material must be (its inside is in view).
+TEST(OracleScenes, TwoSideSceneShowsBackMaterialOnlyWhereDoubleSided) {
+  Scene s;
+  for (const OracleScene& o : oracleScenes())
+    if (o.name == "two_side_culling") s = o.scene;
+  ASSERT_FALSE(s.meshes.empty());
+  const Viewport vp{320, 240};
+  // Lit only by emission, the faces are told apart by colour: front black, back its emission.
+  s.lights.clear();
+  s.state.lightModelAmbient = {0, 0, 0, 1};
+  s.state.background = {0, 0, 0};
+  for (Material& m : s.materials) {
+    m.front.emission = {0, 0, 0, 1};
+    m.back.emission = {0, 0, 0, 1};
+  }
+  s.materials[1].back.emission = {1, 0, 1, 1};  // culled shell
+  s.materials[0].back.emission = {0, 0, 1, 1};  // double-sided shell
+  updateFeatureMask(s);
+  const Image img = renderWithMesa(s, vp, true);
+  long magenta = 0, blue = 0;
+  for (int y = 0; y < vp.height; ++y)
+    for (int x = 0; x < vp.width; ++x) {
+      const float* p = img.pixel(x, y);
+      if (p[0] > 0.5f && p[2] > 0.5f) ++magenta;
+      if (p[0] < 0.1f && p[2] > 0.5f) ++blue;
+    }
+  EXPECT_EQ(magenta, 0);
+  EXPECT_GT(blue, 200);
+}
+
+// appendStrip/appendFan expand as GL does: the same vertices drawn as GL_TRIANGLE_STRIP and
+// GL_TRIANGLE_FAN by Mesa itself give the identical flat-shaded image (provoking vertex and
+// winding included).
+TEST(OracleScenes, ExpandedStripsAndFansMatchGlsOwn) {
+  Scene s;
+  s.camera = oracleCamera();
+  s.state.lighting = false;
+  Material m;
+  m.name = "one-sided";
+  m.doubleSided = false;  // culling on: a wrong winding would show
+  s.materials.push_back(m);
+  Mesh mesh;
+  mesh.name = "strip and fan";
+  mesh.material = 0;
+  std::vector<std::uint32_t> strip, fan;
+  for (int i = 0; i < 10; ++i) {
+    const double x = -1.6 + 0.35 * i, y = (i % 2 == 0) ? -0.9 : -0.2;
+    strip.push_back(addVertex(mesh, {x, y, -3.0 - 0.1 * i}, {0, 0, 1},
+                              [i](const glm::dvec3&) { return glm::dvec4((i * 37 % 11) / 10.0, (i * 53 % 7) / 6.0, i / 9.0, 1); }));
+  }
+  fan.push_back(addVertex(mesh, {0.0, 0.7, -3.0}, {0, 0, 1}, [](const glm::dvec3&) { return glm::dvec4(1, 1, 1, 1); }));
+  for (int i = 0; i < 7; ++i) {
+    const double a = 0.5 * i;
+    fan.push_back(addVertex(mesh, {0.9 * std::cos(a), 0.7 + 0.5 * std::sin(a), -3.0}, {0, 0, 1},
+                            [i](const glm::dvec3&) { return glm::dvec4(i / 6.0, 1 - i / 6.0, (i % 3) / 2.0, 1); }));
+  }
+  appendStrip(mesh, strip);
+  appendFan(mesh, fan);
+  computeFacetNormals(mesh);
+  s.meshes.push_back(mesh);
+  updateFeatureMask(s);
+  const Viewport vp{128, 128};
+  const Image expanded = renderWithMesa(s, vp, true);
+
+  // GL's own strips and fans, same state.
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  ASSERT_NE(ctx, nullptr);
+  std::vector<unsigned char> buf(std::size_t(vp.width) * vp.height * 4);
+  ASSERT_TRUE(OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, vp.width, vp.height));
+  glViewport(0, 0, vp.width, vp.height);
+  glDisable(GL_DITHER);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glShadeModel(GL_FLAT);
+  glMatrixMode(GL_PROJECTION);
+  const glm::dmat4 p = s.camera.clipFromEye(vp);
+  GLdouble pm[16];
+  for (int c = 0; c < 16; ++c) pm[c] = p[c / 4][c % 4];
+  glLoadMatrixd(pm);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  for (auto [mode, idx] : {std::pair{GLenum(GL_TRIANGLE_STRIP), &strip}, std::pair{GLenum(GL_TRIANGLE_FAN), &fan}}) {
+    glBegin(mode);
+    for (std::uint32_t v : *idx) {
+      glColor4d(mesh.colors[v].x, mesh.colors[v].y, mesh.colors[v].z, 1.0);
+      glVertex3d(mesh.positionsEye[v].x, mesh.positionsEye[v].y, mesh.positionsEye[v].z);
+    }
+    glEnd();
+  }
+  glFinish();
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  OSMesaDestroyContext(ctx);
+  long differing = 0, covered = 0;
+  for (int j = 0; j < vp.height; ++j)
+    for (int i = 0; i < vp.width; ++i) {
+      const unsigned char* q = &buf[(std::size_t(j) * vp.width + i) * 4];
+      const float* e = expanded.pixel(i, fileRowFromGlRow(j, vp.height));
+      bool diff = false;
+      for (int c = 0; c < 3; ++c) diff |= quantize8(e[c]) != q[c];
+      differing += diff;
+      covered += (q[0] | q[1] | q[2]) != 0;
+    }
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(covered, 1000);
+}
+
+// Not a test of speed (none asserted): the figure the report quotes for Mesa llvmpipe.
+TEST(MesaTimingFigure, GouraudHundredThousandTrianglesAt1024) {
+  const Scene s = timingScene(100000);
+  const Viewport vp{1024, 1024};
+  MesaTiming best;
+  best.drawSeconds = 1e30;
+  for (int run = 0; run < 3; ++run) {
+    MesaTiming t;
+    renderWithMesa(s, vp, false, &t);
+    if (t.drawSeconds < best.drawSeconds) best = t;
+  }
+  std::printf("Mesa (%s): %zu triangles, 1024x1024 Gouraud: draw %.1f ms (best of 3), "
+              "context+state %.1f ms\n", mesaDescription().c_str(), s.triangleCount(),
+              1e3 * best.drawSeconds, 1e3 * best.setupSeconds);
+  EXPECT_GT(s.triangleCount(), 90000u);
+}
+
+}  // namespace
+}  // namespace shadelab::oracle
