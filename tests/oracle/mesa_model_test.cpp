@@ -66,6 +66,12 @@ struct ProbeConfig {
   bool unnormalized = false;   // normalize off, normals of random length
   bool emission = false;
   FogMode fog = FogMode::None;
+  // Shininess 0 is where Mesa and the model part (MesaBugs.*): the general tests keep every
+  // shininess in [0.5, 128]; these force it.
+  bool shininessZero = false;         // both faces of every material
+  bool frontShininessZero = false;    // front 0, back in [0.5, 128]
+  int colorMaterialFace = -1;         // -1: random; else a Face
+  bool workAroundMesaBugs = true;
 };
 
 struct Probe {
@@ -85,7 +91,8 @@ MaterialFace randomFace(Random& r, const ProbeConfig& cfg) {
   f.ambient = glm::dvec4(r.color(0.0, 0.5), 1.0);
   f.specular = glm::dvec4(r.color(), 1.0);
   f.emission = cfg.emission ? glm::dvec4(r.color(0.0, 0.3), 1.0) : glm::dvec4(0, 0, 0, 1);
-  f.shininess = r.chance(0.15) ? pick(r, {0.0, 1.0, 128.0}) : r.uniform(0.0, 128.0);
+  f.shininess = r.chance(0.15) ? pick(r, {0.5, 1.0, 128.0}) : r.uniform(0.5, 128.0);
+  if (cfg.shininessZero) f.shininess = 0.0;
   return f;
 }
 
@@ -106,6 +113,7 @@ Scene probeScene(Random& r, const ProbeConfig& cfg, std::vector<Probe>* probes) 
     s.state.colorMaterial.enabled = true;
     s.state.colorMaterial.face = Face(int(r.uniform(0, 3)));
     s.state.colorMaterial.mode = ColorMaterialMode(int(r.uniform(0, 5)));
+    if (cfg.colorMaterialFace >= 0) s.state.colorMaterial.face = Face(cfg.colorMaterialFace);
   }
   if (cfg.fog != FogMode::None) {
     Fog& f = s.state.fog;
@@ -159,6 +167,7 @@ Scene probeScene(Random& r, const ProbeConfig& cfg, std::vector<Probe>* probes) 
       m.hasExtension = !cfg.gltfRule;
       m.front = randomFace(r, cfg);
       m.back = cfg.twoSide ? randomFace(r, cfg) : m.front;
+      if (cfg.frontShininessZero) m.front.shininess = 0.0;
       m.doubleSided = cfg.backFacing;
       s.materials.push_back(m);
 
@@ -224,6 +233,53 @@ glm::dvec3 expectedColor(const Scene& s, const Probe& probe) {
   return c;
 }
 
+// What Mesa 22.3 computes in place of the specular factor f_i spec_i where the shininess is
+// 0 (MesaBugs.*), so that the tests can show the diagnosis is exact, not just that they differ.
+enum class SpecularRule {
+  // Every material of the draw has shininess 0 and the light is attenuated (k != (1, 0, 0))
+  // or a spot: ffvertex_prog's LIT then sees n.VP as both base and exponent,
+  // spec = (n.VP)^(n.VP).
+  NdotLPowNdotL,
+  // The face has shininess 0 but the program takes the general LIT path (the other face's
+  // shininess is not 0, two-sided lighting): LIT's pow(0, 0) is 0, so spec = (n.h > 0).
+  LitZeroPowZero,
+};
+
+template <SpecularRule Rule>
+glm::dvec3 mesaShininessZeroColor(const Scene& s, const Probe& probe) {
+  const Mesh& mesh = s.meshes[probe.mesh];
+  const Triangle& t = mesh.triangles[0];
+  const std::uint32_t v = t.v[t.provoking];
+  const glm::dvec3 pEye = mesh.positionsEye[v];
+  const glm::dvec4 vc = mesh.hasVertexColors() ? mesh.colors[v] : glm::dvec4(1.0);
+  const Face face = lightingFace(s.state, probe.frontFacing);
+  glm::dvec3 n = mesh.cornerNormalEye(0, int(t.provoking));
+  if (face == Face::Back) n = -n;
+  const gl::LightingParams<double> params = makeLightingParams<double>(s, true);
+  const gl::MaterialParams<double> m = resolveMaterial<double>(s, mesh, face, vc);
+  const glm::dvec3 vEye = gl::viewerDirection<gl::kAllFeatures>(params, pEye);
+  glm::dvec3 c = m.emission + m.ambient * params.globalAmbient;
+  for (std::size_t i = 0; i < params.lights.size(); ++i) {
+    const gl::LightParams<double>& light = params.lights[i];
+    const gl::LightTerms<double> terms = gl::evaluateLight<gl::kAllFeatures>(light, m, params, pEye, n, vEye);
+    double factor = terms.specularFactor;
+    if (m.shininess == 0.0) {
+      const Light& l = s.lights[i];
+      if (Rule == SpecularRule::NdotLPowNdotL) {
+        const bool attenuated = (l.isPositional() && l.attenuation != glm::dvec3(1.0, 0.0, 0.0)) || l.hasSpot();
+        if (attenuated) factor = terms.nDotL > 0.0 ? std::pow(terms.nDotL, terms.nDotL) : 0.0;
+      } else {
+        const glm::dvec3 toLight = light.positional ? normalizeOrZero(glm::dvec3(light.positionEye) - pEye)
+                                                    : light.directionToLightEye;
+        const double nDotH = glm::dot(n, normalizeOrZero(toLight + vEye));
+        factor = (terms.nDotL > 0.0 && nDotH > 0.0) ? 1.0 : 0.0;
+      }
+    }
+    c += (terms.attenuation * terms.spot) * (terms.ambient + terms.diffuse + factor * (m.specular * light.specular));
+  }
+  return clamp01(c);
+}
+
 int quantize(double c) { return int(std::lround(std::clamp(c, 0.0, 1.0) * 255.0)); }
 
 std::string describe(const Scene& s, const Probe& p) {
@@ -251,17 +307,19 @@ struct ProbeStats {
 
 // Runs `scenes` random probe scenes of `cfg`; every probe must agree within `tolerance` (in
 // 1/255 steps) on every channel. Prints the agreement figures and the worst probes.
+using Expectation = glm::dvec3 (*)(const Scene&, const Probe&);
+
 ProbeStats runProbes(const std::string& label, const ProbeConfig& cfg, int scenes, std::uint32_t seed,
-                     int tolerance = 1) {
+                     int tolerance = 1, Expectation expected = &expectedColor) {
   Random r(seed);
   ProbeStats stats;
   std::vector<std::pair<int, std::string>> worst;
   for (int k = 0; k < scenes; ++k) {
     std::vector<Probe> probes;
     const Scene s = probeScene(r, cfg, &probes);
-    const Image img = renderWithMesa(s, Viewport{kSize, kSize}, /*flat=*/true);
+    const Image img = renderWithMesa(s, Viewport{kSize, kSize}, /*flat=*/true, nullptr, cfg.workAroundMesaBugs);
     for (const Probe& p : probes) {
-      const glm::dvec3 want = expectedColor(s, p);
+      const glm::dvec3 want = expected(s, p);
       const float* got = img.pixel(p.pixelX, fileRowFromGlRow(p.glRow, kSize));
       int diff = 0;
       int w[3], g[3];
@@ -480,6 +538,69 @@ TEST(MesaVsSharedModel, EverythingAtOnce) {
   c.emission = true;
   c.fog = FogMode::Exp;
   EXPECT_EQ(runProbes("everything", c, 12, 1200).failures, 0);
+}
+
+// ---- Where Mesa 22.3 (llvmpipe) and the GL 2.1 model part: each shown with its exact cause ----
+
+// Colour material on the BACK face only: ffvertex_prog.c multiplies the light colour by the
+// per-vertex back material with writemask X, so only red is right. The oracle draws around it
+// (mesa_renderer.cpp); the plain GL path shows the defect.
+TEST(MesaBugs, BackFaceColorMaterialOnlyRedIsRight) {
+  ProbeConfig c;
+  c.directional = 1;
+  c.point = 1;
+  c.vertexColors = true;
+  c.colorMaterial = true;
+  c.colorMaterialFace = int(Face::Back);
+  c.twoSide = true;
+  c.backFacing = true;
+  c.workAroundMesaBugs = false;
+  const ProbeStats plain = runProbes("back colour material, plain GL calls (Mesa defect)", c, 4, 1300);
+  std::printf("  -> Mesa defect %s: %d of %d probes wrong without the workaround\n",
+              plain.failures ? "present" : "ABSENT (the workaround may go)", plain.failures, plain.probes);
+  c.workAroundMesaBugs = true;
+  EXPECT_EQ(runProbes("back colour material, back-face pass", c, 4, 1300).failures, 0);
+}
+
+// Shininess 0, lights neither attenuated nor spots: Mesa's no-exponent path gives
+// spec = f_i = (n.VP > 0), exactly the model's 0^0 = 1.
+TEST(MesaBugs, ShininessZeroAgreesWithUnattenuatedLights) {
+  ProbeConfig c;
+  c.directional = 2;
+  c.point = 2;  // attenuation (1, 0, 0)
+  c.shininessZero = true;
+  EXPECT_EQ(runProbes("shininess 0, unattenuated", c, 4, 1400).failures, 0);
+}
+
+// Shininess 0 with attenuated or spot lights: Mesa gives (n.VP)^(n.VP) (as low as 0.69 of the
+// light's specular) where GL 2.1 and the model give 1.
+TEST(MesaBugs, ShininessZeroWithAttenuationIsNdotLPowNdotLInMesa) {
+  ProbeConfig c;
+  c.point = 2;
+  c.spot = 2;
+  c.attenuation = true;
+  c.shininessZero = true;
+  const ProbeStats model = runProbes("shininess 0, attenuated: vs the model", c, 6, 1500, 255);
+  std::printf("  -> %d of %d probes differ from the model, max %d/255\n",
+              model.probes - model.exact, model.probes, model.maxDiff);
+  EXPECT_EQ(runProbes("shininess 0, attenuated: vs Mesa's (n.VP)^(n.VP)", c, 6, 1500, 1,
+                      &mesaShininessZeroColor<SpecularRule::NdotLPowNdotL>).failures, 0);
+}
+
+// Shininess 0 on one face while the other face's is not (two-sided lighting): Mesa's LIT takes
+// 0^0 = 0, so where n.h <= 0 < n.VP the specular term vanishes; the model keeps 1.
+TEST(MesaBugs, ShininessZeroOnOneFaceIsZeroPowZeroEqualsZeroInMesa) {
+  ProbeConfig c;
+  c.directional = 2;
+  c.point = 1;
+  c.twoSide = true;
+  c.backFacing = true;
+  c.frontShininessZero = true;
+  const ProbeStats model = runProbes("front shininess 0, two-side: vs the model", c, 6, 1600, 255);
+  std::printf("  -> %d of %d probes differ from the model, max %d/255\n",
+              model.probes - model.exact, model.probes, model.maxDiff);
+  EXPECT_EQ(runProbes("front shininess 0, two-side: vs Mesa's LIT 0^0 = 0", c, 6, 1600, 1,
+                      &mesaShininessZeroColor<SpecularRule::LitZeroPowZero>).failures, 0);
 }
 
 }  // namespace

@@ -123,15 +123,6 @@ void setMaterialFace(GLenum face, const MaterialFace& m, const std::string& name
   glMaterialf(face, GL_SHININESS, GLfloat(m.shininess));
 }
 
-GLenum glFace(Face f) {
-  switch (f) {
-    case Face::Front: return GL_FRONT;
-    case Face::Back: return GL_BACK;
-    case Face::FrontAndBack: return GL_FRONT_AND_BACK;
-  }
-  return GL_FRONT_AND_BACK;
-}
-
 GLenum glColorMaterialMode(ColorMaterialMode m) {
   switch (m) {
     case ColorMaterialMode::Ambient: return GL_AMBIENT;
@@ -223,45 +214,16 @@ void setupGlobalState(const Scene& scene, const Viewport& vp, bool flat) {
   throwOnGlError("global state");
 }
 
-// One mesh as de-indexed triangle arrays, corners rotated so the provoking one comes last.
-void drawMesh(const Scene& scene, const Mesh& mesh) {
+// The corners of a mesh as de-indexed triangle arrays, corners rotated so that the provoking
+// one comes last; normals negated when `negateNormals` (the back-face pass below).
+void drawTriangles(const Scene& scene, const Mesh& mesh, bool colorArray, bool negateNormals) {
   const SceneState& st = scene.state;
-  const Material& mat = materialOf(scene, mesh);
-
-  if (mat.doubleSided) glDisable(GL_CULL_FACE);
-  else glEnable(GL_CULL_FACE);
-
-  // Colour material off while the materials are set, so the current colour cannot leak in.
-  glDisable(GL_COLOR_MATERIAL);
-  bool colorArray = false;
-  if (st.lighting) {
-    setMaterialFace(GL_FRONT, mat.front, mat.name);
-    setMaterialFace(GL_BACK, mat.back, mat.name);
-    ColorMaterialMode mode{};
-    Face face = Face::FrontAndBack;
-    bool applies = false;
-    if (st.colorMaterial.enabled) {
-      applies = colorMaterialApplies(st, mesh, st.colorMaterial.face == Face::Back ? Face::Back : Face::Front, &mode);
-      face = st.colorMaterial.face;
-    } else if (mesh.vertexColorDrivesMaterial) {
-      applies = colorMaterialApplies(st, mesh, Face::Front, &mode);
-      face = Face::FrontAndBack;
-    }
-    if (applies) {
-      glColorMaterial(glFace(face), glColorMaterialMode(mode));
-      glEnable(GL_COLOR_MATERIAL);
-      colorArray = true;
-    }
-  } else {
-    colorArray = true;  // the unlit colour per corner
-  }
-  throwOnGlError("material of " + mesh.name);
-
   const std::size_t n = mesh.triangles.size() * 3;
   std::vector<GLfloat> positions, normals, colors;
   positions.reserve(n * 3);
   normals.reserve(n * 3);
   if (colorArray) colors.reserve(n * 4);
+  const double sign = negateNormals ? -1.0 : 1.0;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Triangle& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
@@ -269,7 +231,7 @@ void drawMesh(const Scene& scene, const Mesh& mesh) {
       const std::uint32_t v = tri.v[c];
       const glm::dvec3& p = mesh.positionsEye[v];
       positions.insert(positions.end(), {GLfloat(p.x), GLfloat(p.y), GLfloat(p.z)});
-      const glm::dvec3 nrm = mesh.cornerNormalEye(t, c);
+      const glm::dvec3 nrm = sign * mesh.cornerNormalEye(t, c);
       normals.insert(normals.end(), {GLfloat(nrm.x), GLfloat(nrm.y), GLfloat(nrm.z)});
       if (colorArray) {
         const glm::dvec4 vc = mesh.hasVertexColors() ? mesh.colors[v] : glm::dvec4(1.0);
@@ -300,15 +262,78 @@ void drawMesh(const Scene& scene, const Mesh& mesh) {
   throwOnGlError("drawing " + mesh.name);
 }
 
+// Colour material for the faces in `faces` (GL_FRONT, GL_BACK or GL_FRONT_AND_BACK), or off.
+// Off while the materials are set, so that the current colour cannot leak into them.
+void setColorMaterial(bool on, GLenum faces, ColorMaterialMode mode) {
+  if (!on) {
+    glDisable(GL_COLOR_MATERIAL);
+    return;
+  }
+  glColorMaterial(faces, glColorMaterialMode(mode));
+  glEnable(GL_COLOR_MATERIAL);
+}
+
+void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs) {
+  const SceneState& st = scene.state;
+  const Material& mat = materialOf(scene, mesh);
+  glDisable(GL_COLOR_MATERIAL);
+  glFrontFace(GL_CCW);
+  glCullFace(GL_BACK);
+  if (mat.doubleSided) glDisable(GL_CULL_FACE);
+  else glEnable(GL_CULL_FACE);
+
+  if (!st.lighting) {
+    drawTriangles(scene, mesh, /*colorArray=*/true, false);
+    return;
+  }
+  setMaterialFace(GL_FRONT, mat.front, mat.name);
+  setMaterialFace(GL_BACK, mat.back, mat.name);
+  ColorMaterialMode frontMode{}, backMode{};
+  const bool frontTracks = colorMaterialApplies(st, mesh, Face::Front, &frontMode);
+  const bool backTracks = colorMaterialApplies(st, mesh, Face::Back, &backMode);
+
+  // Mesa 22.3's fixed-function vertex program (ffvertex_prog.c, build_lighting) multiplies
+  // the light colour by a per-vertex BACK material with writemask X only, so back faces whose
+  // ambient, diffuse or specular track the vertex colour get only their red channel right
+  // (MesaBugs.BackFaceColorMaterial shows it). Where that would matter, draw the back-facing
+  // triangles in a pass of their own as front faces — clockwise front, back material on the
+  // front, normals negated — which is exactly what GL 2.1 defines for a back face with
+  // two-sided lighting.
+  const bool backFacesVisible = mat.doubleSided && st.twoSide;
+  const bool bugBites = backTracks && backMode != ColorMaterialMode::Emission;
+  if (workAroundMesaBugs && backFacesVisible && bugBites) {
+    glEnable(GL_CULL_FACE);
+    setColorMaterial(frontTracks, GL_FRONT, frontMode);
+    drawTriangles(scene, mesh, frontTracks, false);  // front-facing triangles only
+
+    glDisable(GL_COLOR_MATERIAL);
+    setMaterialFace(GL_FRONT, mat.back, mat.name);
+    glFrontFace(GL_CW);  // the back-facing triangles are now the front ones
+    setColorMaterial(true, GL_FRONT, backMode);
+    drawTriangles(scene, mesh, true, /*negateNormals=*/true);
+    glFrontFace(GL_CCW);
+    throwOnGlError("back-face pass of " + mesh.name);
+    return;
+  }
+  GLenum faces = GL_FRONT_AND_BACK;
+  if (frontTracks && !backTracks) faces = GL_FRONT;
+  if (!frontTracks && backTracks) faces = GL_BACK;
+  // Both faces track with one glColorMaterial call, so their modes are the scene's one mode.
+  setColorMaterial(frontTracks || backTracks, faces, frontTracks ? frontMode : backMode);
+  throwOnGlError("material of " + mesh.name);
+  drawTriangles(scene, mesh, frontTracks || backTracks, false);
+}
+
 }  // namespace
 
-Image renderWithMesa(const Scene& scene, const Viewport& vp, bool flat, MesaTiming* timing) {
+Image renderWithMesa(const Scene& scene, const Viewport& vp, bool flat, MesaTiming* timing,
+                     bool workAroundMesaBugs) {
   const Clock::time_point t0 = Clock::now();
   MesaContext context(vp.width, vp.height);
   setupGlobalState(scene, vp, flat);
   const Clock::time_point t1 = Clock::now();
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  for (const Mesh& mesh : scene.meshes) drawMesh(scene, mesh);
+  for (const Mesh& mesh : scene.meshes) drawMesh(scene, mesh, workAroundMesaBugs);
   glFinish();
   throwOnGlError("glFinish");
   const Clock::time_point t2 = Clock::now();

@@ -16,6 +16,9 @@
 //    mesh without vertex colours.
 //  * Culling is per mesh: GL_CULL_FACE unless the material is double-sided.
 //  * Area lights are drawn as their m x n point-light emulation, as local-model renderers do.
+//  * Known Mesa 22.3 defects are drawn around where GL semantics allow it (back-face colour
+//    material: a separate back-face pass); others are documented by tests in
+//    mesa_model_test.cpp (MesaBugs.*) and avoided by the oracle scenes.
 //
 // What this does not do (throws std::invalid_argument instead of drawing something else):
 // the Phong specular model and the depth-cue fog (not in GL), more lights than
@@ -38,8 +41,10 @@ struct MesaTiming {
 
 // The scene drawn by Mesa into an RGB float image (file rows top first, values k/255).
 // flat: GL_FLAT, else GL_SMOOTH (Gouraud, perspective-correct as GL interpolates colours).
+// workAroundMesaBugs: draw around the Mesa defects this oracle has found (see
+// mesa_renderer.cpp, drawMesh); false draws the plain GL calls, for the tests that show them.
 Image renderWithMesa(const Scene& scene, const Viewport& viewport, bool flat,
-                     MesaTiming* timing = nullptr);
+                     MesaTiming* timing = nullptr, bool workAroundMesaBugs = true);
 
 // GL_RENDERER and GL_VERSION of the OSMesa context, for messages.
 std::string mesaDescription();
