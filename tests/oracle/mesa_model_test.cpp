@@ -66,7 +66,7 @@ struct ProbeConfig {
   bool unnormalized = false;   // normalize off, normals of random length
   bool emission = false;
   FogMode fog = FogMode::None;
-  // Shininess 0 is where Mesa and the model part (MesaBugs.*): the general tests keep every
+  // Shininess 0 is where Mesa and the model part (oracle_mesa_bugs.*): the general tests keep every
   // shininess in [0.5, 128]; these force it.
   bool shininessZero = false;         // both faces of every material
   bool frontShininessZero = false;    // front 0, back in [0.5, 128]
@@ -234,7 +234,7 @@ glm::dvec3 expectedColor(const Scene& s, const Probe& probe) {
 }
 
 // What Mesa 22.3 computes in place of the specular factor f_i spec_i where the shininess is
-// 0 (MesaBugs.*), so that the tests can show the diagnosis is exact, not just that they differ.
+// 0 (oracle_mesa_bugs.*), so that the tests can show the diagnosis is exact, not just that they differ.
 enum class SpecularRule {
   // Every material of the draw has shininess 0 and the light is attenuated (k != (1, 0, 0))
   // or a spot: ffvertex_prog's LIT then sees n.VP as both base and exponent,
@@ -349,7 +349,7 @@ ProbeStats runProbes(const std::string& label, const ProbeConfig& cfg, int scene
   return stats;
 }
 
-TEST(MesaOracle, DescribesContext) {
+TEST(oracle_mesa, DescribesContext) {
   const std::string d = mesaDescription();
   std::printf("Mesa: %s\n", d.c_str());
   EXPECT_FALSE(d.empty());
@@ -357,7 +357,7 @@ TEST(MesaOracle, DescribesContext) {
 
 // The brief's first sanity check: a flat quad facing the viewer under one directional light
 // is one colour, the shared model's at its normal.
-TEST(MesaOracle, DirectionalDiffuseQuadEqualsSharedModel) {
+TEST(oracle_mesa, DirectionalDiffuseQuadEqualsSharedModel) {
   Scene s;
   s.camera = oracleCamera();
   Light l;
@@ -397,7 +397,7 @@ TEST(MesaOracle, DirectionalDiffuseQuadEqualsSharedModel) {
 }
 
 // File rows are top first: a quad in the upper half of the view lands in the first rows.
-TEST(MesaOracle, TopRowFirst) {
+TEST(oracle_mesa, TopRowFirst) {
   Scene s;
   s.camera = oracleCamera();
   s.state.lighting = false;
@@ -418,7 +418,7 @@ TEST(MesaOracle, TopRowFirst) {
 }
 
 // GL refuses shininess above 128; the oracle must say so instead of drawing with the old value.
-TEST(MesaOracle, RefusesParametersOutsideGlRange) {
+TEST(oracle_mesa, RefusesParametersOutsideGlRange) {
   std::vector<OracleScene> scenes = oracleScenes();
   Scene s = scenes[0].scene;
   s.materials[0].front.shininess = 200.0;
@@ -428,27 +428,27 @@ TEST(MesaOracle, RefusesParametersOutsideGlRange) {
   EXPECT_THROW(renderWithMesa(s, Viewport{32, 32}, false), std::invalid_argument);
 }
 
-TEST(MesaVsSharedModel, DirectionalLights) {
+TEST(oracle_mesa_vs_model, DirectionalLights) {
   ProbeConfig c;
   c.directional = 3;
   EXPECT_EQ(runProbes("directional", c, 6, 101).failures, 0);
 }
 
-TEST(MesaVsSharedModel, PointLightsWithAttenuation) {
+TEST(oracle_mesa_vs_model, PointLightsWithAttenuation) {
   ProbeConfig c;
   c.point = 3;
   c.attenuation = true;
   EXPECT_EQ(runProbes("point+attenuation", c, 6, 202).failures, 0);
 }
 
-TEST(MesaVsSharedModel, SpotLights) {
+TEST(oracle_mesa_vs_model, SpotLights) {
   ProbeConfig c;
   c.spot = 4;
   c.attenuation = true;
   EXPECT_EQ(runProbes("spot", c, 8, 303).failures, 0);
 }
 
-TEST(MesaVsSharedModel, LocalViewer) {
+TEST(oracle_mesa_vs_model, LocalViewer) {
   ProbeConfig c;
   c.directional = 1;
   c.point = 2;
@@ -456,7 +456,7 @@ TEST(MesaVsSharedModel, LocalViewer) {
   EXPECT_EQ(runProbes("local viewer", c, 6, 404).failures, 0);
 }
 
-TEST(MesaVsSharedModel, TwoSidedLightingBothFaces) {
+TEST(oracle_mesa_vs_model, TwoSidedLightingBothFaces) {
   ProbeConfig c;
   c.directional = 1;
   c.point = 2;
@@ -466,7 +466,7 @@ TEST(MesaVsSharedModel, TwoSidedLightingBothFaces) {
   EXPECT_EQ(runProbes("two-side", c, 6, 505).failures, 0);
 }
 
-TEST(MesaVsSharedModel, BackFacesWithoutTwoSideUseFrontMaterial) {
+TEST(oracle_mesa_vs_model, BackFacesWithoutTwoSideUseFrontMaterial) {
   ProbeConfig c;
   c.directional = 1;
   c.point = 1;
@@ -474,7 +474,7 @@ TEST(MesaVsSharedModel, BackFacesWithoutTwoSideUseFrontMaterial) {
   EXPECT_EQ(runProbes("back faces, one-sided lighting", c, 4, 606).failures, 0);
 }
 
-TEST(MesaVsSharedModel, ColorMaterialEveryModeAndFace) {
+TEST(oracle_mesa_vs_model, ColorMaterialEveryModeAndFace) {
   ProbeConfig c;
   c.directional = 1;
   c.point = 2;
@@ -486,7 +486,7 @@ TEST(MesaVsSharedModel, ColorMaterialEveryModeAndFace) {
   EXPECT_EQ(runProbes("colour material", c, 16, 707).failures, 0);
 }
 
-TEST(MesaVsSharedModel, GltfVertexColorRule) {
+TEST(oracle_mesa_vs_model, GltfVertexColorRule) {
   ProbeConfig c;
   c.directional = 2;
   c.vertexColors = true;
@@ -496,7 +496,7 @@ TEST(MesaVsSharedModel, GltfVertexColorRule) {
   EXPECT_EQ(runProbes("glTF vertex colour rule", c, 4, 808).failures, 0);
 }
 
-TEST(MesaVsSharedModel, UnlitVertexColorsAndMaterialDiffuse) {
+TEST(oracle_mesa_vs_model, UnlitVertexColorsAndMaterialDiffuse) {
   ProbeConfig c;
   c.lighting = false;
   c.vertexColors = true;
@@ -505,7 +505,7 @@ TEST(MesaVsSharedModel, UnlitVertexColorsAndMaterialDiffuse) {
   EXPECT_EQ(runProbes("unlit, material diffuse", c, 2, 910).failures, 0);
 }
 
-TEST(MesaVsSharedModel, UnnormalizedNormals) {
+TEST(oracle_mesa_vs_model, UnnormalizedNormals) {
   ProbeConfig c;
   c.directional = 1;
   c.point = 2;
@@ -513,7 +513,7 @@ TEST(MesaVsSharedModel, UnnormalizedNormals) {
   EXPECT_EQ(runProbes("normalize off", c, 4, 1001).failures, 0);
 }
 
-TEST(MesaVsSharedModel, FogFactors) {
+TEST(oracle_mesa_vs_model, FogFactors) {
   for (FogMode mode : {FogMode::Linear, FogMode::Exp, FogMode::Exp2}) {
     ProbeConfig c;
     c.directional = 1;
@@ -524,7 +524,7 @@ TEST(MesaVsSharedModel, FogFactors) {
   }
 }
 
-TEST(MesaVsSharedModel, EverythingAtOnce) {
+TEST(oracle_mesa_vs_model, EverythingAtOnce) {
   ProbeConfig c;
   c.directional = 2;
   c.point = 3;
@@ -545,7 +545,7 @@ TEST(MesaVsSharedModel, EverythingAtOnce) {
 // Colour material on the BACK face only: ffvertex_prog.c multiplies the light colour by the
 // per-vertex back material with writemask X, so only red is right. The oracle draws around it
 // (mesa_renderer.cpp); the plain GL path shows the defect.
-TEST(MesaBugs, BackFaceColorMaterialOnlyRedIsRight) {
+TEST(oracle_mesa_bugs, BackFaceColorMaterialOnlyRedIsRight) {
   ProbeConfig c;
   c.directional = 1;
   c.point = 1;
@@ -564,7 +564,7 @@ TEST(MesaBugs, BackFaceColorMaterialOnlyRedIsRight) {
 
 // Shininess 0, lights neither attenuated nor spots: Mesa's no-exponent path gives
 // spec = f_i = (n.VP > 0), exactly the model's 0^0 = 1.
-TEST(MesaBugs, ShininessZeroAgreesWithUnattenuatedLights) {
+TEST(oracle_mesa_bugs, ShininessZeroAgreesWithUnattenuatedLights) {
   ProbeConfig c;
   c.directional = 2;
   c.point = 2;  // attenuation (1, 0, 0)
@@ -574,7 +574,7 @@ TEST(MesaBugs, ShininessZeroAgreesWithUnattenuatedLights) {
 
 // Shininess 0 with attenuated or spot lights: Mesa gives (n.VP)^(n.VP) (as low as 0.69 of the
 // light's specular) where GL 2.1 and the model give 1.
-TEST(MesaBugs, ShininessZeroWithAttenuationIsNdotLPowNdotLInMesa) {
+TEST(oracle_mesa_bugs, ShininessZeroWithAttenuationIsNdotLPowNdotLInMesa) {
   ProbeConfig c;
   c.point = 2;
   c.spot = 2;
@@ -589,7 +589,7 @@ TEST(MesaBugs, ShininessZeroWithAttenuationIsNdotLPowNdotLInMesa) {
 
 // Shininess 0 on one face while the other face's is not (two-sided lighting): Mesa's LIT takes
 // 0^0 = 0, so where n.h <= 0 < n.VP the specular term vanishes; the model keeps 1.
-TEST(MesaBugs, ShininessZeroOnOneFaceIsZeroPowZeroEqualsZeroInMesa) {
+TEST(oracle_mesa_bugs, ShininessZeroOnOneFaceIsZeroPowZeroEqualsZeroInMesa) {
   ProbeConfig c;
   c.directional = 2;
   c.point = 1;

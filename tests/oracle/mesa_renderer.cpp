@@ -295,7 +295,7 @@ void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs) {
   // Mesa 22.3's fixed-function vertex program (ffvertex_prog.c, build_lighting) multiplies
   // the light colour by a per-vertex BACK material with writemask X only, so back faces whose
   // ambient, diffuse or specular track the vertex colour get only their red channel right
-  // (MesaBugs.BackFaceColorMaterial shows it). Where that would matter, draw the back-facing
+  // (oracle_mesa_bugs.BackFaceColorMaterialOnlyRedIsRight shows it). Where that would matter, draw the back-facing
   // triangles in a pass of their own as front faces — clockwise front, back material on the
   // front, normals negated — which is exactly what GL 2.1 defines for a back face with
   // two-sided lighting.

@@ -18,7 +18,7 @@
 //  * Area lights are drawn as their m x n point-light emulation, as local-model renderers do.
 //  * Known Mesa 22.3 defects are drawn around where GL semantics allow it (back-face colour
 //    material: a separate back-face pass); others are documented by tests in
-//    mesa_model_test.cpp (MesaBugs.*) and avoided by the oracle scenes.
+//    mesa_model_test.cpp (oracle_mesa_bugs.*) and avoided by the oracle scenes.
 //
 // What this does not do (throws std::invalid_argument instead of drawing something else):
 // the Phong specular model and the depth-cue fog (not in GL), more lights than

@@ -93,11 +93,11 @@ void printWorstPixels(const Image& ours, const Image& mesa, int count) {
   }
 }
 
-class RasterVsMesa : public testing::TestWithParam<std::tuple<std::string, bool>> {};
+class oracle_raster_vs_mesa : public testing::TestWithParam<std::tuple<std::string, bool>> {};
 
 // DISABLED_ until the scanline rasterizer lands on main: until then raster::render throws
 // ("the rasterizer is not built yet"). Enable by removing the prefix after `git merge main`.
-TEST_P(RasterVsMesa, DISABLED_AgreesWithin1On995PercentOfPixels) {
+TEST_P(oracle_raster_vs_mesa, DISABLED_AgreesWithin1On995PercentOfPixels) {
   const auto& [name, flat] = GetParam();
   const std::vector<OracleScene> scenes = oracleScenes();
   const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const OracleScene& s) { return s.name == name; });
@@ -128,14 +128,14 @@ std::vector<std::string> sceneNames() {
   return names;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, RasterVsMesa,
+INSTANTIATE_TEST_SUITE_P(oracle, oracle_raster_vs_mesa,
                          testing::Combine(testing::ValuesIn(sceneNames()), testing::Bool()),
-                         [](const testing::TestParamInfo<RasterVsMesa::ParamType>& info) {
+                         [](const testing::TestParamInfo<oracle_raster_vs_mesa::ParamType>& info) {
                            return std::get<0>(info.param) + (std::get<1>(info.param) ? "_flat" : "_gouraud");
                          });
 
 // Every oracle scene draws in Mesa without a GL error and shows more than the background.
-TEST(OracleScenes, DrawInMesaAndAreNotEmpty) {
+TEST(oracle_scenes, DrawInMesaAndAreNotEmpty) {
   const std::vector<OracleScene> scenes = oracleScenes();
   ASSERT_GE(scenes.size(), 6u);
   for (const OracleScene& s : scenes) {
@@ -160,7 +160,7 @@ TEST(OracleScenes, DrawInMesaAndAreNotEmpty) {
 
 // The two-sided scene's culled shell has a magenta back material that must never be drawn,
 // while the double-sided shell's blue back material must be (its inside is in view).
-TEST(OracleScenes, TwoSideSceneShowsBackMaterialOnlyWhereDoubleSided) {
+TEST(oracle_scenes, TwoSideSceneShowsBackMaterialOnlyWhereDoubleSided) {
   Scene s;
   for (const OracleScene& o : oracleScenes())
     if (o.name == "two_side_culling") s = o.scene;
@@ -192,7 +192,7 @@ TEST(OracleScenes, TwoSideSceneShowsBackMaterialOnlyWhereDoubleSided) {
 // appendStrip/appendFan expand as GL does: the same vertices drawn as GL_TRIANGLE_STRIP and
 // GL_TRIANGLE_FAN by Mesa itself give the identical flat-shaded image (provoking vertex and
 // winding included).
-TEST(OracleScenes, ExpandedStripsAndFansMatchGlsOwn) {
+TEST(oracle_scenes, ExpandedStripsAndFansMatchGlsOwn) {
   Scene s;
   s.camera = oracleCamera();
   s.state.lighting = false;
@@ -269,7 +269,7 @@ TEST(OracleScenes, ExpandedStripsAndFansMatchGlsOwn) {
 }
 
 // Not a test of speed (none asserted): the figure the report quotes for Mesa llvmpipe.
-TEST(MesaTimingFigure, GouraudHundredThousandTrianglesAt1024) {
+TEST(oracle_mesa_timing, GouraudHundredThousandTrianglesAt1024) {
   const Scene s = timingScene(100000);
   const Viewport vp{1024, 1024};
   MesaTiming best;
