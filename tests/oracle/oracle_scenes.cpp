@@ -481,7 +481,7 @@ Scene timingScene(int triangles) {
   // 7 x 7 spheres filling the view at depth 8; 2 slices (stacks - 1) triangles each.
   const int perSphere = triangles / 49;
   const int slices = 40;
-  const int stacks = std::max(3, perSphere / (2 * slices) + 1);
+  const int stacks = std::max(3, (perSphere + 2 * slices - 1) / (2 * slices) + 1);
   for (int j = 0; j < 7; ++j)
     for (int i = 0; i < 7; ++i) {
       Mesh m = newMesh("sphere", mat);

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -135,12 +136,15 @@ INSTANTIATE_TEST_SUITE_P(oracle, oracle_raster_vs_mesa,
                          });
 
 // Every oracle scene draws in Mesa without a GL error and shows more than the background.
+// SHADELAB_ORACLE_DUMP=folder also writes each Mesa image there, to look at.
 TEST(oracle_scenes, DrawInMesaAndAreNotEmpty) {
   const std::vector<OracleScene> scenes = oracleScenes();
+  const char* dump = std::getenv("SHADELAB_ORACLE_DUMP");
   ASSERT_GE(scenes.size(), 6u);
   for (const OracleScene& s : scenes) {
     for (bool flat : {true, false}) {
       const Image img = renderWithMesa(s.scene, s.viewport, flat);
+      if (dump) writeImage(std::string(dump) + "/mesa_" + s.name + (flat ? "_flat.png" : "_gouraud.png"), img);
       long covered = 0;
       const glm::dvec3 bg = s.scene.state.background;
       for (int y = 0; y < img.height(); ++y)
