@@ -15,4 +15,5 @@ target_link_libraries(shadelab_mesa_oracle PUBLIC shadelab::core ${OSMESA_LIB} P
 shadelab_add_gtest(oracle_tests SOURCES
   mesa_model_test.cpp
   oracle_test.cpp
+  mesa_conventions_test.cpp
   LIBS shadelab::raster shadelab_mesa_oracle ${OSMESA_LIB})

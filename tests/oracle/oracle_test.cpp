@@ -209,7 +209,7 @@ TEST(oracle_scenes, ExpandedStripsAndFansMatchGlsOwn) {
   mesh.material = 0;
   std::vector<std::uint32_t> strip, fan;
   for (int i = 0; i < 10; ++i) {
-    const double x = -1.6 + 0.35 * i, y = (i % 2 == 0) ? -0.9 : -0.2;
+    const double x = -1.6 + 0.35 * i, y = (i % 2 == 0) ? -0.2 : -0.9;  // counter-clockwise
     strip.push_back(addVertex(mesh, {x, y, -3.0 - 0.1 * i}, {0, 0, 1},
                               [i](const glm::dvec3&) { return glm::dvec4((i * 37 % 11) / 10.0, (i * 53 % 7) / 6.0, i / 9.0, 1); }));
   }
@@ -278,14 +278,15 @@ TEST(oracle_mesa_timing, GouraudHundredThousandTrianglesAt1024) {
   const Viewport vp{1024, 1024};
   MesaTiming best;
   best.drawSeconds = 1e30;
-  for (int run = 0; run < 3; ++run) {
+  for (int run = 0; run < 5; ++run) {
     MesaTiming t;
     renderWithMesa(s, vp, false, &t);
     if (t.drawSeconds < best.drawSeconds) best = t;
   }
-  std::printf("Mesa (%s): %zu triangles, 1024x1024 Gouraud: draw %.1f ms (best of 3), "
-              "context+state %.1f ms\n", mesaDescription().c_str(), s.triangleCount(),
-              1e3 * best.drawSeconds, 1e3 * best.setupSeconds);
+  std::printf("Mesa (%s): %zu triangles, 1024x1024 Gouraud: draw %.1f ms (best of 5), "
+              "context+state %.1f ms; llvmpipe threads: LP_NUM_THREADS=%s\n", mesaDescription().c_str(), s.triangleCount(),
+              1e3 * best.drawSeconds, 1e3 * best.setupSeconds,
+              std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default: one per CPU)");
   EXPECT_GT(s.triangleCount(), 90000u);
 }
 
