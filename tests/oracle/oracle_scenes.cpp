@@ -357,6 +357,42 @@ OracleScene unlitStripsFansScene() {
   return finish("unlit_strips_fans", std::move(s));
 }
 
+// Unlit squares of 4 x 4 pixels whose edges all run exactly through pixel centres (exact in
+// float under this orthographic camera at 256 x 256): a quarter of the pixels lie on an edge,
+// so any difference in the fill rule shows on thousands of pixels.
+OracleScene fillRuleScene() {
+  Scene s = baseScene();
+  s.camera.projection = Camera::Projection::Orthographic;
+  s.camera.xmag = s.camera.ymag = 1.0;
+  s.camera.znear = 0.5;
+  s.camera.zfar = 10.0;
+  s.state.lighting = false;
+  const int a = addMaterial(s, material("a", {0.9, 0.2, 0.1}, {0, 0, 0}, 0.0));
+  const int b = addMaterial(s, material("b", {0.1, 0.6, 0.9}, {0, 0, 0}, 0.0));
+  const int n = 62;  // squares per side, starting at window 2.5
+  Mesh meshes[2] = {newMesh("squares a", a), newMesh("squares b", b)};
+  auto eye = [](double w) { return w / 128.0 - 1.0; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      Mesh& m = meshes[(i + j) % 2];
+      const double x0 = eye(2.5 + 4 * i), x1 = eye(6.5 + 4 * i), y0 = eye(2.5 + 4 * j), y1 = eye(6.5 + 4 * j);
+      const std::uint32_t v0 = addVertex(m, {x0, y0, -2.0}, {0, 0, 1}), v1 = addVertex(m, {x1, y0, -2.0}, {0, 0, 1}),
+                          v2 = addVertex(m, {x1, y1, -2.0}, {0, 0, 1}), v3 = addVertex(m, {x0, y1, -2.0}, {0, 0, 1});
+      // Alternate the diagonal, so both diagonal directions meet pixel centres too.
+      if ((i + 2 * j) % 3 == 0) {
+        m.triangles.push_back({{v0, v1, v2}, 2});
+        m.triangles.push_back({{v0, v2, v3}, 2});
+      } else {
+        m.triangles.push_back({{v0, v1, v3}, 2});
+        m.triangles.push_back({{v1, v2, v3}, 2});
+      }
+    }
+  addMesh(s, std::move(meshes[0]));
+  addMesh(s, std::move(meshes[1]));
+  updateFeatureMask(s);
+  return {"fill_rule_pixel_centre_edges", std::move(s), Viewport{256, 256}};
+}
+
 OracleScene fogScene(FogMode mode, const std::string& name) {
   Scene s = baseScene();
   s.state.fog.mode = mode;
@@ -471,6 +507,7 @@ std::vector<OracleScene> oracleScenes() {
   all.push_back(fogScene(FogMode::Linear, "fog_linear"));
   all.push_back(fogScene(FogMode::Exp, "fog_exp"));
   all.push_back(fogScene(FogMode::Exp2, "fog_exp2"));
+  all.push_back(fillRuleScene());
   return all;
 }
 

@@ -33,7 +33,7 @@ namespace {
 constexpr double kRequiredAgreement = 0.995;
 
 struct Agreement {
-  long pixels = 0, agreeing = 0;
+  long pixels = 0, agreeing = 0, exact = 0;
   int maxDiff = 0;
   double fraction() const { return pixels ? double(agreeing) / double(pixels) : 0.0; }
 };
@@ -51,6 +51,7 @@ Agreement compare(const Image& a, const Image& b) {
       const int d = channelDiff(a, b, x, y);
       ++r.pixels;
       if (d <= 1) ++r.agreeing;
+      if (d == 0) ++r.exact;
       r.maxDiff = std::max(r.maxDiff, d);
     }
   return r;
@@ -94,6 +95,18 @@ void printWorstPixels(const Image& ours, const Image& mesa, int count) {
   }
 }
 
+// Compares, prints the figures, and on failure prints the worst pixels and writes the evidence.
+Agreement reportAgreement(const std::string& label, const Image& ours, const Image& mesa) {
+  const Agreement a = compare(ours, mesa);
+  std::printf("[%s] %.4f%% of %ld pixels within 1/255 (%.4f%% exact), max diff %d/255\n", label.c_str(),
+              100.0 * a.fraction(), a.pixels, 100.0 * double(a.exact) / double(a.pixels), a.maxDiff);
+  if (a.fraction() < kRequiredAgreement) {
+    printWorstPixels(ours, mesa, 12);
+    writeEvidence(label, ours, mesa);
+  }
+  return a;
+}
+
 class oracle_raster_vs_mesa : public testing::TestWithParam<std::tuple<std::string, bool>> {};
 
 // DISABLED_ until the scanline rasterizer lands on main: until then raster::render throws
@@ -113,13 +126,7 @@ TEST_P(oracle_raster_vs_mesa, DISABLED_AgreesWithin1On995PercentOfPixels) {
   const Image mesa = renderWithMesa(it->scene, it->viewport, flat);
   ASSERT_EQ(ours.width(), mesa.width());
   ASSERT_EQ(ours.height(), mesa.height());
-  const Agreement a = compare(ours, mesa);
-  std::printf("[%s %s] %.4f%% of %ld pixels within 1/255, max diff %d/255\n", name.c_str(),
-              flat ? "flat" : "gouraud", 100.0 * a.fraction(), a.pixels, a.maxDiff);
-  if (a.fraction() < kRequiredAgreement) {
-    printWorstPixels(ours, mesa, 12);
-    writeEvidence(name + (flat ? "_flat" : "_gouraud"), ours, mesa);
-  }
+  const Agreement a = reportAgreement(name + (flat ? "_flat" : "_gouraud"), ours, mesa);
   EXPECT_GE(a.fraction(), kRequiredAgreement) << name << (flat ? " flat" : " gouraud");
 }
 
@@ -134,6 +141,19 @@ INSTANTIATE_TEST_SUITE_P(oracle, oracle_raster_vs_mesa,
                          [](const testing::TestParamInfo<oracle_raster_vs_mesa::ParamType>& info) {
                            return std::get<0>(info.param) + (std::get<1>(info.param) ? "_flat" : "_gouraud");
                          });
+
+// The comparison can fail, and then leaves its evidence: flat against Gouraud shading of the
+// same scene must not pass the 99.5% criterion.
+TEST(oracle_scenes, ComparisonFailsAndLeavesEvidenceOnDifferentImages) {
+  const OracleScene s = oracleScenes()[0];
+  const Image flat = renderWithMesa(s.scene, s.viewport, true);
+  const Image smooth = renderWithMesa(s.scene, s.viewport, false);
+  const Agreement a = reportAgreement("selftest_flat_vs_gouraud", flat, smooth);
+  EXPECT_LT(a.fraction(), kRequiredAgreement);
+  EXPECT_TRUE(std::filesystem::exists("oracle_evidence/selftest_flat_vs_gouraud_raster_mesa_diff.png"));
+  const Agreement same = compare(flat, flat);
+  EXPECT_EQ(same.exact, same.pixels);
+}
 
 // Every oracle scene draws in Mesa without a GL error and shows more than the background.
 // SHADELAB_ORACLE_DUMP=folder also writes each Mesa image there, to look at.
