@@ -1,0 +1,9 @@
+shadelab_add_gtest(raster_tests SOURCES
+  fill_rule_test.cpp
+  render_test.cpp
+  clipping_test.cpp
+  shading_test.cpp
+  interpolation_test.cpp
+  polygon_test.cpp
+  extremes_test.cpp
+  LIBS shadelab::raster)
