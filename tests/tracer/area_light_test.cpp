@@ -52,7 +52,7 @@ Scene formFactorScene(double a, double b, double h) {
   return s;
 }
 
-TEST(tracerAreaLight, RectangleFormFactorUnderItsCentre) {
+TEST(AreaLight, RectangleFormFactorUnderItsCentre) {
   const double a = 1.0, b = 0.6, h = 1.0;
   const double expected = rectangleFormFactorAverage(a, b, h);
   ASSERT_LT(expected, 1.0);  // not clamped
@@ -71,7 +71,7 @@ TEST(tracerAreaLight, RectangleFormFactorUnderItsCentre) {
   }
 }
 
-TEST(tracerAreaLight, SmallFarLightTendsToAPointLight) {
+TEST(AreaLight, SmallFarLightTendsToAPointLight) {
   // A 1e-3 square light 5 units away is a point light up to O((size / distance)^2).
   Scene area;
   area.camera.yfovRadians = 45.0 * kPi / 180.0;
@@ -124,7 +124,7 @@ TEST(tracerAreaLight, SmallFarLightTendsToAPointLight) {
   EXPECT_GT(compared, 900);
 }
 
-TEST(tracerAreaLight, CapIsReportedNotHidden) {
+TEST(AreaLight, CapIsReportedNotHidden) {
   // A spot cone edge crossing the rectangle is a jump: a tolerance of 1e-7 within 2000
   // evaluations cannot be met; the integrator says so.
   AreaLight al;

@@ -36,7 +36,7 @@ std::string inputErrorOf(F&& f) {
   return "";
 }
 
-TEST(tracerBadInput, SamplesAreaToleranceAndSubdivisionLevel) {
+TEST(BadInput, SamplesAreaToleranceAndSubdivisionLevel) {
   const Scene s = simpleScene();
   TraceOptions o;
   o.viewport = {8, 8};
@@ -59,7 +59,7 @@ TEST(tracerBadInput, SamplesAreaToleranceAndSubdivisionLevel) {
   EXPECT_NE(msg.find("--pixel"), std::string::npos) << msg;
 }
 
-TEST(tracerBadInput, BilinearSurfaceWithoutQuads) {
+TEST(BadInput, BilinearSurfaceWithoutQuads) {
   Scene s = simpleScene();
   Mesh& m = s.meshes[0];
   m.surface->type = Surface::Type::Bilinear;
@@ -73,7 +73,7 @@ TEST(tracerBadInput, BilinearSurfaceWithoutQuads) {
   EXPECT_NE(msg.find("bilinear"), std::string::npos) << msg;
 }
 
-TEST(tracerInspect, EveryTermOfTheCentreSample) {
+TEST(Inspect, EveryTermOfTheCentreSample) {
   const Scene s = simpleScene();
   TraceOptions o;
   o.viewport = {9, 9};

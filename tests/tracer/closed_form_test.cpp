@@ -122,9 +122,9 @@ std::vector<SphereCase> sphereCases() {
   return cases;
 }
 
-class tracerSphereClosedForm : public ::testing::TestWithParam<std::tuple<int, Camera::Projection>> {};
+class SphereClosedForm : public ::testing::TestWithParam<std::tuple<int, Camera::Projection>> {};
 
-TEST_P(tracerSphereClosedForm, EveryPixelMatchesTheFormula) {
+TEST_P(SphereClosedForm, EveryPixelMatchesTheFormula) {
   const SphereCase c = sphereCases()[std::size_t(std::get<0>(GetParam()))];
   Scene s = baseSphereScene(std::get<1>(GetParam()));
   c.configure(s);
@@ -137,7 +137,7 @@ TEST_P(tracerSphereClosedForm, EveryPixelMatchesTheFormula) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Cases, tracerSphereClosedForm,
+    Cases, SphereClosedForm,
     ::testing::Combine(::testing::Range(0, int(sphereCases().size())),
                        ::testing::Values(Camera::Projection::Perspective, Camera::Projection::Orthographic)),
     [](const auto& info) {
@@ -148,7 +148,7 @@ INSTANTIATE_TEST_SUITE_P(
 // A plane of two triangles with affine vertex colours driving ambient and diffuse (colour
 // material): barycentric interpolation of an affine function is exact, so the closed form is
 // the affine colour at the hit point.
-TEST(tracerPlaneClosedForm, ColourMaterialSpotLocalViewer) {
+TEST(PlaneClosedForm, ColourMaterialSpotLocalViewer) {
   for (Camera::Projection projection : {Camera::Projection::Perspective, Camera::Projection::Orthographic}) {
     Scene s;
     s.camera.projection = projection;

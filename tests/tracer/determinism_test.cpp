@@ -55,7 +55,7 @@ RenderOutput renderWithThreads(const Scene& s, int threads, int spp) {
   return render(s, o);
 }
 
-TEST(tracerDeterminism, IdenticalBytesForAnyThreadCount) {
+TEST(Determinism, IdenticalBytesForAnyThreadCount) {
   const Scene s = busyScene();
   for (int spp : {1, 4}) {
     const RenderOutput one = renderWithThreads(s, 1, spp);
@@ -70,7 +70,7 @@ TEST(tracerDeterminism, IdenticalBytesForAnyThreadCount) {
   }
 }
 
-TEST(tracerSupersampling, BoxFilterOfTheStratifiedGridAndAovs) {
+TEST(Supersampling, BoxFilterOfTheStratifiedGridAndAovs) {
   // spp 4 on a half-covered pixel: coverage counts the samples, colour is their mean.
   Scene s;
   s.camera.projection = Camera::Projection::Orthographic;
@@ -107,7 +107,7 @@ TEST(tracerSupersampling, BoxFilterOfTheStratifiedGridAndAovs) {
   EXPECT_EQ(centre.aovs.at(0, 0, centre.aovs.channelIndex("primid")), -1.0f);
 }
 
-TEST(tracerConvergence, MeshApproachesTheExactSphereAsTessellationGrows) {
+TEST(Convergence, MeshApproachesTheExactSphereAsTessellationGrows) {
   double previous = 1e9;
   for (int segments : {8, 16, 32, 64, 128}) {
     Scene s;
@@ -137,7 +137,7 @@ TEST(tracerConvergence, MeshApproachesTheExactSphereAsTessellationGrows) {
   EXPECT_LT(previous, 2e-3);
 }
 
-TEST(tracerCulling, BackFacesCulledUnlessDoubleSidedAndTwoSidedLightingFlips) {
+TEST(Culling, BackFacesCulledUnlessDoubleSidedAndTwoSidedLightingFlips) {
   Scene s;
   s.camera.projection = Camera::Projection::Orthographic;
   s.state.background = glm::dvec3(0.5);

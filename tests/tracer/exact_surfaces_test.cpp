@@ -13,7 +13,7 @@ namespace {
 
 using namespace testing;
 
-TEST(tracerPolynomial, IsolatesEveryRootOfAQuarticWithCloseRoots) {
+TEST(Polynomial, IsolatesEveryRootOfAQuarticWithCloseRoots) {
   // (x - 0.3)(x + 0.2)(x - 0.7)(x - 0.7001), expanded.
   const double r[4] = {-0.2, 0.3, 0.7, 0.7001};
   double c[5] = {1, 0, 0, 0, 0};  // product built by multiplying (x - ri)
@@ -31,7 +31,7 @@ TEST(tracerPolynomial, IsolatesEveryRootOfAQuarticWithCloseRoots) {
   EXPECT_EQ(polynomialRootsInInterval(c, 4, 0.31, 0.69, roots), 0);
 }
 
-TEST(tracerTorus, AxisThroughTheHoleAndRandomRays) {
+TEST(Torus, AxisThroughTheHoleAndRandomRays) {
   const glm::dvec3 center(0.0), axis(0, 0, 1);
   const double R = 1.0, r = 0.25;
   SurfaceRoot roots[kMaxSurfaceRoots];
@@ -82,7 +82,7 @@ TEST(tracerTorus, AxisThroughTheHoleAndRandomRays) {
   EXPECT_GT(hits, 100);
 }
 
-TEST(tracerCylinder, LateralSurfaceAndOpenEnds) {
+TEST(Cylinder, LateralSurfaceAndOpenEnds) {
   SurfaceRoot roots[kMaxSurfaceRoots];
   const glm::dvec3 c(0, 0, 0), axis(0, 1, 0);
   // Across the axis at height 0.2: in at x = -0.5, out at 0.5 (t = x + 3).
@@ -97,7 +97,7 @@ TEST(tracerCylinder, LateralSurfaceAndOpenEnds) {
   EXPECT_GT(glm::dot(roots[0].normal, glm::dvec3(0.2, -1, 0)), 0.0);
 }
 
-TEST(tracerBilinear, RecoversTheParametersOfANonPlanarPatch) {
+TEST(Bilinear, RecoversTheParametersOfANonPlanarPatch) {
   const glm::dvec3 p00(0, 0, 0), p10(1, 0, 0.3), p11(1.2, 1, -0.4), p01(-0.1, 1, 0.2);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> uni(0.02, 0.98);
@@ -153,7 +153,7 @@ Mesh torusMesh(double R, double r, const glm::dmat4& eyeFromModel, int nu, int n
   return m;
 }
 
-TEST(tracerTorus, ExactRenderMatchesAFineTessellation) {
+TEST(Torus, ExactRenderMatchesAFineTessellation) {
   Scene s;
   s.camera.yfovRadians = 40.0 * kPi / 180.0;
   s.state.background = glm::dvec3(0.3, 0.0, 0.3);
@@ -190,7 +190,7 @@ TEST(tracerTorus, ExactRenderMatchesAFineTessellation) {
   EXPECT_GT(hole, 100);
 }
 
-TEST(tracerBilinear, PlanarQuadsRenderAsTheirTriangles) {
+TEST(Bilinear, PlanarQuadsRenderAsTheirTriangles) {
   // A planar parallelogram's bilinear patch is its plane: exact and mesh agree to rounding.
   Scene s;
   s.camera.yfovRadians = 40.0 * kPi / 180.0;

@@ -36,7 +36,7 @@ Scene farSphereScene(const glm::dvec3& centerEye, double yfovRadians, double zne
   return s;
 }
 
-TEST(tracerExtremes, SmallSphereFarFromTheOriginCameraNear) {
+TEST(Extremes, SmallSphereFarFromTheOriginCameraNear) {
   // World far away, eye space near: the model-to-eye transform carries the 3000.
   const Scene s = farSphereScene({0.004, 0.01, -0.3}, 45.0 * kPi / 180.0, 0.01);
   int compared, hits;
@@ -45,7 +45,7 @@ TEST(tracerExtremes, SmallSphereFarFromTheOriginCameraNear) {
   EXPECT_GT(hits, 250);
 }
 
-TEST(tracerExtremes, SmallSphereFarFromTheOriginCameraFar) {
+TEST(Extremes, SmallSphereFarFromTheOriginCameraFar) {
   // Eye space far too: the sphere is 3000 units down the view axis, seen with a narrow lens.
   const glm::dvec3 c(0.002, -0.001, -3000.0);
   const Scene s = farSphereScene(c, 2.0 * std::atan(0.07 / 3000.0), 1.0);
@@ -55,7 +55,7 @@ TEST(tracerExtremes, SmallSphereFarFromTheOriginCameraFar) {
   EXPECT_GT(hits, 500);
 }
 
-TEST(tracerExtremes, SmallQuadFarFromTheOriginIsSolvedInDouble) {
+TEST(Extremes, SmallQuadFarFromTheOriginIsSolvedInDouble) {
   // Triangles 3000 units away whose float vertices are 2e-4 off: the hit is re-solved on the
   // double triangle, so a linear colour across it still matches its closed form.
   Scene s;
@@ -89,7 +89,7 @@ TEST(tracerExtremes, SmallQuadFarFromTheOriginIsSolvedInDouble) {
   EXPECT_LE(worst, 1e-5);
 }
 
-TEST(tracerExtremes, ShininessZeroHugeAndLarge) {
+TEST(Extremes, ShininessZeroHugeAndLarge) {
   for (double shininess : {0.0, 128.0, 1e6}) {
     Scene s;
     s.camera.yfovRadians = 45.0 * kPi / 180.0;
@@ -106,7 +106,7 @@ TEST(tracerExtremes, ShininessZeroHugeAndLarge) {
   }
 }
 
-TEST(tracerExtremes, LightOnTheSurfaceAndGrazingRays) {
+TEST(Extremes, LightOnTheSurfaceAndGrazingRays) {
   // A point light exactly on the sphere, at the point the eye sees head-on; pixels near the
   // silhouette (grazing rays down to 1e-7 of tangency) are all compared.
   Scene s;
@@ -128,7 +128,7 @@ TEST(tracerExtremes, LightOnTheSurfaceAndGrazingRays) {
   EXPECT_GT(hits, 1500);
 }
 
-TEST(tracerExtremes, TinyNearPlaneAndHugeFarPlane) {
+TEST(Extremes, TinyNearPlaneAndHugeFarPlane) {
   Scene s;
   s.camera.yfovRadians = 30.0 * kPi / 180.0;
   s.camera.znear = 1e-4;
@@ -146,7 +146,7 @@ TEST(tracerExtremes, TinyNearPlaneAndHugeFarPlane) {
   EXPECT_GT(hits, 300);
 }
 
-TEST(tracerExtremes, NearAndFarPlanesClipExactly) {
+TEST(Extremes, NearAndFarPlanesClipExactly) {
   // A single-sided sphere cut by the near plane: where its front root is nearer than znear the
   // ray would see the inside (back faces, culled): background. Likewise beyond zfar.
   for (bool nearCase : {true, false}) {
@@ -185,7 +185,7 @@ TEST(tracerExtremes, NearAndFarPlanesClipExactly) {
   }
 }
 
-TEST(tracerExtremes, TrianglesClipAtTheNearAndFarPlanesInDouble) {
+TEST(Extremes, TrianglesClipAtTheNearAndFarPlanesInDouble) {
   // A tilted plane crossing both planes, with a second plane behind it: where the first is
   // nearer than znear or beyond zfar, the ray goes on to the second (or to nothing).
   Scene s;
@@ -226,7 +226,7 @@ TEST(tracerExtremes, TrianglesClipAtTheNearAndFarPlanesInDouble) {
   EXPECT_GT(farClipped, 50);
 }
 
-TEST(tracerExtremes, FloatPrecisionIsWorseByABoundedAmount) {
+TEST(Extremes, FloatPrecisionIsWorseByABoundedAmount) {
   // Measured on this scene: the float lighting evaluation differs from the closed form by at
   // most 4.6e-6 (float rounding of positions, normals and pow, against ~1e-14 in double); the
   // bound 2e-5 leaves about 4x headroom.

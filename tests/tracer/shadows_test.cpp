@@ -10,7 +10,7 @@ namespace {
 
 using namespace testing;
 
-TEST(tracerShadows, SphereShadowOnAPlaneMatchesItsClosedForm) {
+TEST(Shadows, SphereShadowOnAPlaneMatchesItsClosedForm) {
   Scene s;
   s.camera.yfovRadians = 60.0 * kPi / 180.0;
   s.materials.push_back(makeMaterial({0.3, 0.3, 0.3}, {0.7, 0.6, 0.5}, {0, 0, 0}, 0));

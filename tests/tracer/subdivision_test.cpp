@@ -37,7 +37,7 @@ Mesh cubeCage(const glm::dvec3& c) {
   return m;
 }
 
-TEST(tracerSubdivision, CubeCageLimitSurface) {
+TEST(Subdivision, CubeCageLimitSurface) {
   Scene s;
   s.camera.projection = Camera::Projection::Orthographic;
   s.camera.xmag = s.camera.ymag = 1.5;
