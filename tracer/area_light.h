@@ -28,8 +28,12 @@ namespace shadelab::tracer {
 // The tolerance below which an integration cannot finish in reasonable time (or is lost in
 // rounding); render() refuses smaller tolerances up front.
 inline constexpr double kMinAreaTolerance = 1e-7;
-// Integrand evaluations one area light may spend on one sample before giving up.
-inline constexpr std::int64_t kMaxAreaEvaluations = std::int64_t(1) << 19;
+// Integrand evaluations one area light may spend on one sample before giving up (a few ms).
+// Smooth integrands converge in a few hundred; a jump across the rectangle (a spot cone edge,
+// or the specular gate at n.L = 0 with low shininess) converges only linearly in the cell
+// size and may reach the cap: such samples keep the best estimate and are counted in the
+// render summary, never silently passed off as converged.
+inline constexpr std::int64_t kMaxAreaEvaluations = std::int64_t(1) << 16;
 
 template <typename T>
 struct AreaLightSetup {

@@ -144,5 +144,23 @@ TEST(AreaLight, CapIsReportedNotHidden) {
   EXPECT_LE(r.evaluations, 2000);
 }
 
+TEST(AreaLight, SummaryCountsSamplesThatHitTheCap) {
+  // The form-factor scene with a 20-degree spot cone: its edge crosses the rectangle as seen
+  // from the centre pixel, a jump that 1e-7 cannot be reached for within the cap.
+  Scene s = formFactorScene(1.0, 1.0, 1.0);
+  s.areaLights[0].pointLight.spotCutoffDegrees = 20.0;
+  s.areaLights[0].pointLight.spotExponent = 0.0;
+  updateFeatureMask(s);
+  TraceOptions o;
+  o.viewport = {1, 1};
+  o.progress = false;
+  o.areaTolerance = kMinAreaTolerance;
+  const RenderOutput out = render(s, o);
+  EXPECT_NE(out.summary.find("warning: 1 samples stopped at the area-integration cap"), std::string::npos)
+      << out.summary;
+  o.areaTolerance = 1e-2;  // reachable: no warning
+  EXPECT_EQ(render(s, o).summary.find("warning"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace shadelab::tracer
