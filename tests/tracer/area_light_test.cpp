@@ -144,6 +144,54 @@ TEST(AreaLight, CapIsReportedNotHidden) {
   EXPECT_LE(r.evaluations, 2000);
 }
 
+TEST(AreaLight, FineEmulationApproachesTheIntegral) {
+  // The m x n point-light emulation is the midpoint rule of the same average: with specular,
+  // spot and attenuation on, a 64 x 64 emulation must approach the integral and a 4 x 4 one be
+  // further away (error O(1/m^2) where the integrand is smooth, O(1/m) on pixels whose
+  // rectangle is cut by the specular gate n.L = 0: measured 5.3e-3 and 3.5e-4).
+  Scene s;
+  s.camera.yfovRadians = 45.0 * kPi / 180.0;
+  s.materials.push_back(makeMaterial({0.2, 0.2, 0.2}, {0.6, 0.5, 0.4}, {0.5, 0.5, 0.5}, 8.0));
+  const glm::dvec3 c(0, 0, -4);
+  s.meshes.push_back(makeSphereMesh({0, 0, 0}, 1.0, glm::translate(glm::dmat4(1.0), c), 16, 8));
+  AreaLight al;
+  al.centerEye = {0.5, 2.5, -2.5};
+  al.normalEye = glm::normalize(c - al.centerEye);
+  const glm::dvec3 e1 = glm::normalize(glm::cross(al.normalEye, glm::dvec3(0, 0, 1)));
+  al.uEye = 1.2 * e1;
+  al.vEye = 0.8 * glm::cross(al.normalEye, e1);
+  al.pointLight.attenuation = {0.5, 0.2, 0.1};
+  al.pointLight.spotExponent = 2.0;
+  al.pointLight.spotCutoffDegrees = 90.0;
+  al.pointLight.ambient = glm::dvec4(0.05, 0.05, 0.05, 1);
+  s.areaLights.push_back(al);
+  updateFeatureMask(s);
+  TraceOptions o;
+  o.viewport = {24, 24};
+  o.progress = false;
+  o.areaTolerance = 1e-6;
+  std::vector<glm::dvec3> integral;
+  o.colorDouble = &integral;
+  render(s, o);
+  double previous = 1e9;
+  for (int m : {4, 64}) {
+    Scene e = s;
+    e.areaLights[0].emulationM = e.areaLights[0].emulationN = m;
+    e.lights = e.areaLights[0].emulation();
+    e.areaLights.clear();
+    updateFeatureMask(e);
+    std::vector<glm::dvec3> emulated;
+    o.colorDouble = &emulated;
+    render(e, o);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < emulated.size(); ++i) worst = std::max(worst, glm::length(emulated[i] - integral[i]));
+    std::printf("emulation %dx%d: worst |emulated - integral| %.3g\n", m, m, worst);
+    EXPECT_LT(worst, previous);
+    previous = worst;
+  }
+  EXPECT_LT(previous, 2e-3);
+}
+
 TEST(AreaLight, SummaryCountsSamplesThatHitTheCap) {
   // The form-factor scene with a 20-degree spot cone: its edge crosses the rectangle as seen
   // from the centre pixel, a jump that 1e-7 cannot be reached for within the cap.
