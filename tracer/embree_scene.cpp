@@ -220,6 +220,18 @@ void subdivisionFilter(const RTCFilterFunctionNArguments* args) {
   }
 }
 
+// Float eye-space positions for traversal, 16 bytes per vertex with w = 0: Embree loads four
+// floats per vertex, and the subdivision kernels check all four (a garbage w after the last
+// vertex made them assert at random).
+void writeVertexBuffer(RTCGeometry geom, const Mesh& mesh) {
+  auto* vertex = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 4 * sizeof(float), mesh.positionsEye.size()));
+  for (std::size_t v = 0; v < mesh.positionsEye.size(); ++v) {
+    for (int k = 0; k < 3; ++k) vertex[4 * v + k] = float(mesh.positionsEye[v][k]);
+    vertex[4 * v + 3] = 0.0f;
+  }
+}
+
 glm::dvec3 newellNormal(const Mesh& mesh, const std::uint32_t* idx, std::uint32_t count) {
   glm::dvec3 n(0.0);
   for (std::uint32_t i = 0; i < count; ++i) {
@@ -326,10 +338,7 @@ void EmbreeScene::build(const Scene& scene, bool useExactSurfaces, int subdivisi
       auto* index = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
           geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), indices.size()));
       std::copy(indices.begin(), indices.end(), index);
-      auto* vertex = static_cast<float*>(rtcSetNewGeometryBuffer(
-          geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positionsEye.size()));
-      for (std::size_t v = 0; v < mesh.positionsEye.size(); ++v)
-        for (int k = 0; k < 3; ++k) vertex[3 * v + k] = float(mesh.positionsEye[v][k]);
+      writeVertexBuffer(geom, mesh);
       rtcSetGeometryTessellationRate(geom, float(subdivisionLevel));
       rtcSetGeometryIntersectFilterFunction(geom, &subdivisionFilter);
       rtcSetGeometryOccludedFilterFunction(geom, &subdivisionFilter);
@@ -393,10 +402,7 @@ void EmbreeScene::build(const Scene& scene, bool useExactSurfaces, int subdivisi
       if (mesh.triangles.empty()) continue;
       info->kind = GeomKind::Triangles;
       geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* vertex = static_cast<float*>(rtcSetNewGeometryBuffer(
-          geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positionsEye.size()));
-      for (std::size_t v = 0; v < mesh.positionsEye.size(); ++v)
-        for (int k = 0; k < 3; ++k) vertex[3 * v + k] = float(mesh.positionsEye[v][k]);
+      writeVertexBuffer(geom, mesh);
       auto* index = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
           geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), mesh.triangles.size()));
       for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
