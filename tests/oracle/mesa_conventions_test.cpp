@@ -88,6 +88,65 @@ TEST(oracle_mesa_conventions, FillRuleForEdgesThroughPixelCentres) {
   EXPECT_TRUE(bottom && !top) << "bottom/top ownership changed";
 }
 
+// The same rectangle drawn into a framebuffer object instead of OSMesa's buffer. Gallium picks
+// the vertical half of its fill rule from the framebuffer's orientation (bottom_edge_rule), so
+// this checks that in GL window coordinates the rule is the same for both kinds of buffer:
+// left and bottom edges drawn.
+TEST(oracle_mesa_conventions, FillRuleInAFramebufferObject) {
+  const int size = 32;
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  ASSERT_NE(ctx, nullptr);
+  std::vector<unsigned char> window(std::size_t(size) * size * 4), fbo(window.size());
+  ASSERT_TRUE(OSMesaMakeCurrent(ctx, window.data(), GL_UNSIGNED_BYTE, size, size));
+  auto genFramebuffers = reinterpret_cast<PFNGLGENFRAMEBUFFERSPROC>(OSMesaGetProcAddress("glGenFramebuffers"));
+  auto bindFramebuffer = reinterpret_cast<PFNGLBINDFRAMEBUFFERPROC>(OSMesaGetProcAddress("glBindFramebuffer"));
+  auto genRenderbuffers = reinterpret_cast<PFNGLGENRENDERBUFFERSPROC>(OSMesaGetProcAddress("glGenRenderbuffers"));
+  auto bindRenderbuffer = reinterpret_cast<PFNGLBINDRENDERBUFFERPROC>(OSMesaGetProcAddress("glBindRenderbuffer"));
+  auto renderbufferStorage = reinterpret_cast<PFNGLRENDERBUFFERSTORAGEPROC>(OSMesaGetProcAddress("glRenderbufferStorage"));
+  auto framebufferRenderbuffer = reinterpret_cast<PFNGLFRAMEBUFFERRENDERBUFFERPROC>(OSMesaGetProcAddress("glFramebufferRenderbuffer"));
+  ASSERT_TRUE(genFramebuffers && bindFramebuffer && genRenderbuffers && bindRenderbuffer && renderbufferStorage &&
+              framebufferRenderbuffer);
+  GLuint fb = 0, rb = 0;
+  genFramebuffers(1, &fb);
+  bindFramebuffer(GL_FRAMEBUFFER, fb);
+  genRenderbuffers(1, &rb);
+  bindRenderbuffer(GL_RENDERBUFFER, rb);
+  renderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size, size);
+  framebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+  glViewport(0, 0, size, size);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();  // eye = NDC: x_w = (x + 1) 16
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glDisable(GL_DITHER);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glColor3f(1, 1, 1);
+  auto ndc = [&](double w) { return GLfloat(2.0 * w / size - 1.0); };
+  glBegin(GL_QUADS);
+  glVertex2f(ndc(10.5), ndc(10.5));
+  glVertex2f(ndc(20.5), ndc(10.5));
+  glVertex2f(ndc(20.5), ndc(20.5));
+  glVertex2f(ndc(10.5), ndc(20.5));
+  glEnd();
+  glReadPixels(0, 0, size, size, GL_RGBA, GL_UNSIGNED_BYTE, fbo.data());  // row 0 = GL row 0
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  OSMesaDestroyContext(ctx);
+  int minY = 99, maxY = -1, minX = 99, maxX = -1, count = 0;
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i)
+      if (fbo[(std::size_t(j) * size + i) * 4] > 127) {
+        minX = std::min(minX, i), maxX = std::max(maxX, i), minY = std::min(minY, j), maxY = std::max(maxY, j);
+        ++count;
+      }
+  std::printf("Mesa fill rule in an FBO (GL window coordinates, y up): left %s, right %s, bottom %s, top %s; "
+              "%d pixels\n", minX == 10 ? "drawn" : "not drawn", maxX == 20 ? "drawn" : "not drawn",
+              minY == 10 ? "drawn" : "not drawn", maxY == 20 ? "drawn" : "not drawn", count);
+  EXPECT_EQ(count, 100);
+  EXPECT_TRUE(minX == 10 && maxX == 19);
+  EXPECT_TRUE(minY == 10 && maxY == 19);
+}
+
 // Gouraud colours: Mesa's pixels equal the perspective-correct interpolation of the vertex
 // colours at the pixel centre (within 1/255), not the screen-space one.
 TEST(oracle_mesa_conventions, GouraudIsPerspectiveCorrect) {
