@@ -393,6 +393,30 @@ OracleScene fillRuleScene() {
   return {"fill_rule_pixel_centre_edges", std::move(s), Viewport{256, 256}};
 }
 
+// Large triangles that cross the near plane (behind the eye) and the far plane: clipping
+// makes new vertices whose colours GL interpolates, and whose provoking colour flat shading
+// must keep.
+OracleScene clippingScene() {
+  Scene s = baseScene();
+  s.state.lightModelAmbient = {0.3, 0.3, 0.3, 1.0};
+  s.lights.push_back(point("lamp", {0.5, 1.5, -3.0}, {0.9, 0.9, 0.8}, {0.5, 0.5, 0.5}, {1.0, 0.05, 0.01}));
+  Material m = material("vertex colour", {1, 1, 1}, {0.3, 0.3, 0.3}, 20.0, glm::dvec3(1.0));
+  m.hasExtension = false;
+  m.doubleSided = true;
+  const int mat = addMaterial(s, m);
+  std::uint32_t counter = 7;
+  auto hashed = [&counter](const glm::dvec3&) { return hashColor(counter++); };
+  Mesh floor = newMesh("floor through near and far", mat);
+  appendGrid(floor, {-6.0, -1.0, 1.5}, {12.0, 0.0, 0.0}, {0.0, 0.0, -80.0}, 5, 6, hashed);
+  floor.vertexColorDrivesMaterial = true;
+  addMesh(s, std::move(floor));
+  Mesh wall = newMesh("wall through the near plane", mat);
+  appendGrid(wall, {1.2, -1.0, 2.0}, {0.0, 0.0, -9.0}, {0.0, 3.0, 0.0}, 3, 2, hashed);
+  wall.vertexColorDrivesMaterial = true;
+  addMesh(s, std::move(wall));
+  return finish("near_far_clipping", std::move(s));
+}
+
 OracleScene fogScene(FogMode mode, const std::string& name) {
   Scene s = baseScene();
   s.state.fog.mode = mode;
@@ -507,6 +531,7 @@ std::vector<OracleScene> oracleScenes() {
   all.push_back(fogScene(FogMode::Linear, "fog_linear"));
   all.push_back(fogScene(FogMode::Exp, "fog_exp"));
   all.push_back(fogScene(FogMode::Exp2, "fog_exp2"));
+  all.push_back(clippingScene());
   all.push_back(fillRuleScene());
   return all;
 }
