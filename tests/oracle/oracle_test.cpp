@@ -25,6 +25,7 @@
 #include "image/image_io.h"
 #include "oracle/mesa_renderer.h"
 #include "oracle/oracle_scenes.h"
+#include "oracle/probe_scenes.h"
 #include "raster/rasterizer.h"
 
 namespace shadelab::oracle {
@@ -141,6 +142,48 @@ INSTANTIATE_TEST_SUITE_P(oracle, oracle_raster_vs_mesa,
                          [](const testing::TestParamInfo<oracle_raster_vs_mesa::ParamType>& info) {
                            return std::get<0>(info.param) + (std::get<1>(info.param) ? "_flat" : "_gouraud");
                          });
+
+// The random probe scenes of mesa_model_test.cpp (every light type, attenuation, spots, local
+// viewer, two-sided lighting with back faces, colour material in every mode and face, the glTF
+// rule, unlit, normalize off, the three fogs), drawn whole by the rasterizer and by Mesa.
+// DISABLED_ until the rasterizer lands on main, like the test above.
+TEST(oracle_raster_vs_mesa_probes, DISABLED_RandomFixedFunctionStatesAgreeWithin1On995Percent) {
+  struct Named { const char* name; ProbeConfig config; };
+  std::vector<Named> configs;
+  auto add = [&](const char* name, auto setup) { ProbeConfig c; setup(c); configs.push_back({name, c}); };
+  add("directional", [](ProbeConfig& c) { c.directional = 3; });
+  add("point_attenuation", [](ProbeConfig& c) { c.point = 3; c.attenuation = true; });
+  add("spot", [](ProbeConfig& c) { c.spot = 4; c.attenuation = true; });
+  add("local_viewer", [](ProbeConfig& c) { c.directional = 1; c.point = 2; c.localViewer = true; });
+  add("two_side", [](ProbeConfig& c) { c.directional = 1; c.point = 2; c.twoSide = true; c.backFacing = true; c.emission = true; });
+  add("color_material", [](ProbeConfig& c) { c.point = 2; c.vertexColors = true; c.colorMaterial = true; c.twoSide = true; c.backFacing = true; });
+  add("gltf_rule", [](ProbeConfig& c) { c.directional = 2; c.vertexColors = true; c.gltfRule = true; c.twoSide = true; c.backFacing = true; });
+  add("unlit", [](ProbeConfig& c) { c.lighting = false; c.vertexColors = true; });
+  add("unnormalized", [](ProbeConfig& c) { c.directional = 1; c.point = 2; c.unnormalized = true; });
+  add("fog_exp2", [](ProbeConfig& c) { c.directional = 1; c.point = 1; c.fog = FogMode::Exp2; });
+  add("everything", [](ProbeConfig& c) {
+    c.directional = 2; c.point = 3; c.spot = 3; c.attenuation = true; c.localViewer = true; c.twoSide = true;
+    c.backFacing = true; c.vertexColors = true; c.colorMaterial = true; c.emission = true; c.fog = FogMode::Exp;
+  });
+  Random r(4242);
+  for (const Named& n : configs)
+    for (int k = 0; k < 3; ++k) {
+      std::vector<Probe> probes;
+      const Scene s = probeScene(r, n.config, &probes);
+      for (bool flat : {true, false}) {
+        raster::RasterOptions options;
+        options.viewport = Viewport{kSize, kSize};
+        options.shading = flat ? raster::Shading::Flat : raster::Shading::Gouraud;
+        options.interpolation = raster::Interpolation::Perspective;
+        options.spp = 1;
+        options.progress = false;
+        const Image ours = raster::render(s, options).color;
+        const Image mesa = renderWithMesa(s, options.viewport, flat);
+        const std::string label = std::string("probes_") + n.name + "_" + std::to_string(k) + (flat ? "_flat" : "_gouraud");
+        EXPECT_GE(reportAgreement(label, ours, mesa).fraction(), kRequiredAgreement) << label;
+      }
+    }
+}
 
 // The comparison can fail, and then leaves its evidence: flat against Gouraud shading of the
 // same scene must not pass the 99.5% criterion.
