@@ -439,6 +439,29 @@ OracleScene fogScene(FogMode mode, const std::string& name) {
   return finish(name, std::move(s));
 }
 
+// Fog over a few large triangles receding from z = -1 to z = -40: where the fog factor is
+// evaluated (per fragment, as Mesa does, or per vertex and interpolated) shows here, unlike on
+// finely tessellated meshes.
+OracleScene largeTriangleFogScene(FogMode mode, const std::string& name) {
+  Scene s = baseScene();
+  s.state.fog.mode = mode;
+  s.state.fog.color = {0.7, 0.75, 0.8};
+  s.state.fog.start = 1.0;
+  s.state.fog.end = 30.0;
+  s.state.fog.density = mode == FogMode::Exp ? 0.12 : 0.07;
+  s.state.background = {0.7, 0.75, 0.8};
+  s.lights.push_back(directional("key", {-0.5, 1.0, 0.6}, {0.8, 0.8, 0.8}, {0.0, 0.0, 0.0}, {0.1, 0.1, 0.1}));
+  const int red = addMaterial(s, material("red", {0.8, 0.15, 0.1}, {0.0, 0.0, 0.0}, 1.0));
+  const int blue = addMaterial(s, material("blue", {0.1, 0.2, 0.8}, {0.0, 0.0, 0.0}, 1.0));
+  Mesh floor = newMesh("floor", red);
+  appendGrid(floor, {-8.0, -1.5, -1.0}, {16.0, 0.0, 0.0}, {0.0, 0.0, -39.0}, 2, 2);
+  addMesh(s, std::move(floor));
+  Mesh wall = newMesh("wall", blue);
+  appendGrid(wall, {2.0, -1.5, -1.0}, {0.0, 0.0, -39.0}, {0.0, 6.0, 0.0}, 1, 1);
+  addMesh(s, std::move(wall));
+  return finish(name, std::move(s));
+}
+
 }  // namespace
 
 std::uint32_t addVertex(Mesh& mesh, const glm::dvec3& pEye, const glm::dvec3& nEye,
@@ -531,6 +554,8 @@ std::vector<OracleScene> oracleScenes() {
   all.push_back(fogScene(FogMode::Linear, "fog_linear"));
   all.push_back(fogScene(FogMode::Exp, "fog_exp"));
   all.push_back(fogScene(FogMode::Exp2, "fog_exp2"));
+  all.push_back(largeTriangleFogScene(FogMode::Exp, "fog_exp_large_triangles"));
+  all.push_back(largeTriangleFogScene(FogMode::Exp2, "fog_exp2_large_triangles"));
   all.push_back(clippingScene());
   all.push_back(fillRuleScene());
   return all;
