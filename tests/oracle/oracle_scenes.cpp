@@ -457,7 +457,7 @@ OracleScene largeTriangleFogScene(FogMode mode, const std::string& name) {
   appendGrid(floor, {-8.0, -1.5, -1.0}, {16.0, 0.0, 0.0}, {0.0, 0.0, -39.0}, 2, 2);
   addMesh(s, std::move(floor));
   Mesh wall = newMesh("wall", blue);
-  appendGrid(wall, {2.0, -1.5, -1.0}, {0.0, 0.0, -39.0}, {0.0, 6.0, 0.0}, 1, 1);
+  appendGrid(wall, {2.0, -1.5, -1.0}, {0.0, 6.0, 0.0}, {0.0, 0.0, -39.0}, 1, 1);  // faces -x, the eye
   addMesh(s, std::move(wall));
   return finish(name, std::move(s));
 }
