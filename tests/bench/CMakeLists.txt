@@ -1,6 +1,15 @@
 # Benchmarks (Google Benchmark). Not part of ctest: run them with `make bench`, which prints
-# figures as ratios against a peer measured in the same run.
+# figures as ratios against a peer measured in the same run. Each section is self-contained;
+# a binary can also be run directly, e.g. `build/tests/bench/tracer_bench`.
 find_package(benchmark REQUIRED)
 
+# ---- lighting_bench: one evaluation of the shared model, minimal vs full feature set ----
 add_executable(lighting_bench lighting_bench.cpp)
 target_link_libraries(lighting_bench PRIVATE shadelab::core shadelab_warnings benchmark::benchmark)
+
+# ---- tracer_bench (tracer): primary rays per second, full shading vs Embree traversal alone ----
+add_executable(tracer_bench tracer_bench.cpp)
+target_link_libraries(tracer_bench PRIVATE shadelab::tracer benchmark::benchmark TBB::tbb shadelab_warnings)
+
+# ---- raster_bench (raster), when present ----
+include(${CMAKE_CURRENT_SOURCE_DIR}/raster.cmake OPTIONAL)
