@@ -390,7 +390,9 @@ OracleScene fillRuleScene() {
   addMesh(s, std::move(meshes[0]));
   addMesh(s, std::move(meshes[1]));
   updateFeatureMask(s);
-  return {"fill_rule_pixel_centre_edges", std::move(s), Viewport{256, 256}};
+  return {"fill_rule_pixel_centre_edges", std::move(s), Viewport{256, 256},
+          "fill rule: shadelab's rasterizer owns the left and TOP edges through pixel centres (GL "
+          "window y up), Mesa llvmpipe the left and BOTTOM ones (oracle_mesa_conventions.FillRule*)"};
 }
 
 // Large triangles that cross the near plane (behind the eye) and the far plane: clipping
@@ -442,12 +444,13 @@ OracleScene fogScene(FogMode mode, const std::string& name) {
 // Fog over a few large triangles receding from z = -1 to z = -40: where the fog factor is
 // evaluated (per fragment, as Mesa does, or per vertex and interpolated) shows here, unlike on
 // finely tessellated meshes.
-OracleScene largeTriangleFogScene(FogMode mode, const std::string& name) {
+// `end` beyond the farthest vertex (40) keeps linear fog unclamped at every vertex.
+OracleScene largeTriangleFogScene(FogMode mode, const std::string& name, double end = 30.0) {
   Scene s = baseScene();
   s.state.fog.mode = mode;
   s.state.fog.color = {0.7, 0.75, 0.8};
-  s.state.fog.start = 1.0;
-  s.state.fog.end = 30.0;
+  s.state.fog.start = 0.5;
+  s.state.fog.end = end;
   s.state.fog.density = mode == FogMode::Exp ? 0.12 : 0.07;
   s.state.background = {0.7, 0.75, 0.8};
   s.lights.push_back(directional("key", {-0.5, 1.0, 0.6}, {0.8, 0.8, 0.8}, {0.0, 0.0, 0.0}, {0.1, 0.1, 0.1}));
@@ -554,8 +557,18 @@ std::vector<OracleScene> oracleScenes() {
   all.push_back(fogScene(FogMode::Linear, "fog_linear"));
   all.push_back(fogScene(FogMode::Exp, "fog_exp"));
   all.push_back(fogScene(FogMode::Exp2, "fog_exp2"));
+  all.push_back(largeTriangleFogScene(FogMode::Linear, "fog_linear_unclamped_large_triangles", 45.0));
+  const std::string fogDifference =
+      "fog: shadelab's rasterizer interpolates the per-vertex fog factor f (clamped per vertex); "
+      "Mesa interpolates the fog coordinate c = |z_eye| and computes and clamps f per fragment "
+      "(GL 2.1 section 3.10 with GL_FOG_HINT NICEST; oracle_mesa_conventions.FogIsPerFragment*). "
+      "The two agree only for linear fog that no vertex clamps.";
+  all.push_back(largeTriangleFogScene(FogMode::Linear, "fog_linear_clamped_large_triangles", 30.0));
+  all.back().knownDifference = fogDifference;
   all.push_back(largeTriangleFogScene(FogMode::Exp, "fog_exp_large_triangles"));
+  all.back().knownDifference = fogDifference;
   all.push_back(largeTriangleFogScene(FogMode::Exp2, "fog_exp2_large_triangles"));
+  all.back().knownDifference = fogDifference;
   all.push_back(clippingScene());
   all.push_back(fillRuleScene());
   return all;

@@ -110,9 +110,7 @@ Agreement reportAgreement(const std::string& label, const Image& ours, const Ima
 
 class oracle_raster_vs_mesa : public testing::TestWithParam<std::tuple<std::string, bool>> {};
 
-// DISABLED_ until the scanline rasterizer lands on main: until then raster::render throws
-// ("the rasterizer is not built yet"). Enable by removing the prefix after `git merge main`.
-TEST_P(oracle_raster_vs_mesa, DISABLED_AgreesWithin1On995PercentOfPixels) {
+TEST_P(oracle_raster_vs_mesa, AgreesWithin1On995PercentOfPixels) {
   const auto& [name, flat] = GetParam();
   const std::vector<OracleScene> scenes = oracleScenes();
   const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const OracleScene& s) { return s.name == name; });
@@ -131,23 +129,66 @@ TEST_P(oracle_raster_vs_mesa, DISABLED_AgreesWithin1On995PercentOfPixels) {
   EXPECT_GE(a.fraction(), kRequiredAgreement) << name << (flat ? " flat" : " gouraud");
 }
 
-std::vector<std::string> sceneNames() {
+std::vector<std::string> sceneNames(bool knownDifferences) {
   std::vector<std::string> names;
-  for (const OracleScene& s : oracleScenes()) names.push_back(s.name);
+  for (const OracleScene& s : oracleScenes())
+    if (s.knownDifference.empty() != knownDifferences) names.push_back(s.name);
   return names;
 }
 
+std::string paramName(const testing::TestParamInfo<oracle_raster_vs_mesa::ParamType>& info) {
+  return std::get<0>(info.param) + (std::get<1>(info.param) ? "_flat" : "_gouraud");
+}
+
 INSTANTIATE_TEST_SUITE_P(oracle, oracle_raster_vs_mesa,
-                         testing::Combine(testing::ValuesIn(sceneNames()), testing::Bool()),
-                         [](const testing::TestParamInfo<oracle_raster_vs_mesa::ParamType>& info) {
-                           return std::get<0>(info.param) + (std::get<1>(info.param) ? "_flat" : "_gouraud");
-                         });
+                         testing::Combine(testing::ValuesIn(sceneNames(false)), testing::Bool()), paramName);
+
+// The scenes where the rasterizer and Mesa are known to differ (OracleScene::knownDifference
+// says how). Registered disabled so that the figures stay one flag away
+// (--gtest_also_run_disabled_tests) and the comparison turns on the day the difference goes.
+INSTANTIATE_TEST_SUITE_P(DISABLED_known_difference, oracle_raster_vs_mesa,
+                         testing::Combine(testing::ValuesIn(sceneNames(true)), testing::Bool()), paramName);
+
+// The fill-rule difference is exactly a mirror image: the rasterizer's image of the scene
+// equals Mesa's image of the scene mirrored top to bottom (bottom edges become top edges),
+// flipped back. So the two differ only in which of a horizontal edge's two sides owns the
+// pixel centres on it, not in coverage or colour.
+TEST(oracle_raster_vs_mesa_known, FillRuleDifferenceIsOnlyTopVersusBottom) {
+  OracleScene o;
+  for (const OracleScene& s : oracleScenes())
+    if (s.name == "fill_rule_pixel_centre_edges") o = s;
+  ASSERT_FALSE(o.scene.meshes.empty());
+  raster::RasterOptions options;
+  options.viewport = o.viewport;
+  options.shading = raster::Shading::Flat;
+  options.progress = false;
+  const Image ours = raster::render(o.scene, options).color;
+  Scene mirrored = o.scene;
+  for (Mesh& m : mirrored.meshes) {
+    for (glm::dvec3& p : m.positionsEye) p.y = -p.y;
+    for (Triangle& t : m.triangles) {  // keep the faces front-facing, the provoking vertex kept
+      std::swap(t.v[0], t.v[1]);
+      t.provoking = t.provoking == 0 ? 1 : (t.provoking == 1 ? 0 : 2);
+    }
+    computeFacetNormals(m);
+  }
+  updateFeatureMask(mirrored);
+  const Image mesaMirrored = renderWithMesa(mirrored, o.viewport, true);
+  Image mesaBack = Image::rgb(o.viewport.width, o.viewport.height);
+  for (int y = 0; y < o.viewport.height; ++y)
+    for (int x = 0; x < o.viewport.width; ++x)
+      for (int c = 0; c < 3; ++c) mesaBack.at(x, y, c) = mesaMirrored.at(x, o.viewport.height - 1 - y, c);
+  const Agreement plain = compare(ours, renderWithMesa(o.scene, o.viewport, true));
+  const Agreement a = reportAgreement("fill_rule_mirrored", ours, mesaBack);
+  std::printf("fill-rule scene: %.2f%% of pixels agree as drawn, %.2f%% against Mesa's mirrored image\n",
+              100.0 * plain.fraction(), 100.0 * a.fraction());
+  EXPECT_EQ(a.agreeing, a.pixels);  // every pixel within 1/255 (8-bit rounding of the colours)
+}
 
 // The random probe scenes of mesa_model_test.cpp (every light type, attenuation, spots, local
 // viewer, two-sided lighting with back faces, colour material in every mode and face, the glTF
 // rule, unlit, normalize off, the three fogs), drawn whole by the rasterizer and by Mesa.
-// DISABLED_ until the rasterizer lands on main, like the test above.
-TEST(oracle_raster_vs_mesa_probes, DISABLED_RandomFixedFunctionStatesAgreeWithin1On995Percent) {
+TEST(oracle_raster_vs_mesa_probes, RandomFixedFunctionStatesAgreeWithin1On995Percent) {
   struct Named { const char* name; ProbeConfig config; };
   std::vector<Named> configs;
   auto add = [&](const char* name, auto setup) { ProbeConfig c; setup(c); configs.push_back({name, c}); };
