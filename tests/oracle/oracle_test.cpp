@@ -15,6 +15,7 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -392,6 +393,19 @@ TEST(oracle_mesa_timing, GouraudHundredThousandTrianglesAt1024) {
               1e3 * best.drawSeconds, 1e3 * best.setupSeconds,
               std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default: one per CPU)");
   EXPECT_GT(s.triangleCount(), 90000u);
+
+  // shadelab's rasterizer on the same scene, for scale (its own benchmarks are the reference).
+  raster::RasterOptions options;
+  options.viewport = vp;
+  options.shading = raster::Shading::Gouraud;
+  options.progress = false;
+  double bestRaster = 1e30;
+  for (int run = 0; run < 3; ++run) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const RenderOutput out = raster::render(s, options);
+    bestRaster = std::min(bestRaster, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::printf("shadelab raster, same scene: %.1f ms (best of 3, default threads)\n", 1e3 * bestRaster);
 }
 
 }  // namespace
