@@ -21,7 +21,7 @@ using Clock = std::chrono::steady_clock;
 // Owns one OSMesa context and its colour buffer; current for its lifetime.
 class MesaContext {
  public:
-  MesaContext(int width, int height) : width_(width), height_(height) {
+  MesaContext(int width, int height) {
     context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (!context_) throw std::runtime_error("OSMesaCreateContextExt failed");
     pixels_.assign(std::size_t(width) * std::size_t(height) * 4, 0);
@@ -44,7 +44,6 @@ class MesaContext {
 
  private:
   OSMesaContext context_ = nullptr;
-  int width_, height_;
   std::vector<std::uint8_t> pixels_;
 };
 
