@@ -465,6 +465,42 @@ OracleScene largeTriangleFogScene(FogMode mode, const std::string& name, double 
   return finish(name, std::move(s));
 }
 
+// Convex planar polygons (the polygons extension): Mesa draws their fan triangles (as it
+// draws GL_POLYGON), the rasterizer by default scan-converts each polygon whole.
+OracleScene polygonScene() {
+  Scene s = baseScene();
+  s.lights.push_back(directional("key", {-0.5, 0.8, 1.0}, {0.8, 0.8, 0.8}, {0.5, 0.5, 0.5}, {0.1, 0.1, 0.1}));
+  Material m = material("vertex colour", {1, 1, 1}, {0.2, 0.2, 0.2}, 10.0, glm::dvec3(1.0));
+  m.hasExtension = false;
+  m.doubleSided = true;
+  const int mat = addMaterial(s, m);
+  Mesh mesh = newMesh("polygons", mat);
+  std::uint32_t counter = 3;
+  auto hashed = [&counter](const glm::dvec3&) { return hashColor(counter++); };
+  for (int k = 0; k < 6; ++k) {
+    const int n = 5 + k % 3;  // pentagons to heptagons
+    const glm::dvec3 c{-2.4 + 1.6 * (k % 3), k < 3 ? 0.9 : -0.9, -5.0 - 0.8 * k};
+    // A tilted plane through c (normal mostly toward the eye), vertices on an ellipse in it.
+    const glm::dvec3 u = glm::normalize(glm::dvec3(1.0, 0.0, 0.3 * (k % 2 ? 1 : -1)));
+    const glm::dvec3 v = glm::normalize(glm::dvec3(0.0, 1.0, 0.4));
+    const glm::dvec3 nrm = glm::normalize(glm::cross(u, v));
+    Polygon poly;
+    poly.first = std::uint32_t(mesh.polygonVertices.size());
+    poly.count = std::uint32_t(n);
+    poly.firstTriangle = std::uint32_t(mesh.triangles.size());
+    for (int i = 0; i < n; ++i) {
+      const double a = 2.0 * kPi * i / n + 0.3 * k;
+      mesh.polygonVertices.push_back(addVertex(mesh, c + 0.75 * std::cos(a) * u + 0.55 * std::sin(a) * v, nrm, hashed));
+    }
+    const std::uint32_t* pv = mesh.polygonVertices.data() + poly.first;
+    for (int i = 1; i + 1 < n; ++i) mesh.triangles.push_back({{pv[0], pv[i], pv[i + 1]}, 0});  // first vertex provokes
+    mesh.polygons.push_back(poly);
+  }
+  mesh.vertexColorDrivesMaterial = true;
+  addMesh(s, std::move(mesh));
+  return finish("polygons_native_vs_fan", std::move(s));
+}
+
 }  // namespace
 
 std::uint32_t addVertex(Mesh& mesh, const glm::dvec3& pEye, const glm::dvec3& nEye,
@@ -570,6 +606,7 @@ std::vector<OracleScene> oracleScenes() {
   all.push_back(largeTriangleFogScene(FogMode::Exp2, "fog_exp2_large_triangles"));
   all.back().knownDifference = fogDifference;
   all.push_back(clippingScene());
+  all.push_back(polygonScene());
   all.push_back(fillRuleScene());
   return all;
 }

@@ -122,6 +122,9 @@ TEST_P(oracle_raster_vs_mesa, AgreesWithin1On995PercentOfPixels) {
   options.interpolation = raster::Interpolation::Perspective;
   options.spp = 1;
   options.progress = false;
+  // Mesa draws a polygon as its fan triangles (as it draws GL_POLYGON); so does the oracle, from
+  // Mesh::triangles. The rasterizer's native polygons: oracle_raster_vs_mesa_known below.
+  options.polygons = raster::PolygonMode::Triangulate;
   const Image ours = raster::render(it->scene, options).color;
   const Image mesa = renderWithMesa(it->scene, it->viewport, flat);
   ASSERT_EQ(ours.width(), mesa.width());
@@ -184,6 +187,31 @@ TEST(oracle_raster_vs_mesa_known, FillRuleDifferenceIsOnlyTopVersusBottom) {
   std::printf("fill-rule scene: %.2f%% of pixels agree as drawn, %.2f%% against Mesa's mirrored image\n",
               100.0 * plain.fraction(), 100.0 * a.fraction());
   EXPECT_EQ(a.agreeing, a.pixels);  // every pixel within 1/255 (8-bit rounding of the colours)
+}
+
+// Native polygons (the rasterizer's default) against Mesa's fan: flat shading takes the first
+// vertex either way and must agree; Gouraud interpolation over a polygon is the
+// implementation's choice in GL 2.1, so that figure is printed, not required.
+TEST(oracle_raster_vs_mesa_known, NativePolygonsAgreeFlatAndDifferGouraud) {
+  OracleScene o;
+  for (const OracleScene& s : oracleScenes())
+    if (s.name == "polygons_native_vs_fan") o = s;
+  ASSERT_FALSE(o.scene.meshes.empty());
+  for (bool flat : {true, false}) {
+    raster::RasterOptions options;
+    options.viewport = o.viewport;
+    options.shading = flat ? raster::Shading::Flat : raster::Shading::Gouraud;
+    options.polygons = raster::PolygonMode::Native;
+    options.progress = false;
+    const Image ours = raster::render(o.scene, options).color;
+    const Image mesa = renderWithMesa(o.scene, o.viewport, flat);
+    const Agreement a = compare(ours, mesa);
+    std::printf("[native polygons vs Mesa's fan, %s] %.4f%% of pixels within 1/255, max diff %d/255\n",
+                flat ? "flat" : "gouraud", 100.0 * a.fraction(), a.maxDiff);
+    if (flat) {
+      EXPECT_GE(a.fraction(), kRequiredAgreement);
+    }
+  }
 }
 
 // The random probe scenes of mesa_model_test.cpp (every light type, attenuation, spots, local
