@@ -15,6 +15,7 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +26,7 @@
 #include "image/image_io.h"
 #include "oracle/mesa_renderer.h"
 #include "oracle/oracle_scenes.h"
+#include "oracle/probe_scenes.h"
 #include "raster/rasterizer.h"
 
 namespace shadelab::oracle {
@@ -109,9 +111,7 @@ Agreement reportAgreement(const std::string& label, const Image& ours, const Ima
 
 class oracle_raster_vs_mesa : public testing::TestWithParam<std::tuple<std::string, bool>> {};
 
-// DISABLED_ until the scanline rasterizer lands on main: until then raster::render throws
-// ("the rasterizer is not built yet"). Enable by removing the prefix after `git merge main`.
-TEST_P(oracle_raster_vs_mesa, DISABLED_AgreesWithin1On995PercentOfPixels) {
+TEST_P(oracle_raster_vs_mesa, AgreesWithin1On995PercentOfPixels) {
   const auto& [name, flat] = GetParam();
   const std::vector<OracleScene> scenes = oracleScenes();
   const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const OracleScene& s) { return s.name == name; });
@@ -122,6 +122,9 @@ TEST_P(oracle_raster_vs_mesa, DISABLED_AgreesWithin1On995PercentOfPixels) {
   options.interpolation = raster::Interpolation::Perspective;
   options.spp = 1;
   options.progress = false;
+  // Mesa draws a polygon as its fan triangles (as it draws GL_POLYGON); so does the oracle, from
+  // Mesh::triangles. The rasterizer's native polygons: oracle_raster_vs_mesa_known below.
+  options.polygons = raster::PolygonMode::Triangulate;
   const Image ours = raster::render(it->scene, options).color;
   const Image mesa = renderWithMesa(it->scene, it->viewport, flat);
   ASSERT_EQ(ours.width(), mesa.width());
@@ -130,17 +133,127 @@ TEST_P(oracle_raster_vs_mesa, DISABLED_AgreesWithin1On995PercentOfPixels) {
   EXPECT_GE(a.fraction(), kRequiredAgreement) << name << (flat ? " flat" : " gouraud");
 }
 
-std::vector<std::string> sceneNames() {
+std::vector<std::string> sceneNames(bool knownDifferences) {
   std::vector<std::string> names;
-  for (const OracleScene& s : oracleScenes()) names.push_back(s.name);
+  for (const OracleScene& s : oracleScenes())
+    if (s.knownDifference.empty() != knownDifferences) names.push_back(s.name);
   return names;
 }
 
+std::string paramName(const testing::TestParamInfo<oracle_raster_vs_mesa::ParamType>& info) {
+  return std::get<0>(info.param) + (std::get<1>(info.param) ? "_flat" : "_gouraud");
+}
+
 INSTANTIATE_TEST_SUITE_P(oracle, oracle_raster_vs_mesa,
-                         testing::Combine(testing::ValuesIn(sceneNames()), testing::Bool()),
-                         [](const testing::TestParamInfo<oracle_raster_vs_mesa::ParamType>& info) {
-                           return std::get<0>(info.param) + (std::get<1>(info.param) ? "_flat" : "_gouraud");
-                         });
+                         testing::Combine(testing::ValuesIn(sceneNames(false)), testing::Bool()), paramName);
+
+// The scenes where the rasterizer and Mesa are known to differ (OracleScene::knownDifference
+// says how). Registered disabled so that the figures stay one flag away
+// (--gtest_also_run_disabled_tests) and the comparison turns on the day the difference goes.
+INSTANTIATE_TEST_SUITE_P(DISABLED_known_difference, oracle_raster_vs_mesa,
+                         testing::Combine(testing::ValuesIn(sceneNames(true)), testing::Bool()), paramName);
+
+// The fill-rule difference is exactly a mirror image: the rasterizer's image of the scene
+// equals Mesa's image of the scene mirrored top to bottom (bottom edges become top edges),
+// flipped back. So the two differ only in which of a horizontal edge's two sides owns the
+// pixel centres on it, not in coverage or colour.
+TEST(oracle_raster_vs_mesa_known, FillRuleDifferenceIsOnlyTopVersusBottom) {
+  OracleScene o;
+  for (const OracleScene& s : oracleScenes())
+    if (s.name == "fill_rule_pixel_centre_edges") o = s;
+  ASSERT_FALSE(o.scene.meshes.empty());
+  raster::RasterOptions options;
+  options.viewport = o.viewport;
+  options.shading = raster::Shading::Flat;
+  options.progress = false;
+  const Image ours = raster::render(o.scene, options).color;
+  Scene mirrored = o.scene;
+  for (Mesh& m : mirrored.meshes) {
+    for (glm::dvec3& p : m.positionsEye) p.y = -p.y;
+    for (Triangle& t : m.triangles) {  // keep the faces front-facing, the provoking vertex kept
+      std::swap(t.v[0], t.v[1]);
+      t.provoking = t.provoking == 0 ? 1 : (t.provoking == 1 ? 0 : 2);
+    }
+    computeFacetNormals(m);
+  }
+  updateFeatureMask(mirrored);
+  const Image mesaMirrored = renderWithMesa(mirrored, o.viewport, true);
+  Image mesaBack = Image::rgb(o.viewport.width, o.viewport.height);
+  for (int y = 0; y < o.viewport.height; ++y)
+    for (int x = 0; x < o.viewport.width; ++x)
+      for (int c = 0; c < 3; ++c) mesaBack.at(x, y, c) = mesaMirrored.at(x, o.viewport.height - 1 - y, c);
+  const Agreement plain = compare(ours, renderWithMesa(o.scene, o.viewport, true));
+  const Agreement a = reportAgreement("fill_rule_mirrored", ours, mesaBack);
+  std::printf("fill-rule scene: %.2f%% of pixels agree as drawn, %.2f%% against Mesa's mirrored image\n",
+              100.0 * plain.fraction(), 100.0 * a.fraction());
+  EXPECT_EQ(a.agreeing, a.pixels);  // every pixel within 1/255 (8-bit rounding of the colours)
+}
+
+// Native polygons (the rasterizer's default) against Mesa's fan: flat shading takes the first
+// vertex either way and must agree; Gouraud interpolation over a polygon is the
+// implementation's choice in GL 2.1, so that figure is printed, not required.
+TEST(oracle_raster_vs_mesa_known, NativePolygonsAgreeFlatAndDifferGouraud) {
+  OracleScene o;
+  for (const OracleScene& s : oracleScenes())
+    if (s.name == "polygons_native_vs_fan") o = s;
+  ASSERT_FALSE(o.scene.meshes.empty());
+  for (bool flat : {true, false}) {
+    raster::RasterOptions options;
+    options.viewport = o.viewport;
+    options.shading = flat ? raster::Shading::Flat : raster::Shading::Gouraud;
+    options.polygons = raster::PolygonMode::Native;
+    options.progress = false;
+    const Image ours = raster::render(o.scene, options).color;
+    const Image mesa = renderWithMesa(o.scene, o.viewport, flat);
+    const Agreement a = compare(ours, mesa);
+    std::printf("[native polygons vs Mesa's fan, %s] %.4f%% of pixels within 1/255, max diff %d/255\n",
+                flat ? "flat" : "gouraud", 100.0 * a.fraction(), a.maxDiff);
+    if (flat) {
+      EXPECT_GE(a.fraction(), kRequiredAgreement);
+    }
+  }
+}
+
+// The random probe scenes of mesa_model_test.cpp (every light type, attenuation, spots, local
+// viewer, two-sided lighting with back faces, colour material in every mode and face, the glTF
+// rule, unlit, normalize off, the three fogs), drawn whole by the rasterizer and by Mesa.
+TEST(oracle_raster_vs_mesa_probes, RandomFixedFunctionStatesAgreeWithin1On995Percent) {
+  struct Named { const char* name; ProbeConfig config; };
+  std::vector<Named> configs;
+  auto add = [&](const char* name, auto setup) { ProbeConfig c; setup(c); configs.push_back({name, c}); };
+  add("directional", [](ProbeConfig& c) { c.directional = 3; });
+  add("point_attenuation", [](ProbeConfig& c) { c.point = 3; c.attenuation = true; });
+  add("spot", [](ProbeConfig& c) { c.spot = 4; c.attenuation = true; });
+  add("local_viewer", [](ProbeConfig& c) { c.directional = 1; c.point = 2; c.localViewer = true; });
+  add("two_side", [](ProbeConfig& c) { c.directional = 1; c.point = 2; c.twoSide = true; c.backFacing = true; c.emission = true; });
+  add("color_material", [](ProbeConfig& c) { c.point = 2; c.vertexColors = true; c.colorMaterial = true; c.twoSide = true; c.backFacing = true; });
+  add("gltf_rule", [](ProbeConfig& c) { c.directional = 2; c.vertexColors = true; c.gltfRule = true; c.twoSide = true; c.backFacing = true; });
+  add("unlit", [](ProbeConfig& c) { c.lighting = false; c.vertexColors = true; });
+  add("unnormalized", [](ProbeConfig& c) { c.directional = 1; c.point = 2; c.unnormalized = true; });
+  add("fog_exp2", [](ProbeConfig& c) { c.directional = 1; c.point = 1; c.fog = FogMode::Exp2; });
+  add("everything", [](ProbeConfig& c) {
+    c.directional = 2; c.point = 3; c.spot = 3; c.attenuation = true; c.localViewer = true; c.twoSide = true;
+    c.backFacing = true; c.vertexColors = true; c.colorMaterial = true; c.emission = true; c.fog = FogMode::Exp;
+  });
+  Random r(4242);
+  for (const Named& n : configs)
+    for (int k = 0; k < 3; ++k) {
+      std::vector<Probe> probes;
+      const Scene s = probeScene(r, n.config, &probes);
+      for (bool flat : {true, false}) {
+        raster::RasterOptions options;
+        options.viewport = Viewport{kSize, kSize};
+        options.shading = flat ? raster::Shading::Flat : raster::Shading::Gouraud;
+        options.interpolation = raster::Interpolation::Perspective;
+        options.spp = 1;
+        options.progress = false;
+        const Image ours = raster::render(s, options).color;
+        const Image mesa = renderWithMesa(s, options.viewport, flat);
+        const std::string label = std::string("probes_") + n.name + "_" + std::to_string(k) + (flat ? "_flat" : "_gouraud");
+        EXPECT_GE(reportAgreement(label, ours, mesa).fraction(), kRequiredAgreement) << label;
+      }
+    }
+}
 
 // The comparison can fail, and then leaves its evidence: flat against Gouraud shading of the
 // same scene must not pass the 99.5% criterion.
@@ -308,6 +421,19 @@ TEST(oracle_mesa_timing, GouraudHundredThousandTrianglesAt1024) {
               1e3 * best.drawSeconds, 1e3 * best.setupSeconds,
               std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default: one per CPU)");
   EXPECT_GT(s.triangleCount(), 90000u);
+
+  // shadelab's rasterizer on the same scene, for scale (its own benchmarks are the reference).
+  raster::RasterOptions options;
+  options.viewport = vp;
+  options.shading = raster::Shading::Gouraud;
+  options.progress = false;
+  double bestRaster = 1e30;
+  for (int run = 0; run < 3; ++run) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const RenderOutput out = raster::render(s, options);
+    bestRaster = std::min(bestRaster, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::printf("shadelab raster, same scene: %.1f ms (best of 3, default threads)\n", 1e3 * bestRaster);
 }
 
 }  // namespace
