@@ -164,7 +164,9 @@ Image renderHeatmap(const Image& errorMap, const HeatmapOptions& options, const 
   L.scaleMax = scaleMax;
   L.mapWidth = w;
   L.mapHeight = h;
-  L.glyphScale = std::clamp(w / 400, 1, 4);
+  // glyphs grow with the image so the legend reads at the size the image is viewed at;
+  // 270 pixels per glyph pixel keeps the canvas at least 260 * scale wide
+  L.glyphScale = std::clamp(w / 270, 1, 16);
   const int s = L.glyphScale, margin = 4 * s, textH = kGlyphH * s, barH = 10 * s;
   const int canvasW = std::max(w, 260 * s);
   const int stripH = margin + textH + margin + barH + 2 * s + s + textH + margin;

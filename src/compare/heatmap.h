@@ -6,8 +6,9 @@
 // Layout: the map at its own size (1 image pixel = 1 heatmap pixel), then a dark legend
 // strip: the title line ("<metric>  scale 0..max"), the colour bar, the tick labels. The
 // canvas is at least 260 pixels wide so the labels fit on small images; glyphs grow with the
-// image width (1 to 4 pixels per font pixel). Values are colour-map values (sRGB display
-// values), written as PNG without further transfer, as image_io.h writes all PNGs.
+// image width (1 to 16 pixels per font pixel, one per 270 image pixels). Values are colour-map
+// values (sRGB display values), written as PNG without further transfer, as image_io.h
+// writes all PNGs.
 // Pixels outside the mask are drawn in a neutral grey; non-finite errors take the top colour.
 // What it does not do: no log scale, no diverging (signed) maps, no anti-aliased text.
 #pragma once

@@ -42,6 +42,11 @@
 //     describe the finite values; the count is reported as `nonfinite`).
 //  5. allowfailures applies to failures only, as in idiff, and the pixel-count tests use
 //     strict ">" as idiff does: --failpercent 1 allows exactly 1% of the pixels to fail.
+//  6. The figures are always printed (idiff prints them only on a warning or failure, or
+//     with -v); -q prints nothing but FAILURE on stderr, as idiff -q.
+//  7. With --mask, every figure (including the percentages) is over the included pixels.
+//  8. One subimage, no MIP levels, no deep data, no -p (Yee) perceptual test, no -o
+//     difference image: --heatmap and --metric replace them.
 #pragma once
 
 #include <cstdint>

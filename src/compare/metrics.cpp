@@ -92,7 +92,7 @@ MetricResult computeMetric(const std::string& name, const Image& ref, const Imag
       p95 = v[k];
     }
     r.values = {{"mean", v.empty() ? 0.0 : sum / double(v.size())}, {"max", mx}, {"p95", p95}};
-    r.mapTitle = "deltaE2000";
+    r.mapTitle = "ciede2000";
   } else if (name == "ssim") {
     SsimResult s = computeSsim(ref, test, mask);
     r.values = {{"mean", s.mean}, {"r", s.channelMean[0]}, {"g", s.channelMean[1]}, {"b", s.channelMean[2]}};
