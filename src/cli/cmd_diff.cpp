@@ -2,9 +2,22 @@
 // a heatmap and a JSON record. Everything is computed by src/compare/; this file parses,
 // prints and sets the exit code (idiff's: 0 pass, 1 warning, 2 failure, 3 size or channel
 // mismatch, 4 file error; see compare/idiff.h for where and why it differs from idiff).
+//
+// --json writes: reference, test, width, height, channels, npixels, mask, mean_error,
+// rms_error, psnr, max_error, max_x, max_y, max_channel (a name), nwarn, nfail, warn_percent,
+// fail_percent (0-100), nonfinite, thresholds{...}, result ("pass" | "warning" | "failure"),
+// exit_code, and metrics{<name>: {<value>: number}} with one object per --metric (values as
+// compare/metrics.h lists them). JSON has no infinity: inf and NaN are written as the strings
+// "inf", "-inf", "nan" (psnr is "inf" for identical images).
+//
+// Bad input: a missing or unreadable REF, TEST, mask file or AOV side file exits 4; images
+// of different size or channel count exit 3; a bad option, a mask of the wrong size or an
+// AOV file without coverage/primid exits 2 with a message saying how to fix it.
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -63,12 +76,24 @@ int runDiff(const DiffArgs& a) {
 
   if (!a.quiet) std::printf("Comparing \"%s\" and \"%s\"\n", a.ref.c_str(), a.test.c_str());
   std::fflush(stdout);
+  // The two files are decoded at the same time: on large EXRs reading dominates the run.
+  // The reference's error is reported first when both fail.
   Image ref, test;
-  try {
-    ref = readImage(a.ref);
-    test = readImage(a.test);
-  } catch (const InputError& e) {
-    return fileError(e);
+  {
+    std::future<Image> testFuture = std::async(std::launch::async, [&] { return readImage(a.test); });
+    std::optional<InputError> refError, testError;
+    try {
+      ref = readImage(a.ref);
+    } catch (const InputError& e) {
+      refError = e;
+    }
+    try {
+      test = testFuture.get();
+    } catch (const InputError& e) {
+      testError = e;
+    }
+    if (refError) return fileError(*refError);
+    if (testError) return fileError(*testError);
   }
   if (auto why = incompatibility(ref, test)) {
     std::fprintf(stderr, "shadelab diff: error: %s and %s: %s; compare images rendered at the same --size\n",
