@@ -77,8 +77,8 @@ std::int64_t SpanWalker::rightBound(const Edge& e, std::int64_t ys) const {
 
 Span SpanWalker::span(int row, int* leftEdge, int* rightEdge) {
   const std::int64_t ys = (2 * std::int64_t(row) + 1) * grid_.halfSampleUnits();
-  for (std::int64_t y : bottomEdgeY_)
-    if (y == ys) return {};
+  for (std::size_t i = 0; i < bottomEdgeY_.size(); ++i)
+    if (bottomEdgeY_[i] == ys) return {};
   while (leftNext_ < left_.size() && left_[leftNext_].yHigh < ys) ++leftNext_;
   while (rightNext_ < right_.size() && right_[rightNext_].yHigh < ys) ++rightNext_;
 

@@ -115,9 +115,34 @@ class SpanWalker {
   std::int64_t leftBound(const Edge& e, std::int64_t ys) const;
   std::int64_t rightBound(const Edge& e, std::int64_t ys) const;
 
+  // A vector with inline room for the common case (a triangle, a clipped one, a quad), so
+  // building a walker per primitive does not allocate.
+  template <typename T>
+  class SmallList {
+   public:
+    void push_back(const T& v) {
+      if (size_ < kInline) inline_[size_] = v;
+      else {
+        if (size_ == kInline) heap_.assign(inline_, inline_ + kInline);
+        heap_.push_back(v);
+      }
+      ++size_;
+    }
+    std::size_t size() const { return size_; }
+    T* begin() { return size_ <= kInline ? inline_ : heap_.data(); }
+    T* end() { return begin() + size_; }
+    const T& operator[](std::size_t i) const { return size_ <= kInline ? inline_[i] : heap_[i]; }
+
+   private:
+    static constexpr std::size_t kInline = 8;
+    T inline_[kInline];
+    std::vector<T> heap_;
+    std::size_t size_ = 0;
+  };
+
   SampleGrid grid_;
-  std::vector<Edge> left_, right_;
-  std::vector<std::int64_t> bottomEdgeY_;  // horizontal edges with the interior above
+  SmallList<Edge> left_, right_;
+  SmallList<std::int64_t> bottomEdgeY_;  // horizontal edges with the interior above
   std::size_t leftNext_ = 0, rightNext_ = 0;
   int firstRow_ = 0, lastRow_ = -1;
 };

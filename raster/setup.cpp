@@ -56,7 +56,6 @@ void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t prim
 
 void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors& provoking,
                             std::size_t mesh, Primitive& out, std::vector<ClipVertex>& scratch) const {
-  out.vertices.clear();
   out.firstRow = 0;
   out.lastRow = -1;
   if (polygon.size() < 3) return;
@@ -68,8 +67,10 @@ void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors
   if (!clipPolygon(polygon, planes_, attributeCount, scratch)) return;
 
   std::int64_t yMin = 0, yMax = 0;
-  for (const ClipVertex& c : polygon) {
-    RasterVertex r;
+  out.vertices.resize(polygon.size());
+  for (std::size_t vi = 0; vi < polygon.size(); ++vi) {
+    const ClipVertex& c = polygon[vi];
+    RasterVertex& r = out.vertices[vi];
     const glm::dvec3 window = windowFromNdc(glm::dvec3(c.clip) / c.clip.w, viewport_);
     r.fixed = {grid_.snap(window.x), grid_.snap(window.y)};
     r.x = grid_.toWindow(r.fixed.x);
@@ -77,15 +78,16 @@ void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors
     r.z = window.z;
     r.invW = 1.0 / c.clip.w;
     std::copy(c.attr, c.attr + attributeCount, r.attr);
-    if (out.vertices.empty()) yMin = yMax = r.fixed.y;
+    if (vi == 0) yMin = yMax = r.fixed.y;
     yMin = std::min(yMin, r.fixed.y);
     yMax = std::max(yMax, r.fixed.y);
-    out.vertices.push_back(r);
   }
-  std::vector<FixedPoint> fixed(out.vertices.size());
-  for (std::size_t i = 0; i < fixed.size(); ++i) fixed[i] = out.vertices[i].fixed;
-  const Int128 area = twiceSignedArea(fixed.data(), int(fixed.size()));
-  if (area == 0) return;
+  Int128 area = 0;
+  for (std::size_t i = 0, n = out.vertices.size(); i < n; ++i) {
+    const FixedPoint a = out.vertices[i].fixed, b = out.vertices[(i + 1) % n].fixed;
+    area += Int128(a.x) * Int128(b.y) - Int128(b.x) * Int128(a.y);  // as twiceSignedArea
+  }
+  if (area == 0) return;  // (firstRow > lastRow: invisible)
   out.frontFacing = area > 0;
   const MeshShading& ms = stage_.meshShading(mesh);
   if (!out.frontFacing && !ms.doubleSided) return;  // culled
