@@ -21,7 +21,7 @@ Framebuffer::Framebuffer(const SampleGrid& grid, const glm::dvec3& background, c
   }
   if (aovs.depth) eyeDistance_.assign(n, std::numeric_limits<float>::infinity());
   if (aovs.normal) normal_.assign(3 * n, 0.0f);
-  primid_.assign(n, -1);
+  if (aovs.any()) primid_.assign(n, -1);  // marks hit samples for coverage, Z and N too
 }
 
 void Framebuffer::resolve(Image* color, Image* aovImage) const {
@@ -47,7 +47,7 @@ void Framebuffer::resolve(Image* color, Image* aovImage) const {
       for (int s : byDistance) {
         const std::size_t x = index(k * i + s % k, k * j + s / k);
         for (int c = 0; c < 3; ++c) rgb[c] += color_[3 * x + c];
-        if (primid_[x] < 0) continue;
+        if (names.empty() || primid_[x] < 0) continue;
         ++hits;
         if (id < 0) id = primid_[x];
         if (aovs_.depth) z += eyeDistance_[x];

@@ -38,6 +38,7 @@ class Framebuffer {
     c[1] = float(color.y);
     c[2] = float(color.z);
   }
+  // Only when some AOV was requested.
   void writeAovs(std::size_t i, float eyeDistance, const glm::dvec3& normal, std::int32_t primid) {
     if (aovs_.depth) eyeDistance_[i] = eyeDistance;
     if (aovs_.normal) {
@@ -45,7 +46,7 @@ class Framebuffer {
       normal_[3 * i + 1] = float(normal.y);
       normal_[3 * i + 2] = float(normal.z);
     }
-    primid_[i] = primid;  // always kept: it also marks hit samples for coverage
+    primid_[i] = primid;  // kept for any AOV: it also marks the hit samples
   }
   const AovRequest& aovs() const { return aovs_; }
   const SampleGrid& grid() const { return grid_; }

@@ -42,7 +42,7 @@ class FragmentSink {
   FragmentSink(Framebuffer& framebuffer, const FragmentShader& shader, int attributeCount,
                bool perspective)
       : fb_(framebuffer), shader_(shader), attributeCount_(attributeCount),
-        perspective_(perspective), aovs_(framebuffer.aovs().depth || framebuffer.aovs().normal) {}
+        perspective_(perspective), aovs_(framebuffer.aovs().any()) {}
 
   // One sample (column, row) of primitive p with interpolated quantities q (interpolation.h).
   // Test hook: counts every fragment per sample (RasterOptions::sampleHitCounts).
@@ -61,8 +61,6 @@ class FragmentSink {
       fb_.writeAovs(i, float(fb_.aovs().depth ? shader_.eyeDistance(attr) : 0.0),
                     fb_.aovs().normal ? shader_.normal(p, attr) : glm::dvec3(0.0),
                     std::int32_t(p.primid));
-    else
-      fb_.writeAovs(i, 0.0f, glm::dvec3(0.0), std::int32_t(p.primid));
   }
 
  private:

@@ -26,12 +26,14 @@ void expectFiniteInRange(const RenderOutput& out) {
 TEST(Extremes, TriangleAMillionPixelsWide) {
   Scene s = emptyScene();
   s.lights.push_back(directionalLight({0, 0, 1}));
-  // At depth 1 a pixel of a 64-pixel-high image is 2 tan(22.5 deg) / 64 = 0.0129 units.
-  const double e = 1e6 * 0.0129;
-  s.meshes.push_back(makeMesh({{-e, -e, -1}, {e, -e, -1}, {0, e, -1}}, {0, 1, 2}));
-  updateFeatureMask(s);
+  // At depth 1 a pixel of a 64-pixel-high image is 2 tan(22.5 deg) / 64 = 0.0129 units. 1e6
+  // pixels fit the fixed-point range; 1e9 pixels go through the guard-band clip planes.
+  for (double pixels : {1e6, 1e9})
   for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
     for (Evaluation ev : {Evaluation::Incremental, Evaluation::Direct}) {
+      const double e = pixels * 0.0129;
+      s.meshes = {makeMesh({{-e, -e, -1}, {e, -e, -1}, {0, e, -1}}, {0, 1, 2})};
+      updateFeatureMask(s);
       RasterOptions o = options(64, 64, sh);
       o.evaluation = ev;
       std::vector<int> hits;

@@ -30,18 +30,19 @@ TEST(Provoking, ListsStripsFans) {
   struct Case {
     std::string name;
     std::vector<Triangle> triangles;
+    std::vector<glm::dvec3> positions;  // empty: p
   };
   std::vector<Case> cases;
   // Strip, GL's last-vertex convention: triangle i is (i, i+1, i+2), odd ones reordered to keep
   // CCW, provoking vertex i+2 wherever it lands.
-  Case strip{"strip", {}};
+  Case strip{"strip", {}, {}};
   for (std::uint32_t i = 0; i + 2 < 6; ++i) {
     if (i % 2 == 0) strip.triangles.push_back({{i, i + 1, i + 2}, 2});
     else strip.triangles.push_back({{i + 1, i, i + 2}, 2});
   }
   cases.push_back(strip);
   // The same strip under the first-vertex convention: provoking vertex i.
-  Case stripFirst{"strip first", {}};
+  Case stripFirst{"strip first", {}, {}};
   for (std::uint32_t i = 0; i + 2 < 6; ++i) {
     if (i % 2 == 0) stripFirst.triangles.push_back({{i, i + 1, i + 2}, 0});
     else stripFirst.triangles.push_back({{i + 1, i, i + 2}, 1});
@@ -49,18 +50,35 @@ TEST(Provoking, ListsStripsFans) {
   cases.push_back(stripFirst);
   // Lists with each provoking index.
   for (std::uint32_t k = 0; k < 3; ++k)
-    cases.push_back({"list " + std::to_string(k), {{{0, 2, 1}, k}, {{2, 4, 3}, k}}});
-  for (Case& c : cases)
-    for (Triangle& t : c.triangles)  // make every triangle front-facing (CCW on screen)
-      if (glm::cross(p[t.v[1]] - p[t.v[0]], p[t.v[2]] - p[t.v[0]]).z < 0) {
+    cases.push_back({"list " + std::to_string(k), {{{0, 2, 1}, k}, {{2, 4, 3}, k}}, {}});
+  // Fans around vertex 0 over a half disc: triangle i is (0, i+1, i+2); provoking vertex i+2
+  // (last) or i+1 (first: GL's first-vertex convention for fans is not the hub).
+  std::vector<glm::dvec3> disc = {{0, -1, -5}};
+  for (int i = 0; i < 5; ++i)
+    disc.push_back(glm::dvec3(0, -1, -5) + 2.0 * glm::dvec3(std::cos(M_PI * i / 4), std::sin(M_PI * i / 4), 0));
+  Case fanLast{"fan last", {}, disc}, fanFirst{"fan first", {}, disc};
+  for (std::uint32_t i = 0; i + 2 < 6; ++i) {
+    fanLast.triangles.push_back({{0, i + 1, i + 2}, 2});
+    fanFirst.triangles.push_back({{0, i + 1, i + 2}, 1});
+  }
+  cases.push_back(fanLast);
+  cases.push_back(fanFirst);
+  for (Case& c : cases) {
+    if (c.positions.empty()) c.positions = p;
+    for (Triangle& t : c.triangles) {  // make every triangle front-facing (CCW on screen)
+      const std::vector<glm::dvec3>& q = c.positions;
+      if (glm::cross(q[t.v[1]] - q[t.v[0]], q[t.v[2]] - q[t.v[0]]).z < 0) {
         std::swap(t.v[0], t.v[1]);
         if (t.provoking < 2) t.provoking = 1 - t.provoking;
       }
+    }
+  }
   for (const Case& c : cases) {
+    const std::vector<glm::dvec3>& p = c.positions;
     SCOPED_TRACE(c.name);
     Scene s = emptyScene();
     s.state.lighting = false;
-    Mesh m = makeMesh(p, {}, {}, colors);
+    Mesh m = makeMesh(p, {}, {}, colors);  // six vertices, six colours, in every case
     m.triangles = c.triangles;
     computeFacetNormals(m);
     s.meshes.push_back(m);
