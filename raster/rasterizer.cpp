@@ -89,9 +89,11 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
   if (options.progress) progress = std::make_unique<ProgressBar>("raster", total);
 
   std::uint32_t primBase = 0;
+  VertexCache cache;
   for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
     const Mesh& mesh = scene.meshes[mi];
     const bool native = nativeFor(mesh);
+    cache.build(stage, mi);
     const std::size_t count = native ? mesh.polygons.size() : mesh.triangles.size();
     for (std::size_t first = 0; first < count; first += kChunkPrimitives) {
       const std::size_t n = std::min(kChunkPrimitives, count - first);
@@ -102,10 +104,10 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
                             const std::size_t p = first + i;
                             if (native)
                               setup.polygon(mi, p, primBase + mesh.polygons[p].firstTriangle,
-                                            primitives[i], work, scratch);
+                                            cache, primitives[i], work, scratch);
                             else
-                              setup.triangle(mi, p, primBase + std::uint32_t(p), primitives[i],
-                                             work, scratch);
+                              setup.triangle(mi, p, primBase + std::uint32_t(p), cache,
+                                             primitives[i], work, scratch);
                           }
                         });
       for (auto& bin : bins) bin.clear();

@@ -10,20 +10,23 @@ PrimitiveSetup::PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid,
     : stage_(stage), grid_(grid), viewport_(viewport),
       planes_(clipPlanes(stage.scene().camera, viewport)) {}
 
-void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t primid, Primitive& out,
+void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t primid,
+                              const VertexCache& cache, Primitive& out,
                               std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const {
   const Mesh& m = stage_.scene().meshes[mesh];
   const Triangle& tri = m.triangles[t];
   work.clear();
   for (int c = 0; c < 3; ++c) {
     const std::uint32_t v = tri.v[c];
-    work.push_back(stage_.vertex(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v)));
+    work.push_back(cache.empty() ? stage_.vertex(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v))
+                                 : cache.vertex(v));
   }
   VertexColors provoking;
   if (stage_.shading() == Shading::Flat) {
     const int c = int(tri.provoking);
     const std::uint32_t v = tri.v[c];
-    provoking = stage_.colors(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v));
+    provoking = cache.empty() ? stage_.colors(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v))
+                              : cache.colors(v);
   }
   out.native = false;
   out.mesh = int(mesh);
@@ -31,7 +34,8 @@ void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t pri
   finish(work, provoking, mesh, out, scratch);
 }
 
-void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t primid, Primitive& out,
+void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t primid,
+                             const VertexCache& cache, Primitive& out,
                              std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const {
   const Mesh& m = stage_.scene().meshes[mesh];
   const Polygon& poly = m.polygons[p];
@@ -41,12 +45,14 @@ void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t prim
   };
   for (std::uint32_t i = 0; i < poly.count; ++i) {
     const std::uint32_t v = m.polygonVertices[poly.first + i];
-    work.push_back(stage_.vertex(mesh, m.positionsEye[v], normalAt(v), vertexColorOf(m, v)));
+    work.push_back(cache.empty() ? stage_.vertex(mesh, m.positionsEye[v], normalAt(v), vertexColorOf(m, v))
+                                 : cache.vertex(v));
   }
   VertexColors provoking;
   if (stage_.shading() == Shading::Flat && poly.count > 0) {
     const std::uint32_t v = m.polygonVertices[poly.first];
-    provoking = stage_.colors(mesh, m.positionsEye[v], normalAt(v), vertexColorOf(m, v));
+    provoking = cache.empty() ? stage_.colors(mesh, m.positionsEye[v], normalAt(v), vertexColorOf(m, v))
+                              : cache.colors(v);
   }
   out.native = true;
   out.mesh = int(mesh);

@@ -51,12 +51,13 @@ class PrimitiveSetup {
  public:
   PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid, const Viewport& viewport);
 
-  // Triangle t of mesh `mesh` (as one of the fan triangles, not a native polygon).
-  void triangle(std::size_t mesh, std::size_t t, std::uint32_t primid, Primitive& out,
-                std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const;
+  // Triangle t of mesh `mesh` (as one of the fan triangles, not a native polygon). `cache`
+  // holds the mesh's per-vertex results when its normals are per vertex (else empty).
+  void triangle(std::size_t mesh, std::size_t t, std::uint32_t primid, const VertexCache& cache,
+                Primitive& out, std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const;
   // Polygon p of mesh `mesh`, scan-converted whole.
-  void polygon(std::size_t mesh, std::size_t p, std::uint32_t primid, Primitive& out,
-               std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const;
+  void polygon(std::size_t mesh, std::size_t p, std::uint32_t primid, const VertexCache& cache,
+               Primitive& out, std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const;
 
  private:
   void finish(std::vector<ClipVertex>& polygon, const VertexColors& provoking, std::size_t mesh,

@@ -1,5 +1,8 @@
 #include "raster/vertex_stage.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "util/check.h"
 
 namespace shadelab::raster {
@@ -81,6 +84,32 @@ ClipVertex VertexStage::vertex(std::size_t mesh, const glm::dvec3& pEye, const g
   if (l.nEye >= 0) put3(l.nEye, nEye);
   if (l.vertexColor >= 0) put3(l.vertexColor, unlitColor<double>(scene_, scene_.meshes[mesh], vertexColor));
   return v;
+}
+
+void VertexCache::build(const VertexStage& stage, std::size_t mesh) {
+  const Mesh& m = stage.scene().meshes[mesh];
+  stride_ = 0;
+  data_.clear();
+  colors_.clear();
+  if (!m.hasVertexNormals()) return;
+  stride_ = 4 + std::size_t(stage.layout().count);
+  const std::size_t n = m.positionsEye.size();
+  data_.resize(n * stride_);
+  const bool flat = stage.shading() == Shading::Flat;
+  if (flat) colors_.resize(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      const glm::dvec4 color = vertexColorOf(m, std::uint32_t(v));
+      const ClipVertex c = stage.vertex(mesh, m.positionsEye[v], m.normalsEye[v], color);
+      double* d = &data_[v * stride_];
+      d[0] = c.clip.x;
+      d[1] = c.clip.y;
+      d[2] = c.clip.z;
+      d[3] = c.clip.w;
+      for (std::size_t i = 4; i < stride_; ++i) d[i] = c.attr[i - 4];
+      if (flat) colors_[v] = stage.colors(mesh, m.positionsEye[v], m.normalsEye[v], color);
+    }
+  });
 }
 
 }  // namespace shadelab::raster

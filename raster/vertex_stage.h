@@ -95,6 +95,32 @@ class VertexStage {
   std::vector<MeshShading> meshes_;
 };
 
+// The vertex stage's results for every vertex of one mesh whose normals are per vertex: then
+// every corner of a vertex transforms and shades identically, so each vertex is lit once
+// instead of once per triangle corner (about six times fewer lightings on a closed mesh). The
+// values are exactly those VertexStage::vertex and ::colors return.
+class VertexCache {
+ public:
+  // Fills the cache for mesh `mesh` (in parallel), or leaves it empty when its normals are per
+  // facet (the corners of a vertex then differ).
+  void build(const VertexStage& stage, std::size_t mesh);
+  bool empty() const { return stride_ == 0; }
+  ClipVertex vertex(std::uint32_t v) const {
+    ClipVertex out;
+    const double* d = &data_[std::size_t(v) * stride_];
+    out.clip = {d[0], d[1], d[2], d[3]};
+    for (std::size_t i = 4; i < stride_; ++i) out.attr[i - 4] = d[i];
+    return out;
+  }
+  // Flat shading only (empty otherwise).
+  const VertexColors& colors(std::uint32_t v) const { return colors_[v]; }
+
+ private:
+  std::size_t stride_ = 0;
+  std::vector<double> data_;
+  std::vector<VertexColors> colors_;
+};
+
 // The vertex colour of vertex v of a mesh (opaque white when it has none).
 inline glm::dvec4 vertexColorOf(const Mesh& mesh, std::uint32_t v) {
   return mesh.hasVertexColors() ? mesh.colors[v] : glm::dvec4(1.0);
