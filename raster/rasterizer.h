@@ -10,7 +10,15 @@
 // Pipeline: per-vertex lighting in eye space with the shared model (flat, Gouraud), clipping in
 // homogeneous coordinates, window mapping, facing from the signed area, culling, scanline scan
 // conversion with B subpixel bits and a top-left fill rule, perspective-correct or screen-space
-// interpolation, evaluated incrementally or directly, float depth buffer with LESS.
+// interpolation, evaluated incrementally or directly, float depth buffer with LESS, spp
+// samples per pixel (samplePattern) shaded per sample and box-filtered. Bit-identical output
+// for any thread count (rasterizer.cpp says how).
+//
+// Memory: colour (3 floats) and depth (1 float) per sample, i.e. 16 spp W H bytes, plus 4 per
+// sample for primid and 4 per AOV channel when AOVs are requested.
+//
+// What this does not do: textures, lines and points, blending or alpha (opaque surfaces only),
+// stencil, polygon offset, shadows.
 #pragma once
 
 #include <vector>
@@ -34,7 +42,7 @@ struct RasterOptions {
   PolygonMode polygons = PolygonMode::Native;
   int spp = 1;
   int subpixelBits = 8;
-  int threads = 0;
+  int threads = 0;  // 0: TBB's current limit (the caller may set it); > 0: that many
   AovRequest aovs;
   bool progress = true;
   // Test hook (fill rule through the whole pipeline): when set, receives the number of
