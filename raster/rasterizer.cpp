@@ -34,6 +34,7 @@ namespace {
 
 constexpr std::size_t kChunkPrimitives = 16384;
 constexpr int kBandPixelRows = 8;
+constexpr std::int64_t kMaxSamples = std::int64_t(1) << 30;
 
 const char* name(Shading s) {
   switch (s) {
@@ -53,6 +54,15 @@ void validate(const RasterOptions& o) {
                                       " samples: use 1 or a square k*k up to 4096 (4, 9, 16, ...)");
   if (o.subpixelBits < 0 || o.subpixelBits > 16)
     throw InputError("", "--subpixel-bits", "must be between 0 and 16");
+  // The sample buffers take 16 bytes per sample (more with AOVs): refuse what cannot fit
+  // rather than fail in the allocator.
+  const double samples = double(o.viewport.width) * double(o.viewport.height) * double(o.spp);
+  if (samples > double(kMaxSamples))
+    throw InputError("", "--spp",
+                     std::to_string(o.viewport.width) + "x" + std::to_string(o.viewport.height) +
+                         " pixels with " + std::to_string(o.spp) +
+                         " samples each exceed the rasterizer's limit of 2^30 samples (16 GiB of "
+                         "sample buffers); lower --size or --spp");
 }
 
 RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {

@@ -57,6 +57,9 @@ TEST(Render, BadOptionsAreInputErrors) {
   o = options(16, 16);
   o.subpixelBits = 40;
   EXPECT_THROW(render(s, o), InputError);
+  o = options(65536, 65536);  // 2^32 samples: refused before allocating
+  o.spp = 4;
+  EXPECT_THROW(render(s, o), InputError);
 }
 
 // Determinism across thread counts: identical bytes for 1, 2 and 3 threads.
