@@ -243,3 +243,66 @@ TEST(Aovs, PrimidCoverageAndSupersampling) {
 
 }  // namespace
 }  // namespace shadelab::raster
+
+namespace shadelab::raster {
+namespace {
+
+using namespace testing;
+
+// Gouraud at a vertex is the shared model's colour of that vertex: a fan around a hub vertex
+// that sits exactly on a pixel centre, under a spot-lit, attenuated, specular local-viewer
+// model, and with two-sided lighting on the back of the fan.
+TEST(Gouraud, VertexColourIsTheSharedModel) {
+  Scene s = emptyScene();
+  useOrthographic(s, 1.0, 1.0);
+  s.state.localViewer = true;
+  Light l;
+  l.positionEye = {0.3, 0.8, 1.0, 1.0};
+  l.attenuation = {1.0, 0.2, 0.05};
+  l.spotDirectionEye = glm::normalize(glm::dvec3(-0.2, -0.6, -1.0));
+  l.spotCutoffDegrees = 60;
+  l.spotExponent = 3;
+  l.specular = {1, 1, 1, 1};
+  s.lights.push_back(l);
+  Material m;
+  m.front.specular = {0.7, 0.6, 0.5, 1};
+  m.front.shininess = 12;
+  m.back.diffuse = {0.3, 0.9, 0.2, 1};
+  m.doubleSided = true;
+  s.materials.push_back(m);
+  // Pixel (i, j) of a 65 x 65 image has its centre at eye (x, y) = ((i + 0.5) / 32.5 - 1, ...).
+  auto eyeOfPixel = [](int i) { return (i + 0.5) / 32.5 - 1.0; };
+  const glm::dvec3 hub(eyeOfPixel(30), eyeOfPixel(27), -2.0);
+  const glm::dvec3 hubNormal = glm::normalize(glm::dvec3(0.3, -0.2, 1.0));
+  std::vector<glm::dvec3> p = {hub}, n = {hubNormal};
+  for (int i = 0; i < 6; ++i) {
+    const double a = 2 * M_PI * i / 6;
+    p.push_back(hub + glm::dvec3(0.5 * std::cos(a), 0.5 * std::sin(a), -0.3 * std::cos(2 * a)));
+    n.push_back(glm::normalize(glm::dvec3(std::cos(a), std::sin(a), 1.5)));
+  }
+  std::vector<std::uint32_t> idx;
+  for (std::uint32_t i = 0; i < 6; ++i) idx.insert(idx.end(), {0, 1 + i, 1 + (i + 1) % 6});
+  for (bool flip : {false, true}) {
+    Scene t = s;
+    t.state.twoSide = flip;
+    Mesh mesh = makeMesh(p, idx, n);
+    if (flip)  // the fan seen from behind: clockwise on screen
+      for (Triangle& tri : mesh.triangles) std::swap(tri.v[1], tri.v[2]);
+    computeFacetNormals(mesh);
+    mesh.material = 0;
+    t.meshes = {mesh};
+    updateFeatureMask(t);
+    const RenderOutput out = render(t, options(65, 65, Shading::Gouraud));
+    const auto params = makeLightingParams<double>(t, true);
+    const Face face = flip ? Face::Back : Face::Front;
+    const glm::dvec3 expected = gl::shade<gl::kAllFeatures>(
+        params, resolveMaterial<double>(t, t.meshes[0], face, glm::dvec4(1.0)), hub,
+        flip ? -hubNormal : hubNormal);
+    const glm::dvec3 c = pixel(out, 30, 27);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i], expected[i], 1e-6) << flip;
+    EXPECT_GT(expected.x + expected.y + expected.z, 0.1);
+  }
+}
+
+}  // namespace
+}  // namespace shadelab::raster
