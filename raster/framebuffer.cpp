@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <numeric>
 
 #include "camera/camera.h"
 #include "math/vecmath.h"
@@ -29,14 +28,6 @@ void Framebuffer::resolve(Image* color, Image* aovImage) const {
   *color = Image::rgb(w, h);
   const std::vector<std::string> names = aovs_.channelNames();
   *aovImage = names.empty() ? Image() : Image(w, h, names);
-  // Samples of a pixel ordered by distance to its centre (stable: pattern order among equals).
-  std::vector<int> byDistance(std::size_t(k) * std::size_t(k));
-  std::iota(byDistance.begin(), byDistance.end(), 0);
-  auto d2 = [k](int s) {
-    const double dx = (s % k + 0.5) / k - 0.5, dy = (s / k + 0.5) / k - 0.5;
-    return dx * dx + dy * dy;
-  };
-  std::stable_sort(byDistance.begin(), byDistance.end(), [&](int a, int b) { return d2(a) < d2(b); });
   const double inv = 1.0 / double(k * k);
   for (int j = 0; j < h; ++j) {
     const int fileRow = fileRowFromGlRow(j, h);
@@ -44,7 +35,7 @@ void Framebuffer::resolve(Image* color, Image* aovImage) const {
       double rgb[3] = {0, 0, 0}, z = 0, n[3] = {0, 0, 0};
       int hits = 0;
       std::int32_t id = -1;
-      for (int s : byDistance) {
+      for (int s = 0; s < k * k; ++s) {  // pattern order (camera.h), as the tracer
         const std::size_t x = index(k * i + s % k, k * j + s / k);
         for (int c = 0; c < 3; ++c) rgb[c] += color_[3 * x + c];
         if (names.empty() || primid_[x] < 0) continue;

@@ -7,8 +7,9 @@
 //  * Colour clears to scene.state.background.
 //  * Resolve (box filter): colour = mean of the pixel's samples; coverage = fraction of its
 //    samples hit; Z = mean |pEye| over the hit samples (+inf when none); N = normalised mean of
-//    the hit samples' normals; primid = that of the hit sample nearest the pixel centre (first
-//    in pattern order among equals), -1 when none. GL rows become file rows (top first).
+//    the hit samples' normals; primid = that of the first hit sample in pattern order
+//    (samplePattern), -1 when none: the tracer's rules, so masks built from either agree.
+//    GL rows become file rows (top first).
 //
 // Each sample is written by exactly one band task (rasterizer.cpp), so no locking.
 #pragma once
