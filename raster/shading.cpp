@@ -36,7 +36,8 @@ glm::dvec3 FragmentShader::color(const Primitive& p, const double* attr) const {
 
 glm::dvec3 FragmentShader::normal(const Primitive& p, const double* attr) const {
   glm::dvec3 n = normalizeOrZero(get3(attr, stage_.layout().nEye));
-  if (lightingFace(stage_.scene().state, p.frontFacing) == Face::Back) n = -n;
+  if (stage_.lightingEnabled() && lightingFace(stage_.scene().state, p.frontFacing) == Face::Back)
+    n = -n;
   return n;
 }
 

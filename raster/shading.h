@@ -14,7 +14,8 @@
 // step slightly outside).
 //
 // AOVs per sample: Z = |pEye| of the interpolated eye position; N = the normalised
-// interpolated normal, negated on back faces under two-sided lighting (the side that was lit);
+// interpolated normal, negated on back faces under two-sided lighting with lighting on (the
+// normal the model saw, as the tracer's);
 // primid = the primitive's global triangle index.
 #pragma once
 
