@@ -390,7 +390,33 @@ OracleScene fillRuleScene() {
   addMesh(s, std::move(meshes[0]));
   addMesh(s, std::move(meshes[1]));
   updateFeatureMask(s);
-  return {"fill_rule_pixel_centre_edges", std::move(s), Viewport{256, 256}};
+  return {"fill_rule_pixel_centre_edges", std::move(s), Viewport{256, 256},
+          "fill rule: shadelab's rasterizer owns the left and TOP edges through pixel centres (GL "
+          "window y up), Mesa llvmpipe the left and BOTTOM ones (oracle_mesa_conventions.FillRule*)"};
+}
+
+// Large triangles that cross the near plane (behind the eye) and the far plane: clipping
+// makes new vertices whose colours GL interpolates, and whose provoking colour flat shading
+// must keep.
+OracleScene clippingScene() {
+  Scene s = baseScene();
+  s.state.lightModelAmbient = {0.3, 0.3, 0.3, 1.0};
+  s.lights.push_back(point("lamp", {0.5, 1.5, -3.0}, {0.9, 0.9, 0.8}, {0.5, 0.5, 0.5}, {1.0, 0.05, 0.01}));
+  Material m = material("vertex colour", {1, 1, 1}, {0.3, 0.3, 0.3}, 20.0, glm::dvec3(1.0));
+  m.hasExtension = false;
+  m.doubleSided = true;
+  const int mat = addMaterial(s, m);
+  std::uint32_t counter = 7;
+  auto hashed = [&counter](const glm::dvec3&) { return hashColor(counter++); };
+  Mesh floor = newMesh("floor through near and far", mat);
+  appendGrid(floor, {-6.0, -1.0, 1.5}, {12.0, 0.0, 0.0}, {0.0, 0.0, -80.0}, 5, 6, hashed);
+  floor.vertexColorDrivesMaterial = true;
+  addMesh(s, std::move(floor));
+  Mesh wall = newMesh("wall through the near plane", mat);
+  appendGrid(wall, {1.2, -1.0, 2.0}, {0.0, 0.0, -9.0}, {0.0, 3.0, 0.0}, 3, 2, hashed);
+  wall.vertexColorDrivesMaterial = true;
+  addMesh(s, std::move(wall));
+  return finish("near_far_clipping", std::move(s));
 }
 
 OracleScene fogScene(FogMode mode, const std::string& name) {
@@ -413,6 +439,66 @@ OracleScene fogScene(FogMode mode, const std::string& name) {
   }
   addFloor(s, grey, 32);
   return finish(name, std::move(s));
+}
+
+// Fog over a few large triangles receding from z = -1 to z = -40: where the fog factor is
+// evaluated (per fragment, as Mesa does, or per vertex and interpolated) shows here, unlike on
+// finely tessellated meshes.
+// `end` beyond the farthest vertex (40) keeps linear fog unclamped at every vertex.
+OracleScene largeTriangleFogScene(FogMode mode, const std::string& name, double end = 30.0) {
+  Scene s = baseScene();
+  s.state.fog.mode = mode;
+  s.state.fog.color = {0.7, 0.75, 0.8};
+  s.state.fog.start = 0.5;
+  s.state.fog.end = end;
+  s.state.fog.density = mode == FogMode::Exp ? 0.12 : 0.07;
+  s.state.background = {0.7, 0.75, 0.8};
+  s.lights.push_back(directional("key", {-0.5, 1.0, 0.6}, {0.8, 0.8, 0.8}, {0.0, 0.0, 0.0}, {0.1, 0.1, 0.1}));
+  const int red = addMaterial(s, material("red", {0.8, 0.15, 0.1}, {0.0, 0.0, 0.0}, 1.0));
+  const int blue = addMaterial(s, material("blue", {0.1, 0.2, 0.8}, {0.0, 0.0, 0.0}, 1.0));
+  Mesh floor = newMesh("floor", red);
+  appendGrid(floor, {-8.0, -1.5, -1.0}, {16.0, 0.0, 0.0}, {0.0, 0.0, -39.0}, 2, 2);
+  addMesh(s, std::move(floor));
+  Mesh wall = newMesh("wall", blue);
+  appendGrid(wall, {2.0, -1.5, -1.0}, {0.0, 6.0, 0.0}, {0.0, 0.0, -39.0}, 1, 1);  // faces -x, the eye
+  addMesh(s, std::move(wall));
+  return finish(name, std::move(s));
+}
+
+// Convex planar polygons (the polygons extension): Mesa draws their fan triangles (as it
+// draws GL_POLYGON), the rasterizer by default scan-converts each polygon whole.
+OracleScene polygonScene() {
+  Scene s = baseScene();
+  s.lights.push_back(directional("key", {-0.5, 0.8, 1.0}, {0.8, 0.8, 0.8}, {0.5, 0.5, 0.5}, {0.1, 0.1, 0.1}));
+  Material m = material("vertex colour", {1, 1, 1}, {0.2, 0.2, 0.2}, 10.0, glm::dvec3(1.0));
+  m.hasExtension = false;
+  m.doubleSided = true;
+  const int mat = addMaterial(s, m);
+  Mesh mesh = newMesh("polygons", mat);
+  std::uint32_t counter = 3;
+  auto hashed = [&counter](const glm::dvec3&) { return hashColor(counter++); };
+  for (int k = 0; k < 6; ++k) {
+    const int n = 5 + k % 3;  // pentagons to heptagons
+    const glm::dvec3 c{-2.4 + 1.6 * (k % 3), k < 3 ? 0.9 : -0.9, -5.0 - 0.8 * k};
+    // A tilted plane through c (normal mostly toward the eye), vertices on an ellipse in it.
+    const glm::dvec3 u = glm::normalize(glm::dvec3(1.0, 0.0, 0.3 * (k % 2 ? 1 : -1)));
+    const glm::dvec3 v = glm::normalize(glm::dvec3(0.0, 1.0, 0.4));
+    const glm::dvec3 nrm = glm::normalize(glm::cross(u, v));
+    Polygon poly;
+    poly.first = std::uint32_t(mesh.polygonVertices.size());
+    poly.count = std::uint32_t(n);
+    poly.firstTriangle = std::uint32_t(mesh.triangles.size());
+    for (int i = 0; i < n; ++i) {
+      const double a = 2.0 * kPi * i / n + 0.3 * k;
+      mesh.polygonVertices.push_back(addVertex(mesh, c + 0.75 * std::cos(a) * u + 0.55 * std::sin(a) * v, nrm, hashed));
+    }
+    const std::uint32_t* pv = mesh.polygonVertices.data() + poly.first;
+    for (int i = 1; i + 1 < n; ++i) mesh.triangles.push_back({{pv[0], pv[i], pv[i + 1]}, 0});  // first vertex provokes
+    mesh.polygons.push_back(poly);
+  }
+  mesh.vertexColorDrivesMaterial = true;
+  addMesh(s, std::move(mesh));
+  return finish("polygons_native_vs_fan", std::move(s));
 }
 
 }  // namespace
@@ -507,6 +593,20 @@ std::vector<OracleScene> oracleScenes() {
   all.push_back(fogScene(FogMode::Linear, "fog_linear"));
   all.push_back(fogScene(FogMode::Exp, "fog_exp"));
   all.push_back(fogScene(FogMode::Exp2, "fog_exp2"));
+  all.push_back(largeTriangleFogScene(FogMode::Linear, "fog_linear_unclamped_large_triangles", 45.0));
+  const std::string fogDifference =
+      "fog: shadelab's rasterizer interpolates the per-vertex fog factor f (clamped per vertex); "
+      "Mesa interpolates the fog coordinate c = |z_eye| and computes and clamps f per fragment "
+      "(GL 2.1 section 3.10 with GL_FOG_HINT NICEST; oracle_mesa_conventions.FogIsPerFragment*). "
+      "The two agree only for linear fog that no vertex clamps.";
+  all.push_back(largeTriangleFogScene(FogMode::Linear, "fog_linear_clamped_large_triangles", 30.0));
+  all.back().knownDifference = fogDifference;
+  all.push_back(largeTriangleFogScene(FogMode::Exp, "fog_exp_large_triangles"));
+  all.back().knownDifference = fogDifference;
+  all.push_back(largeTriangleFogScene(FogMode::Exp2, "fog_exp2_large_triangles"));
+  all.back().knownDifference = fogDifference;
+  all.push_back(clippingScene());
+  all.push_back(polygonScene());
   all.push_back(fillRuleScene());
   return all;
 }
