@@ -7,8 +7,9 @@
 //  * Colour clears to scene.state.background.
 //  * Resolve (box filter): colour = mean of the pixel's samples; coverage = fraction of its
 //    samples hit; Z = mean |pEye| over the hit samples (+inf when none); N = normalised mean of
-//    the hit samples' normals; primid = that of the hit sample nearest the pixel centre (first
-//    in pattern order among equals), -1 when none. GL rows become file rows (top first).
+//    the hit samples' normals; primid = that of the first hit sample in pattern order
+//    (samplePattern), -1 when none: the tracer's rules, so masks built from either agree.
+//    GL rows become file rows (top first).
 //
 // Each sample is written by exactly one band task (rasterizer.cpp), so no locking.
 #pragma once
@@ -38,6 +39,7 @@ class Framebuffer {
     c[1] = float(color.y);
     c[2] = float(color.z);
   }
+  // Only when some AOV was requested.
   void writeAovs(std::size_t i, float eyeDistance, const glm::dvec3& normal, std::int32_t primid) {
     if (aovs_.depth) eyeDistance_[i] = eyeDistance;
     if (aovs_.normal) {
@@ -45,7 +47,7 @@ class Framebuffer {
       normal_[3 * i + 1] = float(normal.y);
       normal_[3 * i + 2] = float(normal.z);
     }
-    primid_[i] = primid;  // always kept: it also marks hit samples for coverage
+    primid_[i] = primid;  // kept for any AOV: it also marks the hit samples
   }
   const AovRequest& aovs() const { return aovs_; }
   const SampleGrid& grid() const { return grid_; }

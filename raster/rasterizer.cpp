@@ -34,6 +34,7 @@ namespace {
 
 constexpr std::size_t kChunkPrimitives = 16384;
 constexpr int kBandPixelRows = 8;
+constexpr std::int64_t kMaxSamples = std::int64_t(1) << 30;
 
 const char* name(Shading s) {
   switch (s) {
@@ -53,6 +54,15 @@ void validate(const RasterOptions& o) {
                                       " samples: use 1 or a square k*k up to 4096 (4, 9, 16, ...)");
   if (o.subpixelBits < 0 || o.subpixelBits > 16)
     throw InputError("", "--subpixel-bits", "must be between 0 and 16");
+  // The sample buffers take 16 bytes per sample (more with AOVs): refuse what cannot fit
+  // rather than fail in the allocator.
+  const double samples = double(o.viewport.width) * double(o.viewport.height) * double(o.spp);
+  if (samples > double(kMaxSamples))
+    throw InputError("", "--spp",
+                     std::to_string(o.viewport.width) + "x" + std::to_string(o.viewport.height) +
+                         " pixels with " + std::to_string(o.spp) +
+                         " samples each exceed the rasterizer's limit of 2^30 samples (16 GiB of "
+                         "sample buffers); lower --size or --spp");
 }
 
 RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
@@ -89,9 +99,11 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
   if (options.progress) progress = std::make_unique<ProgressBar>("raster", total);
 
   std::uint32_t primBase = 0;
+  VertexCache cache;
   for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
     const Mesh& mesh = scene.meshes[mi];
     const bool native = nativeFor(mesh);
+    cache.build(stage, mi);
     const std::size_t count = native ? mesh.polygons.size() : mesh.triangles.size();
     for (std::size_t first = 0; first < count; first += kChunkPrimitives) {
       const std::size_t n = std::min(kChunkPrimitives, count - first);
@@ -102,10 +114,10 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
                             const std::size_t p = first + i;
                             if (native)
                               setup.polygon(mi, p, primBase + mesh.polygons[p].firstTriangle,
-                                            primitives[i], work, scratch);
+                                            cache, primitives[i], work, scratch);
                             else
-                              setup.triangle(mi, p, primBase + std::uint32_t(p), primitives[i],
-                                             work, scratch);
+                              setup.triangle(mi, p, primBase + std::uint32_t(p), cache,
+                                             primitives[i], work, scratch);
                           }
                         });
       for (auto& bin : bins) bin.clear();

@@ -10,20 +10,23 @@ PrimitiveSetup::PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid,
     : stage_(stage), grid_(grid), viewport_(viewport),
       planes_(clipPlanes(stage.scene().camera, viewport)) {}
 
-void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t primid, Primitive& out,
+void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t primid,
+                              const VertexCache& cache, Primitive& out,
                               std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const {
   const Mesh& m = stage_.scene().meshes[mesh];
   const Triangle& tri = m.triangles[t];
   work.clear();
   for (int c = 0; c < 3; ++c) {
     const std::uint32_t v = tri.v[c];
-    work.push_back(stage_.vertex(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v)));
+    work.push_back(cache.empty() ? stage_.vertex(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v))
+                                 : cache.vertex(v));
   }
   VertexColors provoking;
   if (stage_.shading() == Shading::Flat) {
     const int c = int(tri.provoking);
     const std::uint32_t v = tri.v[c];
-    provoking = stage_.colors(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v));
+    provoking = cache.empty() ? stage_.colors(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v))
+                              : cache.colors(v);
   }
   out.native = false;
   out.mesh = int(mesh);
@@ -31,7 +34,8 @@ void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t pri
   finish(work, provoking, mesh, out, scratch);
 }
 
-void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t primid, Primitive& out,
+void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t primid,
+                             const VertexCache& cache, Primitive& out,
                              std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const {
   const Mesh& m = stage_.scene().meshes[mesh];
   const Polygon& poly = m.polygons[p];
@@ -41,12 +45,14 @@ void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t prim
   };
   for (std::uint32_t i = 0; i < poly.count; ++i) {
     const std::uint32_t v = m.polygonVertices[poly.first + i];
-    work.push_back(stage_.vertex(mesh, m.positionsEye[v], normalAt(v), vertexColorOf(m, v)));
+    work.push_back(cache.empty() ? stage_.vertex(mesh, m.positionsEye[v], normalAt(v), vertexColorOf(m, v))
+                                 : cache.vertex(v));
   }
   VertexColors provoking;
   if (stage_.shading() == Shading::Flat && poly.count > 0) {
     const std::uint32_t v = m.polygonVertices[poly.first];
-    provoking = stage_.colors(mesh, m.positionsEye[v], normalAt(v), vertexColorOf(m, v));
+    provoking = cache.empty() ? stage_.colors(mesh, m.positionsEye[v], normalAt(v), vertexColorOf(m, v))
+                              : cache.colors(v);
   }
   out.native = true;
   out.mesh = int(mesh);
@@ -56,7 +62,6 @@ void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t prim
 
 void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors& provoking,
                             std::size_t mesh, Primitive& out, std::vector<ClipVertex>& scratch) const {
-  out.vertices.clear();
   out.firstRow = 0;
   out.lastRow = -1;
   if (polygon.size() < 3) return;
@@ -68,8 +73,10 @@ void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors
   if (!clipPolygon(polygon, planes_, attributeCount, scratch)) return;
 
   std::int64_t yMin = 0, yMax = 0;
-  for (const ClipVertex& c : polygon) {
-    RasterVertex r;
+  out.vertices.resize(polygon.size());
+  for (std::size_t vi = 0; vi < polygon.size(); ++vi) {
+    const ClipVertex& c = polygon[vi];
+    RasterVertex& r = out.vertices[vi];
     const glm::dvec3 window = windowFromNdc(glm::dvec3(c.clip) / c.clip.w, viewport_);
     r.fixed = {grid_.snap(window.x), grid_.snap(window.y)};
     r.x = grid_.toWindow(r.fixed.x);
@@ -77,15 +84,16 @@ void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors
     r.z = window.z;
     r.invW = 1.0 / c.clip.w;
     std::copy(c.attr, c.attr + attributeCount, r.attr);
-    if (out.vertices.empty()) yMin = yMax = r.fixed.y;
+    if (vi == 0) yMin = yMax = r.fixed.y;
     yMin = std::min(yMin, r.fixed.y);
     yMax = std::max(yMax, r.fixed.y);
-    out.vertices.push_back(r);
   }
-  std::vector<FixedPoint> fixed(out.vertices.size());
-  for (std::size_t i = 0; i < fixed.size(); ++i) fixed[i] = out.vertices[i].fixed;
-  const Int128 area = twiceSignedArea(fixed.data(), int(fixed.size()));
-  if (area == 0) return;
+  Int128 area = 0;
+  for (std::size_t i = 0, n = out.vertices.size(); i < n; ++i) {
+    const FixedPoint a = out.vertices[i].fixed, b = out.vertices[(i + 1) % n].fixed;
+    area += Int128(a.x) * Int128(b.y) - Int128(b.x) * Int128(a.y);  // as twiceSignedArea
+  }
+  if (area == 0) return;  // (firstRow > lastRow: invisible)
   out.frontFacing = area > 0;
   const MeshShading& ms = stage_.meshShading(mesh);
   if (!out.frontFacing && !ms.doubleSided) return;  // culled

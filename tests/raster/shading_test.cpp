@@ -30,18 +30,19 @@ TEST(Provoking, ListsStripsFans) {
   struct Case {
     std::string name;
     std::vector<Triangle> triangles;
+    std::vector<glm::dvec3> positions;  // empty: p
   };
   std::vector<Case> cases;
   // Strip, GL's last-vertex convention: triangle i is (i, i+1, i+2), odd ones reordered to keep
   // CCW, provoking vertex i+2 wherever it lands.
-  Case strip{"strip", {}};
+  Case strip{"strip", {}, {}};
   for (std::uint32_t i = 0; i + 2 < 6; ++i) {
     if (i % 2 == 0) strip.triangles.push_back({{i, i + 1, i + 2}, 2});
     else strip.triangles.push_back({{i + 1, i, i + 2}, 2});
   }
   cases.push_back(strip);
   // The same strip under the first-vertex convention: provoking vertex i.
-  Case stripFirst{"strip first", {}};
+  Case stripFirst{"strip first", {}, {}};
   for (std::uint32_t i = 0; i + 2 < 6; ++i) {
     if (i % 2 == 0) stripFirst.triangles.push_back({{i, i + 1, i + 2}, 0});
     else stripFirst.triangles.push_back({{i + 1, i, i + 2}, 1});
@@ -49,18 +50,35 @@ TEST(Provoking, ListsStripsFans) {
   cases.push_back(stripFirst);
   // Lists with each provoking index.
   for (std::uint32_t k = 0; k < 3; ++k)
-    cases.push_back({"list " + std::to_string(k), {{{0, 2, 1}, k}, {{2, 4, 3}, k}}});
-  for (Case& c : cases)
-    for (Triangle& t : c.triangles)  // make every triangle front-facing (CCW on screen)
-      if (glm::cross(p[t.v[1]] - p[t.v[0]], p[t.v[2]] - p[t.v[0]]).z < 0) {
+    cases.push_back({"list " + std::to_string(k), {{{0, 2, 1}, k}, {{2, 4, 3}, k}}, {}});
+  // Fans around vertex 0 over a half disc: triangle i is (0, i+1, i+2); provoking vertex i+2
+  // (last) or i+1 (first: GL's first-vertex convention for fans is not the hub).
+  std::vector<glm::dvec3> disc = {{0, -1, -5}};
+  for (int i = 0; i < 5; ++i)
+    disc.push_back(glm::dvec3(0, -1, -5) + 2.0 * glm::dvec3(std::cos(M_PI * i / 4), std::sin(M_PI * i / 4), 0));
+  Case fanLast{"fan last", {}, disc}, fanFirst{"fan first", {}, disc};
+  for (std::uint32_t i = 0; i + 2 < 6; ++i) {
+    fanLast.triangles.push_back({{0, i + 1, i + 2}, 2});
+    fanFirst.triangles.push_back({{0, i + 1, i + 2}, 1});
+  }
+  cases.push_back(fanLast);
+  cases.push_back(fanFirst);
+  for (Case& c : cases) {
+    if (c.positions.empty()) c.positions = p;
+    for (Triangle& t : c.triangles) {  // make every triangle front-facing (CCW on screen)
+      const std::vector<glm::dvec3>& q = c.positions;
+      if (glm::cross(q[t.v[1]] - q[t.v[0]], q[t.v[2]] - q[t.v[0]]).z < 0) {
         std::swap(t.v[0], t.v[1]);
         if (t.provoking < 2) t.provoking = 1 - t.provoking;
       }
+    }
+  }
   for (const Case& c : cases) {
+    const std::vector<glm::dvec3>& p = c.positions;
     SCOPED_TRACE(c.name);
     Scene s = emptyScene();
     s.state.lighting = false;
-    Mesh m = makeMesh(p, {}, {}, colors);
+    Mesh m = makeMesh(p, {}, {}, colors);  // six vertices, six colours, in every case
     m.triangles = c.triangles;
     computeFacetNormals(m);
     s.meshes.push_back(m);
@@ -221,6 +239,69 @@ TEST(Aovs, PrimidCoverageAndSupersampling) {
   const float id0 = aov(out, "primid", 4, 8);
   EXPECT_TRUE(id0 == 0.0f || id0 == 1.0f) << id0;
   EXPECT_NEAR(aov(out, "Z", 10, 8), std::sqrt(1.0 + 2.0 * 2.0 + 0.0), 1.0);
+}
+
+}  // namespace
+}  // namespace shadelab::raster
+
+namespace shadelab::raster {
+namespace {
+
+using namespace testing;
+
+// Gouraud at a vertex is the shared model's colour of that vertex: a fan around a hub vertex
+// that sits exactly on a pixel centre, under a spot-lit, attenuated, specular local-viewer
+// model, and with two-sided lighting on the back of the fan.
+TEST(Gouraud, VertexColourIsTheSharedModel) {
+  Scene s = emptyScene();
+  useOrthographic(s, 1.0, 1.0);
+  s.state.localViewer = true;
+  Light l;
+  l.positionEye = {0.3, 0.8, 1.0, 1.0};
+  l.attenuation = {1.0, 0.2, 0.05};
+  l.spotDirectionEye = glm::normalize(glm::dvec3(-0.2, -0.6, -1.0));
+  l.spotCutoffDegrees = 60;
+  l.spotExponent = 3;
+  l.specular = {1, 1, 1, 1};
+  s.lights.push_back(l);
+  Material m;
+  m.front.specular = {0.7, 0.6, 0.5, 1};
+  m.front.shininess = 12;
+  m.back.diffuse = {0.3, 0.9, 0.2, 1};
+  m.doubleSided = true;
+  s.materials.push_back(m);
+  // Pixel (i, j) of a 65 x 65 image has its centre at eye (x, y) = ((i + 0.5) / 32.5 - 1, ...).
+  auto eyeOfPixel = [](int i) { return (i + 0.5) / 32.5 - 1.0; };
+  const glm::dvec3 hub(eyeOfPixel(30), eyeOfPixel(27), -2.0);
+  const glm::dvec3 hubNormal = glm::normalize(glm::dvec3(0.3, -0.2, 1.0));
+  std::vector<glm::dvec3> p = {hub}, n = {hubNormal};
+  for (int i = 0; i < 6; ++i) {
+    const double a = 2 * M_PI * i / 6;
+    p.push_back(hub + glm::dvec3(0.5 * std::cos(a), 0.5 * std::sin(a), -0.3 * std::cos(2 * a)));
+    n.push_back(glm::normalize(glm::dvec3(std::cos(a), std::sin(a), 1.5)));
+  }
+  std::vector<std::uint32_t> idx;
+  for (std::uint32_t i = 0; i < 6; ++i) idx.insert(idx.end(), {0, 1 + i, 1 + (i + 1) % 6});
+  for (bool flip : {false, true}) {
+    Scene t = s;
+    t.state.twoSide = flip;
+    Mesh mesh = makeMesh(p, idx, n);
+    if (flip)  // the fan seen from behind: clockwise on screen
+      for (Triangle& tri : mesh.triangles) std::swap(tri.v[1], tri.v[2]);
+    computeFacetNormals(mesh);
+    mesh.material = 0;
+    t.meshes = {mesh};
+    updateFeatureMask(t);
+    const RenderOutput out = render(t, options(65, 65, Shading::Gouraud));
+    const auto params = makeLightingParams<double>(t, true);
+    const Face face = flip ? Face::Back : Face::Front;
+    const glm::dvec3 expected = gl::shade<gl::kAllFeatures>(
+        params, resolveMaterial<double>(t, t.meshes[0], face, glm::dvec4(1.0)), hub,
+        flip ? -hubNormal : hubNormal);
+    const glm::dvec3 c = pixel(out, 30, 27);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i], expected[i], 1e-6) << flip;
+    EXPECT_GT(expected.x + expected.y + expected.z, 0.1);
+  }
 }
 
 }  // namespace
