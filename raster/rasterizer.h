@@ -9,7 +9,7 @@
 //
 // Pipeline: per-vertex lighting in eye space with the shared model (flat, Gouraud), clipping in
 // homogeneous coordinates, window mapping, facing from the signed area, culling, scanline scan
-// conversion with B subpixel bits and a top-left fill rule, perspective-correct or screen-space
+// conversion with B subpixel bits and llvmpipe's top-left fill rule (scanline.h), perspective-correct or screen-space
 // interpolation, evaluated incrementally or directly, float depth buffer with LESS, spp
 // samples per pixel (samplePattern) shaded per sample and box-filtered. Bit-identical output
 // for any thread count (rasterizer.cpp says how).

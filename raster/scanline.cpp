@@ -33,8 +33,9 @@ SpanWalker::SpanWalker(const SampleGrid& grid, const FixedPoint* v, int n) : gri
     const Edge e{a.x, a.y, b.x, b.y, std::min(a.y, b.y), std::max(a.y, b.y), i, j};
     if (b.y < a.y) left_.push_back(e);        // going down: the interior is to its right
     else if (b.y > a.y) right_.push_back(e);  // going up: the interior is to its left
-    else if (b.x > a.x) bottomEdgeY_.push_back(a.y);  // interior above: excludes its samples
-    // b.x < a.x is a top edge (inclusive, no constraint); b == a a repeated vertex.
+    else if (b.x < a.x) excludedRowY_.push_back(a.y);  // interior below (a top edge): excluded
+    // b.x > a.x is a bottom edge (interior above: inclusive, no constraint); b == a a repeated
+    // vertex.
   }
   // The vertices sorted by y, as the edges' lower ends: each side is walked bottom to top.
   auto byLow = [](const Edge& p, const Edge& q) { return p.yLow < q.yLow || (p.yLow == q.yLow && p.yHigh < q.yHigh); };
@@ -77,8 +78,8 @@ std::int64_t SpanWalker::rightBound(const Edge& e, std::int64_t ys) const {
 
 Span SpanWalker::span(int row, int* leftEdge, int* rightEdge) {
   const std::int64_t ys = (2 * std::int64_t(row) + 1) * grid_.halfSampleUnits();
-  for (std::size_t i = 0; i < bottomEdgeY_.size(); ++i)
-    if (bottomEdgeY_[i] == ys) return {};
+  for (std::size_t i = 0; i < excludedRowY_.size(); ++i)
+    if (excludedRowY_[i] == ys) return {};
   while (leftNext_ < left_.size() && left_[leftNext_].yHigh < ys) ++leftNext_;
   while (rightNext_ < right_.size() && right_[rightNext_].yHigh < ys) ++rightNext_;
 

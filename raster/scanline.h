@@ -9,13 +9,16 @@
 //    a multiple of 2^-B pixel, and stored in integer units of 2^-B / (2k) pixel, so that the
 //    vertex is X = round(x_w 2^B) * 2k and sample column c is exactly (2c + 1) 2^B. Every
 //    coverage decision is then an exact integer comparison (products in 128 bits).
-//  * Fill rule: top-left, in GL's y-up window space, on polygons normalised to counter-clockwise
-//    order. A sample exactly on an edge belongs to the primitive when the edge is a left edge
-//    (interior to its right, +x; for CCW order that is an edge going down, dy < 0) or a top edge
-//    (horizontal with the interior below it; dx < 0). Right and bottom edges exclude their
-//    samples. Two primitives sharing an edge see it with opposite directions, so exactly one
-//    of them owns its samples: no cracks, no double hits. A sample exactly on a vertex follows
-//    the two edges that meet there.
+//  * Fill rule: top-left in GL's framebuffer row order, as llvmpipe applies it. GL stores row
+//    0 at the bottom of the window (y up) and llvmpipe rasterizes in that memory order, so its
+//    "top" rows are GL's lowest: a sample exactly on an edge belongs to the primitive when the
+//    edge is a left edge (interior to its right, +x; for counter-clockwise order an edge going
+//    down, dy < 0) or a bottom edge in window coordinates (horizontal with the interior above
+//    it, dx > 0). Right edges and top edges exclude their samples. (Seen in an image file, top
+//    row first, that is a bottom-left rule; tests/oracle checks it against Mesa pixel for pixel
+//    on edges through pixel centres.) Two primitives sharing an edge see it with opposite
+//    directions, so exactly one of them owns its samples: no cracks, no double hits. A sample
+//    exactly on a vertex follows the two edges that meet there.
 //
 // The span walker is an active edge table: the polygon's non-horizontal edges are split into
 // left edges and right edges, each list sorted by its lower end (the vertices sorted by y), and
@@ -142,7 +145,7 @@ class SpanWalker {
 
   SampleGrid grid_;
   SmallList<Edge> left_, right_;
-  SmallList<std::int64_t> bottomEdgeY_;  // horizontal edges with the interior above
+  SmallList<std::int64_t> excludedRowY_;  // horizontal top edges (interior below)
   std::size_t leftNext_ = 0, rightNext_ = 0;
   int firstRow_ = 0, lastRow_ = -1;
 };

@@ -30,7 +30,7 @@ glm::dvec3 FragmentShader::color(const Primitive& p, const double* attr) const {
       return clamp01(c);
     }
   }
-  if (l.fog >= 0) c = gl::applyFog(fog, clamp01(c), clamp01(attr[l.fog]));
+  if (l.fog >= 0) c = gl::applyFog(fog, clamp01(c), gl::fogFactor(fog, attr[l.fog]));
   return clamp01(c);
 }
 

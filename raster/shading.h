@@ -1,9 +1,9 @@
 // Fragment colour: flat, Gouraud or Phong, then fog, then the depth-tested write.
 //
-//  * Flat: the primitive's provoking-vertex colour (setup.h), fogged by the fragment's
-//    interpolated per-vertex fog factor.
+//  * Flat: the primitive's provoking-vertex colour (setup.h), fogged by the factor of the
+//    fragment's interpolated fog coordinate.
 //  * Gouraud: the interpolated vertex colour of the primitive's facing (front or back), fogged
-//    by the interpolated fog factor.
+//    by the factor of the interpolated fog coordinate.
 //  * Phong: the interpolated eye-space normal (normalizeOrZero: a zero interpolated normal
 //    lights only ambient and emission, never NaN) and eye position go through the shared model
 //    (selectShade<double>) per fragment, the material resolved with colour material from the

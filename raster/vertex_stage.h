@@ -7,11 +7,13 @@
 // one with n and the front material, the back one with -n and the back material; the
 // primitive's window-space facing picks one later (setup.h). Lighting off: unlitColor.
 //
-// Fog, flat and Gouraud: the fog factor f is computed per vertex from the vertex's eye position
-// (fogDistance, fogFactor) and interpolated like any attribute; each fragment then mixes its
-// colour (for flat shading the provoking vertex's colour) with the fog colour by its
-// interpolated f. This is GL's per-vertex fog coordinate scheme. Phong computes f per fragment
-// from the interpolated eye position instead (shading.h).
+// Fog, flat and Gouraud: the fog coordinate c (fogDistance: |z_eye| or the radial distance) is
+// computed per vertex and interpolated like any attribute; each fragment then computes its
+// factor f = fogFactor(c) and mixes its colour (for flat shading the provoking vertex's colour)
+// with the fog colour. This is GL 2.1 §3.10's scheme (the factor is a function of the
+// fragment's c) and what Mesa does; interpolating f itself would differ wherever f is not
+// linear in c (exp, exp2) or clamps between two vertices (linear past `end`). Phong computes c
+// per fragment from the interpolated eye position instead (shading.h).
 //
 // Phong carries the eye-space position, the normal and the vertex colour (for colour material;
 // the unlit colour when lighting is off) to the fragments instead of a lit colour.
@@ -33,7 +35,7 @@ inline constexpr int kMaxAttributes = 16;
 struct AttributeLayout {
   int count = 0;
   int colorFront = -1, colorBack = -1;  // lit (or unlit) colours, 3 each; Gouraud
-  int fog = -1;                         // fog factor, 1; flat and Gouraud with fog
+  int fog = -1;                         // fog coordinate c, 1; flat and Gouraud with fog
   int pEye = -1;                        // eye position, 3; Phong or the depth AOV
   int nEye = -1;                        // eye normal, 3; Phong or the normal AOV
   int vertexColor = -1;                 // vertex colour (or unlit colour), 3; Phong

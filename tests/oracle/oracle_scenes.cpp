@@ -390,9 +390,7 @@ OracleScene fillRuleScene() {
   addMesh(s, std::move(meshes[0]));
   addMesh(s, std::move(meshes[1]));
   updateFeatureMask(s);
-  return {"fill_rule_pixel_centre_edges", std::move(s), Viewport{256, 256},
-          "fill rule: shadelab's rasterizer owns the left and TOP edges through pixel centres (GL "
-          "window y up), Mesa llvmpipe the left and BOTTOM ones (oracle_mesa_conventions.FillRule*)"};
+  return {"fill_rule_pixel_centre_edges", std::move(s), Viewport{256, 256}};
 }
 
 // Large triangles that cross the near plane (behind the eye) and the far plane: clipping
@@ -594,17 +592,12 @@ std::vector<OracleScene> oracleScenes() {
   all.push_back(fogScene(FogMode::Exp, "fog_exp"));
   all.push_back(fogScene(FogMode::Exp2, "fog_exp2"));
   all.push_back(largeTriangleFogScene(FogMode::Linear, "fog_linear_unclamped_large_triangles", 45.0));
-  const std::string fogDifference =
-      "fog: shadelab's rasterizer interpolates the per-vertex fog factor f (clamped per vertex); "
-      "Mesa interpolates the fog coordinate c = |z_eye| and computes and clamps f per fragment "
-      "(GL 2.1 section 3.10 with GL_FOG_HINT NICEST; oracle_mesa_conventions.FogIsPerFragment*). "
-      "The two agree only for linear fog that no vertex clamps.";
+  // Large triangles where the fog factor is far from linear between vertices: they check that
+  // the rasterizer, like Mesa (GL 2.1 section 3.10), interpolates the fog coordinate and computes
+  // the factor per fragment.
   all.push_back(largeTriangleFogScene(FogMode::Linear, "fog_linear_clamped_large_triangles", 30.0));
-  all.back().knownDifference = fogDifference;
   all.push_back(largeTriangleFogScene(FogMode::Exp, "fog_exp_large_triangles"));
-  all.back().knownDifference = fogDifference;
   all.push_back(largeTriangleFogScene(FogMode::Exp2, "fog_exp2_large_triangles"));
-  all.back().knownDifference = fogDifference;
   all.push_back(clippingScene());
   all.push_back(polygonScene());
   all.push_back(fillRuleScene());

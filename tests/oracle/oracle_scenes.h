@@ -53,9 +53,6 @@ struct OracleScene {
   std::string name;
   Scene scene;
   Viewport viewport;
-  // Non-empty: shadelab's rasterizer and Mesa are known to draw this scene differently, for
-  // the reason given (both within what GL 2.1 allows); its comparison is registered disabled.
-  std::string knownDifference = {};
 };
 
 // The named scenes (at least six), each with updateFeatureMask() applied.

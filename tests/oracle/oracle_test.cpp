@@ -133,10 +133,9 @@ TEST_P(oracle_raster_vs_mesa, AgreesWithin1On995PercentOfPixels) {
   EXPECT_GE(a.fraction(), kRequiredAgreement) << name << (flat ? " flat" : " gouraud");
 }
 
-std::vector<std::string> sceneNames(bool knownDifferences) {
+std::vector<std::string> sceneNames() {
   std::vector<std::string> names;
-  for (const OracleScene& s : oracleScenes())
-    if (s.knownDifference.empty() != knownDifferences) names.push_back(s.name);
+  for (const OracleScene& s : oracleScenes()) names.push_back(s.name);
   return names;
 }
 
@@ -145,19 +144,11 @@ std::string paramName(const testing::TestParamInfo<oracle_raster_vs_mesa::ParamT
 }
 
 INSTANTIATE_TEST_SUITE_P(oracle, oracle_raster_vs_mesa,
-                         testing::Combine(testing::ValuesIn(sceneNames(false)), testing::Bool()), paramName);
+                         testing::Combine(testing::ValuesIn(sceneNames()), testing::Bool()), paramName);
 
-// The scenes where the rasterizer and Mesa are known to differ (OracleScene::knownDifference
-// says how). Registered disabled so that the figures stay one flag away
-// (--gtest_also_run_disabled_tests) and the comparison turns on the day the difference goes.
-INSTANTIATE_TEST_SUITE_P(DISABLED_known_difference, oracle_raster_vs_mesa,
-                         testing::Combine(testing::ValuesIn(sceneNames(true)), testing::Bool()), paramName);
-
-// The fill-rule difference is exactly a mirror image: the rasterizer's image of the scene
-// equals Mesa's image of the scene mirrored top to bottom (bottom edges become top edges),
-// flipped back. So the two differ only in which of a horizontal edge's two sides owns the
-// pixel centres on it, not in coverage or colour.
-TEST(oracle_raster_vs_mesa_known, FillRuleDifferenceIsOnlyTopVersusBottom) {
+// Edges exactly through pixel centres: a quarter of the scene's pixels are decided by the fill
+// rule alone, so it must be llvmpipe's, pixel for pixel (raster/scanline.h states the rule).
+TEST(oracle_raster_vs_mesa, FillRuleOwnsTheSameEdgePixelsAsLlvmpipe) {
   OracleScene o;
   for (const OracleScene& s : oracleScenes())
     if (s.name == "fill_rule_pixel_centre_edges") o = s;
@@ -167,25 +158,7 @@ TEST(oracle_raster_vs_mesa_known, FillRuleDifferenceIsOnlyTopVersusBottom) {
   options.shading = raster::Shading::Flat;
   options.progress = false;
   const Image ours = raster::render(o.scene, options).color;
-  Scene mirrored = o.scene;
-  for (Mesh& m : mirrored.meshes) {
-    for (glm::dvec3& p : m.positionsEye) p.y = -p.y;
-    for (Triangle& t : m.triangles) {  // keep the faces front-facing, the provoking vertex kept
-      std::swap(t.v[0], t.v[1]);
-      t.provoking = t.provoking == 0 ? 1 : (t.provoking == 1 ? 0 : 2);
-    }
-    computeFacetNormals(m);
-  }
-  updateFeatureMask(mirrored);
-  const Image mesaMirrored = renderWithMesa(mirrored, o.viewport, true);
-  Image mesaBack = Image::rgb(o.viewport.width, o.viewport.height);
-  for (int y = 0; y < o.viewport.height; ++y)
-    for (int x = 0; x < o.viewport.width; ++x)
-      for (int c = 0; c < 3; ++c) mesaBack.at(x, y, c) = mesaMirrored.at(x, o.viewport.height - 1 - y, c);
-  const Agreement plain = compare(ours, renderWithMesa(o.scene, o.viewport, true));
-  const Agreement a = reportAgreement("fill_rule_mirrored", ours, mesaBack);
-  std::printf("fill-rule scene: %.2f%% of pixels agree as drawn, %.2f%% against Mesa's mirrored image\n",
-              100.0 * plain.fraction(), 100.0 * a.fraction());
+  const Agreement a = reportAgreement("fill_rule_as_drawn", ours, renderWithMesa(o.scene, o.viewport, true));
   EXPECT_EQ(a.agreeing, a.pixels);  // every pixel within 1/255 (8-bit rounding of the colours)
 }
 

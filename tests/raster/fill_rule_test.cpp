@@ -85,7 +85,7 @@ TEST(FillRule, SupersampledAndOtherSubpixelBits) {
 // A grid whose vertices sit exactly on pixel centres: every edge passes through sample
 // positions, horizontal and vertical edges lie on sample rows and columns, and the diagonal
 // edges hit samples exactly; the whole closed square [0.5, 40.5]^2 counts each sample once
-// except the boundary, which follows the fill rule (left and top in, right and bottom out).
+// except the boundary, which follows the fill rule (left and bottom in, right and top out: llvmpipe's rule in GL's row order).
 TEST(FillRule, VerticesOnPixelCentres) {
   Polygons tris;
   for (int j = 0; j < 40; ++j)
@@ -102,9 +102,9 @@ TEST(FillRule, VerticesOnPixelCentres) {
   const std::vector<int> counts = coverageCounts(tris, 44, 44, 8, 1);
   for (int r = 0; r < 44; ++r)
     for (int c = 0; c < 44; ++c) {
-      // Left column x = 0.5 (left edge) is in, right column x = 40.5 out; bottom row y = 0.5 out
-      // (a bottom edge), top row y = 40.5 in (a top edge).
-      const bool in = c >= 0 && c < 40 && r >= 1 && r <= 40;
+      // Left column x = 0.5 (left edge) is in, right column x = 40.5 out; bottom row y = 0.5 in
+      // (a bottom edge: llvmpipe's rule in GL's row order), top row y = 40.5 out (a top edge).
+      const bool in = c >= 0 && c < 40 && r >= 0 && r < 40;
       EXPECT_EQ(counts[r * 44 + c], in ? 1 : 0) << "pixel " << c << ", " << r;
     }
 }

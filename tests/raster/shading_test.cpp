@@ -152,33 +152,39 @@ TEST(Facing, CullingAndTwoSidedColours) {
     }
 }
 
-TEST(Fog, PerVertexFactorForGouraudAndFlatPerPixelForPhong) {
+// Flat and Gouraud interpolate the per-vertex fog coordinate and compute the factor per
+// fragment (GL 2.1 section 3.10, as Mesa); Phong computes the coordinate per fragment. The eye-plane
+// distance is linear in eye space, so the perspective-correct interpolated coordinate is the
+// pixel's exact distance and every method must give the exact factor, for exp fog (not linear
+// in the distance) as for linear fog.
+TEST(Fog, FactorOfTheInterpolatedFogCoordinate) {
   Scene s = emptyScene();
   s.lights.push_back(directionalLight({0, 0, 1}));
   // A quad receding from z = -2 to z = -8 (its far end up on screen).
   s.meshes.push_back(makeMesh({{-1, -1, -2}, {1, -1, -2}, {1, 1, -8}, {-1, 1, -8}}, {0, 1, 2, 0, 2, 3}));
-  s.state.fog.mode = FogMode::Linear;
-  s.state.fog.start = 1.0;
-  s.state.fog.end = 9.0;
   s.state.fog.color = {0.0, 0.0, 1.0};
-  updateFeatureMask(s);
-  const gl::FogParams<double> fog = makeFogParams<double>(s.state.fog);
-  for (Shading sh : {Shading::Gouraud, Shading::Phong}) {
-    RasterOptions o = options(64, 64, sh);
-    o.evaluation = Evaluation::Direct;
-    o.aovs.depth = true;
-    const RenderOutput out = render(s, o);
-    const int i = 32, j = 40;
-    const EyeRay ray = eyeRayThroughWindow(s.camera, o.viewport, i + 0.5, j + 0.5);
-    const RayHit h = intersect(ray, {-1, -1, -2}, {1, 1, -8}, {-1, 1, -8});
-    const RayHit h2 = intersect(ray, {-1, -1, -2}, {1, -1, -2}, {1, 1, -8});
-    const glm::dvec3 pEye = h.t > 0 ? h.pEye : h2.pEye;
-    // Linear fog of the eye-plane distance is linear in eye z, so interpolating the per-vertex
-    // factor perspective-correctly gives the per-pixel value too.
-    const double f = gl::fogFactor(fog, gl::fogDistance(fog, pEye));
-    const glm::dvec3 c = pixel(out, i, j);
-    EXPECT_NEAR(c.z - c.x, 1.0 - f, 2e-3) << int(sh);  // blue grows with the fog
-    EXPECT_GT(1.0 - f, 0.2);
+  for (FogMode mode : {FogMode::Linear, FogMode::Exp}) {
+    s.state.fog.mode = mode;
+    s.state.fog.start = 1.0;
+    s.state.fog.end = 9.0;
+    s.state.fog.density = 0.3;
+    updateFeatureMask(s);
+    const gl::FogParams<double> fog = makeFogParams<double>(s.state.fog);
+    for (Shading sh : {Shading::Gouraud, Shading::Phong}) {
+      RasterOptions o = options(64, 64, sh);
+      o.evaluation = Evaluation::Direct;
+      o.aovs.depth = true;
+      const RenderOutput out = render(s, o);
+      const int i = 32, j = 40;
+      const EyeRay ray = eyeRayThroughWindow(s.camera, o.viewport, i + 0.5, j + 0.5);
+      const RayHit h = intersect(ray, {-1, -1, -2}, {1, 1, -8}, {-1, 1, -8});
+      const RayHit h2 = intersect(ray, {-1, -1, -2}, {1, -1, -2}, {1, 1, -8});
+      const glm::dvec3 pEye = h.t > 0 ? h.pEye : h2.pEye;
+      const double f = gl::fogFactor(fog, gl::fogDistance(fog, pEye));
+      const glm::dvec3 c = pixel(out, i, j);
+      EXPECT_NEAR(c.z - c.x, 1.0 - f, 2e-3) << int(mode) << " " << int(sh);  // blue grows with the fog
+      EXPECT_GT(1.0 - f, 0.2);
+    }
   }
 }
 
