@@ -37,7 +37,7 @@ fs::path outDir() {
   return dir;
 }
 
-TEST(generateCli, HelpAnswers) {
+TEST(GenerateCli, HelpAnswers) {
   const CommandRun scene = shadelab("scene --help");
   EXPECT_EQ(scene.status, 0);
   for (const char* kind : {"sphere", "grid", "polygon", "tvertex", "strip", "receding"})
@@ -48,7 +48,7 @@ TEST(generateCli, HelpAnswers) {
   EXPECT_NE(sphere.output.find("--light"), std::string::npos);
 }
 
-TEST(generateCli, WritesAScene) {
+TEST(GenerateCli, WritesAScene) {
   const fs::path file = outDir() / "polygon.gltf";
   fs::remove(file);
   const CommandRun r = shadelab("scene polygon --vertices \"-1,-1;1,-1;1,1;-1,1\" --values 1,0,1,0 "
@@ -60,7 +60,7 @@ TEST(generateCli, WritesAScene) {
   EXPECT_EQ(j["nodes"][1]["translation"], nlohmann::json({0.0, 0.0, 5.0}));
 }
 
-TEST(generateCli, BadOptionsExitTwoAndWriteNothing) {
+TEST(GenerateCli, BadOptionsExitTwoAndWriteNothing) {
   const fs::path file = outDir() / "bad.gltf";
   fs::remove(file);
   const struct {

@@ -64,7 +64,7 @@ void expectFramed(const Scene& s) {
   EXPECT_GT(std::max(hi.x - lo.x, hi.y - lo.y), 0.5 * vp.width);
 }
 
-TEST(generateLoadBack, DefaultCamerasFrameTheirObjects) {
+TEST(GenerateLoadBack, DefaultCamerasFrameTheirObjects) {
   expectFramed(writeAndLoad(generate::makeSphereScene({}, {}), "frame_sphere"));
   expectFramed(writeAndLoad(generate::makeGridScene({}, {}), "frame_grid"));
   expectFramed(writeAndLoad(generate::makePolygonScene({}, {}), "frame_polygon"));
@@ -75,7 +75,7 @@ TEST(generateLoadBack, DefaultCamerasFrameTheirObjects) {
   expectFramed(writeAndLoad(generate::makeSphereScene({}, ortho), "frame_ortho"));
 }
 
-TEST(generateLoadBack, RecedingFloorFillsTheLowerImageUpToTheHorizon) {
+TEST(GenerateLoadBack, RecedingFloorFillsTheLowerImageUpToTheHorizon) {
   const Scene s = writeAndLoad(generate::makeRecedingScene({}, {}), "frame_receding");
   const Viewport vp;
   // The eye looks slightly down at the floor's middle, so the far edge (near the horizon) lies
@@ -93,7 +93,7 @@ TEST(generateLoadBack, RecedingFloorFillsTheLowerImageUpToTheHorizon) {
   EXPECT_LT(farY, 0.6 * vp.height);
 }
 
-TEST(generateLoadBack, Sphere) {
+TEST(GenerateLoadBack, Sphere) {
   const Scene s = writeAndLoad(generate::makeSphereScene({}, {}), "sphere");
   expectCommon(s, 482, 960);
   const Mesh& m = s.meshes[0];
@@ -117,7 +117,7 @@ TEST(generateLoadBack, Sphere) {
     EXPECT_NEAR(glm::dot(m.normalsEye[i], glm::normalize(m.positionsEye[i] - cEye)), 1.0, 1e-6);
 }
 
-TEST(generateLoadBack, GridWithSpotAndOrtho) {
+TEST(GenerateLoadBack, GridWithSpotAndOrtho) {
   generate::CommonOptions c;
   generate::LightSpec spot;
   spot.type = LightType::Spot;
@@ -146,7 +146,7 @@ TEST(generateLoadBack, GridWithSpotAndOrtho) {
   for (const auto& n : s.meshes[0].normalsEye) EXPECT_NEAR(glm::length(n - glm::dvec3(0, 0, 1)), 0.0, 1e-9);
 }
 
-TEST(generateLoadBack, PolygonWithValues) {
+TEST(GenerateLoadBack, PolygonWithValues) {
   generate::PolygonOptions o;
   o.sides = 5;
   o.values = {1, 0, 1, 0, 0.5};
@@ -161,7 +161,7 @@ TEST(generateLoadBack, PolygonWithValues) {
   EXPECT_EQ(s.state.colorMaterial.mode, ColorMaterialMode::AmbientAndDiffuse);
 }
 
-TEST(generateLoadBack, TVertexPointLight) {
+TEST(GenerateLoadBack, TVertexPointLight) {
   const Scene s = writeAndLoad(generate::makeTVertexScene({}, {}), "tvertex");
   expectCommon(s, 8, 6);
   ASSERT_EQ(s.lights.size(), 1u);
@@ -170,7 +170,7 @@ TEST(generateLoadBack, TVertexPointLight) {
   expectCentred(s, glm::dvec3(0.0));
 }
 
-TEST(generateLoadBack, StripBilinearFacets) {
+TEST(GenerateLoadBack, StripBilinearFacets) {
   const Scene s = writeAndLoad(generate::makeStripScene({}, {}), "strip");
   expectCommon(s, 18, 16);
   const Mesh& m = s.meshes[0];
@@ -183,7 +183,7 @@ TEST(generateLoadBack, StripBilinearFacets) {
     EXPECT_GT(glm::length(m.facetNormalsEye[t] - m.normalsEye[m.triangles[t].v[0]]), 0.1);
 }
 
-TEST(generateLoadBack, RecedingStateAndFog) {
+TEST(GenerateLoadBack, RecedingStateAndFog) {
   generate::CommonOptions c;
   c.state.fog.mode = FogMode::Linear;
   c.state.fog.start = 1;

@@ -24,7 +24,7 @@ std::string errorOf(F&& f) {
 
 bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
-TEST(generateOptions, NumbersAndVectors) {
+TEST(GenerateOptions, NumbersAndVectors) {
   EXPECT_EQ(generate::parseNumber(" 2.5", "--x"), 2.5);
   EXPECT_EQ(generate::parseVec3("1,-2,3e1", "--x", ""), glm::dvec3(1, -2, 30));
   EXPECT_EQ(generate::parseColor("1,0.5,0", "--c"), glm::dvec4(1, 0.5, 0, 1));
@@ -47,7 +47,7 @@ TEST(generateOptions, NumbersAndVectors) {
   EXPECT_TRUE(startsWith(errorOf([] { generate::parsePattern("dots", "--pattern"); }), "--pattern: "));
 }
 
-TEST(generateOptions, Lights) {
+TEST(GenerateOptions, Lights) {
   const generate::LightSpec d = generate::parseLight("directional:0,-1,0");
   EXPECT_EQ(d.type, LightType::Directional);
   EXPECT_EQ(d.direction, glm::dvec3(0, -1, 0));
@@ -69,7 +69,7 @@ TEST(generateOptions, Lights) {
   EXPECT_NE(errorOf([] { generate::parseLight("sun:0,0,1"); }).find("directional:"), std::string::npos);
 }
 
-TEST(generateOptions, Fog) {
+TEST(GenerateOptions, Fog) {
   Fog f;
   generate::parseFog("linear:1:10", f);
   EXPECT_EQ(f.mode, FogMode::Linear);
@@ -90,7 +90,7 @@ TEST(generateOptions, Fog) {
   }
 }
 
-TEST(generateOptions, CommonArgsBecomeOptions) {
+TEST(GenerateOptions, CommonArgsBecomeOptions) {
   CommonArgs a;
   a.cameraPos = "0,1,5";
   a.lookAt = "0,0.5,0";
@@ -147,7 +147,7 @@ TEST(generateOptions, CommonArgsBecomeOptions) {
   EXPECT_FALSE(n.state.lighting);
 }
 
-TEST(generateOptions, CommonArgsMistakesNameTheOption) {
+TEST(GenerateOptions, CommonArgsMistakesNameTheOption) {
   const auto where = [](const CommonArgs& a) {
     const std::string e = errorOf([&] { generate::commonOptionsFrom(a); });
     return e.substr(0, e.find(':'));

@@ -79,7 +79,7 @@ void expectCameraLooksAt(const GltfDoc& doc, const glm::dvec3& target) {
 
 // ---- sphere ----
 
-TEST(generateSphere, DefaultTessellationAndExactSurface) {
+TEST(GenerateSphere, DefaultTessellationAndExactSurface) {
   const GltfDoc doc(generate::makeSphereScene({}, {}));
   expectWellFormed(doc);
   const auto p = doc.attribute("POSITION");
@@ -100,7 +100,7 @@ TEST(generateSphere, DefaultTessellationAndExactSurface) {
   EXPECT_GT(glm::length(eye), 1.0 / std::sin(22.5 * 3.14159265358979 / 180.0));
 }
 
-TEST(generateSphere, CoarseLargeSphere) {
+TEST(GenerateSphere, CoarseLargeSphere) {
   generate::SphereOptions o;
   o.segments = 5;
   o.rings = 3;
@@ -117,7 +117,7 @@ TEST(generateSphere, CoarseLargeSphere) {
   EXPECT_EQ(std::set<std::uint32_t>(idx.begin(), idx.end()).size(), p.size());
 }
 
-TEST(generateSphere, RefusesTooFewSegments) {
+TEST(GenerateSphere, RefusesTooFewSegments) {
   generate::SphereOptions o;
   o.segments = 2;
   try {
@@ -133,7 +133,7 @@ TEST(generateSphere, RefusesTooFewSegments) {
 
 // ---- grid ----
 
-TEST(generateGrid, DefaultFacesTheCamera) {
+TEST(GenerateGrid, DefaultFacesTheCamera) {
   const GltfDoc doc(generate::makeGridScene({}, {}));
   expectWellFormed(doc);
   EXPECT_EQ(doc.attribute("POSITION").size(), 81u);
@@ -146,7 +146,7 @@ TEST(generateGrid, DefaultFacesTheCamera) {
   expectCameraLooksAt(doc, glm::dvec3(0.0));
 }
 
-TEST(generateGrid, TiltedRectangularGrid) {
+TEST(GenerateGrid, TiltedRectangularGrid) {
   generate::GridOptions o;
   o.cellsU = 3;
   o.cellsV = 5;
@@ -166,7 +166,7 @@ TEST(generateGrid, TiltedRectangularGrid) {
   EXPECT_NEAR(far, std::sqrt(5.0), 1e-6);
 }
 
-TEST(generateGrid, RotateTurnsTheNormal) {
+TEST(GenerateGrid, RotateTurnsTheNormal) {
   generate::GridOptions o;
   o.rotateDegrees = {90.0, 0.0, 0.0};  // +Z about X by 90 degrees goes to -Y
   const GltfDoc doc(generate::makeGridScene(o, {}));
@@ -180,7 +180,7 @@ TEST(generateGrid, RotateTurnsTheNormal) {
 
 // ---- polygon ----
 
-TEST(generatePolygon, DefaultQuadWithPolygonsAccessor) {
+TEST(GeneratePolygon, DefaultQuadWithPolygonsAccessor) {
   const GltfDoc doc(generate::makePolygonScene({}, {}));
   expectWellFormed(doc);
   EXPECT_EQ(doc.attribute("POSITION").size(), 4u);
@@ -191,7 +191,7 @@ TEST(generatePolygon, DefaultQuadWithPolygonsAccessor) {
   EXPECT_FALSE(doc.rootState().contains("colorMaterial"));
 }
 
-TEST(generatePolygon, RotatedHexagonFan) {
+TEST(GeneratePolygon, RotatedHexagonFan) {
   generate::PolygonOptions o;
   o.sides = 6;
   o.rotateDegrees = 30.0;
@@ -213,7 +213,7 @@ TEST(generatePolygon, RotatedHexagonFan) {
   EXPECT_EQ(doc.uints(polygons), std::vector<std::uint32_t>{6});
 }
 
-TEST(generatePolygon, GivenVerticesWithValues) {
+TEST(GeneratePolygon, GivenVerticesWithValues) {
   generate::PolygonOptions o;
   o.vertices = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   o.values = {1, 0, 1, 0};
@@ -231,7 +231,7 @@ TEST(generatePolygon, GivenVerticesWithValues) {
   EXPECT_FALSE(GltfDoc(generate::makePolygonScene(o, common)).rootState().contains("colorMaterial"));
 }
 
-TEST(generatePolygon, RefusesBadPolygons) {
+TEST(GeneratePolygon, RefusesBadPolygons) {
   const auto whereOf = [](const generate::PolygonOptions& o) -> std::string {
     try {
       generate::makePolygonScene(o, {});
@@ -274,7 +274,7 @@ std::vector<std::uint32_t> tJunctions(const GltfDoc& doc) {
   return {found.begin(), found.end()};
 }
 
-TEST(generateTVertex, OneVertexOnTheLargeQuadsEdge) {
+TEST(GenerateTVertex, OneVertexOnTheLargeQuadsEdge) {
   const GltfDoc doc(generate::makeTVertexScene({}, {}));
   expectWellFormed(doc);
   const auto p = doc.attribute("POSITION");
@@ -292,7 +292,7 @@ TEST(generateTVertex, OneVertexOnTheLargeQuadsEdge) {
   EXPECT_GT(lightPos.z, 0.0);
 }
 
-TEST(generateTVertex, OffCentreJunctionWithValues) {
+TEST(GenerateTVertex, OffCentreJunctionWithValues) {
   generate::TVertexOptions o;
   o.size = 4.0;
   o.tPosition = 0.25;
@@ -313,7 +313,7 @@ TEST(generateTVertex, OffCentreJunctionWithValues) {
 
 // ---- strip ----
 
-TEST(generateStrip, EqualNormalsOverFacetedSurface) {
+TEST(GenerateStrip, EqualNormalsOverFacetedSurface) {
   const GltfDoc doc(generate::makeStripScene({}, {}));
   expectWellFormed(doc);
   const auto p = doc.attribute("POSITION");
@@ -340,7 +340,7 @@ TEST(generateStrip, EqualNormalsOverFacetedSurface) {
   }
 }
 
-TEST(generateStrip, DeeperLongerStrip) {
+TEST(GenerateStrip, DeeperLongerStrip) {
   generate::StripOptions o;
   o.quads = 3;
   o.quadSize = 1.0;
@@ -357,7 +357,7 @@ TEST(generateStrip, DeeperLongerStrip) {
 
 // ---- receding ----
 
-TEST(generateReceding, GrazingViewOfAStripedFloor) {
+TEST(GenerateReceding, GrazingViewOfAStripedFloor) {
   const GltfDoc doc(generate::makeRecedingScene({}, {}));
   expectWellFormed(doc);
   const auto p = doc.attribute("POSITION");
@@ -380,7 +380,7 @@ TEST(generateReceding, GrazingViewOfAStripedFloor) {
   }
 }
 
-TEST(generateReceding, LookAtKeepsTheGrazingEye) {
+TEST(GenerateReceding, LookAtKeepsTheGrazingEye) {
   CommonOptions c;
   c.camera.lookAt = glm::dvec3(1.0, 0.0, -10.0);
   const GltfDoc doc(generate::makeRecedingScene({}, c));
@@ -388,7 +388,7 @@ TEST(generateReceding, LookAtKeepsTheGrazingEye) {
   expectCameraLooksAt(doc, glm::dvec3(1.0, 0.0, -10.0));
 }
 
-TEST(generateReceding, CheckerAndPlain) {
+TEST(GenerateReceding, CheckerAndPlain) {
   generate::RecedingOptions o;
   o.pattern = generate::Pattern::Checker;
   o.cellsAcross = 2;
@@ -408,7 +408,7 @@ TEST(generateReceding, CheckerAndPlain) {
 
 // ---- common options ----
 
-TEST(generateCommon, LightsCameraMaterialAndState) {
+TEST(GenerateCommon, LightsCameraMaterialAndState) {
   CommonOptions c;
   generate::LightSpec spot;
   spot.type = LightType::Spot;
@@ -481,7 +481,7 @@ TEST(generateCommon, LightsCameraMaterialAndState) {
   EXPECT_EQ(s["background"], Json({0.1, 0.2, 0.3}));
 }
 
-TEST(generateCommon, DefaultsAreExplicitInTheFile) {
+TEST(GenerateCommon, DefaultsAreExplicitInTheFile) {
   const GltfDoc doc(generate::makeGridScene({}, {}));
   const Json& s = doc.rootState();
   EXPECT_EQ(s["lighting"], true);
@@ -498,7 +498,7 @@ TEST(generateCommon, DefaultsAreExplicitInTheFile) {
   EXPECT_EQ(lights[0]["type"], "directional");
 }
 
-TEST(generateCommon, OrthographicAndNoLights) {
+TEST(GenerateCommon, OrthographicAndNoLights) {
   CommonOptions c;
   c.camera.orthoMag = glm::dvec2(1.5, 1.25);
   c.lights.none = true;
@@ -513,7 +513,7 @@ TEST(generateCommon, OrthographicAndNoLights) {
   EXPECT_FALSE(contains(doc.json["extensionsUsed"], "KHR_lights_punctual"));
 }
 
-TEST(generateCommon, RefusesImpossibleCameraAndLights) {
+TEST(GenerateCommon, RefusesImpossibleCameraAndLights) {
   const auto where = [](const CommonOptions& c) -> std::string {
     try {
       generate::makeSphereScene({}, c);

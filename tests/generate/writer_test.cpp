@@ -14,7 +14,7 @@ using test::Json;
 
 std::vector<std::uint8_t> bytes(const std::string& s) { return {s.begin(), s.end()}; }
 
-TEST(generateWriter, Base64MatchesRfc4648Vectors) {
+TEST(GenerateWriter, Base64MatchesRfc4648Vectors) {
   EXPECT_EQ(generate::base64Encode(bytes("")), "");
   EXPECT_EQ(generate::base64Encode(bytes("f")), "Zg==");
   EXPECT_EQ(generate::base64Encode(bytes("fo")), "Zm8=");
@@ -30,7 +30,7 @@ TEST(generateWriter, Base64MatchesRfc4648Vectors) {
   EXPECT_EQ(test::base64Decode(generate::base64Encode(all)), all);
 }
 
-TEST(generateWriter, AccessorsViewsAndBounds) {
+TEST(GenerateWriter, AccessorsViewsAndBounds) {
   GltfWriter w("test");
   // 0.1 is not a float: the bounds must be the stored float's value, not the double's.
   const int pos = w.addPositions({{0.1, -2.0, 3.0}, {-0.5, 7.25, 1.0 / 3.0}});
@@ -56,7 +56,7 @@ TEST(generateWriter, AccessorsViewsAndBounds) {
   EXPECT_EQ(doc.vec3s(pos)[1], glm::dvec3(-0.5, 7.25, double(float(1.0 / 3.0))));
 }
 
-TEST(generateWriter, ExtensionsAreUsedNeverRequired) {
+TEST(GenerateWriter, ExtensionsAreUsedNeverRequired) {
   GltfWriter w("test");
   w.addLight({{"type", "point"}});
   w.rootFixedFunction()["lighting"] = false;
