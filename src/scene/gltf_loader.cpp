@@ -887,7 +887,14 @@ class Loader {
         mesh.eyeFromModel = eyeFromModel;
         mesh.normalEyeFromModel = normalEyeFromModel;
         mesh.positionsEye.reserve(lp.positions.size());
-        for (const glm::dvec3& q : lp.positions) mesh.positionsEye.push_back(transformPoint(eyeFromModel, q));
+        for (const glm::dvec3& q : lp.positions) {
+          const glm::dvec3 e = transformPoint(eyeFromModel, q);
+          if (!std::isfinite(e.x) || !std::isfinite(e.y) || !std::isfinite(e.z))
+            throw InputError(file_, idx("nodes", inst.node),
+                             "transforming its mesh's positions into eye space overflows to a "
+                             "non-finite number; reduce the positions or the scales");
+          mesh.positionsEye.push_back(e);
+        }
         mesh.normalsEye.reserve(lp.normals.size());
         for (const glm::dvec3& n : lp.normals) {
           const glm::dvec3 ne = transformNormal(normalEyeFromModel, n);

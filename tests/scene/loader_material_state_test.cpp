@@ -283,6 +283,40 @@ TEST(scene_polygons, MirroredNodeReversesPolygonsKeepingTheFirstVertex) {
   for (const glm::dvec3& n : m.facetNormalsEye) expectNear(n, {0, 0, 1});
 }
 
+// Builds one polygon primitive (non-indexed, consecutive vertices) from 2D points at z = -2.
+GltfBuilder polygonScene(const std::vector<float>& xy) {
+  GltfBuilder b;
+  addIdentityCamera(b);
+  std::vector<float> pos;
+  for (std::size_t i = 0; i < xy.size(); i += 2) pos.insert(pos.end(), {xy[i], xy[i + 1], -2.f});
+  // The fan form through indices (a lone polygon's vertex count need not be a multiple of 3).
+  const std::uint16_t n = std::uint16_t(xy.size() / 2);
+  std::vector<std::uint16_t> fan;
+  for (std::uint16_t i = 1; i + 1 < n; ++i) fan.insert(fan.end(), {0, i, std::uint16_t(i + 1)});
+  b.addNode({{"mesh", b.addMesh(Json::array({{{"attributes", {{"POSITION", b.addVec3(pos)}}},
+                                              {"indices", b.addIndices(fan)},
+                                              {"extensions", {{kFF, {{"polygons", b.addIndices32({n})}}}}}}}))}});
+  return b;
+}
+
+TEST(scene_polygons, StarPolygonIsRefusedAndCollinearVertexAccepted) {
+  // A pentagram: every turn is to the left, but the outline winds twice.
+  std::vector<float> star;
+  for (int k = 0; k < 5; ++k) {
+    const double a = 2 * M_PI * (2 * k) / 5;
+    star.insert(star.end(), {float(std::cos(a)), float(std::sin(a))});
+  }
+  const InputError e = loadError(polygonScene(star), "polygon_star.gltf");
+  EXPECT_EQ(e.where(), "meshes[0].primitives[0].extensions.SHADELAB_fixed_function.polygons");
+  EXPECT_NE(std::string(e.what()).find("wind"), std::string::npos) << e.what();
+  // A square with an extra vertex in the middle of one edge is still convex; so is a huge one.
+  EXPECT_NO_THROW(load(polygonScene({0, 0, 1, 0, 2, 0, 2, 2, 0, 2}), "polygon_collinear.gltf"));
+  EXPECT_NO_THROW(load(polygonScene({1e6f, 1e6f, 1e6f + 1, 1e6f, 1e6f + 1, 1e6f + 1, 1e6f, 1e6f + 1}),
+                       "polygon_far.gltf"));
+  // Clockwise (back-facing) convex polygons are fine.
+  EXPECT_NO_THROW(load(polygonScene({0, 0, 0, 1, 1, 1, 1, 0}), "polygon_cw.gltf"));
+}
+
 // ---- exact surfaces ----
 
 TEST(scene_surfaces, EveryTypeIsReadInModelSpace) {
