@@ -42,6 +42,7 @@ namespace {
 // 64-bit sums and products cannot overflow.
 constexpr std::uint64_t kMaxBufferBytes = std::uint64_t(1) << 53;
 constexpr std::uint64_t kMaxCount = std::uint64_t(1) << 32;
+constexpr std::uint64_t kMaxZeroCount = std::uint64_t(1) << 24;
 
 BufferViewInfo parseView(const JsonNode& v, const std::vector<BufferInfo>& buffers) {
   v.expectObject();
@@ -108,8 +109,13 @@ AccessorInfo parseAccessor(const JsonNode& a, const std::vector<BufferViewInfo>&
              std::to_string(stride) + ") need " + std::to_string(end) + " bytes, but bufferViews[" +
              std::to_string(info.bufferView) + "] has " + std::to_string(view.byteLength) +
              "; fix count, byteOffset or the view");
-  } else if (info.byteOffset != 0) {
-    a["byteOffset"].fail("must be absent (or 0) when the accessor has no bufferView");
+  } else {
+    if (info.byteOffset != 0)
+      a["byteOffset"].fail("must be absent (or 0) when the accessor has no bufferView");
+    // Its zeros cost memory the file does not pay for; bound them.
+    if (info.count > kMaxZeroCount)
+      a["count"].fail("is " + std::to_string(info.count) + "; an accessor without a bufferView "
+                      "may have at most " + std::to_string(kMaxZeroCount) + " elements");
   }
   const JsonNode sparse = a["sparse"];
   if (sparse.present()) {

@@ -493,6 +493,8 @@ class Loader {
           if (a.typeName != "SCALAR" || !a.isUnsignedInteger() || a.normalized)
             ind.fail(a.path + " is " + a.describe() +
                      "; indices must be SCALAR of unsigned byte, unsigned short or unsigned int");
+          if (a.bufferView < 0)
+            ind.fail(a.path + " has no bufferView; index data must live in a buffer view");
         }
         const JsonNode pext = prim["extensions"];
         pext.expectObjectIfPresent();

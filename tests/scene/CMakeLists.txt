@@ -3,4 +3,5 @@ shadelab_add_gtest(scene_tests SOURCES
   loader_camera_test.cpp
   loader_lights_test.cpp
   loader_material_state_test.cpp
-  loader_broken_test.cpp)
+  loader_broken_test.cpp
+  loader_fuzz_test.cpp)
