@@ -183,6 +183,8 @@ class Loader {
     root_.emplace(&doc_, "", &file_);
     scene_.sourceFile = file_;
 
+    // 1. Everything the JSON alone can prove, each failure with its path: structure, types,
+    //    index ranges, every byte range against the declared buffer lengths, all extensions.
     checkAsset();
     layout_ = gltf::parseBufferLayout(*root_);
     checkBufferUris(glb);
@@ -195,8 +197,10 @@ class Loader {
     checkMeshes();
     const std::vector<std::size_t> roots = sceneRoots();
 
+    // 2. tinygltf resolves the buffers (data URIs, files, the GLB BIN chunk).
     loadBuffers(glb, bytes);
 
+    // 3. The data: decode and check it, then flatten into eye space.
     traverse(roots);
     if (instances_.empty())
       throw InputError(file_, sceneWhere_,
@@ -233,6 +237,10 @@ class Loader {
     }
     if (root()["textures"].arraySizeIfPresent() > 0 || root()["images"].arraySizeIfPresent() > 0)
       texturesSeen_ = true;
+    if (root()["animations"].arraySizeIfPresent() > 0)
+      warn(file_ + ": animations are ignored; the scene is drawn as its nodes stand");
+    if (root()["skins"].arraySizeIfPresent() > 0)
+      warn(file_ + ": skins are ignored; skinned meshes are drawn in their bind pose");
   }
 
   void checkBufferUris(bool glb) {
@@ -430,6 +438,7 @@ class Loader {
 
   // Structure and types of every primitive, before any byte is read.
   void checkMeshes() {
+    bool morphTargetsSeen = false;
     const JsonNode meshes = root()["meshes"];
     const std::size_t accessorCount = layout_.accessors.size();
     for (std::size_t m = 0, nm = meshes.arraySizeIfPresent(); m < nm; ++m) {
@@ -496,6 +505,7 @@ class Loader {
           if (a.bufferView < 0)
             ind.fail(a.path + " has no bufferView; index data must live in a buffer view");
         }
+        if (prim.has("targets")) morphTargetsSeen = true;
         const JsonNode pext = prim["extensions"];
         pext.expectObjectIfPresent();
         const JsonNode ff = pext[gltf::kExtension];
@@ -515,6 +525,8 @@ class Loader {
         }
       }
     }
+    if (morphTargetsSeen)
+      warn(file_ + ": morph targets are ignored; meshes are drawn with their base geometry");
   }
 
   std::string meshLabel(std::size_t m) const {
