@@ -969,6 +969,13 @@ class Loader {
     return n;
   }
 
+  void requireFiniteEye(const glm::dvec3& v, std::size_t node) const {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+      throw InputError(file_, idx("nodes", node),
+                       "the light's position overflows to a non-finite number in eye space; "
+                       "reduce its translation or scales");
+  }
+
   void placeLights() {
     bool rangeWarned = false;
     for (const NodeAt& at : lightNodes_) {
@@ -982,6 +989,7 @@ class Loader {
         l.positionEye = glm::dvec4(-dirEye, 0.0);  // toward the light: the node's +Z
       else
         l.positionEye = glm::dvec4(transformPoint(eyeFromWorld_, glm::dvec3(at.worldFromNode[3])), 1.0);
+      requireFiniteEye(glm::dvec3(l.positionEye), at.node);
       if (info.hasRange && !rangeWarned) {
         warn(file_ + ": KHR_lights_punctual 'range' is ignored (the GL lighting model has no "
                      "cut-off distance; attenuation applies)");
@@ -1002,6 +1010,7 @@ class Loader {
       if (!(glm::length(glm::cross(a.uEye, a.vEye)) > 0.0))
         throw InputError(file_, idx("nodes", at.node) + ".extensions.SHADELAB_fixed_function.areaLight",
                          "the node's transform collapses the rectangle to zero area");
+      requireFiniteEye(a.centerEye + a.uEye + a.vEye, at.node);
       a.pointLight.name = a.name;
       a.pointLight.positionEye = glm::dvec4(a.centerEye, 1.0);
       a.pointLight.spotDirectionEye = a.normalEye;

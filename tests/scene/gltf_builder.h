@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -43,8 +45,10 @@ inline std::string base64(const std::vector<unsigned char>& data) {
   return out;
 }
 
+// Per process, so that test binaries (or builds) running in parallel never share a file.
 inline std::filesystem::path testDir() {
-  const std::filesystem::path d = std::filesystem::path(::testing::TempDir()) / "shadelab_scene_tests";
+  const std::filesystem::path d = std::filesystem::path(::testing::TempDir()) /
+                                  ("shadelab_scene_tests_" + std::to_string(::getpid()));
   std::filesystem::create_directories(d);
   return d;
 }
