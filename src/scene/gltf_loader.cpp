@@ -183,6 +183,8 @@ class Loader {
     root_.emplace(&doc_, "", &file_);
     scene_.sourceFile = file_;
 
+    // 1. Everything the JSON alone can prove, each failure with its path: structure, types,
+    //    index ranges, every byte range against the declared buffer lengths, all extensions.
     checkAsset();
     layout_ = gltf::parseBufferLayout(*root_);
     checkBufferUris(glb);
@@ -195,8 +197,10 @@ class Loader {
     checkMeshes();
     const std::vector<std::size_t> roots = sceneRoots();
 
+    // 2. tinygltf resolves the buffers (data URIs, files, the GLB BIN chunk).
     loadBuffers(glb, bytes);
 
+    // 3. The data: decode and check it, then flatten into eye space.
     traverse(roots);
     if (instances_.empty())
       throw InputError(file_, sceneWhere_,
@@ -233,6 +237,10 @@ class Loader {
     }
     if (root()["textures"].arraySizeIfPresent() > 0 || root()["images"].arraySizeIfPresent() > 0)
       texturesSeen_ = true;
+    if (root()["animations"].arraySizeIfPresent() > 0)
+      warn(file_ + ": animations are ignored; the scene is drawn as its nodes stand");
+    if (root()["skins"].arraySizeIfPresent() > 0)
+      warn(file_ + ": skins are ignored; skinned meshes are drawn in their bind pose");
   }
 
   void checkBufferUris(bool glb) {
@@ -430,6 +438,7 @@ class Loader {
 
   // Structure and types of every primitive, before any byte is read.
   void checkMeshes() {
+    bool morphTargetsSeen = false;
     const JsonNode meshes = root()["meshes"];
     const std::size_t accessorCount = layout_.accessors.size();
     for (std::size_t m = 0, nm = meshes.arraySizeIfPresent(); m < nm; ++m) {
@@ -493,7 +502,10 @@ class Loader {
           if (a.typeName != "SCALAR" || !a.isUnsignedInteger() || a.normalized)
             ind.fail(a.path + " is " + a.describe() +
                      "; indices must be SCALAR of unsigned byte, unsigned short or unsigned int");
+          if (a.bufferView < 0)
+            ind.fail(a.path + " has no bufferView; index data must live in a buffer view");
         }
+        if (prim.has("targets")) morphTargetsSeen = true;
         const JsonNode pext = prim["extensions"];
         pext.expectObjectIfPresent();
         const JsonNode ff = pext[gltf::kExtension];
@@ -513,6 +525,8 @@ class Loader {
         }
       }
     }
+    if (morphTargetsSeen)
+      warn(file_ + ": morph targets are ignored; meshes are drawn with their base geometry");
   }
 
   std::string meshLabel(std::size_t m) const {
@@ -887,7 +901,14 @@ class Loader {
         mesh.eyeFromModel = eyeFromModel;
         mesh.normalEyeFromModel = normalEyeFromModel;
         mesh.positionsEye.reserve(lp.positions.size());
-        for (const glm::dvec3& q : lp.positions) mesh.positionsEye.push_back(transformPoint(eyeFromModel, q));
+        for (const glm::dvec3& q : lp.positions) {
+          const glm::dvec3 e = transformPoint(eyeFromModel, q);
+          if (!std::isfinite(e.x) || !std::isfinite(e.y) || !std::isfinite(e.z))
+            throw InputError(file_, idx("nodes", inst.node),
+                             "transforming its mesh's positions into eye space overflows to a "
+                             "non-finite number; reduce the positions or the scales");
+          mesh.positionsEye.push_back(e);
+        }
         mesh.normalsEye.reserve(lp.normals.size());
         for (const glm::dvec3& n : lp.normals) {
           const glm::dvec3 ne = transformNormal(normalEyeFromModel, n);
@@ -948,6 +969,13 @@ class Loader {
     return n;
   }
 
+  void requireFiniteEye(const glm::dvec3& v, std::size_t node) const {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+      throw InputError(file_, idx("nodes", node),
+                       "the light's position overflows to a non-finite number in eye space; "
+                       "reduce its translation or scales");
+  }
+
   void placeLights() {
     bool rangeWarned = false;
     for (const NodeAt& at : lightNodes_) {
@@ -961,6 +989,7 @@ class Loader {
         l.positionEye = glm::dvec4(-dirEye, 0.0);  // toward the light: the node's +Z
       else
         l.positionEye = glm::dvec4(transformPoint(eyeFromWorld_, glm::dvec3(at.worldFromNode[3])), 1.0);
+      requireFiniteEye(glm::dvec3(l.positionEye), at.node);
       if (info.hasRange && !rangeWarned) {
         warn(file_ + ": KHR_lights_punctual 'range' is ignored (the GL lighting model has no "
                      "cut-off distance; attenuation applies)");
@@ -981,6 +1010,7 @@ class Loader {
       if (!(glm::length(glm::cross(a.uEye, a.vEye)) > 0.0))
         throw InputError(file_, idx("nodes", at.node) + ".extensions.SHADELAB_fixed_function.areaLight",
                          "the node's transform collapses the rectangle to zero area");
+      requireFiniteEye(a.centerEye + a.uEye + a.vEye, at.node);
       a.pointLight.name = a.name;
       a.pointLight.positionEye = glm::dvec4(a.centerEye, 1.0);
       a.pointLight.spotDirectionEye = a.normalEye;
