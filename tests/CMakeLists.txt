@@ -19,7 +19,7 @@ function(shadelab_add_gtest name)
 endfunction()
 
 add_subdirectory(unit)
-foreach(area scene generate tracer raster compare oracle cli)
+foreach(area scene generate tracer raster compare oracle artefacts report cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
