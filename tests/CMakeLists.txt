@@ -11,7 +11,7 @@ function(shadelab_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE shadelab::core ${ARG_LIBS} shadelab_warnings GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    SHADELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SHADELAB_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
   add_test(NAME ${name} COMMAND ${name} --gtest_color=no)

@@ -1,7 +1,7 @@
 // Every file in tests/data/broken/ breaks one rule of the scene contract. Loading it must
 // throw InputError (never crash, never succeed) whose message names the file and the JSON
 // path listed for it in tests/data/broken/EXPECTED.tsv (written by make_broken_corpus.py).
-// (SHADELAB_TEST_DATA points at tests/<area>/data for area folders, so the source dir is used.)
+// (Paths are built from SHADELAB_SOURCE_DIR.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
