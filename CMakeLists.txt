@@ -14,6 +14,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(SHADELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHADELAB_BUILD_TESTS "Build the tests" ON)
 option(SHADELAB_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(SHADELAB_BUILD_ORACLE "Build the Mesa (OSMesa) oracle tests" ON)
 
 # ---- dependencies: all from Debian 12 packages (see .ci/install-deps) ----
 find_package(PkgConfig REQUIRED)

@@ -20,6 +20,9 @@ endfunction()
 
 add_subdirectory(unit)
 foreach(area scene generate tracer raster compare oracle artefacts report cli)
+  if(area STREQUAL "oracle" AND NOT SHADELAB_BUILD_ORACLE)
+    continue()  # Mesa is not built with the sanitizers; its own leaks would drown ours
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
