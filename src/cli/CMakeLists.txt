@@ -10,3 +10,4 @@ add_executable(shadelab
   cmd_tradeoff.cpp)
 target_link_libraries(shadelab PRIVATE shadelab::core shadelab::raster shadelab::tracer
   shadelab_warnings CLI11::CLI11 TBB::tbb)
+target_link_libraries(shadelab PRIVATE shadelab_reporting)

@@ -1,15 +1,64 @@
-// shadelab report: not built yet; a later issue fills it in.
+// shadelab report [SCENE ...] -o DIR: the comparison report of report/report_page.h (one HTML
+// page per scene, an index, README.md). No scene: the default sphere gallery.
+#include <cstdio>
+
 #include "cli/commands.h"
+#include "generate/options.h"
+#include "report/report_page.h"
 #include "util/error.h"
 
 namespace shadelab::cli {
 
+namespace {
+
+struct ReportArgs {
+  std::vector<std::string> scenes;
+  std::string output, size = "256x256", tessellations = "8,16,32", sweepSpp = "1,4";
+  int referenceSpp = 16, spp = 1, threads = 0;
+  bool noTradeoff = false, quiet = false;
+};
+
+std::vector<int> wholeNumbers(const std::string& text, const std::string& option, int minimum) {
+  std::vector<int> out;
+  for (double v : generate::parseNumberList(text, option)) {
+    if (v != double(int(v)) || v < minimum)
+      throw InputError("", option, "'" + text + "' must list whole numbers >= " + std::to_string(minimum) + ", e.g. 8,16,32");
+    out.push_back(int(v));
+  }
+  return out;
+}
+
+}  // namespace
+
 void addReportCommand(CLI::App& app, CommandResult& result) {
-  CLI::App* cmd = app.add_subcommand("report", "(not built yet) see the project's issues");
-  cmd->allow_extras();
-  cmd->callback([&result] {
-    std::fprintf(stderr, "shadelab report: not built yet; see the project's open issues\n");
-    result.exitCode = 2;
+  auto args = std::make_shared<ReportArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "report", "HTML + Markdown comparison report: ground truth, flat, Gouraud, Phong, heatmaps, metrics, plots");
+  cmd->add_option("scenes", args->scenes, "Scene files (.gltf/.glb); none: the default sphere gallery");
+  cmd->add_option("-o,--output", args->output, "Output folder")->required();
+  cmd->add_option("--size", args->size, "Image size WxH (default 256x256)");
+  cmd->add_option("--tessellations", args->tessellations, "Default gallery: sphere segment counts (default 8,16,32)");
+  cmd->add_option("--reference-spp", args->referenceSpp, "Ground truth samples per pixel (default 16)");
+  cmd->add_option("--spp", args->spp, "Rasterizer samples per pixel (default 1)");
+  cmd->add_option("--sweep-spp", args->sweepSpp, "Samples per pixel list of the trade-off sweep (default 1,4)");
+  cmd->add_flag("--no-tradeoff", args->noTradeoff, "Skip the trade-off sweep and its plots");
+  cmd->add_option("--threads", args->threads, "Threads (default: all cores)");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
+  cmd->callback([args, &result] {
+    auto threads = limitThreads(args->threads);
+    report::ReportOptions o;
+    o.viewport = parseSize(args->size);
+    o.galleryTessellations = wholeNumbers(args->tessellations, "--tessellations", 3);
+    o.referenceSpp = args->referenceSpp;
+    o.spp = args->spp;
+    o.sweep.spps = wholeNumbers(args->sweepSpp, "--sweep-spp", 1);
+    o.tradeoff = !args->noTradeoff;
+    const report::ReportSummary s = report::writeReport(args->scenes, args->output, o, [&](const std::string& line) {
+      if (!args->quiet) std::fprintf(stderr, "report: %s\n", line.c_str());
+    });
+    std::printf("report: %zu scene page(s), %s/index.html, %s/README.md (%.1f s)\n", s.pages.size(),
+                args->output.c_str(), args->output.c_str(), s.seconds);
+    result.exitCode = 0;
   });
 }
 

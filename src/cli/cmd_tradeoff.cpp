@@ -1,15 +1,113 @@
-// shadelab tradeoff: not built yet; a later issue fills it in.
+// shadelab tradeoff SCENE...: the cost-accuracy sweep of report/tradeoff.h. Parses, runs one
+// sweep per scene (the name `sphere-gallery` is the generated sphere at --tessellations),
+// prints the table and Pareto front, and writes the JSON and SVG atomically.
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
 #include "cli/commands.h"
+#include "generate/options.h"
+#include "report/tradeoff.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace shadelab::cli {
 
+namespace {
+
+struct TradeoffArgs {
+  std::vector<std::string> scenes;
+  std::string size = "256x256";
+  std::string tessellations = "8,16,32,64", spps = "1,4", methods;
+  int repeat = 1, referenceSpp = 16, threads = 0;
+  std::string json, svg;
+  bool quiet = false;
+};
+
+std::vector<int> parseIntList(const std::string& text, const std::string& option) {
+  std::vector<int> out;
+  for (double v : generate::parseNumberList(text, option)) {
+    if (v != double(int(v)) || v < 1)
+      throw InputError("", option, "'" + text + "' must list whole numbers >= 1, e.g. 8,16,32");
+    out.push_back(int(v));
+  }
+  return out;
+}
+
+std::string svgPathFor(const std::string& svg, std::size_t index, std::size_t count) {
+  if (count == 1) return svg;
+  std::filesystem::path p(svg);
+  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(index + 1) + p.extension().string())).string();
+}
+
+}  // namespace
+
 void addTradeoffCommand(CLI::App& app, CommandResult& result) {
-  CLI::App* cmd = app.add_subcommand("tradeoff", "(not built yet) see the project's issues");
-  cmd->allow_extras();
-  cmd->callback([&result] {
-    std::fprintf(stderr, "shadelab tradeoff: not built yet; see the project's open issues\n");
-    result.exitCode = 2;
+  auto args = std::make_shared<TradeoffArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "tradeoff",
+      "Sweep method x tessellation x spp x precision; time and error against an exact high-spp trace; Pareto front");
+  cmd->add_option("scenes", args->scenes, "Scene files (.gltf/.glb), or sphere-gallery (the generated sphere at --tessellations)")
+      ->required();
+  cmd->add_option("--size", args->size, "Image size WxH (default 256x256)");
+  cmd->add_option("--tessellations", args->tessellations, "sphere-gallery segment counts N (rings N/2), default 8,16,32,64");
+  cmd->add_option("--spp", args->spps, "Samples per pixel list, default 1,4");
+  cmd->add_option("--methods", args->methods, "Subset of flat,gouraud,phong,trace-mesh,trace-exact (default all)");
+  cmd->add_option("--repeat", args->repeat, "Runs per choice; the best wall time counts (default 1)");
+  cmd->add_option("--reference-spp", args->referenceSpp, "Samples per pixel of the exact reference trace (default 16)");
+  cmd->add_option("--threads", args->threads, "Threads (default: all cores)");
+  cmd->add_option("--json", args->json, "Write every point and the front as JSON");
+  cmd->add_option("--svg", args->svg, "Write the time-error plot (several scenes: OUT-1.svg, OUT-2.svg, ...)");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
+  cmd->callback([args, &result] {
+    auto threads = limitThreads(args->threads);
+    report::TradeoffOptions o;
+    o.viewport = parseSize(args->size);
+    o.tessellations = parseIntList(args->tessellations, "--tessellations");
+    o.spps = parseIntList(args->spps, "--spp");
+    if (!args->methods.empty()) {
+      o.methods.clear();
+      std::string m = args->methods;
+      for (std::size_t pos = 0; pos <= m.size();) {
+        const std::size_t comma = std::min(m.find(',', pos), m.size());
+        o.methods.push_back(m.substr(pos, comma - pos));
+        pos = comma + 1;
+      }
+    }
+    o.repeat = args->repeat;
+    o.referenceSpp = args->referenceSpp;
+    if (o.repeat < 1) throw InputError("", "--repeat", "must be >= 1 (got " + std::to_string(o.repeat) + ")");
+    if (o.referenceSpp < 1) throw InputError("", "--reference-spp", "must be >= 1");
+
+    const std::filesystem::path tmp =
+        std::filesystem::temp_directory_path() / ("shadelab-tradeoff-" + std::to_string(::getpid()));
+    std::vector<report::TradeoffResult> results;
+    try {
+      for (const std::string& s : args->scenes) {
+        report::TradeoffGroup g;
+        if (s == "sphere-gallery") {
+          std::filesystem::create_directories(tmp);
+          g = report::makeSphereGallery(o.tessellations, tmp.string());
+        } else {
+          if (!std::filesystem::exists(s)) throw InputError(s, "SCENE", "no such file; give a .gltf/.glb scene or sphere-gallery");
+          g.name = std::filesystem::path(s).filename().string();
+          g.paths = {s};
+          g.tessellations = {0};
+        }
+        results.push_back(report::runTradeoff(g, o, [&](const std::string& line) {
+          if (!args->quiet) std::fprintf(stderr, "tradeoff %s: %s\n", g.name.c_str(), line.c_str());
+        }));
+        std::fputs(report::formatTradeoffTable(results.back()).c_str(), stdout);
+      }
+    } catch (...) {
+      std::filesystem::remove_all(tmp);
+      throw;
+    }
+    std::filesystem::remove_all(tmp);
+    if (!args->json.empty()) writeTextFileAtomically(args->json, report::tradeoffJson(results));
+    for (std::size_t i = 0; !args->svg.empty() && i < results.size(); ++i)
+      writeTextFileAtomically(svgPathFor(args->svg, i, results.size()), report::tradeoffSvg(results[i]));
+    result.exitCode = 0;
   });
 }
 

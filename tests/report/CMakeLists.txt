@@ -1,0 +1,2 @@
+shadelab_add_gtest(report_tests SOURCES tradeoff_test.cpp report_test.cpp LIBS shadelab_reporting)
+add_dependencies(report_tests shadelab)

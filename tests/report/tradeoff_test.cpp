@@ -1,0 +1,118 @@
+// The trade-off sweep on a tiny sphere case, and the command end to end.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "report/tradeoff.h"
+#include "scene/gltf_loader.h"
+#include "tracer/tracer.h"
+
+namespace shadelab::report {
+namespace {
+
+std::filesystem::path tempFolder(const std::string& name) {
+  auto p = std::filesystem::temp_directory_path() /
+           ("shadelab-report-test-" + std::to_string(::getpid()) + "-" + name);
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+int run(const std::string& args) {
+  const int status = std::system((std::string(SHADELAB_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Tradeoff, TinySphereFrontIsSortedSubsetWithDecreasingError) {
+  const auto folder = tempFolder("tiny");
+  const TradeoffGroup g = makeSphereGallery({8, 32}, folder.string());
+  TradeoffOptions o;
+  o.viewport = {64, 64};
+  o.spps = {1, 4};
+  o.referenceSpp = 4;
+  const TradeoffResult r = runTradeoff(g, o);
+  // 2 tessellations x 2 spp x (3 raster + 2 trace-mesh) + 2 spp x 2 trace-exact
+  EXPECT_EQ(r.points.size(), 2u * 2u * 5u + 2u * 2u);
+  ASSERT_FALSE(r.front.empty());
+  for (std::size_t k = 0; k < r.front.size(); ++k) {
+    ASSERT_LT(r.front[k], r.points.size());
+    if (k == 0) continue;
+    const TradeoffPoint& a = r.points[r.front[k - 1]];
+    const TradeoffPoint& b = r.points[r.front[k]];
+    EXPECT_LE(a.seconds, b.seconds);
+    EXPECT_GT(a.rms, b.rms);
+  }
+  // No point off the front is both cheaper and more accurate than a front point.
+  for (std::size_t f : r.front)
+    for (const TradeoffPoint& p : r.points)
+      EXPECT_FALSE(p.seconds < r.points[f].seconds && p.rms < r.points[f].rms) << p.label();
+  // The exact trace at the reference's own spp in double is the reference: error ~0.
+  bool sawReference = false;
+  for (const TradeoffPoint& p : r.points)
+    if (p.method == "trace-exact" && p.spp == 4 && p.precision == "double") {
+      sawReference = true;
+      EXPECT_LT(p.rms, 1e-7);
+      EXPECT_LT(p.flipMean, 1e-6);
+    }
+  EXPECT_TRUE(sawReference);
+  // Coarse flat shading is visibly wrong; 32 segments Phong is much closer than 8 segments flat.
+  double flat8 = -1, phong32 = -1;
+  for (const TradeoffPoint& p : r.points) {
+    if (p.method == "flat" && p.tessellation == 8 && p.spp == 1) flat8 = p.rms;
+    if (p.method == "phong" && p.tessellation == 32 && p.spp == 4) phong32 = p.rms;
+  }
+  EXPECT_GT(flat8, 2.0 / 255.0);
+  EXPECT_LT(phong32, flat8 / 2.0);
+  std::filesystem::remove_all(folder);
+}
+
+TEST(Tradeoff, ErrorOfAnImageAgainstItselfIsZero) {
+  const auto folder = tempFolder("self");
+  const TradeoffGroup g = makeSphereGallery({8}, folder.string());
+  tracer::TraceOptions to;
+  to.viewport = {32, 32};
+  to.progress = false;
+  const RenderOutput out = tracer::render(loadScene(g.paths[0], {"", to.viewport}), to);
+  TradeoffPoint p;
+  measureError(out.color, out.color, p);
+  EXPECT_EQ(p.rms, 0.0);
+  EXPECT_EQ(p.max, 0.0);
+  EXPECT_EQ(p.flipMean, 0.0);
+  std::filesystem::remove_all(folder);
+}
+
+TEST(TradeoffCommand, EndToEndWritesJsonAndSvg) {
+  const auto folder = tempFolder("cli");
+  const std::string json = (folder / "t.json").string(), svg = (folder / "t.svg").string();
+  ASSERT_EQ(run("tradeoff sphere-gallery --size 48x48 --tessellations 8,16 --spp 1 --reference-spp 4 -q --json " +
+                json + " --svg " + svg),
+            0);
+  std::ifstream in(json);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  ASSERT_EQ(doc["tradeoff"].size(), 1u);
+  EXPECT_EQ(doc["tradeoff"][0]["scene"], "sphere-gallery");
+  EXPECT_FALSE(doc["tradeoff"][0]["front"].empty());
+  std::ifstream s(svg);
+  std::stringstream text;
+  text << s.rdbuf();
+  EXPECT_NE(text.str().find("<svg"), std::string::npos);
+  EXPECT_NE(text.str().find("Pareto front"), std::string::npos);
+  std::filesystem::remove_all(folder);
+}
+
+TEST(TradeoffCommand, BadInputExitsTwo) {
+  EXPECT_EQ(run("tradeoff /nonexistent/scene.gltf"), 2);
+  EXPECT_EQ(run("tradeoff sphere-gallery --tessellations 2"), 2);
+  EXPECT_EQ(run("tradeoff sphere-gallery --spp 0"), 2);
+  EXPECT_EQ(run("tradeoff sphere-gallery --methods gouraud,bogus"), 2);
+  EXPECT_EQ(run("tradeoff"), 2);
+}
+
+}  // namespace
+}  // namespace shadelab::report
