@@ -90,3 +90,19 @@ TEST(ReportCommand, EndToEndAndBadInput) {
 
 }  // namespace
 }  // namespace shadelab::report
+
+// The committed gallery (scenes/generate.sh) loads: every .gltf there is a valid scene.
+#include "scene/gltf_loader.h"
+namespace shadelab::report {
+namespace {
+TEST(GalleryScenes, EveryCommittedSceneLoads) {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SHADELAB_SOURCE_DIR) + "/scenes")) {
+    if (e.path().extension() != ".gltf") continue;
+    ++count;
+    EXPECT_NO_THROW(loadScene(e.path().string(), {"", {64, 64}})) << e.path();
+  }
+  EXPECT_GE(count, 30);
+}
+}  // namespace
+}  // namespace shadelab::report
