@@ -83,6 +83,8 @@ function loadPixels(name) {
     const g = c.getContext('2d');
     g.drawImage(im, 0, 0);
     pix[name] = g.getImageData(0, 0, W, H).data;
+    // Heatmaps carry a legend below the map: the wipe shows the W x H map only.
+    if (im.naturalWidth !== W || im.naturalHeight !== H) { IMAGES[name] = c.toDataURL(); choose(); }
   };
   im.src = IMAGES[name];
 }
@@ -110,7 +112,7 @@ function readout(ev) {
     if (!d) continue;
     const i = 4 * (y * W + x);
     const v = [d[i], d[i + 1], d[i + 2]].map((c) => (c / 255).toFixed(3));
-    t += name.padEnd(24) + v.join('  ') + '\n';
+    t += name.padEnd(27) + ' ' + v.join('  ') + '\n';
   }
   sel('readout').textContent = t;
 }

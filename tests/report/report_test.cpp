@@ -106,3 +106,47 @@ TEST(GalleryScenes, EveryCommittedSceneLoads) {
 }
 }  // namespace
 }  // namespace shadelab::report
+
+// The page's script (wipe, zoom, readout) run in node with a DOM stand-in: the readout under
+// the cursor shows every image's 8-bit values at that pixel, as the PNG files hold them.
+#include "image/image_io.h"
+namespace shadelab::report {
+namespace {
+TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
+  if (std::system("node --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "node is not installed";
+  const fs::path dir = tempFolder("script");
+  ReportOptions o;
+  o.viewport = {40, 30};
+  o.referenceSpp = 1;
+  o.galleryTessellations = {8};
+  o.tradeoff = false;
+  const ReportSummary s = writeReport({}, dir.string(), o);
+  const int x = 23, y = 11, zoom = 3;
+  const std::string out = (dir / "readout.txt").string();
+  ASSERT_EQ(std::system(("node " + std::string(SHADELAB_SOURCE_DIR) + "/tests/report/page_script.mjs " +
+                         (dir / s.pages[0].html).string() + " " + std::to_string(x) + " " + std::to_string(y) +
+                         " " + std::to_string(zoom) + " > " + out).c_str()),
+            0);
+  const std::string text = slurp(out);
+  EXPECT_NE(text.find("ia.width " + std::to_string(40 * zoom) + "px"), std::string::npos) << text;
+  EXPECT_NE(text.find("clip inset(0 0 0 50%)"), std::string::npos) << text;
+  EXPECT_NE(text.find("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")"), std::string::npos) << text;
+  int checked = 0;
+  for (const ReportImage& im : s.pages[0].images) {
+    const Image png = readImage((dir / im.file).string());
+    std::string expected = im.id;
+    expected.resize(27, ' ');
+    expected += " ";
+    for (int c = 0; c < 3; ++c) {
+      char v[16];
+      std::snprintf(v, sizeof v, "%.3f", double(quantize8(png.at(x, y, c))) / 255.0);
+      expected += (c ? "  " : "") + std::string(v);
+    }
+    EXPECT_NE(text.find(expected + "\n"), std::string::npos) << expected << "\n" << text;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
+  fs::remove_all(dir);
+}
+}  // namespace
+}  // namespace shadelab::report
