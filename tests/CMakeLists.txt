@@ -11,7 +11,7 @@ function(shadelab_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE shadelab::core ${ARG_LIBS} shadelab_warnings GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    SHADELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SHADELAB_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
   add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
@@ -20,6 +20,9 @@ endfunction()
 
 add_subdirectory(unit)
 foreach(area scene generate tracer raster compare oracle artefacts report cli)
+  if(area STREQUAL "oracle" AND NOT SHADELAB_BUILD_ORACLE)
+    continue()  # Mesa is not built with the sanitizers; its own leaks would drown ours
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
