@@ -300,9 +300,11 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
 
   // ---- gallery plots ----
   std::string tessSvg;
+  TradeoffResult galleryResult;
   if (o.tradeoff && isGallery) {
     say("gallery: trade-off sweep");
-    const TradeoffResult r = runTradeoff(gallery, sweep);
+    galleryResult = runTradeoff(gallery, sweep);
+    const TradeoffResult& r = galleryResult;
     writeTextFileAtomically((fs::path(dir) / "tradeoff.svg").string(), tradeoffSvg(r));
     tessSvg = "tessellation.svg";
     writeTextFileAtomically((fs::path(dir) / tessSvg).string(), errorVsTessellationSvg(r));
@@ -327,6 +329,16 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
   if (!tessSvg.empty())
     idx << "<h2>Error against tessellation</h2><p><img src=\"" << tessSvg << "\" alt=\"error against tessellation\"></p>\n"
         << "<h2>Time against error</h2><p><img src=\"tradeoff.svg\" alt=\"trade-off\"></p>\n";
+  if (!galleryResult.front.empty()) {
+    idx << "<h2>Pareto front</h2>\n<p>The cheapest choice for a given RMS error (wall time, this machine).</p>\n"
+           "<table><tr><th>choice</th><th>ms</th><th>RMS</th><th>RMS x 255</th></tr>\n";
+    for (std::size_t i : galleryResult.front) {
+      const TradeoffPoint& p = galleryResult.points[i];
+      idx << "<tr><td>" << p.label() << "</td><td>" << num(p.seconds * 1e3, "%.2f") << "</td><td>" << num(p.rms)
+          << "</td><td>" << num(p.rms * 255.0, "%.2f") << "</td></tr>\n";
+    }
+    idx << "</table>\n";
+  }
   idx << "</body></html>\n";
   writeTextFileAtomically((fs::path(dir) / "index.html").string(), idx.str());
 
@@ -337,6 +349,16 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
      << "; the rasterizer at spp " << o.spp
      << ". Errors are colour values in [0, 1] (1/255 = 0.0039). Open `index.html` for the interactive pages.\n\n";
   if (!tessSvg.empty()) md << "![error against tessellation](tessellation.svg)\n\n![time against error](tradeoff.svg)\n\n";
+  if (!galleryResult.front.empty()) {
+    md << "Pareto front: the cheapest choice for a given RMS error (wall time on the machine that wrote this).\n\n"
+          "| choice | ms | RMS | RMS x 255 |\n| --- | ---: | ---: | ---: |\n";
+    for (std::size_t i : galleryResult.front) {
+      const TradeoffPoint& p = galleryResult.points[i];
+      md << "| " << p.label() << " | " << num(p.seconds * 1e3, "%.2f") << " | " << num(p.rms) << " | "
+         << num(p.rms * 255.0, "%.2f") << " |\n";
+    }
+    md << "\n";
+  }
   for (const ReportPage& p : summary.pages) {
     md << "## " << p.name << "\n\n[interactive page](" << p.html << ")\n\n|";
     for (const ReportImage& im : p.images) md << " " << im.id << " |";
