@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc)
 SHADELAB = $(BUILD)/src/cli/shadelab
 DEMO = $(BUILD)/demo
 
-.PHONY: all deps build demo test sanitize bench clean
+.PHONY: all deps build demo test sanitize bench report scenes clean
 
 all: build
 
@@ -30,6 +30,14 @@ sanitize: deps
 	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADELAB_SANITIZE=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
 	@cmake --build $(BUILD)-asan -j $(JOBS)
 	@cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L unit
+
+# Regenerates the published gallery report in reports/ (and the gallery scenes in scenes/).
+report: build
+	@$(SHADELAB) report -o reports --quiet
+	@echo "report: reports/index.html, reports/README.md"
+
+scenes: build
+	@bash scenes/generate.sh $(SHADELAB)
 
 bench: build
 	@bash .ci/bench $(BUILD)
