@@ -1,15 +1,148 @@
-// shadelab artefacts: not built yet; a later issue fills it in.
+// shadelab artefacts KIND -o DIR: renders one classic artefact of interpolated shading against
+// the ground truth and measures it (artefacts/artefact_runs.h). Writes DIR/KIND.json, the
+// scenes and images behind the numbers, and prints a short table.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "artefacts/artefact_runs.h"
 #include "cli/commands.h"
+#include "generate/options.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace shadelab::cli {
 
+namespace {
+
+struct ArtefactsArgs {
+  std::string kind, output, size = "256x256";
+  int threads = 0;
+  bool noImages = false;
+  // perspective
+  std::string lengths;
+  double cameraHeight = 1.0, cameraBack = 0.5;
+  // orientation
+  int angles = 12;
+  std::string values;
+  // silhouette
+  std::string segments;
+  // highlight
+  std::string shininess;
+  // tvertex
+  double tPosition = 0.5, cameraRoll = 0.0;
+  int subpixelBits = 8;
+};
+
+std::vector<int> parseIntList(const std::string& text, const std::string& option) {
+  std::vector<int> out;
+  for (double v : generate::parseNumberList(text, option)) {
+    if (v != std::floor(v) || std::abs(v) > 1e9)
+      throw InputError("", option, "expects whole numbers, e.g. 6,12,24");
+    out.push_back(int(v));
+  }
+  return out;
+}
+
+std::string kindList() {
+  std::string s;
+  for (const std::string& k : artefacts::artefactKinds()) s += (s.empty() ? "" : ", ") + k;
+  return s;
+}
+
+void run(const ArtefactsArgs& a) {
+  bool known = false;
+  for (const std::string& k : artefacts::artefactKinds()) known = known || k == a.kind;
+  if (!known) throw InputError("", "KIND", "unknown kind '" + a.kind + "'; choose one of: " + kindList());
+  artefacts::RunContext context;
+  context.viewport = parseSize(a.size);
+  context.threads = a.threads;
+  context.writeImages = !a.noImages;
+  context.outDir = a.output;
+  std::error_code ec;
+  std::filesystem::create_directories(a.output, ec);
+  if (!std::filesystem::is_directory(a.output))
+    throw InputError(a.output, "-o", "cannot create the output folder: " + ec.message());
+  auto limit = limitThreads(a.threads);
+
+  nlohmann::json j;
+  std::string table;
+  if (a.kind == "perspective") {
+    artefacts::PerspectiveOptions o;
+    if (!a.lengths.empty()) o.lengths = generate::parseNumberList(a.lengths, "--lengths");
+    o.cameraHeight = a.cameraHeight;
+    o.cameraBack = a.cameraBack;
+    const auto r = artefacts::runPerspective(o, context);
+    j = r.toJson();
+    table = r.table();
+  } else if (a.kind == "orientation") {
+    artefacts::OrientationOptions o;
+    o.angles = a.angles;
+    if (!a.values.empty()) o.values = generate::parseNumberList(a.values, "--values");
+    const auto r = artefacts::runOrientation(o, context);
+    j = r.toJson();
+    table = r.table();
+  } else if (a.kind == "silhouette") {
+    artefacts::SilhouetteOptions o;
+    if (!a.segments.empty()) o.segments = parseIntList(a.segments, "--segments");
+    const auto r = artefacts::runSilhouette(o, context);
+    j = r.toJson();
+    table = r.table();
+  } else if (a.kind == "highlight") {
+    artefacts::HighlightOptions o;
+    if (!a.segments.empty()) o.segments = parseIntList(a.segments, "--segments");
+    if (!a.shininess.empty()) o.shininess = generate::parseNumberList(a.shininess, "--shininess");
+    const auto r = artefacts::runHighlight(o, context);
+    j = r.toJson();
+    table = r.table();
+  } else if (a.kind == "tvertex") {
+    artefacts::TVertexRunOptions o;
+    o.tPosition = a.tPosition;
+    o.subpixelBits = a.subpixelBits;
+    o.cameraRollDegrees = a.cameraRoll;
+    const auto r = artefacts::runTVertex(o, context);
+    j = r.toJson();
+    table = r.table();
+  }
+  j["size"] = {context.viewport.width, context.viewport.height};
+  const std::string path = (std::filesystem::path(a.output) / (a.kind + ".json")).string();
+  writeTextFileAtomically(path, j.dump(2) + "\n");
+  std::printf("%s", table.c_str());
+  std::printf("wrote %s\n", path.c_str());
+}
+
+}  // namespace
+
 void addArtefactsCommand(CLI::App& app, CommandResult& result) {
-  CLI::App* cmd = app.add_subcommand("artefacts", "(not built yet) see the project's issues");
-  cmd->allow_extras();
-  cmd->callback([&result] {
-    std::fprintf(stderr, "shadelab artefacts: not built yet; see the project's open issues\n");
-    result.exitCode = 2;
+  auto a = std::make_shared<ArtefactsArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "artefacts", "Measure a classic artefact of interpolated shading against the ground truth");
+  cmd->add_option("kind", a->kind, "What to measure: " + kindList())->required();
+  cmd->add_option("-o,--output", a->output, "Output folder (created): KIND.json, scenes, images")->required();
+  cmd->add_option("--size", a->size, "Image size WxH")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
+  cmd->add_flag("--no-images", a->noImages, "Write only KIND.json and the scenes");
+  auto* p = cmd->add_option_group("perspective");
+  p->add_option("--lengths", a->lengths, "Floor lengths, comma-separated (default 0.5,1,2,4,8,16)");
+  p->add_option("--camera-height", a->cameraHeight, "Eye height over the floor's near edge")->capture_default_str();
+  p->add_option("--camera-back", a->cameraBack, "Eye distance behind the near edge")->capture_default_str();
+  auto* o = cmd->add_option_group("orientation");
+  o->add_option("--angles", a->angles, "Number of rotations over [0, 180) degrees")->capture_default_str();
+  o->add_option("--values", a->values, "The quad's four vertex values (default 1,0,1,0)");
+  auto* si = cmd->add_option_group("silhouette");
+  si->add_option("--segments", a->segments,
+                 "Sphere tessellations (silhouette default 6,8,12,16,24,32,48,64; highlight 8,16,32)");
+  auto* hi = cmd->add_option_group("highlight");
+  hi->add_option("--shininess", a->shininess, "Specular exponents (default 10,50,200)");
+  auto* t = cmd->add_option_group("tvertex");
+  t->add_option("--t-position", a->tPosition, "Where the T vertex lies on the edge, (0, 1)")->capture_default_str();
+  t->add_option("--subpixel-bits", a->subpixelBits, "Rasterizer vertex snapping bits")->capture_default_str();
+  t->add_option("--camera-roll", a->cameraRoll, "Roll of the camera (degrees): the seam off the pixel rows")
+      ->capture_default_str();
+  cmd->callback([a, &result] {
+    run(*a);
+    result.exitCode = 0;
   });
 }
 
