@@ -163,7 +163,7 @@ double framingFovDegrees(const glm::dvec3& eye, const glm::dvec3& target,
 }  // namespace
 
 const std::vector<std::string>& artefactKinds() {
-  static const std::vector<std::string> kinds{"perspective", "silhouette", "orientation", "tvertex", "highlight"};
+  static const std::vector<std::string> kinds{"perspective", "silhouette", "orientation", "tvertex", "highlight", "machband", "normals", "fog", "attenuation"};
   return kinds;
 }
 
@@ -447,8 +447,20 @@ Image hitCountImage(const Scene& scene, const RunContext& c, int subpixelBits, R
   return im;
 }
 
+// Against the truth's coverage shrunk by 2 pixels: a crack is a hole inside the surface, not
+// the silhouette moving by the rasterizer's vertex snapping (up to half a pixel at 0 bits).
 CoverageDefectsCount defectsOf(const Image& count, const RenderOutput& truth) {
-  const CoverageDefects d = coverageDefects(count, 0, truth.aovs, coverageChannel(truth));
+  const int ch = coverageChannel(truth), w = count.width(), h = count.height();
+  Image inner(w, h, {"inside"});
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      bool all = true;
+      for (int dy = -2; dy <= 2 && all; ++dy)
+        for (int dx = -2; dx <= 2 && all; ++dx)
+          all = x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h && truth.aovs.at(x + dx, y + dy, ch) > 0.5f;
+      inner.at(x, y, 0) = all ? 1.0f : 0.0f;
+    }
+  const CoverageDefects d = coverageDefects(count, 0, inner, 0);
   return {long(d.cracks), long(d.doubleHits), long(d.covered)};
 }
 
@@ -650,6 +662,394 @@ std::string HighlightResult::table() const {
     char line[160];
     std::snprintf(line, sizeof line, "  %8d %9.4g %8.3f %6.3f %8.2f %8.2f\n", p.segments, p.shininess,
                   p.gouraudPeakFraction, p.phongPeakFraction, p.gouraudCentroidShift, p.phongCentroidShift);
+    s << line;
+  }
+  return s.str();
+}
+
+}  // namespace shadelab::artefacts
+
+// ==== shared error helpers for machband, normals, fog, attenuation ====
+
+namespace shadelab::artefacts {
+
+namespace {
+
+MethodError errorOf(const std::string& name, const Image& test, const Image& truth,
+                    const std::vector<std::uint8_t>& mask) {
+  MethodError e;
+  e.name = name;
+  double sum = 0;
+  long n = 0;
+  for (int y = 0; y < truth.height(); ++y)
+    for (int x = 0; x < truth.width(); ++x) {
+      if (!mask[std::size_t(y) * truth.width() + x]) continue;
+      double worst = 0;
+      for (int ch = 0; ch < std::min(3, truth.channels()); ++ch)
+        worst = std::max(worst, std::abs(double(test.at(x, y, ch)) - truth.at(x, y, ch)));
+      sum += worst * worst, ++n;
+      e.max = std::max(e.max, worst);
+    }
+  e.rms = n > 0 ? std::sqrt(sum / double(n)) : 0.0;
+  return e;
+}
+
+json errorJson(const MethodError& e) { return json{{"name", e.name}, {"rms", e.rms}, {"max", e.max}}; }
+
+// The mask shrunk by `radius` pixels (Chebyshev): interior pixels only.
+std::vector<std::uint8_t> eroded(const std::vector<std::uint8_t>& mask, int w, int h, int radius) {
+  std::vector<std::uint8_t> out(mask.size(), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      bool all = true;
+      for (int dy = -radius; dy <= radius && all; ++dy)
+        for (int dx = -radius; dx <= radius && all; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          all = xx >= 0 && yy >= 0 && xx < w && yy < h && mask[std::size_t(yy) * w + xx];
+        }
+      out[std::size_t(y) * w + x] = all ? 1 : 0;
+    }
+  return out;
+}
+
+}  // namespace
+
+// ==== machband ====
+
+const MachbandMethod& MachbandResult::method(const std::string& name) const {
+  for (const MachbandMethod& m : methods)
+    if (m.name == name) return m;
+  SHADELAB_CHECK(false && "unknown machband method");
+  return methods.front();
+}
+
+MachbandResult runMachband(const MachbandOptions& o, const RunContext& c) {
+  if (o.segments < 3 || o.segments > 4096) throw InputError("", "--segments", "must be in 3..4096");
+  if (!(o.rowOffset > -0.9 && o.rowOffset < 0.9)) throw InputError("", "--row-offset", "must be in (-0.9, 0.9)");
+  if (!(o.dogSigma > 0 && o.dogSigma < 50)) throw InputError("", "--dog-sigma", "must be in (0, 50)");
+  generate::CommonOptions common;
+  common.material.front.specular = {0, 0, 0, 1};  // diffuse only: the smooth part Mach bands need
+  generate::LightSpec light;
+  light.direction = {1.0, -0.3, -0.6};  // from the left: the row runs along the gradient
+  common.lights.lights = {light};
+  generate::SphereOptions so;
+  so.segments = o.segments;
+  so.rings = std::max(2, o.segments / 2);
+  const Scene scene = writeAndLoad(generate::makeSphereScene(so, common), c, "machband");
+  const RenderOutput truth = renderTruth(scene, c);
+  raster::RasterOptions ro = rasterOptions(c);
+  ro.aovs.primid = true;
+  ro.shading = raster::Shading::Gouraud;
+  const RenderOutput gouraud = raster::render(scene, ro);
+  ro.shading = raster::Shading::Phong;
+  const RenderOutput phong = raster::render(scene, ro);
+  ro.shading = raster::Shading::Flat;
+  const RenderOutput flat = raster::render(scene, ro);
+
+  const Mesh& mesh = scene.meshes.at(0);
+  const glm::dvec3 centreEye = glm::dvec3(mesh.eyeFromModel * glm::dvec4(mesh.surface->center, 1.0));
+  const glm::dvec3 cw = windowFromEye(scene.camera, c.viewport, centreEye);
+  const double focalPixels = 0.5 * c.viewport.height / std::tan(0.5 * scene.camera.yfovRadians);
+  const double radiusPx = focalPixels * std::tan(std::asin(std::min(1.0, mesh.surface->radius / glm::length(centreEye))));
+  const int w = c.viewport.width, h = c.viewport.height;
+  MachbandResult result;
+  result.row = std::clamp(int(std::floor(double(h) - (cw.y + o.rowOffset * radiusPx))), 0, h - 1);
+  const int y = result.row;
+  const auto inside = fullyCoveredInAll({&truth, &gouraud, &phong, &flat});
+  // The covered run of the row, with 3 pixels kept off the silhouette.
+  int x0 = w, x1 = -1;
+  for (int x = 0; x < w; ++x)
+    if (inside[std::size_t(y) * w + x]) x0 = std::min(x0, x), x1 = std::max(x1, x);
+  x0 += 3, x1 -= 3;
+  if (x1 - x0 < 8) throw InputError("", "--row-offset", "the profile row misses the sphere; use a smaller offset");
+  const int primCh = gouraud.aovs.channelIndex("primid");
+  SHADELAB_CHECK(primCh >= 0);
+  std::vector<char> edgeAfter(std::size_t(w), 0);  // an edge between x and x + 1
+  for (int x = x0; x < x1; ++x)
+    edgeAfter[x] = gouraud.aovs.at(x, y, primCh) != gouraud.aovs.at(x + 1, y, primCh);
+  const std::vector<std::pair<std::string, const RenderOutput*>> methods{
+      {"gouraud", &gouraud}, {"phong", &phong}, {"flat", &flat}, {"truth", &truth}};
+  const std::vector<double> truthProfile = rowProfile(truth.color, y, 0, x0, x1);
+  const std::vector<double> truthDog = differenceOfGaussians(truthProfile, o.dogSigma);
+  for (const auto& [name, render] : methods) {
+    const std::vector<double> p = rowProfile(render->color, y, 0, x0, x1);
+    MachbandMethod m;
+    m.name = name;
+    int edges = 0, others = 0;
+    double sumEdge = 0, sumOther = 0;
+    for (std::size_t i = 1; i + 2 < p.size(); ++i) {
+      // The kink across the gap between samples i and i + 1: (p[i+2]-p[i+1]) - (p[i]-p[i-1]).
+      const double jump = std::abs(slopeJump(p, i) + slopeJump(p, i + 1));
+      if (edgeAfter[std::size_t(x0) + i]) {
+        ++edges, sumEdge += jump;
+        m.maxEdgeJump = std::max(m.maxEdgeJump, jump);
+      } else if (!edgeAfter[std::size_t(x0) + i - 1] && !edgeAfter[std::size_t(x0) + i + 1]) {
+        ++others, sumOther += jump;
+      }
+    }
+    result.edgeCrossings = edges;
+    m.meanEdgeJump = edges ? sumEdge / edges : 0;
+    m.meanOffEdgeJump = others ? sumOther / others : 0;
+    const std::vector<double> dog = differenceOfGaussians(p, o.dogSigma);
+    const std::size_t margin = std::size_t(std::ceil(3 * 1.6 * o.dogSigma));
+    for (std::size_t i = margin; i + margin < dog.size(); ++i) {
+      m.maxDog = std::max(m.maxDog, std::abs(dog[i]));
+      m.maxDogMinusTruth = std::max(m.maxDogMinusTruth, std::abs(dog[i] - truthDog[i]));
+    }
+    result.methods.push_back(m);
+  }
+  // The images, with the profile row marked on a copy of the Gouraud render.
+  writePng(c, "machband_truth", truth.color);
+  writePng(c, "machband_gouraud", gouraud.color);
+  writePng(c, "machband_phong", phong.color);
+  Image marked = gouraud.color;
+  for (int x = 0; x < w; ++x)
+    if (x < x0 || x > x1) marked.at(x, y, 0) = 1.0f, marked.at(x, y, 1) = 0.0f, marked.at(x, y, 2) = 0.0f;
+  writePng(c, "machband_profile_row", marked);
+  return result;
+}
+
+json MachbandResult::toJson() const {
+  json j;
+  j["kind"] = "machband";
+  j["description"] =
+      "a diffuse sphere: the jump of the first derivative (slope) of a row profile across the "
+      "triangle edges it crosses, and the difference-of-Gaussians response, per method";
+  j["row"] = row;
+  j["edge_crossings"] = edgeCrossings;
+  j["methods"] = json::array();
+  for (const MachbandMethod& m : methods)
+    j["methods"].push_back({{"name", m.name}, {"mean_edge_slope_jump", m.meanEdgeJump},
+                            {"max_edge_slope_jump", m.maxEdgeJump}, {"mean_off_edge_slope_jump", m.meanOffEdgeJump},
+                            {"max_dog", m.maxDog}, {"max_dog_minus_truth", m.maxDogMinusTruth}});
+  return j;
+}
+
+std::string MachbandResult::table() const {
+  std::ostringstream s;
+  s << "machband: slope jumps at " << edgeCrossings << " edge crossings of row " << row << "\n";
+  s << "  method   edge-mean  edge-max  off-edge   maxDoG  DoG-truth\n";
+  for (const MachbandMethod& m : methods) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-8s %9.5f %9.5f %9.5f %8.5f %10.5f\n", m.name.c_str(), m.meanEdgeJump,
+                  m.maxEdgeJump, m.meanOffEdgeJump, m.maxDog, m.maxDogMinusTruth);
+    s << line;
+  }
+  return s.str();
+}
+
+// ==== normals ====
+
+const MethodError& NormalsResult::method(const std::string& name) const {
+  for (const MethodError& m : methods)
+    if (m.name == name) return m;
+  SHADELAB_CHECK(false && "unknown normals method");
+  return methods.front();
+}
+
+NormalsResult runNormals(const NormalsOptions& o, const RunContext& c) {
+  if (o.quads < 1 || o.quads > 4096) throw InputError("", "--quads", "must be in 1..4096");
+  generate::StripOptions so;
+  so.quads = o.quads;
+  so.depth = o.depth;
+  const Scene scene = writeAndLoad(generate::makeStripScene(so, generate::CommonOptions{}), c, "normals");
+  const RenderOutput truth = renderTruth(scene, c, tracer::Geometry::Exact);
+  const RenderOutput flat = renderRaster(scene, c, raster::Shading::Flat, raster::Interpolation::Perspective,
+                                         raster::PolygonMode::Triangulate);
+  const RenderOutput gouraud = renderRaster(scene, c, raster::Shading::Gouraud);
+  const RenderOutput phong = renderRaster(scene, c, raster::Shading::Phong);
+  const auto mask = eroded(fullyCoveredInAll({&truth, &flat, &gouraud, &phong}), c.viewport.width,
+                           c.viewport.height, 1);
+  NormalsResult r;
+  r.pixels = long(std::count(mask.begin(), mask.end(), std::uint8_t(1)));
+  r.methods = {errorOf("flat", flat.color, truth.color, mask), errorOf("gouraud", gouraud.color, truth.color, mask),
+               errorOf("phong", phong.color, truth.color, mask)};
+  writePng(c, "normals_truth", truth.color);
+  writePng(c, "normals_gouraud", gouraud.color);
+  writePng(c, "normals_phong", phong.color);
+  writeHeat(c, "normals_gouraud_error", absDifference(gouraud.color, truth.color, mask), mask, "gouraud vs truth");
+  writeHeat(c, "normals_phong_error", absDifference(phong.color, truth.color, mask), mask, "phong vs truth");
+  return r;
+}
+
+json NormalsResult::toJson() const {
+  json j;
+  j["kind"] = "normals";
+  j["description"] =
+      "a corrugated strip whose vertex normals are all +Z: each method's error (max over RGB "
+      "per pixel; RMS and max over the interior) against the exact facets";
+  j["pixels"] = pixels;
+  j["methods"] = json::array();
+  for (const MethodError& m : methods) j["methods"].push_back(errorJson(m));
+  return j;
+}
+
+std::string NormalsResult::table() const {
+  std::ostringstream s;
+  s << "normals: error against the exact corrugated surface (" << pixels << " px)\n";
+  s << "  method        rms      max\n";
+  for (const MethodError& m : methods) {
+    char line[120];
+    std::snprintf(line, sizeof line, "  %-8s %8.4f %8.4f\n", m.name.c_str(), m.rms, m.max);
+    s << line;
+  }
+  return s.str();
+}
+
+// ==== fog ====
+
+FogResult runFog(const FogOptions& o, const RunContext& c) {
+  if (o.yawDegrees.empty()) throw InputError("", "--yaw", "give at least one angle");
+  for (double yaw : o.yawDegrees)
+    if (!(std::abs(yaw) <= 60)) throw InputError("", "--yaw", "each angle must be in [-60, 60] degrees");
+  if (!(o.end > o.start && o.start >= 0)) throw InputError("", "--fog-range", "needs 0 <= start < end");
+  FogResult r;
+  std::vector<std::vector<double>> centreEye, centreRad;
+  for (std::size_t k = 0; k < o.yawDegrees.size(); ++k) {
+    const double yaw = o.yawDegrees[k] * kPi / 180.0;
+    // A white wall (lighting off) in z = 0, black fog: the pixel value is the fog factor. The
+    // camera stands at (0, 0, 3) and turns in place.
+    generate::GridOptions go;
+    go.cellsU = 8, go.cellsV = 8;
+    go.size = {16.0, 16.0};
+    FogPoint p;
+    p.yaw = o.yawDegrees[k];
+    RenderOutput truths[2], gouraud[2];
+    Scene scenes[2];
+    for (int d = 0; d < 2; ++d) {
+      generate::CommonOptions common = unlitCommon();
+      common.material.front.diffuse = {1, 1, 1, 1};
+      common.camera.position = glm::dvec3(0, 0, 3);
+      common.camera.lookAt = glm::dvec3(0, 0, 3) + glm::dvec3(std::sin(yaw), 0, -std::cos(yaw));
+      common.camera.yfovDegrees = 60;
+      common.state.fog.mode = FogMode::Linear;
+      common.state.fog.start = o.start;
+      common.state.fog.end = o.end;
+      common.state.fog.color = {0, 0, 0};
+      common.state.fog.distance = d == 0 ? FogDistance::EyePlane : FogDistance::Radial;
+      const std::string name = std::string("fog_yaw") + fmt(p.yaw) + (d == 0 ? "_eyeplane" : "_radial");
+      scenes[d] = writeAndLoad(generate::makeGridScene(go, common), c, name);
+      truths[d] = renderTruth(scenes[d], c);
+      gouraud[d] = renderRaster(scenes[d], c, raster::Shading::Gouraud);
+      writePng(c, name + "_truth", truths[d].color);
+      writePng(c, name + "_gouraud", gouraud[d].color);
+    }
+    const auto mask = fullyCoveredInAll({&truths[0], &truths[1], &gouraud[0], &gouraud[1]});
+    p.eyePlaneVsRadial = errorOf("", truths[0].color, truths[1].color, mask).max;
+    p.gouraudEyePlane = errorOf("", gouraud[0].color, truths[0].color, mask).max;
+    p.gouraudRadial = errorOf("", gouraud[1].color, truths[1].color, mask).max;
+    // The wall's centre point (world origin): eye space from the camera's frame.
+    const glm::dvec3 originEye = glm::dvec3(glm::inverse(scenes[0].camera.worldFromEye) * glm::dvec4(0, 0, 0, 1));
+    const glm::dvec3 win = windowFromEye(scenes[0].camera, c.viewport, originEye);
+    p.centreEyePlane = sampleBilinear(truths[0].color, win.x, c.viewport.height - win.y);
+    p.centreRadial = sampleBilinear(truths[1].color, win.x, c.viewport.height - win.y);
+    centreEye.push_back({p.centreEyePlane});
+    centreRad.push_back({p.centreRadial});
+    writeHeat(c, std::string("fog_yaw") + fmt(p.yaw) + "_eyeplane_vs_radial",
+              absDifference(truths[0].color, truths[1].color, mask), mask, "eye-plane vs radial");
+    r.series.push_back(p);
+  }
+  r.centreSpreadEyePlane = spreadAcross(centreEye)[0];
+  r.centreSpreadRadial = spreadAcross(centreRad)[0];
+  return r;
+}
+
+json FogResult::toJson() const {
+  json j;
+  j["kind"] = "fog";
+  j["description"] =
+      "linear black fog on a white wall, the camera turning in place: eye-plane against radial "
+      "fog distance (tracer), per-vertex (Gouraud) against per-pixel (tracer) for each, and the "
+      "fog at the wall's centre point across the turn";
+  j["series"] = json::array();
+  for (const FogPoint& p : series)
+    j["series"].push_back({{"yaw_degrees", p.yaw}, {"eye_plane_vs_radial_max", p.eyePlaneVsRadial},
+                           {"gouraud_vs_truth_eye_plane_max", p.gouraudEyePlane},
+                           {"gouraud_vs_truth_radial_max", p.gouraudRadial}, {"centre_eye_plane", p.centreEyePlane},
+                           {"centre_radial", p.centreRadial}});
+  j["centre_spread_eye_plane"] = centreSpreadEyePlane;
+  j["centre_spread_radial"] = centreSpreadRadial;
+  return j;
+}
+
+std::string FogResult::table() const {
+  std::ostringstream s;
+  s << "fog: eye-plane vs radial distance as the camera turns (max abs differences)\n";
+  s << "  yaw   eye-vs-radial  gouraud(eye)  gouraud(radial)  centre(eye)  centre(radial)\n";
+  for (const FogPoint& p : series) {
+    char line[200];
+    std::snprintf(line, sizeof line, "  %4.0f %14.4f %13.4f %16.4f %12.4f %15.4f\n", p.yaw, p.eyePlaneVsRadial,
+                  p.gouraudEyePlane, p.gouraudRadial, p.centreEyePlane, p.centreRadial);
+    s << line;
+  }
+  char line[160];
+  std::snprintf(line, sizeof line, "  centre spread across the turn: eye-plane %.4f, radial %.4f\n",
+                centreSpreadEyePlane, centreSpreadRadial);
+  s << line;
+  return s.str();
+}
+
+// ==== attenuation ====
+
+AttenuationResult runAttenuation(const AttenuationOptions& o, const RunContext& c) {
+  if (o.cells.empty()) throw InputError("", "--cells", "give at least one grid resolution");
+  for (int n : o.cells)
+    if (n < 1 || n > 1024) throw InputError("", "--cells", "each must be in 1..1024");
+  if (!(o.attenuation.x >= 0 && o.attenuation.y >= 0 && o.attenuation.z >= 0) ||
+      o.attenuation.x + o.attenuation.y + o.attenuation.z <= 0)
+    throw InputError("", "--attenuation", "needs k0, k1, k2 >= 0, not all zero");
+  if (!(o.lightHeight > 0)) throw InputError("", "--light-height", "must be positive");
+  AttenuationResult r;
+  for (int n : o.cells) {
+    generate::CommonOptions common;
+    common.state.lightModelAmbient = {0, 0, 0, 1};
+    common.material.front = MaterialFace{{0, 0, 0, 1}, {1, 1, 1, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, 0.0};
+    generate::LightSpec light;
+    light.type = LightType::Point;
+    light.position = {0.3, 0.2, o.lightHeight};
+    common.lights.lights = {light};
+    common.lights.attenuation = o.attenuation;
+    generate::GridOptions go;
+    go.cellsU = n, go.cellsV = n;
+    go.size = {2.0, 2.0};
+    const std::string name = "attenuation_cells" + std::to_string(n);
+    const Scene scene = writeAndLoad(generate::makeGridScene(go, common), c, name);
+    const RenderOutput truth = renderTruth(scene, c);
+    const RenderOutput gouraud = renderRaster(scene, c, raster::Shading::Gouraud);
+    const RenderOutput phong = renderRaster(scene, c, raster::Shading::Phong);
+    const auto mask = fullyCoveredInAll({&truth, &gouraud, &phong});
+    AttenuationPoint p;
+    p.cells = n;
+    p.gouraud = errorOf("gouraud", gouraud.color, truth.color, mask);
+    p.phong = errorOf("phong", phong.color, truth.color, mask);
+    r.series.push_back(p);
+    writePng(c, name + "_truth", truth.color);
+    writePng(c, name + "_gouraud", gouraud.color);
+    writeHeat(c, name + "_gouraud_error", absDifference(gouraud.color, truth.color, mask), mask, "gouraud vs truth");
+  }
+  return r;
+}
+
+json AttenuationResult::toJson() const {
+  json j;
+  j["kind"] = "attenuation";
+  j["description"] =
+      "a diffuse plane under a close attenuated point light: Gouraud (attenuation per vertex) and "
+      "Phong (per pixel) against the tracer, per grid resolution";
+  j["series"] = json::array();
+  for (const AttenuationPoint& p : series)
+    j["series"].push_back({{"cells", p.cells}, {"gouraud", errorJson(p.gouraud)}, {"phong", errorJson(p.phong)}});
+  return j;
+}
+
+std::string AttenuationResult::table() const {
+  std::ostringstream s;
+  s << "attenuation: error against the per-pixel truth\n";
+  s << "  cells  gouraud-rms  gouraud-max  phong-rms  phong-max\n";
+  for (const AttenuationPoint& p : series) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %5d %12.4f %12.4f %10.5f %10.5f\n", p.cells, p.gouraud.rms, p.gouraud.max,
+                  p.phong.rms, p.phong.max);
     s << line;
   }
   return s.str();

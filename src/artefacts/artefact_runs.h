@@ -139,6 +139,83 @@ struct HighlightResult {
 };
 HighlightResult runHighlight(const HighlightOptions& options, const RunContext& context);
 
+// ---- machband: the kink of Gouraud's piecewise-linear shading at triangle edges ----
+struct MachbandOptions {
+  int segments = 12;           // diffuse sphere, rings = segments / 2
+  double rowOffset = 0.3;      // the profile row, as a fraction of the projected radius above centre
+  double dogSigma = 1.5;       // pixels
+};
+struct MachbandMethod {
+  std::string name;            // gouraud, phong, flat, truth
+  double meanEdgeJump = 0, maxEdgeJump = 0;  // |slope jump| across the edges the row crosses
+  double meanOffEdgeJump = 0;                // |slope jump| away from edges (the baseline)
+  double maxDog = 0;                         // max |DoG| over the profile's interior
+  double maxDogMinusTruth = 0;               // max |DoG(method) - DoG(truth)|
+};
+struct MachbandResult {
+  int edgeCrossings = 0, row = 0;
+  std::vector<MachbandMethod> methods;
+  const MachbandMethod& method(const std::string& name) const;
+  nlohmann::json toJson() const;
+  std::string table() const;
+};
+MachbandResult runMachband(const MachbandOptions& options, const RunContext& context);
+
+// ---- normals: a corrugated strip whose vertex normals all agree ----
+struct NormalsOptions {
+  int quads = 8;
+  double depth = 0.25;
+};
+struct MethodError {
+  std::string name;
+  double rms = 0, max = 0;
+};
+struct NormalsResult {
+  long pixels = 0;
+  std::vector<MethodError> methods;  // flat, gouraud, phong against the exact facets
+  const MethodError& method(const std::string& name) const;
+  nlohmann::json toJson() const;
+  std::string table() const;
+};
+NormalsResult runNormals(const NormalsOptions& options, const RunContext& context);
+
+// ---- fog: per-vertex vs per-pixel, eye-plane vs radial distance as the camera turns ----
+struct FogOptions {
+  std::vector<double> yawDegrees{0.0, 10.0, 20.0, 30.0};
+  double start = 2.0, end = 8.0;  // linear fog
+};
+struct FogPoint {
+  double yaw = 0;
+  double eyePlaneVsRadial = 0;   // max |tracer eye-plane - tracer radial|
+  double gouraudEyePlane = 0;    // max |gouraud - tracer|, eye-plane distance
+  double gouraudRadial = 0;      // max |gouraud - tracer|, radial distance
+  double centreEyePlane = 0, centreRadial = 0;  // tracer value at the wall's centre point
+};
+struct FogResult {
+  std::vector<FogPoint> series;
+  double centreSpreadEyePlane = 0, centreSpreadRadial = 0;  // across the yaws
+  nlohmann::json toJson() const;
+  std::string table() const;
+};
+FogResult runFog(const FogOptions& options, const RunContext& context);
+
+// ---- attenuation: a point light close to a plane, per-vertex vs per-pixel ----
+struct AttenuationOptions {
+  std::vector<int> cells{2, 4, 8, 16};
+  glm::dvec3 attenuation{0.2, 0.0, 2.0};
+  double lightHeight = 0.4;
+};
+struct AttenuationPoint {
+  int cells = 0;
+  MethodError gouraud, phong;
+};
+struct AttenuationResult {
+  std::vector<AttenuationPoint> series;
+  nlohmann::json toJson() const;
+  std::string table() const;
+};
+AttenuationResult runAttenuation(const AttenuationOptions& options, const RunContext& context);
+
 // The kinds `shadelab artefacts` knows, in the order it lists them.
 const std::vector<std::string>& artefactKinds();
 

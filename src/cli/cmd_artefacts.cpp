@@ -30,6 +30,17 @@ struct ArtefactsArgs {
   std::string segments;
   // highlight
   std::string shininess;
+  // machband
+  int machSegments = 12;
+  double rowOffset = 0.3, dogSigma = 1.5;
+  // normals
+  int quads = 8;
+  double depth = 0.25;
+  // fog
+  std::string yaw, fogRange;
+  // attenuation
+  std::string cells, attenuation;
+  double lightHeight = 0.4;
   // tvertex
   double tPosition = 0.5, cameraRoll = 0.0;
   int subpixelBits = 8;
@@ -96,6 +107,39 @@ void run(const ArtefactsArgs& a) {
     const auto r = artefacts::runHighlight(o, context);
     j = r.toJson();
     table = r.table();
+  } else if (a.kind == "machband") {
+    artefacts::MachbandOptions o;
+    o.segments = a.machSegments;
+    o.rowOffset = a.rowOffset;
+    o.dogSigma = a.dogSigma;
+    const auto r = artefacts::runMachband(o, context);
+    j = r.toJson();
+    table = r.table();
+  } else if (a.kind == "normals") {
+    artefacts::NormalsOptions o;
+    o.quads = a.quads;
+    o.depth = a.depth;
+    const auto r = artefacts::runNormals(o, context);
+    j = r.toJson();
+    table = r.table();
+  } else if (a.kind == "fog") {
+    artefacts::FogOptions o;
+    if (!a.yaw.empty()) o.yawDegrees = generate::parseNumberList(a.yaw, "--yaw");
+    if (!a.fogRange.empty()) {
+      const auto v = generate::parseNumberList(a.fogRange, "--fog-range", 2, "2,8");
+      o.start = v[0], o.end = v[1];
+    }
+    const auto r = artefacts::runFog(o, context);
+    j = r.toJson();
+    table = r.table();
+  } else if (a.kind == "attenuation") {
+    artefacts::AttenuationOptions o;
+    if (!a.cells.empty()) o.cells = parseIntList(a.cells, "--cells");
+    if (!a.attenuation.empty()) o.attenuation = generate::parseVec3(a.attenuation, "--attenuation", "0.2,0,2");
+    o.lightHeight = a.lightHeight;
+    const auto r = artefacts::runAttenuation(o, context);
+    j = r.toJson();
+    table = r.table();
   } else if (a.kind == "tvertex") {
     artefacts::TVertexRunOptions o;
     o.tPosition = a.tPosition;
@@ -140,6 +184,21 @@ void addArtefactsCommand(CLI::App& app, CommandResult& result) {
   t->add_option("--subpixel-bits", a->subpixelBits, "Rasterizer vertex snapping bits")->capture_default_str();
   t->add_option("--camera-roll", a->cameraRoll, "Roll of the camera (degrees): the seam off the pixel rows")
       ->capture_default_str();
+  auto* mb = cmd->add_option_group("machband");
+  mb->add_option("--sphere-segments", a->machSegments, "Sphere tessellation")->capture_default_str();
+  mb->add_option("--row-offset", a->rowOffset, "Profile row above the centre, in projected radii")
+      ->capture_default_str();
+  mb->add_option("--dog-sigma", a->dogSigma, "Difference-of-Gaussians sigma (pixels)")->capture_default_str();
+  auto* nm = cmd->add_option_group("normals");
+  nm->add_option("--quads", a->quads, "Facets of the strip")->capture_default_str();
+  nm->add_option("--depth", a->depth, "Ridge height of the strip")->capture_default_str();
+  auto* fg = cmd->add_option_group("fog");
+  fg->add_option("--yaw", a->yaw, "Camera yaw angles in degrees (default 0,10,20,30)");
+  fg->add_option("--fog-range", a->fogRange, "Linear fog start,end (default 2,8)");
+  auto* at = cmd->add_option_group("attenuation");
+  at->add_option("--cells", a->cells, "Grid resolutions (default 2,4,8,16)");
+  at->add_option("--attenuation", a->attenuation, "k0,k1,k2 (default 0.2,0,2)");
+  at->add_option("--light-height", a->lightHeight, "Point light height over the plane")->capture_default_str();
   cmd->callback([a, &result] {
     run(*a);
     result.exitCode = 0;

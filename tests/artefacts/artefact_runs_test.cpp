@@ -2,11 +2,18 @@
 #include "artefacts/artefact_runs.h"
 
 #include <cmath>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
 
 #include <gtest/gtest.h>
 
 #include "artefacts/measures.h"
+#include "scene/gltf_loader.h"
 #include "test_util.h"
+
+constexpr double kPiForTest = 3.14159265358979323846;
 
 namespace shadelab::artefacts {
 namespace {
@@ -121,6 +128,115 @@ TEST(HighlightRun, PhongKeepsThePeakGouraudLosesItOnCoarseMeshes) {
   EXPECT_LT(r.series[1].gouraudPeakFraction, r.series[3].gouraudPeakFraction);
   EXPECT_GT(r.series[2].gouraudPeakFraction, 0.9);
   EXPECT_GT(r.series[1].gouraudCentroidShift, r.series[1].phongCentroidShift);
+}
+
+}  // namespace
+}  // namespace shadelab::artefacts
+
+namespace shadelab::artefacts {
+namespace {
+
+// With the seam rolled off the pixel rows and coarse snapping, the snapped T vertex leaves the
+// long edge: pixel centres between the long edge 3-5 and the path 3-4-5 are cracks (vertex 4
+// snapped below the edge, into the lower quads) or double hits (above). The prediction counts
+// the pixel centres strictly inside the snapped triangle (3, 4, 5) by geometry alone; the
+// measure excludes pixels within 2 px of the silhouette, so it may find a few fewer; centres
+// exactly on an edge (frequent with whole-pixel snapping) go either way by the fill rule.
+TEST(TVertexRun, DefectCountMatchesTheSnappedSliverGeometry) {
+  for (const auto& [tPos, bits] : std::vector<std::pair<double, int>>{{0.3, 0}, {0.3, 1}, {0.37, 0}}) {
+    TVertexRunOptions o;
+    o.tPosition = tPos;
+    o.subpixelBits = bits;
+    o.cameraRollDegrees = 7.0;
+    RunContext c = smallContext(freshDir("tv" + std::to_string(bits)), 256);
+    const TVertexResult r = runTVertex(o, c);
+    EXPECT_EQ(r.watertight.cracks + r.watertight.doubleHits, 0);
+
+    LoadOptions lo;
+    lo.viewport = c.viewport;
+    const Scene scene = loadScene(c.outDir + "/tvertex.gltf", lo);
+    auto snapped = [&](int v) {
+      const glm::dvec3 w = windowFromEye(scene.camera, c.viewport, scene.meshes[0].positionsEye[std::size_t(v)]);
+      const double s = std::ldexp(1.0, bits);
+      return glm::dvec2(std::round(w.x * s) / s, std::round(w.y * s) / s);
+    };
+    const glm::dvec2 a = snapped(3), t = snapped(4), b = snapped(5);
+    auto cross = [](glm::dvec2 p, glm::dvec2 q, glm::dvec2 x) {
+      return (q.x - p.x) * (x.y - p.y) - (q.y - p.y) * (x.x - p.x);
+    };
+    const double side = cross(a, b, t);  // > 0: T vertex above the long edge (left of 3 -> 5)
+    // Strictly inside, and inside or on an edge (the fill rule decides those).
+    long inside = 0, closed = 0;
+    for (int y = 0; y < c.viewport.height; ++y)
+      for (int x = 0; x < c.viewport.width; ++x) {
+        const glm::dvec2 p(x + 0.5, y + 0.5);
+        const double s0 = cross(a, b, p), s1 = cross(b, t, p), s2 = cross(t, a, p);
+        if ((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0)) ++inside;
+        if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) ++closed;
+      }
+    ASSERT_GT(inside, 5) << "t " << tPos << " bits " << bits;
+    const long measured = side > 0 ? r.tvertex.doubleHits : r.tvertex.cracks;
+    const long other = side > 0 ? r.tvertex.cracks : r.tvertex.doubleHits;
+    EXPECT_LE(measured, closed) << "t " << tPos << " bits " << bits;
+    EXPECT_GE(measured, inside - 6) << "t " << tPos << " bits " << bits;
+    EXPECT_EQ(other, 0) << "t " << tPos << " bits " << bits;
+  }
+}
+
+// Gouraud's piecewise-linear shading kinks at every edge the row crosses; the smooth truth and
+// per-pixel Phong hardly; between edges Gouraud is linear along the row.
+TEST(MachbandRun, GouraudKinksAtEdgesTheTruthDoesNot) {
+  const MachbandResult r = runMachband(MachbandOptions{}, smallContext(freshDir("m"), 192));
+  ASSERT_GT(r.edgeCrossings, 3);
+  const MachbandMethod& g = r.method("gouraud");
+  const MachbandMethod& t = r.method("truth");
+  EXPECT_GT(g.meanEdgeJump, 5.0 * t.meanEdgeJump);
+  EXPECT_GT(g.meanEdgeJump, 5.0 * g.meanOffEdgeJump);
+  EXPECT_EQ(t.maxDogMinusTruth, 0.0);
+  EXPECT_GT(r.method("flat").maxDogMinusTruth, g.maxDogMinusTruth);
+}
+
+// All vertex normals are +Z, so flat (provoking vertex's colour), Gouraud and Phong all shade a
+// flat plane: the same error against the facets. Its size is known: the facets tilt by
+// atan(depth / quadSize) and the truth's diffuse term changes accordingly.
+TEST(NormalsRun, EveryInterpolatedMethodSeesAFlatPlane) {
+  const NormalsResult r = runNormals(NormalsOptions{}, smallContext(freshDir("n"), 160));
+  EXPECT_GT(r.pixels, 1000);
+  EXPECT_GT(r.method("gouraud").rms, 0.05);
+  EXPECT_NEAR(r.method("phong").rms, r.method("gouraud").rms, 0.01);
+  EXPECT_NEAR(r.method("flat").rms, r.method("gouraud").rms, 0.01);
+  NormalsOptions flatStrip;
+  flatStrip.depth = 0.0;  // no corrugation: nothing to miss
+  EXPECT_LT(runNormals(flatStrip, smallContext(freshDir("n0"), 160)).method("gouraud").max, 0.01);
+}
+
+// Eye-plane distance is linear in eye space, so interpolating the fog coordinate per vertex is
+// exact; radial distance is not. Turning the camera changes a fixed point's eye-plane depth but
+// not its radial distance.
+TEST(FogRun, RadialIsInvariantUnderTurningEyePlaneIsNot) {
+  FogOptions o;
+  o.yawDegrees = {0.0, 30.0};
+  const FogResult r = runFog(o, smallContext(freshDir("f"), 128));
+  ASSERT_EQ(r.series.size(), 2u);
+  EXPECT_LT(r.centreSpreadRadial, 0.005);
+  // at 30 degrees the centre's eye-plane depth is 3 cos 30: fog (8 - 2.598) / 6 vs (8 - 3) / 6
+  EXPECT_NEAR(r.centreSpreadEyePlane, (3.0 - 3.0 * std::cos(kPiForTest / 6)) / 6.0, 0.01);
+  for (const FogPoint& p : r.series) {
+    EXPECT_LT(p.gouraudEyePlane, 0.01);
+    EXPECT_GT(p.gouraudRadial, 0.01);
+    EXPECT_GT(p.eyePlaneVsRadial, 0.05);
+  }
+}
+
+// Attenuation per vertex misses the light's falloff between vertices; per pixel it does not.
+TEST(AttenuationRun, GouraudErrorShrinksWithTessellationPhongIsExact) {
+  AttenuationOptions o;
+  o.cells = {2, 16};
+  const AttenuationResult r = runAttenuation(o, smallContext(freshDir("a"), 128));
+  ASSERT_EQ(r.series.size(), 2u);
+  EXPECT_GT(r.series[0].gouraud.rms, 3.0 * r.series[1].gouraud.rms);
+  for (const AttenuationPoint& p : r.series) EXPECT_LT(p.phong.max, 0.01);
+  EXPECT_GT(r.series[1].gouraud.rms, 10.0 * r.series[1].phong.rms);
 }
 
 }  // namespace
