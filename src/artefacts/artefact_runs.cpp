@@ -19,6 +19,7 @@
 #include "util/atomic_file.h"
 #include "util/check.h"
 #include "util/error.h"
+#include "util/progress.h"
 
 namespace shadelab::artefacts {
 namespace {
@@ -176,6 +177,7 @@ PerspectiveResult runPerspective(const PerspectiveOptions& o, const RunContext& 
   if (!(o.cameraHeight > 0)) throw InputError("", "--camera-height", "must be positive");
   if (!(o.cameraBack >= 0)) throw InputError("", "--camera-back", "must be >= 0");
   PerspectiveResult result;
+  ProgressBar bar("artefacts perspective", std::int64_t(o.lengths.size()));
   for (std::size_t k = 0; k < o.lengths.size(); ++k) {
     const double length = o.lengths[k];
     generate::RecedingOptions ro;
@@ -223,6 +225,7 @@ PerspectiveResult runPerspective(const PerspectiveOptions& o, const RunContext& 
     writePng(c, name + "_screen", screen.color);
     writePng(c, name + "_perspective", persp.color);
     writeHeat(c, name + "_screen_error", eScreen, mask, "screen vs truth", 0.5);
+    bar.advance();
   }
   return result;
 }
@@ -278,7 +281,9 @@ OrientationResult runOrientation(const OrientationOptions& o, const RunContext& 
       const double u = (i + 0.5) / o.gridPoints * 0.9 + 0.05, v = (j + 0.5) / o.gridPoints * 0.9 + 0.05;
       if (!(std::abs(u - 0.5) < 1e-12 && std::abs(v - 0.5) < 1e-12)) uv.push_back({u, v});
     }
+  ProgressBar bar("artefacts orientation", o.angles);
   for (int k = 0; k < o.angles; ++k) {
+    bar.advance();
     const double angle = 180.0 * k / o.angles;
     result.anglesDegrees.push_back(angle);
     generate::PolygonOptions po;
@@ -363,7 +368,9 @@ SilhouetteResult runSilhouette(const SilhouetteOptions& o, const RunContext& c) 
   for (int n : o.segments)
     if (n < 3 || n > 4096) throw InputError("", "--segments", "each must be in 3..4096");
   SilhouetteResult result;
+  ProgressBar bar("artefacts silhouette", std::int64_t(o.segments.size()));
   for (int n : o.segments) {
+    bar.advance();
     generate::SphereOptions so;
     so.segments = n;
     so.rings = std::max(2, n / 2);
@@ -595,8 +602,10 @@ HighlightResult runHighlight(const HighlightOptions& o, const RunContext& c) {
   for (double s : o.shininess)
     if (!(s >= 0 && s <= 128 * 16)) throw InputError("", "--shininess", "each must be in [0, 2048]");
   HighlightResult result;
+  ProgressBar bar("artefacts highlight", std::int64_t(o.segments.size() * o.shininess.size()));
   for (int n : o.segments)
     for (double shininess : o.shininess) {
+      bar.advance();
       // Specular only: no ambient, no diffuse, no emission, no global ambient; one directional
       // light from the upper left front, so the highlight sits off the sphere's centre.
       generate::CommonOptions common;
@@ -905,7 +914,9 @@ FogResult runFog(const FogOptions& o, const RunContext& c) {
   if (!(o.end > o.start && o.start >= 0)) throw InputError("", "--fog-range", "needs 0 <= start < end");
   FogResult r;
   std::vector<std::vector<double>> centreEye, centreRad;
+  ProgressBar bar("artefacts fog", std::int64_t(o.yawDegrees.size()));
   for (std::size_t k = 0; k < o.yawDegrees.size(); ++k) {
+    bar.advance();
     const double yaw = o.yawDegrees[k] * kPi / 180.0;
     // A white wall (lighting off) in z = 0, black fog: the pixel value is the fog factor. The
     // camera stands at (0, 0, 3) and turns in place.
@@ -914,7 +925,7 @@ FogResult runFog(const FogOptions& o, const RunContext& c) {
     go.size = {16.0, 16.0};
     FogPoint p;
     p.yaw = o.yawDegrees[k];
-    RenderOutput truths[2], gouraud[2];
+    RenderOutput truths[2], gouraud[2], phong[2];
     Scene scenes[2];
     for (int d = 0; d < 2; ++d) {
       generate::CommonOptions common = unlitCommon();
@@ -931,13 +942,17 @@ FogResult runFog(const FogOptions& o, const RunContext& c) {
       scenes[d] = writeAndLoad(generate::makeGridScene(go, common), c, name);
       truths[d] = renderTruth(scenes[d], c);
       gouraud[d] = renderRaster(scenes[d], c, raster::Shading::Gouraud);
+      phong[d] = renderRaster(scenes[d], c, raster::Shading::Phong);
       writePng(c, name + "_truth", truths[d].color);
       writePng(c, name + "_gouraud", gouraud[d].color);
     }
-    const auto mask = fullyCoveredInAll({&truths[0], &truths[1], &gouraud[0], &gouraud[1]});
+    const auto mask =
+        fullyCoveredInAll({&truths[0], &truths[1], &gouraud[0], &gouraud[1], &phong[0], &phong[1]});
     p.eyePlaneVsRadial = errorOf("", truths[0].color, truths[1].color, mask).max;
     p.gouraudEyePlane = errorOf("", gouraud[0].color, truths[0].color, mask).max;
     p.gouraudRadial = errorOf("", gouraud[1].color, truths[1].color, mask).max;
+    p.phongEyePlane = errorOf("", phong[0].color, truths[0].color, mask).max;
+    p.phongRadial = errorOf("", phong[1].color, truths[1].color, mask).max;
     // The wall's centre point (world origin): eye space from the camera's frame.
     const glm::dvec3 originEye = glm::dvec3(glm::inverse(scenes[0].camera.worldFromEye) * glm::dvec4(0, 0, 0, 1));
     const glm::dvec3 win = windowFromEye(scenes[0].camera, c.viewport, originEye);
@@ -965,7 +980,9 @@ json FogResult::toJson() const {
   for (const FogPoint& p : series)
     j["series"].push_back({{"yaw_degrees", p.yaw}, {"eye_plane_vs_radial_max", p.eyePlaneVsRadial},
                            {"gouraud_vs_truth_eye_plane_max", p.gouraudEyePlane},
-                           {"gouraud_vs_truth_radial_max", p.gouraudRadial}, {"centre_eye_plane", p.centreEyePlane},
+                           {"gouraud_vs_truth_radial_max", p.gouraudRadial},
+                           {"phong_vs_truth_eye_plane_max", p.phongEyePlane},
+                           {"phong_vs_truth_radial_max", p.phongRadial}, {"centre_eye_plane", p.centreEyePlane},
                            {"centre_radial", p.centreRadial}});
   j["centre_spread_eye_plane"] = centreSpreadEyePlane;
   j["centre_spread_radial"] = centreSpreadRadial;
@@ -975,11 +992,12 @@ json FogResult::toJson() const {
 std::string FogResult::table() const {
   std::ostringstream s;
   s << "fog: eye-plane vs radial distance as the camera turns (max abs differences)\n";
-  s << "  yaw   eye-vs-radial  gouraud(eye)  gouraud(radial)  centre(eye)  centre(radial)\n";
+  s << "  yaw  eye-vs-radial  gouraud(eye) gouraud(rad)  phong(eye) phong(rad)  centre(eye) centre(rad)\n";
   for (const FogPoint& p : series) {
     char line[200];
-    std::snprintf(line, sizeof line, "  %4.0f %14.4f %13.4f %16.4f %12.4f %15.4f\n", p.yaw, p.eyePlaneVsRadial,
-                  p.gouraudEyePlane, p.gouraudRadial, p.centreEyePlane, p.centreRadial);
+    std::snprintf(line, sizeof line, "  %4.0f %13.4f %13.4f %12.4f %11.4f %10.4f %12.4f %11.4f\n", p.yaw,
+                  p.eyePlaneVsRadial, p.gouraudEyePlane, p.gouraudRadial, p.phongEyePlane, p.phongRadial,
+                  p.centreEyePlane, p.centreRadial);
     s << line;
   }
   char line[160];
@@ -1000,7 +1018,9 @@ AttenuationResult runAttenuation(const AttenuationOptions& o, const RunContext& 
     throw InputError("", "--attenuation", "needs k0, k1, k2 >= 0, not all zero");
   if (!(o.lightHeight > 0)) throw InputError("", "--light-height", "must be positive");
   AttenuationResult r;
+  ProgressBar bar("artefacts attenuation", std::int64_t(o.cells.size()));
   for (int n : o.cells) {
+    bar.advance();
     generate::CommonOptions common;
     common.state.lightModelAmbient = {0, 0, 0, 1};
     common.material.front = MaterialFace{{0, 0, 0, 1}, {1, 1, 1, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, 0.0};

@@ -189,6 +189,7 @@ struct FogPoint {
   double eyePlaneVsRadial = 0;   // max |tracer eye-plane - tracer radial|
   double gouraudEyePlane = 0;    // max |gouraud - tracer|, eye-plane distance
   double gouraudRadial = 0;      // max |gouraud - tracer|, radial distance
+  double phongEyePlane = 0, phongRadial = 0;  // max |phong - tracer| (the rasterizer's per-fragment path)
   double centreEyePlane = 0, centreRadial = 0;  // tracer value at the wall's centre point
 };
 struct FogResult {

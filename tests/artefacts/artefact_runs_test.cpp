@@ -224,6 +224,8 @@ TEST(FogRun, RadialIsInvariantUnderTurningEyePlaneIsNot) {
   for (const FogPoint& p : r.series) {
     EXPECT_LT(p.gouraudEyePlane, 0.01);
     EXPECT_GT(p.gouraudRadial, 0.01);
+    EXPECT_LT(p.phongEyePlane, 0.01);  // the rasterizer's per-fragment fog path
+    EXPECT_LT(p.phongRadial, 0.01);
     EXPECT_GT(p.eyePlaneVsRadial, 0.05);
   }
 }
