@@ -90,6 +90,11 @@ struct SilhouettePoint {
   int segments = 0;
   double radiusPixels = 0;     // the exact sphere's projected radius
   double bound = 0;            // radiusPixels (1 - cos(pi / segments))
+  // The geometric prediction at this camera: radiusPixels minus the distance from the projected
+  // centre to the convex hull of the projected mesh vertices (a convex mesh's outline is that
+  // hull). It exceeds `bound` for coarse meshes seen from close by: the side vertices lie
+  // behind the tangent circle.
+  double hullInset = 0;
   double tracerMesh = 0;       // Hausdorff (px): tracer on the triangles vs the exact sphere
   double raster = 0;           // Hausdorff (px): rasterized coverage vs the exact sphere
   long coverageDifference = 0; // pixels whose coverage differs (tracer mesh vs exact)

@@ -68,9 +68,9 @@ TEST(OrientationRun, NativeQuadSpreadsByOneAtTheCentreTrianglesDoNot) {
 
 // The inscribed polygon's worst inset R (1 - cos(pi/N)) is the silhouette's distance for a
 // fine tessellation; with 0/1 coverage masks the Hausdorff distance is quantised to pixels, so
-// within ~1.5 px there. A coarse sphere seen from a finite distance is further in than the
-// orthographic bound (its side vertices lie behind the tangent circle), so only the ordering is
-// asserted for it.
+// within ~1.5 px there. A coarse sphere seen from a finite distance is further in than that
+// orthographic bound (its side vertices lie behind the tangent circle); the hull of the
+// projected vertices predicts it at any N, to within the pixel quantisation.
 TEST(SilhouetteRun, HausdorffDistanceFollowsTheInscribedPolygonBound) {
   SilhouetteOptions o;
   o.segments = {8, 32, 64};
@@ -79,6 +79,8 @@ TEST(SilhouetteRun, HausdorffDistanceFollowsTheInscribedPolygonBound) {
   for (const SilhouettePoint& p : r.series) {
     EXPECT_GT(p.radiusPixels, 40.0);
     EXPECT_GT(p.tracerMesh, p.bound - 1.0) << "N " << p.segments;
+    EXPECT_GE(p.hullInset, p.bound - 1e-9) << "N " << p.segments;
+    EXPECT_NEAR(p.tracerMesh, p.hullInset, 1.0) << "N " << p.segments;
     if (p.segments >= 32) {
       EXPECT_NEAR(p.tracerMesh, p.bound, 1.5) << "N " << p.segments;
       EXPECT_NEAR(p.raster, p.bound, 1.5) << "N " << p.segments;
