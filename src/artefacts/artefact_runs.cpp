@@ -48,8 +48,8 @@ generate::CommonOptions unlitCommon() {
   return common;
 }
 
-RenderOutput renderTruth(const Scene& scene, const RunContext& c, tracer::Geometry geometry =
-                                                                       tracer::Geometry::Auto) {
+RenderOutput renderTruth(const Scene& scene, const RunContext& c,
+                         tracer::Geometry geometry = tracer::Geometry::Auto) {
   tracer::TraceOptions o;
   o.viewport = c.viewport;
   o.threads = c.threads;
@@ -164,7 +164,9 @@ double framingFovDegrees(const glm::dvec3& eye, const glm::dvec3& target,
 }  // namespace
 
 const std::vector<std::string>& artefactKinds() {
-  static const std::vector<std::string> kinds{"perspective", "silhouette", "orientation", "tvertex", "highlight", "machband", "normals", "fog", "attenuation"};
+  static const std::vector<std::string> kinds{"perspective", "silhouette", "orientation",
+                                              "tvertex",     "highlight",  "machband",
+                                              "normals",     "fog",        "attenuation"};
   return kinds;
 }
 
@@ -173,7 +175,8 @@ const std::vector<std::string>& artefactKinds() {
 PerspectiveResult runPerspective(const PerspectiveOptions& o, const RunContext& c) {
   if (o.lengths.empty()) throw InputError("", "--lengths", "give at least one floor length");
   for (double l : o.lengths)
-    if (!(l > 0 && std::isfinite(l))) throw InputError("", "--lengths", "each length must be a positive number");
+    if (!(l > 0 && std::isfinite(l)))
+      throw InputError("", "--lengths", "each length must be a positive number");
   if (!(o.cameraHeight > 0)) throw InputError("", "--camera-height", "must be positive");
   if (!(o.cameraBack >= 0)) throw InputError("", "--camera-back", "must be >= 0");
   PerspectiveResult result;
@@ -204,8 +207,10 @@ PerspectiveResult runPerspective(const PerspectiveOptions& o, const RunContext& 
       for (const glm::dvec3& p : m.positionsEye) wMin = std::min(wMin, -p.z), wMax = std::max(wMax, -p.z);
 
     const RenderOutput truth = renderTruth(scene, c);
-    const RenderOutput screen = renderRaster(scene, c, raster::Shading::Gouraud, raster::Interpolation::Screen);
-    const RenderOutput persp = renderRaster(scene, c, raster::Shading::Gouraud, raster::Interpolation::Perspective);
+    const RenderOutput screen =
+        renderRaster(scene, c, raster::Shading::Gouraud, raster::Interpolation::Screen);
+    const RenderOutput persp =
+        renderRaster(scene, c, raster::Shading::Gouraud, raster::Interpolation::Perspective);
     const auto mask = fullyCoveredInAll({&truth, &screen, &persp});
     const Image eScreen = absDifference(screen.color, truth.color, mask);
     const Image ePersp = absDifference(persp.color, truth.color, mask);
@@ -238,9 +243,13 @@ json PerspectiveResult::toJson() const {
       "a floor, against the analytic bound (sqrt(r)-1)/(sqrt(r)+1), r = w_far / w_near";
   j["series"] = json::array();
   for (const PerspectivePoint& p : series)
-    j["series"].push_back({{"length", p.length}, {"r", p.r}, {"measured", p.measured}, {"bound", p.bound},
+    j["series"].push_back({{"length", p.length},
+                           {"r", p.r},
+                           {"measured", p.measured},
+                           {"bound", p.bound},
                            {"perspective_vs_truth", p.perspectiveVsTruth},
-                           {"screen_vs_perspective", p.measuredRasterOnly}, {"pixels", p.pixels}});
+                           {"screen_vs_perspective", p.measuredRasterOnly},
+                           {"pixels", p.pixels}});
   return j;
 }
 
@@ -250,8 +259,8 @@ std::string PerspectiveResult::table() const {
   s << "  length        r   measured      bound  persp-vs-truth\n";
   for (const PerspectivePoint& p : series) {
     char line[160];
-    std::snprintf(line, sizeof line, "  %6.3g %8.4g %10.4f %10.4f %15.2e\n", p.length, p.r, p.measured, p.bound,
-                  p.perspectiveVsTruth);
+    std::snprintf(line, sizeof line, "  %6.3g %8.4g %10.4f %10.4f %15.2e\n", p.length, p.r, p.measured,
+                  p.bound, p.perspectiveVsTruth);
     s << line;
   }
   return s.str();
@@ -339,8 +348,11 @@ json OrientationResult::toJson() const {
   j["angles_degrees"] = anglesDegrees;
   j["methods"] = json::array();
   for (const OrientationMethod& m : methods)
-    j["methods"].push_back({{"name", m.name}, {"centre_spread", m.centreSpread}, {"max_spread", m.maxSpread},
-                            {"mean_spread", m.meanSpread}, {"centre_values", m.centreValues}});
+    j["methods"].push_back({{"name", m.name},
+                            {"centre_spread", m.centreSpread},
+                            {"max_spread", m.maxSpread},
+                            {"mean_spread", m.meanSpread},
+                            {"centre_values", m.centreValues}});
   return j;
 }
 
@@ -350,8 +362,8 @@ std::string OrientationResult::table() const {
   s << "  method                 centre      max     mean\n";
   for (const OrientationMethod& m : methods) {
     char line[160];
-    std::snprintf(line, sizeof line, "  %-20s %8.4f %8.4f %8.4f\n", m.name.c_str(), m.centreSpread, m.maxSpread,
-                  m.meanSpread);
+    std::snprintf(line, sizeof line, "  %-20s %8.4f %8.4f %8.4f\n", m.name.c_str(), m.centreSpread,
+                  m.maxSpread, m.meanSpread);
     s << line;
   }
   return s.str();
@@ -367,9 +379,8 @@ namespace {
 
 // Andrew's monotone chain: the convex hull, counter-clockwise, no collinear points.
 std::vector<glm::dvec2> convexHull(std::vector<glm::dvec2> p) {
-  std::sort(p.begin(), p.end(), [](const glm::dvec2& a, const glm::dvec2& b) {
-    return a.x < b.x || (a.x == b.x && a.y < b.y);
-  });
+  std::sort(p.begin(), p.end(),
+            [](const glm::dvec2& a, const glm::dvec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   if (p.size() < 3) return p;
   auto cross = [](const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
     return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -463,8 +474,12 @@ json SilhouetteResult::toJson() const {
       "vertices (the prediction at this finite camera distance)";
   j["series"] = json::array();
   for (const SilhouettePoint& p : series)
-    j["series"].push_back({{"segments", p.segments}, {"radius_pixels", p.radiusPixels}, {"bound", p.bound},
-                           {"hull_inset", p.hullInset}, {"hausdorff_tracer_mesh", p.tracerMesh}, {"hausdorff_raster", p.raster},
+    j["series"].push_back({{"segments", p.segments},
+                           {"radius_pixels", p.radiusPixels},
+                           {"bound", p.bound},
+                           {"hull_inset", p.hullInset},
+                           {"hausdorff_tracer_mesh", p.tracerMesh},
+                           {"hausdorff_raster", p.raster},
                            {"coverage_difference_pixels", p.coverageDifference}});
   return j;
 }
@@ -475,8 +490,8 @@ std::string SilhouetteResult::table() const {
   s << "  segments  R(px)   bound  hull-inset  tracer-mesh  raster  diff-px\n";
   for (const SilhouettePoint& p : series) {
     char line[160];
-    std::snprintf(line, sizeof line, "  %8d %6.1f %7.3f %11.3f %12.3f %7.3f %8ld\n", p.segments, p.radiusPixels,
-                  p.bound, p.hullInset, p.tracerMesh, p.raster, p.coverageDifference);
+    std::snprintf(line, sizeof line, "  %8d %6.1f %7.3f %11.3f %12.3f %7.3f %8ld\n", p.segments,
+                  p.radiusPixels, p.bound, p.hullInset, p.tracerMesh, p.raster, p.coverageDifference);
     s << line;
   }
   return s.str();
@@ -498,7 +513,8 @@ Image hitCountImage(const Scene& scene, const RunContext& c, int subpixelBits, R
   SHADELAB_CHECK_EQ(counts.size(), std::size_t(w) * std::size_t(h));
   Image im(w, h, {"count"});
   for (int glRow = 0; glRow < h; ++glRow)
-    for (int x = 0; x < w; ++x) im.at(x, fileRowFromGlRow(glRow, h), 0) = float(counts[std::size_t(glRow) * w + x]);
+    for (int x = 0; x < w; ++x)
+      im.at(x, fileRowFromGlRow(glRow, h), 0) = float(counts[std::size_t(glRow) * w + x]);
   return im;
 }
 
@@ -512,7 +528,8 @@ CoverageDefectsCount defectsOf(const Image& count, const RenderOutput& truth) {
       bool all = true;
       for (int dy = -2; dy <= 2 && all; ++dy)
         for (int dx = -2; dx <= 2 && all; ++dx)
-          all = x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h && truth.aovs.at(x + dx, y + dy, ch) > 0.5f;
+          all = x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h &&
+                truth.aovs.at(x + dx, y + dy, ch) > 0.5f;
       inner.at(x, y, 0) = all ? 1.0f : 0.0f;
     }
   const CoverageDefects d = coverageDefects(count, 0, inner, 0);
@@ -549,7 +566,7 @@ TVertexResult runTVertex(const TVertexRunOptions& o, const RunContext& c) {
     const double cx = x + 0.5;
     if (cx < std::min(a.x, b.x) + 1 || cx > std::max(a.x, b.x) - 1) continue;
     const double t = (cx - a.x) / (b.x - a.x);
-    const double fy = double(h) - (a.y + t * (b.y - a.y));  // the seam's file y at this column
+    const double fy = double(h) - (a.y + t * (b.y - a.y));              // the seam's file y at this column
     const int above = int(std::ceil(fy - 0.5)) - 1, below = above + 1;  // centres either side
     if (above < 0 || below >= h) continue;
     if (!fullyCovered[std::size_t(above) * w + x] || !fullyCovered[std::size_t(below) * w + x]) continue;
@@ -597,9 +614,11 @@ json TVertexResult::toJson() const {
       "a T-junction lit by a point light over the T vertex: |above - below| across the seam for "
       "Gouraud and the ground truth, and the rasterizer's cracks and double hits against the "
       "tracer's coverage (with a watertight grid as the control)";
-  j["seam"] = {{"columns", seamColumns},
-               {"gouraud", {{"max_jump", gouraudMaxJump}, {"mean_jump", gouraudMeanJump}, {"profile", gouraudJumpProfile}}},
-               {"truth", {{"max_jump", truthMaxJump}, {"mean_jump", truthMeanJump}, {"profile", truthJumpProfile}}}};
+  j["seam"] = {
+      {"columns", seamColumns},
+      {"gouraud",
+       {{"max_jump", gouraudMaxJump}, {"mean_jump", gouraudMeanJump}, {"profile", gouraudJumpProfile}}},
+      {"truth", {{"max_jump", truthMaxJump}, {"mean_jump", truthMeanJump}, {"profile", truthJumpProfile}}}};
   j["coverage"] = {{"tvertex", defects(tvertex)}, {"watertight", defects(watertight)}};
   return j;
 }
@@ -608,8 +627,8 @@ std::string TVertexResult::table() const {
   std::ostringstream s;
   char line[200];
   s << "tvertex: jump across the seam (" << seamColumns << " columns)\n";
-  std::snprintf(line, sizeof line, "  gouraud  max %.4f  mean %.4f\n  truth    max %.4f  mean %.4f\n", gouraudMaxJump,
-                gouraudMeanJump, truthMaxJump, truthMeanJump);
+  std::snprintf(line, sizeof line, "  gouraud  max %.4f  mean %.4f\n  truth    max %.4f  mean %.4f\n",
+                gouraudMaxJump, gouraudMeanJump, truthMaxJump, truthMeanJump);
   s << line;
   std::snprintf(line, sizeof line, "  cracks / double hits: tvertex %ld / %ld, watertight grid %ld / %ld\n",
                 tvertex.cracks, tvertex.doubleHits, watertight.cracks, watertight.doubleHits);
@@ -684,7 +703,8 @@ HighlightResult runHighlight(const HighlightOptions& o, const RunContext& c) {
         p.gouraudPeakFraction = peak(gouraud.color) / p.truthPeak;
         p.phongPeakFraction = peak(phong.color) / p.truthPeak;
       }
-      const Centroid ct = centroidOf(truth.color), cg = centroidOf(gouraud.color), cp = centroidOf(phong.color);
+      const Centroid ct = centroidOf(truth.color), cg = centroidOf(gouraud.color),
+                     cp = centroidOf(phong.color);
       p.gouraudCentroidShift = std::hypot(cg.x - ct.x, cg.y - ct.y);
       p.phongCentroidShift = std::hypot(cp.x - ct.x, cp.y - ct.y);
       result.series.push_back(p);
@@ -703,7 +723,9 @@ json HighlightResult::toJson() const {
       "peak) and the shift of the value-weighted highlight centroid (pixels)";
   j["series"] = json::array();
   for (const HighlightPoint& p : series)
-    j["series"].push_back({{"segments", p.segments}, {"shininess", p.shininess}, {"truth_peak", p.truthPeak},
+    j["series"].push_back({{"segments", p.segments},
+                           {"shininess", p.shininess},
+                           {"truth_peak", p.truthPeak},
                            {"gouraud_peak_fraction", p.gouraudPeakFraction},
                            {"phong_peak_fraction", p.phongPeakFraction},
                            {"gouraud_centroid_shift", p.gouraudCentroidShift},
@@ -782,7 +804,8 @@ const MachbandMethod& MachbandResult::method(const std::string& name) const {
 
 MachbandResult runMachband(const MachbandOptions& o, const RunContext& c) {
   if (o.segments < 3 || o.segments > 4096) throw InputError("", "--segments", "must be in 3..4096");
-  if (!(o.rowOffset > -0.9 && o.rowOffset < 0.9)) throw InputError("", "--row-offset", "must be in (-0.9, 0.9)");
+  if (!(o.rowOffset > -0.9 && o.rowOffset < 0.9))
+    throw InputError("", "--row-offset", "must be in (-0.9, 0.9)");
   if (!(o.dogSigma > 0 && o.dogSigma < 50)) throw InputError("", "--dog-sigma", "must be in (0, 50)");
   generate::CommonOptions common;
   common.material.front.specular = {0, 0, 0, 1};  // diffuse only: the smooth part Mach bands need
@@ -807,7 +830,8 @@ MachbandResult runMachband(const MachbandOptions& o, const RunContext& c) {
   const glm::dvec3 centreEye = glm::dvec3(mesh.eyeFromModel * glm::dvec4(mesh.surface->center, 1.0));
   const glm::dvec3 cw = windowFromEye(scene.camera, c.viewport, centreEye);
   const double focalPixels = 0.5 * c.viewport.height / std::tan(0.5 * scene.camera.yfovRadians);
-  const double radiusPx = focalPixels * std::tan(std::asin(std::min(1.0, mesh.surface->radius / glm::length(centreEye))));
+  const double radiusPx =
+      focalPixels * std::tan(std::asin(std::min(1.0, mesh.surface->radius / glm::length(centreEye))));
   const int w = c.viewport.width, h = c.viewport.height;
   MachbandResult result;
   result.row = std::clamp(int(std::floor(double(h) - (cw.y + o.rowOffset * radiusPx))), 0, h - 1);
@@ -818,7 +842,8 @@ MachbandResult runMachband(const MachbandOptions& o, const RunContext& c) {
   for (int x = 0; x < w; ++x)
     if (inside[std::size_t(y) * w + x]) x0 = std::min(x0, x), x1 = std::max(x1, x);
   x0 += 3, x1 -= 3;
-  if (x1 - x0 < 8) throw InputError("", "--row-offset", "the profile row misses the sphere; use a smaller offset");
+  if (x1 - x0 < 8)
+    throw InputError("", "--row-offset", "the profile row misses the sphere; use a smaller offset");
   const int primCh = gouraud.aovs.channelIndex("primid");
   SHADELAB_CHECK(primCh >= 0);
   std::vector<char> edgeAfter(std::size_t(w), 0);  // an edge between x and x + 1
@@ -876,9 +901,12 @@ json MachbandResult::toJson() const {
   j["edge_crossings"] = edgeCrossings;
   j["methods"] = json::array();
   for (const MachbandMethod& m : methods)
-    j["methods"].push_back({{"name", m.name}, {"mean_edge_slope_jump", m.meanEdgeJump},
-                            {"max_edge_slope_jump", m.maxEdgeJump}, {"mean_off_edge_slope_jump", m.meanOffEdgeJump},
-                            {"max_dog", m.maxDog}, {"max_dog_minus_truth", m.maxDogMinusTruth}});
+    j["methods"].push_back({{"name", m.name},
+                            {"mean_edge_slope_jump", m.meanEdgeJump},
+                            {"max_edge_slope_jump", m.maxEdgeJump},
+                            {"mean_off_edge_slope_jump", m.meanOffEdgeJump},
+                            {"max_dog", m.maxDog},
+                            {"max_dog_minus_truth", m.maxDogMinusTruth}});
   return j;
 }
 
@@ -888,8 +916,8 @@ std::string MachbandResult::table() const {
   s << "  method   edge-mean  edge-max  off-edge   maxDoG  DoG-truth\n";
   for (const MachbandMethod& m : methods) {
     char line[160];
-    std::snprintf(line, sizeof line, "  %-8s %9.5f %9.5f %9.5f %8.5f %10.5f\n", m.name.c_str(), m.meanEdgeJump,
-                  m.maxEdgeJump, m.meanOffEdgeJump, m.maxDog, m.maxDogMinusTruth);
+    std::snprintf(line, sizeof line, "  %-8s %9.5f %9.5f %9.5f %8.5f %10.5f\n", m.name.c_str(),
+                  m.meanEdgeJump, m.maxEdgeJump, m.meanOffEdgeJump, m.maxDog, m.maxDogMinusTruth);
     s << line;
   }
   return s.str();
@@ -915,16 +943,18 @@ NormalsResult runNormals(const NormalsOptions& o, const RunContext& c) {
                                          raster::PolygonMode::Triangulate);
   const RenderOutput gouraud = renderRaster(scene, c, raster::Shading::Gouraud);
   const RenderOutput phong = renderRaster(scene, c, raster::Shading::Phong);
-  const auto mask = eroded(fullyCoveredInAll({&truth, &flat, &gouraud, &phong}), c.viewport.width,
-                           c.viewport.height, 1);
+  const auto mask =
+      eroded(fullyCoveredInAll({&truth, &flat, &gouraud, &phong}), c.viewport.width, c.viewport.height, 1);
   NormalsResult r;
   r.pixels = long(std::count(mask.begin(), mask.end(), std::uint8_t(1)));
-  r.methods = {errorOf("flat", flat.color, truth.color, mask), errorOf("gouraud", gouraud.color, truth.color, mask),
+  r.methods = {errorOf("flat", flat.color, truth.color, mask),
+               errorOf("gouraud", gouraud.color, truth.color, mask),
                errorOf("phong", phong.color, truth.color, mask)};
   writePng(c, "normals_truth", truth.color);
   writePng(c, "normals_gouraud", gouraud.color);
   writePng(c, "normals_phong", phong.color);
-  writeHeat(c, "normals_gouraud_error", absDifference(gouraud.color, truth.color, mask), mask, "gouraud vs truth");
+  writeHeat(c, "normals_gouraud_error", absDifference(gouraud.color, truth.color, mask), mask,
+            "gouraud vs truth");
   writeHeat(c, "normals_phong_error", absDifference(phong.color, truth.color, mask), mask, "phong vs truth");
   return r;
 }
@@ -1002,7 +1032,8 @@ FogResult runFog(const FogOptions& o, const RunContext& c) {
     p.phongEyePlane = errorOf("", phong[0].color, truths[0].color, mask).max;
     p.phongRadial = errorOf("", phong[1].color, truths[1].color, mask).max;
     // The wall's centre point (world origin): eye space from the camera's frame.
-    const glm::dvec3 originEye = glm::dvec3(glm::inverse(scenes[0].camera.worldFromEye) * glm::dvec4(0, 0, 0, 1));
+    const glm::dvec3 originEye =
+        glm::dvec3(glm::inverse(scenes[0].camera.worldFromEye) * glm::dvec4(0, 0, 0, 1));
     const glm::dvec3 win = windowFromEye(scenes[0].camera, c.viewport, originEye);
     p.centreEyePlane = sampleBilinear(truths[0].color, win.x, c.viewport.height - win.y);
     p.centreRadial = sampleBilinear(truths[1].color, win.x, c.viewport.height - win.y);
@@ -1026,11 +1057,13 @@ json FogResult::toJson() const {
       "fog at the wall's centre point across the turn";
   j["series"] = json::array();
   for (const FogPoint& p : series)
-    j["series"].push_back({{"yaw_degrees", p.yaw}, {"eye_plane_vs_radial_max", p.eyePlaneVsRadial},
+    j["series"].push_back({{"yaw_degrees", p.yaw},
+                           {"eye_plane_vs_radial_max", p.eyePlaneVsRadial},
                            {"gouraud_vs_truth_eye_plane_max", p.gouraudEyePlane},
                            {"gouraud_vs_truth_radial_max", p.gouraudRadial},
                            {"phong_vs_truth_eye_plane_max", p.phongEyePlane},
-                           {"phong_vs_truth_radial_max", p.phongRadial}, {"centre_eye_plane", p.centreEyePlane},
+                           {"phong_vs_truth_radial_max", p.phongRadial},
+                           {"centre_eye_plane", p.centreEyePlane},
                            {"centre_radial", p.centreRadial}});
   j["centre_spread_eye_plane"] = centreSpreadEyePlane;
   j["centre_spread_radial"] = centreSpreadRadial;
@@ -1093,7 +1126,8 @@ AttenuationResult runAttenuation(const AttenuationOptions& o, const RunContext& 
     r.series.push_back(p);
     writePng(c, name + "_truth", truth.color);
     writePng(c, name + "_gouraud", gouraud.color);
-    writeHeat(c, name + "_gouraud_error", absDifference(gouraud.color, truth.color, mask), mask, "gouraud vs truth");
+    writeHeat(c, name + "_gouraud_error", absDifference(gouraud.color, truth.color, mask), mask,
+              "gouraud vs truth");
   }
   return r;
 }
@@ -1106,7 +1140,8 @@ json AttenuationResult::toJson() const {
       "Phong (per pixel) against the tracer, per grid resolution";
   j["series"] = json::array();
   for (const AttenuationPoint& p : series)
-    j["series"].push_back({{"cells", p.cells}, {"gouraud", errorJson(p.gouraud)}, {"phong", errorJson(p.phong)}});
+    j["series"].push_back(
+        {{"cells", p.cells}, {"gouraud", errorJson(p.gouraud)}, {"phong", errorJson(p.phong)}});
   return j;
 }
 
@@ -1116,8 +1151,8 @@ std::string AttenuationResult::table() const {
   s << "  cells  gouraud-rms  gouraud-max  phong-rms  phong-max\n";
   for (const AttenuationPoint& p : series) {
     char line[160];
-    std::snprintf(line, sizeof line, "  %5d %12.4f %12.4f %10.5f %10.5f\n", p.cells, p.gouraud.rms, p.gouraud.max,
-                  p.phong.rms, p.phong.max);
+    std::snprintf(line, sizeof line, "  %5d %12.4f %12.4f %10.5f %10.5f\n", p.cells, p.gouraud.rms,
+                  p.gouraud.max, p.phong.rms, p.phong.max);
     s << line;
   }
   return s.str();

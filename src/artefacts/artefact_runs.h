@@ -12,10 +12,9 @@
 // text, the command prints it), or decide pass/fail: the numbers are reported, not judged.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "camera/camera.h"
 
@@ -28,11 +27,11 @@ struct CoverageDefectsCount {
 
 // Where and how every kind runs.
 struct RunContext {
-  std::string outDir;        // must exist; scenes, images and KIND.json are written here
+  std::string outDir;  // must exist; scenes, images and KIND.json are written here
   Viewport viewport{256, 256};
-  int threads = 0;           // 0: TBB's current limit
-  bool progress = false;     // progress bars of the renderers
-  bool writeImages = true;   // PNGs and heatmaps beside the JSON (tests may turn it off)
+  int threads = 0;          // 0: TBB's current limit
+  bool progress = false;    // progress bars of the renderers
+  bool writeImages = true;  // PNGs and heatmaps beside the JSON (tests may turn it off)
 };
 
 // ---- perspective: screen-space vs perspective-correct interpolation on a receding floor ----
@@ -46,12 +45,12 @@ struct PerspectiveOptions {
 };
 struct PerspectivePoint {
   double length = 0;
-  double r = 0;             // w_far / w_near from the loaded scene's eye-space vertices
-  double measured = 0;      // max |screen - truth| over pixels both cover
-  double bound = 0;         // (sqrt(r) - 1) / (sqrt(r) + 1)
+  double r = 0;                   // w_far / w_near from the loaded scene's eye-space vertices
+  double measured = 0;            // max |screen - truth| over pixels both cover
+  double bound = 0;               // (sqrt(r) - 1) / (sqrt(r) + 1)
   double perspectiveVsTruth = 0;  // max |perspective - truth|: the rasterizer's own accuracy
   double measuredRasterOnly = 0;  // max |screen - perspective|
-  long pixels = 0;          // pixels measured
+  long pixels = 0;                // pixels measured
 };
 struct PerspectiveResult {
   std::vector<PerspectivePoint> series;
@@ -62,9 +61,9 @@ PerspectiveResult runPerspective(const PerspectiveOptions& options, const RunCon
 
 // ---- orientation: a quad's interpolation depends on its rotation about the view axis ----
 struct OrientationOptions {
-  int angles = 12;             // rotations k * 180 / angles degrees, k = 0 .. angles - 1
+  int angles = 12;  // rotations k * 180 / angles degrees, k = 0 .. angles - 1
   std::vector<double> values{1.0, 0.0, 1.0, 0.0};
-  int gridPoints = 5;          // gridPoints^2 surface points in the quad's bilinear (u, v)
+  int gridPoints = 5;  // gridPoints^2 surface points in the quad's bilinear (u, v)
 };
 struct OrientationMethod {
   std::string name;
@@ -88,16 +87,16 @@ struct SilhouetteOptions {
 };
 struct SilhouettePoint {
   int segments = 0;
-  double radiusPixels = 0;     // the exact sphere's projected radius
-  double bound = 0;            // radiusPixels (1 - cos(pi / segments))
+  double radiusPixels = 0;  // the exact sphere's projected radius
+  double bound = 0;         // radiusPixels (1 - cos(pi / segments))
   // The geometric prediction at this camera: radiusPixels minus the distance from the projected
   // centre to the convex hull of the projected mesh vertices (a convex mesh's outline is that
   // hull). It exceeds `bound` for coarse meshes seen from close by: the side vertices lie
   // behind the tangent circle.
   double hullInset = 0;
-  double tracerMesh = 0;       // Hausdorff (px): tracer on the triangles vs the exact sphere
-  double raster = 0;           // Hausdorff (px): rasterized coverage vs the exact sphere
-  long coverageDifference = 0; // pixels whose coverage differs (tracer mesh vs exact)
+  double tracerMesh = 0;        // Hausdorff (px): tracer on the triangles vs the exact sphere
+  double raster = 0;            // Hausdorff (px): rasterized coverage vs the exact sphere
+  long coverageDifference = 0;  // pixels whose coverage differs (tracer mesh vs exact)
 };
 struct SilhouetteResult {
   std::vector<SilhouettePoint> series;
@@ -109,7 +108,7 @@ SilhouetteResult runSilhouette(const SilhouetteOptions& options, const RunContex
 // ---- tvertex: the shading jump and the coverage defects of a T-junction ----
 struct TVertexRunOptions {
   double tPosition = 0.5;
-  int subpixelBits = 8;  // the rasterizer's vertex snapping (fewer bits: coarser, more defects)
+  int subpixelBits = 8;            // the rasterizer's vertex snapping (fewer bits: coarser, more defects)
   double cameraRollDegrees = 0.0;  // turns the seam off the pixel rows (camera up vector)
 };
 struct TVertexResult {
@@ -127,14 +126,14 @@ TVertexResult runTVertex(const TVertexRunOptions& options, const RunContext& con
 
 // ---- highlight: how much of the specular peak interpolated shading keeps, and where ----
 struct HighlightOptions {
-  std::vector<int> segments{8, 16, 32};            // sphere tessellation (rings = segments / 2)
+  std::vector<int> segments{8, 16, 32};  // sphere tessellation (rings = segments / 2)
   std::vector<double> shininess{10.0, 50.0, 200.0};
 };
 struct HighlightPoint {
   int segments = 0;
   double shininess = 0;
   double truthPeak = 0;
-  double gouraudPeakFraction = 0, phongPeakFraction = 0;  // method peak / truth peak
+  double gouraudPeakFraction = 0, phongPeakFraction = 0;    // method peak / truth peak
   double gouraudCentroidShift = 0, phongCentroidShift = 0;  // pixels, value-weighted centroids
 };
 struct HighlightResult {
@@ -146,12 +145,12 @@ HighlightResult runHighlight(const HighlightOptions& options, const RunContext& 
 
 // ---- machband: the kink of Gouraud's piecewise-linear shading at triangle edges ----
 struct MachbandOptions {
-  int segments = 12;           // diffuse sphere, rings = segments / 2
-  double rowOffset = 0.3;      // the profile row, as a fraction of the projected radius above centre
-  double dogSigma = 1.5;       // pixels
+  int segments = 12;       // diffuse sphere, rings = segments / 2
+  double rowOffset = 0.3;  // the profile row, as a fraction of the projected radius above centre
+  double dogSigma = 1.5;   // pixels
 };
 struct MachbandMethod {
-  std::string name;            // gouraud, phong, flat, truth
+  std::string name;                          // gouraud, phong, flat, truth
   double meanEdgeJump = 0, maxEdgeJump = 0;  // |slope jump| across the edges the row crosses
   double meanOffEdgeJump = 0;                // |slope jump| away from edges (the baseline)
   double maxDog = 0;                         // max |DoG| over the profile's interior
@@ -191,10 +190,10 @@ struct FogOptions {
 };
 struct FogPoint {
   double yaw = 0;
-  double eyePlaneVsRadial = 0;   // max |tracer eye-plane - tracer radial|
-  double gouraudEyePlane = 0;    // max |gouraud - tracer|, eye-plane distance
-  double gouraudRadial = 0;      // max |gouraud - tracer|, radial distance
-  double phongEyePlane = 0, phongRadial = 0;  // max |phong - tracer| (the rasterizer's per-fragment path)
+  double eyePlaneVsRadial = 0;                  // max |tracer eye-plane - tracer radial|
+  double gouraudEyePlane = 0;                   // max |gouraud - tracer|, eye-plane distance
+  double gouraudRadial = 0;                     // max |gouraud - tracer|, radial distance
+  double phongEyePlane = 0, phongRadial = 0;    // max |phong - tracer| (the rasterizer's per-fragment path)
   double centreEyePlane = 0, centreRadial = 0;  // tracer value at the wall's centre point
 };
 struct FogResult {

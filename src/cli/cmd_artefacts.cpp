@@ -1,10 +1,13 @@
 // shadelab artefacts KIND -o DIR: renders one classic artefact of interpolated shading against
 // the ground truth and measures it (artefacts/artefact_runs.h). Writes DIR/KIND.json, the
 // scenes and images behind the numbers, and prints a short table.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "artefacts/artefact_runs.h"
 #include "cli/commands.h"
@@ -44,6 +47,8 @@ struct ArtefactsArgs {
   // tvertex
   double tPosition = 0.5, cameraRoll = 0.0;
   int subpixelBits = 8;
+  // Each kind-specific option and the kinds it applies to, to refuse the others' options.
+  std::vector<std::pair<CLI::Option*, std::vector<std::string>>> kindOptions;
 };
 
 std::vector<int> parseIntList(const std::string& text, const std::string& option) {
@@ -66,6 +71,12 @@ void run(const ArtefactsArgs& a) {
   bool known = false;
   for (const std::string& k : artefacts::artefactKinds()) known = known || k == a.kind;
   if (!known) throw InputError("", "KIND", "unknown kind '" + a.kind + "'; choose one of: " + kindList());
+  for (const auto& [option, kinds] : a.kindOptions) {
+    if (option->count() == 0 || std::find(kinds.begin(), kinds.end(), a.kind) != kinds.end()) continue;
+    std::string list;
+    for (const std::string& k : kinds) list += (list.empty() ? "" : " and ") + k;
+    throw InputError("", option->get_name(), "applies to " + list + " only, not to " + a.kind + "; drop it");
+  }
   artefacts::RunContext context;
   context.viewport = parseSize(a.size);
   context.threads = a.threads;
@@ -135,7 +146,8 @@ void run(const ArtefactsArgs& a) {
   } else if (a.kind == "attenuation") {
     artefacts::AttenuationOptions o;
     if (!a.cells.empty()) o.cells = parseIntList(a.cells, "--cells");
-    if (!a.attenuation.empty()) o.attenuation = generate::parseVec3(a.attenuation, "--attenuation", "0.2,0,2");
+    if (!a.attenuation.empty())
+      o.attenuation = generate::parseVec3(a.attenuation, "--attenuation", "0.2,0,2");
     o.lightHeight = a.lightHeight;
     const auto r = artefacts::runAttenuation(o, context);
     j = r.toJson();
@@ -168,37 +180,75 @@ void addArtefactsCommand(CLI::App& app, CommandResult& result) {
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
   cmd->add_flag("--no-images", a->noImages, "Write only KIND.json and the scenes");
   auto* p = cmd->add_option_group("perspective");
-  p->add_option("--lengths", a->lengths, "Floor lengths, comma-separated (default 0.5,1,2,4,8,16)");
-  p->add_option("--camera-height", a->cameraHeight, "Eye height over the floor's near edge")->capture_default_str();
-  p->add_option("--camera-back", a->cameraBack, "Eye distance behind the near edge")->capture_default_str();
+  a->kindOptions.push_back(
+      {p->add_option("--lengths", a->lengths, "Floor lengths, comma-separated (default 0.5,1,2,4,8,16)"),
+       {"perspective"}});
+  a->kindOptions.push_back(
+      {p->add_option("--camera-height", a->cameraHeight, "Eye height over the floor's near edge")
+           ->capture_default_str(),
+       {"perspective"}});
+  a->kindOptions.push_back({p->add_option("--camera-back", a->cameraBack, "Eye distance behind the near edge")
+                                ->capture_default_str(),
+                            {"perspective"}});
   auto* o = cmd->add_option_group("orientation");
-  o->add_option("--angles", a->angles, "Number of rotations over [0, 180) degrees")->capture_default_str();
-  o->add_option("--values", a->values, "The quad's four vertex values (default 1,0,1,0)");
+  a->kindOptions.push_back({o->add_option("--angles", a->angles, "Number of rotations over [0, 180) degrees")
+                                ->capture_default_str(),
+                            {"orientation"}});
+  a->kindOptions.push_back(
+      {o->add_option("--values", a->values, "The quad's four vertex values (default 1,0,1,0)"),
+       {"orientation"}});
   auto* si = cmd->add_option_group("silhouette");
-  si->add_option("--segments", a->segments,
-                 "Sphere tessellations (silhouette default 6,8,12,16,24,32,48,64; highlight 8,16,32)");
+  a->kindOptions.push_back(
+      {si->add_option("--segments", a->segments,
+                      "Sphere tessellations (silhouette default 6,8,12,16,24,32,48,64; highlight 8,16,32)"),
+       {"silhouette", "highlight"}});
   auto* hi = cmd->add_option_group("highlight");
-  hi->add_option("--shininess", a->shininess, "Specular exponents (default 10,50,200)");
+  a->kindOptions.push_back(
+      {hi->add_option("--shininess", a->shininess, "Specular exponents (default 10,50,200)"), {"highlight"}});
   auto* t = cmd->add_option_group("tvertex");
-  t->add_option("--t-position", a->tPosition, "Where the T vertex lies on the edge, (0, 1)")->capture_default_str();
-  t->add_option("--subpixel-bits", a->subpixelBits, "Rasterizer vertex snapping bits")->capture_default_str();
-  t->add_option("--camera-roll", a->cameraRoll, "Roll of the camera (degrees): the seam off the pixel rows")
-      ->capture_default_str();
+  a->kindOptions.push_back(
+      {t->add_option("--t-position", a->tPosition, "Where the T vertex lies on the edge, (0, 1)")
+           ->capture_default_str(),
+       {"tvertex"}});
+  a->kindOptions.push_back(
+      {t->add_option("--subpixel-bits", a->subpixelBits, "Rasterizer vertex snapping bits")
+           ->capture_default_str(),
+       {"tvertex"}});
+  a->kindOptions.push_back({t->add_option("--camera-roll", a->cameraRoll,
+                                          "Roll of the camera (degrees): the seam off the pixel rows")
+                                ->capture_default_str(),
+                            {"tvertex"}});
   auto* mb = cmd->add_option_group("machband");
-  mb->add_option("--sphere-segments", a->machSegments, "Sphere tessellation")->capture_default_str();
-  mb->add_option("--row-offset", a->rowOffset, "Profile row above the centre, in projected radii")
-      ->capture_default_str();
-  mb->add_option("--dog-sigma", a->dogSigma, "Difference-of-Gaussians sigma (pixels)")->capture_default_str();
+  a->kindOptions.push_back(
+      {mb->add_option("--sphere-segments", a->machSegments, "Sphere tessellation")->capture_default_str(),
+       {"machband"}});
+  a->kindOptions.push_back(
+      {mb->add_option("--row-offset", a->rowOffset, "Profile row above the centre, in projected radii")
+           ->capture_default_str(),
+       {"machband"}});
+  a->kindOptions.push_back(
+      {mb->add_option("--dog-sigma", a->dogSigma, "Difference-of-Gaussians sigma (pixels)")
+           ->capture_default_str(),
+       {"machband"}});
   auto* nm = cmd->add_option_group("normals");
-  nm->add_option("--quads", a->quads, "Facets of the strip")->capture_default_str();
-  nm->add_option("--depth", a->depth, "Ridge height of the strip")->capture_default_str();
+  a->kindOptions.push_back(
+      {nm->add_option("--quads", a->quads, "Facets of the strip")->capture_default_str(), {"normals"}});
+  a->kindOptions.push_back(
+      {nm->add_option("--depth", a->depth, "Ridge height of the strip")->capture_default_str(), {"normals"}});
   auto* fg = cmd->add_option_group("fog");
-  fg->add_option("--yaw", a->yaw, "Camera yaw angles in degrees (default 0,10,20,30)");
-  fg->add_option("--fog-range", a->fogRange, "Linear fog start,end (default 2,8)");
+  a->kindOptions.push_back(
+      {fg->add_option("--yaw", a->yaw, "Camera yaw angles in degrees (default 0,10,20,30)"), {"fog"}});
+  a->kindOptions.push_back(
+      {fg->add_option("--fog-range", a->fogRange, "Linear fog start,end (default 2,8)"), {"fog"}});
   auto* at = cmd->add_option_group("attenuation");
-  at->add_option("--cells", a->cells, "Grid resolutions (default 2,4,8,16)");
-  at->add_option("--attenuation", a->attenuation, "k0,k1,k2 (default 0.2,0,2)");
-  at->add_option("--light-height", a->lightHeight, "Point light height over the plane")->capture_default_str();
+  a->kindOptions.push_back(
+      {at->add_option("--cells", a->cells, "Grid resolutions (default 2,4,8,16)"), {"attenuation"}});
+  a->kindOptions.push_back(
+      {at->add_option("--attenuation", a->attenuation, "k0,k1,k2 (default 0.2,0,2)"), {"attenuation"}});
+  a->kindOptions.push_back(
+      {at->add_option("--light-height", a->lightHeight, "Point light height over the plane")
+           ->capture_default_str(),
+       {"attenuation"}});
   cmd->callback([a, &result] {
     run(*a);
     result.exitCode = 0;

@@ -1,13 +1,12 @@
 // Each artefact run on a case whose answer is known analytically or by construction.
 #include "artefacts/artefact_runs.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <glm/glm.hpp>
 #include <utility>
 #include <vector>
-
-#include <glm/glm.hpp>
-
-#include <gtest/gtest.h>
 
 #include "artefacts/measures.h"
 #include "scene/gltf_loader.h"
@@ -158,7 +157,8 @@ TEST(TVertexRun, DefectCountMatchesTheSnappedSliverGeometry) {
     lo.viewport = c.viewport;
     const Scene scene = loadScene(c.outDir + "/tvertex.gltf", lo);
     auto snapped = [&](int v) {
-      const glm::dvec3 w = windowFromEye(scene.camera, c.viewport, scene.meshes[0].positionsEye[std::size_t(v)]);
+      const glm::dvec3 w =
+          windowFromEye(scene.camera, c.viewport, scene.meshes[0].positionsEye[std::size_t(v)]);
       const double s = std::ldexp(1.0, bits);
       return glm::dvec2(std::round(w.x * s) / s, std::round(w.y * s) / s);
     };

@@ -1,10 +1,10 @@
 // `shadelab artefacts` end to end: the JSON it writes, its exit codes.
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <fstream>
-#include <string>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "test_util.h"
 
@@ -38,6 +38,9 @@ TEST(ArtefactsCommand, BadInputExitsTwo) {
   EXPECT_EQ(runShadelab("artefacts nosuchkind -o " + dir), 2);
   EXPECT_EQ(runShadelab("artefacts perspective --size 12 -o " + dir), 2);
   EXPECT_EQ(runShadelab("artefacts perspective --bogus -o " + dir), 2);
+  // another kind's option is refused, not silently ignored
+  EXPECT_EQ(runShadelab("artefacts perspective --angles 3 -o " + dir), 2);
+  EXPECT_EQ(runShadelab("artefacts orientation --angles 1 -o " + dir), 2);
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 // A fresh output folder per test under the system temp folder.
 #pragma once
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
 
 inline std::string freshDir(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
