@@ -51,16 +51,6 @@ struct ArtefactsArgs {
   std::vector<std::pair<CLI::Option*, std::vector<std::string>>> kindOptions;
 };
 
-std::vector<int> parseIntList(const std::string& text, const std::string& option) {
-  std::vector<int> out;
-  for (double v : generate::parseNumberList(text, option)) {
-    if (v != std::floor(v) || std::abs(v) > 1e9)
-      throw InputError("", option, "expects whole numbers, e.g. 6,12,24");
-    out.push_back(int(v));
-  }
-  return out;
-}
-
 std::string kindList() {
   std::string s;
   for (const std::string& k : artefacts::artefactKinds()) s += (s.empty() ? "" : ", ") + k;
@@ -107,13 +97,13 @@ void run(const ArtefactsArgs& a) {
     table = r.table();
   } else if (a.kind == "silhouette") {
     artefacts::SilhouetteOptions o;
-    if (!a.segments.empty()) o.segments = parseIntList(a.segments, "--segments");
+    if (!a.segments.empty()) o.segments = parseWholeNumberList(a.segments, "--segments", 1);
     const auto r = artefacts::runSilhouette(o, context);
     j = r.toJson();
     table = r.table();
   } else if (a.kind == "highlight") {
     artefacts::HighlightOptions o;
-    if (!a.segments.empty()) o.segments = parseIntList(a.segments, "--segments");
+    if (!a.segments.empty()) o.segments = parseWholeNumberList(a.segments, "--segments", 1);
     if (!a.shininess.empty()) o.shininess = generate::parseNumberList(a.shininess, "--shininess");
     const auto r = artefacts::runHighlight(o, context);
     j = r.toJson();
@@ -145,7 +135,7 @@ void run(const ArtefactsArgs& a) {
     table = r.table();
   } else if (a.kind == "attenuation") {
     artefacts::AttenuationOptions o;
-    if (!a.cells.empty()) o.cells = parseIntList(a.cells, "--cells");
+    if (!a.cells.empty()) o.cells = parseWholeNumberList(a.cells, "--cells", 1);
     if (!a.attenuation.empty())
       o.attenuation = generate::parseVec3(a.attenuation, "--attenuation", "0.2,0,2");
     o.lightHeight = a.lightHeight;

@@ -18,16 +18,6 @@ struct ReportArgs {
   bool noTradeoff = false, quiet = false;
 };
 
-std::vector<int> wholeNumbers(const std::string& text, const std::string& option, int minimum) {
-  std::vector<int> out;
-  for (double v : generate::parseNumberList(text, option)) {
-    if (v != double(int(v)) || v < minimum)
-      throw InputError("", option, "'" + text + "' must list whole numbers >= " + std::to_string(minimum) + ", e.g. 8,16,32");
-    out.push_back(int(v));
-  }
-  return out;
-}
-
 }  // namespace
 
 void addReportCommand(CLI::App& app, CommandResult& result) {
@@ -48,10 +38,10 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
     auto threads = limitThreads(args->threads);
     report::ReportOptions o;
     o.viewport = parseSize(args->size);
-    o.galleryTessellations = wholeNumbers(args->tessellations, "--tessellations", 3);
+    o.galleryTessellations = parseWholeNumberList(args->tessellations, "--tessellations", 3);
     o.referenceSpp = args->referenceSpp;
     o.spp = args->spp;
-    o.sweep.spps = wholeNumbers(args->sweepSpp, "--sweep-spp", 1);
+    o.sweep.spps = parseWholeNumberList(args->sweepSpp, "--sweep-spp", 1);
     o.tradeoff = !args->noTradeoff;
     const report::ReportSummary s = report::writeReport(args->scenes, args->output, o, [&](const std::string& line) {
       if (!args->quiet) std::fprintf(stderr, "report: %s\n", line.c_str());

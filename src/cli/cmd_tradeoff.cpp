@@ -24,16 +24,6 @@ struct TradeoffArgs {
   bool quiet = false;
 };
 
-std::vector<int> parseIntList(const std::string& text, const std::string& option) {
-  std::vector<int> out;
-  for (double v : generate::parseNumberList(text, option)) {
-    if (v != double(int(v)) || v < 1)
-      throw InputError("", option, "'" + text + "' must list whole numbers >= 1, e.g. 8,16,32");
-    out.push_back(int(v));
-  }
-  return out;
-}
-
 std::string svgPathFor(const std::string& svg, std::size_t index, std::size_t count) {
   if (count == 1) return svg;
   std::filesystem::path p(svg);
@@ -63,8 +53,8 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
     auto threads = limitThreads(args->threads);
     report::TradeoffOptions o;
     o.viewport = parseSize(args->size);
-    o.tessellations = parseIntList(args->tessellations, "--tessellations");
-    o.spps = parseIntList(args->spps, "--spp");
+    o.tessellations = parseWholeNumberList(args->tessellations, "--tessellations", 1);
+    o.spps = parseWholeNumberList(args->spps, "--spp", 1);
     if (!args->methods.empty()) {
       o.methods.clear();
       std::string m = args->methods;

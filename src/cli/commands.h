@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -39,6 +40,9 @@ void addViewOptions(CLI::App* command, ViewOptions& view);
 
 // "WxH" -> Viewport; throws InputError naming `option`.
 Viewport parseSize(const std::string& text, const std::string& option = "--size");
+
+// "8,16,32" -> {8, 16, 32}: whole numbers >= minimum; throws InputError naming `option`.
+std::vector<int> parseWholeNumberList(const std::string& text, const std::string& option, int minimum);
 
 // Loads a scene for a command, printing the loader's warnings to stderr.
 Scene loadSceneForCommand(const std::string& path, const ViewOptions& view);

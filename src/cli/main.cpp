@@ -1,4 +1,5 @@
 // shadelab: the command line. Everything it does lives in the libraries; see commands.h.
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -7,6 +8,7 @@
 #include <oneapi/tbb/global_control.h>
 
 #include "cli/commands.h"
+#include "generate/options.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
 
@@ -30,6 +32,18 @@ Viewport parseSize(const std::string& text, const std::string& option) {
   if (w < 1 || h < 1 || w > 32768 || h > 32768)
     throw InputError("", option, "'" + text + "': width and height must be 1 to 32768 pixels");
   return {w, h};
+}
+
+std::vector<int> parseWholeNumberList(const std::string& text, const std::string& option, int minimum) {
+  std::vector<int> out;
+  for (double v : generate::parseNumberList(text, option)) {
+    // The range test comes first: converting a value outside int's range is undefined.
+    if (v < minimum || v > 1e9 || v != std::floor(v))
+      throw InputError("", option, "'" + text + "' must list whole numbers >= " +
+                                       std::to_string(minimum) + ", e.g. 8,16,32");
+    out.push_back(int(v));
+  }
+  return out;
 }
 
 Scene loadSceneForCommand(const std::string& path, const ViewOptions& view) {
