@@ -118,15 +118,7 @@ TEST(Convergence, MeshApproachesTheExactSphereAsTessellationGrows) {
     l.positionEye = glm::dvec4(1, 1, 1, 0);
     s.lights.push_back(l);
     updateFeatureMask(s);
-    TraceOptions o;
-    o.viewport = {48, 48};
-    o.progress = false;
-    std::vector<glm::dvec3> exact, mesh;
-    o.colorDouble = &exact;
-    render(s, o);
-    o.geometry = Geometry::Mesh;
-    o.colorDouble = &mesh;
-    render(s, o);
+    const auto [exact, mesh] = traceExactAndMesh(s, {48, 48});
     double sum = 0.0;
     for (std::size_t i = 0; i < exact.size(); ++i) sum += glm::length(exact[i] - mesh[i]);
     const double mean = sum / double(exact.size());

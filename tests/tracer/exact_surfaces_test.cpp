@@ -165,15 +165,7 @@ TEST(Torus, ExactRenderMatchesAFineTessellation) {
   l.positionEye = glm::dvec4(1, 1, 1, 0);
   s.lights.push_back(l);
   updateFeatureMask(s);
-  TraceOptions o;
-  o.viewport = {48, 48};
-  o.progress = false;
-  std::vector<glm::dvec3> exact, mesh;
-  o.colorDouble = &exact;
-  render(s, o);
-  o.geometry = Geometry::Mesh;
-  o.colorDouble = &mesh;
-  render(s, o);
+  const auto [exact, mesh] = traceExactAndMesh(s, {48, 48});
   double sum = 0.0;
   int agree = 0, hole = 0;
   for (std::size_t i = 0; i < exact.size(); ++i) {
@@ -206,15 +198,7 @@ TEST(Bilinear, PlanarQuadsRenderAsTheirTriangles) {
   l.positionEye = glm::dvec4(0.5, 1, 0, 1);
   s.lights.push_back(l);
   updateFeatureMask(s);
-  TraceOptions o;
-  o.viewport = {32, 32};
-  o.progress = false;
-  std::vector<glm::dvec3> exact, mesh;
-  o.colorDouble = &exact;
-  render(s, o);
-  o.geometry = Geometry::Mesh;
-  o.colorDouble = &mesh;
-  render(s, o);
+  const auto [exact, mesh] = traceExactAndMesh(s, {32, 32});
   double worst = 0.0;
   int covered = 0;
   for (std::size_t i = 0; i < exact.size(); ++i) {

@@ -78,6 +78,24 @@ inline Mesh makeQuadMesh(const glm::dvec3& corner, const glm::dvec3& u, const gl
   return m;
 }
 
+// The unrounded colours of the same scene traced on its exact surfaces and on its mesh, for
+// the exact-vs-mesh comparisons.
+struct ExactAndMesh {
+  std::vector<glm::dvec3> exact, mesh;
+};
+inline ExactAndMesh traceExactAndMesh(const Scene& s, const Viewport& viewport) {
+  TraceOptions o;
+  o.viewport = viewport;
+  o.progress = false;
+  ExactAndMesh r;
+  o.colorDouble = &r.exact;
+  render(s, o);
+  o.geometry = Geometry::Mesh;
+  o.colorDouble = &r.mesh;
+  render(s, o);
+  return r;
+}
+
 inline Material makeMaterial(const glm::dvec3& ambient, const glm::dvec3& diffuse,
                              const glm::dvec3& specular, double shininess,
                              const glm::dvec3& emission = glm::dvec3(0.0)) {
