@@ -103,7 +103,8 @@ function choose() {
 }
 function readout(ev) {
   const z = Math.max(1, Math.min(32, +sel('zoom').value || 1));
-  const r = sel('view').getBoundingClientRect();
+  // The left image's box, not the view's: the view's border would shift every pixel by one.
+  const r = sel('ia').getBoundingClientRect();
   const x = Math.floor((ev.clientX - r.left) / z), y = Math.floor((ev.clientY - r.top) / z);
   if (x < 0 || y < 0 || x >= W || y >= H) return;
   let t = 'pixel (' + x + ', ' + y + ') from the top left, 8-bit values / 255\n';
