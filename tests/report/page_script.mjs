@@ -1,48 +1,13 @@
 // Runs a report page's script in node against a minimal DOM stand-in (no browser here): the
-// page's embedded PNG data URIs are decoded with zlib, drawn to stub canvases, and the cursor
-// readout for one pixel is printed. Usage: node page_script.mjs PAGE.html X Y ZOOM
+// page's embedded PNG data URIs are decoded (tests/node/png.mjs), drawn to stub canvases, and
+// the cursor readout for one pixel is printed. tests/browser/ runs the same page in Chromium.
+// Usage: node page_script.mjs PAGE.html X Y ZOOM
 import { readFileSync } from 'node:fs';
-import { inflateSync } from 'node:zlib';
+import { decodePng } from '../node/png.mjs';
 
 const [page, px, py, zoomArg] = process.argv.slice(2);
 const html = readFileSync(page, 'utf8');
 const script = html.slice(html.lastIndexOf('<script>') + 8, html.lastIndexOf('</script>'));
-
-// 8-bit RGB / RGBA non-interlaced PNG -> {width, height, rgba}
-function decodePng(buf) {
-  let pos = 8, width = 0, height = 0, ctype = 0;
-  const idat = [];
-  while (pos < buf.length) {
-    const len = buf.readUInt32BE(pos), type = buf.toString('ascii', pos + 4, pos + 8);
-    const data = buf.subarray(pos + 8, pos + 8 + len);
-    if (type === 'IHDR') {
-      width = data.readUInt32BE(0); height = data.readUInt32BE(4); ctype = data[9];
-      if (data[8] !== 8 || (ctype !== 2 && ctype !== 6) || data[12] !== 0) throw new Error('unsupported PNG');
-    } else if (type === 'IDAT') idat.push(data);
-    pos += 12 + len;
-  }
-  const bpp = ctype === 6 ? 4 : 3, stride = width * bpp;
-  const raw = inflateSync(Buffer.concat(idat));
-  const out = new Uint8Array(width * height * bpp);
-  for (let y = 0; y < height; ++y) {
-    const f = raw[y * (stride + 1)], src = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
-    for (let i = 0; i < stride; ++i) {
-      const a = i >= bpp ? out[y * stride + i - bpp] : 0, b = y ? out[(y - 1) * stride + i] : 0;
-      const c = i >= bpp && y ? out[(y - 1) * stride + i - bpp] : 0;
-      let v = src[i];
-      if (f === 1) v += a; else if (f === 2) v += b; else if (f === 3) v += (a + b) >> 1;
-      else if (f === 4) { const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
-        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c; }
-      out[y * stride + i] = v & 255;
-    }
-  }
-  const rgba = new Uint8ClampedArray(width * height * 4);
-  for (let k = 0; k < width * height; ++k) {
-    for (let c = 0; c < 3; ++c) rgba[4 * k + c] = out[bpp * k + c];
-    rgba[4 * k + 3] = bpp === 4 ? out[bpp * k + 3] : 255;
-  }
-  return { width, height, rgba };
-}
 
 const elements = {};
 const element = (id) => (elements[id] ??= { id, style: {}, value: '', textContent: '',
