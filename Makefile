@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc)
 SHADELAB = $(BUILD)/src/cli/shadelab
 DEMO = $(BUILD)/demo
 
-.PHONY: all deps build demo test sanitize bench report scenes clean
+.PHONY: all deps build demo test sanitize bench report scenes goldens clean
 
 all: build
 
@@ -35,6 +35,11 @@ sanitize: deps
 report: build
 	@$(SHADELAB) report -o reports --quiet
 	@echo "report: reports/index.html, reports/README.md"
+
+# Refreshes the golden images of the rasterizer regression suite (tests/regression/goldens).
+goldens: build
+	@cd $(BUILD) && SHADELAB_UPDATE_GOLDENS=1 ctest -L '^render$$' -j $(JOBS) >/dev/null
+	@echo "goldens: refreshed tests/regression/goldens; review 'git status' before committing"
 
 scenes: build
 	@bash scenes/generate.sh $(SHADELAB)
