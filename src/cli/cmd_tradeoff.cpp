@@ -1,5 +1,6 @@
 // shadelab tradeoff SCENE...: the cost-accuracy sweep of report/tradeoff.h. Parses, runs one
-// sweep per scene (the name `sphere-gallery` is the generated sphere at --tessellations),
+// sweep per scene (the name `sphere-gallery` is the generated sphere at --tessellations; a
+// file is swept at its own mesh and its declared surfaces re-tessellated at --tessellations),
 // prints the table and Pareto front, and writes the JSON and SVG atomically.
 #include <cstdio>
 #include <filesystem>
@@ -21,7 +22,7 @@ struct TradeoffArgs {
   std::string tessellations = "8,16,32,64", spps = "1,4", methods;
   int repeat = 1, referenceSpp = 16, threads = 0;
   std::string json, svg;
-  bool quiet = false;
+  bool quiet = false, noRetessellate = false;
 };
 
 std::string svgPathFor(const std::string& svg, std::size_t index, std::size_t count) {
@@ -40,7 +41,10 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
   cmd->add_option("scenes", args->scenes, "Scene files (.gltf/.glb), or sphere-gallery (the generated sphere at --tessellations)")
       ->required();
   cmd->add_option("--size", args->size, "Image size WxH (default 256x256)");
-  cmd->add_option("--tessellations", args->tessellations, "sphere-gallery segment counts N (rings N/2), default 8,16,32,64");
+  cmd->add_option("--tessellations", args->tessellations,
+                  "Segment counts N: the sphere-gallery's spheres (rings N/2), and a file's sphere, cylinder and torus "
+                  "surfaces re-tessellated (default 8,16,32,64)");
+  cmd->add_flag("--no-retessellate", args->noRetessellate, "Sweep a file at its own tessellation only");
   cmd->add_option("--spp", args->spps, "Samples per pixel list, default 1,4");
   cmd->add_option("--methods", args->methods, "Subset of flat,gouraud,phong,trace-mesh,trace-exact (default all)");
   cmd->add_option("--repeat", args->repeat, "Runs per choice; the best wall time counts (default 1)");
@@ -83,6 +87,7 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
           g.name = std::filesystem::path(s).filename().string();
           g.paths = {s};
           g.tessellations = {0};
+          if (!args->noRetessellate) g.retessellations = o.tessellations;
         }
         results.push_back(report::runTradeoff(g, o, [&](const std::string& line) {
           if (!args->quiet) std::fprintf(stderr, "tradeoff %s: %s\n", g.name.c_str(), line.c_str());

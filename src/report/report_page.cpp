@@ -240,7 +240,7 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
 
     if (o.tradeoff && !isGallery) {
       say(in.name + ": trade-off sweep");
-      TradeoffGroup g{in.name, {in.path}, {0}};
+      TradeoffGroup g{in.name, {in.path}, {0}, {}};
       const TradeoffResult r = runTradeoff(g, sweep);
       page.tradeoffSvg = in.name + "/tradeoff.svg";
       writeTextFileAtomically((fs::path(dir) / page.tradeoffSvg).string(), tradeoffSvg(r));

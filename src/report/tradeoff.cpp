@@ -16,6 +16,7 @@
 #include "report/pareto.h"
 #include "report/svg_plot.h"
 #include "scene/gltf_loader.h"
+#include "scene/retessellate.h"
 #include "tracer/tracer.h"
 #include "util/atomic_file.h"
 #include "util/check.h"
@@ -107,6 +108,22 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
 
   std::vector<Scene> scenes;
   for (const std::string& p : group.paths) scenes.push_back(loadScene(p, lo));
+  std::vector<int> tessellations = group.tessellations;
+  if (!group.retessellations.empty()) {
+    SHADELAB_CHECK_EQ(scenes.size(), 1u);
+    if (hasRetessellatableSurface(scenes.front())) {
+      for (int n : group.retessellations) {
+        RetessellationReport r;
+        scenes.push_back(retessellate(scenes.front(), n, &r));
+        tessellations.push_back(n);
+        if (n == group.retessellations.front())
+          for (const std::string& kept : r.kept) say("not re-tessellated: " + kept);
+      }
+      say("exact surfaces re-tessellated at " + std::to_string(group.retessellations.size()) + " segment counts");
+    } else {
+      say("no sphere, cylinder or torus surface declared: only the file's own tessellation");
+    }
+  }
 
   tracer::TraceOptions refOptions;
   refOptions.viewport = o.viewport;
@@ -143,7 +160,7 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
                      : std::string(m) == "gouraud" ? raster::Shading::Gouraud : raster::Shading::Phong;
         TradeoffPoint p;
         p.method = m;
-        p.tessellation = group.tessellations[i];
+        p.tessellation = tessellations[i];
         p.spp = spp;
         p.precision = "float";
         RenderOutput out;
@@ -168,7 +185,7 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
           record(p, out);
         }
       };
-      if (has("trace-mesh")) trace("trace-mesh", tracer::Geometry::Mesh, group.tessellations[i]);
+      if (has("trace-mesh")) trace("trace-mesh", tracer::Geometry::Mesh, tessellations[i]);
       if (has("trace-exact") && i == 0) trace("trace-exact", tracer::Geometry::Exact, 0);
     }
   }

@@ -3,8 +3,10 @@
 // clock, best of `repeat`) and measures its error against a high-spp exact ray-traced
 // reference of the same group, then picks the Pareto front (cheapest choice for a given RMS).
 //
-// A group is either one scene file (its own tessellation only) or the generated sphere gallery
-// (generate/scenes.h sphere kind, segments N and rings N/2 for each N). The reference is traced
+// A group is either one scene file or the generated sphere gallery (generate/scenes.h sphere
+// kind, segments N and rings N/2 for each N). A file is swept at its own tessellation and, when
+// it declares sphere, cylinder or torus surfaces, at those re-tessellated with N segments
+// (scene/retessellate.h). The reference is traced
 // once per group from its first scene with exact geometry (the sphere's exact surface does not
 // depend on the tessellation, and the generator frames every tessellation with the same camera).
 // Errors are over the colour image: RMS and max as idiff computes them (compare/idiff.h), FLIP
@@ -15,7 +17,7 @@
 // group, not per tessellation: its tessellation is reported as 0).
 //
 // What it does not do: no statistics over repeats (best of R only), no memory measurement, no
-// tessellation sweep of a user scene file.
+// tessellation sweep of a file without a re-tessellatable surface (its own mesh only).
 #pragma once
 
 #include <functional>
@@ -31,6 +33,9 @@ struct TradeoffGroup {
   std::string name;              // "sphere-gallery" or the file name
   std::vector<std::string> paths;  // one scene per tessellation (a file: one entry)
   std::vector<int> tessellations;  // segments per path; 0 = the file's own
+  // A file group: the segment counts at which its exact surfaces are also re-tessellated
+  // (ignored when it declares none; the progress callback says so).
+  std::vector<int> retessellations;
 };
 
 struct TradeoffOptions {

@@ -1,4 +1,5 @@
 // The trade-off sweep on a tiny sphere case, and the command end to end.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -87,6 +88,39 @@ TEST(Tradeoff, ErrorOfAnImageAgainstItselfIsZero) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(Tradeoff, FileWithAnExactSphereIsSweptOverRetessellations) {
+  TradeoffGroup g{"silhouette-sphere-6", {std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf"}, {0}, {6, 32}};
+  TradeoffOptions o;
+  o.viewport = {48, 48};
+  o.spps = {1};
+  o.referenceSpp = 4;
+  o.methods = {"gouraud"};
+  std::vector<std::string> lines;
+  const TradeoffResult r = runTradeoff(g, o, [&](const std::string& l) { lines.push_back(l); });
+  ASSERT_EQ(r.points.size(), 3u);
+  EXPECT_EQ(r.points[0].tessellation, 0);  // the file's own 6 segments
+  EXPECT_EQ(r.points[1].tessellation, 6);
+  EXPECT_EQ(r.points[2].tessellation, 32);
+  // Re-tessellating at the file's own N draws the same sphere; a finer one is closer to the truth.
+  EXPECT_NEAR(r.points[1].rms, r.points[0].rms, 0.1 * r.points[0].rms);
+  EXPECT_LT(r.points[2].rms, 0.5 * r.points[0].rms);
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) { return l.find("re-tessellated") != std::string::npos; }));
+}
+
+TEST(Tradeoff, FileWithoutSurfacesKeepsItsOwnTessellation) {
+  TradeoffGroup g{"perspective-receding", {std::string(SHADELAB_SOURCE_DIR) + "/scenes/perspective-receding.gltf"}, {0}, {8, 16}};
+  TradeoffOptions o;
+  o.viewport = {32, 32};
+  o.spps = {1};
+  o.referenceSpp = 1;
+  o.methods = {"gouraud"};
+  std::vector<std::string> lines;
+  const TradeoffResult r = runTradeoff(g, o, [&](const std::string& l) { lines.push_back(l); });
+  ASSERT_EQ(r.points.size(), 1u);
+  EXPECT_EQ(r.points[0].tessellation, 0);
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) { return l.find("only the file's own") != std::string::npos; }));
+}
+
 TEST(TradeoffCommand, EndToEndWritesJsonAndSvg) {
   const auto folder = tempFolder("cli");
   const std::string json = (folder / "t.json").string(), svg = (folder / "t.svg").string();
@@ -111,6 +145,7 @@ TEST(TradeoffCommand, BadInputExitsTwo) {
   EXPECT_EQ(run("tradeoff sphere-gallery --tessellations 2"), 2);
   EXPECT_EQ(run("tradeoff sphere-gallery --spp 0"), 2);
   EXPECT_EQ(run("tradeoff sphere-gallery --methods gouraud,bogus"), 2);
+  EXPECT_EQ(run("tradeoff " + std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf --tessellations 8,2"), 2);
   EXPECT_EQ(run("tradeoff"), 2);
 }
 
