@@ -73,9 +73,9 @@ void validateTraceOptions(const TraceOptions& o) {
 namespace {
 
 // The primary ray of window sample (xw, yw) as a float Embree ray plus its exact record.
-void makePrimaryRay(const Camera& camera, const Viewport& vp, double xw, double yw, unsigned id,
+void makePrimaryRay(const Camera& camera, const EyeRayGenerator& eyeRay, double xw, double yw, unsigned id,
                     RTCRayHit* rh, RayRecord* rec) {
-  const EyeRay eye = eyeRayThroughWindow(camera, vp, xw, yw);
+  const EyeRay eye = eyeRay(xw, yw);
   *rec = RayRecord{};
   rec->eye = {eye.origin, eye.direction};
   // direction.z = -1: t is the eye-plane depth, so GL's near and far planes are t bounds.
@@ -139,6 +139,7 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
   if (o.progress) progress = std::make_unique<ProgressBar>("trace", std::int64_t(tilesX) * tilesY);
   tbb::enumerable_thread_specific<ThreadScratch<T>> scratchPerThread;
   std::atomic<std::int64_t> shadowRays{0}, unconverged{0}, retracedRays{0};
+  const EyeRayGenerator eyeRay(scene.camera, vp);
 
   tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& range) {
     ScopedFlushDenormals denormals;
@@ -157,7 +158,7 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
         for (int px = 0; px < rowPixels; ++px)
           for (int s = 0; s < spp; ++s) {
             const unsigned id = unsigned(px * spp + s);
-            makePrimaryRay(scene.camera, vp, x0 + px + pattern[s].x, glRow + pattern[s].y, id,
+            makePrimaryRay(scene.camera, eyeRay, x0 + px + pattern[s].x, glRow + pattern[s].y, id,
                            &scratch.rays[id], &scratch.records[id]);
           }
         TraceContext ctx;
@@ -258,7 +259,7 @@ std::string inspectWith(const Scene& scene, const TraceOptions& o, const EmbreeS
     << x + 0.5 << ", " << glRow + 0.5 << ")\n";
   RTCRayHit rh;
   RayRecord rec;
-  makePrimaryRay(scene.camera, vp, x + 0.5, glRow + 0.5, 0, &rh, &rec);
+  makePrimaryRay(scene.camera, EyeRayGenerator(scene.camera, vp), x + 0.5, glRow + 0.5, 0, &rh, &rec);
   s << "ray: origin " << fmt(rec.eye.origin) << " direction " << fmt(rec.eye.direction)
     << ", t in [" << fmt(rec.tMin) << ", " << fmt(rec.tMax) << "]\n";
   TraceContext ctx;

@@ -50,15 +50,21 @@ bool insideDepthRange(const Camera& camera, const glm::dvec3& pEye) {
   return depth >= camera.znear && depth <= camera.zfar;
 }
 
-EyeRay eyeRayThroughWindow(const Camera& camera, const Viewport& vp, double xw, double yw) {
-  const double xNdc = 2.0 * xw / vp.width - 1.0;
-  const double yNdc = 2.0 * yw / vp.height - 1.0;
-  if (camera.projection == Camera::Projection::Perspective) {
-    const double t = std::tan(0.5 * camera.yfovRadians);
-    const double a = camera.effectiveAspect(vp);
-    return {{0.0, 0.0, 0.0}, {xNdc * a * t, yNdc * t, -1.0}};
+EyeRayGenerator::EyeRayGenerator(const Camera& camera, const Viewport& vp)
+    : perspective_(camera.projection == Camera::Projection::Perspective),
+      width_(vp.width),
+      height_(vp.height) {
+  if (perspective_) {
+    tanHalfFov_ = std::tan(0.5 * camera.yfovRadians);
+    aspect_ = camera.effectiveAspect(vp);
+  } else {
+    xmag_ = camera.xmag;
+    ymag_ = camera.ymag;
   }
-  return {{xNdc * camera.xmag, yNdc * camera.ymag, 0.0}, {0.0, 0.0, -1.0}};
+}
+
+EyeRay eyeRayThroughWindow(const Camera& camera, const Viewport& vp, double xw, double yw) {
+  return EyeRayGenerator(camera, vp)(xw, yw);
 }
 
 bool isValidSampleCount(int spp) {

@@ -68,6 +68,24 @@ struct EyeRay {
 EyeRay eyeRayThroughWindow(const Camera& camera, const Viewport& vp, double xWindow,
                            double yWindow);
 
+// eyeRayThroughWindow for one camera and viewport, with the per-camera factors (the tangent of
+// half the field of view, the aspect) computed once: what a renderer calls per sample. Gives
+// bit-identical rays to eyeRayThroughWindow, which is defined through it.
+class EyeRayGenerator {
+ public:
+  EyeRayGenerator(const Camera& camera, const Viewport& vp);
+  EyeRay operator()(double xWindow, double yWindow) const {
+    const double xNdc = 2.0 * xWindow / width_ - 1.0;
+    const double yNdc = 2.0 * yWindow / height_ - 1.0;
+    if (perspective_) return {{0.0, 0.0, 0.0}, {xNdc * aspect_ * tanHalfFov_, yNdc * tanHalfFov_, -1.0}};
+    return {{xNdc * xmag_, yNdc * ymag_, 0.0}, {0.0, 0.0, -1.0}};
+  }
+
+ private:
+  bool perspective_;
+  double width_, height_, tanHalfFov_ = 0, aspect_ = 0, xmag_ = 0, ymag_ = 0;
+};
+
 // Sample offsets inside a pixel for `spp` samples: spp = 1 is the centre (0.5, 0.5);
 // spp = k*k is the stratified grid ((a + 0.5) / k, (b + 0.5) / k), a fastest. Other counts are
 // refused by isValidSampleCount().
