@@ -1,5 +1,6 @@
 // shadelab report [SCENE ...] -o DIR: the comparison report of report/report_page.h (one HTML
-// page per scene, an index, README.md). No scene: the default sphere gallery.
+// page per scene with the artefact figures that apply to it, the artefacts page, an index,
+// README.md). No scene: the default sphere gallery.
 #include <cstdio>
 
 #include "cli/commands.h"
@@ -15,7 +16,7 @@ struct ReportArgs {
   std::vector<std::string> scenes;
   std::string output, size = "256x256", tessellations = "8,16,32", sweepSpp = "1,4";
   int referenceSpp = 16, spp = 1, threads = 0;
-  bool noTradeoff = false, quiet = false;
+  bool noTradeoff = false, noArtefacts = false, quiet = false;
 };
 
 }  // namespace
@@ -32,6 +33,9 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
   cmd->add_option("--spp", args->spp, "Rasterizer samples per pixel (default 1)");
   cmd->add_option("--sweep-spp", args->sweepSpp, "Samples per pixel list of the trade-off sweep (default 1,4)");
   cmd->add_flag("--no-tradeoff", args->noTradeoff, "Skip the trade-off sweep and its plots");
+  cmd->add_flag("--no-artefacts", args->noArtefacts,
+                "Skip the artefacts page (artefacts.html, DIR/artefacts/: the perspective, orientation and "
+                "silhouette runs at --size with their SVG plots); the per-scene artefact figures stay");
   cmd->add_option("--threads", args->threads, "Threads (default: all cores)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
   cmd->callback([args, &result] {
@@ -43,11 +47,15 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
     o.spp = args->spp;
     o.sweep.spps = parseWholeNumberList(args->sweepSpp, "--sweep-spp", 1);
     o.tradeoff = !args->noTradeoff;
+    o.artefacts = !args->noArtefacts;
     const report::ReportSummary s = report::writeReport(args->scenes, args->output, o, [&](const std::string& line) {
       if (!args->quiet) std::fprintf(stderr, "report: %s\n", line.c_str());
     });
     std::printf("report: %zu scene page(s), %s/index.html, %s/README.md (%.1f s)\n", s.pages.size(),
                 args->output.c_str(), args->output.c_str(), s.seconds);
+    if (s.artefacts.ran)
+      std::printf("report: artefacts page %s/%s (%.1f s of the total)\n", args->output.c_str(),
+                  s.artefacts.html.c_str(), s.artefacts.seconds);
     result.exitCode = 0;
   });
 }

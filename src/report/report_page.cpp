@@ -10,6 +10,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "artefacts/measures.h"
 #include "compare/heatmap.h"
 #include "compare/idiff.h"
 #include "compare/metrics.h"
@@ -19,6 +20,7 @@
 #include "scene/gltf_loader.h"
 #include "tracer/tracer.h"
 #include "util/atomic_file.h"
+#include "util/check.h"
 #include "util/error.h"
 
 namespace shadelab::report {
@@ -32,6 +34,11 @@ std::string num(double v, const char* f = "%.5f") {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
   return b;
+}
+
+// Counts print as whole numbers, measures with five decimals.
+std::string figureNum(double v) {
+  return std::isfinite(v) && v == std::round(v) && std::abs(v) < 1e9 ? num(v, "%.0f") : num(v);
 }
 
 std::string htmlEscape(const std::string& s) {
@@ -61,6 +68,169 @@ double metricValue(const compare::MetricResult& m, const std::string& key) {
 struct SceneInput {
   std::string name, path;
 };
+
+// ---- the per-scene artefact figures ----
+
+bool hasExactSurface(const Scene& scene) {
+  return std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.surface.has_value(); });
+}
+
+bool nonZeroRgb(const glm::dvec4& c) { return c.x > 0 || c.y > 0 || c.z > 0; }
+
+// Whether any specular term can light a pixel; when not, why (for the page).
+bool hasLitSpecular(const Scene& scene, std::string& why) {
+  if (!scene.state.lighting) return why = "lighting is off", false;
+  std::vector<const Light*> lights;
+  for (const Light& l : scene.lights) lights.push_back(&l);
+  for (const AreaLight& a : scene.areaLights) lights.push_back(&a.pointLight);
+  if (lights.empty()) return why = "the scene has no lights", false;
+  if (std::none_of(lights.begin(), lights.end(), [](const Light* l) { return nonZeroRgb(l->specular); }))
+    return why = "every light's specular colour is 0", false;
+  const ColorMaterial& cm = scene.state.colorMaterial;
+  for (const Mesh& m : scene.meshes) {
+    const Material& mat = materialOf(scene, m);
+    const bool fromColour = cm.enabled && cm.mode == ColorMaterialMode::Specular && m.hasVertexColors();
+    if (fromColour || (nonZeroRgb(mat.front.specular) || nonZeroRgb(mat.back.specular))) return true;
+  }
+  return why = "no material has a non-zero specular colour", false;
+}
+
+// The largest of R, G, B over all pixels (the rendered float values).
+double peakMaxChannel(const Image& color) {
+  double peak = 0;
+  for (int y = 0; y < color.height(); ++y)
+    for (int x = 0; x < color.width(); ++x)
+      for (int c = 0; c < std::min(3, color.channels()); ++c) peak = std::max(peak, double(color.at(x, y, c)));
+  return peak;
+}
+
+bool covered(const RenderOutput& r, int x, int y) {
+  const int ch = r.aovs.channelIndex("coverage");
+  return ch >= 0 && r.aovs.at(x, y, ch) > 0.0f;
+}
+
+SceneFigure silhouetteFigure(const Scene& scene, const RenderOutput& truth, const RenderOutput& raster, int referenceSpp) {
+  SceneFigure f;
+  f.id = "silhouette";
+  f.title = "silhouette: outline of the exact surface against the rasterized mesh";
+  if (!hasExactSurface(scene)) {
+    f.note = "does not apply: no exact surface declared (the ground truth traces the same triangles, so the "
+             "outlines are the mesh's in both)";
+    return f;
+  }
+  f.applies = true;
+  const double h = artefacts::hausdorffDistance(truth.aovs, truth.aovs.channelIndex("coverage"), raster.aovs,
+                                                raster.aovs.channelIndex("coverage"));
+  long count = 0;
+  for (const Mesh& m : scene.meshes) count += m.surface.has_value();
+  f.values = {{"Hausdorff distance (px)", h}, {"meshes with an exact surface", double(count)}};
+  f.note = "symmetric Hausdorff distance in pixels between the boundaries of the ground truth's coverage (exact "
+           "surfaces, spp " + std::to_string(referenceSpp) + ") and the rasterizer's (Gouraud, perspective-correct); "
+           "a pixel is in when its coverage is > 0.5";
+  return f;
+}
+
+// |gouraud-screen - gouraud-perspective|: the largest channel difference per pixel, over the
+// pixels either render covers. Measured for every camera; it applies to perspective ones.
+SceneFigure perspectiveFigure(const Scene& scene, const RenderOutput& screen, const RenderOutput& persp,
+                              const std::string& dir, const std::string& heatmap) {
+  SceneFigure f;
+  f.id = "perspective";
+  f.title = "perspective-incorrect interpolation: |Gouraud screen-space - Gouraud perspective-correct|";
+  const int W = screen.color.width(), H = screen.color.height();
+  Image d(W, H, {"Y"});
+  compare::PixelMask mask{W, H, std::vector<std::uint8_t>(std::size_t(W) * std::size_t(H), 0)};
+  double maxDiff = 0, sumSq = 0;
+  long n = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (!covered(screen, x, y) && !covered(persp, x, y)) continue;
+      double v = 0;
+      for (int c = 0; c < std::min(3, screen.color.channels()); ++c)
+        v = std::max(v, std::abs(double(screen.color.at(x, y, c)) - double(persp.color.at(x, y, c))));
+      d.at(x, y, 0) = float(v);
+      mask.include[std::size_t(y) * std::size_t(W) + std::size_t(x)] = 1;
+      maxDiff = std::max(maxDiff, v);
+      sumSq += v * v;
+      ++n;
+    }
+  const double rms = n ? std::sqrt(sumSq / double(n)) : 0.0;
+  f.values = {{"max", maxDiff}, {"RMS", rms}, {"pixels", double(n)}};
+  if (scene.camera.projection != Camera::Projection::Perspective) {
+    f.note = "does not apply: the camera is orthographic (w_clip = 1 at every vertex, so screen-space and "
+             "perspective-correct interpolation agree); measured anyway: max " + num(maxDiff);
+    return f;
+  }
+  f.applies = true;
+  f.note = "per pixel the largest of the R, G, B differences; max and RMS over the pixels either render covers";
+  compare::HeatmapOptions ho;
+  ho.title = "screen vs perspective";
+  writeImage((fs::path(dir) / heatmap).string(), compare::renderHeatmap(d, ho, mask));
+  f.image = heatmap;
+  return f;
+}
+
+SceneFigure highlightFigure(const Scene& scene, const RenderOutput& truth, const RenderOutput& gouraud,
+                            const RenderOutput& phong) {
+  SceneFigure f;
+  f.id = "highlight";
+  f.title = "lost highlight: the specular peak Gouraud and Phong keep";
+  std::string why;
+  if (!hasLitSpecular(scene, why)) {
+    f.note = "does not apply: " + why;
+    return f;
+  }
+  f.applies = true;
+  const double t = peakMaxChannel(truth.color), g = peakMaxChannel(gouraud.color), p = peakMaxChannel(phong.color);
+  f.values = {{"ground truth peak", t},
+              {"Gouraud peak / truth peak", t > 0 ? g / t : NAN},
+              {"Phong peak / truth peak", t > 0 ? p / t : NAN}};
+  f.note = "peak = the largest of R, G, B over all pixels, as rendered (GL clamps colours to [0, 1], so a "
+           "saturated highlight peaks at 1); Gouraud and Phong with perspective-correct interpolation. The peak "
+           "includes the ambient and diffuse terms, so a fraction below 1 is highlight that the method lost";
+  return f;
+}
+
+void figuresHtml(std::ostringstream& h, const ReportPage& page) {
+  h << "<h2>Artefact figures</h2>\n<p>The measures of the <a href=\"artefacts.html\">artefacts page</a> that apply "
+       "to this scene, from the renders above.</p>\n";
+  for (const SceneFigure& f : page.figures) {
+    h << "<h3 id=\"figure-" << f.id << "\">" << htmlEscape(f.title) << "</h3>\n<p>" << (f.applies ? "" : "<i>")
+      << htmlEscape(f.note) << (f.applies ? "" : "</i>") << "</p>\n";
+    if (!f.applies) continue;
+    h << "<table>";
+    for (const auto& [k, v] : f.values) h << "<tr><td>" << htmlEscape(k) << "</td><td>" << figureNum(v) << "</td></tr>";
+    h << "</table>\n";
+    if (!f.image.empty())
+      h << "<p><a href=\"" << f.image << "\"><img src=\"" << f.image << "\" alt=\"" << htmlEscape(f.title)
+        << "\"></a></p>\n";
+  }
+}
+
+void figuresMarkdown(std::ostringstream& md, const ReportPage& page) {
+  md << "\nArtefact figures:\n\n";
+  for (const SceneFigure& f : page.figures) {
+    md << "- **" << f.id << "**: ";
+    if (!f.applies) {
+      md << f.note << "\n";
+      continue;
+    }
+    for (std::size_t i = 0; i < f.values.size(); ++i)
+      md << (i ? ", " : "") << f.values[i].first << " " << figureNum(f.values[i].second);
+    md << " (" << f.note << ")";
+    if (!f.image.empty()) md << "\n\n  ![" << f.id << "](" << f.image << ")\n";
+    md << "\n";
+  }
+}
+
+// ---- the artefacts page ----
+
+std::string imgIfExists(const std::string& dir, const std::string& rel, const std::string& alt, int width) {
+  if (!fs::exists(fs::path(dir) / rel)) return "";
+  return "<a href=\"" + rel + "\"><img src=\"" + rel + "\"" +
+         (width > 0 ? " width=\"" + std::to_string(width) + "\"" : std::string()) + " alt=\"" + htmlEscape(alt) +
+         "\"></a>";
+}
 
 const char* kStyle = R"(body{font-family:sans-serif;margin:1.5em;background:#fafafa;color:#222}
 table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:2px 8px;text-align:right}
@@ -123,7 +293,120 @@ sel('view').onmousemove = readout;
 choose(); layout();
 )";
 
+void writeArtefactsPage(const std::string& dir, const ArtefactSection& a) {
+  const int thumb = std::min(a.viewport.width, 128);
+  const std::string f = a.folder + "/";
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>shadelab report: artefacts</title>\n"
+       "<style>" << kStyle << "</style></head><body>\n<p><a href=\"index.html\">&larr; index</a></p>\n"
+       "<h1>Artefacts of interpolated shading</h1>\n<p>Three of <code>shadelab artefacts</code>' kinds at "
+    << a.viewport.width << "x" << a.viewport.height << ", run into <code>" << a.folder
+    << "/</code> (scenes, images, KIND.json) in " << num(a.seconds, "%.1f")
+    << " s. Values are the interpolated parameter itself (lighting off) or pixel distances.</p>\n";
+
+  h << "<h2 id=\"perspective\">Perspective: screen-space interpolation on a receding floor</h2>\n"
+       "<p>A one-cell floor whose vertex values run 0 (near edge) to 1 (far edge); the measured error is the "
+       "largest |Gouraud screen-space &minus; ground truth| over the pixels all renders cover, against the analytic "
+       "bound (&radic;r &minus; 1)/(&radic;r + 1), r = w_far / w_near.</p>\n<p><img src=\"" << a.perspectiveSvg
+    << "\" alt=\"perspective error against depth ratio\"></p>\n<table><tr><th>floor length</th><th>r</th>"
+       "<th>measured</th><th>bound</th><th>|perspective &minus; truth|</th><th>|screen &minus; perspective|</th>"
+       "<th>pixels</th><th>truth</th><th>screen-space</th><th>perspective</th><th>|screen &minus; truth|</th></tr>\n";
+  for (const artefacts::PerspectivePoint& p : a.perspective.series) {
+    const std::string stem = f + perspectiveImageStem(p.length);
+    h << "<tr><td>" << num(p.length, "%g") << "</td><td>" << num(p.r, "%.4g") << "</td><td>" << num(p.measured)
+      << "</td><td>" << num(p.bound) << "</td><td>" << num(p.perspectiveVsTruth, "%.2e") << "</td><td>"
+      << num(p.measuredRasterOnly) << "</td><td>" << p.pixels << "</td><td>"
+      << imgIfExists(dir, stem + "_truth.png", "truth", thumb) << "</td><td>"
+      << imgIfExists(dir, stem + "_screen.png", "screen-space", thumb) << "</td><td>"
+      << imgIfExists(dir, stem + "_perspective.png", "perspective-correct", thumb) << "</td><td>"
+      << imgIfExists(dir, stem + "_screen_error.png", "screen-space error", 0) << "</td></tr>\n";
+  }
+  h << "</table>\n";
+
+  const artefacts::OrientationResult& o = a.orientation;
+  h << "<h2 id=\"orientation\">Orientation: a quad turned about the view axis</h2>\n"
+       "<p>A square with vertex values (1, 0, 1, 0) turned through " << o.anglesDegrees.size()
+    << " angles. The value at its centre should not depend on the turn; the spread is max &minus; min across the "
+       "turns (centre, and the largest and mean over a grid of surface points).</p>\n<p><img src=\""
+    << a.orientationSvg << "\" alt=\"value at the centre against rotation\"></p>\n"
+       "<table><tr><th>method</th><th>centre spread</th><th>max spread</th><th>mean spread</th></tr>\n";
+  for (const artefacts::OrientationMethod& m : o.methods)
+    h << "<tr><td>" << htmlEscape(m.name) << "</td><td>" << num(m.centreSpread) << "</td><td>" << num(m.maxSpread)
+      << "</td><td>" << num(m.meanSpread) << "</td></tr>\n";
+  h << "</table>\n<p></p><table><tr><th>angle (&deg;)</th>";
+  for (const artefacts::OrientationMethod& m : o.methods) h << "<th>" << htmlEscape(m.name) << " centre</th>";
+  for (const artefacts::OrientationMethod& m : o.methods) h << "<th>" << htmlEscape(m.name) << "</th>";
+  h << "</tr>\n";
+  for (std::size_t k = 0; k < o.anglesDegrees.size(); ++k) {
+    h << "<tr><td>" << num(o.anglesDegrees[k], "%g") << "</td>";
+    for (const artefacts::OrientationMethod& m : o.methods)
+      h << "<td>" << (k < m.centreValues.size() ? num(m.centreValues[k]) : std::string()) << "</td>";
+    for (const artefacts::OrientationMethod& m : o.methods)
+      h << "<td>" << imgIfExists(dir, f + orientationImageStem(int(k)) + "_" + m.name + ".png", m.name, std::min(thumb, 64))
+        << "</td>";
+    h << "</tr>\n";
+  }
+  h << "</table>\n";
+
+  h << "<h2 id=\"silhouette\">Silhouette: a tessellated sphere's outline</h2>\n"
+       "<p>Symmetric Hausdorff distance (px) between the coverage of a UV sphere of N segments (rings N/2) and the "
+       "exact sphere's, against R(1 &minus; cos(&pi;/N)) with R the projected radius in pixels, and against the hull "
+       "inset: R minus the distance from the projected centre to the convex hull of the projected vertices (the "
+       "prediction at this finite camera distance; above the bound for coarse meshes seen from close by).</p>\n"
+       "<p><img src=\"" << a.silhouetteSvg << "\" alt=\"Hausdorff distance against tessellation\"></p>\n"
+       "<table><tr><th>N</th><th>R (px)</th><th>R(1 &minus; cos(&pi;/N))</th><th>hull inset</th><th>raster</th>"
+       "<th>tracer on the mesh</th><th>coverage pixels differing</th><th>exact</th><th>mesh</th>"
+       "<th>coverage difference</th></tr>\n";
+  for (const artefacts::SilhouettePoint& p : a.silhouette.series) {
+    const std::string stem = f + silhouetteImageStem(p.segments);
+    h << "<tr><td>" << p.segments << "</td><td>" << num(p.radiusPixels, "%.1f") << "</td><td>" << num(p.bound, "%.3f")
+      << "</td><td>" << num(p.hullInset, "%.3f") << "</td><td>" << num(p.raster, "%.3f") << "</td><td>"
+      << num(p.tracerMesh, "%.3f") << "</td><td>" << p.coverageDifference << "</td><td>"
+      << imgIfExists(dir, stem + "_exact.png", "exact sphere", thumb) << "</td><td>"
+      << imgIfExists(dir, stem + "_mesh.png", "tessellated sphere", thumb) << "</td><td>"
+      << imgIfExists(dir, stem + "_coverage_difference.png", "coverage difference", 0) << "</td></tr>\n";
+  }
+  h << "</table>\n</body></html>\n";
+  writeTextFileAtomically((fs::path(dir) / a.html).string(), h.str());
+}
+
+void artefactsMarkdown(std::ostringstream& md, const ArtefactSection& a) {
+  md << "## Artefacts\n\n[artefacts page](" << a.html << ") (with every image); three of `shadelab artefacts`' "
+     << "kinds at " << a.viewport.width << "x" << a.viewport.height << ", written to `" << a.folder << "/`.\n\n";
+  md << "![perspective error against depth ratio](" << a.perspectiveSvg << ")\n\n"
+     << "| floor length | r | measured | (sqrt(r)-1)/(sqrt(r)+1) | \\|perspective - truth\\| |\n"
+        "| ---: | ---: | ---: | ---: | ---: |\n";
+  for (const artefacts::PerspectivePoint& p : a.perspective.series)
+    md << "| " << num(p.length, "%g") << " | " << num(p.r, "%.4g") << " | " << num(p.measured) << " | "
+       << num(p.bound) << " | " << num(p.perspectiveVsTruth, "%.2e") << " |\n";
+  md << "\n![value at the quad's centre against rotation](" << a.orientationSvg << ")\n\n"
+     << "| method | centre spread | max spread | mean spread |\n| --- | ---: | ---: | ---: |\n";
+  for (const artefacts::OrientationMethod& m : a.orientation.methods)
+    md << "| " << m.name << " | " << num(m.centreSpread) << " | " << num(m.maxSpread) << " | " << num(m.meanSpread)
+       << " |\n";
+  md << "\n![Hausdorff distance against tessellation](" << a.silhouetteSvg << ")\n\n"
+     << "| N | R (px) | R(1-cos(pi/N)) | hull inset | raster | tracer on the mesh |\n"
+        "| ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const artefacts::SilhouettePoint& p : a.silhouette.series)
+    md << "| " << p.segments << " | " << num(p.radiusPixels, "%.1f") << " | " << num(p.bound, "%.3f") << " | "
+       << num(p.hullInset, "%.3f") << " | " << num(p.raster, "%.3f") << " | " << num(p.tracerMesh, "%.3f") << " |\n";
+  md << "\n";
+}
+
 }  // namespace
+
+double SceneFigure::value(const std::string& key) const {
+  for (const auto& [k, v] : values)
+    if (k == key) return v;
+  return NAN;
+}
+
+const SceneFigure& ReportPage::figure(const std::string& id) const {
+  for (const SceneFigure& f : figures)
+    if (f.id == id) return f;
+  SHADELAB_CHECK(false && "unknown scene figure");
+  return figures.front();
+}
 
 ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::string& dir,
                           const ReportOptions& o, const std::function<void(const std::string&)>& progress) {
@@ -178,6 +461,7 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
     to.viewport = o.viewport;
     to.spp = o.referenceSpp;
     to.progress = false;
+    to.aovs.coverage = true;  // the silhouette figure
     const RenderOutput truth = tracer::render(scene, to);
 
     struct Variant {
@@ -193,7 +477,7 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
         {"phong-perspective", "Phong, perspective-correct", raster::Shading::Phong, raster::Interpolation::Perspective},
         {"phong-screen", "Phong, screen-space", raster::Shading::Phong, raster::Interpolation::Screen},
     };
-    std::vector<Image> renders;
+    std::vector<RenderOutput> renders;  // in the order of variants
     std::vector<compare::MetricResult> absMaps;
     ReportImage t;
     t.id = "truth";
@@ -209,6 +493,7 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
       ro.interpolation = v.interp;
       ro.spp = o.spp;
       ro.progress = false;
+      ro.aovs.coverage = true;  // the silhouette and perspective figures
       RenderOutput out = raster::render(scene, ro);
       const compare::DiffStats s = compare::compareImages(truth.color, out.color, compare::Thresholds{});
       ReportImage im;
@@ -228,6 +513,7 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
       if (std::isfinite(s.maxError)) scaleMax = std::max(scaleMax, double(s.maxError));
       writeImage((fs::path(dir) / im.file).string(), out.color);
       page.images.push_back(im);
+      renders.push_back(std::move(out));
     }
     // One scale per scene, so the heatmaps of the methods can be compared with each other.
     for (std::size_t i = 0; i < absMaps.size(); ++i) {
@@ -236,6 +522,12 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
       ho.title = "abs error";
       writeImage((fs::path(dir) / page.images[i + 1].heatmap).string(), compare::renderHeatmap(absMaps[i].errorMap, ho));
     }
+
+    // renders: flat, gouraud-perspective, gouraud-screen, phong-perspective, phong-screen
+    page.figures.push_back(silhouetteFigure(scene, truth, renders[1], o.referenceSpp));
+    page.figures.push_back(
+        perspectiveFigure(scene, renders[2], renders[1], dir, in.name + "/gouraud-screen-vs-perspective.png"));
+    page.figures.push_back(highlightFigure(scene, truth, renders[1], renders[3]));
 
     if (o.tradeoff && !isGallery) {
       say(in.name + ": trade-off sweep");
@@ -284,6 +576,7 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
         << htmlEscape(im.title) << "\"></a><figcaption>|truth - " << htmlEscape(im.id) << "|</figcaption></figure>\n";
     }
     h << "</div>\n";
+    figuresHtml(h, page);
     if (!page.tradeoffSvg.empty())
       h << "<h2>Time against error</h2>\n<p><img src=\"" << page.tradeoffSvg << "\" alt=\"trade-off plot\"></p>\n";
     h << "<script>\nconst W = " << W << ", H = " << H << ";\nconst IMAGES = {\n";
@@ -311,6 +604,15 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
     writeTextFileAtomically((fs::path(dir) / "tradeoff.json").string(), tradeoffJson({r}));
   }
 
+  // ---- artefacts section ----
+  if (o.artefacts) {
+    say("artefacts: perspective, orientation, silhouette");
+    ArtefactSectionOptions ao = o.artefactRuns;
+    ao.viewport = o.viewport;
+    summary.artefacts = runArtefactSection(dir, ao);
+    writeArtefactsPage(dir, summary.artefacts);
+  }
+
   // ---- index ----
   std::ostringstream idx;
   idx << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>shadelab report</title>\n<style>"
@@ -326,6 +628,10 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
     idx << "</tr>\n";
   }
   idx << "</table>\n";
+  if (summary.artefacts.ran)
+    idx << "<h2>Artefacts</h2>\n<p><a href=\"" << summary.artefacts.html
+        << "\">The artefacts page</a>: perspective error against depth ratio, orientation dependence of a quad, "
+           "silhouette distance against tessellation, each against its analytic prediction.</p>\n";
   if (!tessSvg.empty())
     idx << "<h2>Error against tessellation</h2><p><img src=\"" << tessSvg << "\" alt=\"error against tessellation\"></p>\n"
         << "<h2>Time against error</h2><p><img src=\"tradeoff.svg\" alt=\"trade-off\"></p>\n";
@@ -375,9 +681,11 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
       md << "| " << im.title << " | " << num(im.mean) << " | " << num(im.rms) << " | " << num(im.max) << " | "
          << num(im.psnr, "%.2f") << " | " << num(im.flipMean) << " | " << num(im.deltaE, "%.3f") << " |\n";
     }
+    figuresMarkdown(md, p);
     if (!p.tradeoffSvg.empty() && p.tradeoffSvg != "tradeoff.svg") md << "\n![time against error](" << p.tradeoffSvg << ")\n";
     md << "\n";
   }
+  if (summary.artefacts.ran) artefactsMarkdown(md, summary.artefacts);
   writeTextFileAtomically((fs::path(dir) / "README.md").string(), md.str());
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
