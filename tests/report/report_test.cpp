@@ -49,6 +49,7 @@ TEST(Report, GalleryPagesReferenceEveryImage) {
   ASSERT_FALSE(readme.empty());
   EXPECT_TRUE(fs::exists(dir / "tradeoff.svg"));
   EXPECT_TRUE(fs::exists(dir / "tessellation.svg"));
+  EXPECT_TRUE(fs::exists(dir / "artefacts.html"));
   for (const ReportPage& p : s.pages) {
     EXPECT_NE(index.find("href=\"" + p.html + "\""), std::string::npos) << p.html;
     EXPECT_NE(readme.find("## " + p.name), std::string::npos);
@@ -120,6 +121,7 @@ TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
   o.referenceSpp = 1;
   o.galleryTessellations = {8};
   o.tradeoff = false;
+  o.artefacts = false;
   const ReportSummary s = writeReport({}, dir.string(), o);
   const int x = 23, y = 11, zoom = 3;
   const std::string out = (dir / "readout.txt").string();
@@ -148,5 +150,271 @@ TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
   EXPECT_EQ(checked, 6);
   fs::remove_all(dir);
 }
+}  // namespace
+}  // namespace shadelab::report
+
+// ---- the artefacts section and the per-scene artefact figures ----
+#include <cmath>
+#include <map>
+#include <regex>
+
+#include "artefacts/measures.h"
+#include "generate/scenes.h"
+#include "report/artefact_plots.h"
+#include "util/atomic_file.h"
+namespace shadelab::report {
+namespace {
+
+// The series of an SVG written by renderSvg: name -> (markers, dashed path present).
+struct SvgSeries {
+  int markers = 0;
+  bool dashed = false;
+};
+std::map<std::string, SvgSeries> svgSeries(const std::string& svg) {
+  std::map<std::string, SvgSeries> out;
+  const std::regex group("<g class=\"series\" data-name=\"([^\"]*)\">([\\s\\S]*?)</g>");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), group); it != std::sregex_iterator(); ++it) {
+    const std::string body = (*it)[2].str();
+    SvgSeries s;
+    for (std::size_t p = body.find("<circle"); p != std::string::npos; p = body.find("<circle", p + 1)) ++s.markers;
+    s.dashed = body.find("<path") != std::string::npos && body.find("stroke-dasharray") != std::string::npos;
+    out[(*it)[1].str()] = s;
+  }
+  return out;
+}
+
+// Every <img src> of a page names a file that exists (relative to the report folder).
+void expectEveryImageExists(const fs::path& dir, const std::string& page) {
+  const std::string html = slurp(dir / page);
+  ASSERT_FALSE(html.empty()) << page;
+  const std::regex img("<img src=\"([^\"]+)\"");
+  int count = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), img); it != std::sregex_iterator(); ++it) {
+    const std::string src = (*it)[1].str();
+    if (src.rfind("data:", 0) == 0) continue;
+    EXPECT_TRUE(fs::exists(dir / src)) << page << ": " << src;
+    ++count;
+  }
+  EXPECT_GT(count, 0) << page;
+}
+
+ArtefactSectionOptions smallArtefactRuns() {
+  ArtefactSectionOptions a;
+  a.perspective.lengths = {1.0, 4.0, 16.0};
+  a.orientation.angles = 4;
+  a.silhouette.segments = {6, 12, 24};
+  return a;
+}
+
+std::string writeScene(const fs::path& dir, const std::string& name, const nlohmann::json& gltf) {
+  fs::create_directories(dir);
+  const std::string path = (dir / (name + ".gltf")).string();
+  writeTextFileAtomically(path, gltf.dump(1));
+  return path;
+}
+
+// A one-cell floor, value 0 at the near edge and 1 at the far edge, lighting off (the
+// perspective artefact's scene), seen from above its near edge; orthographic when orthoMag > 0.
+nlohmann::json floorScene(double length, double orthoMag) {
+  generate::RecedingOptions ro;
+  ro.cellsAcross = 1;
+  ro.cellsAlong = 1;
+  ro.width = 1.0;
+  ro.length = length;
+  ro.patternValues = {0.0, 1.0};
+  generate::CommonOptions c;
+  c.state.lighting = false;
+  c.lights.none = true;
+  c.material.doubleSided = true;
+  c.camera.position = glm::dvec3(0.0, 1.0, 0.5);
+  c.camera.lookAt = glm::dvec3(0.0, 0.0, -0.5 * length);
+  c.camera.yfovDegrees = 90.0;
+  c.camera.znear = 0.01;
+  if (orthoMag > 0) c.camera.orthoMag = glm::dvec2(orthoMag, orthoMag);
+  return generate::makeRecedingScene(ro, c);
+}
+
+TEST(ReportArtefacts, PageAndPlotsHoldTheRunsNumbersAndTheAnalyticCurves) {
+  const fs::path dir = tempFolder("artefacts");
+  generate::SphereOptions so;
+  so.segments = 8;
+  so.rings = 4;
+  const std::string sphere = writeScene(dir / "in", "sphere", generate::makeSphereScene(so, {}));
+  ReportOptions o;
+  o.viewport = {64, 64};
+  o.referenceSpp = 1;
+  o.tradeoff = false;
+  o.artefactRuns = smallArtefactRuns();
+  const ReportSummary s = writeReport({sphere}, (dir / "out").string(), o);
+  const fs::path out = dir / "out";
+  ASSERT_TRUE(s.artefacts.ran);
+  EXPECT_GT(s.artefacts.seconds, 0.0);
+
+  // The page, linked from the index and from README.md, with its images present.
+  ASSERT_TRUE(fs::exists(out / "artefacts.html"));
+  EXPECT_NE(slurp(out / "index.html").find("href=\"artefacts.html\""), std::string::npos);
+  const std::string readme = slurp(out / "README.md");
+  EXPECT_NE(readme.find("## Artefacts"), std::string::npos);
+  for (const std::string& svg : {s.artefacts.perspectiveSvg, s.artefacts.orientationSvg, s.artefacts.silhouetteSvg}) {
+    EXPECT_TRUE(fs::exists(out / svg)) << svg;
+    EXPECT_NE(slurp(out / "artefacts.html").find("src=\"" + svg + "\""), std::string::npos) << svg;
+    EXPECT_NE(readme.find("](" + svg + ")"), std::string::npos) << svg;
+  }
+  expectEveryImageExists(out, "artefacts.html");
+  expectEveryImageExists(out, s.pages[0].html);
+
+  // Perspective: one marker per floor, the analytic curve dashed without markers.
+  const auto persp = svgSeries(slurp(out / s.artefacts.perspectiveSvg));
+  ASSERT_EQ(persp.size(), 2u);
+  EXPECT_EQ(persp.at("measured (Gouraud, screen-space)").markers, 3);
+  EXPECT_TRUE(persp.at("(sqrt(r)-1)/(sqrt(r)+1)").dashed);
+  EXPECT_EQ(persp.at("(sqrt(r)-1)/(sqrt(r)+1)").markers, 0);
+  // Orientation: one series per method, one marker per angle.
+  const auto orient = svgSeries(slurp(out / s.artefacts.orientationSvg));
+  ASSERT_EQ(orient.size(), 3u);
+  for (const auto& [name, series] : orient) {
+    EXPECT_EQ(series.markers, 4) << name;
+    EXPECT_NE(name.find("(spread "), std::string::npos) << name;
+  }
+  // Silhouette: raster, tracer mesh and the hull inset per tessellation; the bound dashed.
+  const auto sil = svgSeries(slurp(out / s.artefacts.silhouetteSvg));
+  ASSERT_EQ(sil.size(), 4u);
+  EXPECT_EQ(sil.at("raster (Gouraud)").markers, 3);
+  EXPECT_EQ(sil.at("tracer on the mesh").markers, 3);
+  EXPECT_EQ(sil.at("predicted: hull inset").markers, 3);
+  EXPECT_TRUE(sil.at("predicted: hull inset").dashed);
+  EXPECT_TRUE(sil.at("R(1-cos(pi/N))").dashed);
+  EXPECT_EQ(sil.at("R(1-cos(pi/N))").markers, 0);
+
+  // The perspective plot holds runPerspective's numbers: the same run done here, on its own.
+  const fs::path own = dir / "own";
+  fs::create_directories(own);
+  artefacts::RunContext c;
+  c.outDir = own.string();
+  c.viewport = o.viewport;
+  c.writeImages = false;
+  const artefacts::PerspectiveResult ref = artefacts::runPerspective(o.artefactRuns.perspective, c);
+  ASSERT_EQ(ref.series.size(), 3u);
+  const Plot plot = perspectivePlot(s.artefacts.perspective);
+  ASSERT_EQ(plot.series.size(), 2u);
+  ASSERT_EQ(plot.series[0].x.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(plot.series[0].x[i], ref.series[i].r);
+    EXPECT_DOUBLE_EQ(plot.series[0].y[i], ref.series[i].measured);
+    char cell[48];
+    std::snprintf(cell, sizeof cell, "<td>%.5f</td>", ref.series[i].measured);
+    EXPECT_NE(slurp(out / "artefacts.html").find(cell), std::string::npos) << cell;
+  }
+  const Series& bound = plot.series[1];
+  ASSERT_EQ(bound.x.size(), std::size_t(kAnalyticSamples));
+  EXPECT_DOUBLE_EQ(bound.x.front(), ref.series.front().r);
+  EXPECT_NEAR(bound.x.back(), ref.series.back().r, 1e-9 * ref.series.back().r);
+  for (std::size_t i = 0; i < bound.x.size(); ++i)
+    EXPECT_DOUBLE_EQ(bound.y[i], (std::sqrt(bound.x[i]) - 1) / (std::sqrt(bound.x[i]) + 1));
+  EXPECT_EQ(slurp(out / s.artefacts.perspectiveSvg), perspectiveSvg(ref));
+
+  // The silhouette bound is R (1 - cos(pi / N)) with the run's projected radius.
+  const Plot sp = silhouettePlot(s.artefacts.silhouette);
+  const double R = s.artefacts.silhouette.series.front().radiusPixels;
+  for (std::size_t i = 0; i < sp.series[2].x.size(); ++i)
+    EXPECT_NEAR(sp.series[2].y[i], R * (1 - std::cos(3.14159265358979323846 / sp.series[2].x[i])), 1e-12);
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_DOUBLE_EQ(sp.series[3].y[i], s.artefacts.silhouette.series[i].hullInset);
+  fs::remove_all(dir);
+}
+
+TEST(ReportFigures, EachSceneGetsTheFiguresThatApplyToIt) {
+  const fs::path dir = tempFolder("figures");
+  generate::SphereOptions so;
+  so.segments = 6;
+  so.rings = 3;
+  const std::string sphere = writeScene(dir / "in", "sphere", generate::makeSphereScene(so, {}));
+  const std::string persp = writeScene(dir / "in", "floor-perspective", floorScene(8.0, 0.0));
+  const std::string ortho = writeScene(dir / "in", "floor-ortho", floorScene(2.0, 1.5));
+  ReportOptions o;
+  o.viewport = {64, 64};
+  o.referenceSpp = 4;
+  o.tradeoff = false;
+  o.artefacts = false;
+  const fs::path out = dir / "out";
+  const ReportSummary s = writeReport({sphere, persp, ortho}, out.string(), o);
+  ASSERT_EQ(s.pages.size(), 3u);
+  EXPECT_FALSE(s.artefacts.ran);
+  EXPECT_FALSE(fs::exists(out / "artefacts.html"));
+  EXPECT_FALSE(fs::exists(out / "artefacts"));
+  EXPECT_EQ(slurp(out / "index.html").find("artefacts.html\""), std::string::npos);
+  const std::string readme = slurp(out / "README.md");
+  for (const ReportPage& p : s.pages) {
+    ASSERT_EQ(p.figures.size(), 3u) << p.name;
+    expectEveryImageExists(out, p.html);
+    EXPECT_NE(slurp(out / p.html).find("<h2>Artefact figures</h2>"), std::string::npos);
+  }
+
+  // The exact sphere: its outline differs from the 6-segment mesh's by pixels.
+  const ReportPage& ps = s.pages[0];
+  const SceneFigure& silhouette = ps.figure("silhouette");
+  ASSERT_TRUE(silhouette.applies);
+  const double h = silhouette.value("Hausdorff distance (px)");
+  EXPECT_TRUE(std::isfinite(h));
+  EXPECT_GE(h, 1.0);
+  // The generated sphere has a white specular material and a light: the highlight applies, and
+  // Phong keeps more of the peak than Gouraud on 6 segments.
+  const SceneFigure& hl = ps.figure("highlight");
+  ASSERT_TRUE(hl.applies);
+  EXPECT_GT(hl.value("ground truth peak"), 0.0);
+  EXPECT_GT(hl.value("Phong peak / truth peak"), hl.value("Gouraud peak / truth peak"));
+
+  // The floors: no exact surface, lighting off.
+  for (std::size_t i : {1u, 2u}) {
+    const ReportPage& p = s.pages[i];
+    EXPECT_FALSE(p.figure("silhouette").applies);
+    EXPECT_TRUE(p.figure("silhouette").values.empty());
+    EXPECT_NE(p.figure("silhouette").note.find("no exact surface declared"), std::string::npos);
+    EXPECT_NE(slurp(out / p.html).find("no exact surface declared"), std::string::npos);
+    EXPECT_FALSE(p.figure("highlight").applies);
+    EXPECT_NE(p.figure("highlight").note.find("lighting is off"), std::string::npos);
+  }
+  EXPECT_NE(readme.find("- **silhouette**: does not apply: no exact surface declared"), std::string::npos);
+
+  // Screen-space against perspective-correct Gouraud: large on the receding floor, nothing
+  // under an orthographic camera (where every w is 1).
+  const SceneFigure& fp = s.pages[1].figure("perspective");
+  ASSERT_TRUE(fp.applies);
+  EXPECT_GT(fp.value("max"), 0.05);
+  EXPECT_GT(fp.value("RMS"), 0.0);
+  EXPECT_LE(fp.value("RMS"), fp.value("max"));
+  EXPECT_GT(fp.value("pixels"), 100.0);
+  ASSERT_FALSE(fp.image.empty());
+  EXPECT_TRUE(fs::exists(out / fp.image));
+  EXPECT_NE(slurp(out / s.pages[1].html).find("src=\"" + fp.image + "\""), std::string::npos);
+  EXPECT_NE(readme.find("](" + fp.image + ")"), std::string::npos);
+  const SceneFigure& fo = s.pages[2].figure("perspective");
+  EXPECT_FALSE(fo.applies);
+  EXPECT_GT(fo.value("pixels"), 100.0);  // the floor is in view
+  EXPECT_LT(fo.value("max"), 1e-5);
+  EXPECT_TRUE(fo.image.empty());
+  EXPECT_NE(slurp(out / s.pages[2].html).find("does not apply: the camera is orthographic"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(ReportCommand, ArtefactsFlag) {
+  const fs::path dir = tempFolder("cli-artefacts");
+  const std::string common = " --size 32x32 --tessellations 8 --reference-spp 1 --no-tradeoff -q";
+  EXPECT_EQ(run("report -o " + (dir / "with").string() + common), 0);
+  EXPECT_TRUE(fs::exists(dir / "with" / "artefacts.html"));
+  EXPECT_TRUE(fs::exists(dir / "with" / "artefacts" / "perspective.svg"));
+  EXPECT_EQ(run("report -o " + (dir / "without").string() + common + " --no-artefacts"), 0);
+  EXPECT_TRUE(fs::exists(dir / "without" / "index.html"));
+  EXPECT_FALSE(fs::exists(dir / "without" / "artefacts.html"));
+  EXPECT_FALSE(fs::exists(dir / "without" / "artefacts"));
+  // A flag takes no value.
+  EXPECT_EQ(run("report -o " + (dir / "bad").string() + common + " --no-artefacts=maybe"), 2);
+  const std::string help = (dir / "help.txt").string();
+  fs::create_directories(dir);
+  ASSERT_EQ(std::system((std::string(SHADELAB_BINARY) + " report --help > " + help).c_str()), 0);
+  EXPECT_NE(slurp(help).find("--no-artefacts"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace shadelab::report
