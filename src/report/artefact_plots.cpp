@@ -120,6 +120,7 @@ ArtefactSection runArtefactSection(const std::string& dir, const ArtefactSection
   const auto t0 = std::chrono::steady_clock::now();
   ArtefactSection s;
   s.viewport = o.viewport;
+  s.orientationValues = o.orientation.values;
   const fs::path folder = fs::path(dir) / s.folder;
   std::error_code ec;
   fs::create_directories(folder, ec);

@@ -39,6 +39,7 @@ struct ArtefactSection {
   artefacts::OrientationResult orientation;
   artefacts::SilhouetteResult silhouette;
   Viewport viewport;
+  std::vector<double> orientationValues;  // the quad's four vertex values, for the page
   double seconds = 0;  // wall time of the three runs and their plots
   bool ran = false;
 };

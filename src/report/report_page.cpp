@@ -325,7 +325,11 @@ void writeArtefactsPage(const std::string& dir, const ArtefactSection& a) {
 
   const artefacts::OrientationResult& o = a.orientation;
   h << "<h2 id=\"orientation\">Orientation: a quad turned about the view axis</h2>\n"
-       "<p>A square with vertex values (1, 0, 1, 0) turned through " << o.anglesDegrees.size()
+       "<p>A square with vertex values (" << [&] {
+         std::string v;
+         for (double x : a.orientationValues) v += (v.empty() ? "" : ", ") + num(x, "%g");
+         return v;
+       }() << ") turned through " << o.anglesDegrees.size()
     << " angles. The value at its centre should not depend on the turn; the spread is max &minus; min across the "
        "turns (centre, and the largest and mean over a grid of surface points).</p>\n<p><img src=\""
     << a.orientationSvg << "\" alt=\"value at the centre against rotation\"></p>\n"
