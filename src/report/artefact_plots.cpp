@@ -68,6 +68,10 @@ Plot perspectivePlot(const artefacts::PerspectiveResult& r) {
     }
   }
   plot.series = {measured, bound};
+  // The error grows with r: the top-left corner is free for the legend.
+  plot.legendLeft = true;
+  plot.legendWidth = 240;
+  if (!measured.x.empty()) plot.x.max = 1.25 * *std::max_element(measured.x.begin(), measured.x.end()), plot.x.min = 1.0;
   return plot;
 }
 
@@ -76,11 +80,18 @@ Plot orientationPlot(const artefacts::OrientationResult& r) {
   plot.title = "orientation: value at the quad's centre against its rotation";
   plot.x = Axis{"rotation about the view axis (degrees)", false, 0.0, 180.0};
   plot.y = Axis{"value at the centre", false, 0.0, 0.0};
+  double lo = 0.0, hi = 1.0;
   for (const artefacts::OrientationMethod& m : r.methods) {
     Series s{m.name + " (spread " + spreadText(m.centreSpread) + ")", r.anglesDegrees, m.centreValues,
              true, true, false, ""};
     plot.series.push_back(s);
+    for (double v : m.centreValues)
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   }
+  // Room above the data for the legend (a method that ignores the turn runs along the top).
+  plot.y.min = lo - 0.02 * (hi - lo);
+  plot.y.max = hi + 0.45 * (hi - lo);
+  plot.legendWidth = 260;
   return plot;
 }
 
@@ -113,6 +124,12 @@ Plot silhouettePlot(const artefacts::SilhouetteResult& r) {
     }
   }
   plot.series = {raster, mesh, bound, hull};
+  plot.legendWidth = 170;
+  if (!raster.x.empty()) {
+    const auto [lo, hi] = std::minmax_element(raster.x.begin(), raster.x.end());
+    plot.x.min = 0.8 * *lo;
+    plot.x.max = 1.25 * *hi;
+  }
   return plot;
 }
 

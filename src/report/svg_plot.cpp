@@ -168,9 +168,10 @@ std::string renderSvg(const Plot& plot) {
     s << "</g>\n";
     // Legend entry.
     const double ly = top + 8 + 16 * double(si);
-    s << "<line x1=\"" << left + w - 150 << "\" y1=\"" << ly << "\" x2=\"" << left + w - 130
+    const double lx = plot.legendLeft ? left + 10 : left + w - plot.legendWidth;
+    s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 20
       << "\" y2=\"" << ly << "\" stroke=\"" << color << "\" stroke-width=\"2\""
-      << (ser.dashed ? " stroke-dasharray=\"5,4\"" : "") << "/>\n<text x=\"" << left + w - 125
+      << (ser.dashed ? " stroke-dasharray=\"5,4\"" : "") << "/>\n<text x=\"" << lx + 25
       << "\" y=\"" << ly + 4 << "\">" << escapeXml(ser.name) << "</text>\n";
   }
   if (skipped) s << "<!-- " << skipped << " points outside the axes' domain were skipped -->\n";

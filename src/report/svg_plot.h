@@ -31,6 +31,10 @@ struct Plot {
   Axis x, y;
   std::vector<Series> series;
   int width = 640, height = 400;
+  // The legend: one line per series in the top-right corner (top-left when legendLeft), with
+  // room for legendWidth pixels of line sample and name; choose the corner the data leave free.
+  int legendWidth = 150;
+  bool legendLeft = false;
 };
 
 // The SVG document. Points with non-finite coordinates, or non-positive ones on a log axis,
