@@ -295,7 +295,9 @@ choose(); layout();
 )";
 
 void writeArtefactsPage(const std::string& dir, const ArtefactSection& a) {
+  // Thumbnails (each links its file); heatmaps carry a legend at least 260 px wide.
   const int thumb = std::min(a.viewport.width, 128);
+  const int heatThumb = 180;
   const std::string f = a.folder + "/";
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>shadelab report: artefacts</title>\n"
@@ -320,7 +322,7 @@ void writeArtefactsPage(const std::string& dir, const ArtefactSection& a) {
       << imgIfExists(dir, stem + "_truth.png", "truth", thumb) << "</td><td>"
       << imgIfExists(dir, stem + "_screen.png", "screen-space", thumb) << "</td><td>"
       << imgIfExists(dir, stem + "_perspective.png", "perspective-correct", thumb) << "</td><td>"
-      << imgIfExists(dir, stem + "_screen_error.png", "screen-space error", 0) << "</td></tr>\n";
+      << imgIfExists(dir, stem + "_screen_error.png", "screen-space error", heatThumb) << "</td></tr>\n";
   }
   h << "</table>\n";
 
@@ -369,7 +371,7 @@ void writeArtefactsPage(const std::string& dir, const ArtefactSection& a) {
       << num(p.tracerMesh, "%.3f") << "</td><td>" << p.coverageDifference << "</td><td>"
       << imgIfExists(dir, stem + "_exact.png", "exact sphere", thumb) << "</td><td>"
       << imgIfExists(dir, stem + "_mesh.png", "tessellated sphere", thumb) << "</td><td>"
-      << imgIfExists(dir, stem + "_coverage_difference.png", "coverage difference", 0) << "</td></tr>\n";
+      << imgIfExists(dir, stem + "_coverage_difference.png", "coverage difference", heatThumb) << "</td></tr>\n";
   }
   h << "</table>\n</body></html>\n";
   writeTextFileAtomically((fs::path(dir) / a.html).string(), h.str());
