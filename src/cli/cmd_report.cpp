@@ -24,7 +24,7 @@ struct ReportArgs {
 void addReportCommand(CLI::App& app, CommandResult& result) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "report", "HTML + Markdown comparison report: ground truth, flat, Gouraud, Phong, heatmaps, metrics, plots");
+      "report", "HTML + Markdown comparison report: ground truth, flat, Gouraud, Phong, heatmaps, metrics, plots, artefacts");
   cmd->add_option("scenes", args->scenes, "Scene files (.gltf/.glb); none: the default sphere gallery");
   cmd->add_option("-o,--output", args->output, "Output folder")->required();
   cmd->add_option("--size", args->size, "Image size WxH (default 256x256)");
