@@ -25,10 +25,12 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
       "report", "HTML + Markdown comparison report: ground truth, flat, Gouraud, Phong, heatmaps, metrics, plots, artefacts");
-  cmd->add_option("scenes", args->scenes, "Scene files (.gltf/.glb); none: the default sphere gallery");
+  cmd->add_option("scenes", args->scenes,
+                  "Scene files (.gltf/.glb) and/or sphere-gallery (the generated spheres at --tessellations, with "
+                  "the gallery's trade-off plots); none: sphere-gallery");
   cmd->add_option("-o,--output", args->output, "Output folder")->required();
   cmd->add_option("--size", args->size, "Image size WxH (default 256x256)");
-  cmd->add_option("--tessellations", args->tessellations, "Default gallery: sphere segment counts (default 8,16,32)");
+  cmd->add_option("--tessellations", args->tessellations, "Segment counts: the sphere gallery's spheres, and a file's exact surfaces re-tessellated in its trade-off sweep (default 8,16,32)");
   cmd->add_option("--reference-spp", args->referenceSpp, "Ground truth samples per pixel (default 16)");
   cmd->add_option("--spp", args->spp, "Rasterizer samples per pixel (default 1)");
   cmd->add_option("--sweep-spp", args->sweepSpp, "Samples per pixel list of the trade-off sweep (default 1,4)");

@@ -79,7 +79,7 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
     try {
       for (const std::string& s : args->scenes) {
         report::TradeoffGroup g;
-        if (s == "sphere-gallery") {
+        if (s == report::kSphereGallery) {
           std::filesystem::create_directories(tmp);
           g = report::makeSphereGallery(o.tessellations, tmp.string());
         } else {

@@ -67,6 +67,7 @@ double metricValue(const compare::MetricResult& m, const std::string& key) {
 
 struct SceneInput {
   std::string name, path;
+  bool gallerySphere = false;  // one of the generated sphere gallery's scenes
 };
 
 // ---- the per-scene artefact figures ----
@@ -425,24 +426,30 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir, "-o", "cannot create the output folder: " + ec.message());
 
+  // The scene list: files, and the name sphere-gallery (also what no scene at all means) for
+  // the generated spheres at galleryTessellations, whose sweep gives the index's plots.
   std::vector<SceneInput> scenes;
   TradeoffGroup gallery;
-  const bool isGallery = sceneArgs.empty();
-  if (isGallery) {
-    fs::create_directories(fs::path(dir) / "scenes");
-    gallery = makeSphereGallery(o.galleryTessellations, (fs::path(dir) / "scenes").string());
-    for (std::size_t i = 0; i < gallery.paths.size(); ++i)
-      scenes.push_back({"sphere-" + std::to_string(gallery.tessellations[i]), gallery.paths[i]});
-  } else {
-    for (const std::string& s : sceneArgs) {
-      if (!fs::exists(s)) throw InputError(s, "SCENE", "no such file; give .gltf/.glb scenes, or none for the default gallery");
-      std::string stem = fs::path(s).stem().string();
-      for (char& c : stem)
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
-      std::string name = stem;
-      for (int k = 2; std::any_of(scenes.begin(), scenes.end(), [&](const SceneInput& e) { return e.name == name; }); ++k)
-        name = stem + "-" + std::to_string(k);
-      scenes.push_back({name, s});
+  const bool isGallery = sceneArgs.empty() || std::find(sceneArgs.begin(), sceneArgs.end(), kSphereGallery) != sceneArgs.end();
+  const auto addScene = [&](std::string stem, const std::string& path, bool gallerySphere) {
+    for (char& c : stem)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+    std::string name = stem;
+    for (int k = 2; std::any_of(scenes.begin(), scenes.end(), [&](const SceneInput& e) { return e.name == name; }); ++k)
+      name = stem + "-" + std::to_string(k);
+    scenes.push_back({name, path, gallerySphere});
+  };
+  for (const std::string& s : sceneArgs.empty() ? std::vector<std::string>{kSphereGallery} : sceneArgs) {
+    if (s == kSphereGallery) {
+      if (!gallery.paths.empty()) continue;  // named twice
+      fs::create_directories(fs::path(dir) / "scenes");
+      gallery = makeSphereGallery(o.galleryTessellations, (fs::path(dir) / "scenes").string());
+      for (std::size_t i = 0; i < gallery.paths.size(); ++i)
+        addScene("sphere-" + std::to_string(gallery.tessellations[i]), gallery.paths[i], true);
+    } else {
+      if (!fs::exists(s))
+        throw InputError(s, "SCENE", "no such file; give .gltf/.glb scenes, sphere-gallery, or none for the default gallery");
+      addScene(fs::path(s).stem().string(), s, false);
     }
   }
 
@@ -536,14 +543,16 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
         perspectiveFigure(scene, renders[2], renders[1], dir, in.name + "/gouraud-screen-vs-perspective.png"));
     page.figures.push_back(highlightFigure(scene, truth, renders[1], renders[3]));
 
-    if (o.tradeoff && !isGallery) {
+    if (o.tradeoff && !in.gallerySphere) {
       say(in.name + ": trade-off sweep");
-      TradeoffGroup g{in.name, {in.path}, {0}, {}};
+      // The file's own mesh, and its declared surfaces re-tessellated at the gallery's counts.
+      TradeoffGroup g{in.name, {in.path}, {0}, o.galleryTessellations};
       const TradeoffResult r = runTradeoff(g, sweep);
       page.tradeoffSvg = in.name + "/tradeoff.svg";
       writeTextFileAtomically((fs::path(dir) / page.tradeoffSvg).string(), tradeoffSvg(r));
+      writeTextFileAtomically((fs::path(dir) / in.name / "tradeoff.json").string(), tradeoffJson({r}));
     }
-    if (o.tradeoff && isGallery) page.tradeoffSvg = "tradeoff.svg";
+    if (o.tradeoff && in.gallerySphere) page.tradeoffSvg = "tradeoff.svg";
 
     // ---- the scene page ----
     std::ostringstream h;

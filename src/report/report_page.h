@@ -17,7 +17,8 @@
 //
 // Layout of DIR: index.html, README.md, <scene>.html, <scene>/<image>.png (the images, their
 // <image>-error.png heatmaps, gouraud-screen-vs-perspective.png when that figure applies),
-// <scene>/tradeoff.svg, and for the default gallery scenes/sphere-N.gltf, tessellation.svg,
+// <scene>/tradeoff.svg and <scene>/tradeoff.json for scene files; with the sphere gallery
+// (the scene name kSphereGallery, or no scene at all) scenes/sphere-N.gltf, tessellation.svg,
 // tradeoff.svg, tradeoff.json. Unless ReportOptions::artefacts is off: artefacts.html and
 // artefacts/ (perspective.svg, orientation.svg, silhouette.svg, KIND.json, and the runs'
 // scenes and PNGs). Every file is written atomically (util/atomic_file.h); files of earlier
@@ -42,7 +43,9 @@ struct ReportOptions {
   Viewport viewport{256, 256};
   int referenceSpp = 16;
   int spp = 1;                                  // the rasterizer's samples per pixel
-  std::vector<int> galleryTessellations{8, 16, 32};  // the default gallery (no scenes given)
+  // The sphere gallery's segment counts, and those at which a file's declared surfaces are
+  // re-tessellated in its trade-off sweep (tradeoff.h).
+  std::vector<int> galleryTessellations{8, 16, 32};
   bool tradeoff = true;                         // run the sweep for the plots
   TradeoffOptions sweep;                        // viewport and referenceSpp are overridden
   bool artefacts = true;                        // the artefacts page (artefacts.html, artefacts/)
@@ -85,7 +88,8 @@ struct ReportSummary {
   double seconds = 0;         // the whole report, artefacts section included
 };
 
-// scenes empty: the default gallery. Throws InputError for a missing or bad scene.
+// scenes: files, and kSphereGallery for the generated spheres (empty: the sphere gallery alone).
+// Throws InputError for a missing or bad scene.
 ReportSummary writeReport(const std::vector<std::string>& scenes, const std::string& dir,
                           const ReportOptions& options,
                           const std::function<void(const std::string&)>& progress = {});

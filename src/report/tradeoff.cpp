@@ -63,7 +63,7 @@ std::string TradeoffPoint::label() const {
 
 TradeoffGroup makeSphereGallery(const std::vector<int>& tessellations, const std::string& folder) {
   TradeoffGroup g;
-  g.name = "sphere-gallery";
+  g.name = kSphereGallery;
   for (int n : tessellations) {
     if (n < 3) throw InputError("", "--tessellations", "each segment count must be >= 3 (got " + std::to_string(n) + "); write e.g. 8,16,32");
     generate::SphereOptions so;

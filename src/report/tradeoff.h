@@ -29,8 +29,12 @@
 
 namespace shadelab::report {
 
+// The scene name that stands for the generated sphere gallery on the command lines of
+// `shadelab tradeoff` and `shadelab report`.
+inline const std::string kSphereGallery = "sphere-gallery";
+
 struct TradeoffGroup {
-  std::string name;              // "sphere-gallery" or the file name
+  std::string name;              // kSphereGallery or the file name
   std::vector<std::string> paths;  // one scene per tessellation (a file: one entry)
   std::vector<int> tessellations;  // segments per path; 0 = the file's own
   // A file group: the segment counts at which its exact surfaces are also re-tessellated

@@ -7,6 +7,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "report/report_page.h"
@@ -74,6 +75,35 @@ TEST(Report, GalleryPagesReferenceEveryImage) {
     EXPECT_NE(html.find("image-rendering:pixelated"), std::string::npos);
     EXPECT_NE(html.find("data:image/png;base64,iVBOR"), std::string::npos);
   }
+  fs::remove_all(dir);
+}
+
+TEST(Report, SphereGalleryAndFilesTogether) {
+  const fs::path dir = tempFolder("mixed");
+  ReportOptions o;
+  o.viewport = {40, 40};
+  o.referenceSpp = 1;
+  o.galleryTessellations = {6, 12};
+  o.sweep.spps = {1};
+  o.sweep.methods = {"gouraud"};
+  o.artefacts = false;
+  const std::string sphereFile = std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf";
+  const ReportSummary s = writeReport({sphereFile, kSphereGallery, sphereFile}, dir.string(), o);
+  ASSERT_EQ(s.pages.size(), 4u);
+  EXPECT_EQ(s.pages[0].name, "silhouette-sphere-6");
+  EXPECT_EQ(s.pages[1].name, "sphere-6");
+  EXPECT_EQ(s.pages[2].name, "sphere-12");
+  EXPECT_EQ(s.pages[3].name, "silhouette-sphere-6-2");  // the same file twice: two pages
+  // The gallery's plots on the index; the spheres' pages show the gallery's sweep, each file
+  // its own sweep, over its own mesh and its exact sphere re-tessellated at 6 and 12.
+  EXPECT_TRUE(fs::exists(dir / "tessellation.svg"));
+  EXPECT_EQ(s.pages[1].tradeoffSvg, "tradeoff.svg");
+  ASSERT_EQ(s.pages[0].tradeoffSvg, "silhouette-sphere-6/tradeoff.svg");
+  EXPECT_NE(slurp(dir / s.pages[0].tradeoffSvg).find("<svg"), std::string::npos);
+  const nlohmann::json sweep = nlohmann::json::parse(slurp(dir / "silhouette-sphere-6" / "tradeoff.json"));
+  std::vector<int> tessellations;
+  for (const auto& p : sweep["tradeoff"][0]["points"]) tessellations.push_back(p["tessellation"]);
+  EXPECT_EQ(tessellations, (std::vector<int>{0, 6, 12}));
   fs::remove_all(dir);
 }
 
