@@ -259,7 +259,18 @@ function loadPixels(name) {
   };
   im.src = IMAGES[name];
 }
+// Nearest pixels need the images on whole device pixels: text above the view can leave it at a
+// fractional position, where the browser would repeat one row and drop another.
+function snapToDevicePixels() {
+  const v = sel('view'), d = globalThis.devicePixelRatio || 1;
+  v.style.marginTop = v.style.marginLeft = '0px';
+  const r = v.getBoundingClientRect();
+  const top = r.top + (globalThis.scrollY || 0), left = r.left + (globalThis.scrollX || 0);
+  v.style.marginTop = (Math.ceil(top * d) / d - top) + 'px';
+  v.style.marginLeft = (Math.ceil(left * d) / d - left) + 'px';
+}
 function layout() {
+  snapToDevicePixels();
   const z = Math.max(1, Math.min(32, +sel('zoom').value || 1));
   for (const id of ['ia', 'ib']) { sel(id).style.width = (W * z) + 'px'; sel(id).style.height = (H * z) + 'px'; }
   const w = +sel('wipe').value;
@@ -292,6 +303,7 @@ for (const name of Object.keys(IMAGES)) loadPixels(name);
 sel('a').onchange = sel('b').onchange = choose;
 sel('wipe').oninput = sel('zoom').oninput = layout;
 sel('view').onmousemove = readout;
+globalThis.onresize = layout;
 choose(); layout();
 )";
 

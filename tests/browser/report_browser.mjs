@@ -151,36 +151,72 @@ async function checkInteractive(file) {
   // The page reads every image's pixels when it loads; the readout needs them.
   await page.waitForFunction(() => document.getElementById('ia').complete && document.getElementById('ib').complete);
 
-  const view = async (z) => {
+  // The view's screenshot at zoom z. The page puts the view on whole device pixels, but the
+  // box Playwright reports may still be rounded differently: capture a pixel more on every
+  // side and keep the integer offset at which the capture best shows `expect(x)` (the image
+  // that should be visible at image column x, or null to skip the column). A one-pixel shift
+  // cannot make a wrong wipe or selection look right.
+  const view = async (z, expect) => {
     const box = await page.locator('#ia').boundingBox();
-    const shot = decodePng(await page.screenshot({ clip: { x: box.x, y: box.y, width: W * z, height: H * z } }));
-    return { box, shot };
+    const x0 = Math.floor(box.x) - 1, y0 = Math.floor(box.y) - 1, w = W * z, h = H * z;
+    const big = decodePng(await page.screenshot({ clip: { x: x0, y: y0, width: w + 3, height: h + 3 } }));
+    let best = null;
+    for (let dy = 0; dy <= 2; ++dy)
+      for (let dx = 0; dx <= 2; ++dx) {
+        let bad = 0;
+        for (let Y = 0; Y < h; ++Y)
+          for (let X = 0; X < w; ++X) {
+            const im = expect(Math.floor(X / z));
+            if (!im) continue;
+            if (maxChannelDiff(pixel(im, Math.floor(X / z), Math.floor(Y / z)), pixel(big, X + dx, Y + dy)) > 2) ++bad;
+          }
+        if (!best || bad < best.bad) best = { bad, dx, dy };
+      }
+    const rgba = new Uint8ClampedArray(w * h * 4);
+    for (let y = 0; y < h; ++y)
+      rgba.set(big.rgba.subarray(4 * ((y + best.dy) * big.width + best.dx), 4 * ((y + best.dy) * big.width + best.dx + w)), 4 * y * w);
+    return { box, shot: { width: w, height: h, rgba } };
   };
+  // Wipe positions inside the span of columns where truth and flat differ, so that each region
+  // checked can tell the two apart.
+  const tellingColumns = [];
+  for (let x = 0; x < W; ++x)
+    for (let y = 0; y < H; ++y)
+      if (maxChannelDiff(pixel(truth, x, y), pixel(flat, x, y)) > 8) { tellingColumns.push(x); break; }
+  if (!check(tellingColumns.length >= 12, `${file}: truth and flat differ in ${tellingColumns.length} columns (12 needed)`)) {
+    await page.close();
+    return;
+  }
+  const cmin = tellingColumns[0], cmax = tellingColumns[tellingColumns.length - 1];
+  const p1 = Math.round((100 * (cmin + (cmax - cmin) / 3)) / W), p2 = Math.round((100 * (cmin + (2 * (cmax - cmin)) / 3)) / W);
+  const at1 = Math.round((p1 / 100) * W), at2 = Math.round((p2 / 100) * W);
+  const showing = (leftIm, rightIm, at) => (x) => (x < at - 2 ? leftIm : x > at + 2 ? rightIm : null);
+
   await page.selectOption('#a', 'truth');
   await page.selectOption('#b', 'flat');
   await page.fill('#zoom', '1');
-  await page.fill('#wipe', '30');
-  let { box, shot } = await view(1);
+  await page.fill('#wipe', String(p1));
+  let { box, shot } = await view(1, showing(truth, flat, at1));
   check(Math.round(box.width) === W && Math.round(box.height) === H, `${file}: zoom 1 shows ${W}x${H} (got ${box.width}x${box.height})`);
-  const at30 = Math.round(0.3 * W), at80 = Math.round(0.8 * W);
-  let left = compareColumns(shot, 1, truth, flat, 0, at30 - 2);
-  let right = compareColumns(shot, 1, flat, truth, at30 + 2, W);
+  let left = compareColumns(shot, 1, truth, flat, 0, at1 - 2);
+  let right = compareColumns(shot, 1, flat, truth, at1 + 3, W);
   check(left.mismatches === 0 && left.informative > 0,
-        `${file}: wipe 30%: left of the line shows truth (${left.mismatches} mismatches, ${left.informative} telling pixels)`);
+        `${file}: wipe ${p1}%: left of the line shows truth (${left.mismatches} mismatches, ${left.informative} telling pixels)`);
   check(right.mismatches === 0 && right.informative > 0,
-        `${file}: wipe 30%: right of the line shows flat (${right.mismatches} mismatches, ${right.informative} telling pixels)`);
+        `${file}: wipe ${p1}%: right of the line shows flat (${right.mismatches} mismatches, ${right.informative} telling pixels)`);
 
-  await page.fill('#wipe', '80');
-  ({ shot } = await view(1));
-  const band = compareColumns(shot, 1, truth, flat, at30 + 2, at80 - 2);
-  right = compareColumns(shot, 1, flat, truth, at80 + 2, W);
+  await page.fill('#wipe', String(p2));
+  ({ shot } = await view(1, showing(truth, flat, at2)));
+  const band = compareColumns(shot, 1, truth, flat, at1 + 3, at2 - 2);
+  right = compareColumns(shot, 1, flat, truth, at2 + 3, W);
   check(band.mismatches === 0 && band.informative > 0,
-        `${file}: wipe moved to 80%: the band 30-80% now shows truth (${band.mismatches} mismatches, ${band.informative} telling pixels)`);
-  check(right.mismatches === 0, `${file}: wipe 80%: right of the line still shows flat (${right.mismatches} mismatches)`);
+        `${file}: wipe moved to ${p2}%: the band ${p1}-${p2}% now shows truth (${band.mismatches} mismatches, ${band.informative} telling pixels)`);
+  check(right.mismatches === 0 && right.informative > 0,
+        `${file}: wipe ${p2}%: right of the line still shows flat (${right.mismatches} mismatches, ${right.informative} telling pixels)`);
 
   await page.selectOption('#b', 'gouraud-screen');
-  ({ shot } = await view(1));
-  right = compareColumns(shot, 1, gouraudScreen, flat, at80 + 2, W);
+  ({ shot } = await view(1, showing(truth, gouraudScreen, at2)));
+  right = compareColumns(shot, 1, gouraudScreen, flat, at2 + 3, W);
   check(right.mismatches === 0 && right.informative > 0,
         `${file}: choosing gouraud-screen on the right shows it (${right.mismatches} mismatches, ${right.informative} telling pixels)`);
   const names = await page.$eval('#nameB', (e) => e.textContent);
@@ -188,16 +224,16 @@ async function checkInteractive(file) {
 
   const z = 3;
   await page.fill('#zoom', String(z));
-  ({ box, shot } = await view(z));
+  ({ box, shot } = await view(z, showing(truth, gouraudScreen, at2)));
   check(Math.round(box.width) === z * W, `${file}: zoom ${z} widens the view to ${z * W} px (got ${box.width})`);
-  left = compareColumns(shot, z, truth, flat, 0, at80 - 2);
+  left = compareColumns(shot, z, truth, flat, 0, at2 - 2);
   // nearest pixels: every block of z x z screen pixels holds one image pixel's value
   let blocky = 0;
   for (let y = 0; y < H; y += 7)
-    for (let x = 0; x < at80 - 2; x += 7)
+    for (let x = 0; x < at2 - 2; x += 7)
       if (maxChannelDiff(pixel(shot, z * x, z * y), pixel(shot, z * x + z - 1, z * y + z - 1)) > 2) ++blocky;
-  check(left.mismatches === 0 && blocky === 0,
-        `${file}: zoom ${z} shows nearest-pixel blocks of truth (${left.mismatches} mismatches, ${blocky} blended blocks)`);
+  check(left.mismatches === 0 && left.informative > 0 && blocky === 0,
+        `${file}: zoom ${z} shows nearest-pixel blocks of truth (${left.mismatches} mismatches, ${left.informative} telling pixels, ${blocky} blended blocks)`);
 
   // The readout at a pixel where truth and flat differ, at zoom 1 and zoom z.
   let target = null;

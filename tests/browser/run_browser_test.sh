@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# CTest report_browser: writes a small gallery report with the built shadelab and checks it in
+# CTest report_browser: writes a small report (sphere gallery, two gallery scenes, artefacts) and checks it in
 # headless Chromium (report_browser.mjs). Then checks that the browser check can fail at all: a
 # copy of one scene page whose wipe and readout are broken must be rejected.
-# Usage: run_browser_test.sh SHADELAB NODE NODE_DIR CHROMIUM OUT_DIR
+# Usage: run_browser_test.sh SHADELAB NODE NODE_DIR CHROMIUM OUT_DIR SCENES_DIR
 set -uo pipefail
-shadelab="$1"; node="$2"; node_dir="$3"; chromium="$4"; out="$5"
+shadelab="$1"; node="$2"; node_dir="$3"; chromium="$4"; out="$5"; scenes="$6"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -18,7 +18,8 @@ fi
 
 rm -rf "$out"
 mkdir -p "$out"
-"$shadelab" report -o "$out/report" --size 96x96 --tessellations 8,16 --reference-spp 4 --sweep-spp 1 --quiet ||
+"$shadelab" report sphere-gallery "$scenes/perspective-receding.gltf" "$scenes/term-specular-high.gltf" -o "$out/report" \
+  --size 96x96 --tessellations 8,16 --reference-spp 4 --sweep-spp 1 --quiet ||
   fail "shadelab report did not write the report"
 "$node" "$here/report_browser.mjs" "$out/report" "$node_dir" "$chromium" || fail "the report does not work in Chromium"
 
@@ -31,6 +32,6 @@ cmp -s "$out/report/sphere-8.html" "$out/broken/sphere-8.html" && fail "could no
 "$node" "$here/report_browser.mjs" "$out/broken" "$node_dir" "$chromium" > "$out/broken.log" 2>&1
 rc=$?
 [ "$rc" -eq 1 ] || { cat "$out/broken.log"; fail "a page with a broken wipe and readout was not rejected (exit $rc, want 1)"; }
-grep -q "FAIL sphere-8.html: wipe 30%" "$out/broken.log" && grep -q "FAIL sphere-8.html: zoom 1: the readout" "$out/broken.log" ||
+grep -q "FAIL sphere-8.html: wipe [0-9]*%: left of the line" "$out/broken.log" && grep -q "FAIL sphere-8.html: zoom 1: the readout" "$out/broken.log" ||
   { cat "$out/broken.log"; fail "the broken copy was rejected, but not for its wipe and readout"; }
 echo "report_browser: the broken copy was rejected as it should be"
