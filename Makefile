@@ -31,10 +31,10 @@ sanitize: deps
 	@cmake --build $(BUILD)-asan -j $(JOBS)
 	@cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L unit
 
-# Regenerates the published gallery report in reports/ (and the gallery scenes in scenes/).
+# Regenerates the published gallery report in reports/ (.ci/gallery-report says what it holds).
 report: build
-	@$(SHADELAB) report -o reports --quiet
-	@echo "report: reports/index.html, reports/README.md"
+	@bash .ci/gallery-report $(SHADELAB) reports
+
 
 # Refreshes the golden images of the rasterizer regression suite (tests/regression/goldens).
 goldens: build

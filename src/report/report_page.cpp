@@ -192,9 +192,10 @@ SceneFigure highlightFigure(const Scene& scene, const RenderOutput& truth, const
   return f;
 }
 
-void figuresHtml(std::ostringstream& h, const ReportPage& page) {
-  h << "<h2>Artefact figures</h2>\n<p>The measures of the <a href=\"artefacts.html\">artefacts page</a> that apply "
-       "to this scene, from the renders above.</p>\n";
+void figuresHtml(std::ostringstream& h, const ReportPage& page, bool artefactsPage) {
+  h << "<h2>Artefact figures</h2>\n<p>The measures of the "
+    << (artefactsPage ? "<a href=\"artefacts.html\">artefacts page</a>" : "artefacts page (not written: --no-artefacts)")
+    << " that apply to this scene, from the renders above.</p>\n";
   for (const SceneFigure& f : page.figures) {
     h << "<h3 id=\"figure-" << f.id << "\">" << htmlEscape(f.title) << "</h3>\n<p>" << (f.applies ? "" : "<i>")
       << htmlEscape(f.note) << (f.applies ? "" : "</i>") << "</p>\n";
@@ -571,7 +572,9 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
     h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>shadelab report: "
       << htmlEscape(in.name) << "</title>\n<style>" << kStyle << "</style></head><body>\n";
     h << "<p><a href=\"index.html\">&larr; index</a></p>\n<h1>" << htmlEscape(in.name) << "</h1>\n";
-    h << "<p>Scene <code>" << htmlEscape(in.path) << "</code>, " << W << "x" << H
+    // A generated sphere lives in the report's own folder: name it relative to the page.
+    const std::string shownPath = in.gallerySphere ? fs::relative(in.path, dir).generic_string() : in.path;
+    h << "<p>Scene <code>" << htmlEscape(shownPath) << "</code>, " << W << "x" << H
       << ", rasterizer spp " << o.spp << ". Errors against the ground truth, colour values in [0, 1].</p>\n";
     h << "<h2>Metrics</h2>\n<table><tr><th>image</th><th>mean</th><th>RMS</th><th>max</th><th>PSNR (dB)</th>"
          "<th>FLIP mean</th><th>&Delta;E2000 mean</th></tr>\n";
@@ -604,7 +607,7 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
         << htmlEscape(im.title) << "\"></a><figcaption>|truth - " << htmlEscape(im.id) << "|</figcaption></figure>\n";
     }
     h << "</div>\n";
-    figuresHtml(h, page);
+    figuresHtml(h, page, o.artefacts);
     if (!page.tradeoffSvg.empty())
       h << "<h2>Time against error</h2>\n<p><img src=\"" << page.tradeoffSvg << "\" alt=\"trade-off plot\"></p>\n";
     h << "<script>\nconst W = " << W << ", H = " << H << ";\nconst IMAGES = {\n";
@@ -690,6 +693,20 @@ ReportSummary writeReport(const std::vector<std::string>& sceneArgs, const std::
       const TradeoffPoint& p = galleryResult.points[i];
       md << "| " << p.label() << " | " << num(p.seconds * 1e3, "%.2f") << " | " << num(p.rms) << " | "
          << num(p.rms * 255.0, "%.2f") << " |\n";
+    }
+    md << "\n";
+  }
+  // One line per scene first, so a reader finds the scene before scrolling through them all.
+  if (!summary.pages.empty()) {
+    md << "RMS error against the ground truth, in 8-bit steps (x 255):\n\n| scene |";
+    for (std::size_t i = 1; i < summary.pages[0].images.size(); ++i) md << " " << summary.pages[0].images[i].id << " |";
+    md << "\n| --- |";
+    for (std::size_t i = 1; i < summary.pages[0].images.size(); ++i) md << " ---: |";
+    md << "\n";
+    for (const ReportPage& p : summary.pages) {
+      md << "| [" << p.name << "](#" << p.name << ") |";
+      for (std::size_t i = 1; i < p.images.size(); ++i) md << " " << num(p.images[i].rms * 255.0, "%.2f") << " |";
+      md << "\n";
     }
     md << "\n";
   }

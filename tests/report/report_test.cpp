@@ -378,6 +378,7 @@ TEST(ReportFigures, EachSceneGetsTheFiguresThatApplyToIt) {
     ASSERT_EQ(p.figures.size(), 3u) << p.name;
     expectEveryImageExists(out, p.html);
     EXPECT_NE(slurp(out / p.html).find("<h2>Artefact figures</h2>"), std::string::npos);
+    EXPECT_EQ(slurp(out / p.html).find("href=\"artefacts.html\""), std::string::npos) << "a link to a page not written";
   }
 
   // The exact sphere: its outline differs from the 6-segment mesh's by pixels.
