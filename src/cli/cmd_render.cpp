@@ -1,4 +1,5 @@
 // shadelab render: one scene, one method, one image (plus AOVs).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -101,6 +102,13 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
       o.areaTolerance = args->areaTolerance;
       o.shadows = args->shadows;
       o.subdivisionLevel = args->subdivisionLevel;
+      // Asked for exact surfaces on a scene that declares none: the triangles are all there is.
+      if (o.geometry == tracer::Geometry::Exact &&
+          std::none_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.surface.has_value(); }))
+        std::fprintf(stderr,
+                     "warning: %s declares no exact surface (SCENE_FORMAT.md 2.2); --geometry exact traces its "
+                     "triangles\n",
+                     args->scene.c_str());
       out = tracer::render(scene, o);
     } else {
       raster::RasterOptions o;
