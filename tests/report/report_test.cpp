@@ -186,7 +186,6 @@ TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
 // ---- the artefacts section and the per-scene artefact figures ----
 #include <cmath>
 #include <map>
-#include <regex>
 
 #include "artefacts/measures.h"
 #include "generate/scenes.h"
@@ -200,15 +199,19 @@ struct SvgSeries {
   int markers = 0;
   bool dashed = false;
 };
+// (Plain string scanning: GCC 12's <regex> trips -Wmaybe-uninitialized in the sanitizer build.)
 std::map<std::string, SvgSeries> svgSeries(const std::string& svg) {
   std::map<std::string, SvgSeries> out;
-  const std::regex group("<g class=\"series\" data-name=\"([^\"]*)\">([\\s\\S]*?)</g>");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), group); it != std::sregex_iterator(); ++it) {
-    const std::string body = (*it)[2].str();
+  const std::string open = "<g class=\"series\" data-name=\"";
+  for (std::size_t at = svg.find(open); at != std::string::npos; at = svg.find(open, at + 1)) {
+    const std::size_t nameBegin = at + open.size(), nameEnd = svg.find('"', nameBegin);
+    const std::size_t bodyBegin = svg.find('>', nameEnd), bodyEnd = svg.find("</g>", bodyBegin);
+    if (nameEnd == std::string::npos || bodyBegin == std::string::npos || bodyEnd == std::string::npos) break;
+    const std::string body = svg.substr(bodyBegin + 1, bodyEnd - bodyBegin - 1);
     SvgSeries s;
     for (std::size_t p = body.find("<circle"); p != std::string::npos; p = body.find("<circle", p + 1)) ++s.markers;
     s.dashed = body.find("<path") != std::string::npos && body.find("stroke-dasharray") != std::string::npos;
-    out[(*it)[1].str()] = s;
+    out[svg.substr(nameBegin, nameEnd - nameBegin)] = s;
   }
   return out;
 }
@@ -217,10 +220,12 @@ std::map<std::string, SvgSeries> svgSeries(const std::string& svg) {
 void expectEveryImageExists(const fs::path& dir, const std::string& page) {
   const std::string html = slurp(dir / page);
   ASSERT_FALSE(html.empty()) << page;
-  const std::regex img("<img src=\"([^\"]+)\"");
+  const std::string open = "<img src=\"";
   int count = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), img); it != std::sregex_iterator(); ++it) {
-    const std::string src = (*it)[1].str();
+  for (std::size_t at = html.find(open); at != std::string::npos; at = html.find(open, at + 1)) {
+    const std::size_t begin = at + open.size(), end = html.find('"', begin);
+    if (end == std::string::npos) break;
+    const std::string src = html.substr(begin, end - begin);
     if (src.rfind("data:", 0) == 0) continue;
     EXPECT_TRUE(fs::exists(dir / src)) << page << ": " << src;
     ++count;
