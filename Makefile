@@ -25,7 +25,8 @@ demo: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The tests under AddressSanitizer + UndefinedBehaviorSanitizer (all but the Mesa oracle).
+# The GoogleTest binaries (label unit) under AddressSanitizer + UndefinedBehaviorSanitizer,
+# all but the Mesa oracle's (Mesa's own leaks would drown ours).
 sanitize: deps
 	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADELAB_SANITIZE=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
 	@cmake --build $(BUILD)-asan -j $(JOBS)
