@@ -43,10 +43,22 @@ if(SHADELAB_SANITIZE)
   target_link_options(shadelab_fp INTERFACE -fsanitize=address,undefined)
 endif()
 
-add_subdirectory(src)       # shadelab::core: scene, lighting model, camera, images, comparison
-add_subdirectory(raster)    # shadelab::raster: the scanline rasterizer
-add_subdirectory(tracer)    # shadelab::tracer: the Embree ground truth
-add_subdirectory(src/cli)   # the shadelab executable (thin: parses and prints)
+# One include root, the top of the tree: every project include names its file's path from
+# here ("src/core/scene/scene.h", "raster/rasterizer.h"), so an include says where it lives.
+add_library(shadelab_root INTERFACE)
+target_include_directories(shadelab_root INTERFACE ${PROJECT_SOURCE_DIR})
+
+# ---- the layers, lowest first (docs/ARCHITECTURE.md) ----
+# Each is one library that links only the layers below it; cmake/ShadelabLayers.cmake makes an
+# include against that order (a back-edge, raster/ including tracer/) fail the build.
+include(ShadelabLayers)
+add_subdirectory(src/core)      # shadelab::core      util, math, camera, image, scene, shading
+add_subdirectory(raster)        # shadelab::raster    the scanline rasterizer          -> core
+add_subdirectory(tracer)        # shadelab::tracer    the Embree ground truth          -> core
+add_subdirectory(src/render)    # shadelab::render    the front door to both renderers -> raster, tracer
+add_subdirectory(src/analysis)  # shadelab::compare, ::generate, ::artefacts, ::report
+add_subdirectory(src/cli)       # the shadelab executable (thin: parses and prints)
+# shadelab_check_layers()  (enabled once the tree obeys it)
 
 if(SHADELAB_BUILD_TESTS)
   enable_testing()

@@ -10,5 +10,4 @@ add_library(shadelab_raster STATIC
   shading.cpp
   framebuffer.cpp)
 add_library(shadelab::raster ALIAS shadelab_raster)
-target_include_directories(shadelab_raster PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(shadelab_raster PUBLIC shadelab::core PRIVATE shadelab_warnings TBB::tbb)

@@ -16,7 +16,7 @@
 
 #include <vector>
 
-#include "camera/camera.h"
+#include "src/core/camera/camera.h"
 #include "raster/vertex_stage.h"
 
 namespace shadelab::raster {

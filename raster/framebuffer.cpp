@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "camera/camera.h"
-#include "math/vecmath.h"
+#include "src/core/camera/camera.h"
+#include "src/core/math/vecmath.h"
 
 namespace shadelab::raster {
 

@@ -17,8 +17,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "image/aov.h"
-#include "image/image.h"
+#include "src/core/image/aov.h"
+#include "src/core/image/image.h"
 #include "raster/scanline.h"
 
 namespace shadelab::raster {

@@ -25,8 +25,8 @@
 #include "raster/shading.h"
 #include "raster/triangle.h"
 #include "raster/vertex_stage.h"
-#include "util/error.h"
-#include "util/progress.h"
+#include "src/core/util/error.h"
+#include "src/core/util/progress.h"
 
 namespace shadelab::raster {
 

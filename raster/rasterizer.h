@@ -23,9 +23,9 @@
 
 #include <vector>
 
-#include "image/aov.h"
-#include "image/image.h"
-#include "scene/scene.h"
+#include "src/core/image/aov.h"
+#include "src/core/image/image.h"
+#include "src/core/scene/scene.h"
 
 namespace shadelab::raster {
 

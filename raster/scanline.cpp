@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "util/check.h"
+#include "src/core/util/check.h"
 
 namespace shadelab::raster {
 

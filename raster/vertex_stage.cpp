@@ -3,7 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "util/check.h"
+#include "src/core/util/check.h"
 
 namespace shadelab::raster {
 
@@ -12,7 +12,7 @@ VertexStage::VertexStage(const Scene& scene, const RasterOptions& options)
       options_(options),
       clipFromEye_(scene.camera.clipFromEye(options.viewport)),
       lighting_(makeLightingParams<double>(scene, /*includeAreaEmulation=*/true)),
-      shade_(gl::selectShade<double>(scene.features)),
+      shade_(gl::selectShade<double>(featuresOf(scene).bits)),
       fog_(makeFogParams<double>(scene.state.fog)) {
   AttributeLayout& l = layout_;
   auto take = [&l](int n) {

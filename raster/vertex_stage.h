@@ -24,7 +24,7 @@
 #include <cstdint>
 
 #include "raster/rasterizer.h"
-#include "shading/shading_context.h"
+#include "src/core/shading/shading_context.h"
 
 namespace shadelab::raster {
 

@@ -7,5 +7,4 @@
 add_library(shadelab_tracer STATIC
   tracer.cpp embree_scene.cpp exact_surfaces.cpp shading.cpp area_light.cpp)
 add_library(shadelab::tracer ALIAS shadelab_tracer)
-target_include_directories(shadelab_tracer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(shadelab_tracer PUBLIC shadelab::core embree PRIVATE shadelab_warnings TBB::tbb)

@@ -1,6 +1,6 @@
 #include "tracer/area_light.h"
 
-#include "shading/shading_context.h"
+#include "src/core/shading/shading_context.h"
 
 #include <algorithm>
 #include <array>

@@ -20,8 +20,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "scene/scene.h"
-#include "shading/lighting_model.h"
+#include "src/core/scene/scene.h"
+#include "src/core/shading/lighting_model.h"
 
 namespace shadelab::tracer {
 

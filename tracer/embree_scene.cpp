@@ -7,8 +7,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "util/check.h"
-#include "util/error.h"
+#include "src/core/util/check.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::tracer {
 

@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/scene.h"
+#include "src/core/scene/scene.h"
 #include "tracer/exact_surfaces.h"
 
 namespace shadelab::tracer {

@@ -16,7 +16,7 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/scene.h"
+#include "src/core/scene/scene.h"
 
 namespace shadelab::tracer {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "shading/shading_context.h"
-#include "util/check.h"
+#include "src/core/shading/shading_context.h"
+#include "src/core/util/check.h"
 
 namespace shadelab::tracer {
 
@@ -146,7 +146,7 @@ ShadingSetup<T> makeShadingSetup(const Scene& scene, const EmbreeScene& es, cons
   s.embree = &es;
   s.punctual = makeLightingParams<T>(scene, false);
   s.fog = makeFogParams<T>(scene.state.fog);
-  s.shade = gl::selectShade<T>(scene.features);
+  s.shade = gl::selectShade<T>(featuresOf(scene).bits);
   for (const AreaLight& a : scene.areaLights) s.areas.push_back(makeAreaLightSetup<T>(a));
   s.areaTolerance = o.areaTolerance;
   s.shadows = o.shadows;

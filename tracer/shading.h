@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "shading/lighting_model.h"
+#include "src/core/shading/lighting_model.h"
 #include "tracer/area_light.h"
 #include "tracer/embree_scene.h"
 #include "tracer/tracer.h"
@@ -48,7 +48,7 @@ struct ShadingSetup {
   const EmbreeScene* embree = nullptr;
   gl::LightingParams<T> punctual;  // scene lights only: area lights are integrated
   gl::FogParams<T> fog;
-  gl::ShadeFunction<T> shade = nullptr;  // selectShade(scene.features)
+  gl::ShadeFunction<T> shade = nullptr;  // selectShade(featuresOf(scene).bits), at setup
   std::vector<AreaLightSetup<T>> areas;
   double areaTolerance = 1e-4;
   bool shadows = false;

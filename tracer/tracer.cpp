@@ -25,12 +25,13 @@
 #include <memory>
 #include <sstream>
 
-#include "camera/camera.h"
+#include "src/core/camera/camera.h"
 #include "tracer/embree_scene.h"
 #include "tracer/render_loop.h"
 #include "tracer/shading.h"
-#include "util/error.h"
-#include "util/progress.h"
+#include "src/core/util/error.h"
+#include "src/core/shading/features.h"
+#include "src/core/util/progress.h"
 
 namespace shadelab::tracer {
 
@@ -284,7 +285,7 @@ std::string inspectWith(const Scene& scene, const TraceOptions& o, const EmbreeS
   if (g.mesh->hasVertexColors() && g.kind == GeomKind::Triangles)
     s << "  vertex colour " << fmt(glm::dvec3(hit.vertexColor)) << " alpha " << hit.vertexColor.w << "\n";
   s << "precision " << (o.precision == Precision::Float ? "float" : "double") << ", features "
-    << scene.features.describe() << "\n";
+    << featuresOf(scene).describe() << "\n";
   if (!log.lighting) {
     s << "lighting off: unlit colour " << fmt(log.unclamped) << ", clamped " << fmt(log.clamped) << "\n";
   } else {

@@ -33,9 +33,9 @@
 
 #include <glm/glm.hpp>
 
-#include "image/aov.h"
-#include "image/image.h"
-#include "scene/scene.h"
+#include "src/core/image/aov.h"
+#include "src/core/image/image.h"
+#include "src/core/scene/scene.h"
 
 namespace shadelab::tracer {
 

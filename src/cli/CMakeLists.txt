@@ -8,6 +8,4 @@ add_executable(shadelab
   cmd_artefacts.cpp
   cmd_report.cpp
   cmd_tradeoff.cpp)
-target_link_libraries(shadelab PRIVATE shadelab_artefacts shadelab::core shadelab::raster shadelab::tracer
-  shadelab_warnings CLI11::CLI11 TBB::tbb)
-target_link_libraries(shadelab PRIVATE shadelab_reporting)
+target_link_libraries(shadelab PRIVATE shadelab::report shadelab_warnings CLI11::CLI11)

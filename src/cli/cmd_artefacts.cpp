@@ -9,11 +9,11 @@
 #include <utility>
 #include <vector>
 
-#include "artefacts/artefact_runs.h"
-#include "cli/commands.h"
-#include "generate/options.h"
-#include "util/atomic_file.h"
-#include "util/error.h"
+#include "src/analysis/artefacts/artefact_runs.h"
+#include "src/cli/commands.h"
+#include "src/analysis/generate/options.h"
+#include "src/core/util/atomic_file.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::cli {
 

@@ -21,14 +21,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.h"
-#include "compare/heatmap.h"
-#include "compare/idiff.h"
-#include "compare/masks.h"
-#include "compare/metrics.h"
-#include "image/image_io.h"
-#include "util/atomic_file.h"
-#include "util/error.h"
+#include "src/cli/commands.h"
+#include "src/analysis/compare/heatmap.h"
+#include "src/analysis/compare/idiff.h"
+#include "src/analysis/compare/masks.h"
+#include "src/analysis/compare/metrics.h"
+#include "src/core/image/image_io.h"
+#include "src/core/util/atomic_file.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::cli {
 

@@ -1,10 +1,10 @@
 // shadelab inspect: what a scene holds, or every term of the model at one pixel.
 #include <cstdio>
 
-#include "cli/commands.h"
-#include "scene/scene_summary.h"
+#include "src/cli/commands.h"
+#include "src/render/scene_summary.h"
 #include "tracer/tracer.h"
-#include "util/error.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::cli {
 

@@ -3,11 +3,11 @@
 #include <chrono>
 #include <cstdio>
 
-#include "cli/commands.h"
-#include "image/image_io.h"
+#include "src/cli/commands.h"
+#include "src/core/image/image_io.h"
 #include "raster/rasterizer.h"
 #include "tracer/tracer.h"
-#include "util/error.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::cli {
 

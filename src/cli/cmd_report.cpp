@@ -3,10 +3,10 @@
 // README.md). No scene: the default sphere gallery.
 #include <cstdio>
 
-#include "cli/commands.h"
-#include "generate/options.h"
-#include "report/report_page.h"
-#include "util/error.h"
+#include "src/cli/commands.h"
+#include "src/analysis/generate/options.h"
+#include "src/analysis/report/report_page.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::cli {
 

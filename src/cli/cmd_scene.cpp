@@ -4,11 +4,11 @@
 #include <functional>
 #include <memory>
 
-#include "cli/commands.h"
-#include "generate/options.h"
-#include "generate/scenes.h"
-#include "util/atomic_file.h"
-#include "util/error.h"
+#include "src/cli/commands.h"
+#include "src/analysis/generate/options.h"
+#include "src/analysis/generate/scenes.h"
+#include "src/core/util/atomic_file.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::cli {
 

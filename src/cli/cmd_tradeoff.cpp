@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "cli/commands.h"
-#include "generate/options.h"
-#include "report/tradeoff.h"
-#include "util/atomic_file.h"
-#include "util/error.h"
+#include "src/cli/commands.h"
+#include "src/analysis/generate/options.h"
+#include "src/analysis/report/tradeoff.h"
+#include "src/core/util/atomic_file.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::cli {
 

@@ -12,8 +12,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "camera/camera.h"
-#include "scene/scene.h"
+#include "src/core/camera/camera.h"
+#include "src/core/scene/scene.h"
 
 
 namespace shadelab::cli {

@@ -7,10 +7,10 @@
 #include <CLI/CLI.hpp>
 #include <oneapi/tbb/global_control.h>
 
-#include "cli/commands.h"
-#include "generate/options.h"
-#include "scene/gltf_loader.h"
-#include "util/error.h"
+#include "src/cli/commands.h"
+#include "src/analysis/generate/options.h"
+#include "src/core/scene/gltf_loader.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::cli {
 

@@ -1,2 +1,2 @@
 shadelab_add_gtest(artefacts_tests SOURCES artefact_runs_test.cpp artefacts_cli_test.cpp
-  LIBS shadelab_artefacts)
+  LIBS shadelab::artefacts)

@@ -1,5 +1,5 @@
 // Each artefact run on a case whose answer is known analytically or by construction.
-#include "artefacts/artefact_runs.h"
+#include "src/analysis/artefacts/artefact_runs.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "artefacts/measures.h"
-#include "scene/gltf_loader.h"
+#include "src/analysis/artefacts/measures.h"
+#include "src/core/scene/gltf_loader.h"
 #include "test_util.h"
 
 constexpr double kPiForTest = 3.14159265358979323846;

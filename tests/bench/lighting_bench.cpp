@@ -5,7 +5,8 @@
 
 #include <vector>
 
-#include "shading/lighting_model.h"
+#include "src/core/shading/lighting_model.h"
+#include "src/core/shading/features.h"
 
 namespace {
 
@@ -69,7 +70,7 @@ void run(benchmark::State& state, const Workload<T>& w, gl::ShadeFunction<T> sha
 template <typename T>
 void BM_Minimal(benchmark::State& s) {
   const auto w = makeWorkload<T>(false);
-  run<T>(s, w, gl::selectShade<T>(w.features));
+  run<T>(s, w, gl::selectShade<T>(w.features.bits));
 }
 template <typename T>
 void BM_MinimalThroughGeneral(benchmark::State& s) {
@@ -79,7 +80,7 @@ void BM_MinimalThroughGeneral(benchmark::State& s) {
 template <typename T>
 void BM_Full(benchmark::State& s) {
   const auto w = makeWorkload<T>(true);
-  run<T>(s, w, gl::selectShade<T>(w.features));
+  run<T>(s, w, gl::selectShade<T>(w.features.bits));
 }
 
 BENCHMARK(BM_Minimal<float>);

@@ -7,7 +7,7 @@
 #include <map>
 
 #include "raster/rasterizer.h"
-#include "../raster/test_scenes.h"
+#include "tests/raster/test_scenes.h"
 
 namespace {
 
@@ -29,7 +29,6 @@ const Scene& benchScene(int stacks) {
   Mesh sphere = testing::sphere({0, 0, -4}, 1.5, stacks, 2 * stacks);
   sphere.material = 0;
   s.meshes.push_back(sphere);
-  updateFeatureMask(s);
   return cache.emplace(stacks, std::move(s)).first->second;
 }
 

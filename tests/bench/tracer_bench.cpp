@@ -90,7 +90,6 @@ const Scene& meshScene() {
   static const Scene s = [] {
     Scene sc = litScene();
     sc.meshes.push_back(uvSphere({0, 0, -3}, 1.0, 1000, 500, false));  // 998,000 triangles
-    updateFeatureMask(sc);
     return sc;
   }();
   return s;
@@ -102,7 +101,6 @@ const Scene& exactScene() {
     for (int j = 0; j < 4; ++j)
       for (int i = 0; i < 4; ++i)
         sc.meshes.push_back(uvSphere({-1.5 + i, -1.5 + j, -4.5}, 0.45, 16, 8, true));
-    updateFeatureMask(sc);
     return sc;
   }();
   return s;

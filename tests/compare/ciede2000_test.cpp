@@ -2,7 +2,7 @@
 // colours and their ΔE00, typed in from the paper's table.
 #include <gtest/gtest.h>
 
-#include "compare/ciede2000.h"
+#include "src/analysis/compare/ciede2000.h"
 
 namespace shadelab::compare {
 namespace {

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "compare/idiff.h"
-#include "image/image_io.h"
+#include "src/analysis/compare/idiff.h"
+#include "src/core/image/image_io.h"
 #include "test_util.h"
 
 namespace shadelab::compare {

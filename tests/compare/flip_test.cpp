@@ -1,7 +1,7 @@
 // LDR-FLIP properties: 0 for identical images, in [0, 1], grows with the distortion.
 #include <gtest/gtest.h>
 
-#include "compare/flip.h"
+#include "src/analysis/compare/flip.h"
 #include "test_util.h"
 
 namespace shadelab::compare {

@@ -2,8 +2,8 @@
 // colour, and the numbers and title are burnt in.
 #include <gtest/gtest.h>
 
-#include "compare/heatmap.h"
-#include "image/image_io.h"
+#include "src/analysis/compare/heatmap.h"
+#include "src/core/image/image_io.h"
 #include "test_util.h"
 
 namespace shadelab::compare {

@@ -9,8 +9,8 @@
 
 #include <oneapi/tbb/global_control.h>
 
-#include "compare/idiff.h"
-#include "image/image_io.h"
+#include "src/analysis/compare/idiff.h"
+#include "src/core/image/image_io.h"
 #include "test_util.h"
 
 namespace shadelab::compare {

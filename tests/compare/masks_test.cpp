@@ -1,10 +1,10 @@
 // Masks from files and from the coverage / primid AOVs.
 #include <gtest/gtest.h>
 
-#include "compare/masks.h"
-#include "image/image_io.h"
+#include "src/analysis/compare/masks.h"
+#include "src/core/image/image_io.h"
 #include "test_util.h"
-#include "util/error.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::compare {
 namespace {

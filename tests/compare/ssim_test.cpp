@@ -1,7 +1,7 @@
 // SSIM properties: 1 for an image with itself, symmetric, falls as distortions grow.
 #include <gtest/gtest.h>
 
-#include "compare/ssim.h"
+#include "src/analysis/compare/ssim.h"
 #include "test_util.h"
 
 namespace shadelab::compare {

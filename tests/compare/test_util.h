@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "image/image.h"
+#include "src/core/image/image.h"
 
 namespace shadelab::compare::testing {
 

@@ -5,7 +5,8 @@ shadelab_add_gtest(generate_tests SOURCES
   options_test.cpp
   writer_test.cpp
   load_back_test.cpp
-  cli_test.cpp)
+  cli_test.cpp
+  LIBS shadelab::generate)
 
 # Every kind written by the built shadelab, then checked by the Khronos validator. It must
 # fail, not skip, when node or the validator package is missing: find_program leaves

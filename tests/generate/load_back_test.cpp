@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "generate/scenes.h"
-#include "scene/gltf_loader.h"
-#include "util/atomic_file.h"
+#include "src/analysis/generate/scenes.h"
+#include "src/core/scene/gltf_loader.h"
+#include "src/core/util/atomic_file.h"
 
 namespace shadelab {
 namespace {

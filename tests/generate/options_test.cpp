@@ -2,8 +2,8 @@
 // InputError naming the option and saying what to write.
 #include <gtest/gtest.h>
 
-#include "generate/options.h"
-#include "util/error.h"
+#include "src/analysis/generate/options.h"
+#include "src/core/util/error.h"
 
 namespace shadelab {
 namespace {

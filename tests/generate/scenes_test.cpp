@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "generate/scenes.h"
+#include "src/analysis/generate/scenes.h"
 #include "gltf_reader.h"
-#include "util/error.h"
+#include "src/core/util/error.h"
 
 namespace shadelab {
 namespace {

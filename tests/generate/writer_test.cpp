@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "generate/gltf_writer.h"
+#include "src/analysis/generate/gltf_writer.h"
 #include "gltf_reader.h"
 
 namespace shadelab {

@@ -9,7 +9,7 @@ if(NOT OSMESA_LIB OR NOT OSMESA_INCLUDE_DIR)
 endif()
 
 add_library(shadelab_mesa_oracle STATIC mesa_renderer.cpp oracle_scenes.cpp probe_scenes.cpp)
-target_include_directories(shadelab_mesa_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${OSMESA_INCLUDE_DIR})
+target_include_directories(shadelab_mesa_oracle PUBLIC ${OSMESA_INCLUDE_DIR})
 target_link_libraries(shadelab_mesa_oracle PUBLIC shadelab::core ${OSMESA_LIB} PRIVATE shadelab_warnings)
 
 shadelab_add_gtest(oracle_tests SOURCES

@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "image/image_io.h"
-#include "oracle/mesa_renderer.h"
-#include "oracle/oracle_scenes.h"
-#include "scene/gltf_loader.h"
-#include "shading/shading_context.h"
+#include "src/core/image/image_io.h"
+#include "tests/oracle/mesa_renderer.h"
+#include "tests/oracle/oracle_scenes.h"
+#include "src/core/scene/gltf_loader.h"
+#include "src/core/shading/shading_context.h"
 
 namespace shadelab::oracle {
 namespace {
@@ -65,7 +65,6 @@ TEST(oracle_mesa_conventions, FillRuleForEdgesThroughPixelCentres) {
   q.triangles.push_back({{a, c, d}, 2});
   computeFacetNormals(q);
   s.meshes.push_back(q);
-  updateFeatureMask(s);
   const Image img = renderWithMesa(s, vp, true);
   auto covered = [&](int i, int glRow) { return img.at(i, fileRowFromGlRow(glRow, vp.height), 0) > 0.5f; };
   int minX = 99, maxX = -1, minY = 99, maxY = -1, count = 0;
@@ -162,7 +161,6 @@ TEST(oracle_mesa_conventions, GouraudIsPerspectiveCorrect) {
   t.triangles.push_back({{0, 1, 2}, 2});
   computeFacetNormals(t);
   s.meshes.push_back(t);
-  updateFeatureMask(s);
   const Image img = renderWithMesa(s, vp, false);
 
   std::array<glm::dvec3, 3> w;
@@ -229,7 +227,6 @@ TEST(oracle_mesa_conventions, FogIsPerFragmentAtTheFragmentsDepthEvenWhenFlat) {
     t.triangles.push_back({{0, 1, 2}, 2});
     computeFacetNormals(t);
     s.meshes.push_back(t);
-    updateFeatureMask(s);
     const gl::FogParams<double> fog = makeFogParams<double>(s.state.fog);
     for (bool flat : {true, false}) {
       const Image img = renderWithMesa(s, vp, flat);

@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "oracle/mesa_renderer.h"
-#include "oracle/oracle_scenes.h"
-#include "oracle/probe_scenes.h"
-#include "shading/shading_context.h"
+#include "tests/oracle/mesa_renderer.h"
+#include "tests/oracle/oracle_scenes.h"
+#include "tests/oracle/probe_scenes.h"
+#include "src/core/shading/shading_context.h"
 
 namespace shadelab::oracle {
 namespace {
@@ -195,7 +195,6 @@ TEST(oracle_mesa, DirectionalDiffuseQuadEqualsSharedModel) {
   appendGrid(q, {-1.0, -1.0, -3.0}, {2.0, 0.0, 0.0}, {0.0, 2.0, 0.0}, 1, 1);
   computeFacetNormals(q);
   s.meshes.push_back(q);
-  updateFeatureMask(s);
 
   const gl::LightingParams<double> params = makeLightingParams<double>(s, true);
   const gl::MaterialParams<double> mp = resolveMaterial<double>(s, s.meshes[0], Face::Front, glm::dvec4(1.0));
@@ -228,7 +227,6 @@ TEST(oracle_mesa, TopRowFirst) {
   appendGrid(q, {-5.0, 0.0, -3.0}, {10.0, 0.0, 0.0}, {0.0, 5.0, 0.0}, 1, 1);
   computeFacetNormals(q);
   s.meshes.push_back(q);
-  updateFeatureMask(s);
   const Image img = renderWithMesa(s, Viewport{16, 16}, true);
   EXPECT_EQ(img.at(8, 2, 0), 1.0f);
   EXPECT_EQ(img.at(8, 13, 0), 0.0f);

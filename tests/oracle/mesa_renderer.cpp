@@ -1,4 +1,4 @@
-#include "oracle/mesa_renderer.h"
+#include "tests/oracle/mesa_renderer.h"
 
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "shading/shading_context.h"
+#include "src/core/shading/shading_context.h"
 
 namespace shadelab::oracle {
 namespace {

@@ -29,8 +29,8 @@
 
 #include <string>
 
-#include "image/image.h"
-#include "scene/scene.h"
+#include "src/core/image/image.h"
+#include "src/core/scene/scene.h"
 
 namespace shadelab::oracle {
 

@@ -1,8 +1,8 @@
-#include "oracle/oracle_scenes.h"
+#include "tests/oracle/oracle_scenes.h"
 
 #include <cmath>
 
-#include "util/check.h"
+#include "src/core/util/check.h"
 
 namespace shadelab::oracle {
 namespace {
@@ -128,7 +128,6 @@ void addFloor(Scene& scene, int material, int n, const ColorFunction& color = nu
 }
 
 OracleScene finish(std::string name, Scene scene) {
-  updateFeatureMask(scene);
   return {std::move(name), std::move(scene), Viewport{320, 240}};
 }
 
@@ -389,7 +388,6 @@ OracleScene fillRuleScene() {
     }
   addMesh(s, std::move(meshes[0]));
   addMesh(s, std::move(meshes[1]));
-  updateFeatureMask(s);
   return {"fill_rule_pixel_centre_edges", std::move(s), Viewport{256, 256}};
 }
 
@@ -618,7 +616,6 @@ Scene timingScene(int triangles) {
       appendSphere(m, {-3.0 + i * 1.0, -2.25 + j * 0.75, -8.0}, 0.55, slices, stacks);
       addMesh(s, std::move(m));
     }
-  updateFeatureMask(s);
   return s;
 }
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/scene.h"
+#include "src/core/scene/scene.h"
 
 namespace shadelab::oracle {
 
@@ -55,7 +55,7 @@ struct OracleScene {
   Viewport viewport;
 };
 
-// The named scenes (at least six), each with updateFeatureMask() applied.
+// The named scenes (at least six), (the feature mask is derived when a renderer is set up).
 std::vector<OracleScene> oracleScenes();
 
 // A sphere field of about `triangles` triangles for timing, Gouraud-lit by a point light.

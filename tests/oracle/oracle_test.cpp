@@ -23,10 +23,10 @@
 #include <string>
 #include <vector>
 
-#include "image/image_io.h"
-#include "oracle/mesa_renderer.h"
-#include "oracle/oracle_scenes.h"
-#include "oracle/probe_scenes.h"
+#include "src/core/image/image_io.h"
+#include "tests/oracle/mesa_renderer.h"
+#include "tests/oracle/oracle_scenes.h"
+#include "tests/oracle/probe_scenes.h"
 #include "raster/rasterizer.h"
 
 namespace shadelab::oracle {
@@ -286,7 +286,6 @@ TEST(oracle_scenes, TwoSideSceneShowsBackMaterialOnlyWhereDoubleSided) {
   }
   s.materials[1].back.emission = {1, 0, 1, 1};  // culled shell
   s.materials[0].back.emission = {0, 0, 1, 1};  // double-sided shell
-  updateFeatureMask(s);
   const Image img = renderWithMesa(s, vp, true);
   long magenta = 0, blue = 0;
   for (int y = 0; y < vp.height; ++y)
@@ -329,7 +328,6 @@ TEST(oracle_scenes, ExpandedStripsAndFansMatchGlsOwn) {
   appendFan(mesh, fan);
   computeFacetNormals(mesh);
   s.meshes.push_back(mesh);
-  updateFeatureMask(s);
   const Viewport vp{128, 128};
   const Image expanded = renderWithMesa(s, vp, true);
 

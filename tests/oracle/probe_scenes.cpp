@@ -1,11 +1,11 @@
-#include "oracle/probe_scenes.h"
+#include "tests/oracle/probe_scenes.h"
 
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <string>
 
-#include "oracle/oracle_scenes.h"
+#include "tests/oracle/oracle_scenes.h"
 
 namespace shadelab::oracle {
 namespace {
@@ -136,7 +136,6 @@ Scene probeScene(Random& r, const ProbeConfig& cfg, std::vector<Probe>* probes) 
       probes->push_back({s.meshes.size(), ci * kCellPixels + 12, cj * kCellPixels + 12, front});
       s.meshes.push_back(std::move(mesh));
     }
-  updateFeatureMask(s);
   return s;
 }
 

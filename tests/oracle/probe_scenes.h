@@ -13,7 +13,7 @@
 #include <random>
 #include <vector>
 
-#include "scene/scene.h"
+#include "src/core/scene/scene.h"
 
 namespace shadelab::oracle {
 

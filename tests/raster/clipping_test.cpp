@@ -34,7 +34,6 @@ TEST(Clipping, FloorThroughTheNearPlaneAndBehindTheEye) {
   s.materials.push_back(Material{});
   s.materials[0].doubleSided = true;
   s.meshes[0].material = 0;
-  updateFeatureMask(s);
   for (Evaluation ev : {Evaluation::Direct, Evaluation::Incremental}) {
     RasterOptions o = options(80, 60, Shading::Phong);
     o.evaluation = ev;
@@ -69,7 +68,6 @@ TEST(Clipping, TriangleEntirelyBehindTheEyeDrawsNothing) {
   Scene s = emptyScene();
   s.meshes.push_back(makeMesh({{-1, -1, 2}, {1, -1, 2}, {0, 1, 3}}, {0, 1, 2}));
   s.meshes.push_back(makeMesh({{-1, -1, 2}, {0, 1, 3}, {1, -1, 2}}, {0, 1, 2}));  // both windings
-  updateFeatureMask(s);
   std::vector<int> hits;
   RasterOptions o = options(32, 32);
   o.sampleHitCounts = &hits;
@@ -87,7 +85,6 @@ TEST(Clipping, TriangleThroughWZero) {
     s.materials.push_back(Material{});
     s.materials[0].doubleSided = true;
     s.meshes[0].material = 0;
-    updateFeatureMask(s);
     RasterOptions o = options(64, 48, Shading::Phong);
     o.aovs.depth = true;
     o.evaluation = Evaluation::Direct;
@@ -116,7 +113,6 @@ TEST(Clipping, TriangleThroughWZero) {
 TEST(Clipping, FarPlaneAndInfiniteFar) {
   Scene s = emptyScene();
   s.meshes.push_back(quad(0, 0, 5e5, 5e5, -5e5));
-  updateFeatureMask(s);
   std::vector<int> hits;
   RasterOptions o = options(16, 16);
   o.sampleHitCounts = &hits;

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "raster/rasterizer.h"
-#include "shading/shading_context.h"
+#include "src/core/shading/shading_context.h"
 #include "test_scenes.h"
 
 namespace shadelab::raster {
@@ -33,7 +33,6 @@ TEST(Extremes, TriangleAMillionPixelsWide) {
     for (Evaluation ev : {Evaluation::Incremental, Evaluation::Direct}) {
       const double e = pixels * 0.0129;
       s.meshes = {makeMesh({{-e, -e, -1}, {e, -e, -1}, {0, e, -1}}, {0, 1, 2})};
-      updateFeatureMask(s);
       RasterOptions o = options(64, 64, sh);
       o.evaluation = ev;
       std::vector<int> hits;
@@ -66,7 +65,6 @@ TEST(Extremes, SliversAndDegenerates) {
   s.materials[0].doubleSided = true;
   m.material = 0;
   s.meshes.push_back(m);
-  updateFeatureMask(s);
   for (Shading sh : {Shading::Gouraud, Shading::Phong}) {
     RasterOptions o = options(128, 128, sh);
     o.aovs.normal = o.aovs.depth = true;
@@ -96,7 +94,6 @@ TEST(Extremes, FarAwayUnderAHugeDepthRatio) {
   for (int order = 0; order < 2; ++order)
   for (Shading sh : {Shading::Gouraud, Shading::Phong}) {
     s.meshes = order == 0 ? std::vector<Mesh>{back, front} : std::vector<Mesh>{front, back};
-    updateFeatureMask(s);
     RasterOptions o = options(64, 64, sh);
     o.aovs.depth = true;
     const RenderOutput out = render(s, o);
@@ -123,7 +120,6 @@ TEST(Extremes, ShininessAMillionUnderPhong) {
   Mesh sp = sphere({0, 0, -5}, 1.5, 24, 32);
   sp.material = 0;
   s.meshes.push_back(sp);
-  updateFeatureMask(s);
   RasterOptions o = options(65, 65, Shading::Phong);
   const RenderOutput out = render(s, o);
   expectFiniteInRange(out);
@@ -142,7 +138,6 @@ TEST(Watertight, ClosedSphereThroughThePipeline) {
     s.meshes.push_back(sphere({0.1, -0.05, -4}, 1.3, 40, 80));  // 6320 triangles
     s.materials.push_back(Material{});
     s.meshes[0].material = 0;
-    updateFeatureMask(s);
     RasterOptions o = options(120, 100);
     o.spp = spp;
     std::vector<int> single, both;

@@ -22,7 +22,6 @@ Scene recedingStrip(double w0, double w1) {
   s.meshes.push_back(makeMesh({{-0.3, -0.3, -w0}, {0.3, -0.3, -w0}, {0.3, -0.3, -w1}, {-0.3, -0.3, -w1}},
                               {0, 1, 2, 0, 2, 3}, {},
                               {{0, 0, 0, 1}, {0, 0, 0, 1}, {1, 0, 0, 1}, {1, 0, 0, 1}}));
-  updateFeatureMask(s);
   return s;
 }
 
@@ -100,7 +99,6 @@ TEST(Interpolation, IncrementalDriftOverLongSpansIsBounded) {
       s.meshes.push_back(makeMesh({{-1000, -1, -1}, {1000, -1, zr}, {1000, 1, zr}, {-1000, 1, -1}},
                                   {0, 1, 2, 0, 2, 3}, {},
                                   {{0, 0.3, 1, 1}, {1, 0.3, 0, 1}, {1, 0.7, 0, 1}, {0, 0.7, 1, 1}}));
-      updateFeatureMask(s);
       RasterOptions o = options(width, height);
       o.interpolation = in;
       o.evaluation = Evaluation::Direct;

@@ -32,7 +32,6 @@ Scene rotatedPolygon(const std::vector<double>& values, double degrees) {
   for (int i = 0; i < n; ++i) m.polygonVertices.push_back(std::uint32_t(i));
   m.polygons.push_back({0, std::uint32_t(n), 0});
   s.meshes.push_back(m);
-  updateFeatureMask(s);
   return s;
 }
 

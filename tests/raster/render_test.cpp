@@ -7,8 +7,8 @@
 #include <tbb/global_control.h>
 
 #include "raster/rasterizer.h"
-#include "shading/shading_context.h"
-#include "util/error.h"
+#include "src/core/shading/shading_context.h"
+#include "src/core/util/error.h"
 #include "test_scenes.h"
 
 namespace shadelab::raster {
@@ -27,7 +27,6 @@ TEST(Render, FacingQuadHasTheModelColourEverywhere) {
   Scene s = emptyScene();
   s.lights.push_back(directionalLight({0.3, 0.2, 1.0}));
   s.meshes.push_back(quad(0.0, 0.0, 1.0, 1.0, -3.0));
-  updateFeatureMask(s);
   const glm::dvec3 expected = modelColor(s, {0, 0, -3}, {0, 0, 1});
   for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
     const RenderOutput out = render(s, options(32, 32, sh));
@@ -40,7 +39,6 @@ TEST(Render, FacingQuadHasTheModelColourEverywhere) {
 TEST(Render, SummaryNamesTheMethod) {
   Scene s = emptyScene();
   s.meshes.push_back(quad(0.0, 0.0, 1.0, 1.0, -3.0));
-  updateFeatureMask(s);
   RasterOptions o = options(16, 8);
   const RenderOutput out = render(s, o);
   EXPECT_EQ(out.summary.rfind("gouraud (perspective, incremental): 16x8, spp 1, 2 triangles in ", 0), 0u)
@@ -80,7 +78,6 @@ TEST(Render, IdenticalForAnyThreadCount) {
   s.materials[0].doubleSided = true;
   m.material = 0;
   s.meshes.push_back(m);
-  updateFeatureMask(s);
   for (Shading sh : {Shading::Gouraud, Shading::Phong})
     for (Evaluation ev : {Evaluation::Incremental, Evaluation::Direct}) {
       RasterOptions o = options(97, 61, sh);

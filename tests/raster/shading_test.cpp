@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "raster/rasterizer.h"
-#include "shading/shading_context.h"
+#include "src/core/shading/shading_context.h"
 #include "test_scenes.h"
 
 namespace shadelab::raster {
@@ -82,7 +82,6 @@ TEST(Provoking, ListsStripsFans) {
     m.triangles = c.triangles;
     computeFacetNormals(m);
     s.meshes.push_back(m);
-    updateFeatureMask(s);
     const RasterOptions o = options(96, 48, Shading::Flat);
     const RenderOutput out = render(s, o);
     for (const Triangle& t : c.triangles) {
@@ -104,7 +103,6 @@ TEST(Provoking, SurvivesClippingOfThatVertex) {
   s.materials.push_back(Material{});
   s.materials[0].doubleSided = true;
   s.meshes[0].material = 0;
-  updateFeatureMask(s);
   const RasterOptions o = options(64, 64, Shading::Flat);
   const RenderOutput out = render(s, o);
   const glm::dvec3 c = at(out, windowOf(s, o, {0, -0.92, -2.5}));  // 0.45 a + 0.45 b + 0.1 c
@@ -133,7 +131,6 @@ TEST(Facing, CullingAndTwoSidedColours) {
       s.materials.push_back(mat);
       s.meshes.push_back(back);
       s.meshes[0].material = 0;
-      updateFeatureMask(s);
       RasterOptions o = options(32, 32, sh);
       o.aovs.normal = true;
       const RenderOutput out = render(s, o);
@@ -168,7 +165,6 @@ TEST(Fog, FactorOfTheInterpolatedFogCoordinate) {
     s.state.fog.start = 1.0;
     s.state.fog.end = 9.0;
     s.state.fog.density = 0.3;
-    updateFeatureMask(s);
     const gl::FogParams<double> fog = makeFogParams<double>(s.state.fog);
     for (Shading sh : {Shading::Gouraud, Shading::Phong}) {
       RasterOptions o = options(64, 64, sh);
@@ -200,7 +196,6 @@ TEST(Phong, ZeroInterpolatedNormalGivesAmbientAndEmissionNotNaN) {
   m.front.shininess = 10;
   s.materials.push_back(m);
   s.meshes[0].material = 0;
-  updateFeatureMask(s);
   for (Evaluation ev : {Evaluation::Direct, Evaluation::Incremental}) {
     RasterOptions o = options(65, 65, Shading::Phong);  // odd: the centre column is x = 0
     o.evaluation = ev;
@@ -227,7 +222,6 @@ TEST(Aovs, PrimidCoverageAndSupersampling) {
   s.meshes.push_back(quad(3.0, 0.0, 2.5, 2.0, -1.0));   // triangles 2, 3: x from 0.5 to 5.5
   s.meshes[0].colors.assign(4, glm::dvec4(0.0, 0.0, 0.0, 1.0));
   s.meshes[1].colors.assign(4, glm::dvec4(0.0, 0.0, 0.0, 1.0));
-  updateFeatureMask(s);
   RasterOptions o = options(16, 16);
   o.spp = 4;
   o.aovs.primid = o.aovs.coverage = o.aovs.depth = true;
@@ -297,7 +291,6 @@ TEST(Gouraud, VertexColourIsTheSharedModel) {
     computeFacetNormals(mesh);
     mesh.material = 0;
     t.meshes = {mesh};
-    updateFeatureMask(t);
     const RenderOutput out = render(t, options(65, 65, Shading::Gouraud));
     const auto params = makeLightingParams<double>(t, true);
     const Face face = flip ? Face::Back : Face::Front;

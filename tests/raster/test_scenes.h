@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "raster/rasterizer.h"
-#include "scene/scene.h"
+#include "src/core/scene/scene.h"
 
 namespace shadelab::raster::testing {
 

@@ -1,2 +1,2 @@
-shadelab_add_gtest(report_tests SOURCES tradeoff_test.cpp report_test.cpp LIBS shadelab_reporting)
+shadelab_add_gtest(report_tests SOURCES tradeoff_test.cpp report_test.cpp LIBS shadelab::report)
 add_dependencies(report_tests shadelab)

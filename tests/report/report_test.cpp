@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "report/report_page.h"
+#include "src/analysis/report/report_page.h"
 
 namespace shadelab::report {
 namespace {
@@ -123,7 +123,7 @@ TEST(ReportCommand, EndToEndAndBadInput) {
 }  // namespace shadelab::report
 
 // The committed gallery (scenes/generate.sh) loads: every .gltf there is a valid scene.
-#include "scene/gltf_loader.h"
+#include "src/core/scene/gltf_loader.h"
 namespace shadelab::report {
 namespace {
 TEST(GalleryScenes, EveryCommittedSceneLoads) {
@@ -140,7 +140,7 @@ TEST(GalleryScenes, EveryCommittedSceneLoads) {
 
 // The page's script (wipe, zoom, readout) run in node with a DOM stand-in: the readout under
 // the cursor shows every image's 8-bit values at that pixel, as the PNG files hold them.
-#include "image/image_io.h"
+#include "src/core/image/image_io.h"
 namespace shadelab::report {
 namespace {
 TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
@@ -187,10 +187,10 @@ TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
 #include <cmath>
 #include <map>
 
-#include "artefacts/measures.h"
-#include "generate/scenes.h"
-#include "report/artefact_plots.h"
-#include "util/atomic_file.h"
+#include "src/analysis/artefacts/measures.h"
+#include "src/analysis/generate/scenes.h"
+#include "src/analysis/report/artefact_plots.h"
+#include "src/core/util/atomic_file.h"
 namespace shadelab::report {
 namespace {
 

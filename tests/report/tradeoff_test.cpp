@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "report/tradeoff.h"
-#include "scene/gltf_loader.h"
+#include "src/analysis/report/tradeoff.h"
+#include "src/core/scene/gltf_loader.h"
 #include "tracer/tracer.h"
 
 namespace shadelab::report {

@@ -5,4 +5,5 @@ shadelab_add_gtest(scene_tests SOURCES
   loader_material_state_test.cpp
   loader_broken_test.cpp
   loader_fuzz_test.cpp
-  retessellate_test.cpp)
+  retessellate_test.cpp
+  LIBS shadelab::generate)

@@ -10,8 +10,8 @@
 #include <set>
 #include <string>
 
-#include "scene/gltf_loader.h"
-#include "util/error.h"
+#include "src/core/scene/gltf_loader.h"
+#include "src/core/util/error.h"
 
 namespace shadelab {
 namespace {

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "gltf_builder.h"
-#include "scene/gltf_loader.h"
-#include "util/error.h"
+#include "src/core/scene/gltf_loader.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::test {
 

@@ -10,11 +10,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "generate/scenes.h"
-#include "math/vecmath.h"
-#include "scene/gltf_loader.h"
-#include "scene/retessellate.h"
-#include "util/error.h"
+#include "src/analysis/generate/scenes.h"
+#include "src/core/math/vecmath.h"
+#include "src/core/scene/gltf_loader.h"
+#include "src/core/scene/retessellate.h"
+#include "src/core/util/error.h"
 
 namespace shadelab {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-#include "shading/shading_context.h"
+#include "src/core/shading/shading_context.h"
 #include "test_scenes.h"
 #include "tracer/area_light.h"
 #include "tracer/tracer.h"
@@ -48,7 +48,6 @@ Scene formFactorScene(double a, double b, double h) {
   area.pointLight.spotExponent = 1.0;
   area.pointLight.spotCutoffDegrees = 90.0;
   s.areaLights.push_back(area);
-  updateFeatureMask(s);
   return s;
 }
 
@@ -92,8 +91,6 @@ TEST(AreaLight, SmallFarLightTendsToAPointLight) {
   Light pl = al.pointLight;
   pl.positionEye = glm::dvec4(lightPos, 1.0);
   point.lights.push_back(pl);
-  updateFeatureMask(area);
-  updateFeatureMask(point);
   TraceOptions o;
   o.viewport = {32, 32};
   o.progress = false;
@@ -165,7 +162,6 @@ TEST(AreaLight, FineEmulationApproachesTheIntegral) {
   al.pointLight.spotCutoffDegrees = 90.0;
   al.pointLight.ambient = glm::dvec4(0.05, 0.05, 0.05, 1);
   s.areaLights.push_back(al);
-  updateFeatureMask(s);
   TraceOptions o;
   o.viewport = {24, 24};
   o.progress = false;
@@ -179,7 +175,6 @@ TEST(AreaLight, FineEmulationApproachesTheIntegral) {
     e.areaLights[0].emulationM = e.areaLights[0].emulationN = m;
     e.lights = e.areaLights[0].emulation();
     e.areaLights.clear();
-    updateFeatureMask(e);
     std::vector<glm::dvec3> emulated;
     o.colorDouble = &emulated;
     render(e, o);
@@ -198,7 +193,6 @@ TEST(AreaLight, SummaryCountsSamplesThatHitTheCap) {
   Scene s = formFactorScene(1.0, 1.0, 1.0);
   s.areaLights[0].pointLight.spotCutoffDegrees = 20.0;
   s.areaLights[0].pointLight.spotExponent = 0.0;
-  updateFeatureMask(s);
   TraceOptions o;
   o.viewport = {1, 1};
   o.progress = false;

@@ -4,7 +4,7 @@
 
 #include "test_scenes.h"
 #include "tracer/tracer.h"
-#include "util/error.h"
+#include "src/core/util/error.h"
 
 namespace shadelab::tracer {
 namespace {
@@ -22,7 +22,6 @@ Scene simpleScene() {
   s.state.fog.mode = FogMode::Linear;
   s.state.fog.start = 1;
   s.state.fog.end = 10;
-  updateFeatureMask(s);
   return s;
 }
 
@@ -65,7 +64,6 @@ TEST(BadInput, BilinearSurfaceWithoutQuads) {
   m.surface->type = Surface::Type::Bilinear;
   m.triangles.pop_back();  // odd count: cannot pair into quads
   m.facetNormalsEye.pop_back();
-  updateFeatureMask(s);
   TraceOptions o;
   o.viewport = {8, 8};
   o.progress = false;

@@ -128,7 +128,6 @@ TEST_P(SphereClosedForm, EveryPixelMatchesTheFormula) {
   const SphereCase c = sphereCases()[std::size_t(std::get<0>(GetParam()))];
   Scene s = baseSphereScene(std::get<1>(GetParam()));
   c.configure(s);
-  updateFeatureMask(s);
   int compared = 0, hits = 0;
   const double worst = compareSphereImage(s, {0.1, -0.05, -4.0}, 1.2, 40, 32, &compared, &hits, kTolerance);
   std::printf("[ %s ] worst |diff| %.3g over %d pixels (%d on the sphere)\n", c.name.c_str(), worst, compared, hits);
@@ -169,7 +168,6 @@ TEST(PlaneClosedForm, ColourMaterialSpotLocalViewer) {
     l.spotCutoffDegrees = 40.0;
     l.spotExponent = 3.0;
     s.lights.push_back(l);
-    updateFeatureMask(s);
     const int W = 36, H = 30;
     TraceOptions o;
     o.viewport = {W, H};

@@ -40,7 +40,6 @@ Scene busyScene() {
   al.vEye = {0, 0, 1};
   al.normalEye = {0, -1, 0};
   s.areaLights.push_back(al);
-  updateFeatureMask(s);
   return s;
 }
 
@@ -82,7 +81,6 @@ TEST(Supersampling, BoxFilterOfTheStratifiedGridAndAovs) {
   // [-1, -0.6]: of the left column's sample columns x = -0.75 and -0.25, only the first.
   s.meshes.push_back(makeQuadMesh({0, -1, -1}, {1, 0, 0}, {0, 2, 0}));
   s.meshes.push_back(makeQuadMesh({-1, -1, -2}, {0.4, 0, 0}, {0, 2, 0}));
-  updateFeatureMask(s);
   TraceOptions o;
   o.viewport = {2, 2};
   o.spp = 4;
@@ -117,7 +115,6 @@ TEST(Convergence, MeshApproachesTheExactSphereAsTessellationGrows) {
     Light l;
     l.positionEye = glm::dvec4(1, 1, 1, 0);
     s.lights.push_back(l);
-    updateFeatureMask(s);
     const auto [exact, mesh] = traceExactAndMesh(s, {48, 48});
     double sum = 0.0;
     for (std::size_t i = 0; i < exact.size(); ++i) sum += glm::length(exact[i] - mesh[i]);
@@ -140,7 +137,6 @@ TEST(Culling, BackFacesCulledUnlessDoubleSidedAndTwoSidedLightingFlips) {
   Light l;
   l.positionEye = glm::dvec4(0, 0, 1, 0);  // towards the eye: lights the back side
   s.lights.push_back(l);
-  updateFeatureMask(s);
   TraceOptions o;
   o.viewport = {4, 4};
   o.progress = false;
@@ -149,11 +145,9 @@ TEST(Culling, BackFacesCulledUnlessDoubleSidedAndTwoSidedLightingFlips) {
   render(s, o);
   EXPECT_EQ(c[5], glm::dvec3(0.5));  // culled
   s.materials[0].doubleSided = true;
-  updateFeatureMask(s);
   render(s, o);
   EXPECT_EQ(c[5], glm::dvec3(0.0));  // one-sided lighting: the front normal faces away
   s.state.twoSide = true;
-  updateFeatureMask(s);
   render(s, o);
   EXPECT_NEAR(c[5].x, 1.0, 1e-15);  // back face lit with the negated normal
 }

@@ -164,7 +164,6 @@ TEST(Torus, ExactRenderMatchesAFineTessellation) {
   Light l;
   l.positionEye = glm::dvec4(1, 1, 1, 0);
   s.lights.push_back(l);
-  updateFeatureMask(s);
   const auto [exact, mesh] = traceExactAndMesh(s, {48, 48});
   double sum = 0.0;
   int agree = 0, hole = 0;
@@ -197,7 +196,6 @@ TEST(Bilinear, PlanarQuadsRenderAsTheirTriangles) {
   Light l;
   l.positionEye = glm::dvec4(0.5, 1, 0, 1);
   s.lights.push_back(l);
-  updateFeatureMask(s);
   const auto [exact, mesh] = traceExactAndMesh(s, {32, 32});
   double worst = 0.0;
   int covered = 0;

@@ -32,7 +32,6 @@ Scene farSphereScene(const glm::dvec3& centerEye, double yfovRadians, double zne
   d.diffuse = glm::dvec4(0.3, 0.3, 0.3, 1);
   s.lights.push_back(d);
   s.state.localViewer = true;
-  updateFeatureMask(s);
   return s;
 }
 
@@ -69,7 +68,6 @@ TEST(Extremes, SmallQuadFarFromTheOriginIsSolvedInDouble) {
   };
   s.meshes.push_back(makeQuadMesh(corner, u, v, 0,
                                   {colorAt(corner), colorAt(corner + u), colorAt(corner + u + v), colorAt(corner + v)}));
-  updateFeatureMask(s);
   TraceOptions o;
   o.viewport = {32, 32};
   o.progress = false;
@@ -98,7 +96,6 @@ TEST(Extremes, ShininessZeroHugeAndLarge) {
     Light l;
     l.positionEye = glm::dvec4(0.3, 0.4, 1.0, 0.0);
     s.lights.push_back(l);
-    updateFeatureMask(s);
     int compared, hits;
     const double worst = compareSphereImage(s, {0, 0, -3.5}, 1.0, 64, 64, &compared, &hits, 1e-6);
     std::printf("shininess %g: worst %.3g\n", shininess, worst);
@@ -121,7 +118,6 @@ TEST(Extremes, LightOnTheSurfaceAndGrazingRays) {
   Light side;
   side.positionEye = glm::dvec4(1, 0, 0, 0);  // lights the silhouette region at grazing view
   s.lights.push_back(side);
-  updateFeatureMask(s);
   int compared, hits;
   const double worst = compareSphereImage(s, c, 1.0, 96, 96, &compared, &hits, 1e-6);
   std::printf("light on surface + grazing: worst %.3g over %d sphere pixels\n", worst, hits);
@@ -139,7 +135,6 @@ TEST(Extremes, TinyNearPlaneAndHugeFarPlane) {
   Light l;
   l.positionEye = glm::dvec4(1, 2, 3, 0);
   s.lights.push_back(l);
-  updateFeatureMask(s);
   int compared, hits;
   const double worst = compareSphereImage(s, c, 1.2e5, 48, 48, &compared, &hits, 1e-6);
   std::printf("znear 1e-4, zfar 1e6: worst %.3g over %d sphere pixels\n", worst, hits);
@@ -159,7 +154,6 @@ TEST(Extremes, NearAndFarPlanesClipExactly) {
     s.materials.push_back(makeMaterial({0, 0, 0}, {1, 0.5, 0}, {0, 0, 0}, 0));
     const glm::dvec3 c(0, 0, nearCase ? -2.2 : -3.0);
     s.meshes.push_back(makeSphereMesh({0, 0, 0}, 1.0, glm::translate(glm::dmat4(1.0), c), 16, 8));
-    updateFeatureMask(s);
     TraceOptions o;
     o.viewport = {40, 40};
     o.progress = false;
@@ -200,7 +194,6 @@ TEST(Extremes, TrianglesClipAtTheNearAndFarPlanesInDouble) {
   s.meshes.push_back(makeQuadMesh(corner, u, v, 0));
   const glm::dvec3 corner2(-8, -8, -5), u2(16, 0, 0), v2(0, 16, 0);  // z = -5
   s.meshes.push_back(makeQuadMesh(corner2, u2, v2, 1));
-  updateFeatureMask(s);
   TraceOptions o;
   o.viewport = {40, 40};
   o.progress = false;
@@ -240,7 +233,6 @@ TEST(Extremes, FloatPrecisionIsWorseByABoundedAmount) {
   l.positionEye = glm::dvec4(2, 2, -1, 1);
   l.attenuation = {0.5, 0.2, 0.05};
   s.lights.push_back(l);
-  updateFeatureMask(s);
   int compared, hits;
   const double worstDouble = compareSphereImage(s, c, 1.1, 64, 64, &compared, &hits, 1e-6);
   const double worstFloat = compareSphereImage(s, c, 1.1, 64, 64, &compared, &hits, 2e-5, Precision::Float);

@@ -22,7 +22,6 @@ TEST(Shadows, SphereShadowOnAPlaneMatchesItsClosedForm) {
   l.positionEye = glm::dvec4(1.0, 0.3, 0.8, 0.0);
   l.ambient = glm::dvec4(0.1, 0.1, 0.1, 1);
   s.lights.push_back(l);
-  updateFeatureMask(s);
   Scene dark = s;  // the same light with its diffuse and specular terms removed
   dark.lights[0].diffuse = dark.lights[0].specular = glm::dvec4(0, 0, 0, 1);
 

@@ -46,7 +46,6 @@ TEST(Subdivision, CubeCageLimitSurface) {
   Light l;
   l.positionEye = glm::dvec4(0, 0, 1, 0);
   s.lights.push_back(l);
-  updateFeatureMask(s);
   TraceOptions o;
   o.viewport = {31, 31};
   o.progress = false;

@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-#include "scene/scene.h"
+#include "src/core/scene/scene.h"
 #include "tracer/tracer.h"
 
 namespace shadelab::tracer::testing {

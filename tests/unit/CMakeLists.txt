@@ -2,5 +2,5 @@ shadelab_add_gtest(unit_tests SOURCES
   lighting_model_test.cpp
   camera_test.cpp
   image_io_test.cpp)
-shadelab_add_gtest(report_unit_tests SOURCES svg_plot_test.cpp pareto_test.cpp)
-shadelab_add_gtest(artefact_measures_tests SOURCES artefact_measures_test.cpp)
+shadelab_add_gtest(report_unit_tests SOURCES svg_plot_test.cpp pareto_test.cpp LIBS shadelab::report)
+shadelab_add_gtest(artefact_measures_tests SOURCES artefact_measures_test.cpp LIBS shadelab::artefacts)

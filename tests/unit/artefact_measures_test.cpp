@@ -1,5 +1,5 @@
 // Artefact measures on synthetic inputs whose answers are known.
-#include "artefacts/measures.h"
+#include "src/analysis/artefacts/measures.h"
 
 #include <gtest/gtest.h>
 

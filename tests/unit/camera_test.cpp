@@ -1,9 +1,9 @@
 // The projection and window conventions of camera.h, each checked both ways.
-#include "camera/camera.h"
+#include "src/core/camera/camera.h"
 
 #include <gtest/gtest.h>
 
-#include "math/vecmath.h"
+#include "src/core/math/vecmath.h"
 
 namespace shadelab {
 namespace {

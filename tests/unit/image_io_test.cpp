@@ -1,5 +1,5 @@
 // Image files: 8-bit quantisation, float EXR round trips, atomic writes.
-#include "image/image_io.h"
+#include "src/core/image/image_io.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "util/error.h"
+#include "src/core/util/error.h"
 
 namespace shadelab {
 namespace {

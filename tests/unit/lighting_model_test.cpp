@@ -1,13 +1,14 @@
 // The shared lighting model (shading/lighting_model.h) against values computed by hand from
 // OpenGL 2.1 §2.14.1, in float and double, with every boundary the header promises.
-#include "shading/lighting_model.h"
+#include "src/core/shading/lighting_model.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "scene/scene.h"
-#include "shading/shading_context.h"
+#include "src/core/scene/scene.h"
+#include "src/core/shading/shading_context.h"
+#include "src/core/shading/features.h"
 
 namespace shadelab {
 namespace {
@@ -322,7 +323,7 @@ TYPED_TEST(LightingModel, SpecialisationsAgreeBitForBitWithTheGeneralModel) {
   const Vec3<T> pEye(0.2, -0.1, -3), n = glm::normalize(Vec3<T>(0.1, 0.2, 1));
   auto p = this->params({dir});
   FeatureMask diffuseOnly;  // directional, no specular: the minimal variant
-  const auto fMin = gl::selectShade<T>(diffuseOnly);
+  const auto fMin = gl::selectShade<T>(diffuseOnly.bits);
   EXPECT_NE(fMin, (&gl::shade<kAll, T>));
   EXPECT_EQ(fMin(p, m, pEye, n), (gl::shade<kAll>(p, m, pEye, n)));
 
@@ -338,7 +339,7 @@ TYPED_TEST(LightingModel, SpecialisationsAgreeBitForBitWithTheGeneralModel) {
   p.localViewer = true;
   FeatureMask full;
   full.bits = gl::kModelBits & ~kFeaturePhongSpecular;
-  EXPECT_EQ(gl::selectShade<T>(full)(p, m, pEye, n), (gl::shade<kAll>(p, m, pEye, n)));
+  EXPECT_EQ(gl::selectShade<T>(full.bits)(p, m, pEye, n), (gl::shade<kAll>(p, m, pEye, n)));
 }
 
 // The glue that turns a Scene into model parameters.
@@ -416,13 +417,12 @@ TEST(FeatureMask, DiffuseDirectionalSceneNeedsNoExpensiveTerms) {
   l.specular = {1, 1, 1, 1};
   scene.lights.push_back(l);
   scene.meshes.push_back(Mesh{});  // GL default material: no specular
-  updateFeatureMask(scene);
-  EXPECT_FALSE(scene.features.has(kFeatureSpecular));
-  EXPECT_FALSE(scene.features.has(kFeatureAttenuation));
-  EXPECT_FALSE(scene.features.has(kFeatureSpot));
-  EXPECT_FALSE(scene.features.has(kFeaturePositional));
-  EXPECT_FALSE(scene.features.has(kFeatureFog));
-  EXPECT_TRUE(scene.features.has(kFeatureLighting));
+  EXPECT_FALSE(featuresOf(scene).has(kFeatureSpecular));
+  EXPECT_FALSE(featuresOf(scene).has(kFeatureAttenuation));
+  EXPECT_FALSE(featuresOf(scene).has(kFeatureSpot));
+  EXPECT_FALSE(featuresOf(scene).has(kFeaturePositional));
+  EXPECT_FALSE(featuresOf(scene).has(kFeatureFog));
+  EXPECT_TRUE(featuresOf(scene).has(kFeatureLighting));
 
   Light spot;
   spot.positionEye = {0, 1, 0, 1};
@@ -433,11 +433,10 @@ TEST(FeatureMask, DiffuseDirectionalSceneNeedsNoExpensiveTerms) {
   shiny.front.specular = {1, 1, 1, 1};
   scene.materials.push_back(shiny);
   scene.meshes[0].material = 0;
-  updateFeatureMask(scene);
-  EXPECT_TRUE(scene.features.has(kFeatureSpecular));
-  EXPECT_TRUE(scene.features.has(kFeatureAttenuation));
-  EXPECT_TRUE(scene.features.has(kFeatureSpot));
-  EXPECT_TRUE(scene.features.has(kFeaturePositional));
+  EXPECT_TRUE(featuresOf(scene).has(kFeatureSpecular));
+  EXPECT_TRUE(featuresOf(scene).has(kFeatureAttenuation));
+  EXPECT_TRUE(featuresOf(scene).has(kFeatureSpot));
+  EXPECT_TRUE(featuresOf(scene).has(kFeaturePositional));
 }
 
 }  // namespace

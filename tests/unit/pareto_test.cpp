@@ -1,4 +1,4 @@
-#include "report/pareto.h"
+#include "src/analysis/report/pareto.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "report/svg_plot.h"
+#include "src/analysis/report/svg_plot.h"
 
 #include <gtest/gtest.h>
 

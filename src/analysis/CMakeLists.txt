@@ -1,0 +1,30 @@
+# The analysis layer: what is built on the renderers' images. One library per folder, each
+# linking only what it names; the layer check (cmake/ShadelabLayers.cmake) refuses any include
+# that these lines do not allow.
+#   compare    idiff-compatible statistics, perceptual metrics, masks, heatmaps   -> core
+#   generate   procedural scenes for `shadelab scene` (glTF writer)               -> core
+#   artefacts  the classic artefacts: scenes, renders, measurements               -> render, compare, generate
+#   report     the trade-off sweep, the HTML/Markdown report, SVG plots           -> artefacts
+
+add_library(shadelab_compare STATIC
+  compare/idiff.cpp compare/masks.cpp compare/ciede2000.cpp compare/ssim.cpp compare/flip.cpp
+  compare/heatmap.cpp compare/metrics.cpp)
+add_library(shadelab::compare ALIAS shadelab_compare)
+target_link_libraries(shadelab_compare PUBLIC shadelab::core PRIVATE shadelab_warnings)
+
+add_library(shadelab_generate STATIC
+  generate/gltf_writer.cpp generate/scenes.cpp generate/options.cpp)
+add_library(shadelab::generate ALIAS shadelab_generate)
+target_link_libraries(shadelab_generate PUBLIC shadelab::core PRIVATE shadelab_warnings)
+
+add_library(shadelab_artefacts STATIC
+  artefacts/measures.cpp artefacts/artefact_runs.cpp)
+add_library(shadelab::artefacts ALIAS shadelab_artefacts)
+target_link_libraries(shadelab_artefacts
+  PUBLIC shadelab::render shadelab::compare shadelab::generate PRIVATE shadelab_warnings)
+
+add_library(shadelab_report STATIC
+  report/svg_plot.cpp report/pareto.cpp report/tradeoff.cpp report/report_page.cpp
+  report/artefact_plots.cpp)
+add_library(shadelab::report ALIAS shadelab_report)
+target_link_libraries(shadelab_report PUBLIC shadelab::artefacts PRIVATE shadelab_warnings)

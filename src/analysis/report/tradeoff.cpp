@@ -1,0 +1,297 @@
+#include "src/analysis/report/tradeoff.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "src/analysis/compare/flip.h"
+#include "src/analysis/compare/idiff.h"
+#include "src/analysis/generate/scenes.h"
+#include "raster/rasterizer.h"
+#include "src/analysis/report/pareto.h"
+#include "src/analysis/report/svg_plot.h"
+#include "src/core/scene/gltf_loader.h"
+#include "src/core/scene/retessellate.h"
+#include "tracer/tracer.h"
+#include "src/core/util/atomic_file.h"
+#include "src/core/util/check.h"
+#include "src/core/util/error.h"
+
+namespace shadelab::report {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+template <typename F>
+double bestSeconds(int repeat, F&& render, RenderOutput& out) {
+  double best = INFINITY;
+  for (int r = 0; r < std::max(1, repeat); ++r) {
+    const auto t0 = Clock::now();
+    out = render();
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    best = std::min(best, s);
+  }
+  return best;
+}
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+}  // namespace
+
+const std::vector<std::string>& tradeoffMethods() {
+  static const std::vector<std::string> m{"flat", "gouraud", "phong", "trace-mesh", "trace-exact"};
+  return m;
+}
+
+std::string TradeoffPoint::label() const {
+  const std::string tess = tessellation ? std::to_string(tessellation) : method == "trace-exact" ? "exact" : "own";
+  std::string s = method + "/" + tess +
+                  "/spp" + std::to_string(spp);
+  if (method.rfind("trace", 0) == 0) s += "/" + precision;
+  return s;
+}
+
+TradeoffGroup makeSphereGallery(const std::vector<int>& tessellations, const std::string& folder) {
+  TradeoffGroup g;
+  g.name = kSphereGallery;
+  for (int n : tessellations) {
+    if (n < 3) throw InputError("", "--tessellations", "each segment count must be >= 3 (got " + std::to_string(n) + "); write e.g. 8,16,32");
+    generate::SphereOptions so;
+    so.segments = n;
+    so.rings = std::max(2, n / 2);
+    const nlohmann::json scene = generate::makeSphereScene(so, generate::CommonOptions{});
+    const std::string path = folder + "/sphere-" + std::to_string(n) + ".gltf";
+    writeTextFileAtomically(path, scene.dump());
+    g.paths.push_back(path);
+    g.tessellations.push_back(n);
+  }
+  return g;
+}
+
+void measureError(const Image& ref, const Image& test, TradeoffPoint& p) {
+  SHADELAB_CHECK(!compare::incompatibility(ref, test).has_value());
+  const compare::DiffStats s = compare::compareImages(ref, test, compare::Thresholds{});
+  p.rms = s.rmsError;
+  p.max = s.maxError;
+  p.flipMean = compare::computeFlip(ref, test).mean;
+}
+
+TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
+                           const std::function<void(const std::string&)>& progress) {
+  SHADELAB_CHECK(!group.paths.empty());
+  SHADELAB_CHECK_EQ(group.paths.size(), group.tessellations.size());
+  for (const std::string& m : o.methods)
+    if (std::find(tradeoffMethods().begin(), tradeoffMethods().end(), m) == tradeoffMethods().end())
+      throw InputError("", "--methods", "unknown method '" + m + "'; use flat, gouraud, phong, trace-mesh, trace-exact");
+  for (int spp : o.spps)
+    if (spp < 1) throw InputError("", "--spp", "samples per pixel must be >= 1 (got " + std::to_string(spp) + ")");
+  if (o.referenceSpp < 1) throw InputError("", "--reference-spp", "must be >= 1");
+  if (o.repeat < 1) throw InputError("", "--repeat", "must be >= 1");
+
+  TradeoffResult result;
+  result.group = group.name;
+  result.viewport = o.viewport;
+  result.referenceSpp = o.referenceSpp;
+  const auto say = [&](const std::string& s) { if (progress) progress(s); };
+  LoadOptions lo;
+  lo.viewport = o.viewport;
+
+  std::vector<Scene> scenes;
+  for (const std::string& p : group.paths) scenes.push_back(loadScene(p, lo));
+  std::vector<int> tessellations = group.tessellations;
+  if (!group.retessellations.empty()) {
+    SHADELAB_CHECK_EQ(scenes.size(), 1u);
+    if (hasRetessellatableSurface(scenes.front())) {
+      for (int n : group.retessellations) {
+        RetessellationReport r;
+        scenes.push_back(retessellate(scenes.front(), n, &r));
+        tessellations.push_back(n);
+        if (n == group.retessellations.front())
+          for (const std::string& kept : r.kept) say("not re-tessellated: " + kept);
+      }
+      say("exact surfaces re-tessellated at " + std::to_string(group.retessellations.size()) + " segment counts");
+    } else {
+      say("no sphere, cylinder or torus surface declared: only the file's own tessellation");
+    }
+  }
+
+  tracer::TraceOptions refOptions;
+  refOptions.viewport = o.viewport;
+  refOptions.spp = o.referenceSpp;
+  refOptions.geometry = tracer::Geometry::Exact;
+  refOptions.progress = false;
+  RenderOutput reference;
+  result.referenceSeconds = bestSeconds(1, [&] { return tracer::render(scenes.front(), refOptions); }, reference);
+  say("reference: tracer exact spp " + std::to_string(o.referenceSpp) + " " + fmt("%.1f ms", result.referenceSeconds * 1e3));
+
+  {
+    // Untimed warm-up: the first render of a process also pays for thread-pool start-up.
+    raster::RasterOptions warm;
+    warm.viewport = o.viewport;
+    warm.progress = false;
+    (void)raster::render(scenes.front(), warm);
+  }
+  const auto has = [&](const char* m) { return std::find(o.methods.begin(), o.methods.end(), m) != o.methods.end(); };
+  const auto record = [&](TradeoffPoint p, const RenderOutput& out) {
+    measureError(reference.color, out.color, p);
+    say(p.label() + ": " + fmt("%.2f ms", p.seconds * 1e3) + fmt("  rms %.5f", p.rms));
+    result.points.push_back(p);
+  };
+
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    for (int spp : o.spps) {
+      for (const char* m : {"flat", "gouraud", "phong"}) {
+        if (!has(m)) continue;
+        raster::RasterOptions ro;
+        ro.viewport = o.viewport;
+        ro.spp = spp;
+        ro.progress = false;
+        ro.shading = std::string(m) == "flat" ? raster::Shading::Flat
+                     : std::string(m) == "gouraud" ? raster::Shading::Gouraud : raster::Shading::Phong;
+        TradeoffPoint p;
+        p.method = m;
+        p.tessellation = tessellations[i];
+        p.spp = spp;
+        p.precision = "float";
+        RenderOutput out;
+        p.seconds = bestSeconds(o.repeat, [&] { return raster::render(scenes[i], ro); }, out);
+        record(p, out);
+      }
+      const auto trace = [&](const char* m, tracer::Geometry geometry, int tess) {
+        for (tracer::Precision prec : {tracer::Precision::Double, tracer::Precision::Float}) {
+          tracer::TraceOptions to;
+          to.viewport = o.viewport;
+          to.spp = spp;
+          to.geometry = geometry;
+          to.precision = prec;
+          to.progress = false;
+          TradeoffPoint p;
+          p.method = m;
+          p.tessellation = tess;
+          p.spp = spp;
+          p.precision = prec == tracer::Precision::Double ? "double" : "float";
+          RenderOutput out;
+          p.seconds = bestSeconds(o.repeat, [&] { return tracer::render(scenes[i], to); }, out);
+          record(p, out);
+        }
+      };
+      if (has("trace-mesh")) trace("trace-mesh", tracer::Geometry::Mesh, tessellations[i]);
+      if (has("trace-exact") && i == 0) trace("trace-exact", tracer::Geometry::Exact, 0);
+    }
+  }
+
+  std::vector<CostError> ce;
+  for (const TradeoffPoint& p : result.points) ce.push_back({p.seconds, p.rms});
+  result.front = paretoFront(ce);
+  return result;
+}
+
+std::string formatTradeoffTable(const TradeoffResult& r) {
+  std::string s = "scene " + r.group + "  " + std::to_string(r.viewport.width) + "x" +
+                  std::to_string(r.viewport.height) + "  reference: tracer exact spp " +
+                  std::to_string(r.referenceSpp) + fmt(" (%.1f ms)\n", r.referenceSeconds * 1e3);
+  char line[256];
+  std::snprintf(line, sizeof line, "  %-12s %5s %4s %-6s %10s %10s %10s %10s\n", "method", "tess", "spp",
+                "prec", "ms", "rms", "max", "flip");
+  s += line;
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    const TradeoffPoint& p = r.points[i];
+    const bool front = std::find(r.front.begin(), r.front.end(), i) != r.front.end();
+    std::snprintf(line, sizeof line, "%c %-12s %5s %4d %-6s %10.2f %10.6f %10.6f %10.6f\n", front ? '*' : ' ',
+                  p.method.c_str(), p.tessellation ? std::to_string(p.tessellation).c_str() : "-", p.spp,
+                  p.precision.c_str(), p.seconds * 1e3, p.rms, p.max, p.flipMean);
+    s += line;
+  }
+  s += "Pareto front (cheapest choice for a given RMS error, by increasing cost):\n";
+  for (std::size_t i : r.front) {
+    const TradeoffPoint& p = r.points[i];
+    std::snprintf(line, sizeof line, "  %-32s %10.2f ms  rms %.6f (%.2f/255)\n", p.label().c_str(), p.seconds * 1e3,
+                  p.rms, p.rms * 255.0);
+    s += line;
+  }
+  return s;
+}
+
+std::string tradeoffJson(const std::vector<TradeoffResult>& results) {
+  nlohmann::json doc = nlohmann::json::array();
+  for (const TradeoffResult& r : results) {
+    nlohmann::json g;
+    g["scene"] = r.group;
+    g["width"] = r.viewport.width;
+    g["height"] = r.viewport.height;
+    g["reference"] = {{"method", "trace-exact"}, {"spp", r.referenceSpp}, {"seconds", r.referenceSeconds}};
+    nlohmann::json pts = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+      const TradeoffPoint& p = r.points[i];
+      pts.push_back({{"method", p.method}, {"tessellation", p.tessellation}, {"spp", p.spp},
+                     {"precision", p.precision}, {"seconds", p.seconds}, {"rms", p.rms}, {"max", p.max},
+                     {"flip_mean", p.flipMean},
+                     {"on_front", std::find(r.front.begin(), r.front.end(), i) != r.front.end()}});
+    }
+    g["points"] = pts;
+    g["front"] = r.front;
+    doc.push_back(g);
+  }
+  return nlohmann::json{{"tradeoff", doc}}.dump(2) + "\n";
+}
+
+std::string tradeoffSvg(const TradeoffResult& r) {
+  Plot plot;
+  plot.title = "time against RMS error: " + r.group;
+  plot.x = Axis{"wall time (ms, best of repeats)", true, 0.0, 0.0};
+  plot.y = Axis{"RMS error vs exact trace", true, 0.0, 0.0};
+  std::map<std::string, Series> byMethod;
+  std::vector<std::string> order;
+  for (const TradeoffPoint& p : r.points) {
+    const std::string key = p.method.rfind("trace", 0) == 0 ? p.method + " " + p.precision : p.method;
+    if (!byMethod.count(key)) {
+      order.push_back(key);
+      byMethod[key].name = key;
+      byMethod[key].lines = false;
+    }
+    // The rasterizer's RMS can be exactly 0 only if it equals the reference; keep it visible.
+    byMethod[key].x.push_back(p.seconds * 1e3);
+    byMethod[key].y.push_back(std::max(p.rms, 1e-9));
+  }
+  for (const std::string& k : order) plot.series.push_back(byMethod[k]);
+  Series front{"Pareto front", {}, {}, true, true, false, "#000000"};
+  for (std::size_t i : r.front) {
+    front.x.push_back(r.points[i].seconds * 1e3);
+    front.y.push_back(std::max(r.points[i].rms, 1e-9));
+  }
+  plot.series.push_back(front);
+  return renderSvg(plot);
+}
+
+std::string errorVsTessellationSvg(const TradeoffResult& r) {
+  Plot plot;
+  plot.title = "RMS error against tessellation (spp " + std::to_string(r.points.empty() ? 1 : r.points.front().spp) + "): " + r.group;
+  plot.x = Axis{"segments around the sphere", true, 0.0, 0.0};
+  plot.y = Axis{"RMS error vs exact trace", true, 0.0, 0.0};
+  const int spp = r.points.empty() ? 1 : r.points.front().spp;
+  std::map<std::string, Series> byMethod;
+  std::vector<std::string> order;
+  for (const TradeoffPoint& p : r.points) {
+    if (p.spp != spp || p.tessellation == 0 || (p.precision == "float" && p.method == "trace-mesh")) continue;
+    if (!byMethod.count(p.method)) {
+      order.push_back(p.method);
+      byMethod[p.method].name = p.method;
+    }
+    byMethod[p.method].x.push_back(p.tessellation);
+    byMethod[p.method].y.push_back(std::max(p.rms, 1e-9));
+  }
+  for (const std::string& k : order) plot.series.push_back(byMethod[k]);
+  return renderSvg(plot);
+}
+
+}  // namespace shadelab::report

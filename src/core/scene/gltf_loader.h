@@ -1,0 +1,39 @@
+// Loads a .gltf or .glb scene (SCENE_FORMAT.md, sections 1 to 5) into the render-ready Scene.
+//
+// The loader is the only code that sees glTF. It validates everything the contract says can
+// break and throws InputError with the file, the JSON path and what to fix; it never crashes
+// on any input, and writes nothing. It works in three steps:
+//   1. the JSON alone (gltf_json.h path-aware reads): structure, types, index ranges, every
+//      byte range against the declared buffer lengths (gltf_accessor.h), the extension objects
+//      with their defaults (gltf_fixed_function.h);
+//   2. tinygltf resolves the buffer bytes (data URIs, files, the GLB BIN chunk); images are
+//      not decoded;
+//   3. the data: accessors decoded and checked (finite, indices in range, polygons planar and
+//      convex: gltf_polygon.h), then everything flattened into eye space.
+//
+// It resolves: node hierarchy (matrix or TRS), the camera (by node name, else the first
+// depth-first, else a framing default camera), eye-space lights (KHR_lights_punctual with or
+// without the extension, area lights), materials with all defaults, primitives of modes 4, 5
+// and 6 with every accessor type the contract lists (interleaved, sparse), polygons, exact
+// surfaces, and the root scene state; then the feature mask. Nodes whose world transform
+// mirrors (negative determinant) have their triangles rewound so front faces stay
+// counter-clockwise, as glTF prescribes.
+//
+// What it does not do: textures, animation, skins, morph targets (ignored with a warning where
+// the file has them), KHR_mesh_quantization, Draco, meshopt (refused when required).
+#pragma once
+
+#include <string>
+
+#include "src/core/scene/scene.h"
+
+namespace shadelab {
+
+struct LoadOptions {
+  std::string cameraName;  // "" = the first camera depth-first over the default scene
+  Viewport viewport;       // the image size, for the aspect-ratio check and the default camera
+};
+
+Scene loadScene(const std::string& path, const LoadOptions& options = {});
+
+}  // namespace shadelab

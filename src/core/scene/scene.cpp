@@ -1,0 +1,47 @@
+#include "src/core/scene/scene.h"
+
+namespace shadelab {
+
+std::vector<Light> AreaLight::emulation() const {
+  std::vector<Light> lights;
+  const double weight = 1.0 / double(emulationM * emulationN);
+  for (int j = 0; j < emulationN; ++j)
+    for (int i = 0; i < emulationM; ++i) {
+      Light l = pointLight;
+      l.name = name + "[" + std::to_string(i) + "," + std::to_string(j) + "]";
+      l.type = l.hasSpot() ? LightType::Spot : LightType::Point;
+      l.positionEye = glm::dvec4(pointEye((i + 0.5) / emulationM, (j + 0.5) / emulationN), 1.0);
+      l.spotDirectionEye = normalEye;
+      // Weighting the colours weights the whole term: att and spot multiply all of it.
+      l.ambient = glm::dvec4(glm::dvec3(l.ambient) * weight, l.ambient.w);
+      l.diffuse = glm::dvec4(glm::dvec3(l.diffuse) * weight, l.diffuse.w);
+      l.specular = glm::dvec4(glm::dvec3(l.specular) * weight, l.specular.w);
+      lights.push_back(l);
+    }
+  return lights;
+}
+
+std::size_t Scene::triangleCount() const {
+  std::size_t n = 0;
+  for (const Mesh& m : meshes) n += m.triangles.size();
+  return n;
+}
+
+std::size_t Scene::vertexCount() const {
+  std::size_t n = 0;
+  for (const Mesh& m : meshes) n += m.positionsEye.size();
+  return n;
+}
+
+const Material& materialOf(const Scene& scene, const Mesh& mesh) {
+  static const Material kGlDefault = [] {
+    Material m;
+    m.name = "(GL default)";
+    return m;
+  }();
+  if (mesh.material < 0 || std::size_t(mesh.material) >= scene.materials.size()) return kGlDefault;
+  return scene.materials[std::size_t(mesh.material)];
+}
+
+
+}  // namespace shadelab
