@@ -45,13 +45,11 @@ const char* name(Shading s) {
   return "?";
 }
 
-void validate(const RasterOptions& o) {
-  if (o.viewport.width < 1 || o.viewport.height < 1 || o.viewport.width > 65536 ||
-      o.viewport.height > 65536)
-    throw InputError("", "--size", "the image must be between 1x1 and 65536x65536 pixels");
-  if (!isValidSampleCount(o.spp))
-    throw InputError("", "--spp", std::to_string(o.spp) +
-                                      " samples: use 1 or a square k*k up to 4096 (4, 9, 16, ...)");
+}  // namespace
+
+void validateOptions(const RasterOptions& o) {
+  validateViewport(o.viewport);
+  validateSampleCount(o.spp);
   if (o.subpixelBits < 0 || o.subpixelBits > 16)
     throw InputError("", "--subpixel-bits", "must be between 0 and 16");
   // The sample buffers take 16 bytes per sample (more with AOVs): refuse what cannot fit
@@ -64,6 +62,8 @@ void validate(const RasterOptions& o) {
                          " samples each exceed the rasterizer's limit of 2^30 samples (16 GiB of "
                          "sample buffers); lower --size or --spp");
 }
+
+namespace {
 
 RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -165,7 +165,7 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
 }  // namespace
 
 RenderOutput render(const Scene& scene, const RasterOptions& options) {
-  validate(options);
+  validateOptions(options);
   if (options.threads > 0) {
     tbb::task_arena arena(options.threads);
     return arena.execute([&] { return renderInArena(scene, options); });

@@ -51,6 +51,10 @@ struct RasterOptions {
   std::vector<int>* sampleHitCounts = nullptr;
 };
 
+// Throws InputError, naming the option and the fix, for options render() refuses (size, spp,
+// subpixel bits, a sample count beyond the sample buffers' limit). render() calls it first.
+void validateOptions(const RasterOptions& options);
+
 RenderOutput render(const Scene& scene, const RasterOptions& options);
 
 }  // namespace shadelab::raster

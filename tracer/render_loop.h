@@ -8,9 +8,6 @@
 
 namespace shadelab::tracer {
 
-// Throws InputError for options render() would refuse.
-void validateTraceOptions(const TraceOptions& options);
-
 RenderOutput traceImage(const Scene& scene, const TraceOptions& options, const EmbreeScene& es);
 
 }  // namespace shadelab::tracer

@@ -55,11 +55,8 @@ class ScopedFlushDenormals {
 }  // namespace
 
 void validateTraceOptions(const TraceOptions& o) {
-  if (o.viewport.width < 1 || o.viewport.height < 1)
-    throw InputError("", "--size", "the image must be at least 1 x 1 pixels");
-  if (!isValidSampleCount(o.spp))
-    throw InputError("", "--spp", std::to_string(o.spp) +
-                                      " samples: use 1 or a square k*k up to 4096 (4, 9, 16, ...)");
+  validateViewport(o.viewport);
+  validateSampleCount(o.spp);
   if (!(o.areaTolerance >= kMinAreaTolerance) || !(o.areaTolerance <= 1.0)) {
     std::ostringstream s;
     s << "area tolerance " << o.areaTolerance << " cannot be met: use a value in ["

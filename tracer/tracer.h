@@ -58,6 +58,10 @@ struct TraceOptions {
   std::vector<glm::dvec3>* colorDouble = nullptr;
 };
 
+// Throws InputError, naming the option and the fix, for options render() refuses (size, spp,
+// area tolerance, subdivision level). render() and inspectPixel() call it first.
+void validateTraceOptions(const TraceOptions& options);
+
 RenderOutput render(const Scene& scene, const TraceOptions& options);
 
 // Every term of the model at the centre sample of pixel (x, y) (x from the left, y the file

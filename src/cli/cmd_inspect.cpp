@@ -2,9 +2,9 @@
 #include <cstdio>
 
 #include "src/cli/commands.h"
-#include "src/render/scene_summary.h"
-#include "tracer/tracer.h"
 #include "src/core/util/error.h"
+#include "src/render/render.h"
+#include "src/render/scene_summary.h"
 
 namespace shadelab::cli {
 
@@ -27,26 +27,32 @@ void addInspectCommand(CLI::App& app, CommandResult& result) {
       ->check(CLI::IsMember({"auto", "exact", "mesh"}));
   cmd->callback([args, &result] {
     const Viewport vp = parseSize(args->view.size);
+    render::Request request;
+    request.method = render::Method::Trace;
+    request.viewport = vp;
+    request.threads = args->view.threads;
+    request.progress = false;
+    request.trace.geometry = args->geometry == "exact"  ? render::Geometry::Exact
+                             : args->geometry == "mesh" ? render::Geometry::Mesh
+                                                        : render::Geometry::Auto;
+    render::validate(request);
+    int x = -1, y = -1;
+    if (!args->pixel.empty()) {
+      char comma = 0, extra = 0;
+      if (std::sscanf(args->pixel.c_str(), "%d%c%d%c", &x, &comma, &y, &extra) != 3 || comma != ',')
+        throw InputError("", "--pixel", "'" + args->pixel + "' is not X,Y (for example 256,100)");
+      if (x < 0 || y < 0 || x >= vp.width || y >= vp.height)
+        throw InputError("", "--pixel", "pixel " + args->pixel + " is outside the " +
+                                            std::to_string(vp.width) + "x" +
+                                            std::to_string(vp.height) + " image");
+    }
     const Scene scene = loadSceneForCommand(args->scene, args->view);
     if (args->pixel.empty()) {
       std::fputs(describeScene(scene, vp).c_str(), stdout);
       result.exitCode = 0;
       return;
     }
-    int x = -1, y = -1;
-    char comma = 0, extra = 0;
-    if (std::sscanf(args->pixel.c_str(), "%d%c%d%c", &x, &comma, &y, &extra) != 3 || comma != ',')
-      throw InputError("", "--pixel", "'" + args->pixel + "' is not X,Y (for example 256,100)");
-    if (x < 0 || y < 0 || x >= vp.width || y >= vp.height)
-      throw InputError("", "--pixel", "pixel " + args->pixel + " is outside the " +
-                                          std::to_string(vp.width) + "x" +
-                                          std::to_string(vp.height) + " image");
-    tracer::TraceOptions o;
-    o.viewport = vp;
-    o.geometry = args->geometry == "exact"  ? tracer::Geometry::Exact
-                 : args->geometry == "mesh" ? tracer::Geometry::Mesh
-                                            : tracer::Geometry::Auto;
-    std::fputs(tracer::inspectPixel(scene, o, x, y).c_str(), stdout);
+    std::fputs(render::inspectPixel(scene, request, x, y).c_str(), stdout);
     result.exitCode = 0;
   });
 }

@@ -5,9 +5,8 @@
 
 #include "src/cli/commands.h"
 #include "src/core/image/image_io.h"
-#include "raster/rasterizer.h"
-#include "tracer/tracer.h"
 #include "src/core/util/error.h"
+#include "src/render/render.h"
 
 namespace shadelab::cli {
 
@@ -45,89 +44,87 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
       ->capture_default_str();
   cmd->add_option("--aov", args->aovs,
                   "Extra outputs written to <output stem>.aov.exr: depth,normal,primid,coverage");
-  auto* trace = cmd->add_option_group("tracer", "Options of --method trace");
-  trace->add_option("--geometry", args->geometry,
-                    "exact (declared surfaces), mesh (the triangles), auto (exact where declared)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "exact", "mesh"}));
-  trace->add_option("--precision", args->precision, "Scalar type of the lighting evaluation")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"double", "float"}));
-  trace->add_option("--area-tolerance", args->areaTolerance,
-                    "Absolute tolerance of the adaptive area-light integration")
-      ->capture_default_str();
-  trace->add_flag("--shadows", args->shadows,
-                  "Cast shadow rays (not part of the local model; off for the ground truth)");
-  trace->add_option("--subdivision-level", args->subdivisionLevel,
-                    "Embree tessellation rate for subdivision surfaces")
-      ->capture_default_str();
-  auto* raster = cmd->add_option_group("rasterizer", "Options of --method flat|gouraud|phong");
-  raster->add_option("--interp", args->interp,
-                     "perspective (GL's hyperbolic interpolation) or screen (affine in window space)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"perspective", "screen"}));
-  raster->add_option("--eval", args->eval,
-                     "incremental (DDA along edges and spans) or direct (plane equations per pixel)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"incremental", "direct"}));
-  raster->add_option("--polygons", args->polygons,
-                     "native (scan-convert polygons whole) or triangulate (draw the fan)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"native", "triangulate"}));
-  raster->add_option("--subpixel-bits", args->subpixelBits, "Vertex snapping precision in bits")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 16));
+  auto* trace = cmd->add_option_group("tracer", "Options of --method trace (refused with the others)");
+  CLI::Option* geometry =
+      trace->add_option("--geometry", args->geometry,
+                        "exact (declared surfaces), mesh (the triangles), auto (exact where declared)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"auto", "exact", "mesh"}));
+  CLI::Option* precision =
+      trace->add_option("--precision", args->precision, "Scalar type of the lighting evaluation")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"double", "float"}));
+  CLI::Option* areaTolerance =
+      trace->add_option("--area-tolerance", args->areaTolerance,
+                        "Absolute tolerance of the adaptive area-light integration")
+          ->capture_default_str();
+  CLI::Option* shadows = trace->add_flag(
+      "--shadows", args->shadows, "Cast shadow rays (not part of the local model; off for the ground truth)");
+  CLI::Option* subdivisionLevel =
+      trace->add_option("--subdivision-level", args->subdivisionLevel,
+                        "Embree tessellation rate for subdivision surfaces")
+          ->capture_default_str();
+  auto* raster = cmd->add_option_group("rasterizer",
+                                       "Options of --method flat|gouraud|phong (refused with trace)");
+  CLI::Option* interp =
+      raster->add_option("--interp", args->interp,
+                         "perspective (GL's hyperbolic interpolation) or screen (affine in window space)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"perspective", "screen"}));
+  CLI::Option* eval =
+      raster->add_option("--eval", args->eval,
+                         "incremental (DDA along edges and spans) or direct (plane equations per pixel)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"incremental", "direct"}));
+  CLI::Option* polygons =
+      raster->add_option("--polygons", args->polygons,
+                         "native (scan-convert polygons whole) or triangulate (draw the fan)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"native", "triangulate"}));
+  CLI::Option* subpixelBits =
+      raster->add_option("--subpixel-bits", args->subpixelBits, "Vertex snapping precision in bits (0 to 16)")
+          ->capture_default_str();
 
-  cmd->callback([args, &result] {
-    if (!isValidSampleCount(args->spp))
-      throw InputError("", "--spp", std::to_string(args->spp) +
-                                        " samples: use 1 or a square k*k up to 4096 (4, 9, 16, ...)");
-    auto threads = limitThreads(args->view.threads);
+  cmd->callback([=, &result] {
+    // The whole request first: nothing is loaded, rendered or written before it is valid.
+    render::Request request;
+    request.method = render::parseMethod(args->method);
+    request.viewport = parseSize(args->view.size);
+    request.spp = args->spp;
+    request.threads = args->view.threads;
+    request.aovs = parseAovList(args->aovs);
+    if (geometry->count())
+      request.trace.geometry = args->geometry == "exact"  ? render::Geometry::Exact
+                               : args->geometry == "mesh" ? render::Geometry::Mesh
+                                                          : render::Geometry::Auto;
+    if (precision->count())
+      request.trace.precision =
+          args->precision == "float" ? render::Precision::Float : render::Precision::Double;
+    if (areaTolerance->count()) request.trace.areaTolerance = args->areaTolerance;
+    if (shadows->count()) request.trace.shadows = args->shadows;
+    if (subdivisionLevel->count()) request.trace.subdivisionLevel = args->subdivisionLevel;
+    if (interp->count())
+      request.raster.interpolation =
+          args->interp == "screen" ? render::Interpolation::Screen : render::Interpolation::Perspective;
+    if (eval->count())
+      request.raster.evaluation =
+          args->eval == "direct" ? render::Evaluation::Direct : render::Evaluation::Incremental;
+    if (polygons->count())
+      request.raster.polygons =
+          args->polygons == "triangulate" ? render::PolygonMode::Triangulate : render::PolygonMode::Native;
+    if (subpixelBits->count()) request.raster.subpixelBits = args->subpixelBits;
+    render::validate(request);
+
+    auto threads = limitThreads(request.threads);
     const Scene scene = loadSceneForCommand(args->scene, args->view);
-    const Viewport viewport = parseSize(args->view.size);
-    const AovRequest aovs = parseAovList(args->aovs);
-    RenderOutput out;
-    if (args->method == "trace") {
-      tracer::TraceOptions o;
-      o.viewport = viewport;
-      o.spp = args->spp;
-      o.geometry = args->geometry == "exact"  ? tracer::Geometry::Exact
-                   : args->geometry == "mesh" ? tracer::Geometry::Mesh
-                                              : tracer::Geometry::Auto;
-      o.precision = args->precision == "float" ? tracer::Precision::Float : tracer::Precision::Double;
-      o.threads = args->view.threads;
-      o.aovs = aovs;
-      if (!(args->areaTolerance > 0.0) || args->areaTolerance > 1.0)
-        throw InputError("", "--area-tolerance", "must be in (0, 1]");
-      o.areaTolerance = args->areaTolerance;
-      o.shadows = args->shadows;
-      o.subdivisionLevel = args->subdivisionLevel;
-      // Asked for exact surfaces on a scene that declares none: the triangles are all there is.
-      if (o.geometry == tracer::Geometry::Exact &&
-          std::none_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.surface.has_value(); }))
-        std::fprintf(stderr,
-                     "warning: %s declares no exact surface (SCENE_FORMAT.md 2.2); --geometry exact traces its "
-                     "triangles\n",
-                     args->scene.c_str());
-      out = tracer::render(scene, o);
-    } else {
-      raster::RasterOptions o;
-      o.viewport = viewport;
-      o.shading = args->method == "flat"      ? raster::Shading::Flat
-                  : args->method == "gouraud" ? raster::Shading::Gouraud
-                                              : raster::Shading::Phong;
-      o.interpolation = args->interp == "screen" ? raster::Interpolation::Screen
-                                                 : raster::Interpolation::Perspective;
-      o.evaluation = args->eval == "direct" ? raster::Evaluation::Direct
-                                            : raster::Evaluation::Incremental;
-      o.polygons = args->polygons == "triangulate" ? raster::PolygonMode::Triangulate
-                                                   : raster::PolygonMode::Native;
-      o.spp = args->spp;
-      o.subpixelBits = args->subpixelBits;
-      o.threads = args->view.threads;
-      o.aovs = aovs;
-      out = raster::render(scene, o);
-    }
+    // Asked for exact surfaces on a scene that declares none: the triangles are all there is.
+    if (request.trace.geometry == render::Geometry::Exact &&
+        std::none_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.surface.has_value(); }))
+      std::fprintf(stderr,
+                   "warning: %s declares no exact surface (docs/SCENE_FORMAT.md 2.2); --geometry exact traces its "
+                   "triangles\n",
+                   args->scene.c_str());
+    const RenderOutput out = render::render(scene, request);
     const std::string side = writeRenderOutput(args->output, out);
     if (!out.summary.empty()) std::fprintf(stderr, "%s\n", out.summary.c_str());
     std::fprintf(stderr, "wrote %s%s%s\n", args->output.c_str(), side.empty() ? "" : " and ",

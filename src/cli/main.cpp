@@ -20,8 +20,7 @@ void addViewOptions(CLI::App* command, ViewOptions& view) {
                       "Name of the camera node to use (default: the first camera depth-first)");
   command->add_option("--threads", view.threads,
                       "Worker threads (0: all cores); output is identical for any count")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->capture_default_str();
 }
 
 Viewport parseSize(const std::string& text, const std::string& option) {
@@ -29,8 +28,12 @@ Viewport parseSize(const std::string& text, const std::string& option) {
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
     throw InputError("", option, "'" + text + "' is not a size; write WxH, for example 512x512");
-  if (w < 1 || h < 1 || w > 32768 || h > 32768)
-    throw InputError("", option, "'" + text + "': width and height must be 1 to 32768 pixels");
+  try {
+    validateViewport({w, h});
+  } catch (const InputError&) {
+    throw InputError("", option, "'" + text + "': width and height must be 1 to " +
+                                     std::to_string(kMaxViewportSide) + " pixels");
+  }
   return {w, h};
 }
 

@@ -1,6 +1,7 @@
 #include "src/core/camera/camera.h"
 
 #include "src/core/util/check.h"
+#include "src/core/util/error.h"
 
 namespace shadelab {
 
@@ -71,6 +72,20 @@ bool isValidSampleCount(int spp) {
   if (spp < 1 || spp > 4096) return false;
   const int k = int(std::lround(std::sqrt(double(spp))));
   return k * k == spp;
+}
+
+void validateViewport(const Viewport& vp) {
+  if (vp.width < 1 || vp.height < 1 || vp.width > kMaxViewportSide || vp.height > kMaxViewportSide)
+    throw InputError("", "--size",
+                     std::to_string(vp.width) + "x" + std::to_string(vp.height) +
+                         ": width and height must be 1 to " + std::to_string(kMaxViewportSide) +
+                         " pixels");
+}
+
+void validateSampleCount(int spp) {
+  if (!isValidSampleCount(spp))
+    throw InputError("", "--spp", std::to_string(spp) +
+                                      " samples: use 1 or a square k*k up to 4096 (4, 9, 16, ...)");
 }
 
 std::vector<glm::dvec2> samplePattern(int spp) {

@@ -92,6 +92,14 @@ class EyeRayGenerator {
 bool isValidSampleCount(int spp);
 std::vector<glm::dvec2> samplePattern(int spp);
 
+// The limits every renderer shares, stated once. The largest image side: 32768 keeps a
+// colour image (three floats a pixel) addressable and a full-size render finite in time.
+inline constexpr int kMaxViewportSide = 32768;
+// Throw InputError naming --size / --spp, with the fix, when a viewport or a sample count is
+// outside them.
+void validateViewport(const Viewport& viewport);
+void validateSampleCount(int spp);
+
 inline int fileRowFromGlRow(int glRow, int height) { return height - 1 - glRow; }
 
 }  // namespace shadelab

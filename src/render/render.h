@@ -1,0 +1,94 @@
+// The front door to both renderers: every command that renders (render, inspect, artefacts,
+// report, tradeoff) describes what it wants as a render::Request, has it validated whole, and
+// renders through render().
+//
+// A Request is the viewport, the samples, the threads, the AOVs and the progress bar, plus the
+// options of one method. Options of the other method are not silently ignored: a Request that
+// sets one (a trace request with an interpolation, a Gouraud request with shadows) is refused
+// by validate(), naming the option as the command line spells it, as `artefacts` refuses the
+// options of other kinds. validate() applies one set of limits with one set of messages (the
+// renderers' own, src/core/camera/camera.h for size and samples), and throws before any work or
+// any output, so a command can validate every request it will make before it starts.
+//
+// The feature mask is not part of a request: each renderer derives it from the scene when it
+// sets up (src/core/shading/features.h).
+//
+// What this does not do: load scenes, write images, or time anything; tests that need a
+// renderer's hooks (sampleHitCounts, colorDouble) call raster/ or tracer/ directly.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "raster/rasterizer.h"
+#include "tracer/tracer.h"
+
+namespace shadelab::render {
+
+enum class Method { Trace, Flat, Gouraud, Phong };
+
+// The renderers' own vocabulary, re-exported so that callers above this layer name them
+// through the front door.
+using Interpolation = raster::Interpolation;
+using Evaluation = raster::Evaluation;
+using PolygonMode = raster::PolygonMode;
+using Geometry = tracer::Geometry;
+using Precision = tracer::Precision;
+
+// Options of --method trace. Unset: the tracer's default.
+struct TraceSettings {
+  std::optional<Geometry> geometry;
+  std::optional<Precision> precision;
+  std::optional<double> areaTolerance;
+  std::optional<bool> shadows;
+  std::optional<int> subdivisionLevel;
+  bool any() const {
+    return geometry || precision || areaTolerance || shadows || subdivisionLevel;
+  }
+};
+
+// Options of --method flat|gouraud|phong. Unset: the rasterizer's default.
+struct RasterSettings {
+  std::optional<Interpolation> interpolation;
+  std::optional<Evaluation> evaluation;
+  std::optional<PolygonMode> polygons;
+  std::optional<int> subpixelBits;
+  bool any() const { return interpolation || evaluation || polygons || subpixelBits; }
+};
+
+// The largest --threads count accepted (0 means all cores).
+inline constexpr int kMaxThreads = 1024;
+
+struct Request {
+  Method method = Method::Trace;
+  Viewport viewport;
+  int spp = 1;
+  int threads = 0;  // 0: all cores (TBB's current limit); 1 .. kMaxThreads: that many
+  AovRequest aovs;
+  bool progress = true;
+  TraceSettings trace;
+  RasterSettings raster;
+};
+
+// "trace", "flat", "gouraud", "phong".
+const char* methodName(Method method);
+// The inverse of methodName; throws InputError naming `option` for anything else.
+Method parseMethod(const std::string& name, const std::string& option = "--method");
+bool isRasterMethod(Method method);
+
+// Throws InputError for a request render() would refuse: the size, the samples, the threads,
+// an option of the other method, or a method option out of its range.
+void validate(const Request& request);
+
+// The renderers' own options for a validated request (validate() is called first).
+tracer::TraceOptions traceOptions(const Request& request);
+raster::RasterOptions rasterOptions(const Request& request);
+
+// Validates the request, then renders `scene` with its method.
+RenderOutput render(const Scene& scene, const Request& request);
+
+// Every term of the lighting model at the centre sample of pixel (x, y), file rows from the
+// top (tracer::inspectPixel); the request's method must be trace.
+std::string inspectPixel(const Scene& scene, const Request& request, int x, int y);
+
+}  // namespace shadelab::render
