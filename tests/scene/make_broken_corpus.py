@@ -3,7 +3,9 @@
 
 Each broken file is the valid base scene (tests/data/scenes/base_everything.gltf) with ONE
 contract rule broken; EXPECTED.tsv beside them names, per file, the JSON path the loader's
-InputError must cite. loader_broken_test.cpp loads every file and checks that message.
+InputError must cite and the section of docs/SCENE_FORMAT.md whose rule the file breaks.
+loader_broken_test.cpp loads every file, checks that message, and checks that every section
+named exists as a heading of docs/SCENE_FORMAT.md.
 
 Re-run after changing the base scene:  python3 tests/scene/make_broken_corpus.py
 """
@@ -153,11 +155,18 @@ def main():
         f.write(glb(doc, data))
 
     expected = []
+    # The section of docs/SCENE_FORMAT.md that the files written next break; set before each
+    # group (and inside a group where its files break different sections).
+    current = {"section": None}
+
+    def section(s):
+        current["section"] = s
 
     def text(name, content, path):
+        assert current["section"], "call section() before writing " + name
         with open(os.path.join(BROKEN, name), "wb") as f:
             f.write(content if isinstance(content, bytes) else content.encode())
-        expected.append((name, path))
+        expected.append((name, path, current["section"]))
 
     def mutate(name, path, edit=None, edit_data=None, byte_length=None):
         d = copy.deepcopy(doc)
@@ -191,6 +200,7 @@ def main():
         return lambda d: setp(d, path, value)
 
     # -- the container and the document --
+    section("§0.1")
     full = json.dumps(with_buffer(doc, data))
     text("json_truncated.gltf", full[: len(full) // 2], "(JSON)")
     text("json_trailing_comma.gltf", '{"asset": {"version": "2.0"},}', "(JSON)")
@@ -209,6 +219,7 @@ def main():
     text("glb_json_chunk_overrun.glb", g[:12] + struct.pack("<I", len(g)) + g[16:], "GLB JSON chunk")
 
     # -- buffers, views, accessors --
+    section("§0.2")
     d = copy.deepcopy(doc)
     d["buffers"] = [{"byteLength": len(data), "uri": "no_such_file.bin"}]
     text("buffer_file_missing.gltf", json.dumps(d), "buffers[0].uri")
@@ -238,6 +249,7 @@ def main():
     mutate("sparse_index_out_of_range.gltf", "meshes[0].primitives[1].attributes.POSITION", sparse_bad)
 
     # -- primitives --
+    section("§2")
     mutate("position_missing.gltf", P0 + ".attributes.POSITION", setter(P0 + ".attributes.POSITION", None))
     mutate("position_wrong_type.gltf", P0 + ".attributes.POSITION", setter(P0 + ".attributes.POSITION", 2))
     mutate("normal_accessor_out_of_range.gltf", P0 + ".attributes.NORMAL", setter(P0 + ".attributes.NORMAL", 42))
@@ -277,6 +289,7 @@ def main():
     mutate("mesh_without_primitives.gltf", "meshes[1].primitives", setter("meshes[1].primitives", []))
 
     # -- polygons --
+    section("§2.1")
     def poly_positions(coords):
         def f(b):
             struct.pack_into("<12f", b, doc["bufferViews"][4]["byteOffset"], *coords)
@@ -298,6 +311,7 @@ def main():
     mutate("polygon_accessor_float.gltf", POLY, setter("meshes[0].primitives[1].extensions." + FF + ".polygons", 0))
 
     # -- surfaces and area lights --
+    section("§2.2")
     S = "nodes[1].extensions." + FF + ".surface"
     mutate("surface_radius_zero.gltf", S + ".radius", setter(S + ".radius", 0))
     mutate("surface_radius_negative.gltf", S + ".radius", setter(S + ".radius", -2))
@@ -307,6 +321,7 @@ def main():
     mutate("surface_cylinder_axis_zero.gltf", S + ".axis",
            setter(S, {"type": "cylinder", "axis": [0, 0, 0], "radius": 1, "height": 2}))
     mutate("surface_center_string.gltf", S + ".center[1]", setter(S + ".center", [0, "x", 0]))
+    section("§4.1")
     A = "nodes[2].extensions." + FF + ".areaLight"
     mutate("area_size_negative.gltf", A + ".size[1]", setter(A + ".size", [1, -0.5]))
     mutate("area_size_missing.gltf", A + ".size", setter(A + ".size", None))
@@ -315,6 +330,7 @@ def main():
     mutate("area_attenuation_all_zero.gltf", A + ".attenuation", setter(A + ".attenuation", [0, 0, 0]))
 
     # -- lights --
+    section("§4")
     mutate("light_attenuation_all_zero.gltf", L0 + ".attenuation", setter(L0 + ".attenuation", [0, 0, 0]))
     mutate("light_attenuation_negative.gltf", L0 + ".attenuation[1]", setter(L0 + ".attenuation", [1, -1, 0]))
     mutate("light_spot_cutoff_120.gltf", L0 + ".spotCutoff", setter(L0 + ".spotCutoff", 120))
@@ -332,6 +348,7 @@ def main():
            setter("extensions.KHR_lights_punctual.lights[1].spot.outerConeAngle", 2.0))
 
     # -- materials --
+    section("§3")
     M = "materials[0].extensions." + FF
     mutate("material_shininess_negative.gltf", M + ".front.shininess", setter(M + ".front.shininess", -1))
     mutate("material_shininess_too_big.gltf", M + ".shininess", setter(M + ".shininess", 1e7))
@@ -339,6 +356,7 @@ def main():
     mutate("material_front_not_object.gltf", M + ".front", setter(M + ".front", [1, 2]))
 
     # -- root state --
+    section("§5")
     R = "extensions." + FF
     mutate("state_specular_foo.gltf", R + ".specular", setter(R + ".specular", "foo"))
     mutate("state_provoking_middle.gltf", R + ".provokingVertex", setter(R + ".provokingVertex", "middle"))
@@ -358,10 +376,14 @@ def main():
     mutate("state_background_four_values.gltf", R + ".background", setter(R + ".background", [0, 0, 0, 1]))
 
     # -- nodes, cameras, scenes --
+    section("§0.3")
     mutate("node_mesh_out_of_range.gltf", "nodes[0].mesh", setter("nodes[0].mesh", 9))
+    section("§2")  # node transforms
     mutate("node_matrix_and_trs.gltf", "nodes[1].matrix", setter("nodes[1].matrix", [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]))
     mutate("node_matrix_short.gltf", "nodes[0].matrix", setter("nodes[0].matrix", [1, 0, 0, 0]))
     mutate("node_rotation_zero.gltf", "nodes[2].rotation", setter("nodes[2].rotation", [0, 0, 0, 0]))
+
+    section("§0.3")
 
     def cycle(d):
         d["nodes"][0]["children"] = [1]
@@ -373,6 +395,7 @@ def main():
            lambda d: (setp(d, "nodes[0].children", [1])))
     mutate("scene_without_meshes.gltf", "scenes[0]", setter("scenes[0].nodes", [3, 4]))
     mutate("scene_index_out_of_range.gltf", "scene", setter("scene", 4))
+    section("§1")
     mutate("camera_yfov_negative.gltf", "cameras[0].perspective.yfov", setter("cameras[0].perspective.yfov", -1))
     mutate("camera_perspective_missing.gltf", "cameras[0].perspective", setter("cameras[0].perspective", None))
     mutate("camera_zfar_before_znear.gltf", "cameras[0].perspective.zfar", setter("cameras[0].perspective.zfar", 0.05))
@@ -380,10 +403,11 @@ def main():
            setter("cameras[0]", {"type": "orthographic",
                                  "orthographic": {"xmag": 0, "ymag": 1, "znear": 0, "zfar": 10}}))
 
-    with open(os.path.join(BROKEN, "EXPECTED.tsv"), "w") as f:
-        f.write("# file\tJSON path the InputError must name (written by tests/scene/make_broken_corpus.py)\n")
-        for name, path in expected:
-            f.write("%s\t%s\n" % (name, path))
+    with open(os.path.join(BROKEN, "EXPECTED.tsv"), "w", encoding="utf-8", newline="\n") as f:
+        f.write("# file\tJSON path the InputError must name\tsection of docs/SCENE_FORMAT.md the file "
+                "breaks (written by tests/scene/make_broken_corpus.py)\n")
+        for name, path, sec in expected:
+            f.write("%s\t%s\t%s\n" % (name, path, sec))
     print("wrote %d broken files" % len(expected))
 
 
