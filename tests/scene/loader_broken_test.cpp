@@ -1,14 +1,19 @@
 // Every file in tests/data/broken/ breaks one rule of the scene contract. Loading it must
 // throw InputError (never crash, never succeed) whose message names the file and the JSON
 // path listed for it in tests/data/broken/EXPECTED.tsv (written by make_broken_corpus.py).
+// Each line there also names the section of docs/SCENE_FORMAT.md whose rule the file breaks;
+// that section must exist as a heading, so the corpus and the contract cannot drift apart.
 // (Paths are built from SHADELAB_SOURCE_DIR.)
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "scene/gltf_loader.h"
 #include "util/error.h"
@@ -17,18 +22,78 @@ namespace shadelab {
 namespace {
 
 const std::filesystem::path kBroken = std::filesystem::path(SHADELAB_SOURCE_DIR) / "tests" / "data" / "broken";
+const std::filesystem::path kContract =
+    std::filesystem::path(SHADELAB_SOURCE_DIR) / "docs" / "SCENE_FORMAT.md";
 
-std::map<std::string, std::string> expectedPaths() {
-  std::map<std::string, std::string> out;
-  std::ifstream in(kBroken / "EXPECTED.tsv");
+// One line of EXPECTED.tsv: file, JSON path, section ("§2.1"). A line with only two columns
+// keeps an empty section, which SectionProblems reports.
+struct ExpectedRow {
+  std::string file, path, section;
+};
+
+std::vector<ExpectedRow> parseExpected(std::istream& in) {
+  std::vector<ExpectedRow> rows;
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
     const auto tab = line.find('\t');
     if (tab == std::string::npos) continue;
-    out[line.substr(0, tab)] = line.substr(tab + 1);
+    ExpectedRow row;
+    row.file = line.substr(0, tab);
+    const auto tab2 = line.find('\t', tab + 1);
+    row.path = line.substr(tab + 1, tab2 == std::string::npos ? std::string::npos : tab2 - tab - 1);
+    if (tab2 != std::string::npos) row.section = line.substr(tab2 + 1);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<ExpectedRow> expectedRows() {
+  std::ifstream in(kBroken / "EXPECTED.tsv");
+  return parseExpected(in);
+}
+
+std::map<std::string, std::string> expectedPaths() {
+  std::map<std::string, std::string> out;
+  for (const ExpectedRow& row : expectedRows()) out[row.file] = row.path;
+  return out;
+}
+
+// The numbers of the numbered headings of a Markdown file: "## 2. Geometry" gives "2",
+// "### 2.1 Polygons" gives "2.1". Headings without a leading number are skipped.
+std::set<std::string> sectionHeadings(std::istream& in) {
+  std::set<std::string> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::size_t i = 0;
+    while (i < line.size() && line[i] == '#') ++i;
+    if (i < 2 || i >= line.size() || line[i] != ' ') continue;
+    while (i < line.size() && line[i] == ' ') ++i;
+    std::string number;
+    while (i < line.size() && (std::isdigit(static_cast<unsigned char>(line[i])) || line[i] == '.'))
+      number += line[i++];
+    while (!number.empty() && number.back() == '.') number.pop_back();
+    if (!number.empty() && std::isdigit(static_cast<unsigned char>(number[0]))) out.insert(number);
   }
   return out;
+}
+
+// What is wrong with the rows' sections: a row that names none, one that does not start with
+// "§", or one that names a section the contract has no heading for.
+std::vector<std::string> sectionProblems(const std::vector<ExpectedRow>& rows,
+                                         const std::set<std::string>& headings) {
+  static const std::string kSign = "§";
+  std::vector<std::string> problems;
+  for (const ExpectedRow& row : rows) {
+    if (row.section.empty())
+      problems.push_back(row.file + ": no section (third column) given");
+    else if (row.section.rfind(kSign, 0) != 0)
+      problems.push_back(row.file + ": section '" + row.section + "' does not start with " + kSign);
+    else if (!headings.count(row.section.substr(kSign.size())))
+      problems.push_back(row.file + ": section '" + row.section +
+                         "' is not a heading of docs/SCENE_FORMAT.md");
+  }
+  return problems;
 }
 
 std::set<std::string> corpusFiles() {
@@ -45,6 +110,43 @@ TEST(scene_broken, CorpusIsLargeAndEveryFileHasAnExpectedPath) {
   EXPECT_GE(files.size(), 30u);
   for (const auto& f : files) EXPECT_TRUE(expected.count(f)) << f << " has no line in EXPECTED.tsv";
   for (const auto& [f, path] : expected) EXPECT_TRUE(files.count(f)) << f << " is listed but missing";
+}
+
+TEST(scene_broken, EveryFileNamesASectionOfTheContract) {
+  std::ifstream doc(kContract);
+  ASSERT_TRUE(doc) << "cannot open " << kContract;
+  const std::set<std::string> headings = sectionHeadings(doc);
+  // The sections other files cite ("SCENE_FORMAT.md §2.2") must keep their numbers.
+  for (const char* s : {"1", "2", "2.1", "2.2", "3", "4", "4.1", "5"})
+    EXPECT_TRUE(headings.count(s)) << kContract << " has no heading numbered " << s;
+  const std::vector<ExpectedRow> rows = expectedRows();
+  EXPECT_FALSE(rows.empty());
+  for (const std::string& p : sectionProblems(rows, headings)) ADD_FAILURE() << p;
+}
+
+// The check above can fail: rows with a missing, malformed or unknown section are reported.
+TEST(scene_broken, SectionCheckReportsMissingAndUnknownSections) {
+  std::istringstream doc("# Title\n## 0. Files\n### 0.1 JSON\n## 2. Geometry\n### 2.1 Polygons\n"
+                         "#### not numbered\n##no space 3.\n");
+  const std::set<std::string> headings = sectionHeadings(doc);
+  EXPECT_EQ(headings, (std::set<std::string>{"0", "0.1", "2", "2.1"}));
+  std::istringstream tsv("# header\n"
+                         "ok.gltf\tasset\t§0.1\n"
+                         "two_columns.gltf\tasset\n"
+                         "empty.gltf\tasset\t\n"
+                         "no_sign.gltf\tasset\t2.1\n"
+                         "unknown.gltf\tasset\t§7\n");
+  const std::vector<ExpectedRow> rows = parseExpected(tsv);
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].path, "asset");
+  EXPECT_EQ(rows[1].path, "asset");
+  EXPECT_EQ(rows[1].section, "");
+  const std::vector<std::string> problems = sectionProblems(rows, headings);
+  ASSERT_EQ(problems.size(), 4u);
+  EXPECT_NE(problems[0].find("two_columns.gltf"), std::string::npos);
+  EXPECT_NE(problems[1].find("empty.gltf"), std::string::npos);
+  EXPECT_NE(problems[2].find("no_sign.gltf"), std::string::npos);
+  EXPECT_NE(problems[3].find("unknown.gltf"), std::string::npos);
 }
 
 class BrokenFile : public ::testing::TestWithParam<std::string> {};
