@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "scene/gltf_loader.h"
-#include "util/error.h"
+#include "src/core/scene/gltf_loader.h"
+#include "src/core/util/error.h"
 
 namespace shadelab {
 namespace {
