@@ -1,5 +1,5 @@
 // Area lights for the ground truth: the exact area average of the point-light term over the
-// rectangle (SCENE_FORMAT.md §4.1), integrated adaptively to an absolute tolerance.
+// rectangle (docs/SCENE_FORMAT.md §4.1), integrated adaptively to an absolute tolerance.
 //
 // The integrand at rectangle point (s, t) in [0, 1]^2 is gl::evaluateLight for a point light
 // at AreaLight::pointEye(s, t), with the area light's colours, attenuation and spot, spot

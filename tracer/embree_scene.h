@@ -73,7 +73,7 @@ struct GeomInfo {
   int meshIndex = -1;
   const Mesh* mesh = nullptr;
   // The mesh whose material and vertex colours shading uses: the mesh itself for triangles, a
-  // copy without vertex colours for exact surfaces (SCENE_FORMAT.md §2.2: colours unused).
+  // copy without vertex colours for exact surfaces (docs/SCENE_FORMAT.md §2.2: colours unused).
   const Mesh* materialMesh = nullptr;
   Mesh colorlessMesh;
   bool cullBackFaces = true;       // material not double-sided

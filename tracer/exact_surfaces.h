@@ -1,4 +1,4 @@
-// Ray intersection with the exact surfaces of SCENE_FORMAT.md §2.2, in double precision.
+// Ray intersection with the exact surfaces of docs/SCENE_FORMAT.md §2.2, in double precision.
 //
 // Each intersector takes a ray o + t d in the surface's own frame (model space for sphere,
 // cylinder and torus; eye space for a bilinear patch, whose corners the scene gives in eye

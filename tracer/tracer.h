@@ -1,7 +1,7 @@
 // The ground truth: an Embree 3 per-pixel ray tracer of the exact local lighting model.
 //
 // For every sample it intersects the scene (triangles, or the exact surfaces of
-// SCENE_FORMAT.md §2.2), re-solves the hit in double precision, and evaluates the shared
+// docs/SCENE_FORMAT.md §2.2), re-solves the hit in double precision, and evaluates the shared
 // lighting model (shading/lighting_model.h) with the true normal; area lights are integrated
 // adaptively to a tolerance. Samples are the camera.h pattern (pixel centre, or the stratified
 // k x k grid), box-filtered.

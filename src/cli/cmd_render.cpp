@@ -106,8 +106,8 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
       if (o.geometry == tracer::Geometry::Exact &&
           std::none_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.surface.has_value(); }))
         std::fprintf(stderr,
-                     "warning: %s declares no exact surface (SCENE_FORMAT.md 2.2); --geometry exact traces its "
-                     "triangles\n",
+                     "warning: %s declares no exact surface (docs/SCENE_FORMAT.md section 2.2); --geometry exact "
+                     "traces its triangles\n",
                      args->scene.c_str());
       out = tracer::render(scene, o);
     } else {

@@ -66,7 +66,7 @@ void addCommonOptions(CLI::App* cmd, SceneArgs& a) {
   material->add_option("--back-diffuse", c.backDiffuse,
                        "Diffuse r,g,b[,a] of back faces (seen with --double-sided --two-side)");
 
-  auto* state = cmd->add_option_group("Scene state", "The fixed-function state (SCENE_FORMAT.md section 5)");
+  auto* state = cmd->add_option_group("Scene state", "The fixed-function state (docs/SCENE_FORMAT.md section 5)");
   state->add_flag("--no-lighting", c.noLighting, "Lighting off: vertex colour or diffuse as is");
   state->add_flag("--local-viewer", c.localViewer, "GL_LIGHT_MODEL_LOCAL_VIEWER");
   state->add_flag("--two-side", c.twoSide, "GL_LIGHT_MODEL_TWO_SIDE");

@@ -67,8 +67,8 @@ int main(int argc, char** argv) {
   using namespace shadelab;
   CLI::App app{
       "shadelab: how wrong are flat, Gouraud and Phong shading, where, and why.\n"
-      "Renders glTF scenes (SCENE_FORMAT.md) with an exact ray tracer and a GL-style scanline\n"
-      "rasterizer, and measures the difference.",
+      "Renders glTF scenes (docs/SCENE_FORMAT.md) with an exact ray tracer and a GL-style\n"
+      "scanline rasterizer, and measures the difference.",
       "shadelab"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "shadelab 0.1.0");

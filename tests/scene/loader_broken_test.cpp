@@ -116,7 +116,7 @@ TEST(scene_broken, EveryFileNamesASectionOfTheContract) {
   std::ifstream doc(kContract);
   ASSERT_TRUE(doc) << "cannot open " << kContract;
   const std::set<std::string> headings = sectionHeadings(doc);
-  // The sections other files cite ("SCENE_FORMAT.md §2.2") must keep their numbers.
+  // The sections other files cite ("docs/SCENE_FORMAT.md §2.2") must keep their numbers.
   for (const char* s : {"1", "2", "2.1", "2.2", "3", "4", "4.1", "5"})
     EXPECT_TRUE(headings.count(s)) << kContract << " has no heading numbered " << s;
   const std::vector<ExpectedRow> rows = expectedRows();

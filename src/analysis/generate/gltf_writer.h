@@ -1,4 +1,4 @@
-// A small builder of glTF 2.0 JSON for generated scenes (SCENE_FORMAT.md).
+// A small builder of glTF 2.0 JSON for generated scenes (docs/SCENE_FORMAT.md).
 //
 // It appends typed arrays to one binary buffer (each in its own 4-byte aligned buffer view),
 // creates the accessors that describe them (POSITION accessors carry the exact float32
@@ -19,7 +19,7 @@
 
 namespace shadelab::generate {
 
-// The extension name of SCENE_FORMAT.md, and the KHR one it builds on.
+// The extension name of docs/SCENE_FORMAT.md, and the KHR one it builds on.
 inline constexpr const char* kFixedFunctionExtension = "SHADELAB_fixed_function";
 inline constexpr const char* kLightsExtension = "KHR_lights_punctual";
 

@@ -1,5 +1,5 @@
 // Procedural test scenes for `shadelab scene KIND`: one function per kind, each returning a
-// complete glTF 2.0 asset (SCENE_FORMAT.md) as JSON, ready to be written to a .gltf file.
+// complete glTF 2.0 asset (docs/SCENE_FORMAT.md) as JSON, ready to be written to a .gltf file.
 //
 // Every scene has one object node (named after its kind), a camera node, its lights, one
 // material and the root scene state, all given explicitly in the SHADELAB_fixed_function

@@ -1,7 +1,7 @@
 // The camera, the GL projection and the window mapping: one definition, used by the loader,
 // both renderers and the tests.
 //
-// Conventions (SCENE_FORMAT.md §1), each stated here once:
+// Conventions (docs/SCENE_FORMAT.md §1), each stated here once:
 //  * Eye space is OpenGL's: eye at the origin looking down -Z, +Y up.
 //  * clipFromEye is the glTF projection matrix (gluPerspective / glOrtho); no zfar is an
 //    infinite far plane.

@@ -1,5 +1,5 @@
 // The SHADELAB_fixed_function extension objects and KHR_lights_punctual, read from the JSON
-// into the render-ready types with every default of SCENE_FORMAT.md §3 to §5 applied.
+// into the render-ready types with every default of docs/SCENE_FORMAT.md §3 to §5 applied.
 //
 // These readers see one JSON object each and know nothing of nodes or eye space: the loader
 // (gltf_loader.cpp) places lights and area lights, and decides which material a primitive uses.

@@ -1,4 +1,4 @@
-// Loads a .gltf or .glb scene (SCENE_FORMAT.md, sections 1 to 5) into the render-ready Scene.
+// Loads a .gltf or .glb scene (docs/SCENE_FORMAT.md, sections 1 to 5) into the render-ready Scene.
 //
 // The loader is the only code that sees glTF. It validates everything the contract says can
 // break and throws InputError with the file, the JSON path and what to fix; it never crashes

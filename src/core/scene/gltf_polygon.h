@@ -1,4 +1,4 @@
-// Validation of the polygons extension (SCENE_FORMAT.md §2.1): every polygon must be planar,
+// Validation of the polygons extension (docs/SCENE_FORMAT.md §2.1): every polygon must be planar,
 // convex and non-degenerate, so that scan-converting it whole and drawing its fan agree.
 //
 // Tolerances are relative to each polygon's size (its largest vertex distance from the first

@@ -1,5 +1,6 @@
-// Re-tessellation of a loaded scene's exact surfaces (SCENE_FORMAT.md §2.2) at another segment
-// count, in memory: what `shadelab tradeoff` sweeps when a user's file declares its surfaces.
+// Re-tessellation of a loaded scene's exact surfaces (docs/SCENE_FORMAT.md §2.2) at another
+// segment count, in memory: what `shadelab tradeoff` sweeps when a user's file declares its
+// surfaces.
 //
 // A mesh whose node declares a sphere, an open cylinder or a torus gets new triangles (or quad
 // polygons, when the file drew it with the polygons extension) from the surface's parameters,

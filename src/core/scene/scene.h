@@ -22,7 +22,7 @@
 
 namespace shadelab {
 
-// ---- materials (SCENE_FORMAT.md §3) ----
+// ---- materials (docs/SCENE_FORMAT.md §3) ----
 
 struct MaterialFace {
   glm::dvec4 ambient{0.2, 0.2, 0.2, 1.0};
@@ -43,7 +43,7 @@ struct Material {
   bool hasExtension = false;
 };
 
-// ---- lights (SCENE_FORMAT.md §4), in eye space, GL parameters resolved ----
+// ---- lights (docs/SCENE_FORMAT.md §4), in eye space, GL parameters resolved ----
 
 enum class LightType { Directional, Point, Spot };
 
@@ -87,7 +87,7 @@ struct AreaLight {
   std::vector<Light> emulation() const;
 };
 
-// ---- geometry (SCENE_FORMAT.md §2) ----
+// ---- geometry (docs/SCENE_FORMAT.md §2) ----
 
 // An exact surface that a mesh tessellates (§2.2), in the node's local (model) space.
 struct Surface {
@@ -146,7 +146,7 @@ struct Mesh {
   }
 };
 
-// ---- scene state (SCENE_FORMAT.md §5) ----
+// ---- scene state (docs/SCENE_FORMAT.md §5) ----
 
 enum class SpecularModel { Blinn, Phong };
 enum class Face { Front, Back, FrontAndBack };
