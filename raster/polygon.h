@@ -5,7 +5,8 @@
 // sample's position between the two edge points. For a triangle this reproduces its plane;
 // for a polygon with more vertices the result is not a function of the polygon alone: it
 // depends on which edges bound each row, i.e. on the polygon's orientation on screen (the
-// seed's artefact: rotate a quad with values (1, 0, 1, 0) and its centre changes colour).
+// orientation dependence of polygon interpolation: rotate a quad with values (1, 0, 1, 0) and
+// its centre changes colour).
 //
 // Incremental: each edge's quantities and x are stepped per sample row in float from the row
 // where the edge first bounds a span (set directly there), and each span's per sample.

@@ -3,8 +3,8 @@
 #
 #   scenes/generate.sh [path/to/shadelab]      (default: build/src/cli/shadelab)
 #
-# One small glTF per topic of the seed lecture (scenes/README.md says which shows what). Two
-# scenes need what `shadelab scene` has no option for, so this script edits the generated JSON
+# One small glTF per classic topic of local shading (scenes/README.md says which shows what).
+# Two scenes need what `shadelab scene` has no option for, so this script edits the generated JSON
 # with jq: the area light (a node with SHADELAB_fixed_function.areaLight) and the scaled
 # object (a node scale, with and without normalisation).
 set -euo pipefail
@@ -15,33 +15,33 @@ command -v jq >/dev/null || { echo "generate.sh: needs jq (apt-get install jq)" 
 cd "$here"
 s() { local out="$1"; shift; "$bin" scene "$@" -o "$out.gltf" >/dev/null; echo "$out.gltf"; }
 
-# §2.3.3 polygonal silhouettes: the same sphere at several tessellations.
+# Polygonal silhouettes: the same sphere at several tessellations.
 for n in 6 12 24 48; do s "silhouette-sphere-$n" sphere --segments "$n" --rings $((n / 2)); done
-# §2.3.3 perspective: a receding striped floor (screen-space vs perspective interpolation).
+# Perspective distortion: a receding striped floor (screen-space vs perspective interpolation).
 s perspective-receding receding --pattern stripes
-# §2.3.3 orientation: a quad with values 1,0,1,0, seen at two rotations (the split diagonal moves).
+# Orientation dependence: a quad with values 1,0,1,0 at two rotations (the split diagonal moves).
 s orientation-quad-0 polygon --sides 4 --values 1,0,1,0 --no-lighting
 s orientation-quad-45 polygon --sides 4 --values 1,0,1,0 --rotate 45 --no-lighting
-# §2.3.3 T-vertices: a T vertex whose value the neighbour cannot see.
+# T-vertices: a T vertex whose value the neighbour cannot see.
 s tvertex-patch tvertex --t-value 1 --base-value 0 --no-lighting
 s tvertex-patch-lit tvertex
-# §2.3.3 non-significant normals: a corrugated strip whose vertex normals all point +Z.
+# Meaningless vertex normals: a corrugated strip whose vertex normals all point +Z.
 s strip-normals strip --light directional:-1,0,-1
-# §2.2.2 the terms one at a time, and specular at low and high shininess.
+# The terms of the model one at a time, and specular at low and high shininess.
 s term-ambient sphere --light-ambient 1,1,1 --light-diffuse 0,0,0 --light-specular 0,0,0 --global-ambient 0,0,0
 s term-diffuse sphere --specular 0,0,0 --ambient 0,0,0 --global-ambient 0,0,0
 s term-specular-low sphere --diffuse 0,0,0 --ambient 0,0,0 --global-ambient 0,0,0 --shininess 5
 s term-specular-high sphere --diffuse 0,0,0 --ambient 0,0,0 --global-ambient 0,0,0 --shininess 200
-# §2.2.5 light types; Warn spot with an exponent series.
+# Light types; Warn spot with an exponent series.
 s light-directional grid --cells 16x16 --light directional:0,0,-1
 s light-point grid --cells 16x16 --light point:0,0,1
 s light-spot grid --cells 16x16 --light spot:0,0,1.5:0,0,-1:30:0
 for e in 1 8 32 128; do s "light-warn-$e" grid --cells 16x16 --light spot:0,0,1.5:0,0,-1:60:"$e"; done
-# §2.2.4 attenuation: constant, linear, quadratic terms.
+# Attenuation with distance: constant, linear, quadratic terms.
 s attenuation-constant grid --cells 16x16 --light point:0,0,1 --light-attenuation 2,0,0
 s attenuation-linear grid --cells 16x16 --light point:0,0,1 --light-attenuation 0,1,0
 s attenuation-quadratic grid --cells 16x16 --light point:0,0,1 --light-attenuation 0,0,1
-# §2.2.4.1 atmospheric attenuation: fog and depth cue on the receding floor.
+# Atmospheric attenuation: fog and depth cue on the receding floor.
 s fog-linear receding --pattern none --fog linear:2:30 --fog-color 0.5,0.5,0.6 --background 0.5,0.5,0.6
 s fog-exp receding --pattern none --fog exp:0.08 --fog-color 0.5,0.5,0.6 --background 0.5,0.5,0.6
 s fog-depthcue receding --pattern none --fog depthcue:2:30:1:0.1

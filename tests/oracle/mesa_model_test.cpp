@@ -172,8 +172,8 @@ TEST(oracle_mesa, DescribesContext) {
   EXPECT_FALSE(d.empty());
 }
 
-// The brief's first sanity check: a flat quad facing the viewer under one directional light
-// is one colour, the shared model's at its normal.
+// The first sanity check of the oracle: a flat quad facing the viewer under one directional
+// light is one colour, the shared model's at its normal.
 TEST(oracle_mesa, DirectionalDiffuseQuadEqualsSharedModel) {
   Scene s;
   s.camera = oracleCamera();

@@ -15,7 +15,7 @@ namespace {
 
 using namespace testing;
 
-constexpr double kTolerance = 1e-6;   // the brief's bound; see the printed maximum
+constexpr double kTolerance = 1e-6;   // the tracer's promised accuracy; see the printed maximum
 constexpr double kMargin = 1e-7;      // distance to a discontinuity below which a pixel is skipped
 
 Scene baseSphereScene(Camera::Projection projection) {

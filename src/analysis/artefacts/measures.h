@@ -1,6 +1,8 @@
-// The numbers behind the classic artefacts of interpolated shading (the seed's §2.3.3), as
-// image-space measures independent of how the images were made. `shadelab artefacts` renders
-// the cases and calls these; tests call them on synthetic inputs with known answers.
+// The numbers behind the classic artefacts of interpolated shading (polygonal silhouettes,
+// perspective distortion, orientation dependence, T-vertices, meaningless vertex normals,
+// lost highlights, Mach bands), as image-space measures independent of how the images were
+// made. `shadelab artefacts` renders the cases and calls these; tests call them on synthetic
+// inputs with known answers.
 //
 // Each function documents its unit. Masks are read from a channel: a pixel is "in" when the
 // value is > 0.5 (coverage AOV, or any 0/1 image).
