@@ -121,7 +121,7 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
     if (request.trace.geometry == render::Geometry::Exact &&
         std::none_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.surface.has_value(); }))
       std::fprintf(stderr,
-                   "warning: %s declares no exact surface (docs/SCENE_FORMAT.md 2.2); --geometry exact traces its "
+                   "warning: %s declares no exact surface (docs/SCENE_FORMAT.md section 2.2); --geometry exact traces its "
                    "triangles\n",
                    args->scene.c_str());
     const RenderOutput out = render::render(scene, request);
