@@ -1,4 +1,4 @@
-// Lights (SCENE_FORMAT.md §4, §4.1): KHR_lights_punctual with and without the extension, every
+// Lights (docs/SCENE_FORMAT.md §4, §4.1): KHR_lights_punctual with and without the extension, every
 // default, eye-space placement and directions, the range warning, and area lights.
 #include <gtest/gtest.h>
 
