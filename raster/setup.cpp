@@ -95,8 +95,7 @@ void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors
   }
   if (area == 0) return;  // (firstRow > lastRow: invisible)
   out.frontFacing = area > 0;
-  const MeshShading& ms = stage_.meshShading(mesh);
-  if (!out.frontFacing && !ms.doubleSided) return;  // culled
+  if (!out.frontFacing && !stage_.doubleSided(mesh)) return;  // culled
   if (!out.frontFacing) std::reverse(out.vertices.begin(), out.vertices.end());
 
   const Face face = lightingFace(stage_.scene().state, out.frontFacing);

@@ -14,20 +14,12 @@ glm::dvec3 FragmentShader::color(const Primitive& p, const double* attr) const {
     case Shading::Flat: c = p.flatColor; break;
     case Shading::Gouraud: c = get3(attr, p.colorAttribute); break;
     case Shading::Phong: {
-      const glm::dvec3 pEye = get3(attr, l.pEye);
-      const glm::dvec3 vertexColor = get3(attr, l.vertexColor);
-      if (!stage_.lightingEnabled()) {
-        c = vertexColor;
-      } else {
-        glm::dvec3 n = normalizeOrZero(get3(attr, l.nEye));
-        const Face face = lightingFace(stage_.scene().state, p.frontFacing);
-        if (face == Face::Back) n = -n;
-        const gl::MaterialParams<double> m = stage_.material(std::size_t(p.mesh), face, vertexColor);
-        c = stage_.shadeFunction()(stage_.lighting(), m, pEye, n);
-      }
-      if (stage_.fogEnabled())
-        c = gl::applyFog(fog, clamp01(c), gl::fogFactor(fog, gl::fogDistance(fog, pEye)));
-      return clamp01(c);
+      // The model per fragment, at the interpolated eye position with the interpolated normal
+      // renormalised, fogged at the fragment's own distance.
+      const SurfacePoint<double> point{&stage_.scene().meshes[std::size_t(p.mesh)], get3(attr, l.pEye),
+                                       normalizeOrZero(get3(attr, l.nEye)), p.frontFacing,
+                                       glm::dvec4(get3(attr, l.vertexColor), 1.0)};
+      return shadeSurfacePoint(stage_.shader(), point, FogHere::Yes).color;
     }
   }
   if (l.fog >= 0) c = gl::applyFog(fog, clamp01(c), gl::fogFactor(fog, attr[l.fog]));

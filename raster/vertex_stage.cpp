@@ -11,9 +11,7 @@ VertexStage::VertexStage(const Scene& scene, const RasterOptions& options)
     : scene_(scene),
       options_(options),
       clipFromEye_(scene.camera.clipFromEye(options.viewport)),
-      lighting_(makeLightingParams<double>(scene, /*includeAreaEmulation=*/true)),
-      shade_(gl::selectShade<double>(featuresOf(scene).bits)),
-      fog_(makeFogParams<double>(scene.state.fog)) {
+      shader_(scene, /*includeAreaEmulation=*/true) {
   AttributeLayout& l = layout_;
   auto take = [&l](int n) {
     const int at = l.count;
@@ -31,36 +29,20 @@ VertexStage::VertexStage(const Scene& scene, const RasterOptions& options)
   if (phong) l.vertexColor = take(3);
   SHADELAB_CHECK_LE(l.count, kMaxAttributes);
 
-  for (const Mesh& mesh : scene.meshes) {
-    MeshShading m;
-    ColorMaterialMode mode;
-    m.materialPerVertex = colorMaterialApplies(scene.state, mesh, Face::Front, &mode) ||
-                          colorMaterialApplies(scene.state, mesh, Face::Back, &mode);
-    m.front = resolveMaterial<double>(scene, mesh, Face::Front, glm::dvec4(1.0));
-    m.back = resolveMaterial<double>(scene, mesh, Face::Back, glm::dvec4(1.0));
-    m.doubleSided = materialOf(scene, mesh).doubleSided;
-    meshes_.push_back(m);
-  }
-}
-
-gl::MaterialParams<double> VertexStage::material(std::size_t mesh, Face face,
-                                                 const glm::dvec3& color) const {
-  const MeshShading& m = meshes_[mesh];
-  if (!m.materialPerVertex) return face == Face::Back ? m.back : m.front;
-  return resolveMaterial<double>(scene_, scene_.meshes[mesh], face, glm::dvec4(color, 1.0));
+  for (const Mesh& mesh : scene.meshes) doubleSided_.push_back(materialOf(scene, mesh).doubleSided);
 }
 
 VertexColors VertexStage::colors(std::size_t mesh, const glm::dvec3& pEye, const glm::dvec3& nEye,
                                  const glm::dvec4& vertexColor) const {
+  SurfacePoint<double> p{&scene_.meshes[mesh], pEye, nEye, /*frontFacing=*/true, vertexColor};
   VertexColors c;
-  if (!scene_.state.lighting) {
-    c.front = c.back = unlitColor<double>(scene_, scene_.meshes[mesh], vertexColor);
-    return c;
+  c.front = shadeSurfacePoint(shader_, p, FogHere::No).color;
+  if (scene_.state.twoSide && scene_.state.lighting) {
+    p.frontFacing = false;
+    c.back = shadeSurfacePoint(shader_, p, FogHere::No).color;
+  } else {
+    c.back = c.front;
   }
-  const glm::dvec3 rgb(vertexColor);
-  c.front = shade_(lighting_, material(mesh, Face::Front, rgb), pEye, nEye);
-  c.back = scene_.state.twoSide ? shade_(lighting_, material(mesh, Face::Back, rgb), pEye, -nEye)
-                                : c.front;
   return c;
 }
 
@@ -79,7 +61,7 @@ ClipVertex VertexStage::vertex(std::size_t mesh, const glm::dvec3& pEye, const g
     put3(l.colorFront, c.front);
     if (l.colorBack >= 0) put3(l.colorBack, c.back);
   }
-  if (l.fog >= 0) v.attr[l.fog] = gl::fogDistance(fog_, pEye);
+  if (l.fog >= 0) v.attr[l.fog] = gl::fogDistance(shader_.fog(), pEye);
   if (l.pEye >= 0) put3(l.pEye, pEye);
   if (l.nEye >= 0) put3(l.nEye, nEye);
   if (l.vertexColor >= 0) put3(l.vertexColor, unlitColor<double>(scene_, scene_.meshes[mesh], vertexColor));

@@ -1,11 +1,11 @@
 // The vertex stage: eye space to clip space, and per-vertex lighting with the shared model.
 //
-// For flat and Gouraud shading every vertex is lit in eye space by gl::selectShade<double>
-// (lighting_model.h) with makeLightingParams(scene, includeAreaEmulation = true) and the
-// material resolveMaterial gives (colour material from the vertex colour); shade() clamps the
-// colour per vertex, as GL does. With two-sided lighting both colours are computed, the front
-// one with n and the front material, the back one with -n and the back material; the
-// primitive's window-space facing picks one later (setup.h). Lighting off: unlitColor.
+// For flat and Gouraud shading every vertex is lit in eye space by shadeSurfacePoint
+// (src/core/shading/surface_shading.h: the one sequence lighting off -> face -> normal ->
+// material -> shade -> clamp that the tracer and Phong fragments use too), with the area
+// lights emulated by their point lights and no fog (GL fogs fragments). With two-sided lighting
+// both colours are computed, as a front-facing and as a back-facing point (the back one with
+// -n and the back material); the primitive's window-space facing picks one later (setup.h).
 //
 // Fog, flat and Gouraud: the fog coordinate c (fogDistance: |z_eye| or the radial distance) is
 // computed per vertex and interpolated like any attribute; each fragment then computes its
@@ -24,7 +24,7 @@
 #include <cstdint>
 
 #include "raster/rasterizer.h"
-#include "src/core/shading/shading_context.h"
+#include "src/core/shading/surface_shading.h"
 
 namespace shadelab::raster {
 
@@ -52,13 +52,6 @@ struct VertexColors {
   glm::dvec3 front{0.0}, back{0.0};
 };
 
-// Per-mesh constants of the lighting: the materials when they do not depend on a vertex
-// colour, so fragments (Phong) do not resolve them again.
-struct MeshShading {
-  gl::MaterialParams<double> front, back;
-  bool materialPerVertex = false;  // colour material applies: resolve per vertex / fragment
-  bool doubleSided = false;
-};
 
 class VertexStage {
  public:
@@ -66,16 +59,15 @@ class VertexStage {
 
   const Scene& scene() const { return scene_; }
   const AttributeLayout& layout() const { return layout_; }
-  const gl::LightingParams<double>& lighting() const { return lighting_; }
-  gl::ShadeFunction<double> shadeFunction() const { return shade_; }
-  const gl::FogParams<double>& fog() const { return fog_; }
-  bool fogEnabled() const { return fog_.kind != gl::FogKind::None; }
-  bool lightingEnabled() const { return scene_.state.lighting; }
+  // The scene's lights (area lights emulated), model, materials and fog, for the vertices
+  // here and for Phong fragments (shading.h).
+  const SurfaceShader<double>& shader() const { return shader_; }
+  const gl::FogParams<double>& fog() const { return shader_.fog(); }
+  bool fogEnabled() const { return shader_.fogEnabled(); }
+  bool lightingEnabled() const { return shader_.lightingEnabled(); }
   Shading shading() const { return options_.shading; }
-  const MeshShading& meshShading(std::size_t mesh) const { return meshes_[mesh]; }
-
-  // The material of `face` for a sample with vertex colour rgb `color`.
-  gl::MaterialParams<double> material(std::size_t mesh, Face face, const glm::dvec3& color) const;
+  // glTF: a mesh's back faces are culled unless its material is double-sided.
+  bool doubleSided(std::size_t mesh) const { return doubleSided_[mesh]; }
 
   // The lit (or unlit) colours of a vertex at pEye with normal nEye (as given: GL does not
   // renormalise unless the scene asks, which the loader has already applied).
@@ -90,11 +82,9 @@ class VertexStage {
   const Scene& scene_;
   RasterOptions options_;
   glm::dmat4 clipFromEye_;
-  gl::LightingParams<double> lighting_;
-  gl::ShadeFunction<double> shade_;
-  gl::FogParams<double> fog_;
+  SurfaceShader<double> shader_;
   AttributeLayout layout_;
-  std::vector<MeshShading> meshes_;
+  std::vector<bool> doubleSided_;
 };
 
 // The vertex stage's results for every vertex of one mesh whose normals are per vertex: then

@@ -141,15 +141,8 @@ gl::LightTerms<double> toDouble(const gl::LightTerms<T>& t) {
 
 template <typename T>
 ShadingSetup<T> makeShadingSetup(const Scene& scene, const EmbreeScene& es, const TraceOptions& o) {
-  ShadingSetup<T> s;
-  s.scene = &scene;
-  s.embree = &es;
-  s.punctual = makeLightingParams<T>(scene, false);
-  s.fog = makeFogParams<T>(scene.state.fog);
-  s.shade = gl::selectShade<T>(featuresOf(scene).bits);
+  ShadingSetup<T> s{&scene, &es, SurfaceShader<T>(scene, /*includeAreaEmulation=*/false), {}, o.areaTolerance, o.shadows};
   for (const AreaLight& a : scene.areaLights) s.areas.push_back(makeAreaLightSetup<T>(a));
-  s.areaTolerance = o.areaTolerance;
-  s.shadows = o.shadows;
   return s;
 }
 
@@ -157,28 +150,17 @@ template <typename T>
 ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit,
                         ShadingScratch<T>& scratch, ShadeLog* log) {
   const Scene& scene = *setup.scene;
-  const Mesh& materialMesh = *hit.geom->materialMesh;
-  const Vec3<T> p = Vec3<T>(hit.pEye);
-  ShadeResult result;
-  Vec3<T> color;
-  if (!scene.state.lighting) {
-    color = clamp01(unlitColor<T>(scene, materialMesh, hit.vertexColor));
-    result.normalUsed = hit.nEye;
-    if (log) {
-      log->lighting = false;
-      log->unclamped = glm::dvec3(unlitColor<T>(scene, materialMesh, hit.vertexColor));
-    }
-  } else {
-    const Face face = lightingFace(scene.state, hit.front);
-    result.normalUsed = face == Face::Back ? -hit.nEye : hit.nEye;
-    const Vec3<T> n = Vec3<T>(result.normalUsed);
-    const gl::MaterialParams<T> m = resolveMaterial<T>(scene, materialMesh, face, hit.vertexColor);
-    const bool general = !setup.areas.empty() || setup.shadows;
-    const gl::LightingParams<T>* params = &setup.punctual;
+  const gl::LightingParams<T>& punctual = setup.shader.lighting();
+  const bool general = !setup.areas.empty() || setup.shadows;
+  const gl::LightingParams<T>* params = &punctual;
+  Vec3<T> unclamped(T(0));
+  // The tracer's lit colour: the punctual terms (shadowed lights keep only their ambient term:
+  // the model's params are darkened, the formula stays the shared one) plus the integrated
+  // area lights; without either, the scene's specialised model.
+  auto litColor = [&](const gl::MaterialParams<T>& m, const Vec3<T>& p, const Vec3<T>& n) -> Vec3<T> {
+    const glm::dvec3 nUsed = lightingFace(scene.state, hit.front) == Face::Back ? -hit.nEye : hit.nEye;
     if (setup.shadows) {
-      // Shadowed lights keep their ambient term: the model's params are darkened, the
-      // formula stays the shared one.
-      scratch.params = setup.punctual;
+      scratch.params = punctual;
       if (log) log->lightVisible.assign(scene.lights.size(), true);
       for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
@@ -191,7 +173,7 @@ ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit,
           dir = normalizeOrZero(glm::dvec3(light.positionEye));
           tMax = std::numeric_limits<double>::infinity();
         }
-        if (!(glm::dot(dir, result.normalUsed) > 0.0)) continue;  // unlit side: nothing to hide
+        if (!(glm::dot(dir, nUsed) > 0.0)) continue;  // unlit side: nothing to hide
         ++scratch.shadowRays;
         if (occluded(*setup.embree, scratch.shadowRecord, hit.pEye, dir, shadowTMin(hit.pEye, dir), tMax)) {
           scratch.params.lights[i].diffuse = Vec3<T>(T(0));
@@ -201,28 +183,40 @@ ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit,
       }
       params = &scratch.params;
     }
-    Vec3<T> unclamped;
-    if (general) {
-      unclamped = gl::evaluateUnclamped<gl::kAllFeatures>(*params, m, p, n);
-      const Vec3<T> vEye = gl::viewerDirection<gl::kAllFeatures>(*params, p);
-      AreaVisibilityContext visContext{setup.embree, &scratch.shadowRecord, hit.pEye, &scratch.shadowRays};
-      Visibility visibility;
-      if (setup.shadows) visibility = {&areaPointVisible, &visContext};
-      for (const AreaLightSetup<T>& area : setup.areas) {
-        const AreaIntegral integral = integrateAreaLight(area, m, *params, p, n, vEye, setup.areaTolerance,
-                                                         kMaxAreaEvaluations, visibility, *scratch.area);
-        if (!integral.converged) ++scratch.unconvergedAreaSamples;
-        unclamped += Vec3<T>(integral.contribution());
-        if (log) log->areas.push_back(integral);
-      }
-      color = clamp01(unclamped);
-    } else {
-      color = setup.shade(*params, m, p, n);
+    if (!general) {
       if (log) unclamped = gl::evaluateUnclamped<gl::kAllFeatures>(*params, m, p, n);
+      return setup.shader.shadeFunction()(*params, m, p, n);
     }
-    if (log) {
-      log->face = face;
-      log->normalUsed = result.normalUsed;
+    unclamped = gl::evaluateUnclamped<gl::kAllFeatures>(*params, m, p, n);
+    const Vec3<T> vEye = gl::viewerDirection<gl::kAllFeatures>(*params, p);
+    AreaVisibilityContext visContext{setup.embree, &scratch.shadowRecord, hit.pEye, &scratch.shadowRays};
+    Visibility visibility;
+    if (setup.shadows) visibility = {&areaPointVisible, &visContext};
+    for (const AreaLightSetup<T>& area : setup.areas) {
+      const AreaIntegral integral = integrateAreaLight(area, m, *params, p, n, vEye, setup.areaTolerance,
+                                                       kMaxAreaEvaluations, visibility, *scratch.area);
+      if (!integral.converged) ++scratch.unconvergedAreaSamples;
+      unclamped += Vec3<T>(integral.contribution());
+      if (log) log->areas.push_back(integral);
+    }
+    return clamp01(unclamped);
+  };
+  const SurfacePoint<T> point{hit.geom->materialMesh, Vec3<T>(hit.pEye), Vec3<T>(hit.nEye), hit.front,
+                              hit.vertexColor};
+  const ShadedPoint<T> shaded = shadeSurfacePoint(setup.shader, point, FogHere::Yes, litColor);
+
+  ShadeResult result;
+  result.normalUsed = glm::dvec3(shaded.normalUsed);
+  result.color = glm::dvec3(shaded.color);
+  if (log) {
+    const Vec3<T> p = point.pEye;
+    log->lighting = shaded.lit;
+    log->normalUsed = result.normalUsed;
+    if (!shaded.lit) {
+      log->unclamped = glm::dvec3(unlitColor<T>(scene, *point.mesh, hit.vertexColor));
+    } else {
+      const gl::MaterialParams<T>& m = shaded.material;
+      log->face = shaded.face;
       log->material.ambient = glm::dvec3(m.ambient);
       log->material.diffuse = glm::dvec3(m.diffuse);
       log->material.specular = glm::dvec3(m.specular);
@@ -230,22 +224,17 @@ ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit,
       log->material.shininess = double(m.shininess);
       const Vec3<T> vEye = gl::viewerDirection<gl::kAllFeatures>(*params, p);
       for (const gl::LightParams<T>& l : params->lights)
-        log->lights.push_back(toDouble(gl::evaluateLight<gl::kAllFeatures>(l, m, *params, p, n, vEye)));
+        log->lights.push_back(toDouble(gl::evaluateLight<gl::kAllFeatures>(l, m, *params, p, shaded.normalUsed, vEye)));
       log->unclamped = glm::dvec3(unclamped);
     }
-  }
-  if (log) log->clamped = glm::dvec3(color);
-  if (setup.fog.kind != gl::FogKind::None) {
-    const T distance = gl::fogDistance(setup.fog, p);
-    const T f = gl::fogFactor(setup.fog, distance);
-    color = gl::applyFog(setup.fog, color, f);
-    if (log) {
-      log->fogDistance = double(distance);
-      log->fogFactor = double(f);
+    log->clamped = glm::dvec3(shaded.beforeFog);
+    const gl::FogParams<T>& fog = setup.shader.fog();
+    if (fog.kind != gl::FogKind::None) {
+      log->fogDistance = double(gl::fogDistance(fog, p));
+      log->fogFactor = double(gl::fogFactor(fog, T(log->fogDistance)));
     }
+    log->color = result.color;
   }
-  result.color = glm::dvec3(color);
-  if (log) log->color = result.color;
   return result;
 }
 

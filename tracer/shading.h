@@ -4,11 +4,12 @@
 // punctual sum from gl::evaluateUnclamped (or the scene's selectShade specialisation when
 // nothing is added to it), area lights from area_light.h.
 //
-// Order of operations at a visible hit (GL 2.1 §2.14.1 and §3.10):
-//   facing from the geometric normal against the ray (front = CCW), two-sided lighting picks
-//   the face and negates the normal for back faces, resolveMaterial applies colour material
-//   from the barycentric vertex colour (triangles only), unclamped = punctual + area terms,
-//   clamp01, fog from the exact eye-space point. Lighting off: unlitColor, clamped, fogged.
+// Order of operations at a visible hit (GL 2.1 §2.14.1 and §3.10): facing from the geometric
+// normal against the ray (front = CCW), then shadeSurfacePoint
+// (src/core/shading/surface_shading.h, the sequence the rasterizer uses too): lighting off ->
+// face -> normal -> material (colour material from the barycentric vertex colour) -> shade ->
+// clamp -> fog from the exact eye-space point. The tracer's own part is the lit colour:
+// unclamped = punctual terms (shadowed lights darkened) + integrated area lights.
 //
 // What this does not do: tracing primary rays (tracer.cpp) or building geometry.
 #pragma once
@@ -18,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "src/core/shading/lighting_model.h"
+#include "src/core/shading/surface_shading.h"
 #include "tracer/area_light.h"
 #include "tracer/embree_scene.h"
 #include "tracer/tracer.h"
@@ -46,9 +47,9 @@ template <typename T>
 struct ShadingSetup {
   const Scene* scene = nullptr;
   const EmbreeScene* embree = nullptr;
-  gl::LightingParams<T> punctual;  // scene lights only: area lights are integrated
-  gl::FogParams<T> fog;
-  gl::ShadeFunction<T> shade = nullptr;  // selectShade(featuresOf(scene).bits), at setup
+  // The scene's punctual lights only (area lights are integrated), its specialised model
+  // (selectShade of featuresOf(scene), derived here at setup), materials and fog.
+  SurfaceShader<T> shader;
   std::vector<AreaLightSetup<T>> areas;
   double areaTolerance = 1e-4;
   bool shadows = false;

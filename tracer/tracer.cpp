@@ -313,9 +313,9 @@ std::string inspectWith(const Scene& scene, const TraceOptions& o, const EmbreeS
     }
     s << "unclamped " << fmt(log.unclamped) << ", clamped " << fmt(log.clamped) << "\n";
   }
-  if (setup.fog.kind != gl::FogKind::None)
+  if (setup.shader.fogEnabled())
     s << "fog: distance " << fmt(log.fogDistance) << " ("
-      << (setup.fog.radial ? "radial" : "eye plane") << "), factor " << fmt(log.fogFactor) << "\n";
+      << (setup.shader.fog().radial ? "radial" : "eye plane") << "), factor " << fmt(log.fogFactor) << "\n";
   else
     s << "fog: none\n";
   s << "colour " << fmt(r.color) << "\n";
