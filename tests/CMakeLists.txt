@@ -19,7 +19,7 @@ function(shadelab_add_gtest name)
 endfunction()
 
 add_subdirectory(unit)
-foreach(area scene generate tracer raster compare oracle artefacts report browser regression cli)
+foreach(area scene generate tracer raster render compare oracle artefacts report browser regression cli)
   if(area STREQUAL "oracle" AND NOT SHADELAB_BUILD_ORACLE)
     continue()  # Mesa is not built with the sanitizers; its own leaks would drown ours
   endif()

@@ -1,0 +1,166 @@
+// The render front door (src/render/render.h): one set of limits and messages, options of the
+// other method refused, and nothing rendered or written before a request is valid.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "src/core/util/error.h"
+#include "src/render/render.h"
+
+namespace shadelab::render {
+namespace {
+
+// The message of the InputError validate() throws, or "" when it accepts the request.
+std::string refusal(const Request& r) {
+  try {
+    validate(r);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(render_request, DefaultsAreValidForEveryMethod) {
+  for (Method m : {Method::Trace, Method::Flat, Method::Gouraud, Method::Phong}) {
+    Request r;
+    r.method = m;
+    EXPECT_EQ(refusal(r), "") << methodName(m);
+  }
+}
+
+TEST(render_request, MethodNamesRoundTrip) {
+  for (Method m : {Method::Trace, Method::Flat, Method::Gouraud, Method::Phong})
+    EXPECT_EQ(parseMethod(methodName(m)), m);
+  EXPECT_THROW(parseMethod("wireframe"), InputError);
+}
+
+TEST(render_request, OptionsOfTheOtherMethodAreRefusedByName) {
+  Request gouraud;
+  gouraud.method = Method::Gouraud;
+  gouraud.trace.shadows = true;
+  EXPECT_NE(refusal(gouraud).find("--shadows"), std::string::npos) << refusal(gouraud);
+  EXPECT_NE(refusal(gouraud).find("trace only"), std::string::npos) << refusal(gouraud);
+
+  Request trace;
+  trace.raster.interpolation = Interpolation::Screen;
+  EXPECT_NE(refusal(trace).find("--interp"), std::string::npos) << refusal(trace);
+  trace.raster = {};
+  trace.raster.subpixelBits = 8;  // even the default value, when given, does not apply
+  EXPECT_NE(refusal(trace).find("--subpixel-bits"), std::string::npos) << refusal(trace);
+
+  // Each method's own options are accepted.
+  Request phong;
+  phong.method = Method::Phong;
+  phong.raster.interpolation = Interpolation::Screen;
+  phong.raster.polygons = PolygonMode::Triangulate;
+  EXPECT_EQ(refusal(phong), "");
+  Request exact;
+  exact.trace.geometry = Geometry::Exact;
+  exact.trace.shadows = true;
+  EXPECT_EQ(refusal(exact), "");
+}
+
+TEST(render_request, OneSetOfLimitsForBothRenderers) {
+  for (Method m : {Method::Trace, Method::Gouraud}) {
+    Request r;
+    r.method = m;
+    r.viewport = {kMaxViewportSide, 1};
+    EXPECT_EQ(refusal(r), "") << methodName(m);
+    r.viewport = {kMaxViewportSide + 1, 1};
+    EXPECT_NE(refusal(r).find("--size"), std::string::npos) << methodName(m);
+    r.viewport = {0, 16};
+    EXPECT_NE(refusal(r).find("--size"), std::string::npos) << methodName(m);
+    r.viewport = {16, 16};
+    r.spp = 3;
+    EXPECT_NE(refusal(r).find("--spp"), std::string::npos) << methodName(m);
+    r.spp = 16;
+    r.threads = -1;
+    const std::string threads = refusal(r);
+    EXPECT_NE(threads.find("--threads"), std::string::npos) << threads;
+    EXPECT_LT(threads.size(), 200u) << "one line, not a numeric range dump: " << threads;
+    r.threads = kMaxThreads + 1;
+    EXPECT_NE(refusal(r).find("--threads"), std::string::npos);
+  }
+}
+
+TEST(render_request, MethodOptionRangesComeFromTheirRenderer) {
+  Request r;
+  r.method = Method::Flat;
+  r.raster.subpixelBits = 17;
+  EXPECT_NE(refusal(r).find("--subpixel-bits"), std::string::npos);
+  Request t;
+  t.trace.areaTolerance = 0.0;
+  EXPECT_NE(refusal(t).find("--area-tolerance"), std::string::npos);
+  t.trace.areaTolerance = {};
+  t.trace.subdivisionLevel = 0;
+  EXPECT_NE(refusal(t).find("--subdivision-level"), std::string::npos);
+}
+
+TEST(render_request, TheRenderersGetTheRequestedOptions) {
+  Request r;
+  r.method = Method::Phong;
+  r.viewport = {40, 30};
+  r.spp = 4;
+  r.threads = 2;
+  r.raster.interpolation = Interpolation::Screen;
+  r.raster.subpixelBits = 4;
+  const raster::RasterOptions o = rasterOptions(r);
+  EXPECT_EQ(o.shading, raster::Shading::Phong);
+  EXPECT_EQ(o.viewport.width, 40);
+  EXPECT_EQ(o.viewport.height, 30);
+  EXPECT_EQ(o.spp, 4);
+  EXPECT_EQ(o.threads, 2);
+  EXPECT_EQ(o.interpolation, Interpolation::Screen);
+  EXPECT_EQ(o.evaluation, raster::RasterOptions{}.evaluation);
+  EXPECT_EQ(o.subpixelBits, 4);
+  Request t;
+  t.trace.precision = Precision::Float;
+  EXPECT_EQ(traceOptions(t).precision, Precision::Float);
+  EXPECT_EQ(traceOptions(t).geometry, tracer::TraceOptions{}.geometry);
+}
+
+// The command line: a refused request leaves no output and does not read the scene.
+int run(const std::string& args, std::string* err) {
+  const std::filesystem::path errFile =
+      std::filesystem::temp_directory_path() / ("shadelab-render-request-" + std::to_string(::getpid()) + ".txt");
+  const int status = std::system((std::string(SHADELAB_BINARY) + " " + args + " 2>" + errFile.string()).c_str());
+  std::ifstream in(errFile);
+  std::stringstream s;
+  s << in.rdbuf();
+  *err = s.str();
+  std::filesystem::remove(errFile);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(render_request, CommandsRefuseBeforeAnyWork) {
+  const std::string scene = std::string(SHADELAB_SOURCE_DIR) + "/scenes/term-diffuse.gltf";
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("shadelab-render-request-" + std::to_string(::getpid()) + ".png");
+  struct Case {
+    std::string args, option;
+  } cases[] = {
+      {"render " + scene + " --method gouraud --shadows -o " + out.string(), "--shadows"},
+      {"render " + scene + " --method trace --interp screen -o " + out.string(), "--interp"},
+      {"render " + scene + " --threads -1 -o " + out.string(), "--threads"},
+      {"render " + scene + " --size 40000x16 -o " + out.string(), "--size"},
+      {"render " + scene + " --spp 3 -o " + out.string(), "--spp"},
+      // Refused before the scene is read: the file does not exist, yet the option is named.
+      {"render /nonexistent.gltf --method flat --subpixel-bits 20 -o " + out.string(), "--subpixel-bits"},
+      {"inspect /nonexistent.gltf --threads -1", "--threads"},
+  };
+  for (const Case& c : cases) {
+    std::string err;
+    EXPECT_EQ(run(c.args, &err), 2) << c.args;
+    EXPECT_NE(err.find(c.option), std::string::npos) << c.args << "\n" << err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
+  }
+}
+
+}  // namespace
+}  // namespace shadelab::render
