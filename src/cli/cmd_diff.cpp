@@ -1,5 +1,5 @@
 // shadelab diff REF TEST: idiff-compatible numeric comparison plus perceptual metrics, masks,
-// a heatmap and a JSON record. Everything is computed by src/compare/; this file parses,
+// a heatmap and a JSON record. Everything is computed by src/analysis/compare/; this file parses,
 // prints and sets the exit code (idiff's: 0 pass, 1 warning, 2 failure, 3 size or channel
 // mismatch, 4 file error; see compare/idiff.h for where and why it differs from idiff).
 //

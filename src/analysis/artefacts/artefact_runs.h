@@ -1,5 +1,5 @@
 // The runs behind `shadelab artefacts KIND`: each kind generates its scene with the generator
-// library (src/generate/scenes.h), writes it into the output folder and loads it back with the
+// library (src/analysis/generate/scenes.h), writes it into the output folder and loads it back with the
 // glTF loader (the path a user's files take), renders the ground truth (tracer) and the
 // rasterized variants, measures with measures.h, and writes its images there. Each returns a
 // result struct (the numbers, for tests) and its JSON (what DIR/KIND.json holds).
