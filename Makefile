@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc)
 SHADELAB = $(BUILD)/src/cli/shadelab
 DEMO = $(BUILD)/demo
 
-.PHONY: all deps build demo test sanitize bench report scenes goldens clean
+.PHONY: all deps build demo test sanitize bench report scenes goldens format format-check clean
 
 all: build
 
@@ -47,6 +47,15 @@ scenes: build
 
 bench: build
 	@bash .ci/bench $(BUILD)
+
+# The C++ sources in .clang-format's layout: format-check fails on any file clang-format would
+# change (CI runs it); format rewrites them.
+FORMAT_FILES = $(shell git ls-files '*.cpp' '*.h')
+format: deps
+	@clang-format-14 -i $(FORMAT_FILES)
+
+format-check: deps
+	@clang-format-14 --dry-run --Werror $(FORMAT_FILES) && echo "format-check: $(words $(FORMAT_FILES)) files as .clang-format lays them out"
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-asan
