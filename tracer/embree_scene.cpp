@@ -277,7 +277,40 @@ EmbreeScene::EmbreeScene(const Scene& scene, bool useExactSurfaces, int subdivis
   }
 }
 
+// One Embree geometry per mesh, in mesh order (so geomIDs follow it): triangles where the
+// mesh declares no surface or exact surfaces are off, else the declared surface's own kind.
 void EmbreeScene::build(const Scene& scene, bool useExactSurfaces, int subdivisionLevel) {
+  createDeviceAndScene();
+  std::uint64_t triangleOffset = 0;
+  for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
+    const Mesh& mesh = scene.meshes[mi];
+    auto info = std::make_unique<GeomInfo>();
+    info->meshIndex = int(mi);
+    info->mesh = &mesh;
+    info->materialMesh = &mesh;
+    info->cullBackFaces = !materialOf(scene, mesh).doubleSided;
+    info->triangleOffset = triangleOffset;
+    triangleOffset += mesh.triangles.size();
+    if (!useExactSurfaces || !mesh.surface) {
+      addTriangleMesh(std::move(info));
+      continue;
+    }
+    const std::string where = "meshes[" + std::to_string(mi) + "] (" + mesh.name + ")";
+    switch (mesh.surface->type) {
+      case Surface::Type::Sphere:
+      case Surface::Type::Cylinder:
+      case Surface::Type::Torus: addAnalyticSurface(std::move(info)); break;
+      case Surface::Type::Bilinear: addBilinearPatches(std::move(info), scene.sourceFile, where); break;
+      case Surface::Type::Subdivision:
+        addSubdivisionSurface(std::move(info), subdivisionLevel, scene.sourceFile, where);
+        break;
+    }
+  }
+  rtcCommitScene(scene_);
+  checkNoError("building the Embree scene");
+}
+
+void EmbreeScene::createDeviceAndScene() {
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw std::runtime_error("Embree: rtcNewDevice failed (error " +
                                          std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
@@ -286,142 +319,162 @@ void EmbreeScene::build(const Scene& scene, bool useExactSurfaces, int subdivisi
   scene_ = rtcNewScene(device_);
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+}
 
-  std::uint64_t triangleOffset = 0;
-  for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
-    const Mesh& mesh = scene.meshes[mi];
-    auto info = std::make_unique<GeomInfo>();
-    info->meshIndex = int(mi);
-    info->mesh = &mesh;
-    info->cullBackFaces = !materialOf(scene, mesh).doubleSided;
-    info->triangleOffset = triangleOffset;
-    triangleOffset += mesh.triangles.size();
-    const bool exact = useExactSurfaces && mesh.surface.has_value();
-    RTCGeometry geom = nullptr;
-    const std::string where = "meshes[" + std::to_string(mi) + "] (" + mesh.name + ")";
+// Commits `geom`, attaches it to the scene and files `info` under its geomID.
+void EmbreeScene::attach(RTCGeometry geom, std::unique_ptr<GeomInfo> info) {
+  rtcSetGeometryUserData(geom, info.get());
+  rtcCommitGeometry(geom);
+  const unsigned id = rtcAttachGeometry(scene_, geom);
+  info->geometry = geom;
+  rtcReleaseGeometry(geom);  // the scene holds it
+  if (geoms_.size() <= id) geoms_.resize(id + 1);
+  geoms_[id] = std::move(info);
+}
 
-    info->materialMesh = &mesh;
-    if (exact) {
-      Mesh& proxy = info->colorlessMesh;
-      proxy.name = mesh.name;
-      proxy.material = mesh.material;
-      proxy.vertexColorDrivesMaterial = false;
-      info->materialMesh = &proxy;
-    }
-    if (exact && mesh.surface->type == Surface::Type::Subdivision) {
-      info->kind = GeomKind::Subdivision;
-      std::vector<std::uint32_t> counts, indices;
-      if (!mesh.polygons.empty()) {
-        for (const Polygon& p : mesh.polygons) {
-          counts.push_back(p.count);
-          info->faceFirstTriangle.push_back(p.firstTriangle);
-          for (std::uint32_t k = 0; k < p.count; ++k) indices.push_back(mesh.polygonVertices[p.first + k]);
-        }
-      } else {
-        for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-          counts.push_back(3);
-          info->faceFirstTriangle.push_back(std::uint32_t(t));
-          for (int k = 0; k < 3; ++k) indices.push_back(mesh.triangles[t].v[k]);
-        }
-      }
-      if (counts.empty())
-        throw InputError(scene.sourceFile, where + ".surface", "a subdivision surface needs a cage with faces");
-      std::size_t offset = 0;
-      for (std::uint32_t c : counts) {
-        info->faceNormalEye.push_back(newellNormal(mesh, &indices[offset], c));
-        offset += c;
-      }
-      geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SUBDIVISION);
-      auto* face = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
-          geom, RTC_BUFFER_TYPE_FACE, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), counts.size()));
-      std::copy(counts.begin(), counts.end(), face);
-      auto* index = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
-          geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), indices.size()));
-      std::copy(indices.begin(), indices.end(), index);
-      writeVertexBuffer(geom, mesh);
-      rtcSetGeometryTessellationRate(geom, float(subdivisionLevel));
-      rtcSetGeometryIntersectFilterFunction(geom, &subdivisionFilter);
-      rtcSetGeometryOccludedFilterFunction(geom, &subdivisionFilter);
-      ++subdivisionCount_;
-    } else if (exact) {
-      switch (mesh.surface->type) {
-        case Surface::Type::Sphere: info->kind = GeomKind::Sphere; break;
-        case Surface::Type::Cylinder: info->kind = GeomKind::Cylinder; break;
-        case Surface::Type::Torus: info->kind = GeomKind::Torus; break;
-        default: info->kind = GeomKind::Bilinear; break;
-      }
-      info->surface = *mesh.surface;
-      info->modelFromEye = glm::inverse(mesh.eyeFromModel);
-      unsigned primitives = 1;
-      if (info->kind == GeomKind::Bilinear) {
-        if (!mesh.polygons.empty()) {
-          for (const Polygon& p : mesh.polygons) {
-            if (p.count != 4)
-              throw InputError(scene.sourceFile, where + ".surface",
-                               "a bilinear surface needs quads; polygon with " +
-                                   std::to_string(p.count) + " vertices found");
-            const std::uint32_t* v = &mesh.polygonVertices[p.first];
-            info->quads.push_back({v[0], v[1], v[2], v[3]});
-            info->quadFirstTriangle.push_back(p.firstTriangle);
-          }
-        } else {
-          // Triangle pairs (a, b, c), (a, c, d): the fan of the quad (a, b, c, d).
-          if (mesh.triangles.size() % 2 != 0)
-            throw InputError(scene.sourceFile, where + ".surface",
-                             "a bilinear surface needs quads: an odd number of triangles cannot pair up");
-          for (std::size_t t = 0; t + 1 < mesh.triangles.size(); t += 2) {
-            const auto& A = mesh.triangles[t].v;
-            const auto& B = mesh.triangles[t + 1].v;
-            bool paired = false;
-            // Find the rotation of A whose edge (A[i+2], A[i]) B shares reversed.
-            for (int r = 0; r < 3 && !paired; ++r) {
-              const std::uint32_t a = A[r], b = A[(r + 1) % 3], c = A[(r + 2) % 3];
-              for (int s = 0; s < 3 && !paired; ++s)
-                if (B[s] == a && B[(s + 1) % 3] == c) {
-                  info->quads.push_back({a, b, c, B[(s + 2) % 3]});
-                  paired = true;
-                }
-            }
-            if (!paired)
-              throw InputError(scene.sourceFile, where + ".surface",
-                               "a bilinear surface needs quads: triangles " + std::to_string(t) +
-                                   " and " + std::to_string(t + 1) + " do not share an edge");
-            info->quadFirstTriangle.push_back(std::uint32_t(t));
-          }
-        }
-        primitives = unsigned(info->quads.size());
-      }
-      geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
-      rtcSetGeometryUserPrimitiveCount(geom, primitives);
-      rtcSetGeometryUserData(geom, info.get());
-      rtcSetGeometryBoundsFunction(geom, &exactBounds, nullptr);
-      rtcSetGeometryIntersectFunction(geom, &exactIntersect);
-      rtcSetGeometryOccludedFunction(geom, &exactOccluded);
-      ++exactCount_;
-    } else {
-      if (mesh.triangles.empty()) continue;
-      info->kind = GeomKind::Triangles;
-      geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      writeVertexBuffer(geom, mesh);
-      auto* index = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
-          geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), mesh.triangles.size()));
-      for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-        for (int k = 0; k < 3; ++k) index[3 * t + k] = mesh.triangles[t].v[k];
-      // Closest hits are checked after traversal (finishClosestHit): a filter on every
-      // candidate costs more than re-tracing the rare rejected one. Shadow rays take any hit,
-      // so there the filter decides.
-      rtcSetGeometryOccludedFilterFunction(geom, &triangleFilter);
-    }
-    rtcSetGeometryUserData(geom, info.get());
-    rtcCommitGeometry(geom);
-    const unsigned id = rtcAttachGeometry(scene_, geom);
-    info->geometry = geom;
-    rtcReleaseGeometry(geom);  // the scene holds it
-    if (geoms_.size() <= id) geoms_.resize(id + 1);
-    geoms_[id] = std::move(info);
+// Exact surfaces shade with the mesh's material but not its vertex colours
+// (SCENE_FORMAT.md §2.2), so shading reads a colourless copy of the mesh's material fields.
+void EmbreeScene::prepareExactSurface(GeomInfo& info) {
+  const Mesh& mesh = *info.mesh;
+  Mesh& proxy = info.colorlessMesh;
+  proxy.name = mesh.name;
+  proxy.material = mesh.material;
+  proxy.vertexColorDrivesMaterial = false;
+  info.materialMesh = &proxy;
+  info.surface = *mesh.surface;
+}
+
+// User geometry of `primitives` primitives, intersected in double by exactIntersect.
+RTCGeometry EmbreeScene::newUserGeometry(GeomInfo& info, unsigned primitives) {
+  RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(geom, primitives);
+  rtcSetGeometryUserData(geom, &info);
+  rtcSetGeometryBoundsFunction(geom, &exactBounds, nullptr);
+  rtcSetGeometryIntersectFunction(geom, &exactIntersect);
+  rtcSetGeometryOccludedFunction(geom, &exactOccluded);
+  ++exactCount_;
+  return geom;
+}
+
+// The mesh's triangles, traversed in float; hits are re-solved in double (finishClosestHit,
+// triangleFilter). A mesh without triangles adds nothing.
+void EmbreeScene::addTriangleMesh(std::unique_ptr<GeomInfo> info) {
+  const Mesh& mesh = *info->mesh;
+  if (mesh.triangles.empty()) return;
+  info->kind = GeomKind::Triangles;
+  RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  writeVertexBuffer(geom, mesh);
+  auto* index = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), mesh.triangles.size()));
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) index[3 * t + k] = mesh.triangles[t].v[k];
+  // Closest hits are checked after traversal (finishClosestHit): a filter on every
+  // candidate costs more than re-tracing the rare rejected one. Shadow rays take any hit,
+  // so there the filter decides.
+  rtcSetGeometryOccludedFilterFunction(geom, &triangleFilter);
+  attach(geom, std::move(info));
+}
+
+// A sphere, cylinder or torus: one user-geometry primitive, solved in the node's model space.
+void EmbreeScene::addAnalyticSurface(std::unique_ptr<GeomInfo> info) {
+  prepareExactSurface(*info);
+  switch (info->surface.type) {
+    case Surface::Type::Sphere: info->kind = GeomKind::Sphere; break;
+    case Surface::Type::Cylinder: info->kind = GeomKind::Cylinder; break;
+    default: info->kind = GeomKind::Torus; break;
   }
-  rtcCommitScene(scene_);
-  checkNoError("building the Embree scene");
+  info->modelFromEye = glm::inverse(info->mesh->eyeFromModel);
+  RTCGeometry geom = newUserGeometry(*info, 1);
+  attach(geom, std::move(info));
+}
+
+// One bilinear patch per quad of the mesh, solved in eye space: the polygons (each must be a
+// quad) or else the triangles taken in pairs (a, b, c), (a, c, d), each the fan of a quad.
+void EmbreeScene::addBilinearPatches(std::unique_ptr<GeomInfo> info, const std::string& file,
+                                     const std::string& where) {
+  prepareExactSurface(*info);
+  info->kind = GeomKind::Bilinear;
+  const Mesh& mesh = *info->mesh;
+  if (!mesh.polygons.empty()) {
+    for (const Polygon& p : mesh.polygons) {
+      if (p.count != 4)
+        throw InputError(file, where + ".surface",
+                         "a bilinear surface needs quads; polygon with " + std::to_string(p.count) +
+                             " vertices found");
+      const std::uint32_t* v = &mesh.polygonVertices[p.first];
+      info->quads.push_back({v[0], v[1], v[2], v[3]});
+      info->quadFirstTriangle.push_back(p.firstTriangle);
+    }
+  } else {
+    // Triangle pairs (a, b, c), (a, c, d): the fan of the quad (a, b, c, d).
+    if (mesh.triangles.size() % 2 != 0)
+      throw InputError(file, where + ".surface",
+                       "a bilinear surface needs quads: an odd number of triangles cannot pair up");
+    for (std::size_t t = 0; t + 1 < mesh.triangles.size(); t += 2) {
+      const auto& A = mesh.triangles[t].v;
+      const auto& B = mesh.triangles[t + 1].v;
+      bool paired = false;
+      // Find the rotation of A whose edge (A[i+2], A[i]) B shares reversed.
+      for (int r = 0; r < 3 && !paired; ++r) {
+        const std::uint32_t a = A[r], b = A[(r + 1) % 3], c = A[(r + 2) % 3];
+        for (int s = 0; s < 3 && !paired; ++s)
+          if (B[s] == a && B[(s + 1) % 3] == c) {
+            info->quads.push_back({a, b, c, B[(s + 2) % 3]});
+            paired = true;
+          }
+      }
+      if (!paired)
+        throw InputError(file, where + ".surface",
+                         "a bilinear surface needs quads: triangles " + std::to_string(t) + " and " +
+                             std::to_string(t + 1) + " do not share an edge");
+      info->quadFirstTriangle.push_back(std::uint32_t(t));
+    }
+  }
+  RTCGeometry geom = newUserGeometry(*info, unsigned(info->quads.size()));
+  attach(geom, std::move(info));
+}
+
+// The mesh as a Catmull-Clark cage (its polygons, or else its triangles) at the given
+// tessellation rate; hits come from Embree's tessellation, normals from the limit surface.
+void EmbreeScene::addSubdivisionSurface(std::unique_ptr<GeomInfo> info, int subdivisionLevel,
+                                        const std::string& file, const std::string& where) {
+  prepareExactSurface(*info);
+  info->kind = GeomKind::Subdivision;
+  const Mesh& mesh = *info->mesh;
+  std::vector<std::uint32_t> counts, indices;
+  if (!mesh.polygons.empty()) {
+    for (const Polygon& p : mesh.polygons) {
+      counts.push_back(p.count);
+      info->faceFirstTriangle.push_back(p.firstTriangle);
+      for (std::uint32_t k = 0; k < p.count; ++k) indices.push_back(mesh.polygonVertices[p.first + k]);
+    }
+  } else {
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      counts.push_back(3);
+      info->faceFirstTriangle.push_back(std::uint32_t(t));
+      for (int k = 0; k < 3; ++k) indices.push_back(mesh.triangles[t].v[k]);
+    }
+  }
+  if (counts.empty())
+    throw InputError(file, where + ".surface", "a subdivision surface needs a cage with faces");
+  std::size_t offset = 0;
+  for (std::uint32_t c : counts) {
+    info->faceNormalEye.push_back(newellNormal(mesh, &indices[offset], c));
+    offset += c;
+  }
+  RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SUBDIVISION);
+  auto* face = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_FACE, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), counts.size()));
+  std::copy(counts.begin(), counts.end(), face);
+  auto* index = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), indices.size()));
+  std::copy(indices.begin(), indices.end(), index);
+  writeVertexBuffer(geom, mesh);
+  rtcSetGeometryTessellationRate(geom, float(subdivisionLevel));
+  rtcSetGeometryIntersectFilterFunction(geom, &subdivisionFilter);
+  rtcSetGeometryOccludedFilterFunction(geom, &subdivisionFilter);
+  ++subdivisionCount_;
+  attach(geom, std::move(info));
 }
 
 bool finishClosestHit(const EmbreeScene& es, RTCRayHit& rh, RayRecord& rec, RTCIntersectContext* context) {

@@ -130,6 +130,17 @@ class EmbreeScene {
 
  private:
   void build(const Scene& scene, bool useExactSurfaces, int subdivisionLevel);
+  void createDeviceAndScene();
+  // One per kind of geometry; each fills in `info`, creates its Embree geometry and attaches it.
+  void addTriangleMesh(std::unique_ptr<GeomInfo> info);
+  void addAnalyticSurface(std::unique_ptr<GeomInfo> info);  // sphere, cylinder, torus
+  void addBilinearPatches(std::unique_ptr<GeomInfo> info, const std::string& file,
+                          const std::string& where);
+  void addSubdivisionSurface(std::unique_ptr<GeomInfo> info, int subdivisionLevel,
+                             const std::string& file, const std::string& where);
+  static void prepareExactSurface(GeomInfo& info);
+  RTCGeometry newUserGeometry(GeomInfo& info, unsigned primitives);
+  void attach(RTCGeometry geom, std::unique_ptr<GeomInfo> info);
   static void errorCallback(void* self, RTCError code, const char* message);
   static bool memoryCallback(void* self, ssize_t bytes, bool post);
   void checkNoError(const char* what);
