@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include "src/core/util/check.h"
-#include "src/core/util/error.h"
 
 namespace shadelab::tracer {
 
@@ -295,15 +294,12 @@ void EmbreeScene::build(const Scene& scene, bool useExactSurfaces, int subdivisi
       addTriangleMesh(std::move(info));
       continue;
     }
-    const std::string where = "meshes[" + std::to_string(mi) + "] (" + mesh.name + ")";
     switch (mesh.surface->type) {
       case Surface::Type::Sphere:
       case Surface::Type::Cylinder:
       case Surface::Type::Torus: addAnalyticSurface(std::move(info)); break;
-      case Surface::Type::Bilinear: addBilinearPatches(std::move(info), scene.sourceFile, where); break;
-      case Surface::Type::Subdivision:
-        addSubdivisionSurface(std::move(info), subdivisionLevel, scene.sourceFile, where);
-        break;
+      case Surface::Type::Bilinear: addBilinearPatches(std::move(info)); break;
+      case Surface::Type::Subdivision: addSubdivisionSurface(std::move(info), subdivisionLevel); break;
     }
   }
   rtcCommitScene(scene_);
@@ -333,7 +329,7 @@ void EmbreeScene::attach(RTCGeometry geom, std::unique_ptr<GeomInfo> info) {
 }
 
 // Exact surfaces shade with the mesh's material but not its vertex colours
-// (SCENE_FORMAT.md §2.2), so shading reads a colourless copy of the mesh's material fields.
+// (docs/SCENE_FORMAT.md §2.2), so shading reads a colourless copy of the mesh's material fields.
 void EmbreeScene::prepareExactSurface(GeomInfo& info) {
   const Mesh& mesh = *info.mesh;
   Mesh& proxy = info.colorlessMesh;
@@ -388,45 +384,26 @@ void EmbreeScene::addAnalyticSurface(std::unique_ptr<GeomInfo> info) {
   attach(geom, std::move(info));
 }
 
-// One bilinear patch per quad of the mesh, solved in eye space: the polygons (each must be a
-// quad) or else the triangles taken in pairs (a, b, c), (a, c, d), each the fan of a quad.
-void EmbreeScene::addBilinearPatches(std::unique_ptr<GeomInfo> info, const std::string& file,
-                                     const std::string& where) {
+// One bilinear patch per quad of the mesh, solved in eye space: the polygons, or else the
+// triangles taken in pairs (quadOfTrianglePair). The loader has refused every bilinear mesh
+// that is not made of quads (docs/SCENE_FORMAT.md §2.2), so a failure here is a bug.
+void EmbreeScene::addBilinearPatches(std::unique_ptr<GeomInfo> info) {
   prepareExactSurface(*info);
   info->kind = GeomKind::Bilinear;
   const Mesh& mesh = *info->mesh;
   if (!mesh.polygons.empty()) {
     for (const Polygon& p : mesh.polygons) {
-      if (p.count != 4)
-        throw InputError(file, where + ".surface",
-                         "a bilinear surface needs quads; polygon with " + std::to_string(p.count) +
-                             " vertices found");
+      SHADELAB_CHECK_EQ(p.count, 4u);
       const std::uint32_t* v = &mesh.polygonVertices[p.first];
       info->quads.push_back({v[0], v[1], v[2], v[3]});
       info->quadFirstTriangle.push_back(p.firstTriangle);
     }
   } else {
-    // Triangle pairs (a, b, c), (a, c, d): the fan of the quad (a, b, c, d).
-    if (mesh.triangles.size() % 2 != 0)
-      throw InputError(file, where + ".surface",
-                       "a bilinear surface needs quads: an odd number of triangles cannot pair up");
+    SHADELAB_CHECK_EQ(mesh.triangles.size() % 2, 0u);
     for (std::size_t t = 0; t + 1 < mesh.triangles.size(); t += 2) {
-      const auto& A = mesh.triangles[t].v;
-      const auto& B = mesh.triangles[t + 1].v;
-      bool paired = false;
-      // Find the rotation of A whose edge (A[i+2], A[i]) B shares reversed.
-      for (int r = 0; r < 3 && !paired; ++r) {
-        const std::uint32_t a = A[r], b = A[(r + 1) % 3], c = A[(r + 2) % 3];
-        for (int s = 0; s < 3 && !paired; ++s)
-          if (B[s] == a && B[(s + 1) % 3] == c) {
-            info->quads.push_back({a, b, c, B[(s + 2) % 3]});
-            paired = true;
-          }
-      }
-      if (!paired)
-        throw InputError(file, where + ".surface",
-                         "a bilinear surface needs quads: triangles " + std::to_string(t) + " and " +
-                             std::to_string(t + 1) + " do not share an edge");
+      const auto quad = quadOfTrianglePair(mesh.triangles[t], mesh.triangles[t + 1]);
+      SHADELAB_CHECK(quad.has_value());
+      info->quads.push_back(*quad);
       info->quadFirstTriangle.push_back(std::uint32_t(t));
     }
   }
@@ -436,8 +413,8 @@ void EmbreeScene::addBilinearPatches(std::unique_ptr<GeomInfo> info, const std::
 
 // The mesh as a Catmull-Clark cage (its polygons, or else its triangles) at the given
 // tessellation rate; hits come from Embree's tessellation, normals from the limit surface.
-void EmbreeScene::addSubdivisionSurface(std::unique_ptr<GeomInfo> info, int subdivisionLevel,
-                                        const std::string& file, const std::string& where) {
+// Every loaded primitive has at least one triangle, so the cage has faces.
+void EmbreeScene::addSubdivisionSurface(std::unique_ptr<GeomInfo> info, int subdivisionLevel) {
   prepareExactSurface(*info);
   info->kind = GeomKind::Subdivision;
   const Mesh& mesh = *info->mesh;
@@ -455,8 +432,7 @@ void EmbreeScene::addSubdivisionSurface(std::unique_ptr<GeomInfo> info, int subd
       for (int k = 0; k < 3; ++k) indices.push_back(mesh.triangles[t].v[k]);
     }
   }
-  if (counts.empty())
-    throw InputError(file, where + ".surface", "a subdivision surface needs a cage with faces");
+  SHADELAB_CHECK(!counts.empty());
   std::size_t offset = 0;
   for (std::uint32_t c : counts) {
     info->faceNormalEye.push_back(newellNormal(mesh, &indices[offset], c));

@@ -113,7 +113,9 @@ bool finishClosestHit(const EmbreeScene& es, RTCRayHit& rayhit, RayRecord& recor
 
 class EmbreeScene {
  public:
-  // Throws InputError for geometry it cannot represent (e.g. a bilinear mesh without quads).
+  // Expects a scene as the loader makes it: a bilinear mesh made of quads, a subdivision cage
+  // with faces (docs/SCENE_FORMAT.md §2.2); anything else fails a SHADELAB_CHECK. Throws
+  // std::runtime_error when Embree reports an error while building.
   EmbreeScene(const Scene& scene, bool useExactSurfaces, int subdivisionLevel);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
@@ -134,10 +136,8 @@ class EmbreeScene {
   // One per kind of geometry; each fills in `info`, creates its Embree geometry and attaches it.
   void addTriangleMesh(std::unique_ptr<GeomInfo> info);
   void addAnalyticSurface(std::unique_ptr<GeomInfo> info);  // sphere, cylinder, torus
-  void addBilinearPatches(std::unique_ptr<GeomInfo> info, const std::string& file,
-                          const std::string& where);
-  void addSubdivisionSurface(std::unique_ptr<GeomInfo> info, int subdivisionLevel,
-                             const std::string& file, const std::string& where);
+  void addBilinearPatches(std::unique_ptr<GeomInfo> info);
+  void addSubdivisionSurface(std::unique_ptr<GeomInfo> info, int subdivisionLevel);
   static void prepareExactSurface(GeomInfo& info);
   RTCGeometry newUserGeometry(GeomInfo& info, unsigned primitives);
   void attach(RTCGeometry geom, std::unique_ptr<GeomInfo> info);

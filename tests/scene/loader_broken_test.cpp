@@ -24,9 +24,11 @@ std::map<std::string, std::string> expectedPaths() {
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
+    // file <TAB> JSON path [<TAB> more columns, e.g. the contract section]
     const auto tab = line.find('\t');
     if (tab == std::string::npos) continue;
-    out[line.substr(0, tab)] = line.substr(tab + 1);
+    const auto end = line.find('\t', tab + 1);
+    out[line.substr(0, tab)] = line.substr(tab + 1, end == std::string::npos ? end : end - tab - 1);
   }
   return out;
 }

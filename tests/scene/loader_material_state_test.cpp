@@ -647,10 +647,14 @@ TEST(scene_surfaces, EveryTypeIsReadInModelSpace) {
   addIdentityCamera(b);
 #include "src/core/shading/features.h"
   const int mesh = b.addMesh(Json::array({b.triangle()}));
+  // A bilinear surface needs quads: a unit square as the triangle pair (0, 1, 2), (0, 2, 3).
+  const int quad = b.addMesh(Json::array({{{"attributes", {{"POSITION", b.addVec3({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0})}}},
+                                           {"indices", b.addIndices({0, 1, 2, 0, 2, 3})}}}));
 #include "src/core/shading/features.h"
-  auto node = [&](const Json& surface) {
+  auto node = [&](const Json& surface, int nodeMesh = -1) {
 #include "src/core/shading/features.h"
-    b.addNode({{"mesh", mesh}, {"translation", {0, 0, -5}}, {"extensions", {{kFF, {{"surface", surface}}}}}});
+    b.addNode({{"mesh", nodeMesh < 0 ? mesh : nodeMesh}, {"translation", {0, 0, -5}},
+               {"extensions", {{kFF, {{"surface", surface}}}}}});
 #include "src/core/shading/features.h"
   };
 #include "src/core/shading/features.h"
@@ -660,7 +664,7 @@ TEST(scene_surfaces, EveryTypeIsReadInModelSpace) {
 #include "src/core/shading/features.h"
   node({{"type", "torus"}, {"center", {0, 1, 0}}, {"major", 2}, {"minor", 0.5}});
 #include "src/core/shading/features.h"
-  node({{"type", "bilinear"}});
+  node({{"type", "bilinear"}}, quad);
 #include "src/core/shading/features.h"
   node({{"type", "subdivision"}});
 #include "src/core/shading/features.h"
@@ -712,6 +716,24 @@ TEST(scene_surfaces, EveryTypeIsReadInModelSpace) {
 #include "src/core/shading/features.h"
 
 #include "src/core/shading/features.h"
+// §2.2: a bilinear surface's quads may come as a strip's triangle pairs, and a mirrored node
+// rewinds them without breaking the pairs. (tests/data/broken/ has the meshes refused.)
+TEST(scene_surfaces, BilinearQuadsFromAStripOnPlainAndMirroredNodesLoad) {
+  GltfBuilder b;
+  addIdentityCamera(b);
+  const int strip = b.addMesh(Json::array(
+      {{{"attributes", {{"POSITION", b.addVec3({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0})}}}, {"mode", 5}}}));
+  const Json bilinear = {{kFF, {{"surface", {{"type", "bilinear"}}}}}};
+  b.addNode({{"mesh", strip}, {"translation", {0, 0, -5}}, {"extensions", bilinear}});
+  b.addNode({{"mesh", strip}, {"translation", {0, 0, -5}}, {"scale", {-1, 1, 1}}, {"extensions", bilinear}});
+  const Scene s = load(b, "bilinear_strip.gltf");
+  ASSERT_EQ(s.meshes.size(), 2u);
+  for (const Mesh& m : s.meshes) {
+    ASSERT_EQ(m.triangles.size(), 2u);
+    EXPECT_TRUE(quadOfTrianglePair(m.triangles[0], m.triangles[1]).has_value()) << m.name;
+  }
+}
+
 // ---- feature mask ----
 #include "src/core/shading/features.h"
 

@@ -380,10 +380,43 @@ def main():
            setter("cameras[0]", {"type": "orthographic",
                                  "orthographic": {"xmag": 0, "ymag": 1, "znear": 0, "zfar": 10}}))
 
-    with open(os.path.join(BROKEN, "EXPECTED.tsv"), "w") as f:
+    # -- surface cages (§2.2): a bilinear mesh is made of quads, a subdivision cage has faces.
+    # These lines carry the contract section as a third column.
+    def cage(name, path, edit=None, edit_data=None):
+        mutate(name, path, edit, edit_data)
+        expected[-1] = expected[-1] + ("\u00a72.2",)
+    bilinear = setter(S, {"type": "bilinear"})
+    # The Ball keeps one triangle of its quad (Quad's primitive 0 shares the indices).
+    cage("surface_bilinear_odd_triangles.gltf", S,
+         lambda d: (bilinear(d), setp(d, "accessors[3].count", 3)))
+
+    # The Ball's second triangle (0, 2, 3) becomes (2, 0, 3): it runs the shared edge 2 -> 0
+    # the same way as the first, so the two are not one quad's fan.
+    def flip_second_triangle(b):
+        struct.pack_into("<3H", b, doc["bufferViews"][3]["byteOffset"] + 6, 2, 0, 3)
+    cage("surface_bilinear_triangles_do_not_pair.gltf", S, bilinear, flip_second_triangle)
+
+    # The Quad node declares a bilinear surface; its polygon primitive becomes one triangle.
+    def polygon_triangle(d):
+        d["nodes"][0]["extensions"] = {FF: {"surface": {"type": "bilinear"}}}
+        d["accessors"][5]["count"] = 3
+    def polygon_count_3(b):
+        struct.pack_into("<I", b, doc["bufferViews"][6]["byteOffset"], 3)
+    cage("surface_bilinear_polygon_not_quad.gltf", "nodes[0].extensions." + FF + ".surface",
+         polygon_triangle, polygon_count_3)
+
+    # A cage without faces cannot be written: a primitive needs at least one triangle, so the
+    # Ball's two-vertex primitive is refused where its elements are counted.
+    def two_vertex_cage(d):
+        setp(d, S, {"type": "subdivision"})
+        d["accessors"].append({"bufferView": 0, "componentType": 5126, "count": 2, "type": "VEC3"})
+        d["meshes"][1]["primitives"] = [{"attributes": {"POSITION": len(d["accessors"]) - 1}, "material": 0}]
+    cage("surface_subdivision_no_faces.gltf", "meshes[1].primitives[0].attributes.POSITION", two_vertex_cage)
+
+    with open(os.path.join(BROKEN, "EXPECTED.tsv"), "w", encoding="utf-8") as f:
         f.write("# file\tJSON path the InputError must name (written by tests/scene/make_broken_corpus.py)\n")
-        for name, path in expected:
-            f.write("%s\t%s\n" % (name, path))
+        for entry in expected:
+            f.write("\t".join(entry) + "\n")
     print("wrote %d broken files" % len(expected))
 
 

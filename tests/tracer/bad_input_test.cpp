@@ -1,10 +1,14 @@
-// Bad input is refused up front with a message naming the option and the fix; inspectPixel
-// reports every term of the centre sample.
+// Bad input is refused up front with a message naming the option and the fix, and a surface
+// cage the tracer cannot build is refused by the loader before the tracer sees it;
+// inspectPixel reports every term of the centre sample.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "src/core/scene/gltf_loader.h"
+#include "src/core/util/error.h"
 #include "test_scenes.h"
 #include "tracer/tracer.h"
-#include "src/core/util/error.h"
 
 namespace shadelab::tracer {
 namespace {
@@ -58,7 +62,45 @@ TEST(BadInput, SamplesAreaToleranceAndSubdivisionLevel) {
   EXPECT_NE(msg.find("--pixel"), std::string::npos) << msg;
 }
 
-TEST(BadInput, BilinearSurfaceWithoutQuads) {
+// A surface cage the tracer cannot build (docs/SCENE_FORMAT.md §2.2: a bilinear mesh that is not
+// made of quads, a subdivision cage without faces) never reaches it: loadScene refuses each
+// such file of the broken corpus, naming the file and the JSON path.
+TEST(BadInput, CagesTheTracerCannotBuildAreRefusedByTheLoader) {
+  const std::filesystem::path broken = std::filesystem::path(SHADELAB_TEST_DATA) / "broken";
+  const std::string surface = ".extensions.SHADELAB_fixed_function.surface";
+  const struct {
+    const char* file;
+    std::string where;
+  } cases[] = {
+      {"surface_bilinear_odd_triangles.gltf", "nodes[1]" + surface},
+      {"surface_bilinear_triangles_do_not_pair.gltf", "nodes[1]" + surface},
+      {"surface_bilinear_polygon_not_quad.gltf", "nodes[0]" + surface},
+      // No file can hold a faceless cage: every primitive needs a triangle.
+      {"surface_subdivision_no_faces.gltf", "meshes[1].primitives[0].attributes.POSITION"},
+  };
+  TraceOptions o;
+  o.viewport = {8, 8};
+  o.progress = false;
+  for (const auto& c : cases) {
+    const std::string path = (broken / c.file).string();
+    try {
+      const Scene s = loadScene(path);
+      render(s, o);  // with such a cage, the tracer's SHADELAB_CHECK would abort here
+      ADD_FAILURE() << c.file << " loaded";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_EQ(e.where(), c.where) << e.what();
+      if (c.where.find("surface") != std::string::npos) {
+        EXPECT_NE(e.problem().find("quad"), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
+// Built by hand, bypassing the loader, such a cage is a bug in the caller: the tracer's
+// CHECK aborts rather than report it as bad input.
+TEST(BadInputDeathTest, HandBuiltBilinearMeshWithoutQuadsFailsTheTracersCheck) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");  // Embree and TBB start threads
   Scene s = simpleScene();
   Mesh& m = s.meshes[0];
   m.surface->type = Surface::Type::Bilinear;
@@ -67,8 +109,7 @@ TEST(BadInput, BilinearSurfaceWithoutQuads) {
   TraceOptions o;
   o.viewport = {8, 8};
   o.progress = false;
-  const std::string msg = inputErrorOf([&] { render(s, o); });
-  EXPECT_NE(msg.find("bilinear"), std::string::npos) << msg;
+  EXPECT_DEATH(render(s, o), "internal error.*CHECK");
 }
 
 TEST(Inspect, EveryTermOfTheCentreSample) {

@@ -947,12 +947,46 @@ class Loader {
         mesh.vertexColorDrivesMaterial = mesh.material >= 0 && !materials_[std::size_t(mesh.material)].material.hasExtension &&
                                          mesh.hasVertexColors() && !scene_.state.colorMaterial.enabled;
         mesh.surface = node.surface;
+        if (mesh.surface) checkSurfaceCage(mesh, inst.node, inst.mesh, p);
         scene_.meshes.push_back(std::move(mesh));
       }
     }
     if (texturesSeen_)
       warn(file_ + ": textures are ignored (shadelab renders the fixed-function lighting model "
                    "without texturing)");
+  }
+
+  // §2.2: a bilinear surface's mesh is made of quads, each a bilinear patch: the polygons of
+  // the polygons extension, or else consecutive triangle pairs (a, b, c), (a, c, d)
+  // (quadOfTrianglePair, which the tracer builds its patches with). Checked on the flattened
+  // primitive the renderers get; a mirrored node's rewinding keeps which triangles pair. A
+  // subdivision cage needs no check here: every primitive has at least one triangle.
+  void checkSurfaceCage(const Mesh& mesh, std::size_t node, std::size_t m, std::size_t p) const {
+    if (mesh.surface->type != Surface::Type::Bilinear) return;
+    const JsonNode surface = root()["nodes"][node]["extensions"][gltf::kExtension]["surface"];
+    const std::string prim = "mesh " + meshLabel(m) + " primitive " + std::to_string(p);
+    const std::string howToPair =
+        "; write each quad as two consecutive triangles (a, b, c), (a, c, d), or give the quads "
+        "as 4-vertex polygons (the primitive's SHADELAB_fixed_function polygons)";
+    if (!mesh.polygons.empty()) {
+      for (std::size_t k = 0; k < mesh.polygons.size(); ++k)
+        if (mesh.polygons[k].count != 4)
+          surface.fail("is bilinear, but polygon " + std::to_string(k) + " of " + prim + " has " +
+                       std::to_string(mesh.polygons[k].count) +
+                       " vertices; a bilinear surface is made of quads: give every polygon 4 "
+                       "vertices, or remove the surface");
+      return;
+    }
+    if (mesh.triangles.size() % 2 != 0)
+      surface.fail("is bilinear, but " + prim + " has an odd number of triangles (" +
+                   std::to_string(mesh.triangles.size()) + "), so they cannot pair into quads" +
+                   howToPair);
+    for (std::size_t t = 0; t + 1 < mesh.triangles.size(); t += 2)
+      if (!quadOfTrianglePair(mesh.triangles[t], mesh.triangles[t + 1]))
+        surface.fail("is bilinear, but triangles " + std::to_string(t) + " and " +
+                     std::to_string(t + 1) + " of " + prim +
+                     " are not the two halves of a quad (they share no edge in opposite "
+                     "directions)" + howToPair);
   }
 
   // ---- lights in eye space ----

@@ -21,6 +21,21 @@ std::vector<Light> AreaLight::emulation() const {
   return lights;
 }
 
+std::optional<std::array<std::uint32_t, 4>> quadOfTrianglePair(const Triangle& first,
+                                                               const Triangle& second) {
+  const auto& A = first.v;
+  const auto& B = second.v;
+  // The rotation (a, b, c) of the first triangle whose closing edge c -> a the second runs
+  // as a -> c; the second's remaining vertex is d.
+  for (int r = 0; r < 3; ++r) {
+    const std::uint32_t a = A[r], b = A[(r + 1) % 3], c = A[(r + 2) % 3];
+    for (int s = 0; s < 3; ++s)
+      if (B[s] == a && B[(s + 1) % 3] == c)
+        return std::array<std::uint32_t, 4>{a, b, c, B[(s + 2) % 3]};
+  }
+  return std::nullopt;
+}
+
 std::size_t Scene::triangleCount() const {
   std::size_t n = 0;
   for (const Mesh& m : meshes) n += m.triangles.size();

@@ -11,6 +11,7 @@
 // KHR_lights_punctual `range` (ignored with a warning).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -111,6 +112,14 @@ struct Triangle {
 struct Polygon {
   std::uint32_t first = 0, count = 0, firstTriangle = 0;
 };
+
+// The quads of a bilinear surface (§2.2) given as triangles, not polygons: each consecutive
+// pair (2k, 2k + 1) is the fan (a, b, c), (a, c, d) of the quad (a, b, c, d), up to the
+// rotation of either triangle, i.e. the two share the edge a-c in opposite directions. Returns
+// that quad, or nothing when the pair shares no edge that way. The loader refuses a bilinear
+// mesh whose triangles do not pair; the tracer builds its patches with the same function.
+std::optional<std::array<std::uint32_t, 4>> quadOfTrianglePair(const Triangle& first,
+                                                               const Triangle& second);
 
 struct Mesh {
   std::string name;  // "mesh 'name' primitive 0 on node 'name'" for messages
