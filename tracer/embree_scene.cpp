@@ -23,6 +23,19 @@ const char* geomKindName(GeomKind kind) {
   return "?";
 }
 
+const char* embreeErrorName(RTCError code) {
+  switch (code) {
+    case RTC_ERROR_NONE: return "RTC_ERROR_NONE";
+    case RTC_ERROR_UNKNOWN: return "RTC_ERROR_UNKNOWN";
+    case RTC_ERROR_INVALID_ARGUMENT: return "RTC_ERROR_INVALID_ARGUMENT";
+    case RTC_ERROR_INVALID_OPERATION: return "RTC_ERROR_INVALID_OPERATION";
+    case RTC_ERROR_OUT_OF_MEMORY: return "RTC_ERROR_OUT_OF_MEMORY";
+    case RTC_ERROR_UNSUPPORTED_CPU: return "RTC_ERROR_UNSUPPORTED_CPU";
+    case RTC_ERROR_CANCELLED: return "RTC_ERROR_CANCELLED";
+  }
+  return "an unknown RTCError";
+}
+
 void initTraceContext(TraceContext* ctx, RayRecord* records, bool coherent) {
   rtcInitIntersectContext(&ctx->rtc);
   if (coherent) ctx->rtc.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -247,7 +260,8 @@ void EmbreeScene::errorCallback(void* self, RTCError code, const char* message) 
   auto* es = static_cast<EmbreeScene*>(self);
   std::lock_guard lock(es->errorMutex_);
   if (es->firstError_.empty())
-    es->firstError_ = "Embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
+    es->firstError_ = std::string("Embree error ") + embreeErrorName(code) + " (" +
+                      std::to_string(int(code)) + "): " + (message ? message : "(no message)");
 }
 
 bool EmbreeScene::memoryCallback(void* self, ssize_t bytes, bool) {
@@ -259,7 +273,7 @@ bool EmbreeScene::memoryCallback(void* self, ssize_t bytes, bool) {
   return true;
 }
 
-void EmbreeScene::checkNoError(const char* what) {
+void EmbreeScene::checkNoError(const char* what) const {
   std::lock_guard lock(errorMutex_);
   // An Embree error here is a bug or an exhausted machine, not bad input.
   if (!firstError_.empty()) throw std::runtime_error(std::string(what) + ": " + firstError_);

@@ -39,6 +39,9 @@ namespace shadelab::tracer {
 enum class GeomKind { Triangles, Sphere, Cylinder, Torus, Bilinear, Subdivision };
 const char* geomKindName(GeomKind kind);
 
+// The name of an Embree error code as rtcore_device.h spells it ("RTC_ERROR_INVALID_ARGUMENT").
+const char* embreeErrorName(RTCError code);
+
 // The double solution of a ray against one triangle (solveTriangle below).
 struct TriangleSolve {
   double t = 0.0, b1 = 0.0, b2 = 0.0;  // hit = (1 - b1 - b2) v0 + b1 v1 + b2 v2
@@ -129,6 +132,13 @@ class EmbreeScene {
   // Bytes Embree reported through its memory monitor: peak over the build, and now.
   std::int64_t peakBytes() const { return peakBytes_.load(); }
   std::int64_t currentBytes() const { return currentBytes_.load(); }
+  // Throws std::runtime_error, starting with `what` and naming Embree's error code and
+  // message, if the device has reported an error since it was created. Embree reports errors
+  // raised inside rtcIntersect/rtcOccluded and the callbacks only to the device's error
+  // function, never to the caller, so every render checks this after tracing (the
+  // constructor checks it after the build). The first error is kept: later ones are
+  // usually its consequences.
+  void checkNoError(const char* what) const;
 
  private:
   void build(const Scene& scene, bool useExactSurfaces, int subdivisionLevel);
@@ -143,13 +153,12 @@ class EmbreeScene {
   void attach(RTCGeometry geom, std::unique_ptr<GeomInfo> info);
   static void errorCallback(void* self, RTCError code, const char* message);
   static bool memoryCallback(void* self, ssize_t bytes, bool post);
-  void checkNoError(const char* what);
 
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<std::unique_ptr<GeomInfo>> geoms_;  // by geomID
   int exactCount_ = 0, subdivisionCount_ = 0;
-  std::mutex errorMutex_;
+  mutable std::mutex errorMutex_;  // the error function may be called from any thread
   std::string firstError_;
   std::atomic<std::int64_t> currentBytes_{0}, peakBytes_{0};
 };

@@ -328,8 +328,10 @@ std::string inspectWith(const Scene& scene, const TraceOptions& o, const EmbreeS
 }  // namespace
 
 RenderOutput traceImage(const Scene& scene, const TraceOptions& options, const EmbreeScene& es) {
-  if (options.precision == Precision::Float) return renderWith<float>(scene, options, es);
-  return renderWith<double>(scene, options, es);
+  RenderOutput out = options.precision == Precision::Float ? renderWith<float>(scene, options, es)
+                                                           : renderWith<double>(scene, options, es);
+  es.checkNoError("tracing the image");
+  return out;
 }
 
 RenderOutput render(const Scene& scene, const TraceOptions& options) {
@@ -338,15 +340,31 @@ RenderOutput render(const Scene& scene, const TraceOptions& options) {
   return traceImage(scene, options, es);
 }
 
-std::string inspectPixel(const Scene& scene, const TraceOptions& options, int x, int y) {
-  validateTraceOptions(options);
+namespace {
+
+void validatePixel(const TraceOptions& options, int x, int y) {
   if (x < 0 || y < 0 || x >= options.viewport.width || y >= options.viewport.height)
     throw InputError("", "--pixel", "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
                                         ") is outside the " + std::to_string(options.viewport.width) +
                                         "x" + std::to_string(options.viewport.height) + " image");
+}
+
+}  // namespace
+
+std::string inspectPixel(const Scene& scene, const TraceOptions& options, const EmbreeScene& es,
+                         int x, int y) {
+  validatePixel(options, x, y);
+  std::string text = options.precision == Precision::Float ? inspectWith<float>(scene, options, es, x, y)
+                                                           : inspectWith<double>(scene, options, es, x, y);
+  es.checkNoError("inspecting the pixel");
+  return text;
+}
+
+std::string inspectPixel(const Scene& scene, const TraceOptions& options, int x, int y) {
+  validateTraceOptions(options);
+  validatePixel(options, x, y);  // before the build: a wrong pixel costs no BVH
   const EmbreeScene es(scene, options.geometry != Geometry::Mesh, options.subdivisionLevel);
-  if (options.precision == Precision::Float) return inspectWith<float>(scene, options, es, x, y);
-  return inspectWith<double>(scene, options, es, x, y);
+  return inspectPixel(scene, options, es, x, y);
 }
 
 }  // namespace shadelab::tracer

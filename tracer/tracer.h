@@ -58,11 +58,15 @@ struct TraceOptions {
   std::vector<glm::dvec3>* colorDouble = nullptr;
 };
 
+// Throws InputError for options it refuses, and std::runtime_error naming Embree's error code
+// and message when Embree reported an error while building or tracing (a bug or an exhausted
+// machine, not bad input).
 RenderOutput render(const Scene& scene, const TraceOptions& options);
 
 // Every term of the model at the centre sample of pixel (x, y) (x from the left, y the file
 // row from the top), as human-readable text: the hit (primitive, eye-space position and
-// normal), then per light att, spot, ambient, diffuse, specular, and the fog.
+// normal), then per light att, spot, ambient, diffuse, specular, and the fog. Throws as
+// render() does.
 std::string inspectPixel(const Scene& scene, const TraceOptions& options, int x, int y);
 
 }  // namespace shadelab::tracer
