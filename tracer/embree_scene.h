@@ -39,6 +39,9 @@ namespace shadelab::tracer {
 enum class GeomKind { Triangles, Sphere, Cylinder, Torus, Bilinear, Subdivision };
 const char* geomKindName(GeomKind kind);
 
+// The name of an Embree error code as rtcore_device.h spells it ("RTC_ERROR_INVALID_ARGUMENT").
+const char* embreeErrorName(RTCError code);
+
 // The double solution of a ray against one triangle (solveTriangle below).
 struct TriangleSolve {
   double t = 0.0, b1 = 0.0, b2 = 0.0;  // hit = (1 - b1 - b2) v0 + b1 v1 + b2 v2
@@ -113,7 +116,9 @@ bool finishClosestHit(const EmbreeScene& es, RTCRayHit& rayhit, RayRecord& recor
 
 class EmbreeScene {
  public:
-  // Throws InputError for geometry it cannot represent (e.g. a bilinear mesh without quads).
+  // Expects a scene as the loader makes it: a bilinear mesh made of quads, a subdivision cage
+  // with faces (docs/SCENE_FORMAT.md §2.2); anything else fails a SHADELAB_CHECK. Throws
+  // std::runtime_error when Embree reports an error while building.
   EmbreeScene(const Scene& scene, bool useExactSurfaces, int subdivisionLevel);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
@@ -127,18 +132,33 @@ class EmbreeScene {
   // Bytes Embree reported through its memory monitor: peak over the build, and now.
   std::int64_t peakBytes() const { return peakBytes_.load(); }
   std::int64_t currentBytes() const { return currentBytes_.load(); }
+  // Throws std::runtime_error, starting with `what` and naming Embree's error code and
+  // message, if the device has reported an error since it was created. Embree reports errors
+  // raised inside rtcIntersect/rtcOccluded and the callbacks only to the device's error
+  // function, never to the caller, so every render checks this after tracing (the
+  // constructor checks it after the build). The first error is kept: later ones are
+  // usually its consequences.
+  void checkNoError(const char* what) const;
 
  private:
   void build(const Scene& scene, bool useExactSurfaces, int subdivisionLevel);
+  void createDeviceAndScene();
+  // One per kind of geometry; each fills in `info`, creates its Embree geometry and attaches it.
+  void addTriangleMesh(std::unique_ptr<GeomInfo> info);
+  void addAnalyticSurface(std::unique_ptr<GeomInfo> info);  // sphere, cylinder, torus
+  void addBilinearPatches(std::unique_ptr<GeomInfo> info);
+  void addSubdivisionSurface(std::unique_ptr<GeomInfo> info, int subdivisionLevel);
+  static void prepareExactSurface(GeomInfo& info);
+  RTCGeometry newUserGeometry(GeomInfo& info, unsigned primitives);
+  void attach(RTCGeometry geom, std::unique_ptr<GeomInfo> info);
   static void errorCallback(void* self, RTCError code, const char* message);
   static bool memoryCallback(void* self, ssize_t bytes, bool post);
-  void checkNoError(const char* what);
 
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<std::unique_ptr<GeomInfo>> geoms_;  // by geomID
   int exactCount_ = 0, subdivisionCount_ = 0;
-  std::mutex errorMutex_;
+  mutable std::mutex errorMutex_;  // the error function may be called from any thread
   std::string firstError_;
   std::atomic<std::int64_t> currentBytes_{0}, peakBytes_{0};
 };

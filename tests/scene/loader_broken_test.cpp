@@ -36,6 +36,7 @@ std::vector<ExpectedRow> parseExpected(std::istream& in) {
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
+    // file <TAB> JSON path <TAB> the contract section
     const auto tab = line.find('\t');
     if (tab == std::string::npos) continue;
     ExpectedRow row;

@@ -324,13 +324,17 @@ TEST(scene_surfaces, EveryTypeIsReadInModelSpace) {
   GltfBuilder b;
   addIdentityCamera(b);
   const int mesh = b.addMesh(Json::array({b.triangle()}));
-  auto node = [&](const Json& surface) {
-    b.addNode({{"mesh", mesh}, {"translation", {0, 0, -5}}, {"extensions", {{kFF, {{"surface", surface}}}}}});
+  // A bilinear surface needs quads: a unit square as the triangle pair (0, 1, 2), (0, 2, 3).
+  const int quad = b.addMesh(Json::array({{{"attributes", {{"POSITION", b.addVec3({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0})}}},
+                                           {"indices", b.addIndices({0, 1, 2, 0, 2, 3})}}}));
+  auto node = [&](const Json& surface, int nodeMesh = -1) {
+    b.addNode({{"mesh", nodeMesh < 0 ? mesh : nodeMesh}, {"translation", {0, 0, -5}},
+               {"extensions", {{kFF, {{"surface", surface}}}}}});
   };
   node({{"type", "sphere"}, {"center", {1, 2, 3}}, {"radius", 0.5}});
   node({{"type", "cylinder"}, {"axis", {0, 0, 2}}, {"radius", 0.25}, {"height", 3}});
   node({{"type", "torus"}, {"center", {0, 1, 0}}, {"major", 2}, {"minor", 0.5}});
-  node({{"type", "bilinear"}});
+  node({{"type", "bilinear"}}, quad);
   node({{"type", "subdivision"}});
   b.addNode({{"mesh", mesh}});
   const Scene s = load(b, "surfaces.gltf");
@@ -354,6 +358,24 @@ TEST(scene_surfaces, EveryTypeIsReadInModelSpace) {
   EXPECT_EQ(s.meshes[4].surface->type, Surface::Type::Subdivision);
   EXPECT_FALSE(s.meshes[5].surface.has_value());
   EXPECT_TRUE(featuresOf(s).has(kFeatureExactSurfaces));
+}
+
+// §2.2: a bilinear surface's quads may come as a strip's triangle pairs, and a mirrored node
+// rewinds them without breaking the pairs. (tests/data/broken/ has the meshes refused.)
+TEST(scene_surfaces, BilinearQuadsFromAStripOnPlainAndMirroredNodesLoad) {
+  GltfBuilder b;
+  addIdentityCamera(b);
+  const int strip = b.addMesh(Json::array(
+      {{{"attributes", {{"POSITION", b.addVec3({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0})}}}, {"mode", 5}}}));
+  const Json bilinear = {{kFF, {{"surface", {{"type", "bilinear"}}}}}};
+  b.addNode({{"mesh", strip}, {"translation", {0, 0, -5}}, {"extensions", bilinear}});
+  b.addNode({{"mesh", strip}, {"translation", {0, 0, -5}}, {"scale", {-1, 1, 1}}, {"extensions", bilinear}});
+  const Scene s = load(b, "bilinear_strip.gltf");
+  ASSERT_EQ(s.meshes.size(), 2u);
+  for (const Mesh& m : s.meshes) {
+    ASSERT_EQ(m.triangles.size(), 2u);
+    EXPECT_TRUE(quadOfTrianglePair(m.triangles[0], m.triangles[1]).has_value()) << m.name;
+  }
 }
 
 // ---- feature mask ----
