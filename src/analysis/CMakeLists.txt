@@ -18,7 +18,10 @@ add_library(shadelab::generate ALIAS shadelab_generate)
 target_link_libraries(shadelab_generate PUBLIC shadelab::core PRIVATE shadelab_warnings)
 
 add_library(shadelab_artefacts STATIC
-  artefacts/measures.cpp artefacts/artefact_runs.cpp)
+  artefacts/measures.cpp artefacts/artefact_runs.cpp artefacts/run_support.cpp
+  artefacts/perspective.cpp artefacts/orientation.cpp artefacts/silhouette.cpp
+  artefacts/tvertex.cpp artefacts/highlight.cpp artefacts/machband.cpp artefacts/normals.cpp
+  artefacts/fog.cpp artefacts/attenuation.cpp)
 add_library(shadelab::artefacts ALIAS shadelab_artefacts)
 target_link_libraries(shadelab_artefacts
   PUBLIC shadelab::render shadelab::compare shadelab::generate PRIVATE shadelab_warnings)

@@ -1,8 +1,12 @@
 // The runs behind `shadelab artefacts KIND`: each kind generates its scene with the generator
-// library (src/generate/scenes.h), writes it into the output folder and loads it back with the
-// glTF loader (the path a user's files take), renders the ground truth (tracer) and the
+// library (src/analysis/generate/scenes.h), writes it into the output folder and loads it back
+// with the glTF loader (the path a user's files take), renders the ground truth (tracer) and the
 // rasterized variants, measures with measures.h, and writes its images there. Each returns a
 // result struct (the numbers, for tests) and its JSON (what DIR/KIND.json holds).
+//
+// Each kind's run is in its own file beside this header (perspective.cpp, orientation.cpp,
+// silhouette.cpp, tvertex.cpp, highlight.cpp, machband.cpp, normals.cpp, fog.cpp,
+// attenuation.cpp); the steps they share are in run_support.h, internal to this folder.
 //
 // Conventions: images are grey (every kind turns lighting off or uses a white light on a grey
 // material), so channel 0 (R) is the value measured. Pixel positions are file pixels (x from
