@@ -1,5 +1,6 @@
 #include "src/render/render.h"
 
+#include "src/core/util/check.h"
 #include "src/core/util/error.h"
 
 namespace shadelab::render {
@@ -61,6 +62,7 @@ void validate(const Request& r) {
                        "applies to --method trace only, not to " + method + "; drop it");
     raster::validateOptions(rasterOptions(r));
   } else {
+    SHADELAB_CHECK(r.sampleHitCounts == nullptr);  // the tracer generates no fragments
     if (r.raster.any())
       throw InputError("", firstSetOption(r.raster),
                        "applies to --method flat, gouraud and phong only, not to trace; drop it");
@@ -97,6 +99,7 @@ raster::RasterOptions rasterOptions(const Request& r) {
   o.evaluation = r.raster.evaluation.value_or(o.evaluation);
   o.polygons = r.raster.polygons.value_or(o.polygons);
   o.subpixelBits = r.raster.subpixelBits.value_or(o.subpixelBits);
+  o.sampleHitCounts = r.sampleHitCounts;
   return o;
 }
 

@@ -13,12 +13,15 @@
 // The feature mask is not part of a request: each renderer derives it from the scene when it
 // sets up (src/core/shading/features.h).
 //
-// What this does not do: load scenes, write images, or time anything; tests that need a
-// renderer's hooks (sampleHitCounts, colorDouble) call raster/ or tracer/ directly.
+// What this does not do: load scenes, write images, or time anything. Of the renderers' hooks
+// only the rasterizer's fragment counter is here (Request::sampleHitCounts: `artefacts tvertex`
+// measures cracks and double hits with it); tests that need others (colorDouble) call raster/
+// or tracer/ directly.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "raster/rasterizer.h"
 #include "tracer/tracer.h"
@@ -68,6 +71,10 @@ struct Request {
   bool progress = true;
   TraceSettings trace;
   RasterSettings raster;
+  // Raster methods only (raster::RasterOptions::sampleHitCounts): when set, receives the
+  // fragments generated at each sample before the depth test, row-major over the sample grid
+  // in GL rows. Not an option of the command line; setting it on a trace request is a bug.
+  std::vector<int>* sampleHitCounts = nullptr;
 };
 
 // "trace", "flat", "gouraud", "phong".
