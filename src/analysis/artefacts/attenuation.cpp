@@ -39,8 +39,8 @@ AttenuationResult runAttenuation(const AttenuationOptions& o, const RunContext& 
     const std::string name = "attenuation_cells" + std::to_string(n);
     const Scene scene = writeAndLoad(generate::makeGridScene(go, common), c, name);
     const RenderOutput truth = renderTruth(scene, c);
-    const RenderOutput gouraud = renderRaster(scene, c, raster::Shading::Gouraud);
-    const RenderOutput phong = renderRaster(scene, c, raster::Shading::Phong);
+    const RenderOutput gouraud = renderRaster(scene, c, render::Method::Gouraud);
+    const RenderOutput phong = renderRaster(scene, c, render::Method::Phong);
     const auto mask = fullyCoveredInAll({&truth, &gouraud, &phong});
     AttenuationPoint p;
     p.cells = n;

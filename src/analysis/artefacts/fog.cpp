@@ -48,8 +48,8 @@ FogResult runFog(const FogOptions& o, const RunContext& c) {
       const std::string name = std::string("fog_yaw") + fmt(p.yaw) + (d == 0 ? "_eyeplane" : "_radial");
       scenes[d] = writeAndLoad(generate::makeGridScene(go, common), c, name);
       truths[d] = renderTruth(scenes[d], c);
-      gouraud[d] = renderRaster(scenes[d], c, raster::Shading::Gouraud);
-      phong[d] = renderRaster(scenes[d], c, raster::Shading::Phong);
+      gouraud[d] = renderRaster(scenes[d], c, render::Method::Gouraud);
+      phong[d] = renderRaster(scenes[d], c, render::Method::Phong);
       writePng(c, name + "_truth", truths[d].color);
       writePng(c, name + "_gouraud", gouraud[d].color);
     }

@@ -60,8 +60,8 @@ HighlightResult runHighlight(const HighlightOptions& o, const RunContext& c) {
       const std::string name = "highlight_N" + std::to_string(n) + "_s" + fmt(shininess);
       const Scene scene = writeAndLoad(generate::makeSphereScene(so, common), c, name);
       const RenderOutput truth = renderTruth(scene, c);
-      const RenderOutput gouraud = renderRaster(scene, c, raster::Shading::Gouraud);
-      const RenderOutput phong = renderRaster(scene, c, raster::Shading::Phong);
+      const RenderOutput gouraud = renderRaster(scene, c, render::Method::Gouraud);
+      const RenderOutput phong = renderRaster(scene, c, render::Method::Phong);
       HighlightPoint p;
       p.segments = n;
       p.shininess = shininess;

@@ -38,14 +38,15 @@ MachbandResult runMachband(const MachbandOptions& o, const RunContext& c) {
   so.rings = std::max(2, o.segments / 2);
   const Scene scene = writeAndLoad(generate::makeSphereScene(so, common), c, "machband");
   const RenderOutput truth = renderTruth(scene, c);
-  raster::RasterOptions ro = rasterOptions(c);
-  ro.aovs.primid = true;
-  ro.shading = raster::Shading::Gouraud;
-  const RenderOutput gouraud = raster::render(scene, ro);
-  ro.shading = raster::Shading::Phong;
-  const RenderOutput phong = raster::render(scene, ro);
-  ro.shading = raster::Shading::Flat;
-  const RenderOutput flat = raster::render(scene, ro);
+  // The rasterized methods also give primitive ids: where the row crosses a triangle edge.
+  auto rasterized = [&](render::Method method) {
+    render::Request r = requestFor(c, method);
+    r.aovs.primid = true;
+    return render::render(scene, r);
+  };
+  const RenderOutput gouraud = rasterized(render::Method::Gouraud);
+  const RenderOutput phong = rasterized(render::Method::Phong);
+  const RenderOutput flat = rasterized(render::Method::Flat);
 
   const Mesh& mesh = scene.meshes.at(0);
   const glm::dvec3 centreEye = glm::dvec3(mesh.eyeFromModel * glm::dvec4(mesh.surface->center, 1.0));

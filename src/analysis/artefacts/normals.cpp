@@ -27,11 +27,11 @@ NormalsResult runNormals(const NormalsOptions& o, const RunContext& c) {
   so.quads = o.quads;
   so.depth = o.depth;
   const Scene scene = writeAndLoad(generate::makeStripScene(so, generate::CommonOptions{}), c, "normals");
-  const RenderOutput truth = renderTruth(scene, c, tracer::Geometry::Exact);
-  const RenderOutput flat = renderRaster(scene, c, raster::Shading::Flat, raster::Interpolation::Perspective,
-                                         raster::PolygonMode::Triangulate);
-  const RenderOutput gouraud = renderRaster(scene, c, raster::Shading::Gouraud);
-  const RenderOutput phong = renderRaster(scene, c, raster::Shading::Phong);
+  const RenderOutput truth = renderTruth(scene, c, render::Geometry::Exact);
+  const RenderOutput flat = renderRaster(scene, c, render::Method::Flat, render::Interpolation::Perspective,
+                                         render::PolygonMode::Triangulate);
+  const RenderOutput gouraud = renderRaster(scene, c, render::Method::Gouraud);
+  const RenderOutput phong = renderRaster(scene, c, render::Method::Phong);
   const auto mask =
       eroded(fullyCoveredInAll({&truth, &flat, &gouraud, &phong}), c.viewport.width, c.viewport.height, 1);
   NormalsResult r;

@@ -54,10 +54,10 @@ OrientationResult runOrientation(const OrientationOptions& o, const RunContext& 
     std::vector<glm::dvec3> corner;
     for (std::uint32_t i = 0; i < 4; ++i) corner.push_back(mesh.positionsEye[mesh.polygonVertices[i]]);
     const RenderOutput renders[3] = {
-        renderRaster(scene, c, raster::Shading::Gouraud, raster::Interpolation::Perspective,
-                     raster::PolygonMode::Native),
-        renderRaster(scene, c, raster::Shading::Gouraud, raster::Interpolation::Perspective,
-                     raster::PolygonMode::Triangulate),
+        renderRaster(scene, c, render::Method::Gouraud, render::Interpolation::Perspective,
+                     render::PolygonMode::Native),
+        renderRaster(scene, c, render::Method::Gouraud, render::Interpolation::Perspective,
+                     render::PolygonMode::Triangulate),
         renderTruth(scene, c)};
     for (std::size_t m = 0; m < names.size(); ++m) {
       std::vector<double> pv;

@@ -52,9 +52,9 @@ PerspectiveResult runPerspective(const PerspectiveOptions& o, const RunContext& 
 
     const RenderOutput truth = renderTruth(scene, c);
     const RenderOutput screen =
-        renderRaster(scene, c, raster::Shading::Gouraud, raster::Interpolation::Screen);
+        renderRaster(scene, c, render::Method::Gouraud, render::Interpolation::Screen);
     const RenderOutput persp =
-        renderRaster(scene, c, raster::Shading::Gouraud, raster::Interpolation::Perspective);
+        renderRaster(scene, c, render::Method::Gouraud, render::Interpolation::Perspective);
     const auto mask = fullyCoveredInAll({&truth, &screen, &persp});
     const Image eScreen = absDifference(screen.color, truth.color, mask);
     const Image ePersp = absDifference(persp.color, truth.color, mask);

@@ -35,33 +35,29 @@ generate::CommonOptions unlitCommon() {
   return common;
 }
 
-RenderOutput renderTruth(const Scene& scene, const RunContext& c,
-                         tracer::Geometry geometry) {
-  tracer::TraceOptions o;
-  o.viewport = c.viewport;
-  o.threads = c.threads;
-  o.progress = c.progress;
-  o.geometry = geometry;
-  o.aovs.coverage = true;
-  return tracer::render(scene, o);
+render::Request requestFor(const RunContext& c, render::Method method) {
+  render::Request r;
+  r.method = method;
+  r.viewport = c.viewport;
+  r.threads = c.threads;
+  r.progress = c.progress;
+  r.aovs.coverage = true;
+  return r;
 }
 
-raster::RasterOptions rasterOptions(const RunContext& c) {
-  raster::RasterOptions o;
-  o.viewport = c.viewport;
-  o.threads = c.threads;
-  o.progress = c.progress;
-  o.aovs.coverage = true;
-  return o;
+RenderOutput renderTruth(const Scene& scene, const RunContext& c, render::Geometry geometry) {
+  render::Request r = requestFor(c, render::Method::Trace);
+  r.trace.geometry = geometry;
+  return render::render(scene, r);
 }
 
-RenderOutput renderRaster(const Scene& scene, const RunContext& c, raster::Shading shading,
-                          raster::Interpolation interpolation, raster::PolygonMode polygons) {
-  raster::RasterOptions o = rasterOptions(c);
-  o.shading = shading;
-  o.interpolation = interpolation;
-  o.polygons = polygons;
-  return raster::render(scene, o);
+RenderOutput renderRaster(const Scene& scene, const RunContext& c, render::Method method,
+                          render::Interpolation interpolation, render::PolygonMode polygons) {
+  SHADELAB_CHECK(render::isRasterMethod(method));
+  render::Request r = requestFor(c, method);
+  r.raster.interpolation = interpolation;
+  r.raster.polygons = polygons;
+  return render::render(scene, r);
 }
 
 int coverageChannel(const RenderOutput& r) {

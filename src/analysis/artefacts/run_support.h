@@ -16,8 +16,7 @@
 #include "src/analysis/generate/scenes.h"
 #include "src/core/image/image.h"
 #include "src/core/scene/scene.h"
-#include "raster/rasterizer.h"
-#include "tracer/tracer.h"
+#include "src/render/render.h"
 
 namespace shadelab::artefacts {
 
@@ -34,17 +33,19 @@ Scene writeAndLoad(const json& gltf, const RunContext& c, const std::string& nam
 // Lighting off and no lights: the colour is the interpolated vertex value itself.
 generate::CommonOptions unlitCommon();
 
+// Every render of a run goes through the front door (src/render/render.h) with this request:
+// the context's viewport, threads and progress, one sample per pixel, the coverage AOV (the
+// masks below need it), and `method` with its options at their defaults.
+render::Request requestFor(const RunContext& c, render::Method method);
+
 // The tracer's render of `scene` (the ground truth), with the coverage AOV.
 RenderOutput renderTruth(const Scene& scene, const RunContext& c,
-                         tracer::Geometry geometry = tracer::Geometry::Auto);
+                         render::Geometry geometry = render::Geometry::Auto);
 
-// The rasterizer's options for the context: viewport, threads, progress, the coverage AOV.
-raster::RasterOptions rasterOptions(const RunContext& c);
-
-// The rasterizer's render of `scene`, with the coverage AOV.
-RenderOutput renderRaster(const Scene& scene, const RunContext& c, raster::Shading shading,
-                          raster::Interpolation interpolation = raster::Interpolation::Perspective,
-                          raster::PolygonMode polygons = raster::PolygonMode::Native);
+// The rasterizer's render of `scene` with a raster method, with the coverage AOV.
+RenderOutput renderRaster(const Scene& scene, const RunContext& c, render::Method method,
+                          render::Interpolation interpolation = render::Interpolation::Perspective,
+                          render::PolygonMode polygons = render::PolygonMode::Native);
 
 // The index of the coverage AOV (every render above has one).
 int coverageChannel(const RenderOutput& r);

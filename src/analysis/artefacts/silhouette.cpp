@@ -68,9 +68,9 @@ SilhouetteResult runSilhouette(const SilhouetteOptions& o, const RunContext& c) 
     const double focalPixels = 0.5 * c.viewport.height / std::tan(0.5 * scene.camera.yfovRadians);
     const double angular = std::asin(std::min(1.0, mesh.surface->radius / distance));
 
-    const RenderOutput exact = renderTruth(scene, c, tracer::Geometry::Exact);
-    const RenderOutput tess = renderTruth(scene, c, tracer::Geometry::Mesh);
-    const RenderOutput ras = renderRaster(scene, c, raster::Shading::Gouraud);
+    const RenderOutput exact = renderTruth(scene, c, render::Geometry::Exact);
+    const RenderOutput tess = renderTruth(scene, c, render::Geometry::Mesh);
+    const RenderOutput ras = renderRaster(scene, c, render::Method::Gouraud);
     SilhouettePoint p;
     p.segments = n;
     p.radiusPixels = focalPixels * std::tan(angular);

@@ -19,12 +19,11 @@ namespace {
 
 // Gouraud with the fragment counter; returns the counts as an image in file rows.
 Image hitCountImage(const Scene& scene, const RunContext& c, int subpixelBits, RenderOutput* out) {
-  raster::RasterOptions o = rasterOptions(c);
-  o.shading = raster::Shading::Gouraud;
-  o.subpixelBits = subpixelBits;
+  render::Request r = requestFor(c, render::Method::Gouraud);
+  r.raster.subpixelBits = subpixelBits;
   std::vector<int> counts;
-  o.sampleHitCounts = &counts;
-  *out = raster::render(scene, o);
+  r.sampleHitCounts = &counts;
+  *out = render::render(scene, r);
   const int w = c.viewport.width, h = c.viewport.height;
   SHADELAB_CHECK_EQ(counts.size(), std::size_t(w) * std::size_t(h));
   Image im(w, h, {"count"});
