@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <utility>
 #include <vector>
 
 #include "src/analysis/artefacts/measures.h"
 #include "src/core/scene/gltf_loader.h"
+#include "src/core/util/error.h"
 #include "test_util.h"
 
 constexpr double kPiForTest = 3.14159265358979323846;
@@ -241,6 +243,30 @@ TEST(AttenuationRun, GouraudErrorShrinksWithTessellationPhongIsExact) {
   EXPECT_GT(r.series[0].gouraud.rms, 3.0 * r.series[1].gouraud.rms);
   for (const AttenuationPoint& p : r.series) EXPECT_LT(p.phong.max, 0.01);
   EXPECT_GT(r.series[1].gouraud.rms, 10.0 * r.series[1].phong.rms);
+}
+
+// A context the renderers would refuse is refused before a run writes or renders anything, in
+// the words of render::validate (the option as the command line spells it).
+TEST(RunContextValidation, RefusedBeforeAnythingIsWritten) {
+  const std::string dir = freshDir("v");
+  auto optionOf = [](const RunContext& c) -> std::string {
+    try {
+      validate(c);
+    } catch (const InputError& e) {
+      return e.where();
+    }
+    return "";
+  };
+  RunContext c = smallContext(dir);
+  EXPECT_EQ(optionOf(c), "");
+  c.threads = -1;
+  EXPECT_EQ(optionOf(c), "--threads");
+  EXPECT_THROW(runPerspective(PerspectiveOptions{}, c), InputError);
+  c = smallContext(dir);
+  c.viewport = {0, 64};
+  EXPECT_EQ(optionOf(c), "--size");
+  EXPECT_THROW(runTVertex(TVertexRunOptions{}, c), InputError);
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 
 }  // namespace

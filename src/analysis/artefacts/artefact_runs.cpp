@@ -2,6 +2,9 @@
 // (perspective.cpp, orientation.cpp, ...); the steps they share in run_support.h.
 #include "src/analysis/artefacts/artefact_runs.h"
 
+#include "src/analysis/artefacts/run_support.h"
+#include "src/render/render.h"
+
 namespace shadelab::artefacts {
 
 const std::vector<std::string>& artefactKinds() {
@@ -9,6 +12,11 @@ const std::vector<std::string>& artefactKinds() {
                                               "tvertex",     "highlight",  "machband",
                                               "normals",     "fog",        "attenuation"};
   return kinds;
+}
+
+void validate(const RunContext& context) {
+  render::validate(requestFor(context, render::Method::Trace));
+  render::validate(requestFor(context, render::Method::Gouraud));
 }
 
 }  // namespace shadelab::artefacts

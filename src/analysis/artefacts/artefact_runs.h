@@ -29,14 +29,25 @@ struct CoverageDefectsCount {
   long cracks = 0, doubleHits = 0, covered = 0;
 };
 
-// Where and how every kind runs.
+// Where and how every kind runs. viewport, threads and progress are the fields of every
+// render::Request a run makes (src/render/render.h); each render goes through render::render.
 struct RunContext {
   std::string outDir;  // must exist; scenes, images and KIND.json are written here
   Viewport viewport{256, 256};
-  int threads = 0;          // 0: TBB's current limit
+  int threads = 0;          // 0: TBB's current limit; 1 .. render::kMaxThreads: that many
   bool progress = false;    // progress bars of the renderers
   bool writeImages = true;  // PNGs and heatmaps beside the JSON (tests may turn it off)
 };
+
+// Throws InputError, naming the option as the command line spells it (--size, --threads), for a
+// context the renderers would refuse: render::validate of the trace and raster requests the
+// runs make, so the limits and messages are those of `shadelab render`. The output folder is
+// not looked at.
+void validate(const RunContext& context);
+
+// Each kind also has validate(options, context): everything its run would refuse before it
+// writes or renders anything, its own options first, then validate(context). Every run calls it
+// first; a command calls it before it creates the output folder.
 
 // ---- perspective: screen-space vs perspective-correct interpolation on a receding floor ----
 struct PerspectiveOptions {
@@ -61,6 +72,7 @@ struct PerspectiveResult {
   nlohmann::json toJson() const;
   std::string table() const;
 };
+void validate(const PerspectiveOptions& options, const RunContext& context);
 PerspectiveResult runPerspective(const PerspectiveOptions& options, const RunContext& context);
 
 // ---- orientation: a quad's interpolation depends on its rotation about the view axis ----
@@ -83,6 +95,7 @@ struct OrientationResult {
   nlohmann::json toJson() const;
   std::string table() const;
 };
+void validate(const OrientationOptions& options, const RunContext& context);
 OrientationResult runOrientation(const OrientationOptions& options, const RunContext& context);
 
 // ---- silhouette: a tessellated sphere's outline against the exact sphere's ----
@@ -107,6 +120,7 @@ struct SilhouetteResult {
   nlohmann::json toJson() const;
   std::string table() const;
 };
+void validate(const SilhouetteOptions& options, const RunContext& context);
 SilhouetteResult runSilhouette(const SilhouetteOptions& options, const RunContext& context);
 
 // ---- tvertex: the shading jump and the coverage defects of a T-junction ----
@@ -126,6 +140,7 @@ struct TVertexResult {
   nlohmann::json toJson() const;
   std::string table() const;
 };
+void validate(const TVertexRunOptions& options, const RunContext& context);
 TVertexResult runTVertex(const TVertexRunOptions& options, const RunContext& context);
 
 // ---- highlight: how much of the specular peak interpolated shading keeps, and where ----
@@ -145,6 +160,7 @@ struct HighlightResult {
   nlohmann::json toJson() const;
   std::string table() const;
 };
+void validate(const HighlightOptions& options, const RunContext& context);
 HighlightResult runHighlight(const HighlightOptions& options, const RunContext& context);
 
 // ---- machband: the kink of Gouraud's piecewise-linear shading at triangle edges ----
@@ -167,6 +183,7 @@ struct MachbandResult {
   nlohmann::json toJson() const;
   std::string table() const;
 };
+void validate(const MachbandOptions& options, const RunContext& context);
 MachbandResult runMachband(const MachbandOptions& options, const RunContext& context);
 
 // ---- normals: a corrugated strip whose vertex normals all agree ----
@@ -185,6 +202,7 @@ struct NormalsResult {
   nlohmann::json toJson() const;
   std::string table() const;
 };
+void validate(const NormalsOptions& options, const RunContext& context);
 NormalsResult runNormals(const NormalsOptions& options, const RunContext& context);
 
 // ---- fog: per-vertex vs per-pixel, eye-plane vs radial distance as the camera turns ----
@@ -206,6 +224,7 @@ struct FogResult {
   nlohmann::json toJson() const;
   std::string table() const;
 };
+void validate(const FogOptions& options, const RunContext& context);
 FogResult runFog(const FogOptions& options, const RunContext& context);
 
 // ---- attenuation: a point light close to a plane, per-vertex vs per-pixel ----
@@ -223,6 +242,7 @@ struct AttenuationResult {
   nlohmann::json toJson() const;
   std::string table() const;
 };
+void validate(const AttenuationOptions& options, const RunContext& context);
 AttenuationResult runAttenuation(const AttenuationOptions& options, const RunContext& context);
 
 // The kinds `shadelab artefacts` knows, in the order it lists them.

@@ -13,7 +13,7 @@
 
 namespace shadelab::artefacts {
 
-AttenuationResult runAttenuation(const AttenuationOptions& o, const RunContext& c) {
+void validate(const AttenuationOptions& o, const RunContext& c) {
   if (o.cells.empty()) throw InputError("", "--cells", "give at least one grid resolution");
   for (int n : o.cells)
     if (n < 1 || n > 1024) throw InputError("", "--cells", "each must be in 1..1024");
@@ -21,6 +21,11 @@ AttenuationResult runAttenuation(const AttenuationOptions& o, const RunContext& 
       o.attenuation.x + o.attenuation.y + o.attenuation.z <= 0)
     throw InputError("", "--attenuation", "needs k0, k1, k2 >= 0, not all zero");
   if (!(o.lightHeight > 0)) throw InputError("", "--light-height", "must be positive");
+  validate(c);
+}
+
+AttenuationResult runAttenuation(const AttenuationOptions& o, const RunContext& c) {
+  validate(o, c);
   AttenuationResult r;
   ProgressBar bar("artefacts attenuation", std::int64_t(o.cells.size()));
   for (int n : o.cells) {

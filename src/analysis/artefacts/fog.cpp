@@ -14,11 +14,16 @@
 
 namespace shadelab::artefacts {
 
-FogResult runFog(const FogOptions& o, const RunContext& c) {
+void validate(const FogOptions& o, const RunContext& c) {
   if (o.yawDegrees.empty()) throw InputError("", "--yaw", "give at least one angle");
   for (double yaw : o.yawDegrees)
     if (!(std::abs(yaw) <= 60)) throw InputError("", "--yaw", "each angle must be in [-60, 60] degrees");
   if (!(o.end > o.start && o.start >= 0)) throw InputError("", "--fog-range", "needs 0 <= start < end");
+  validate(c);
+}
+
+FogResult runFog(const FogOptions& o, const RunContext& c) {
+  validate(o, c);
   FogResult r;
   std::vector<std::vector<double>> centreEye, centreRad;
   ProgressBar bar("artefacts fog", std::int64_t(o.yawDegrees.size()));

@@ -34,13 +34,18 @@ Centroid centroidOf(const Image& im) {
 
 }  // namespace
 
-HighlightResult runHighlight(const HighlightOptions& o, const RunContext& c) {
+void validate(const HighlightOptions& o, const RunContext& c) {
   if (o.segments.empty() || o.shininess.empty())
     throw InputError("", "--segments/--shininess", "give at least one value each");
   for (int n : o.segments)
     if (n < 3 || n > 4096) throw InputError("", "--segments", "each must be in 3..4096");
   for (double s : o.shininess)
     if (!(s >= 0 && s <= 128 * 16)) throw InputError("", "--shininess", "each must be in [0, 2048]");
+  validate(c);
+}
+
+HighlightResult runHighlight(const HighlightOptions& o, const RunContext& c) {
+  validate(o, c);
   HighlightResult result;
   ProgressBar bar("artefacts highlight", std::int64_t(o.segments.size() * o.shininess.size()));
   for (int n : o.segments)

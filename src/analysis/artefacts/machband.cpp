@@ -23,11 +23,17 @@ const MachbandMethod& MachbandResult::method(const std::string& name) const {
   return methods.front();
 }
 
-MachbandResult runMachband(const MachbandOptions& o, const RunContext& c) {
-  if (o.segments < 3 || o.segments > 4096) throw InputError("", "--segments", "must be in 3..4096");
+void validate(const MachbandOptions& o, const RunContext& c) {
+  if (o.segments < 3 || o.segments > 4096)
+    throw InputError("", "--sphere-segments", "must be in 3..4096");
   if (!(o.rowOffset > -0.9 && o.rowOffset < 0.9))
     throw InputError("", "--row-offset", "must be in (-0.9, 0.9)");
   if (!(o.dogSigma > 0 && o.dogSigma < 50)) throw InputError("", "--dog-sigma", "must be in (0, 50)");
+  validate(c);
+}
+
+MachbandResult runMachband(const MachbandOptions& o, const RunContext& c) {
+  validate(o, c);
   generate::CommonOptions common;
   common.material.front.specular = {0, 0, 0, 1};  // diffuse only: the smooth part Mach bands need
   generate::LightSpec light;

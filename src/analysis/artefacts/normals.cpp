@@ -21,8 +21,13 @@ const MethodError& NormalsResult::method(const std::string& name) const {
   return methods.front();
 }
 
-NormalsResult runNormals(const NormalsOptions& o, const RunContext& c) {
+void validate(const NormalsOptions& o, const RunContext& c) {
   if (o.quads < 1 || o.quads > 4096) throw InputError("", "--quads", "must be in 1..4096");
+  validate(c);
+}
+
+NormalsResult runNormals(const NormalsOptions& o, const RunContext& c) {
+  validate(o, c);
   generate::StripOptions so;
   so.quads = o.quads;
   so.depth = o.depth;

@@ -22,10 +22,15 @@ const OrientationMethod& OrientationResult::method(const std::string& name) cons
   return methods.front();
 }
 
-OrientationResult runOrientation(const OrientationOptions& o, const RunContext& c) {
+void validate(const OrientationOptions& o, const RunContext& c) {
   if (o.angles < 2 || o.angles > 360) throw InputError("", "--angles", "must be in 2..360");
   if (o.gridPoints < 1 || o.gridPoints > 64) throw InputError("", "--grid-points", "must be in 1..64");
   if (o.values.size() != 4) throw InputError("", "--values", "a quad needs 4 values, e.g. 1,0,1,0");
+  validate(c);
+}
+
+OrientationResult runOrientation(const OrientationOptions& o, const RunContext& c) {
+  validate(o, c);
   OrientationResult result;
   const std::vector<std::string> names{"gouraud-native", "gouraud-triangulated", "tracer"};
   // values[method][angle][point]

@@ -16,13 +16,18 @@
 
 namespace shadelab::artefacts {
 
-PerspectiveResult runPerspective(const PerspectiveOptions& o, const RunContext& c) {
+void validate(const PerspectiveOptions& o, const RunContext& c) {
   if (o.lengths.empty()) throw InputError("", "--lengths", "give at least one floor length");
   for (double l : o.lengths)
     if (!(l > 0 && std::isfinite(l)))
       throw InputError("", "--lengths", "each length must be a positive number");
   if (!(o.cameraHeight > 0)) throw InputError("", "--camera-height", "must be positive");
   if (!(o.cameraBack >= 0)) throw InputError("", "--camera-back", "must be >= 0");
+  validate(c);
+}
+
+PerspectiveResult runPerspective(const PerspectiveOptions& o, const RunContext& c) {
+  validate(o, c);
   PerspectiveResult result;
   ProgressBar bar("artefacts perspective", std::int64_t(o.lengths.size()));
   for (std::size_t k = 0; k < o.lengths.size(); ++k) {

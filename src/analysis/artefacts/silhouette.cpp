@@ -48,10 +48,15 @@ double distanceToSegment(const glm::dvec2& q, const glm::dvec2& a, const glm::dv
 
 }  // namespace
 
-SilhouetteResult runSilhouette(const SilhouetteOptions& o, const RunContext& c) {
+void validate(const SilhouetteOptions& o, const RunContext& c) {
   if (o.segments.empty()) throw InputError("", "--segments", "give at least one tessellation");
   for (int n : o.segments)
     if (n < 3 || n > 4096) throw InputError("", "--segments", "each must be in 3..4096");
+  validate(c);
+}
+
+SilhouetteResult runSilhouette(const SilhouetteOptions& o, const RunContext& c) {
+  validate(o, c);
   SilhouetteResult result;
   ProgressBar bar("artefacts silhouette", std::int64_t(o.segments.size()));
   for (int n : o.segments) {

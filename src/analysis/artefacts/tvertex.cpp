@@ -53,9 +53,14 @@ CoverageDefectsCount defectsOf(const Image& count, const RenderOutput& truth) {
 
 }  // namespace
 
-TVertexResult runTVertex(const TVertexRunOptions& o, const RunContext& c) {
+void validate(const TVertexRunOptions& o, const RunContext& c) {
   if (!(o.tPosition > 0 && o.tPosition < 1)) throw InputError("", "--t-position", "must be in (0, 1)");
   if (o.subpixelBits < 0 || o.subpixelBits > 12) throw InputError("", "--subpixel-bits", "must be in 0..12");
+  validate(c);
+}
+
+TVertexResult runTVertex(const TVertexRunOptions& o, const RunContext& c) {
+  validate(o, c);
   generate::CommonOptions common;
   const double roll = o.cameraRollDegrees * kPi / 180.0;
   common.camera.up = {-std::sin(roll), std::cos(roll), 0.0};
