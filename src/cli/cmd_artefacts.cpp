@@ -1,6 +1,8 @@
 // shadelab artefacts KIND -o DIR: renders one classic artefact of interpolated shading against
 // the ground truth and measures it (artefacts/artefact_runs.h). Writes DIR/KIND.json, the
-// scenes and images behind the numbers, and prints a short table.
+// scenes and images behind the numbers, and prints a short table. The render parameters
+// (--size, --threads: render::validate's limits, as `shadelab render`) and the kind's options
+// are validated before the output folder is created or anything is rendered.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -67,62 +69,60 @@ void run(const ArtefactsArgs& a) {
     for (const std::string& k : kinds) list += (list.empty() ? "" : " and ") + k;
     throw InputError("", option->get_name(), "applies to " + list + " only, not to " + a.kind + "; drop it");
   }
+  // The render parameters first, with the limits of `shadelab render` (render::validate).
   artefacts::RunContext context;
   context.viewport = parseSize(a.size);
   context.threads = a.threads;
   context.writeImages = !a.noImages;
   context.outDir = a.output;
-  std::error_code ec;
-  std::filesystem::create_directories(a.output, ec);
-  if (!std::filesystem::is_directory(a.output))
-    throw InputError(a.output, "-o", "cannot create the output folder: " + ec.message());
-  auto limit = limitThreads(a.threads);
+  artefacts::validate(context);
 
   nlohmann::json j;
   std::string table;
+  // The kind's options are validated whole with the context before the output folder exists:
+  // bad input leaves nothing behind.
+  auto measure = [&](const auto& options, auto runKind) {
+    artefacts::validate(options, context);
+    std::error_code ec;
+    std::filesystem::create_directories(a.output, ec);
+    if (!std::filesystem::is_directory(a.output))
+      throw InputError(a.output, "-o", "cannot create the output folder: " + ec.message());
+    auto limit = limitThreads(a.threads);
+    const auto r = runKind(options, context);
+    j = r.toJson();
+    table = r.table();
+  };
   if (a.kind == "perspective") {
     artefacts::PerspectiveOptions o;
     if (!a.lengths.empty()) o.lengths = generate::parseNumberList(a.lengths, "--lengths");
     o.cameraHeight = a.cameraHeight;
     o.cameraBack = a.cameraBack;
-    const auto r = artefacts::runPerspective(o, context);
-    j = r.toJson();
-    table = r.table();
+    measure(o, artefacts::runPerspective);
   } else if (a.kind == "orientation") {
     artefacts::OrientationOptions o;
     o.angles = a.angles;
     if (!a.values.empty()) o.values = generate::parseNumberList(a.values, "--values");
-    const auto r = artefacts::runOrientation(o, context);
-    j = r.toJson();
-    table = r.table();
+    measure(o, artefacts::runOrientation);
   } else if (a.kind == "silhouette") {
     artefacts::SilhouetteOptions o;
     if (!a.segments.empty()) o.segments = parseWholeNumberList(a.segments, "--segments", 1);
-    const auto r = artefacts::runSilhouette(o, context);
-    j = r.toJson();
-    table = r.table();
+    measure(o, artefacts::runSilhouette);
   } else if (a.kind == "highlight") {
     artefacts::HighlightOptions o;
     if (!a.segments.empty()) o.segments = parseWholeNumberList(a.segments, "--segments", 1);
     if (!a.shininess.empty()) o.shininess = generate::parseNumberList(a.shininess, "--shininess");
-    const auto r = artefacts::runHighlight(o, context);
-    j = r.toJson();
-    table = r.table();
+    measure(o, artefacts::runHighlight);
   } else if (a.kind == "machband") {
     artefacts::MachbandOptions o;
     o.segments = a.machSegments;
     o.rowOffset = a.rowOffset;
     o.dogSigma = a.dogSigma;
-    const auto r = artefacts::runMachband(o, context);
-    j = r.toJson();
-    table = r.table();
+    measure(o, artefacts::runMachband);
   } else if (a.kind == "normals") {
     artefacts::NormalsOptions o;
     o.quads = a.quads;
     o.depth = a.depth;
-    const auto r = artefacts::runNormals(o, context);
-    j = r.toJson();
-    table = r.table();
+    measure(o, artefacts::runNormals);
   } else if (a.kind == "fog") {
     artefacts::FogOptions o;
     if (!a.yaw.empty()) o.yawDegrees = generate::parseNumberList(a.yaw, "--yaw");
@@ -130,26 +130,20 @@ void run(const ArtefactsArgs& a) {
       const auto v = generate::parseNumberList(a.fogRange, "--fog-range", 2, "2,8");
       o.start = v[0], o.end = v[1];
     }
-    const auto r = artefacts::runFog(o, context);
-    j = r.toJson();
-    table = r.table();
+    measure(o, artefacts::runFog);
   } else if (a.kind == "attenuation") {
     artefacts::AttenuationOptions o;
     if (!a.cells.empty()) o.cells = parseWholeNumberList(a.cells, "--cells", 1);
     if (!a.attenuation.empty())
       o.attenuation = generate::parseVec3(a.attenuation, "--attenuation", "0.2,0,2");
     o.lightHeight = a.lightHeight;
-    const auto r = artefacts::runAttenuation(o, context);
-    j = r.toJson();
-    table = r.table();
+    measure(o, artefacts::runAttenuation);
   } else if (a.kind == "tvertex") {
     artefacts::TVertexRunOptions o;
     o.tPosition = a.tPosition;
     o.subpixelBits = a.subpixelBits;
     o.cameraRollDegrees = a.cameraRoll;
-    const auto r = artefacts::runTVertex(o, context);
-    j = r.toJson();
-    table = r.table();
+    measure(o, artefacts::runTVertex);
   }
   j["size"] = {context.viewport.width, context.viewport.height};
   const std::string path = (std::filesystem::path(a.output) / (a.kind + ".json")).string();

@@ -1,10 +1,14 @@
 // `shadelab artefacts` end to end: the JSON it writes, its exit codes.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "test_util.h"
 
@@ -13,6 +17,18 @@ namespace {
 int runShadelab(const std::string& args) {
   const std::string cmd = std::string(SHADELAB_BINARY) + " " + args + " > /dev/null 2>&1";
   const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The exit code, and stdout and stderr together in `output`.
+int runShadelab(const std::string& args, std::string& output) {
+  const std::string cmd = std::string(SHADELAB_BINARY) + " " + args + " 2>&1";
+  output.clear();
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return -1;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
+  const int status = pclose(pipe);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -41,6 +57,31 @@ TEST(ArtefactsCommand, BadInputExitsTwo) {
   // another kind's option is refused, not silently ignored
   EXPECT_EQ(runShadelab("artefacts perspective --angles 3 -o " + dir), 2);
   EXPECT_EQ(runShadelab("artefacts orientation --angles 1 -o " + dir), 2);
+}
+
+// The render parameters are refused with the limits and the words of `shadelab render`
+// (render::validate), before the output folder exists: nothing is created, nothing rendered.
+TEST(ArtefactsCommand, BadRenderParametersExitTwoNamingTheOptionAndCreateNothing) {
+  const std::string out = freshDir("parent") + "/out";
+  for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
+           {"--threads -1", "--threads"},
+           {"--threads 100000", "--threads"},
+           {"--size 0x64", "--size"},
+           {"--size 12", "--size"}}) {
+    std::string output;
+    EXPECT_EQ(runShadelab("artefacts perspective " + args + " -o " + out, output), 2) << args;
+    EXPECT_NE(output.find(option), std::string::npos) << args << ": " << output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+}
+
+// A kind's own options are validated before the output folder exists too.
+TEST(ArtefactsCommand, BadKindOptionsCreateNothing) {
+  const std::string out = freshDir("parent") + "/out";
+  EXPECT_EQ(runShadelab("artefacts perspective --lengths 1,-2 -o " + out), 2);
+  EXPECT_EQ(runShadelab("artefacts orientation --angles 1 -o " + out), 2);
+  EXPECT_EQ(runShadelab("artefacts tvertex --t-position 1.5 -o " + out), 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace
