@@ -195,7 +195,8 @@ void addArtefactsCommand(CLI::App& app, CommandResult& result) {
            ->capture_default_str(),
        {"tvertex"}});
   a->kindOptions.push_back(
-      {t->add_option("--subpixel-bits", a->subpixelBits, "Rasterizer vertex snapping bits")
+      {t->add_option("--subpixel-bits", a->subpixelBits,
+                     "Rasterizer vertex snapping bits (0 to 16, as render)")
            ->capture_default_str(),
        {"tvertex"}});
   a->kindOptions.push_back({t->add_option("--camera-roll", a->cameraRoll,

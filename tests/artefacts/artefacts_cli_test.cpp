@@ -84,4 +84,14 @@ TEST(ArtefactsCommand, BadKindOptionsCreateNothing) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+// tvertex's snapping bits are the rasterizer's option, with render's limits (0 to 16).
+TEST(ArtefactsCommand, TVertexSubpixelBitsHaveTheRasterizersLimits) {
+  const std::string out = freshDir("parent") + "/out";
+  std::string output;
+  EXPECT_EQ(runShadelab("artefacts tvertex --subpixel-bits 17 -o " + out, output), 2);
+  EXPECT_NE(output.find("--subpixel-bits"), std::string::npos) << output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(runShadelab("artefacts tvertex --size 64x64 --no-images --subpixel-bits 16 -o " + out), 0);
+}
+
 }  // namespace

@@ -17,10 +17,17 @@ namespace shadelab::artefacts {
 
 namespace {
 
-// Gouraud with the fragment counter; returns the counts as an image in file rows.
-Image hitCountImage(const Scene& scene, const RunContext& c, int subpixelBits, RenderOutput* out) {
+// Gouraud with the snapping bits: the rasterizer's own option, so render::validate has its
+// limits (as `shadelab render --subpixel-bits`).
+render::Request countingRequest(const RunContext& c, int subpixelBits) {
   render::Request r = requestFor(c, render::Method::Gouraud);
   r.raster.subpixelBits = subpixelBits;
+  return r;
+}
+
+// Gouraud with the fragment counter; returns the counts as an image in file rows.
+Image hitCountImage(const Scene& scene, const RunContext& c, int subpixelBits, RenderOutput* out) {
+  render::Request r = countingRequest(c, subpixelBits);
   std::vector<int> counts;
   r.sampleHitCounts = &counts;
   *out = render::render(scene, r);
@@ -55,8 +62,8 @@ CoverageDefectsCount defectsOf(const Image& count, const RenderOutput& truth) {
 
 void validate(const TVertexRunOptions& o, const RunContext& c) {
   if (!(o.tPosition > 0 && o.tPosition < 1)) throw InputError("", "--t-position", "must be in (0, 1)");
-  if (o.subpixelBits < 0 || o.subpixelBits > 12) throw InputError("", "--subpixel-bits", "must be in 0..12");
   validate(c);
+  render::validate(countingRequest(c, o.subpixelBits));
 }
 
 TVertexResult runTVertex(const TVertexRunOptions& o, const RunContext& c) {
