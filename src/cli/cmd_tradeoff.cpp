@@ -1,7 +1,9 @@
 // shadelab tradeoff SCENE...: the cost-accuracy sweep of report/tradeoff.h. Parses, runs one
 // sweep per scene (the name `sphere-gallery` is the generated sphere at --tessellations; a
 // file is swept at its own mesh and its declared surfaces re-tessellated at --tessellations),
-// prints the table and Pareto front, and writes the JSON and SVG atomically.
+// prints the table and Pareto front, and writes the JSON and SVG atomically. Everything the
+// sweeps need is checked before the first render: every render request (validateTradeoff:
+// size, --spp, --reference-spp, --threads), and every scene file (it exists and loads).
 #include <cstdio>
 #include <filesystem>
 #include <unistd.h>
@@ -9,6 +11,7 @@
 #include "src/cli/commands.h"
 #include "src/analysis/generate/options.h"
 #include "src/analysis/report/tradeoff.h"
+#include "src/core/scene/gltf_loader.h"
 #include "src/core/util/atomic_file.h"
 #include "src/core/util/error.h"
 
@@ -54,10 +57,9 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
   cmd->add_option("--svg", args->svg, "Write the time-error plot (several scenes: OUT-1.svg, OUT-2.svg, ...)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
   cmd->callback([args, &result] {
-    auto threads = limitThreads(args->threads);
     report::TradeoffOptions o;
     o.viewport = parseSize(args->size);
-    o.tessellations = parseWholeNumberList(args->tessellations, "--tessellations", 1);
+    o.tessellations = parseWholeNumberList(args->tessellations, "--tessellations", 3);
     o.spps = parseWholeNumberList(args->spps, "--spp", 1);
     if (!args->methods.empty()) {
       o.methods.clear();
@@ -70,8 +72,15 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
     }
     o.repeat = args->repeat;
     o.referenceSpp = args->referenceSpp;
-    if (o.repeat < 1) throw InputError("", "--repeat", "must be >= 1 (got " + std::to_string(o.repeat) + ")");
-    if (o.referenceSpp < 1) throw InputError("", "--reference-spp", "must be >= 1");
+    o.threads = args->threads;
+    // Nothing renders until every request and every scene is known to be good.
+    report::validateTradeoff(o, "--spp");
+    for (const std::string& s : args->scenes) {
+      if (s == report::kSphereGallery) continue;
+      if (!std::filesystem::exists(s)) throw InputError(s, "SCENE", "no such file; give a .gltf/.glb scene or sphere-gallery");
+      (void)loadScene(s, {"", o.viewport});
+    }
+    auto threads = limitThreads(args->threads);
 
     const std::filesystem::path tmp =
         std::filesystem::temp_directory_path() / ("shadelab-tradeoff-" + std::to_string(::getpid()));
@@ -83,7 +92,6 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
           std::filesystem::create_directories(tmp);
           g = report::makeSphereGallery(o.tessellations, tmp.string());
         } else {
-          if (!std::filesystem::exists(s)) throw InputError(s, "SCENE", "no such file; give a .gltf/.glb scene or sphere-gallery");
           g.name = std::filesystem::path(s).filename().string();
           g.paths = {s};
           g.tessellations = {0};

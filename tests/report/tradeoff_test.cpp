@@ -12,6 +12,7 @@
 
 #include "src/analysis/report/tradeoff.h"
 #include "src/core/scene/gltf_loader.h"
+#include "src/core/util/error.h"
 #include "tracer/tracer.h"
 
 namespace shadelab::report {
@@ -28,6 +29,20 @@ std::filesystem::path tempFolder(const std::string& name) {
 int run(const std::string& args) {
   const int status = std::system((std::string(SHADELAB_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Runs the command with stdout and stderr into `log`; the exit code.
+int run(const std::string& args, const std::filesystem::path& log) {
+  const int status =
+      std::system((std::string(SHADELAB_BINARY) + " " + args + " >" + log.string() + " 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 TEST(Tradeoff, TinySphereFrontIsSortedSubsetWithDecreasingError) {
@@ -147,6 +162,54 @@ TEST(TradeoffCommand, BadInputExitsTwo) {
   EXPECT_EQ(run("tradeoff sphere-gallery --methods gouraud,bogus"), 2);
   EXPECT_EQ(run("tradeoff " + std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf --tessellations 8,2"), 2);
   EXPECT_EQ(run("tradeoff"), 2);
+}
+
+// Every request is validated before the first render: a sample count the renderers refuse
+// (3 is not a square) stops the command before the reference is traced, with a message naming
+// the option, and no --json or --svg file is written.
+TEST(TradeoffCommand, RefusesEveryBadRequestBeforeRendering) {
+  const auto folder = tempFolder("refuse");
+  const std::filesystem::path json = folder / "t.json", svg = folder / "t.svg", log = folder / "log.txt";
+  const std::string outputs = " --json " + json.string() + " --svg " + svg.string();
+  const std::string file = std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf";
+  struct Case {
+    std::string args, option;
+  };
+  for (const Case& c : {Case{"sphere-gallery --spp 3", "--spp"}, Case{file + " --spp 1,4,3", "--spp"},
+                        Case{file + " --reference-spp 3", "--reference-spp"},
+                        Case{file + " --threads 5000", "--threads"},
+                        Case{file + " sphere-gallery /nonexistent/second.gltf", "/nonexistent/second.gltf"}}) {
+    EXPECT_EQ(run("tradeoff " + c.args + " --size 16x16" + outputs, log), 2) << c.args;
+    const std::string text = slurp(log);
+    EXPECT_NE(text.find(c.option), std::string::npos) << c.args << "\n" << text;
+    // Refused up front: no render reported, nothing written.
+    EXPECT_EQ(text.find("reference:"), std::string::npos) << c.args << "\n" << text;
+    EXPECT_EQ(text.find("Pareto front"), std::string::npos) << c.args << "\n" << text;
+    EXPECT_FALSE(std::filesystem::exists(json)) << c.args;
+    EXPECT_FALSE(std::filesystem::exists(svg)) << c.args;
+  }
+  std::filesystem::remove_all(folder);
+}
+
+TEST(Tradeoff, ValidateNamesTheSamplesOptionItIsGiven) {
+  TradeoffOptions o;
+  o.spps = {1, 3};
+  try {
+    validateTradeoff(o, "--sweep-spp");
+    FAIL() << "spp 3 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "--sweep-spp");
+  }
+  o.spps = {1};
+  o.referenceSpp = 5;
+  try {
+    validateTradeoff(o, "--sweep-spp");
+    FAIL() << "reference spp 5 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "--reference-spp");
+  }
+  o.referenceSpp = 4;
+  EXPECT_NO_THROW(validateTradeoff(o, "--sweep-spp"));
 }
 
 }  // namespace

@@ -12,12 +12,11 @@
 #include "src/analysis/compare/flip.h"
 #include "src/analysis/compare/idiff.h"
 #include "src/analysis/generate/scenes.h"
-#include "raster/rasterizer.h"
 #include "src/analysis/report/pareto.h"
+#include "src/analysis/report/requests.h"
 #include "src/analysis/report/svg_plot.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/scene/retessellate.h"
-#include "tracer/tracer.h"
 #include "src/core/util/atomic_file.h"
 #include "src/core/util/check.h"
 #include "src/core/util/error.h"
@@ -45,6 +44,44 @@ std::string fmt(const char* format, double v) {
   std::snprintf(buf, sizeof buf, format, v);
   return buf;
 }
+
+// The requests of the sweep, one function per kind, shared by validateTradeoff() and
+// runTradeoff() so that what is validated is what is rendered.
+render::Request baseRequest(const TradeoffOptions& o, render::Method method, int spp) {
+  render::Request r;
+  r.method = method;
+  r.viewport = o.viewport;
+  r.spp = spp;
+  r.threads = o.threads;
+  r.progress = false;
+  return r;
+}
+
+// The ground truth: the tracer on the exact surfaces.
+render::Request referenceRequest(const TradeoffOptions& o) {
+  render::Request r = baseRequest(o, render::Method::Trace, o.referenceSpp);
+  r.trace.geometry = render::Geometry::Exact;
+  return r;
+}
+
+// Untimed warm-up: the first render of a process also pays for thread-pool start-up.
+render::Request warmUpRequest(const TradeoffOptions& o) { return baseRequest(o, render::Method::Gouraud, 1); }
+
+// "flat" | "gouraud" | "phong", perspective-correct (the rasterizer's default).
+render::Request rasterRequest(const TradeoffOptions& o, const std::string& method, int spp) {
+  return baseRequest(o, render::parseMethod(method, "--methods"), spp);
+}
+
+render::Request traceRequest(const TradeoffOptions& o, render::Geometry geometry, render::Precision precision,
+                             int spp) {
+  render::Request r = baseRequest(o, render::Method::Trace, spp);
+  r.trace.geometry = geometry;
+  r.trace.precision = precision;
+  return r;
+}
+
+constexpr const char* kRasterMethods[] = {"flat", "gouraud", "phong"};
+constexpr render::Precision kPrecisions[] = {render::Precision::Double, render::Precision::Float};
 
 }  // namespace
 
@@ -86,17 +123,29 @@ void measureError(const Image& ref, const Image& test, TradeoffPoint& p) {
   p.flipMean = compare::computeFlip(ref, test).mean;
 }
 
+void validateTradeoff(const TradeoffOptions& o, const std::string& sppOption) {
+  for (const std::string& m : o.methods)
+    if (std::find(tradeoffMethods().begin(), tradeoffMethods().end(), m) == tradeoffMethods().end())
+      throw InputError("", "--methods", "unknown method '" + m + "'; use flat, gouraud, phong, trace-mesh, trace-exact");
+  if (o.repeat < 1) throw InputError("", "--repeat", "must be >= 1 (got " + std::to_string(o.repeat) + ")");
+  for (int n : o.tessellations)
+    if (n < 3)
+      throw InputError("", "--tessellations",
+                       "each segment count must be >= 3 (got " + std::to_string(n) + "); write e.g. 8,16,32");
+  validateRequest(referenceRequest(o), "--reference-spp");
+  validateRequest(warmUpRequest(o), sppOption);
+  for (int spp : o.spps) {
+    for (const char* m : kRasterMethods) validateRequest(rasterRequest(o, m, spp), sppOption);
+    for (render::Geometry g : {render::Geometry::Mesh, render::Geometry::Exact})
+      for (render::Precision p : kPrecisions) validateRequest(traceRequest(o, g, p, spp), sppOption);
+  }
+}
+
 TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
                            const std::function<void(const std::string&)>& progress) {
   SHADELAB_CHECK(!group.paths.empty());
   SHADELAB_CHECK_EQ(group.paths.size(), group.tessellations.size());
-  for (const std::string& m : o.methods)
-    if (std::find(tradeoffMethods().begin(), tradeoffMethods().end(), m) == tradeoffMethods().end())
-      throw InputError("", "--methods", "unknown method '" + m + "'; use flat, gouraud, phong, trace-mesh, trace-exact");
-  for (int spp : o.spps)
-    if (spp < 1) throw InputError("", "--spp", "samples per pixel must be >= 1 (got " + std::to_string(spp) + ")");
-  if (o.referenceSpp < 1) throw InputError("", "--reference-spp", "must be >= 1");
-  if (o.repeat < 1) throw InputError("", "--repeat", "must be >= 1");
+  validateTradeoff(o);
 
   TradeoffResult result;
   result.group = group.name;
@@ -125,22 +174,12 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
     }
   }
 
-  tracer::TraceOptions refOptions;
-  refOptions.viewport = o.viewport;
-  refOptions.spp = o.referenceSpp;
-  refOptions.geometry = tracer::Geometry::Exact;
-  refOptions.progress = false;
   RenderOutput reference;
-  result.referenceSeconds = bestSeconds(1, [&] { return tracer::render(scenes.front(), refOptions); }, reference);
+  result.referenceSeconds =
+      bestSeconds(1, [&] { return render::render(scenes.front(), referenceRequest(o)); }, reference);
   say("reference: tracer exact spp " + std::to_string(o.referenceSpp) + " " + fmt("%.1f ms", result.referenceSeconds * 1e3));
 
-  {
-    // Untimed warm-up: the first render of a process also pays for thread-pool start-up.
-    raster::RasterOptions warm;
-    warm.viewport = o.viewport;
-    warm.progress = false;
-    (void)raster::render(scenes.front(), warm);
-  }
+  (void)render::render(scenes.front(), warmUpRequest(o));
   const auto has = [&](const char* m) { return std::find(o.methods.begin(), o.methods.end(), m) != o.methods.end(); };
   const auto record = [&](TradeoffPoint p, const RenderOutput& out) {
     measureError(reference.color, out.color, p);
@@ -150,43 +189,33 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
 
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     for (int spp : o.spps) {
-      for (const char* m : {"flat", "gouraud", "phong"}) {
+      for (const char* m : kRasterMethods) {
         if (!has(m)) continue;
-        raster::RasterOptions ro;
-        ro.viewport = o.viewport;
-        ro.spp = spp;
-        ro.progress = false;
-        ro.shading = std::string(m) == "flat" ? raster::Shading::Flat
-                     : std::string(m) == "gouraud" ? raster::Shading::Gouraud : raster::Shading::Phong;
+        const render::Request request = rasterRequest(o, m, spp);
         TradeoffPoint p;
         p.method = m;
         p.tessellation = tessellations[i];
         p.spp = spp;
         p.precision = "float";
         RenderOutput out;
-        p.seconds = bestSeconds(o.repeat, [&] { return raster::render(scenes[i], ro); }, out);
+        p.seconds = bestSeconds(o.repeat, [&] { return render::render(scenes[i], request); }, out);
         record(p, out);
       }
-      const auto trace = [&](const char* m, tracer::Geometry geometry, int tess) {
-        for (tracer::Precision prec : {tracer::Precision::Double, tracer::Precision::Float}) {
-          tracer::TraceOptions to;
-          to.viewport = o.viewport;
-          to.spp = spp;
-          to.geometry = geometry;
-          to.precision = prec;
-          to.progress = false;
+      const auto trace = [&](const char* m, render::Geometry geometry, int tess) {
+        for (render::Precision prec : kPrecisions) {
+          const render::Request request = traceRequest(o, geometry, prec, spp);
           TradeoffPoint p;
           p.method = m;
           p.tessellation = tess;
           p.spp = spp;
-          p.precision = prec == tracer::Precision::Double ? "double" : "float";
+          p.precision = prec == render::Precision::Double ? "double" : "float";
           RenderOutput out;
-          p.seconds = bestSeconds(o.repeat, [&] { return tracer::render(scenes[i], to); }, out);
+          p.seconds = bestSeconds(o.repeat, [&] { return render::render(scenes[i], request); }, out);
           record(p, out);
         }
       };
-      if (has("trace-mesh")) trace("trace-mesh", tracer::Geometry::Mesh, tessellations[i]);
-      if (has("trace-exact") && i == 0) trace("trace-exact", tracer::Geometry::Exact, 0);
+      if (has("trace-mesh")) trace("trace-mesh", render::Geometry::Mesh, tessellations[i]);
+      if (has("trace-exact") && i == 0) trace("trace-exact", render::Geometry::Exact, 0);
     }
   }
 

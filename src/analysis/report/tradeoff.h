@@ -16,6 +16,10 @@
 // the triangles, double and float precision), trace-exact (tracer on the exact surface, once per
 // group, not per tessellation: its tessellation is reported as 0).
 //
+// Every render goes through the front door (src/render/render.h): validateTradeoff() checks
+// every request the sweep will make (the reference, each method x spp x precision, the threads)
+// before the first render, so a bad --spp is refused before the reference is traced.
+//
 // What it does not do: no statistics over repeats (best of R only), no memory measurement, no
 // tessellation sweep of a file without a re-tessellatable surface (its own mesh only).
 #pragma once
@@ -49,6 +53,7 @@ struct TradeoffOptions {
   std::vector<std::string> methods{"flat", "gouraud", "phong", "trace-mesh", "trace-exact"};
   int repeat = 1;
   int referenceSpp = 16;
+  int threads = 0;  // 0: all cores; else render::Request::threads
 };
 
 struct TradeoffPoint {
@@ -80,7 +85,13 @@ TradeoffGroup makeSphereGallery(const std::vector<int>& tessellations, const std
 // RMS, max (idiff) and FLIP mean of test against ref, into point.
 void measureError(const Image& ref, const Image& test, TradeoffPoint& point);
 
-// The sweep. `progress(line)` (may be empty) is called after each render.
+// Throws InputError for options the sweep would refuse: an unknown method, a repeat count
+// below 1, a segment count of `tessellations` below 3, and every render request it makes (render::validate: size,
+// samples, threads). Errors about the swept samples name `sppOption` (`shadelab tradeoff`
+// --spp, `shadelab report` --sweep-spp); those about the reference name --reference-spp.
+void validateTradeoff(const TradeoffOptions& options, const std::string& sppOption = "--spp");
+
+// The sweep (validateTradeoff first). `progress(line)` (may be empty) is called after each render.
 TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& options,
                            const std::function<void(const std::string&)>& progress = {});
 
