@@ -24,7 +24,9 @@ target_link_libraries(shadelab_artefacts
   PUBLIC shadelab::render shadelab::compare shadelab::generate PRIVATE shadelab_warnings)
 
 add_library(shadelab_report STATIC
-  report/svg_plot.cpp report/pareto.cpp report/requests.cpp report/tradeoff.cpp report/report_page.cpp
+  report/svg_plot.cpp report/pareto.cpp report/requests.cpp report/tradeoff.cpp
+  report/scene_figures.cpp report/report_summary.cpp report/report_text.cpp report/report_html.cpp
+  report/report_markdown.cpp report/report.cpp
   report/artefact_plots.cpp)
 add_library(shadelab::report ALIAS shadelab_report)
 target_link_libraries(shadelab_report PUBLIC shadelab::artefacts PRIVATE shadelab_warnings)

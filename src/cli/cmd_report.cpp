@@ -1,11 +1,12 @@
-// shadelab report [SCENE ...] -o DIR: the comparison report of report/report_page.h (one HTML
-// page per scene with the artefact figures that apply to it, the artefacts page, an index,
-// README.md). No scene: the default sphere gallery.
+// shadelab report [SCENE ...] -o DIR: the comparison report of src/analysis/report/report.h (one
+// HTML page per scene with the artefact figures that apply to it, the artefacts page, an index,
+// README.md). No scene: the default sphere gallery. Every option, render request and scene is
+// checked before anything renders (report_summary.h planReport).
 #include <cstdio>
 
 #include "src/cli/commands.h"
 #include "src/analysis/generate/options.h"
-#include "src/analysis/report/report_page.h"
+#include "src/analysis/report/report.h"
 #include "src/core/util/error.h"
 
 namespace shadelab::cli {
@@ -47,6 +48,7 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
     o.galleryTessellations = parseWholeNumberList(args->tessellations, "--tessellations", 3);
     o.referenceSpp = args->referenceSpp;
     o.spp = args->spp;
+    o.threads = args->threads;
     o.sweep.spps = parseWholeNumberList(args->sweepSpp, "--sweep-spp", 1);
     o.tradeoff = !args->noTradeoff;
     o.artefacts = !args->noArtefacts;

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "src/analysis/report/report_page.h"
+#include "src/analysis/report/report.h"
 
 namespace shadelab::report {
 namespace {
@@ -32,6 +32,12 @@ std::string slurp(const fs::path& p) {
 
 int run(const std::string& args) {
   const int status = std::system((std::string(SHADELAB_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Runs the command with stdout and stderr into `log`; the exit code.
+int run(const std::string& args, const fs::path& log) {
+  const int status = std::system((std::string(SHADELAB_BINARY) + " " + args + " >" + log.string() + " 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -57,8 +63,8 @@ TEST(Report, GalleryPagesReferenceEveryImage) {
     const std::string html = slurp(dir / p.html);
     ASSERT_FALSE(html.empty()) << p.html;
     // truth + flat + Gouraud and Phong with both interpolations
-    ASSERT_EQ(p.images.size(), 6u);
-    for (const ReportImage& im : p.images) {
+    ASSERT_EQ(p.images().size(), 6u);
+    for (const ReportImage& im : p.images()) {
       EXPECT_TRUE(fs::exists(dir / im.file)) << im.file;
       EXPECT_NE(html.find("src=\"" + im.file + "\""), std::string::npos) << im.file;
       EXPECT_NE(readme.find("](" + im.file + ")"), std::string::npos) << im.file;
@@ -104,6 +110,32 @@ TEST(Report, SphereGalleryAndFilesTogether) {
   std::vector<int> tessellations;
   for (const auto& p : sweep["tradeoff"][0]["points"]) tessellations.push_back(p["tessellation"]);
   EXPECT_EQ(tessellations, (std::vector<int>{0, 6, 12}));
+  fs::remove_all(dir);
+}
+
+// Every render request is validated before anything renders or is written: a sample count the
+// renderers refuse (3 is not a square) stops the report with a message naming the option as
+// the user spelled it, and no output folder appears.
+TEST(ReportCommand, RefusesEveryBadRequestBeforeWritingAnything) {
+  const fs::path dir = tempFolder("cli-refuse");
+  fs::create_directories(dir);
+  const fs::path out = dir / "r", log = dir / "log.txt";
+  const std::string file = std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf";
+  struct Case {
+    std::string args, option;
+  };
+  for (const Case& c : {Case{"--spp 3", "--spp"}, Case{"--spp 3 --no-tradeoff --no-artefacts", "--spp"},
+                        Case{file + " --spp 3", "--spp"}, Case{"--reference-spp 3", "--reference-spp"},
+                        Case{"--sweep-spp 1,3", "--sweep-spp"}, Case{"--threads 5000", "--threads"},
+                        Case{file + " /nonexistent/second.gltf", "/nonexistent/second.gltf"},
+                        Case{file + " " + std::string(SHADELAB_TEST_DATA) + "/broken/accessor_bad_type.gltf",
+                             "accessor_bad_type.gltf"}}) {
+    EXPECT_EQ(run("report " + c.args + " -o " + out.string() + " --size 16x16 --tessellations 8", log), 2) << c.args;
+    const std::string text = slurp(log);
+    EXPECT_NE(text.find(c.option), std::string::npos) << c.args << "\n" << text;
+    EXPECT_EQ(text.find(": rendering"), std::string::npos) << c.args << "\n" << text;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
   fs::remove_all(dir);
 }
 
@@ -164,7 +196,7 @@ TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
   EXPECT_NE(text.find("clip inset(0 0 0 50%)"), std::string::npos) << text;
   EXPECT_NE(text.find("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")"), std::string::npos) << text;
   int checked = 0;
-  for (const ReportImage& im : s.pages[0].images) {
+  for (const ReportImage& im : s.pages[0].images()) {
     const Image png = readImage((dir / im.file).string());
     std::string expected = im.id;
     expected.resize(27, ' ');

@@ -10,7 +10,7 @@
 //     prediction at the run's finite camera distance) dashed as a second curve.
 // The *Plot functions give the Plot (tests read its data); the *Svg functions render it.
 //
-// What it does not do: write HTML or Markdown (report_page.cpp does, from these results), run
+// What it does not do: write HTML or Markdown (report_html.cpp and report_markdown.cpp do, from these results), run
 // the other artefact kinds, or judge the numbers.
 #pragma once
 
