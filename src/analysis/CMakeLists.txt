@@ -26,7 +26,22 @@ target_link_libraries(shadelab_artefacts
 add_library(shadelab_report STATIC
   report/svg_plot.cpp report/pareto.cpp report/requests.cpp report/tradeoff.cpp
   report/scene_figures.cpp report/report_summary.cpp report/report_text.cpp report/report_html.cpp
-  report/report_markdown.cpp report/report.cpp
+  report/report_markdown.cpp report/report_assets.cpp report/report.cpp
   report/artefact_plots.cpp)
 add_library(shadelab::report ALIAS shadelab_report)
 target_link_libraries(shadelab_report PUBLIC shadelab::artefacts PRIVATE shadelab_warnings)
+
+# The report pages' style and script are files (report/assets/), embedded into the library at
+# build time as string constants (report_assets.h), so every page stays self-contained.
+set(report_css ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/report.css)
+set(report_js ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/report.js)
+set(report_embed ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/embed_assets.cmake)
+set(report_assets_header ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets_data.h)
+add_custom_command(OUTPUT ${report_assets_header}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${report_assets_header}
+    -DASSETS=kReportCss=${report_css},kReportScript=${report_js} -P ${report_embed}
+  DEPENDS ${report_css} ${report_js} ${report_embed}
+  COMMENT "Embedding the report's style and script"
+  VERBATIM)
+target_sources(shadelab_report PRIVATE ${report_assets_header})
+target_include_directories(shadelab_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,13 +1,23 @@
-// Runs a report page's script in node against a minimal DOM stand-in (no browser here): the
-// page's embedded PNG data URIs are decoded (tests/node/png.mjs), drawn to stub canvases, and
-// the cursor readout for one pixel is printed. tests/browser/ runs the same page in Chromium.
+// Runs the report's page script (src/analysis/report/assets/report.js) in node against a
+// minimal DOM stand-in (no browser here), with the data of one scene page: the page's embedded
+// PNG data URIs are decoded (tests/node/png.mjs), drawn to stub canvases, and the cursor
+// readout for one pixel is printed. The page must embed the asset file as it is (its second
+// script, after the data script). tests/browser/ runs the same page in Chromium.
 // Usage: node page_script.mjs PAGE.html X Y ZOOM
 import { readFileSync } from 'node:fs';
 import { decodePng } from '../node/png.mjs';
 
 const [page, px, py, zoomArg] = process.argv.slice(2);
 const html = readFileSync(page, 'utf8');
-const script = html.slice(html.lastIndexOf('<script>') + 8, html.lastIndexOf('</script>'));
+const asset = new URL('../../src/analysis/report/assets/report.js', import.meta.url);
+const script = readFileSync(asset, 'utf8');
+// The page's scripts: its data (W, H, IMAGES), then the page script.
+const scripts = [...html.matchAll(/<script>([\s\S]*?)<\/script>/g)].map((m) => m[1]);
+if (scripts.length !== 2 || scripts[1].trim() !== script.trim()) {
+  console.error(`${page}: want a data script and then ${asset.pathname} verbatim, found ${scripts.length} script(s)`);
+  process.exit(1);
+}
+const data = scripts[0];
 
 const elements = {};
 const element = (id) => (elements[id] ??= { id, style: {}, value: '', textContent: '',
@@ -39,7 +49,7 @@ globalThis.Image = class {
     queueMicrotask(() => this.onload());
   }
 };
-new Function(script)();
+new Function(data + '\n' + script)();
 await new Promise((r) => setTimeout(r, 0));
 const z = +zoomArg;
 element('view').onmousemove({ clientX: (+px + 0.5) * z, clientY: (+py + 0.5) * z });

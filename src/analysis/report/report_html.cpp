@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "src/analysis/generate/gltf_writer.h"
+#include "src/analysis/report/report_assets.h"
 #include "src/analysis/report/report_text.h"
 #include "src/core/util/atomic_file.h"
 
@@ -52,80 +53,6 @@ std::string imgIfExists(const std::string& dir, const std::string& rel, const st
          "\"></a>";
 }
 
-const char* kStyle = R"(body{font-family:sans-serif;margin:1.5em;background:#fafafa;color:#222}
-table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:2px 8px;text-align:right}
-th{background:#eee}td:first-child{text-align:left}
-.grid{display:flex;flex-wrap:wrap;gap:12px}.grid figure{margin:0}.grid img{image-rendering:pixelated}
-#view{position:relative;display:inline-block;cursor:crosshair;border:1px solid #888;line-height:0}
-#view img{image-rendering:pixelated;display:block}#ib{position:absolute;left:0;top:0}
-#wipeLine{position:absolute;top:0;bottom:0;width:1px;background:#f0f;pointer-events:none}
-#readout{font-family:monospace;white-space:pre;margin-top:6px})";
-
-// The interactive comparison: wipe between two selected images, zoom, per-image readout.
-const char* kScript = R"(
-const sel = (id) => document.getElementById(id);
-const pix = {};
-function loadPixels(name) {
-  const im = new Image();
-  im.onload = () => {
-    const c = document.createElement('canvas');
-    c.width = W; c.height = H;
-    const g = c.getContext('2d');
-    g.drawImage(im, 0, 0);
-    pix[name] = g.getImageData(0, 0, W, H).data;
-    // Heatmaps carry a legend below the map: the wipe shows the W x H map only.
-    if (im.naturalWidth !== W || im.naturalHeight !== H) { IMAGES[name] = c.toDataURL(); choose(); }
-  };
-  im.src = IMAGES[name];
-}
-// Nearest pixels need the images on whole device pixels: text above the view can leave it at a
-// fractional position, where the browser would repeat one row and drop another.
-function snapToDevicePixels() {
-  const v = sel('view'), d = globalThis.devicePixelRatio || 1;
-  v.style.marginTop = v.style.marginLeft = '0px';
-  const r = v.getBoundingClientRect();
-  const top = r.top + (globalThis.scrollY || 0), left = r.left + (globalThis.scrollX || 0);
-  v.style.marginTop = (Math.ceil(top * d) / d - top) + 'px';
-  v.style.marginLeft = (Math.ceil(left * d) / d - left) + 'px';
-}
-function layout() {
-  snapToDevicePixels();
-  const z = Math.max(1, Math.min(32, +sel('zoom').value || 1));
-  for (const id of ['ia', 'ib']) { sel(id).style.width = (W * z) + 'px'; sel(id).style.height = (H * z) + 'px'; }
-  const w = +sel('wipe').value;
-  sel('ib').style.clipPath = 'inset(0 0 0 ' + w + '%)';
-  sel('wipeLine').style.left = (W * z * w / 100) + 'px';
-}
-function choose() {
-  sel('ia').src = IMAGES[sel('a').value];
-  sel('ib').src = IMAGES[sel('b').value];
-  sel('nameA').textContent = sel('a').value;
-  sel('nameB').textContent = sel('b').value;
-}
-function readout(ev) {
-  const z = Math.max(1, Math.min(32, +sel('zoom').value || 1));
-  // The left image's box, not the view's: the view's border would shift every pixel by one.
-  const r = sel('ia').getBoundingClientRect();
-  const x = Math.floor((ev.clientX - r.left) / z), y = Math.floor((ev.clientY - r.top) / z);
-  if (x < 0 || y < 0 || x >= W || y >= H) return;
-  let t = 'pixel (' + x + ', ' + y + ') from the top left, 8-bit values / 255\n';
-  for (const name of Object.keys(IMAGES)) {
-    const d = pix[name];
-    if (!d) continue;
-    const i = 4 * (y * W + x);
-    const v = [d[i], d[i + 1], d[i + 2]].map((c) => (c / 255).toFixed(3));
-    t += name.padEnd(27) + ' ' + v.join('  ') + '\n';
-  }
-  sel('readout').textContent = t;
-}
-for (const name of Object.keys(IMAGES)) loadPixels(name);
-sel('a').onchange = sel('b').onchange = choose;
-sel('wipe').oninput = sel('zoom').oninput = layout;
-sel('view').onmousemove = readout;
-globalThis.onresize = layout;
-choose(); layout();
-)";
-
 }  // namespace
 
 std::string artefactsPageHtml(const ArtefactSection& a, const std::string& dir) {
@@ -135,7 +62,7 @@ std::string artefactsPageHtml(const ArtefactSection& a, const std::string& dir) 
   const std::string f = a.folder + "/";
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>shadelab report: artefacts</title>\n"
-       "<style>" << kStyle << "</style></head><body>\n<p><a href=\"index.html\">&larr; index</a></p>\n"
+       "<style>" << reportCss() << "</style></head><body>\n<p><a href=\"index.html\">&larr; index</a></p>\n"
        "<h1>Artefacts of interpolated shading</h1>\n<p>Three of <code>shadelab artefacts</code>' kinds at "
     << a.viewport.width << "x" << a.viewport.height << ", run into <code>" << a.folder
     << "/</code> (scenes, images, KIND.json) in " << num(a.seconds, "%.1f")
@@ -216,7 +143,7 @@ std::string scenePageHtml(const ReportSummary& summary, const ReportPage& page, 
   const int W = summary.viewport.width, H = summary.viewport.height;
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>shadelab report: "
-    << htmlEscape(page.name) << "</title>\n<style>" << kStyle << "</style></head><body>\n";
+    << htmlEscape(page.name) << "</title>\n<style>" << reportCss() << "</style></head><body>\n";
   h << "<p><a href=\"index.html\">&larr; index</a></p>\n<h1>" << htmlEscape(page.name) << "</h1>\n";
   h << "<p>Scene <code>" << htmlEscape(page.scene) << "</code>, " << W << "x" << H << ", rasterizer spp "
     << summary.rasterSpp << ". Errors against the ground truth, colour values in [0, 1].</p>\n";
@@ -253,13 +180,14 @@ std::string scenePageHtml(const ReportSummary& summary, const ReportPage& page, 
   figuresHtml(h, page, summary.artefacts.ran);
   if (!page.tradeoffSvg.empty())
     h << "<h2>Time against error</h2>\n<p><img src=\"" << page.tradeoffSvg << "\" alt=\"trade-off plot\"></p>\n";
-  // Heatmaps are larger than W x H (their legend); the wipe shows them scaled to the image box.
+  // The page's data, then the page script (assets/report.js), which reads it. Heatmaps are
+  // larger than W x H (their legend); the script shows them scaled to the image box.
   h << "<script>\nconst W = " << W << ", H = " << H << ";\nconst IMAGES = {\n";
   for (const ReportImage& im : page.images())
     h << "  \"" << im.id << "\": \"" << dataUri((fs::path(dir) / im.file).string()) << "\",\n";
   for (const ReportImage& im : page.compared())
     h << "  \"" << im.id << "-error\": \"" << dataUri((fs::path(dir) / im.heatmap).string()) << "\",\n";
-  h << "};\n" << kScript << "</script>\n</body></html>\n";
+  h << "};\n</script>\n<script>\n" << reportScript() << "</script>\n</body></html>\n";
   return h.str();
 }
 
@@ -267,7 +195,7 @@ std::string indexHtml(const ReportSummary& summary) {
   const int W = summary.viewport.width, H = summary.viewport.height;
   std::ostringstream idx;
   idx << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>shadelab report</title>\n<style>"
-      << kStyle << "</style></head><body>\n<h1>shadelab report</h1>\n<p>" << summary.pages.size() << " scene(s), "
+      << reportCss() << "</style></head><body>\n<h1>shadelab report</h1>\n<p>" << summary.pages.size() << " scene(s), "
       << W << "x" << H << ". RMS error of each method against the exact ray-traced ground truth (spp "
       << summary.referenceSpp << ").</p>\n<table><tr><th>scene</th>";
   if (!summary.pages.empty())
