@@ -26,7 +26,7 @@ target_link_libraries(shadelab_artefacts
 add_library(shadelab_report STATIC
   report/svg_plot.cpp report/pareto.cpp report/requests.cpp report/tradeoff.cpp
   report/scene_figures.cpp report/report_summary.cpp report/report_text.cpp report/report_html.cpp
-  report/report_markdown.cpp report/report_assets.cpp report/report.cpp
+  report/report_markdown.cpp report/report_assets.cpp report/report_folder.cpp report/report.cpp
   report/artefact_plots.cpp)
 add_library(shadelab::report ALIAS shadelab_report)
 target_link_libraries(shadelab_report PUBLIC shadelab::artefacts PRIVATE shadelab_warnings)

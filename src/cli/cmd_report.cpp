@@ -29,7 +29,10 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
   cmd->add_option("scenes", args->scenes,
                   "Scene files (.gltf/.glb) and/or sphere-gallery (the generated spheres at --tessellations, with "
                   "the gallery's trade-off plots); none: sphere-gallery");
-  cmd->add_option("-o,--output", args->output, "Output folder")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Output folder, written whole: a new folder, an empty one, or an earlier report (replaced; a run "
+                  "that fails leaves it as it was)")
+      ->required();
   cmd->add_option("--size", args->size, "Image size WxH (default 256x256)");
   cmd->add_option("--tessellations", args->tessellations, "Segment counts: the sphere gallery's spheres, and a file's exact surfaces re-tessellated in its trade-off sweep (default 8,16,32)");
   cmd->add_option("--reference-spp", args->referenceSpp, "Ground truth samples per pixel (default 16)");

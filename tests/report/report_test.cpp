@@ -1,5 +1,6 @@
 // The report writes its index, one page per scene with every image present and referenced,
 // and README.md; the command exits 0 on the default gallery and 2 on bad input.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -223,6 +224,7 @@ TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
 #include "src/analysis/generate/scenes.h"
 #include "src/analysis/report/artefact_plots.h"
 #include "src/core/util/atomic_file.h"
+#include "src/core/util/error.h"
 namespace shadelab::report {
 namespace {
 
@@ -462,6 +464,128 @@ TEST(ReportFigures, EachSceneGetsTheFiguresThatApplyToIt) {
   EXPECT_LT(fo.value("max"), 1e-5);
   EXPECT_TRUE(fo.image.empty());
   EXPECT_NE(slurp(out / s.pages[2].html).find("does not apply: the camera is orthographic"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// ---- the report folder appears whole or not at all ----
+
+// Every file under `dir` with its contents, by path relative to `dir`.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).generic_string()] = slurp(e.path());
+  return files;
+}
+
+// The names in `dir` (not recursive).
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+ReportOptions tinyReport() {
+  ReportOptions o;
+  o.viewport = {16, 16};
+  o.referenceSpp = 1;
+  o.galleryTessellations = {6};
+  o.tradeoff = false;
+  o.artefacts = false;
+  return o;
+}
+
+TEST(ReportFolder, AFailedRunLeavesNothingAndKeepsThePreviousReport) {
+  const fs::path dir = tempFolder("atomic");
+  generate::SphereOptions so;
+  so.segments = 6;
+  so.rings = 3;
+  const std::string sphere = writeScene(dir / "in", "sphere", generate::makeSphereScene(so, {}));
+  const fs::path out = dir / "out";
+  writeReport({sphere}, out.string(), tinyReport());
+  const auto before = snapshot(out);
+  ASSERT_TRUE(before.count("index.html"));
+  ASSERT_TRUE(before.count("sphere.html"));
+
+  // Refused up front: a second scene that does not exist, or does not load.
+  const std::string broken = std::string(SHADELAB_TEST_DATA) + "/broken/accessor_bad_type.gltf";
+  EXPECT_THROW(writeReport({sphere, (dir / "in" / "missing.gltf").string()}, out.string(), tinyReport()), InputError);
+  EXPECT_THROW(writeReport({kSphereGallery, broken}, out.string(), tinyReport()), InputError);
+  // Failing late: the artefacts section refuses its options only after every scene rendered.
+  ReportOptions late = tinyReport();
+  late.artefacts = true;
+  late.artefactRuns.perspective.lengths = {};
+  EXPECT_THROW(writeReport({sphere, kSphereGallery}, out.string(), late), InputError);
+  EXPECT_EQ(snapshot(out), before);
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"in", "out"})) << "a temporary folder was left";
+
+  // Into a folder that does not exist yet (nor its parent): nothing is left either.
+  EXPECT_THROW(writeReport({sphere}, (dir / "new" / "report").string(), late), InputError);
+  EXPECT_FALSE(fs::exists(dir / "new"));
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"in", "out"}));
+  fs::remove_all(dir);
+}
+
+TEST(ReportFolder, ARerunLeavesOnlyItsOwnPages) {
+  const fs::path dir = tempFolder("rerun");
+  generate::SphereOptions so;
+  so.segments = 6;
+  so.rings = 3;
+  const std::string a = writeScene(dir / "in", "a", generate::makeSphereScene(so, {}));
+  const std::string b = writeScene(dir / "in", "b", generate::makeSphereScene(so, {}));
+  const fs::path out = dir / "out";
+  writeReport({a, b, kSphereGallery}, out.string(), tinyReport());
+  for (const char* f : {"a.html", "b.html", "b/truth.png", "sphere-6.html", "scenes/sphere-6.gltf"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const ReportSummary s = writeReport({a}, out.string(), tinyReport());
+  ASSERT_EQ(s.pages.size(), 1u);
+  EXPECT_TRUE(fs::exists(out / "a.html"));
+  for (const char* f : {"b.html", "b", "sphere-6.html", "sphere-6", "scenes"}) EXPECT_FALSE(fs::exists(out / f)) << f;
+  EXPECT_EQ(slurp(out / "index.html").find("b.html"), std::string::npos);
+  EXPECT_EQ(entries(out), (std::vector<std::string>{"README.md", "a", "a.html", "index.html"}));
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"in", "out"}));
+  fs::remove_all(dir);
+}
+
+TEST(ReportFolder, ReplacesOnlyAnEarlierReport) {
+  const fs::path dir = tempFolder("replace");
+  fs::create_directories(dir / "notes");
+  writeTextFileAtomically((dir / "notes" / "mine.txt").string(), "not a report");
+  writeTextFileAtomically((dir / "file").string(), "a file");
+  EXPECT_THROW(writeReport({}, (dir / "notes").string(), tinyReport()), InputError);
+  EXPECT_EQ(slurp(dir / "notes" / "mine.txt"), "not a report");
+  EXPECT_EQ(entries(dir / "notes"), (std::vector<std::string>{"mine.txt"}));
+  EXPECT_THROW(writeReport({}, (dir / "file").string(), tinyReport()), InputError);
+  EXPECT_EQ(slurp(dir / "file"), "a file");
+  // An empty folder is filled; a trailing slash names the same folder.
+  fs::create_directories(dir / "empty");
+  writeReport({}, (dir / "empty").string() + "/", tinyReport());
+  EXPECT_TRUE(fs::exists(dir / "empty" / "index.html"));
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"empty", "file", "notes"}));
+  fs::remove_all(dir);
+}
+
+// The same from the command line: a run refused for its second scene leaves the previous
+// report as it was; a re-run with fewer scenes leaves no page of the scene it dropped.
+TEST(ReportCommand, FailedRunKeepsThePreviousReportAndARerunDropsStalePages) {
+  const fs::path dir = tempFolder("cli-atomic");
+  fs::create_directories(dir);
+  const fs::path out = dir / "r", log = dir / "log.txt";
+  const std::string common = " -o " + out.string() + " --size 16x16 --tessellations 6 --reference-spp 1 --no-tradeoff --no-artefacts -q";
+  const std::string a = std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf";
+  const std::string b = std::string(SHADELAB_SOURCE_DIR) + "/scenes/perspective-receding.gltf";
+  ASSERT_EQ(run("report " + a + " " + b + common), 0);
+  ASSERT_TRUE(fs::exists(out / "perspective-receding.html"));
+  const auto before = snapshot(out);
+  EXPECT_EQ(run("report " + a + " " + std::string(SHADELAB_TEST_DATA) + "/broken/accessor_bad_type.gltf" + common, log), 2);
+  EXPECT_NE(slurp(log).find("accessor_bad_type.gltf"), std::string::npos) << slurp(log);
+  EXPECT_EQ(run("report " + a + " /nonexistent/second.gltf" + common, log), 2);
+  EXPECT_EQ(snapshot(out), before);
+  EXPECT_EQ(run("report " + a + common), 0);
+  EXPECT_TRUE(fs::exists(out / "silhouette-sphere-6.html"));
+  EXPECT_FALSE(fs::exists(out / "perspective-receding.html"));
+  EXPECT_FALSE(fs::exists(out / "perspective-receding"));
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"log.txt", "r"}));
   fs::remove_all(dir);
 }
 

@@ -7,6 +7,10 @@
 //   report_markdown.h  README.md, from the summary;
 //   report_assets.h    the pages' style and script (assets/report.css, assets/report.js).
 //
+// DIR appears whole or not at all (report_folder.h): the report is written into a temporary
+// folder beside it and renamed onto it when complete, so a failed run leaves DIR as it was and
+// a run that succeeds leaves only its own files. DIR must be absent, empty, or a report.
+//
 // Layout of DIR: index.html, README.md, <scene>.html, and the files of report_summary.h
 // (<scene>/ with its images and plots; with the sphere gallery scenes/, tessellation.svg,
 // tradeoff.svg, tradeoff.json; unless ReportOptions::artefacts is off artefacts.html and
@@ -22,8 +26,9 @@
 namespace shadelab::report {
 
 // scenes: files, and kSphereGallery for the generated spheres (empty: the sphere gallery alone).
-// Validates everything first (planReport) and throws InputError for a missing or bad scene or
-// option before anything is rendered or written.
+// Validates everything first (checkReportDestination, planReport) and throws InputError for a
+// missing or bad scene, a bad option or a destination it may not replace before anything is
+// rendered or written; anything thrown later leaves DIR as it was.
 ReportSummary writeReport(const std::vector<std::string>& scenes, const std::string& dir,
                           const ReportOptions& options,
                           const std::function<void(const std::string&)>& progress = {});
