@@ -99,7 +99,7 @@ RenderOutput renderImage(const Scene& scene, const render::Request& request, con
 }
 
 ReportPage buildPage(const PlannedScene& in, const Scene& scene, const ReportPlan& plan, const std::string& dir,
-                     const TradeoffOptions& sweep, const std::function<void(const std::string&)>& say) {
+                     const std::function<void(const std::string&)>& say) {
   const ReportOptions& o = plan.options;
   const PageRequests& q = plan.requests;
   ReportPage page;
@@ -155,7 +155,7 @@ ReportPage buildPage(const PlannedScene& in, const Scene& scene, const ReportPla
     say(in.name + ": trade-off sweep");
     // The file's own mesh, and its declared surfaces re-tessellated at the gallery's counts.
     TradeoffGroup g{in.name, {in.path}, {0}, o.galleryTessellations};
-    page.tradeoff = runTradeoff(g, sweep);
+    page.tradeoff = runTradeoff(g, plan.sweep);
     page.tradeoffSvg = in.name + "/tradeoff.svg";
     writeTextFileAtomically((fs::path(dir) / page.tradeoffSvg).string(), tradeoffSvg(*page.tradeoff));
     writeTextFileAtomically((fs::path(dir) / in.name / "tradeoff.json").string(), tradeoffJson({*page.tradeoff}));
@@ -230,13 +230,18 @@ ReportSummary buildReport(const ReportPlan& plan, const std::string& dir,
   if (plan.gallery) {
     fs::create_directories(fs::path(dir) / "scenes");
     gallery = makeSphereGallery(o.galleryTessellations, (fs::path(dir) / "scenes").string());
+    // planReport named the spheres' files as makeSphereGallery writes them.
+    for (const std::string& p : gallery.paths)
+      SHADELAB_CHECK(std::any_of(plan.scenes.begin(), plan.scenes.end(), [&](const PlannedScene& s) {
+        return s.gallerySphere && fs::path(dir) / s.path == fs::path(p);
+      }));
   }
   LoadOptions lo;
   lo.viewport = o.viewport;
   for (const PlannedScene& in : plan.scenes) {
     say(in.name + ": rendering");
     const Scene scene = in.scene ? *in.scene : loadScene((fs::path(dir) / in.path).string(), lo);
-    summary.pages.push_back(buildPage(in, scene, plan, dir, plan.sweep, say));
+    summary.pages.push_back(buildPage(in, scene, plan, dir, say));
   }
 
   if (o.tradeoff && plan.gallery) {
