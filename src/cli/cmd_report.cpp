@@ -1,11 +1,12 @@
-// shadelab report [SCENE ...] -o DIR: the comparison report of report/report_page.h (one HTML
-// page per scene with the artefact figures that apply to it, the artefacts page, an index,
-// README.md). No scene: the default sphere gallery.
+// shadelab report [SCENE ...] -o DIR: the comparison report of src/analysis/report/report.h (one
+// HTML page per scene with the artefact figures that apply to it, the artefacts page, an index,
+// README.md). No scene: the default sphere gallery. Every option, render request and scene is
+// checked before anything renders (report_summary.h planReport).
 #include <cstdio>
 
 #include "src/cli/commands.h"
 #include "src/analysis/generate/options.h"
-#include "src/analysis/report/report_page.h"
+#include "src/analysis/report/report.h"
 #include "src/core/util/error.h"
 
 namespace shadelab::cli {
@@ -28,7 +29,10 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
   cmd->add_option("scenes", args->scenes,
                   "Scene files (.gltf/.glb) and/or sphere-gallery (the generated spheres at --tessellations, with "
                   "the gallery's trade-off plots); none: sphere-gallery");
-  cmd->add_option("-o,--output", args->output, "Output folder")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Output folder, written whole: a new folder, an empty one, or an earlier report (replaced; a run "
+                  "that fails leaves it as it was)")
+      ->required();
   cmd->add_option("--size", args->size, "Image size WxH (default 256x256)");
   cmd->add_option("--tessellations", args->tessellations, "Segment counts: the sphere gallery's spheres, and a file's exact surfaces re-tessellated in its trade-off sweep (default 8,16,32)");
   cmd->add_option("--reference-spp", args->referenceSpp, "Ground truth samples per pixel (default 16)");
@@ -47,6 +51,7 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
     o.galleryTessellations = parseWholeNumberList(args->tessellations, "--tessellations", 3);
     o.referenceSpp = args->referenceSpp;
     o.spp = args->spp;
+    o.threads = args->threads;
     o.sweep.spps = parseWholeNumberList(args->sweepSpp, "--sweep-spp", 1);
     o.tradeoff = !args->noTradeoff;
     o.artefacts = !args->noArtefacts;
