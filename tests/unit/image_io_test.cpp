@@ -5,8 +5,12 @@
 
 #include <unistd.h>
 
+#include <OpenImageIO/imageio.h>
+
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "src/core/util/error.h"
 
@@ -63,6 +67,37 @@ TEST(ImageIo, FailedWriteLeavesNothingBehind) {
   EXPECT_THROW(writeImage((dir / "out.unknownext").string(), img), InputError);
   EXPECT_THROW(writeImage((dir / "missing" / "out.png").string(), img), InputError);
   EXPECT_TRUE(fs::is_empty(dir));
+}
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Identical pixels give identical bytes: nothing time-dependent is written. Instead of sleeping
+// past a clock tick, the header is checked for every attribute that holds a time.
+TEST(ImageIo, WritesAreByteIdenticalAndCarryNoTime) {
+  Image img(37, 41, {"R", "G", "B", "coverage"});  // 41 rows: several zip chunks
+  for (std::size_t i = 0; i < img.data().size(); ++i) img.data()[i] = float(i % 97) / 96.0f;
+  for (const char* ext : {".exr", ".png"}) {
+    const std::string a = (tempDir() / (std::string("same_a") + ext)).string();
+    const std::string b = (tempDir() / (std::string("same_b") + ext)).string();
+    writeImage(a, img);
+    writeImage(b, img);
+    EXPECT_EQ(fileBytes(a), fileBytes(b)) << ext;
+    auto in = OIIO::ImageInput::open(a);
+    ASSERT_TRUE(in) << ext;
+    for (const char* attr : {"DateTime", "capDate", "openexr:capDate", "DateTimeOriginal", "DateTimeDigitized"})
+      EXPECT_EQ(in->spec().find_attribute(attr), nullptr) << ext << " has " << attr;
+    in->close();
+    EXPECT_EQ(fileBytes(a).find("capDate"), std::string::npos) << ext;
+    EXPECT_EQ(fileBytes(a).find("tIME"), std::string::npos) << ext;  // PNG's time chunk
+    // Removing the attribute kept the file readable, pixels intact.
+    const Image back = readImage(a);
+    if (std::string(ext) == ".exr") {
+      EXPECT_EQ(back.data(), img.data());
+    }
+  }
 }
 
 TEST(ImageIo, MissingFileIsAnInputError) {

@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "src/core/util/atomic_file.h"
 #include "src/core/util/error.h"
@@ -26,6 +30,68 @@ std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
   return ext;
+}
+
+std::uint64_t readLe(const std::string& b, std::size_t at, int bytes) {
+  std::uint64_t v = 0;
+  for (int i = bytes - 1; i >= 0; --i) v = (v << 8) | std::uint8_t(b[at + std::size_t(i)]);
+  return v;
+}
+
+void writeLe64(std::string& b, std::size_t at, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) b[at + std::size_t(i)] = char((v >> (8 * i)) & 0xff);
+}
+
+// OIIO 2.4's OpenEXR writer stores the time of writing as the header attribute "capDate"
+// (OIIO's "DateTime") whenever the spec has none, and an empty DateTime still writes an empty
+// capDate. So the attribute is cut out of the finished file: the header is a list of
+// (name\0 type\0 int32 size, value) ending with a \0 byte, followed by the chunk offset table
+// (absolute uint64 file offsets), which is shifted by the removed length. Only single-part
+// files, the kind writeImage produces; anything unexpected is an error, not a silent skip.
+void removeExrCaptureDate(const std::string& file, const std::string& shownPath) {
+  std::string b;
+  {
+    std::ifstream in(file, std::ios::binary);
+    b.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const auto malformed = [&] {
+    return InputError(shownPath, "", "internal error: unexpected OpenEXR header while removing its capDate");
+  };
+  if (b.size() < 8 || readLe(b, 0, 4) != 20000630u) throw malformed();
+  if (readLe(b, 4, 4) & 0x1000u) throw malformed();  // multi-part: not written here
+  std::size_t pos = 8, cutBegin = 0, cutEnd = 0;
+  for (;;) {
+    if (pos >= b.size()) throw malformed();
+    if (b[pos] == '\0') {
+      ++pos;
+      break;
+    }
+    const std::size_t start = pos;
+    const std::size_t nameEnd = b.find('\0', pos);
+    if (nameEnd == std::string::npos) throw malformed();
+    const std::string name = b.substr(pos, nameEnd - pos);
+    const std::size_t typeEnd = b.find('\0', nameEnd + 1);
+    if (typeEnd == std::string::npos || typeEnd + 5 > b.size()) throw malformed();
+    const std::uint64_t size = readLe(b, typeEnd + 1, 4);
+    pos = typeEnd + 5 + std::size_t(size);
+    if (name == "capDate") cutBegin = start, cutEnd = pos;
+  }
+  if (cutEnd == 0) return;
+  const std::size_t headerEnd = pos;
+  if (headerEnd + 8 > b.size()) throw malformed();
+  const std::uint64_t first = readLe(b, headerEnd, 8);
+  if (first <= headerEnd || (first - headerEnd) % 8 != 0 || first > b.size()) throw malformed();
+  const std::size_t chunks = std::size_t((first - headerEnd) / 8);
+  const std::uint64_t cut = cutEnd - cutBegin;
+  for (std::size_t i = 0; i < chunks; ++i) {
+    const std::uint64_t off = readLe(b, headerEnd + 8 * i, 8);
+    if (off < first || off >= b.size()) throw malformed();
+    writeLe64(b, headerEnd + 8 * i, off - cut);
+  }
+  b.erase(cutBegin, cutEnd - cutBegin);
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(b.data(), std::streamsize(b.size()));
+  if (!out) throw InputError(shownPath, "", "writing failed while removing the OpenEXR capDate");
 }
 }  // namespace
 
@@ -59,6 +125,8 @@ void writeImage(const std::string& path, const Image& image) {
       ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
     }
     if (!ok || !out->close()) throw InputError(path, "", "writing failed: " + out->geterror());
+    // Identical pixels must give identical bytes: no time of writing in the file.
+    if (ext == ".exr") removeExrCaptureDate(tmp, path);
   });
 }
 

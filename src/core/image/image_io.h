@@ -3,7 +3,9 @@
 //  * PNG (and other 8-bit formats): round(clamp(c, 0, 1) * 255) per channel, no gamma, no sRGB
 //    transfer: pixel values are the lighting model's output as GL writes them.
 //  * EXR: float32, channels as named in the Image.
-// Writes are atomic (util/atomic_file.h). Read errors throw InputError naming the file.
+// Writes are atomic (util/atomic_file.h) and deterministic: identical pixels give identical
+// bytes (no DateTime / EXR capDate or other time of writing; OIIO adds no Software attribute).
+// Read errors throw InputError naming the file.
 #pragma once
 
 #include <string>
