@@ -12,7 +12,8 @@
 //
 // Bad input: a missing or unreadable REF, TEST, mask file or AOV side file exits 4; images
 // of different size or channel count exit 3; a bad option, a mask of the wrong size or an
-// AOV file without coverage/primid exits 2 with a message saying how to fix it.
+// AOV file without coverage/primid, or a mask that selects no pixel, exits 2 with a message
+// saying how to fix it.
 #include <cmath>
 #include <cstdio>
 #include <future>
@@ -127,6 +128,19 @@ int runDiff(const DiffArgs& a) {
         return fileError(e);
       }
       mask = maskFromImage(m, ref.width(), ref.height(), a.mask);
+    }
+    // A mask that selects nothing would compare nothing and pass: that is never what was meant.
+    if (mask.count() == 0) {
+      if (parseMaskKind(a.mask))
+        throw InputError("", "--mask",
+                         "the " + a.mask + " mask is empty: it selects no pixel of " + a.ref + " and " + a.test +
+                             (a.mask == "interior"
+                                  ? " (every covered pixel is within one pixel of a triangle edge, as on a "
+                                    "dense mesh); render at a larger --size, or use --mask edges or silhouette"
+                                  : "; check that the AOV side files belong to these renders, or use another --mask"));
+      throw InputError(a.mask, "--mask",
+                       "the mask is empty: its first channel is > 0.5 at no pixel; mark the pixels to "
+                       "compare with 1 (white) in the first channel");
     }
   }
 

@@ -92,5 +92,35 @@ TEST(Masks, CliWithMaskFileAndAovs) {
   EXPECT_NE(out.out.find("give a mask of the images' size"), std::string::npos) << out.out;
 }
 
+// A mask that selects no pixel would compare nothing and PASS; it is an error (exit 2) that
+// says the mask is empty and what to do, for a named mask and for a mask file.
+TEST(Masks, EmptyMaskIsAnError) {
+  const auto dir = tempDir("emptymask");
+  Image ref = Image::rgb(12, 8, 0.5f), test = ref;
+  test.at(3, 4, 1) = 0.9f;
+  const std::string r = (dir / "ref.exr").string(), t = (dir / "test.exr").string();
+  writeImage(r, ref);
+  writeImage(t, test);
+  // A dense mesh: every pixel its own triangle, so every pixel is an edge and none is interior.
+  Image dense(12, 8, {"primid", "coverage"}, 1.0f);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 12; ++x) dense.at(x, y, 0) = float(y * 12 + x);
+  writeImage((dir / "ref.aov.exr").string(), dense);
+  writeImage((dir / "test.aov.exr").string(), dense);
+  CommandOutput out = run(std::string(SHADELAB_BINARY) + " diff " + quote(r) + " " + quote(t) + " --mask interior", true);
+  EXPECT_EQ(out.exitCode, 2) << out.out;
+  EXPECT_NE(out.out.find("interior mask is empty"), std::string::npos) << out.out;
+  EXPECT_NE(out.out.find("larger --size"), std::string::npos) << out.out;
+  EXPECT_EQ(out.out.find("PASS"), std::string::npos) << out.out;
+
+  const std::string zero = (dir / "zero.png").string();
+  writeImage(zero, Image(12, 8, {"Y"}, 0.0f));
+  out = run(std::string(SHADELAB_BINARY) + " diff " + quote(r) + " " + quote(r) + " --mask " + quote(zero), true);
+  EXPECT_EQ(out.exitCode, 2) << out.out;  // even for identical images: nothing was compared
+  EXPECT_NE(out.out.find("zero.png"), std::string::npos) << out.out;
+  EXPECT_NE(out.out.find("the mask is empty"), std::string::npos) << out.out;
+  EXPECT_NE(out.out.find("1 (white)"), std::string::npos) << out.out;
+}
+
 }  // namespace
 }  // namespace shadelab::compare
