@@ -1,7 +1,9 @@
 // shadelab diff REF TEST: idiff-compatible numeric comparison plus perceptual metrics, masks,
-// a heatmap and a JSON record. Everything is computed by src/analysis/compare/; this file parses,
-// prints and sets the exit code (idiff's: 0 pass, 1 warning, 2 failure, 3 size or channel
-// mismatch, 4 file error; see compare/idiff.h for where and why it differs from idiff).
+// a heatmap and a JSON record. Everything is computed by src/analysis/compare/; this file parses
+// (idiff's single-dash spellings included, see idiffSpellings), converts the inputs (--flip-y,
+// --channels, --input-srgb), prints and sets the exit code (idiff's: 0 pass, 1 warning,
+// 2 failure, 3 size or channel mismatch, 4 file error; see compare/idiff.h for where and why
+// it differs from idiff).
 //
 // --json writes: reference, test, width, height, channels, npixels, mask, mean_error,
 // rms_error, psnr, max_error, max_x, max_y, max_channel (a name), nwarn, nfail, warn_percent,
@@ -14,8 +16,10 @@
 // of different size or channel count exit 3; a bad option, a mask of the wrong size or an
 // AOV file without coverage/primid, or a mask that selects no pixel, exits 2 with a message
 // saying how to fix it.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <future>
 #include <memory>
 #include <optional>
@@ -42,7 +46,53 @@ struct DiffArgs {
   std::string mask, heatmap, heatmapMetric, colormap = "magma", scale = "auto", json;
   int threads = 0;
   bool quiet = false;
+  // Images from GPUs and browsers.
+  bool flipY = false, inputSrgb = false;
+  std::string channels = "all";
+  // idiff's difference image and its accepted-only options.
+  std::string diffImage;
+  bool diffOnlyIfDiffers = false, diffAbs = false, perceptual = false, allSubimages = false, verbose = false;
+  float diffScale = 1.0f;
 };
+
+// GL's sRGB decode (EXT_texture_sRGB / GL 2.1 spec, 3.8.15): c <= 0.04045 ? c / 12.92
+// : ((c + 0.055) / 1.055)^2.4, on every channel but alpha ("A"), which is stored linearly.
+void decodeSrgb(Image& img) {
+  const int alpha = img.channelIndex("A");
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x)
+      for (int c = 0; c < img.channels(); ++c) {
+        if (c == alpha) continue;
+        float& v = img.at(x, y, c);
+        const double d = v;
+        v = float(d <= 0.04045 ? d / 12.92 : std::pow((d + 0.055) / 1.055, 2.4));
+      }
+}
+
+// glReadPixels returns the bottom row first: reverse the rows.
+void flipRows(Image& img) {
+  for (int y = 0; y < img.height() / 2; ++y)
+    for (int x = 0; x < img.width(); ++x)
+      for (int c = 0; c < img.channels(); ++c) std::swap(img.at(x, y, c), img.at(x, img.height() - 1 - y, c));
+}
+
+// --channels RGB: the channels named R, G, B, or else the first three.
+Image colourChannels(const Image& img, const std::string& file) {
+  std::vector<int> idx;
+  for (const char* n : {"R", "G", "B"}) idx.push_back(img.channelIndex(n));
+  if (std::find(idx.begin(), idx.end(), -1) != idx.end()) {
+    if (img.channels() < 3)
+      throw InputError(file, "--channels",
+                       "has " + std::to_string(img.channels()) +
+                           " channel(s); --channels RGB needs channels R, G, B or at least three channels");
+    idx = {0, 1, 2};
+  }
+  Image out(img.width(), img.height(), {"R", "G", "B"});
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x)
+      for (int c = 0; c < 3; ++c) out.at(x, y, c) = img.at(x, y, idx[std::size_t(c)]);
+  return out;
+}
 
 // JSON has no infinity or NaN: such values are written as the strings "inf", "-inf", "nan".
 nlohmann::json number(double v) {
@@ -67,6 +117,11 @@ int runDiff(const DiffArgs& a) {
     throw InputError("", "--heatmap-metric", "unknown metric '" + heatmapMetric + "'");
   const std::optional<Colormap> colormap = parseColormap(a.colormap);
   if (!colormap) throw InputError("", "--colormap", "'" + a.colormap + "': use magma, viridis, inferno or gray");
+  if (a.channels != "all" && a.channels != "RGB")
+    throw InputError("", "--channels", "'" + a.channels + "': use all (every channel, as idiff) or RGB");
+  if (a.perceptual)
+    std::fprintf(stderr, "shadelab diff: warning: -p (idiff's Yee perceptual test) is not implemented; the verdict "
+                         "uses the numeric thresholds only (add --metric flip for a perceptual figure)\n");
   double scaleMax = 0;
   if (a.scale != "auto") {
     char* end = nullptr;
@@ -95,6 +150,15 @@ int runDiff(const DiffArgs& a) {
     }
     if (refError) return fileError(*refError);
     if (testError) return fileError(*testError);
+  }
+  if (a.flipY) flipRows(test);
+  if (a.channels == "RGB") {
+    ref = colourChannels(ref, a.ref);
+    test = colourChannels(test, a.test);
+  }
+  if (a.inputSrgb) {
+    decodeSrgb(ref);
+    decodeSrgb(test);
   }
   if (auto why = incompatibility(ref, test)) {
     std::fprintf(stderr, "shadelab diff: error: %s and %s: %s; compare images rendered at the same --size\n",
@@ -183,6 +247,16 @@ int runDiff(const DiffArgs& a) {
                   tickLabel(layout.scaleMax).c_str());
   }
 
+  if (!a.diffImage.empty() && (!a.diffOnlyIfDiffers || stats.maxError > 0)) {
+    // idiff -o: REF - TEST per value (|REF - TEST| with -abs), times -scale.
+    Image d = ref;
+    for (std::size_t i = 0; i < d.data().size(); ++i) {
+      const float v = ref.data()[i] - test.data()[i];
+      d.data()[i] = (a.diffAbs ? std::fabs(v) : v) * a.diffScale;
+    }
+    writeImage(a.diffImage, d);
+  }
+
   if (!a.json.empty()) {
     nlohmann::json j;
     j["reference"] = a.ref;
@@ -228,6 +302,28 @@ int runDiff(const DiffArgs& a) {
 
 }  // namespace
 
+std::vector<std::string> idiffSpellings(std::vector<std::string> args) {
+  // idiff's single-dash names -> shadelab diff's. Only after "diff", only these exact tokens,
+  // and nothing after "--". -scale is the difference image's factor (not --scale, the heatmap's).
+  static const std::pair<const char*, const char*> names[] = {
+      {"-fail", "--fail"},         {"-failpercent", "--failpercent"},   {"-hardfail", "--hardfail"},
+      {"-failrelative", "--failrelative"}, {"-allowfailures", "--allowfailures"},
+      {"-warn", "--warn"},         {"-warnpercent", "--warnpercent"},   {"-hardwarn", "--hardwarn"},
+      {"-warnrelative", "--warnrelative"}, {"-o", "--diff-image"},     {"-od", "--diff-image-if-differs"},
+      {"-abs", "--diff-abs"},      {"-scale", "--diff-scale"},          {"-p", "--perceptual"},
+      {"-a", "--all-subimages"},   {"-v", "--verbose"},                 {"-q", "--quiet"}};
+  if (args.size() < 2 || args[1] != "diff") return args;
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    if (args[i] == "--") break;
+    for (const auto& [from, to] : names)
+      if (args[i] == from) {
+        args[i] = to;
+        break;
+      }
+  }
+  return args;
+}
+
 void addDiffCommand(CLI::App& app, CommandResult& result) {
   auto a = std::make_shared<DiffArgs>();
   CLI::App* cmd = app.add_subcommand(
@@ -269,6 +365,28 @@ void addDiffCommand(CLI::App& app, CommandResult& result) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing but FAILURE (to stderr) on failure");
+  auto* in = cmd->add_option_group("input", "Images from GPUs and browsers (applied in this order)");
+  in->add_flag("--flip-y", a->flipY,
+               "TEST's rows are bottom-first (glReadPixels order): flip TEST before comparing (REF is not flipped)");
+  in->add_option("--channels", a->channels,
+                 "all: every channel (idiff's; different counts exit 3) | RGB: only R, G, B of both images "
+                 "(by name, else the first three), so an RGBA image compares with an RGB one")
+      ->capture_default_str();
+  in->add_flag("--input-srgb", a->inputSrgb,
+               "REF and TEST (not the --mask file) hold sRGB-encoded values: decode both to linear before "
+               "comparing, with GL's formula c <= 0.04045 ? c/12.92 : ((c+0.055)/1.055)^2.4 (alpha A unchanged); "
+               "every figure and metric then sees linear values");
+  auto* id = cmd->add_option_group("idiff", "idiff's other options (idiff's -name spellings are accepted too)");
+  id->add_option("--diff-image", a->diffImage, "idiff -o: write REF - TEST to this file");
+  id->add_flag("--diff-image-if-differs", a->diffOnlyIfDiffers, "idiff -od: write --diff-image only if the images differ");
+  id->add_flag("--diff-abs", a->diffAbs, "idiff -abs: write |REF - TEST|");
+  id->add_option("--diff-scale", a->diffScale, "idiff -scale: multiply the difference image by this")
+      ->capture_default_str();
+  id->add_flag("--perceptual", a->perceptual,
+               "idiff -p: accepted, but the Yee test is not implemented (a warning says so); use --metric flip");
+  id->add_flag("--all-subimages", a->allSubimages,
+               "idiff -a: accepted; the first subimage is compared (shadelab writes one)");
+  id->add_flag("--verbose", a->verbose, "idiff -v: accepted; the figures are always printed");
   cmd->callback([a, &result] {
     auto limit = limitThreads(a->threads);
     result.exitCode = runDiff(*a);

@@ -25,6 +25,9 @@ struct CommandResult {
 void addSceneCommand(CLI::App& app, CommandResult& result);
 void addInspectCommand(CLI::App& app, CommandResult& result);
 void addRenderCommand(CLI::App& app, CommandResult& result);
+// idiff's single-dash option names (-fail, -o, -abs, -scale, ...) rewritten to shadelab diff's
+// for a "diff" command line (argv[1] == "diff"); any other command line is returned unchanged.
+std::vector<std::string> idiffSpellings(std::vector<std::string> args);
 void addDiffCommand(CLI::App& app, CommandResult& result);
 void addArtefactsCommand(CLI::App& app, CommandResult& result);
 void addReportCommand(CLI::App& app, CommandResult& result);

@@ -90,7 +90,11 @@ int main(int argc, char** argv) {
   std::string command = argc > 1 ? argv[1] : "";
   try {
     try {
-      app.parse(argc, argv);
+      // idiff's single-dash spellings, which CLI11 cannot declare, become diff's own names.
+      std::vector<std::string> args = cli::idiffSpellings(std::vector<std::string>(argv, argv + argc));
+      std::vector<char*> rewritten;
+      for (std::string& arg : args) rewritten.push_back(arg.data());
+      app.parse(int(rewritten.size()), rewritten.data());
     } catch (const CLI::CallForHelp& e) {
       return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {

@@ -11,6 +11,7 @@ shadelab_add_gtest(compare_tests SOURCES
   heatmap_test.cpp
   masks_test.cpp
   determinism_test.cpp
+  real_input_test.cpp
   LIBS shadelab::compare)
 target_compile_definitions(compare_tests PRIVATE SHADELAB_IDIFF="${SHADELAB_IDIFF_EXECUTABLE}")
 target_link_libraries(compare_tests PRIVATE TBB::tbb)

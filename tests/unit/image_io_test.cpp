@@ -100,6 +100,24 @@ TEST(ImageIo, WritesAreByteIdenticalAndCarryNoTime) {
   }
 }
 
+// A 16-bit PNG (what GPUs' and browsers' captures often are) reads as value / 65535.
+TEST(ImageIo, SixteenBitPngReadsAsValueOver65535) {
+  const std::string path = (tempDir() / "sixteen.png").string();
+  const std::uint16_t px[6] = {0, 1, 257, 32768, 65534, 65535};
+  {
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(2, 1, 3, OIIO::TypeDesc::UINT16);
+    ASSERT_TRUE(out->open(path, spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, px));
+    ASSERT_TRUE(out->close());
+  }
+  const Image back = readImage(path);
+  ASSERT_EQ(back.channels(), 3);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_FLOAT_EQ(back.data()[std::size_t(i)], float(px[i]) / 65535.0f) << i;
+}
+
 TEST(ImageIo, MissingFileIsAnInputError) {
   EXPECT_THROW(readImage("/nonexistent/file.exr"), InputError);
 }

@@ -45,8 +45,12 @@
 //  6. The figures are always printed (idiff prints them only on a warning or failure, or
 //     with -v); -q prints nothing but FAILURE on stderr, as idiff -q.
 //  7. With --mask, every figure (including the percentages) is over the included pixels.
-//  8. One subimage, no MIP levels, no deep data, no -p (Yee) perceptual test, no -o
-//     difference image: --heatmap and --metric replace them.
+//  8. One subimage, no MIP levels, no deep data, no -p (Yee) perceptual test: -a and -p are
+//     accepted so idiff command lines run, -p with a warning that it is not implemented
+//     (--metric flip is the perceptual figure). idiff's -o/-od/-abs/-scale difference image
+//     is written as idiff writes it (REF - TEST, or |REF - TEST|, times the scale).
+//  9. idiff's single-dash spellings (-fail, -o, ...) are rewritten to the double-dash names
+//     before parsing (cli/cmd_diff.cpp idiffSpellings), so an idiff command line works.
 #pragma once
 
 #include <cstdint>

@@ -5,6 +5,8 @@
 //  * EXR: float32, channels as named in the Image.
 // Writes are atomic (util/atomic_file.h) and deterministic: identical pixels give identical
 // bytes (no DateTime / EXR capDate or other time of writing; OIIO adds no Software attribute).
+// Reads: every format as float through OIIO; a 16-bit PNG reads as value / 65535 (OIIO's
+// conversion, checked by tests/unit/image_io_test.cpp); no transfer function is applied.
 // Read errors throw InputError naming the file.
 #pragma once
 
