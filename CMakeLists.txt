@@ -58,7 +58,7 @@ add_subdirectory(tracer)        # shadelab::tracer    the Embree ground truth   
 add_subdirectory(src/render)    # shadelab::render    the front door to both renderers -> raster, tracer
 add_subdirectory(src/analysis)  # shadelab::compare, ::generate, ::artefacts, ::report
 add_subdirectory(src/cli)       # the shadelab executable (thin: parses and prints)
-# shadelab_check_layers()  (enabled once the tree obeys it)
+shadelab_check_layers()
 
 if(SHADELAB_BUILD_TESTS)
   enable_testing()
