@@ -8,6 +8,7 @@
 
 #include "raster/rasterizer.h"
 #include "tests/raster/test_scenes.h"
+#include "tests/support/scene_builders.h"
 
 namespace {
 
@@ -26,8 +27,7 @@ const Scene& benchScene(int stacks) {
   m.front.specular = {0.6, 0.6, 0.6, 1};
   m.front.shininess = 30;
   s.materials.push_back(m);
-  Mesh sphere = testing::sphere({0, 0, -4}, 1.5, stacks, 2 * stacks);
-  sphere.material = 0;
+  Mesh sphere = test::sphereMesh({.center = {0, 0, -4}, .radius = 1.5, .stacks = stacks, .slices = 2 * stacks}, 0);
   s.meshes.push_back(sphere);
   return cache.emplace(stacks, std::move(s)).first->second;
 }

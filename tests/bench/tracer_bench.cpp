@@ -23,6 +23,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "tests/support/scene_builders.h"
 #include "tracer/embree_scene.h"
 #include "tracer/render_loop.h"
 
@@ -35,36 +36,6 @@ int imageSize() {
   const char* env = std::getenv("SHADELAB_BENCH_SIZE");
   const int n = env ? std::atoi(env) : 1024;
   return n > 0 ? n : 1024;
-}
-
-Mesh uvSphere(const glm::dvec3& c, double r, int segments, int rings, bool exact) {
-  Mesh m;
-  m.name = "sphere";
-  m.eyeFromModel = glm::translate(glm::dmat4(1.0), c);
-  m.material = 0;
-  for (int j = 0; j <= rings; ++j)
-    for (int i = 0; i <= segments; ++i) {
-      const double theta = kPi * j / rings, phi = 2.0 * kPi * i / segments;
-      const glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
-      m.positionsEye.push_back(c + r * n);
-      m.normalsEye.push_back(n);
-    }
-  auto idx = [&](int i, int j) { return std::uint32_t(j * (segments + 1) + i); };
-  for (int j = 0; j < rings; ++j)
-    for (int i = 0; i < segments; ++i) {
-      if (j != 0) m.triangles.push_back({{idx(i, j), idx(i, j + 1), idx(i + 1, j + 1)}, 2});
-      if (j != rings - 1) m.triangles.push_back({{idx(i, j), idx(i + 1, j + 1), idx(i + 1, j)}, 2});
-    }
-  for (const Triangle& t : m.triangles)
-    m.facetNormalsEye.push_back(glm::normalize(glm::cross(m.positionsEye[t.v[1]] - m.positionsEye[t.v[0]],
-                                                          m.positionsEye[t.v[2]] - m.positionsEye[t.v[0]])));
-  if (exact) {
-    Surface s;
-    s.center = glm::dvec3(0.0);
-    s.radius = r;
-    m.surface = s;
-  }
-  return m;
 }
 
 Scene litScene() {
@@ -89,7 +60,10 @@ Scene litScene() {
 const Scene& meshScene() {
   static const Scene s = [] {
     Scene sc = litScene();
-    sc.meshes.push_back(uvSphere({0, 0, -3}, 1.0, 1000, 500, false));  // 998,000 triangles
+    sc.meshes.push_back(test::sphereMesh({.radius = 1.0, .stacks = 500, .slices = 1000,  // 998,000 triangles
+                                          .style = test::SphereStyle::OpenPoles,
+                                          .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -3))},
+                                         0));
     return sc;
   }();
   return s;
@@ -100,7 +74,10 @@ const Scene& exactScene() {
     Scene sc = litScene();
     for (int j = 0; j < 4; ++j)
       for (int i = 0; i < 4; ++i)
-        sc.meshes.push_back(uvSphere({-1.5 + i, -1.5 + j, -4.5}, 0.45, 16, 8, true));
+        sc.meshes.push_back(test::sphereMesh(
+            {.radius = 0.45, .stacks = 8, .slices = 16, .style = test::SphereStyle::OpenPoles,
+             .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(-1.5 + i, -1.5 + j, -4.5)), .exactSurface = true},
+            0));
     return sc;
   }();
   return s;

@@ -23,10 +23,14 @@
 #include "src/core/image/image_io.h"
 #include "tests/oracle/mesa_renderer.h"
 #include "tests/oracle/oracle_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/shading/shading_context.h"
 
 namespace shadelab::oracle {
+
+using namespace test;  // tests/support/
+
 namespace {
 
 int q8(double c) { return int(quantize8(float(c))); }

@@ -20,10 +20,14 @@
 
 #include "tests/oracle/mesa_renderer.h"
 #include "tests/oracle/oracle_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "tests/oracle/probe_scenes.h"
 #include "src/core/shading/shading_context.h"
 
 namespace shadelab::oracle {
+
+using namespace test;  // tests/support/scene_builders.h
+
 namespace {
 
 // The shared model's colour of the probe's provoking vertex, exactly as a renderer of the

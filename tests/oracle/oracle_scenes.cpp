@@ -2,21 +2,15 @@
 
 #include <cmath>
 
-#include "src/core/util/check.h"
+#include "tests/support/scene_builders.h"
 
 namespace shadelab::oracle {
+
+using namespace test;  // tests/support/scene_builders.h
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Triangle (a, b, c) ordered so that its counter-clockwise normal points along `outward`.
-void addTriangleFacing(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c,
-                       const glm::dvec3& outward) {
-  const glm::dvec3& pa = mesh.positionsEye[a];
-  const glm::dvec3 n = glm::cross(mesh.positionsEye[b] - pa, mesh.positionsEye[c] - pa);
-  if (glm::dot(n, outward) < 0.0) std::swap(b, c);
-  mesh.triangles.push_back({{a, b, c}, 2});
-}
 
 glm::dvec4 smoothColor(const glm::dvec3& p) {
   return {0.5 + 0.45 * std::sin(1.7 * p.x + 0.3), 0.5 + 0.45 * std::sin(2.3 * p.y + 1.1 * p.z),
@@ -140,10 +134,12 @@ OracleScene directionalScene() {
   const int gold = addMaterial(s, material("gold", {0.7, 0.55, 0.2}, {0.9, 0.8, 0.5}, 128.0));
   const int grey = addMaterial(s, material("grey", {0.5, 0.5, 0.5}, {0.2, 0.2, 0.2}, 10.0));
   Mesh a = newMesh("sphere", red);
-  appendSphere(a, {0.3, 0.0, -5.0}, 1.0, 48, 24);
+  appendSphere(a, {.center = {0.3, 0.0, -5.0}, .radius = 1.0, .stacks = 24, .slices = 48,
+                   .style = SphereStyle::Unwelded});
   addMesh(s, std::move(a));
   Mesh b = newMesh("small sphere", gold);
-  appendSphere(b, {-2.2, 0.4, -7.5}, 0.8, 32, 16);
+  appendSphere(b, {.center = {-2.2, 0.4, -7.5}, .radius = 0.8, .stacks = 16, .slices = 32,
+                   .style = SphereStyle::Unwelded});
   addMesh(s, std::move(b));
   addFloor(s, grey, 24);
   return finish("directional", std::move(s));
@@ -162,10 +158,12 @@ OracleScene pointAttenuationScene() {
   const int white = addMaterial(s, material("white", {0.8, 0.8, 0.8}, {0.7, 0.7, 0.7}, 25.0));
   const int floorMat = addMaterial(s, material("floor", {0.6, 0.6, 0.55}, {0.4, 0.4, 0.4}, 60.0));
   Mesh a = newMesh("sphere", white);
-  appendSphere(a, {0.0, -0.1, -6.0}, 1.0, 48, 24);
+  appendSphere(a, {.center = {0.0, -0.1, -6.0}, .radius = 1.0, .stacks = 24, .slices = 48,
+                   .style = SphereStyle::Unwelded});
   addMesh(s, std::move(a));
   Mesh b = newMesh("far sphere", white);
-  appendSphere(b, {-1.8, -0.3, -10.5}, 0.8, 32, 16);
+  appendSphere(b, {.center = {-1.8, -0.3, -10.5}, .radius = 0.8, .stacks = 16, .slices = 32,
+                   .style = SphereStyle::Unwelded});
   addMesh(s, std::move(b));
   addFloor(s, floorMat, 32);
   return finish("point_attenuation_local_viewer", std::move(s));
@@ -183,7 +181,8 @@ OracleScene spotScene() {
   const int matte = addMaterial(s, material("matte", {0.8, 0.8, 0.8}, {0.3, 0.3, 0.3}, 8.0));
   const int shiny = addMaterial(s, material("shiny", {0.3, 0.6, 0.8}, {0.8, 0.8, 0.8}, 90.0));
   Mesh a = newMesh("sphere", shiny);
-  appendSphere(a, {0.1, -0.3, -6.0}, 0.8, 40, 20);
+  appendSphere(a, {.center = {0.1, -0.3, -6.0}, .radius = 0.8, .stacks = 20, .slices = 40,
+                   .style = SphereStyle::Unwelded});
   addMesh(s, std::move(a));
   addFloor(s, matte, 48);
   return finish("spot", std::move(s));
@@ -212,12 +211,12 @@ OracleScene twoSideScene() {
 
   Mesh a = newMesh("open double-sided sphere", openMat);
   const glm::dvec3 ca{0.8, 0.0, -5.5};
-  appendSphere(a, ca, 1.1, 48, 24);
+  appendSphere(a, {.center = ca, .radius = 1.1, .stacks = 24, .slices = 48, .style = SphereStyle::Unwelded});
   cutOpen(a, ca, glm::normalize(glm::dvec3(-0.3, 0.2, 1.0)), 0.45);
   addMesh(s, std::move(a));
   Mesh b = newMesh("open culled sphere", culledMat);
   const glm::dvec3 cb{-2.0, 0.2, -7.0};
-  appendSphere(b, cb, 0.9, 40, 20);
+  appendSphere(b, {.center = cb, .radius = 0.9, .stacks = 20, .slices = 40, .style = SphereStyle::Unwelded});
   cutOpen(b, cb, glm::normalize(glm::dvec3(0.4, 0.1, 1.0)), 0.3);
   addMesh(s, std::move(b));
   // A card whose front faces away from the viewer: seen only by its back.
@@ -240,10 +239,12 @@ OracleScene colorMaterialScene() {
   const int plain = addMaterial(s, material("plain (no vertex colours)", {0.2, 0.7, 0.3},
                                             {0.1, 0.1, 0.1}, 5.0));
   Mesh a = newMesh("coloured sphere", glossy);
-  appendSphere(a, {0.4, 0.0, -5.5}, 1.1, 48, 24, smoothColor);
+  appendSphere(a, {.center = {0.4, 0.0, -5.5}, .radius = 1.1, .stacks = 24, .slices = 48,
+                   .style = SphereStyle::Unwelded, .color = smoothColor});
   addMesh(s, std::move(a));
   Mesh b = newMesh("uncoloured sphere", plain);
-  appendSphere(b, {-2.2, 0.2, -7.5}, 0.8, 32, 16);
+  appendSphere(b, {.center = {-2.2, 0.2, -7.5}, .radius = 0.8, .stacks = 16, .slices = 32,
+                   .style = SphereStyle::Unwelded});
   addMesh(s, std::move(b));
   addFloor(s, glossy, 24, smoothColor);
   return finish("color_material_diffuse", std::move(s));
@@ -266,7 +267,8 @@ OracleScene gltfVertexColorScene() {
   const int mat = addMaterial(s, m);
   Mesh a = newMesh("open vertex-coloured sphere", mat);
   const glm::dvec3 ca{0.3, 0.0, -5.5};
-  appendSphere(a, ca, 1.1, 48, 24, smoothColor);
+  appendSphere(a, {.center = ca, .radius = 1.1, .stacks = 24, .slices = 48,
+                   .style = SphereStyle::Unwelded, .color = smoothColor});
   cutOpen(a, ca, glm::normalize(glm::dvec3(0.2, 0.3, 1.0)), 0.5);
   a.vertexColorDrivesMaterial = true;
   addMesh(s, std::move(a));
@@ -296,7 +298,8 @@ OracleScene colorMaterialSpecularScene() {
   const int mat = addMaterial(s, m);
   Mesh a = newMesh("open sphere", mat);
   const glm::dvec3 ca{0.2, 0.0, -5.0};
-  appendSphere(a, ca, 1.1, 48, 24, smoothColor);
+  appendSphere(a, {.center = ca, .radius = 1.1, .stacks = 24, .slices = 48,
+                   .style = SphereStyle::Unwelded, .color = smoothColor});
   cutOpen(a, ca, glm::normalize(glm::dvec3(-0.2, 0.4, 1.0)), 0.4);
   addMesh(s, std::move(a));
   addFloor(s, mat, 24, smoothColor);
@@ -351,7 +354,8 @@ OracleScene unlitStripsFansScene() {
 
   // A vertex-coloured sphere drawn as triangles: Gouraud shows the interpolation.
   Mesh ball = newMesh("unlit sphere", plain);
-  appendSphere(ball, {0.8, -0.5, -9.0}, 0.9, 24, 12, hashed);
+  appendSphere(ball, {.center = {0.8, -0.5, -9.0}, .radius = 0.9, .stacks = 12, .slices = 24,
+                      .style = SphereStyle::Unwelded, .color = hashed});
   addMesh(s, std::move(ball));
   return finish("unlit_strips_fans", std::move(s));
 }
@@ -430,7 +434,8 @@ OracleScene fogScene(FogMode mode, const std::string& name) {
   const int grey = addMaterial(s, material("grey", {0.45, 0.45, 0.4}, {0.1, 0.1, 0.1}, 10.0));
   for (int i = 0; i < 4; ++i) {
     Mesh m = newMesh("sphere " + std::to_string(i), i % 2 ? blue : red);
-    appendSphere(m, {-2.0 + 1.4 * i, -0.4, -3.5 - 3.0 * i}, 0.7, 32, 16);
+    appendSphere(m, {.center = {-2.0 + 1.4 * i, -0.4, -3.5 - 3.0 * i}, .radius = 0.7, .stacks = 16, .slices = 32,
+                     .style = SphereStyle::Unwelded});
     addMesh(s, std::move(m));
   }
   addFloor(s, grey, 32);
@@ -499,52 +504,6 @@ OracleScene polygonScene() {
 
 }  // namespace
 
-std::uint32_t addVertex(Mesh& mesh, const glm::dvec3& pEye, const glm::dvec3& nEye,
-                        const ColorFunction& color) {
-  mesh.positionsEye.push_back(pEye);
-  mesh.normalsEye.push_back(nEye);
-  if (color) mesh.colors.push_back(color(pEye));
-  SHADELAB_CHECK(mesh.colors.empty() || mesh.colors.size() == mesh.positionsEye.size());
-  return std::uint32_t(mesh.positionsEye.size() - 1);
-}
-
-void appendSphere(Mesh& mesh, const glm::dvec3& center, double radius, int slices, int stacks,
-                  const ColorFunction& color) {
-  const std::uint32_t base = std::uint32_t(mesh.positionsEye.size());
-  for (int i = 0; i <= stacks; ++i) {
-    const double theta = kPi * i / stacks;  // 0 at the top (+Y)
-    for (int j = 0; j <= slices; ++j) {
-      const double phi = 2.0 * kPi * j / slices;
-      const glm::dvec3 n{std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)};
-      addVertex(mesh, center + radius * n, n, color);
-    }
-  }
-  auto at = [&](int i, int j) { return base + std::uint32_t(i * (slices + 1) + j); };
-  for (int i = 0; i < stacks; ++i)
-    for (int j = 0; j < slices; ++j) {
-      const std::uint32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
-      const glm::dvec3 mid = 0.25 * (mesh.positionsEye[a] + mesh.positionsEye[b] +
-                                     mesh.positionsEye[c] + mesh.positionsEye[d]) - center;
-      if (i != 0) addTriangleFacing(mesh, a, b, d, mid);
-      if (i != stacks - 1) addTriangleFacing(mesh, b, c, d, mid);
-    }
-}
-
-void appendGrid(Mesh& mesh, const glm::dvec3& origin, const glm::dvec3& u, const glm::dvec3& v,
-                int nu, int nv, const ColorFunction& color) {
-  const glm::dvec3 n = glm::normalize(glm::cross(u, v));
-  const std::uint32_t base = std::uint32_t(mesh.positionsEye.size());
-  for (int j = 0; j <= nv; ++j)
-    for (int i = 0; i <= nu; ++i)
-      addVertex(mesh, origin + (double(i) / nu) * u + (double(j) / nv) * v, n, color);
-  auto at = [&](int i, int j) { return base + std::uint32_t(j * (nu + 1) + i); };
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      mesh.triangles.push_back({{at(i, j), at(i + 1, j), at(i + 1, j + 1)}, 2});
-      mesh.triangles.push_back({{at(i, j), at(i + 1, j + 1), at(i, j + 1)}, 2});
-    }
-}
-
 void appendStrip(Mesh& mesh, const std::vector<std::uint32_t>& idx) {
   for (std::size_t i = 0; i + 2 < idx.size(); ++i) {
     if (i % 2 == 0) mesh.triangles.push_back({{idx[i], idx[i + 1], idx[i + 2]}, 2});
@@ -555,15 +514,6 @@ void appendStrip(Mesh& mesh, const std::vector<std::uint32_t>& idx) {
 void appendFan(Mesh& mesh, const std::vector<std::uint32_t>& idx) {
   for (std::size_t i = 0; i + 2 < idx.size(); ++i)
     mesh.triangles.push_back({{idx[0], idx[i + 1], idx[i + 2]}, 2});
-}
-
-void computeFacetNormals(Mesh& mesh) {
-  mesh.facetNormalsEye.clear();
-  for (const Triangle& t : mesh.triangles) {
-    const glm::dvec3& a = mesh.positionsEye[t.v[0]];
-    const glm::dvec3 n = glm::cross(mesh.positionsEye[t.v[1]] - a, mesh.positionsEye[t.v[2]] - a);
-    mesh.facetNormalsEye.push_back(normalizeOrZero(n));
-  }
 }
 
 Camera oracleCamera() {
@@ -613,7 +563,8 @@ Scene timingScene(int triangles) {
   for (int j = 0; j < 7; ++j)
     for (int i = 0; i < 7; ++i) {
       Mesh m = newMesh("sphere", mat);
-      appendSphere(m, {-3.0 + i * 1.0, -2.25 + j * 0.75, -8.0}, 0.55, slices, stacks);
+      appendSphere(m, {.center = {-3.0 + i * 1.0, -2.25 + j * 0.75, -8.0}, .radius = 0.55, .stacks = stacks, .slices = slices,
+                       .style = SphereStyle::Unwelded});
       addMesh(s, std::move(m));
     }
   return s;

@@ -26,10 +26,14 @@
 #include "src/core/image/image_io.h"
 #include "tests/oracle/mesa_renderer.h"
 #include "tests/oracle/oracle_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "tests/oracle/probe_scenes.h"
 #include "raster/rasterizer.h"
 
 namespace shadelab::oracle {
+
+using namespace test;  // tests/support/scene_builders.h
+
 namespace {
 
 constexpr double kRequiredAgreement = 0.995;

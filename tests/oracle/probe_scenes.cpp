@@ -6,8 +6,12 @@
 #include <string>
 
 #include "tests/oracle/oracle_scenes.h"
+#include "tests/support/scene_builders.h"
 
 namespace shadelab::oracle {
+
+using namespace test;  // tests/support/scene_builders.h
+
 namespace {
 
 double pick(Random& r, std::initializer_list<double> values) {

@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include "raster/rasterizer.h"
-#include "test_scenes.h"
+#include "tests/raster/test_scenes.h"
+#include "tests/support/scene_builders.h"
 
 namespace shadelab::raster {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 // A floor y = -1 over x in [-10, 10], z in [-20, +4] (it runs behind the eye), as a grid of
 // quads so that many shared edges cross the near plane and w = 0.
@@ -112,7 +114,8 @@ TEST(Clipping, TriangleThroughWZero) {
 
 TEST(Clipping, FarPlaneAndInfiniteFar) {
   Scene s = emptyScene();
-  s.meshes.push_back(quad(0, 0, 5e5, 5e5, -5e5));
+  s.meshes.push_back(quadMesh({.corner = {-5e5, -5e5, -5e5}, .u = {1e6, 0, 0}, .v = {0, 1e6, 0},
+                               .vertexNormals = false}));
   std::vector<int> hits;
   RasterOptions o = options(16, 16);
   o.sampleHitCounts = &hits;

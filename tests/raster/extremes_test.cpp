@@ -8,12 +8,14 @@
 
 #include "raster/rasterizer.h"
 #include "src/core/shading/shading_context.h"
-#include "test_scenes.h"
+#include "tests/raster/test_scenes.h"
+#include "tests/support/scene_builders.h"
 
 namespace shadelab::raster {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 void expectFiniteInRange(const RenderOutput& out) {
   for (float v : out.color.data()) {
@@ -87,9 +89,11 @@ TEST(Extremes, FarAwayUnderAHugeDepthRatio) {
   // depth is 1 - n/d to first order: 2e5 and 9.9e5 differ by 4e-7, some 7 float ulps below 1.
   // (9e5 against 9.9e5 would differ by 1e-8, below float resolution: both round to 1.0f and
   // the first drawn wins, as in any float window-z depth buffer.)
-  Mesh back = quad(0, 0, 4e5, 4e5, -9.9e5);
+  Mesh back = quadMesh({.corner = {-4e5, -4e5, -9.9e5}, .u = {8e5, 0, 0}, .v = {0, 8e5, 0},
+                        .vertexNormals = false});
   back.material = 0;
-  Mesh front = quad(0, 0, 0.5e5, 0.5e5, -2.0e5);
+  Mesh front = quadMesh({.corner = {-0.5e5, -0.5e5, -2.0e5}, .u = {1e5, 0, 0}, .v = {0, 1e5, 0},
+                         .vertexNormals = false});
   front.material = 1;
   for (int order = 0; order < 2; ++order)
   for (Shading sh : {Shading::Gouraud, Shading::Phong}) {
@@ -117,7 +121,7 @@ TEST(Extremes, ShininessAMillionUnderPhong) {
   m.front.shininess = 1e6;
   m.front.diffuse = {0.2, 0.2, 0.2, 1};
   s.materials.push_back(m);
-  Mesh sp = sphere({0, 0, -5}, 1.5, 24, 32);
+  Mesh sp = sphereMesh({.center = {0, 0, -5}, .radius = 1.5, .stacks = 24, .slices = 32});
   sp.material = 0;
   s.meshes.push_back(sp);
   RasterOptions o = options(65, 65, Shading::Phong);
@@ -135,7 +139,7 @@ TEST(Extremes, ShininessAMillionUnderPhong) {
 TEST(Watertight, ClosedSphereThroughThePipeline) {
   for (int spp : {1, 4}) {
     Scene s = emptyScene();
-    s.meshes.push_back(sphere({0.1, -0.05, -4}, 1.3, 40, 80));  // 6320 triangles
+    s.meshes.push_back(sphereMesh({.center = {0.1, -0.05, -4}, .radius = 1.3, .stacks = 40, .slices = 80}));  // 6320 triangles
     s.materials.push_back(Material{});
     s.meshes[0].material = 0;
     RasterOptions o = options(120, 100);

@@ -7,12 +7,14 @@
 #include <gtest/gtest.h>
 
 #include "raster/rasterizer.h"
-#include "test_scenes.h"
+#include "tests/raster/test_scenes.h"
+#include "tests/support/scene_builders.h"
 
 namespace shadelab::raster {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 // A floor strip y = -0.3, x in [-0.3, 0.3], from depth w0 (red 0) to depth w1 (red 1).
 Scene recedingStrip(double w0, double w1) {

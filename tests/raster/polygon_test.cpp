@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include "raster/rasterizer.h"
-#include "test_scenes.h"
+#include "tests/raster/test_scenes.h"
+#include "tests/support/scene_builders.h"
 
 namespace shadelab::raster {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 // A square of half-diagonal 0.8 around the origin at z = -1, rotated by `degrees` on screen,
 // vertex values (red) `values` in CCW order, as one native polygon (plus its fan triangles).

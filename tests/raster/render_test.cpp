@@ -9,12 +9,14 @@
 #include "raster/rasterizer.h"
 #include "src/core/shading/shading_context.h"
 #include "src/core/util/error.h"
-#include "test_scenes.h"
+#include "tests/raster/test_scenes.h"
+#include "tests/support/scene_builders.h"
 
 namespace shadelab::raster {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 // The colour the shared model gives for the GL default material at a point with normal n.
 glm::dvec3 modelColor(const Scene& s, const glm::dvec3& pEye, const glm::dvec3& n, Face face = Face::Front) {
@@ -26,7 +28,8 @@ glm::dvec3 modelColor(const Scene& s, const glm::dvec3& pEye, const glm::dvec3& 
 TEST(Render, FacingQuadHasTheModelColourEverywhere) {
   Scene s = emptyScene();
   s.lights.push_back(directionalLight({0.3, 0.2, 1.0}));
-  s.meshes.push_back(quad(0.0, 0.0, 1.0, 1.0, -3.0));
+  s.meshes.push_back(quadMesh({.corner = {-1.0, -1.0, -3.0}, .u = {2.0, 0, 0}, .v = {0, 2.0, 0},
+                               .vertexNormals = false}));
   const glm::dvec3 expected = modelColor(s, {0, 0, -3}, {0, 0, 1});
   for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
     const RenderOutput out = render(s, options(32, 32, sh));
@@ -38,7 +41,8 @@ TEST(Render, FacingQuadHasTheModelColourEverywhere) {
 
 TEST(Render, SummaryNamesTheMethod) {
   Scene s = emptyScene();
-  s.meshes.push_back(quad(0.0, 0.0, 1.0, 1.0, -3.0));
+  s.meshes.push_back(quadMesh({.corner = {-1.0, -1.0, -3.0}, .u = {2.0, 0, 0}, .v = {0, 2.0, 0},
+                               .vertexNormals = false}));
   RasterOptions o = options(16, 8);
   const RenderOutput out = render(s, o);
   EXPECT_EQ(out.summary.rfind("gouraud (perspective, incremental): 16x8, spp 1, 2 triangles in ", 0), 0u)

@@ -6,12 +6,14 @@
 
 #include "raster/rasterizer.h"
 #include "src/core/shading/shading_context.h"
-#include "test_scenes.h"
+#include "tests/raster/test_scenes.h"
+#include "tests/support/scene_builders.h"
 
 namespace shadelab::raster {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 // Window position of an eye-space point.
 glm::dvec2 windowOf(const Scene& s, const RasterOptions& o, const glm::dvec3& pEye) {
@@ -218,8 +220,10 @@ TEST(Aovs, PrimidCoverageAndSupersampling) {
   useOrthographic(s, 8.0, 8.0);  // 16 x 16 pixels: one eye unit per pixel
   s.state.background = {1.0, 1.0, 1.0};
   s.state.lighting = false;
-  s.meshes.push_back(quad(-4.0, 0.0, 2.0, 2.0, -1.0));  // triangles 0, 1
-  s.meshes.push_back(quad(3.0, 0.0, 2.5, 2.0, -1.0));   // triangles 2, 3: x from 0.5 to 5.5
+  s.meshes.push_back(quadMesh({.corner = {-6.0, -2.0, -1.0}, .u = {4.0, 0, 0}, .v = {0, 4.0, 0},
+                               .vertexNormals = false}));  // triangles 0, 1
+  s.meshes.push_back(quadMesh({.corner = {0.5, -2.0, -1.0}, .u = {5.0, 0, 0}, .v = {0, 4.0, 0},
+                               .vertexNormals = false}));  // triangles 2, 3: x from 0.5 to 5.5
   s.meshes[0].colors.assign(4, glm::dvec4(0.0, 0.0, 0.0, 1.0));
   s.meshes[1].colors.assign(4, glm::dvec4(0.0, 0.0, 0.0, 1.0));
   RasterOptions o = options(16, 16);
@@ -248,6 +252,7 @@ namespace shadelab::raster {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 // Gouraud at a vertex is the shared model's colour of that vertex: a fan around a hub vertex
 // that sits exactly on a pixel centre, under a spot-lit, attenuated, specular local-viewer

@@ -4,7 +4,8 @@
 #include <cstdio>
 
 #include "src/core/shading/shading_context.h"
-#include "test_scenes.h"
+#include "tests/tracer/test_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "tracer/area_light.h"
 #include "tracer/tracer.h"
 
@@ -12,6 +13,7 @@ namespace shadelab::tracer {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 // (1/A) ∫∫ cos θs cos θl / d² dA for a point at distance h below the centre of an a x b
 // rectangle facing it, the surface facing the rectangle: with d² = x² + y² + h² the integrand
@@ -34,7 +36,7 @@ Scene formFactorScene(double a, double b, double h) {
   s.camera.yfovRadians = 10.0 * kPi / 180.0;
   s.state.lightModelAmbient = glm::dvec4(0.0);
   s.materials.push_back(makeMaterial({0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 0));
-  s.meshes.push_back(makeQuadMesh({-10, -10, -5}, {20, 0, 0}, {0, 20, 0}));
+  s.meshes.push_back(quadMesh({.corner = {-10, -10, -5}, .u = {20, 0, 0}, .v = {0, 20, 0}}, 0));
   AreaLight area;
   area.name = "panel";
   area.centerEye = {0.0, 0.0, -5.0 + h};
@@ -76,7 +78,8 @@ TEST(AreaLight, SmallFarLightTendsToAPointLight) {
   area.camera.yfovRadians = 45.0 * kPi / 180.0;
   area.materials.push_back(makeMaterial({0.2, 0.2, 0.2}, {0.7, 0.6, 0.5}, {0.4, 0.4, 0.4}, 10.0));
   const glm::dvec3 c(0, 0, -4);
-  area.meshes.push_back(makeSphereMesh({0, 0, 0}, 1.0, glm::translate(glm::dmat4(1.0), c), 16, 8));
+  area.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
+                                    .eyeFromModel = glm::translate(glm::dmat4(1.0), c), .exactSurface = true}, 0));
   const glm::dvec3 lightPos(3.0, 3.0, -1.0);
   Scene point = area;
   AreaLight al;
@@ -150,7 +153,8 @@ TEST(AreaLight, FineEmulationApproachesTheIntegral) {
   s.camera.yfovRadians = 45.0 * kPi / 180.0;
   s.materials.push_back(makeMaterial({0.2, 0.2, 0.2}, {0.6, 0.5, 0.4}, {0.5, 0.5, 0.5}, 8.0));
   const glm::dvec3 c(0, 0, -4);
-  s.meshes.push_back(makeSphereMesh({0, 0, 0}, 1.0, glm::translate(glm::dmat4(1.0), c), 16, 8));
+  s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
+                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c), .exactSurface = true}, 0));
   AreaLight al;
   al.centerEye = {0.5, 2.5, -2.5};
   al.normalEye = glm::normalize(c - al.centerEye);

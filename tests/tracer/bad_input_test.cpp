@@ -7,18 +7,22 @@
 
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/error.h"
-#include "test_scenes.h"
+#include "tests/support/scene_builders.h"
+#include "tests/tracer/test_scenes.h"
 #include "tracer/tracer.h"
 
 namespace shadelab::tracer {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 Scene simpleScene() {
   Scene s;
   s.materials.push_back(makeMaterial({0.2, 0.2, 0.2}, {0.8, 0.8, 0.8}, {0.5, 0.5, 0.5}, 10));
-  s.meshes.push_back(makeSphereMesh({0, 0, 0}, 1.0, glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -4)), 16, 8));
+  s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
+                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -4)),
+                                 .exactSurface = true}, 0));
   Light l;
   l.positionEye = glm::dvec4(1, 2, 0, 1);
   l.attenuation = {1, 0.1, 0};

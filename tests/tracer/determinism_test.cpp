@@ -6,13 +6,15 @@
 #include <cstdio>
 #include <cstring>
 
-#include "test_scenes.h"
+#include "tests/tracer/test_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "tracer/tracer.h"
 
 namespace shadelab::tracer {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 Scene busyScene() {
   Scene s;
@@ -25,11 +27,15 @@ Scene busyScene() {
   twoSided.doubleSided = true;
   twoSided.back.diffuse = glm::dvec4(0.8, 0.2, 0.2, 1.0);
   s.materials.push_back(twoSided);
-  s.meshes.push_back(makeSphereMesh({0, 0, 0}, 1.0, glm::translate(glm::dmat4(1.0), glm::dvec3(-0.8, 0, -4)), 24, 12));
-  Mesh tess = makeSphereMesh({0, 0, 0}, 0.8, glm::translate(glm::dmat4(1.0), glm::dvec3(1.0, 0.3, -4.5)), 12, 6);
+  s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 12, .slices = 24, .style = SphereStyle::OpenPoles,
+                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(-0.8, 0, -4)),
+                                 .exactSurface = true}, 0));
+  Mesh tess = sphereMesh({.radius = 0.8, .stacks = 6, .slices = 12, .style = SphereStyle::OpenPoles,
+                          .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(1.0, 0.3, -4.5)),
+                          .exactSurface = true}, 0);
   tess.surface.reset();  // a plain triangle mesh
   s.meshes.push_back(tess);
-  s.meshes.push_back(makeQuadMesh({-3, -1.5, -6}, {6, 0, 0}, {0, 0, 3}, 1));  // seen edge-on-ish, both sides
+  s.meshes.push_back(quadMesh({.corner = {-3, -1.5, -6}, .u = {6, 0, 0}, .v = {0, 0, 3}}, 1));  // seen edge-on-ish, both sides
   Light l;
   l.positionEye = glm::dvec4(1, 2, 0, 1);
   l.attenuation = {1, 0.05, 0.01};
@@ -79,8 +85,8 @@ TEST(Supersampling, BoxFilterOfTheStratifiedGridAndAovs) {
   s.materials.push_back(makeMaterial({0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 0));
   // One quad covers the right pixel column (eye x in [0, 1]) exactly; a second covers eye x in
   // [-1, -0.6]: of the left column's sample columns x = -0.75 and -0.25, only the first.
-  s.meshes.push_back(makeQuadMesh({0, -1, -1}, {1, 0, 0}, {0, 2, 0}));
-  s.meshes.push_back(makeQuadMesh({-1, -1, -2}, {0.4, 0, 0}, {0, 2, 0}));
+  s.meshes.push_back(quadMesh({.corner = {0, -1, -1}, .u = {1, 0, 0}, .v = {0, 2, 0}}, 0));
+  s.meshes.push_back(quadMesh({.corner = {-1, -1, -2}, .u = {0.4, 0, 0}, .v = {0, 2, 0}}, 0));
   TraceOptions o;
   o.viewport = {2, 2};
   o.spp = 4;
@@ -111,7 +117,9 @@ TEST(Convergence, MeshApproachesTheExactSphereAsTessellationGrows) {
     Scene s;
     s.camera.yfovRadians = 45.0 * kPi / 180.0;
     s.materials.push_back(makeMaterial({0.2, 0.2, 0.2}, {0.7, 0.6, 0.5}, {0.5, 0.5, 0.5}, 20.0));
-    s.meshes.push_back(makeSphereMesh({0, 0, 0}, 1.0, glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -3.5)), segments, segments / 2));
+    s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = segments / 2, .slices = segments, .style = SphereStyle::OpenPoles,
+                                   .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -3.5)),
+                                   .exactSurface = true}, 0));
     Light l;
     l.positionEye = glm::dvec4(1, 1, 1, 0);
     s.lights.push_back(l);
@@ -133,7 +141,7 @@ TEST(Culling, BackFacesCulledUnlessDoubleSidedAndTwoSidedLightingFlips) {
   s.state.lightModelAmbient = glm::dvec4(0.0);
   s.materials.push_back(makeMaterial({0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 0));
   // Facing away from the eye (normal -z).
-  s.meshes.push_back(makeQuadMesh({-2, -2, -3}, {0, 4, 0}, {4, 0, 0}));
+  s.meshes.push_back(quadMesh({.corner = {-2, -2, -3}, .u = {0, 4, 0}, .v = {4, 0, 0}}, 0));
   Light l;
   l.positionEye = glm::dvec4(0, 0, 1, 0);  // towards the eye: lights the back side
   s.lights.push_back(l);

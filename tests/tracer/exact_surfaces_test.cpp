@@ -4,7 +4,8 @@
 #include <cstdio>
 #include <random>
 
-#include "test_scenes.h"
+#include "tests/tracer/test_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "tracer/exact_surfaces.h"
 #include "tracer/tracer.h"
 
@@ -12,6 +13,7 @@ namespace shadelab::tracer {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 TEST(Polynomial, IsolatesEveryRootOfAQuarticWithCloseRoots) {
   // (x - 0.3)(x + 0.2)(x - 0.7)(x - 0.7001), expanded.
@@ -141,9 +143,7 @@ Mesh torusMesh(double R, double r, const glm::dmat4& eyeFromModel, int nu, int n
       m.triangles.push_back({{a, b, c}, 2});
       m.triangles.push_back({{a, c, d}, 2});
     }
-  for (const Triangle& t : m.triangles)
-    m.facetNormalsEye.push_back(glm::normalize(glm::cross(m.positionsEye[t.v[1]] - m.positionsEye[t.v[0]],
-                                                          m.positionsEye[t.v[2]] - m.positionsEye[t.v[0]])));
+  computeFacetNormals(m);
   Surface s;
   s.type = Surface::Type::Torus;
   s.axis = {0, 0, 1};
@@ -186,7 +186,7 @@ TEST(Bilinear, PlanarQuadsRenderAsTheirTriangles) {
   Scene s;
   s.camera.yfovRadians = 40.0 * kPi / 180.0;
   s.materials.push_back(makeMaterial({0.2, 0.2, 0.2}, {0.6, 0.7, 0.5}, {0.4, 0.4, 0.4}, 16.0));
-  Mesh quad = makeQuadMesh({-1, -1, -4}, {2, 0, -0.5}, {0, 2, 0.3});
+  Mesh quad = quadMesh({.corner = {-1, -1, -4}, .u = {2, 0, -0.5}, .v = {0, 2, 0.3}}, 0);
   quad.polygonVertices = {0, 1, 2, 3};
   quad.polygons = {{0, 4, 0}};
   Surface surf;

@@ -2,22 +2,25 @@
 // directional light; the test decides occlusion by its own ray-sphere solve.
 #include <gtest/gtest.h>
 
-#include "test_scenes.h"
+#include "tests/tracer/test_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "tracer/tracer.h"
 
 namespace shadelab::tracer {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 TEST(Shadows, SphereShadowOnAPlaneMatchesItsClosedForm) {
   Scene s;
   s.camera.yfovRadians = 60.0 * kPi / 180.0;
   s.materials.push_back(makeMaterial({0.3, 0.3, 0.3}, {0.7, 0.6, 0.5}, {0, 0, 0}, 0));
   const glm::dvec3 c(0.5, 0.0, -4.0);
-  s.meshes.push_back(makeSphereMesh({0, 0, 0}, 1.0, glm::translate(glm::dmat4(1.0), c), 16, 8));
+  s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
+                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c), .exactSurface = true}, 0));
   const glm::dvec3 corner(-6, -6, -6), u(12, 0, 0), v(0, 12, 0);
-  s.meshes.push_back(makeQuadMesh(corner, u, v));
+  s.meshes.push_back(quadMesh({.corner = corner, .u = u, .v = v}, 0));
   Light l;
   l.positionEye = glm::dvec4(1.0, 0.3, 0.8, 0.0);
   l.ambient = glm::dvec4(0.1, 0.1, 0.1, 1);

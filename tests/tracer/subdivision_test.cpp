@@ -2,13 +2,15 @@
 // normal comes from rtcInterpolate's derivatives.
 #include <gtest/gtest.h>
 
-#include "test_scenes.h"
+#include "tests/support/scene_builders.h"
+#include "tests/tracer/test_scenes.h"
 #include "tracer/tracer.h"
 
 namespace shadelab::tracer {
 namespace {
 
 using namespace testing;
+using namespace test;  // tests/support/scene_builders.h
 
 // A cube cage of half-size 1 around `c`, faces counter-clockwise seen from outside.
 Mesh cubeCage(const glm::dvec3& c) {
@@ -28,9 +30,7 @@ Mesh cubeCage(const glm::dvec3& c) {
     m.triangles.push_back({{f[0], f[1], f[2]}, 2});
     m.triangles.push_back({{f[0], f[2], f[3]}, 2});
   }
-  for (const Triangle& t : m.triangles)
-    m.facetNormalsEye.push_back(glm::normalize(glm::cross(m.positionsEye[t.v[1]] - m.positionsEye[t.v[0]],
-                                                          m.positionsEye[t.v[2]] - m.positionsEye[t.v[0]])));
+  computeFacetNormals(m);
   Surface s;
   s.type = Surface::Type::Subdivision;
   m.surface = s;

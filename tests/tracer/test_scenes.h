@@ -1,4 +1,5 @@
-// Hand-built scenes for the tracer tests, and the tests' own closed forms.
+// Scene pieces for the tracer tests (materials, exact-vs-mesh traces), and the tests' own closed
+// forms. The meshes come from tests/support/scene_builders.h (spheres: SphereStyle::OpenPoles).
 //
 // The reference functions here are written independently of the shared lighting model on
 // purpose: a closed-form image is only a check if the formula is derived a second time. They
@@ -22,61 +23,6 @@
 namespace shadelab::tracer::testing {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// A UV-tessellated sphere in model space (centre c, radius r) with exact vertex normals,
-// placed in eye space by eyeFromModel; counter-clockwise seen from outside. Declares the exact
-// sphere surface.
-inline Mesh makeSphereMesh(const glm::dvec3& c, double r, const glm::dmat4& eyeFromModel,
-                           int segments, int rings, int material = 0) {
-  Mesh m;
-  m.name = "sphere";
-  m.eyeFromModel = eyeFromModel;
-  m.normalEyeFromModel = glm::transpose(glm::inverse(glm::dmat3(eyeFromModel)));
-  m.material = material;
-  for (int j = 0; j <= rings; ++j) {
-    const double theta = kPi * j / rings;  // from +Y down
-    for (int i = 0; i <= segments; ++i) {
-      const double phi = 2.0 * kPi * i / segments;
-      const glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
-      m.positionsEye.push_back(glm::dvec3(eyeFromModel * glm::dvec4(c + r * n, 1.0)));
-      m.normalsEye.push_back(glm::normalize(m.normalEyeFromModel * n));
-    }
-  }
-  auto idx = [&](int i, int j) { return std::uint32_t(j * (segments + 1) + i); };
-  for (int j = 0; j < rings; ++j)
-    for (int i = 0; i < segments; ++i) {
-      const std::uint32_t a = idx(i, j), b = idx(i, j + 1), cc = idx(i + 1, j + 1), d = idx(i + 1, j);
-      if (j != 0) m.triangles.push_back({{a, b, cc}, 2});
-      if (j != rings - 1) m.triangles.push_back({{a, cc, d}, 2});
-    }
-  for (const Triangle& t : m.triangles) {
-    const glm::dvec3 n = glm::cross(m.positionsEye[t.v[1]] - m.positionsEye[t.v[0]],
-                                    m.positionsEye[t.v[2]] - m.positionsEye[t.v[0]]);
-    m.facetNormalsEye.push_back(glm::normalize(n));
-  }
-  Surface s;
-  s.type = Surface::Type::Sphere;
-  s.center = c;
-  s.radius = r;
-  m.surface = s;
-  return m;
-}
-
-// A rectangle in eye space: corner + a u + b v for (a, b) in [0, 1]^2, two triangles, CCW
-// seen from the side `normal = u x v` points to. Optional vertex colours at the corners.
-inline Mesh makeQuadMesh(const glm::dvec3& corner, const glm::dvec3& u, const glm::dvec3& v,
-                         int material = 0, std::vector<glm::dvec4> colors = {}) {
-  Mesh m;
-  m.name = "quad";
-  m.material = material;
-  m.positionsEye = {corner, corner + u, corner + u + v, corner + v};
-  const glm::dvec3 n = glm::normalize(glm::cross(u, v));
-  m.normalsEye = {n, n, n, n};
-  m.colors = std::move(colors);
-  m.triangles = {{{0, 1, 2}, 2}, {{0, 2, 3}, 2}};
-  m.facetNormalsEye = {n, n};
-  return m;
-}
 
 // The unrounded colours of the same scene traced on its exact surfaces and on its mesh, for
 // the exact-vs-mesh comparisons.
