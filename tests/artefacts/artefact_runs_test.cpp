@@ -12,12 +12,17 @@
 #include "src/analysis/artefacts/measures.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/error.h"
-#include "test_util.h"
+#include "tests/support/temp_dir.h"
 
 constexpr double kPiForTest = 3.14159265358979323846;
 
 namespace shadelab::artefacts {
 namespace {
+
+// A fresh, empty folder for one test's run (tests/support/temp_dir.h).
+std::string freshDir(const std::string& name) {
+  return test::tempDir("artefacts-" + name, test::TempDirState::Emptied).string();
+}
 
 RunContext smallContext(const std::string& dir, int size = 160) {
   RunContext c;

@@ -8,17 +8,20 @@
 
 #include "src/analysis/compare/idiff.h"
 #include "src/core/image/image_io.h"
-#include "test_util.h"
+#include "tests/compare/test_util.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/temp_dir.h"
 
 namespace shadelab::compare {
 namespace {
 
 using namespace shadelab::compare::testing;
+using namespace shadelab::test;  // tests/support/cli_run.h, temp_dir.h
 
 class DiffExitCodes : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = tempDir("exit");
+    dir = tempDir("compare-exit");
     ref = (dir / "ref.exr").string();
     const Image g = gradientImage(24, 16);
     writeImage(ref, g);
@@ -37,75 +40,75 @@ class DiffExitCodes : public ::testing::Test {
     garbage = (dir / "garbage.exr").string();
     std::ofstream(garbage) << "this is not an image";
   }
-  CommandOutput diff(const std::string& a, const std::string& b, const std::string& extra = "") {
-    return run(std::string(SHADELAB_BINARY) + " diff " + quote(a) + " " + quote(b) + " " + extra, true);
+  CommandResult diff(const std::string& a, const std::string& b, const std::string& extra = "") {
+    return runShadelab("diff " + shellQuote(a) + " " + shellQuote(b) + " " + extra, Stderr::Merged);
   }
   std::filesystem::path dir;
   std::string ref, same, noisy, small, fourChannels, withNan, garbage;
 };
 
 TEST_F(DiffExitCodes, Pass) {
-  const CommandOutput r = diff(ref, same);
+  const CommandResult r = diff(ref, same);
   EXPECT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("PASS"), std::string::npos);
 }
 
 TEST_F(DiffExitCodes, Warning) {
-  const CommandOutput r = diff(ref, noisy, "--fail 0.5 --warn 0.001");
+  const CommandResult r = diff(ref, noisy, "--fail 0.5 --warn 0.001");
   EXPECT_EQ(r.exitCode, 1) << r.out;
   EXPECT_NE(r.out.find("WARNING"), std::string::npos);
 }
 
 TEST_F(DiffExitCodes, Failure) {
-  const CommandOutput r = diff(ref, noisy);
+  const CommandResult r = diff(ref, noisy);
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_NE(r.out.find("FAILURE"), std::string::npos);
 }
 
 TEST_F(DiffExitCodes, SizeMismatch) {
-  const CommandOutput r = diff(ref, small);
+  const CommandResult r = diff(ref, small);
   EXPECT_EQ(r.exitCode, 3) << r.out;
   EXPECT_NE(r.out.find("24x16 vs 23x16"), std::string::npos) << r.out;
 }
 
 TEST_F(DiffExitCodes, ChannelMismatch) {
-  const CommandOutput r = diff(ref, fourChannels);
+  const CommandResult r = diff(ref, fourChannels);
   EXPECT_EQ(r.exitCode, 3) << r.out;
   EXPECT_NE(r.out.find("channel count"), std::string::npos) << r.out;
 }
 
 TEST_F(DiffExitCodes, MissingFile) {
-  const CommandOutput r = diff(ref, (dir / "absent.exr").string());
+  const CommandResult r = diff(ref, (dir / "absent.exr").string());
   EXPECT_EQ(r.exitCode, 4) << r.out;
   EXPECT_NE(r.out.find("absent.exr: no such file"), std::string::npos) << r.out;
 }
 
 TEST_F(DiffExitCodes, UnreadableFile) {
-  const CommandOutput r = diff(garbage, ref);
+  const CommandResult r = diff(garbage, ref);
   EXPECT_EQ(r.exitCode, 4) << r.out;
   EXPECT_NE(r.out.find("garbage.exr: cannot read the image"), std::string::npos) << r.out;
 }
 
 TEST_F(DiffExitCodes, MissingMaskFileIsAFileError) {
-  const CommandOutput r = diff(ref, same, "--mask " + quote((dir / "nomask.png").string()));
+  const CommandResult r = diff(ref, same, "--mask " + shellQuote((dir / "nomask.png").string()));
   EXPECT_EQ(r.exitCode, 4) << r.out;
 }
 
 TEST_F(DiffExitCodes, MissingAovSideFileIsAFileErrorThatSaysHowToFix) {
-  const CommandOutput r = diff(ref, same, "--mask silhouette");
+  const CommandResult r = diff(ref, same, "--mask silhouette");
   EXPECT_EQ(r.exitCode, 4) << r.out;
   EXPECT_NE(r.out.find("--aov coverage,primid"), std::string::npos) << r.out;
 }
 
 TEST_F(DiffExitCodes, BadOptionIsAFailureWithAMessage) {
-  const CommandOutput r = diff(ref, same, "--metric nonsense");
+  const CommandResult r = diff(ref, same, "--metric nonsense");
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_NE(r.out.find("unknown metric 'nonsense'"), std::string::npos) << r.out;
 }
 
 TEST_F(DiffExitCodes, NanPixelFailsAndIsReported) {
   const std::string json = (dir / "nan.json").string();
-  const CommandOutput r = diff(ref, withNan, "--fail 0.5 --warn 0.5 --json " + quote(json));
+  const CommandResult r = diff(ref, withNan, "--fail 0.5 --warn 0.5 --json " + shellQuote(json));
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_NE(r.out.find("Max error  = inf @ (3, 2, G)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 values are NaN or infinite"), std::string::npos) << r.out;
@@ -139,7 +142,7 @@ TEST_F(DiffExitCodes, NanLibraryBehaviour) {
 }
 
 TEST_F(DiffExitCodes, QuietPrintsOnlyFailure) {
-  const CommandOutput r = diff(ref, noisy, "-q");
+  const CommandResult r = diff(ref, noisy, "-q");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.out, "FAILURE\n");
 }

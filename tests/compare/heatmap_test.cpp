@@ -4,12 +4,15 @@
 
 #include "src/analysis/compare/heatmap.h"
 #include "src/core/image/image_io.h"
-#include "test_util.h"
+#include "tests/compare/test_util.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/temp_dir.h"
 
 namespace shadelab::compare {
 namespace {
 
 using namespace shadelab::compare::testing;
+using namespace shadelab::test;  // tests/support/cli_run.h, temp_dir.h
 
 bool sameColor(const Image& img, int x, int y, const std::array<float, 3>& c, float tol = 0.5f / 255.0f) {
   for (int k = 0; k < 3; ++k)
@@ -74,15 +77,15 @@ TEST(Heatmap, TextRendersGlyphs) {
 }
 
 TEST(Heatmap, WrittenByTheCli) {
-  const auto dir = tempDir("heatmap");
+  const auto dir = tempDir("compare-heatmap");
   const Image g = gradientImage(64, 32);
   const std::string a = (dir / "a.exr").string(), b = (dir / "b.exr").string(), out = (dir / "h.png").string();
   writeImage(a, g);
   writeImage(b, withNoise(g, 0.05f));
   for (const std::string metric : {"abs", "deltae2000", "ssim", "flip"}) {
     std::filesystem::remove(out);
-    const CommandOutput r = run(std::string(SHADELAB_BINARY) + " diff " + quote(a) + " " + quote(b) +
-                                " --metric " + metric + " --heatmap " + quote(out) + " --colormap inferno --scale 0.2");
+    const CommandResult r = runShadelab("diff " + shellQuote(a) + " " + shellQuote(b) + " --metric " + metric +
+                                        " --heatmap " + shellQuote(out) + " --colormap inferno --scale 0.2");
     EXPECT_EQ(r.exitCode, 2) << r.out;
     ASSERT_TRUE(std::filesystem::exists(out)) << metric;
     const Image pic = readImage(out);

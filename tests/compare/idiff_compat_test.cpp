@@ -11,12 +11,15 @@
 
 #include "src/analysis/compare/idiff.h"
 #include "src/core/image/image_io.h"
-#include "test_util.h"
+#include "tests/compare/test_util.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/temp_dir.h"
 
 namespace shadelab::compare {
 namespace {
 
 using namespace shadelab::compare::testing;
+using namespace shadelab::test;  // tests/support/cli_run.h, temp_dir.h
 
 struct Case {
   std::string name;
@@ -118,7 +121,7 @@ TEST(IdiffCompat, IdiffIsInstalled) {
 
 TEST(IdiffCompat, ReportLinesAndVerdictsMatchIdiff) {
   ASSERT_TRUE(std::filesystem::exists(SHADELAB_IDIFF)) << "idiff missing";
-  const auto dir = tempDir("compat");
+  const auto dir = tempDir("compare-compat");
   int compared = 0, documentedDifferences = 0;
   for (const Case& c : cases()) {
     const std::string refPath = (dir / (c.name + "_ref.exr")).string();
@@ -130,8 +133,9 @@ TEST(IdiffCompat, ReportLinesAndVerdictsMatchIdiff) {
     for (const auto& opts : optionSets()) {
       SCOPED_TRACE(c.name + args(opts, "-"));
       const Thresholds t = thresholdsOf(opts);
-      const CommandOutput idiff =
-          run(std::string(SHADELAB_IDIFF) + " -v" + args(opts, "-") + " " + quote(refPath) + " " + quote(testPath));
+      const CommandResult idiff =
+          runCommand(std::string(SHADELAB_IDIFF) + " -v" + args(opts, "-") + " " + shellQuote(refPath) + " " +
+                     shellQuote(testPath));
       ASSERT_GE(idiff.exitCode, 0);
       ASSERT_LE(idiff.exitCode, 2) << idiff.out;
 
@@ -140,8 +144,8 @@ TEST(IdiffCompat, ReportLinesAndVerdictsMatchIdiff) {
       EXPECT_EQ(lib, reportLines(idiff.out)) << "idiff said:\n" << idiff.out;
 
       const std::string jsonPath = (dir / "out.json").string();
-      const CommandOutput ours = run(std::string(SHADELAB_BINARY) + " diff" + args(opts, "--") + " " +
-                                     quote(refPath) + " " + quote(testPath) + " --json " + quote(jsonPath));
+      const CommandResult ours = runShadelab("diff" + args(opts, "--") + " " + shellQuote(refPath) + " " +
+                                             shellQuote(testPath) + " --json " + shellQuote(jsonPath));
       EXPECT_EQ(reportLines(ours.out), reportLines(idiff.out));
 
       // Verdicts: equal, except for idiff.h's points 1 and 2 (idiff passes whenever the

@@ -3,13 +3,16 @@
 
 #include "src/analysis/compare/masks.h"
 #include "src/core/image/image_io.h"
-#include "test_util.h"
+#include "tests/compare/test_util.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/temp_dir.h"
 #include "src/core/util/error.h"
 
 namespace shadelab::compare {
 namespace {
 
 using namespace shadelab::compare::testing;
+using namespace shadelab::test;  // tests/support/cli_run.h, temp_dir.h
 
 // A 12x8 AOV image: primid 0 left of x = 6, 1 right of it, inside rows 1..6; background -1
 // with coverage 0; coverage 0.5 on the object's top row.
@@ -59,7 +62,7 @@ TEST(Masks, MissingChannelSaysHowToFix) {
 TEST(Masks, SidePath) { EXPECT_EQ(aovSidePath("out/gouraud.exr"), "out/gouraud.aov.exr"); }
 
 TEST(Masks, CliWithMaskFileAndAovs) {
-  const auto dir = tempDir("masks");
+  const auto dir = tempDir("compare-masks");
   Image ref = Image::rgb(12, 8, 0.5f), test = ref;
   test.at(0, 0, 0) = 0.9f;  // outside the mask below
   test.at(3, 4, 1) = 0.6f;  // inside
@@ -71,7 +74,8 @@ TEST(Masks, CliWithMaskFileAndAovs) {
     for (int x = 2; x < 6; ++x) maskImage.at(x, y, 0) = 1.0f;
   const std::string mask = (dir / "mask.png").string();
   writeImage(mask, maskImage);
-  CommandOutput out = run(std::string(SHADELAB_BINARY) + " diff " + quote(r) + " " + quote(t) + " --mask " + quote(mask), true);
+  CommandResult out =
+      runShadelab("diff " + shellQuote(r) + " " + shellQuote(t) + " --mask " + shellQuote(mask), Stderr::Merged);
   EXPECT_EQ(out.exitCode, 2);
   EXPECT_NE(out.out.find("Max error  = 0.1 @ (3, 4, G)"), std::string::npos) << out.out;
   EXPECT_NE(out.out.find("1 pixels (6.25%) over"), std::string::npos) << out.out;
@@ -79,15 +83,15 @@ TEST(Masks, CliWithMaskFileAndAovs) {
 
   writeImage((dir / "ref.aov.exr").string(), aov());
   writeImage((dir / "test.aov.exr").string(), aov());
-  out = run(std::string(SHADELAB_BINARY) + " diff " + quote(r) + " " + quote(t) + " --mask interior", true);
+  out = runShadelab("diff " + shellQuote(r) + " " + shellQuote(t) + " --mask interior", Stderr::Merged);
   EXPECT_EQ(out.exitCode, 2) << out.out;  // (3, 4) is interior
   EXPECT_NE(out.out.find("Max error  = 0.1 @ (3, 4, G)"), std::string::npos) << out.out;
-  out = run(std::string(SHADELAB_BINARY) + " diff " + quote(r) + " " + quote(t) + " --mask edges", true);
+  out = runShadelab("diff " + shellQuote(r) + " " + shellQuote(t) + " --mask edges", Stderr::Merged);
   EXPECT_EQ(out.exitCode, 0) << out.out;  // neither changed pixel is on an edge
 
   Image wrongSize(5, 5, {"Y"}, 1.0f);
   writeImage(mask, wrongSize);
-  out = run(std::string(SHADELAB_BINARY) + " diff " + quote(r) + " " + quote(t) + " --mask " + quote(mask), true);
+  out = runShadelab("diff " + shellQuote(r) + " " + shellQuote(t) + " --mask " + shellQuote(mask), Stderr::Merged);
   EXPECT_EQ(out.exitCode, 2);
   EXPECT_NE(out.out.find("give a mask of the images' size"), std::string::npos) << out.out;
 }
@@ -95,7 +99,7 @@ TEST(Masks, CliWithMaskFileAndAovs) {
 // A mask that selects no pixel would compare nothing and PASS; it is an error (exit 2) that
 // says the mask is empty and what to do, for a named mask and for a mask file.
 TEST(Masks, EmptyMaskIsAnError) {
-  const auto dir = tempDir("emptymask");
+  const auto dir = tempDir("compare-emptymask");
   Image ref = Image::rgb(12, 8, 0.5f), test = ref;
   test.at(3, 4, 1) = 0.9f;
   const std::string r = (dir / "ref.exr").string(), t = (dir / "test.exr").string();
@@ -107,7 +111,7 @@ TEST(Masks, EmptyMaskIsAnError) {
     for (int x = 0; x < 12; ++x) dense.at(x, y, 0) = float(y * 12 + x);
   writeImage((dir / "ref.aov.exr").string(), dense);
   writeImage((dir / "test.aov.exr").string(), dense);
-  CommandOutput out = run(std::string(SHADELAB_BINARY) + " diff " + quote(r) + " " + quote(t) + " --mask interior", true);
+  CommandResult out = runShadelab("diff " + shellQuote(r) + " " + shellQuote(t) + " --mask interior", Stderr::Merged);
   EXPECT_EQ(out.exitCode, 2) << out.out;
   EXPECT_NE(out.out.find("interior mask is empty"), std::string::npos) << out.out;
   EXPECT_NE(out.out.find("larger --size"), std::string::npos) << out.out;
@@ -115,7 +119,7 @@ TEST(Masks, EmptyMaskIsAnError) {
 
   const std::string zero = (dir / "zero.png").string();
   writeImage(zero, Image(12, 8, {"Y"}, 0.0f));
-  out = run(std::string(SHADELAB_BINARY) + " diff " + quote(r) + " " + quote(r) + " --mask " + quote(zero), true);
+  out = runShadelab("diff " + shellQuote(r) + " " + shellQuote(r) + " --mask " + shellQuote(zero), Stderr::Merged);
   EXPECT_EQ(out.exitCode, 2) << out.out;  // even for identical images: nothing was compared
   EXPECT_NE(out.out.find("zero.png"), std::string::npos) << out.out;
   EXPECT_NE(out.out.find("the mask is empty"), std::string::npos) << out.out;

@@ -9,19 +9,22 @@
 #include <cstdint>
 
 #include "src/core/image/image_io.h"
-#include "test_util.h"
+#include "tests/compare/test_util.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/temp_dir.h"
 
 namespace shadelab::compare {
 namespace {
 
 using namespace shadelab::compare::testing;
+using namespace shadelab::test;  // tests/support/cli_run.h, temp_dir.h
 
-CommandOutput diff(const std::string& a, const std::string& b, const std::string& extra = "") {
-  return run(std::string(SHADELAB_BINARY) + " diff " + extra + " " + quote(a) + " " + quote(b), true);
+CommandResult diff(const std::string& a, const std::string& b, const std::string& extra = "") {
+  return runShadelab("diff " + extra + " " + shellQuote(a) + " " + shellQuote(b), Stderr::Merged);
 }
 
 TEST(RealInput, FlipYFlipsTheTestImageOnly) {
-  const auto dir = tempDir("flip");
+  const auto dir = tempDir("compare-flip");
   const Image g = gradientImage(20, 13);
   Image flipped = g;
   for (int y = 0; y < g.height(); ++y)
@@ -31,14 +34,14 @@ TEST(RealInput, FlipYFlipsTheTestImageOnly) {
   writeImage(r, g);
   writeImage(t, flipped);
   EXPECT_EQ(diff(r, t).exitCode, 2);
-  const CommandOutput out = diff(r, t, "--flip-y");
+  const CommandResult out = diff(r, t, "--flip-y");
   EXPECT_EQ(out.exitCode, 0) << out.out;
   EXPECT_NE(out.out.find("Max error  = 0\n"), std::string::npos) << out.out;
   EXPECT_EQ(diff(t, r, "--flip-y").exitCode, 0);  // flipping TEST undoes it either way round
 }
 
 TEST(RealInput, ChannelsRgbComparesRgbaWithRgb) {
-  const auto dir = tempDir("channels");
+  const auto dir = tempDir("compare-channels");
   const Image rgb = gradientImage(16, 9);
   Image rgba = gradientImage(16, 9, 4);
   for (int y = 0; y < 9; ++y)
@@ -50,7 +53,7 @@ TEST(RealInput, ChannelsRgbComparesRgbaWithRgb) {
   writeImage(r, rgb);
   writeImage(t, rgba);
   EXPECT_EQ(diff(r, t).exitCode, 3);  // idiff's behaviour stays the default
-  CommandOutput out = diff(r, t, "--channels RGB");
+  CommandResult out = diff(r, t, "--channels RGB");
   EXPECT_EQ(out.exitCode, 0) << out.out;
   out = diff(t, r, "--channels RGB");  // an RGBA reference too
   EXPECT_EQ(out.exitCode, 0) << out.out;
@@ -64,7 +67,7 @@ TEST(RealInput, ChannelsRgbComparesRgbaWithRgb) {
 }
 
 TEST(RealInput, SixteenBitPng) {
-  const auto dir = tempDir("png16");
+  const auto dir = tempDir("compare-png16");
   const std::string png = (dir / "capture.png").string(), exr = (dir / "ref.exr").string();
   const int w = 64, h = 4;
   std::vector<std::uint16_t> px(std::size_t(w * h * 3));
@@ -79,12 +82,12 @@ TEST(RealInput, SixteenBitPng) {
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, px.data()));
   ASSERT_TRUE(out->close());
   writeImage(exr, ref);
-  const CommandOutput r = diff(exr, png);
+  const CommandResult r = diff(exr, png);
   EXPECT_EQ(r.exitCode, 0) << r.out;  // 8-bit reading would be off by up to 1/510
 }
 
 TEST(RealInput, InputSrgbDecodesWithGlsFormula) {
-  const auto dir = tempDir("srgb");
+  const auto dir = tempDir("compare-srgb");
   // 0.04 lies between 0.03928 (the older threshold) and GL's 0.04045: only the exact formula
   // puts it on the linear segment. Alpha stays as it is.
   const float encoded[] = {0.0f, 0.04f, 0.0405f, 0.2f, 0.5f, 1.0f};
@@ -108,15 +111,15 @@ TEST(RealInput, InputSrgbDecodesWithGlsFormula) {
   Image zero(6, 1, {"R", "G", "B", "A"}, 0.0f);
   writeImage((dir / "zero.exr").string(), zero);
   const std::string decoded = (dir / "decoded.exr").string();
-  diff(e, (dir / "zero.exr").string(), "--input-srgb --diff-image " + quote(decoded));
-  const CommandOutput r = diff((dir / "truth.exr").string(), decoded);
+  diff(e, (dir / "zero.exr").string(), "--input-srgb --diff-image " + shellQuote(decoded));
+  const CommandResult r = diff((dir / "truth.exr").string(), decoded);
   EXPECT_EQ(r.exitCode, 0) << r.out;
   EXPECT_EQ(diff((dir / "truth.exr").string(), e).exitCode, 2);  // undecoded differs
 }
 
 // An idiff command line runs unchanged and gives idiff's verdict and difference image.
 TEST(RealInput, IdiffCommandLineWorksUnchanged) {
-  const auto dir = tempDir("idiffargs");
+  const auto dir = tempDir("compare-idiffargs");
   const Image g = gradientImage(24, 16);
   const std::string r = (dir / "ref.exr").string(), t = (dir / "test.exr").string();
   writeImage(r, g);
@@ -134,31 +137,31 @@ TEST(RealInput, IdiffCommandLineWorksUnchanged) {
       {"-q -fail 0.005", 2},
   };
   for (const Case& c : cases) {
-    const CommandOutput ours = diff(r, t, c.args);
+    const CommandResult ours = diff(r, t, c.args);
     EXPECT_EQ(ours.exitCode, c.expected) << c.args << "\n" << ours.out;
-    const CommandOutput theirs =
-        run(std::string(SHADELAB_IDIFF) + " " + c.args + " " + quote(r) + " " + quote(t));
+    const CommandResult theirs =
+        runCommand(std::string(SHADELAB_IDIFF) + " " + c.args + " " + shellQuote(r) + " " + shellQuote(t));
     EXPECT_EQ(ours.exitCode, theirs.exitCode) << c.args << "\n" << theirs.out;
   }
   // -o / -abs / -scale: the same difference image as idiff's.
   const std::string mine = (dir / "mine.exr").string(), idiffs = (dir / "idiff.exr").string();
   const std::string args = " -fail 0.02 -o ";
   for (const char* extra : {"", "-abs", "-abs -scale 4", "-scale 0.5"}) {
-    diff(r, t, std::string(extra) + args + quote(mine));
-    run(std::string(SHADELAB_IDIFF) + " " + extra + args + quote(idiffs) + " " + quote(r) + " " + quote(t));
-    const CommandOutput same = diff(idiffs, mine);
+    diff(r, t, std::string(extra) + args + shellQuote(mine));
+    runCommand(std::string(SHADELAB_IDIFF) + " " + extra + args + shellQuote(idiffs) + " " + shellQuote(r) + " " + shellQuote(t));
+    const CommandResult same = diff(idiffs, mine);
     EXPECT_EQ(same.exitCode, 0) << extra << "\n" << same.out;
   }
   // -od: no image when the images are equal.
   const std::string none = (dir / "none.exr").string();
-  EXPECT_EQ(diff(r, r, "-od -o " + quote(none)).exitCode, 0);
+  EXPECT_EQ(diff(r, r, "-od -o " + shellQuote(none)).exitCode, 0);
   EXPECT_FALSE(std::filesystem::exists(none));
   // -p is accepted and says it is not implemented.
-  const CommandOutput p = diff(r, r, "-p");
+  const CommandResult p = diff(r, r, "-p");
   EXPECT_EQ(p.exitCode, 0) << p.out;
   EXPECT_NE(p.out.find("not implemented"), std::string::npos) << p.out;
   // Other commands are left alone: -o is render's own option there.
-  EXPECT_NE(run(std::string(SHADELAB_BINARY) + " render -fail 1", true).exitCode, 0);
+  EXPECT_NE(runShadelab("render -fail 1", Stderr::Merged).exitCode, 0);
 }
 
 }  // namespace

@@ -1,11 +1,7 @@
-// Helpers for the comparison tests: temporary folders, synthetic images, running commands.
+// Synthetic images for the comparison tests (folders and commands: tests/support/).
 #pragma once
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdio>
-#include <filesystem>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -13,44 +9,6 @@
 #include "src/core/image/image.h"
 
 namespace shadelab::compare::testing {
-
-// A folder unique to this process, removed when the test binary exits (each CTest test is
-// its own process, so parallel runs do not share folders).
-inline std::filesystem::path tempDir(const std::string& name) {
-  struct Cleanup {
-    std::vector<std::filesystem::path> dirs;
-    ~Cleanup() {
-      std::error_code ec;
-      for (const auto& d : dirs) std::filesystem::remove_all(d, ec);
-    }
-  };
-  static Cleanup cleanup;
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("shadelab_compare_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  cleanup.dirs.push_back(dir);
-  return dir;
-}
-
-struct CommandOutput {
-  std::string out;
-  int exitCode = -1;
-};
-
-// Runs a shell command, capturing stdout (stderr goes to stdout too when mergeStderr).
-inline CommandOutput run(const std::string& command, bool mergeStderr = false) {
-  CommandOutput r;
-  FILE* p = ::popen((command + (mergeStderr ? " 2>&1" : " 2>/dev/null")).c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-inline std::string quote(const std::string& s) { return "'" + s + "'"; }
 
 // A smooth colourful gradient with values in [0, 1].
 inline Image gradientImage(int w, int h, int channels = 3) {

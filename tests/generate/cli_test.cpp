@@ -1,59 +1,41 @@
 // `shadelab scene` as users call it: help answers, a scene is written, a bad option exits 2
 // with a message naming it and writes nothing.
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "tests/support/cli_run.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandRun shadelab(const std::string& args) {
-  const fs::path log = fs::path(::testing::TempDir()) / "shadelab_generate_cli.log";
-  const std::string command = std::string("\"") + SHADELAB_BINARY + "\" " + args + " > \"" +
-                              log.string() + "\" 2>&1";
-  CommandRun r;
-  const int raw = std::system(command.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  r.output = s.str();
-  return r;
-}
-
-fs::path outDir() {
-  const fs::path dir = fs::path(::testing::TempDir()) / "shadelab_generate_cli";
-  fs::create_directories(dir);
-  return dir;
-}
+using shadelab::test::CommandResult;
+using shadelab::test::runShadelab;
+using shadelab::test::Stderr;
+using shadelab::test::tempDir;
 
 TEST(GenerateCli, HelpAnswers) {
-  const CommandRun scene = shadelab("scene --help");
-  EXPECT_EQ(scene.status, 0);
+  const CommandResult scene = runShadelab("scene --help", Stderr::Merged);
+  EXPECT_EQ(scene.exitCode, 0);
   for (const char* kind : {"sphere", "grid", "polygon", "tvertex", "strip", "receding"})
-    EXPECT_NE(scene.output.find(kind), std::string::npos) << kind;
-  const CommandRun sphere = shadelab("scene sphere --help");
-  EXPECT_EQ(sphere.status, 0);
-  EXPECT_NE(sphere.output.find("--segments"), std::string::npos);
-  EXPECT_NE(sphere.output.find("--light"), std::string::npos);
+    EXPECT_NE(scene.out.find(kind), std::string::npos) << kind;
+  const CommandResult sphere = runShadelab("scene sphere --help", Stderr::Merged);
+  EXPECT_EQ(sphere.exitCode, 0);
+  EXPECT_NE(sphere.out.find("--segments"), std::string::npos);
+  EXPECT_NE(sphere.out.find("--light"), std::string::npos);
 }
 
 TEST(GenerateCli, WritesAScene) {
-  const fs::path file = outDir() / "polygon.gltf";
+  const fs::path file = tempDir("generate-cli") / "polygon.gltf";
   fs::remove(file);
-  const CommandRun r = shadelab("scene polygon --vertices \"-1,-1;1,-1;1,1;-1,1\" --values 1,0,1,0 "
-                         "--camera-pos 0,0,5 --light directional:0,0,-1 -o \"" + file.string() + "\"");
-  ASSERT_EQ(r.status, 0) << r.output;
+  const CommandResult r = runShadelab("scene polygon --vertices \"-1,-1;1,-1;1,1;-1,1\" --values 1,0,1,0 "
+                                      "--camera-pos 0,0,5 --light directional:0,0,-1 -o \"" + file.string() + "\"",
+                                      Stderr::Merged);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
   std::ifstream in(file);
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["asset"]["version"], "2.0");
@@ -61,7 +43,7 @@ TEST(GenerateCli, WritesAScene) {
 }
 
 TEST(GenerateCli, BadOptionsExitTwoAndWriteNothing) {
-  const fs::path file = outDir() / "bad.gltf";
+  const fs::path file = tempDir("generate-cli") / "bad.gltf";
   fs::remove(file);
   const struct {
     const char* args;
@@ -76,14 +58,15 @@ TEST(GenerateCli, BadOptionsExitTwoAndWriteNothing) {
       {"scene tvertex --camera-pos 0,0", "--camera-pos"},
   };
   for (const auto& c : cases) {
-    const CommandRun r = shadelab(std::string(c.args) + " -o \"" + file.string() + "\"");
-    EXPECT_EQ(r.status, 2) << c.args << ": " << r.output;
-    EXPECT_NE(r.output.find(c.mentions), std::string::npos) << c.args << ": " << r.output;
+    const CommandResult r = runShadelab(std::string(c.args) + " -o \"" + file.string() + "\"", Stderr::Merged);
+    EXPECT_EQ(r.exitCode, 2) << c.args << ": " << r.out;
+    EXPECT_NE(r.out.find(c.mentions), std::string::npos) << c.args << ": " << r.out;
     EXPECT_FALSE(fs::exists(file)) << c.args;
   }
-  const CommandRun glb = shadelab("scene sphere -o \"" + (outDir() / "x.glb").string() + "\"");
-  EXPECT_EQ(glb.status, 2);
-  EXPECT_NE(glb.output.find(".gltf"), std::string::npos) << glb.output;
+  const CommandResult glb =
+      runShadelab("scene sphere -o \"" + (tempDir("generate-cli") / "x.glb").string() + "\"", Stderr::Merged);
+  EXPECT_EQ(glb.exitCode, 2);
+  EXPECT_NE(glb.out.find(".gltf"), std::string::npos) << glb.out;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "src/analysis/generate/scenes.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/atomic_file.h"
+#include "tests/support/temp_dir.h"
 
 namespace shadelab {
 namespace {
@@ -15,9 +16,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 Scene writeAndLoad(const nlohmann::json& gltf, const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "shadelab_generate_load";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / (name + ".gltf")).string();
+  const std::string path = (test::tempDir("generate-load") / (name + ".gltf")).string();
   writeTextFileAtomically(path, gltf.dump(1));
   Scene scene = loadScene(path);
   EXPECT_TRUE(scene.warnings.empty()) << name << ": " << (scene.warnings.empty() ? "" : scene.warnings[0]);

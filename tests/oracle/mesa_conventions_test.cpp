@@ -24,6 +24,7 @@
 #include "tests/oracle/mesa_renderer.h"
 #include "tests/oracle/oracle_scenes.h"
 #include "tests/support/scene_builders.h"
+#include "tests/support/temp_dir.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/shading/shading_context.h"
 
@@ -414,8 +415,7 @@ TEST(oracle_mesa_conventions, LoadedStripsAndFansDrawAsGlDrawsThem) {
     prims[1].colors.push_back({float(i) / 7.0f, 1.0f - float(i) / 7.0f, float(i % 3) / 2.0f, 1.0f});
   }
   const Viewport vp{160, 120};
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "shadelab_oracle";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = tempDir("oracle-strips");
   for (bool first : {false, true}) {
     const std::string path = writeGltf(prims, first, (dir / (first ? "strips_first.gltf" : "strips_last.gltf")).string());
     LoadOptions options;

@@ -1,17 +1,14 @@
 // The render front door (src/render/render.h): one set of limits and messages, options of the
 // other method refused, and nothing rendered or written before a request is valid.
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "src/core/util/error.h"
 #include "src/render/render.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/temp_dir.h"
 
 namespace shadelab::render {
 namespace {
@@ -126,22 +123,9 @@ TEST(render_request, TheRenderersGetTheRequestedOptions) {
 }
 
 // The command line: a refused request leaves no output and does not read the scene.
-int run(const std::string& args, std::string* err) {
-  const std::filesystem::path errFile =
-      std::filesystem::temp_directory_path() / ("shadelab-render-request-" + std::to_string(::getpid()) + ".txt");
-  const int status = std::system((std::string(SHADELAB_BINARY) + " " + args + " 2>" + errFile.string()).c_str());
-  std::ifstream in(errFile);
-  std::stringstream s;
-  s << in.rdbuf();
-  *err = s.str();
-  std::filesystem::remove(errFile);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 TEST(render_request, CommandsRefuseBeforeAnyWork) {
   const std::string scene = std::string(SHADELAB_SOURCE_DIR) + "/scenes/term-diffuse.gltf";
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / ("shadelab-render-request-" + std::to_string(::getpid()) + ".png");
+  const std::filesystem::path out = test::tempDir("render-request") / "out.png";
   struct Case {
     std::string args, option;
   } cases[] = {
@@ -155,9 +139,9 @@ TEST(render_request, CommandsRefuseBeforeAnyWork) {
       {"inspect /nonexistent.gltf --threads -1", "--threads"},
   };
   for (const Case& c : cases) {
-    std::string err;
-    EXPECT_EQ(run(c.args, &err), 2) << c.args;
-    EXPECT_NE(err.find(c.option), std::string::npos) << c.args << "\n" << err;
+    const test::CommandResult r = test::runShadelab(c.args);
+    EXPECT_EQ(r.exitCode, 2) << c.args;
+    EXPECT_NE(r.err.find(c.option), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
   }
 }

@@ -1,49 +1,33 @@
 // The report writes its index, one page per scene with every image present and referenced,
 // and README.md; the command exits 0 on the default gallery and 2 on bad input.
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "src/analysis/report/report.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/files.h"
+#include "tests/support/temp_dir.h"
 
 namespace shadelab::report {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path tempFolder(const std::string& name) {
-  auto p = fs::temp_directory_path() / ("shadelab-report-page-" + std::to_string(::getpid()) + "-" + name);
-  fs::remove_all(p);
-  return p;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int run(const std::string& args) {
-  const int status = std::system((std::string(SHADELAB_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// Runs the command with stdout and stderr into `log`; the exit code.
-int run(const std::string& args, const fs::path& log) {
-  const int status = std::system((std::string(SHADELAB_BINARY) + " " + args + " >" + log.string() + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::readFile;
+using test::runCommand;
+using test::runShadelab;
+using test::shellQuote;
+using test::Stderr;
+using test::tempDir;
+using test::TempDirState;
 
 TEST(Report, GalleryPagesReferenceEveryImage) {
-  const fs::path dir = tempFolder("gallery");
+  const fs::path dir = tempDir("report-page-gallery", TempDirState::Absent);
   ReportOptions o;
   o.viewport = {48, 48};
   o.referenceSpp = 4;
@@ -51,8 +35,8 @@ TEST(Report, GalleryPagesReferenceEveryImage) {
   o.sweep.spps = {1};
   const ReportSummary s = writeReport({}, dir.string(), o);
   ASSERT_EQ(s.pages.size(), 2u);
-  const std::string index = slurp(dir / "index.html");
-  const std::string readme = slurp(dir / "README.md");
+  const std::string index = readFile(dir / "index.html");
+  const std::string readme = readFile(dir / "README.md");
   ASSERT_FALSE(index.empty());
   ASSERT_FALSE(readme.empty());
   EXPECT_TRUE(fs::exists(dir / "tradeoff.svg"));
@@ -61,7 +45,7 @@ TEST(Report, GalleryPagesReferenceEveryImage) {
   for (const ReportPage& p : s.pages) {
     EXPECT_NE(index.find("href=\"" + p.html + "\""), std::string::npos) << p.html;
     EXPECT_NE(readme.find("## " + p.name), std::string::npos);
-    const std::string html = slurp(dir / p.html);
+    const std::string html = readFile(dir / p.html);
     ASSERT_FALSE(html.empty()) << p.html;
     // truth + flat + Gouraud and Phong with both interpolations
     ASSERT_EQ(p.images().size(), 6u);
@@ -86,7 +70,7 @@ TEST(Report, GalleryPagesReferenceEveryImage) {
 }
 
 TEST(Report, SphereGalleryAndFilesTogether) {
-  const fs::path dir = tempFolder("mixed");
+  const fs::path dir = tempDir("report-page-mixed", TempDirState::Absent);
   ReportOptions o;
   o.viewport = {40, 40};
   o.referenceSpp = 1;
@@ -106,8 +90,8 @@ TEST(Report, SphereGalleryAndFilesTogether) {
   EXPECT_TRUE(fs::exists(dir / "tessellation.svg"));
   EXPECT_EQ(s.pages[1].tradeoffSvg, "tradeoff.svg");
   ASSERT_EQ(s.pages[0].tradeoffSvg, "silhouette-sphere-6/tradeoff.svg");
-  EXPECT_NE(slurp(dir / s.pages[0].tradeoffSvg).find("<svg"), std::string::npos);
-  const nlohmann::json sweep = nlohmann::json::parse(slurp(dir / "silhouette-sphere-6" / "tradeoff.json"));
+  EXPECT_NE(readFile(dir / s.pages[0].tradeoffSvg).find("<svg"), std::string::npos);
+  const nlohmann::json sweep = nlohmann::json::parse(readFile(dir / "silhouette-sphere-6" / "tradeoff.json"));
   std::vector<int> tessellations;
   for (const auto& p : sweep["tradeoff"][0]["points"]) tessellations.push_back(p["tessellation"]);
   EXPECT_EQ(tessellations, (std::vector<int>{0, 6, 12}));
@@ -118,9 +102,9 @@ TEST(Report, SphereGalleryAndFilesTogether) {
 // renderers refuse (3 is not a square) stops the report with a message naming the option as
 // the user spelled it, and no output folder appears.
 TEST(ReportCommand, RefusesEveryBadRequestBeforeWritingAnything) {
-  const fs::path dir = tempFolder("cli-refuse");
+  const fs::path dir = tempDir("report-page-cli-refuse", TempDirState::Absent);
   fs::create_directories(dir);
-  const fs::path out = dir / "r", log = dir / "log.txt";
+  const fs::path out = dir / "r";
   const std::string file = std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf";
   struct Case {
     std::string args, option;
@@ -131,8 +115,10 @@ TEST(ReportCommand, RefusesEveryBadRequestBeforeWritingAnything) {
                         Case{file + " /nonexistent/second.gltf", "/nonexistent/second.gltf"},
                         Case{file + " " + std::string(SHADELAB_TEST_DATA) + "/broken/accessor_bad_type.gltf",
                              "accessor_bad_type.gltf"}}) {
-    EXPECT_EQ(run("report " + c.args + " -o " + out.string() + " --size 16x16 --tessellations 8", log), 2) << c.args;
-    const std::string text = slurp(log);
+    const test::CommandResult r =
+        runShadelab("report " + c.args + " -o " + out.string() + " --size 16x16 --tessellations 8", Stderr::Merged);
+    EXPECT_EQ(r.exitCode, 2) << c.args;
+    const std::string& text = r.out;
     EXPECT_NE(text.find(c.option), std::string::npos) << c.args << "\n" << text;
     EXPECT_EQ(text.find(": rendering"), std::string::npos) << c.args << "\n" << text;
     EXPECT_FALSE(fs::exists(out)) << c.args;
@@ -141,14 +127,14 @@ TEST(ReportCommand, RefusesEveryBadRequestBeforeWritingAnything) {
 }
 
 TEST(ReportCommand, EndToEndAndBadInput) {
-  const fs::path dir = tempFolder("cli");
-  EXPECT_EQ(run("report -o " + dir.string() + " --size 32x32 --tessellations 8 --reference-spp 1 --no-tradeoff -q"), 0);
+  const fs::path dir = tempDir("report-page-cli", TempDirState::Absent);
+  EXPECT_EQ(runShadelab("report -o " + dir.string() + " --size 32x32 --tessellations 8 --reference-spp 1 --no-tradeoff -q").exitCode, 0);
   EXPECT_TRUE(fs::exists(dir / "index.html"));
   EXPECT_TRUE(fs::exists(dir / "sphere-8.html"));
   EXPECT_TRUE(fs::exists(dir / "README.md"));
-  EXPECT_EQ(run("report /nonexistent.gltf -o " + dir.string()), 2);
-  EXPECT_EQ(run("report -o " + dir.string() + " --tessellations 2"), 2);
-  EXPECT_EQ(run("report"), 2);  // -o is required
+  EXPECT_EQ(runShadelab("report /nonexistent.gltf -o " + dir.string()).exitCode, 2);
+  EXPECT_EQ(runShadelab("report -o " + dir.string() + " --tessellations 2").exitCode, 2);
+  EXPECT_EQ(runShadelab("report").exitCode, 2);  // -o is required
   fs::remove_all(dir);
 }
 
@@ -177,8 +163,8 @@ TEST(GalleryScenes, EveryCommittedSceneLoads) {
 namespace shadelab::report {
 namespace {
 TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
-  if (std::system("node --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "node is not installed";
-  const fs::path dir = tempFolder("script");
+  if (runCommand("node --version").exitCode != 0) GTEST_SKIP() << "node is not installed";
+  const fs::path dir = tempDir("report-page-script", TempDirState::Absent);
   ReportOptions o;
   o.viewport = {40, 30};
   o.referenceSpp = 1;
@@ -188,11 +174,12 @@ TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
   const ReportSummary s = writeReport({}, dir.string(), o);
   const int x = 23, y = 11, zoom = 3;
   const std::string out = (dir / "readout.txt").string();
-  ASSERT_EQ(std::system(("node " + std::string(SHADELAB_SOURCE_DIR) + "/tests/report/page_script.mjs " +
-                         (dir / s.pages[0].html).string() + " " + std::to_string(x) + " " + std::to_string(y) +
-                         " " + std::to_string(zoom) + " > " + out).c_str()),
+  ASSERT_EQ(runCommand("node " + std::string(SHADELAB_SOURCE_DIR) + "/tests/report/page_script.mjs " +
+                       (dir / s.pages[0].html).string() + " " + std::to_string(x) + " " + std::to_string(y) + " " +
+                       std::to_string(zoom) + " > " + out)
+                .exitCode,
             0);
-  const std::string text = slurp(out);
+  const std::string text = readFile(out);
   EXPECT_NE(text.find("ia.width " + std::to_string(40 * zoom) + "px"), std::string::npos) << text;
   EXPECT_NE(text.find("clip inset(0 0 0 50%)"), std::string::npos) << text;
   EXPECT_NE(text.find("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")"), std::string::npos) << text;
@@ -252,7 +239,7 @@ std::map<std::string, SvgSeries> svgSeries(const std::string& svg) {
 
 // Every <img src> of a page names a file that exists (relative to the report folder).
 void expectEveryImageExists(const fs::path& dir, const std::string& page) {
-  const std::string html = slurp(dir / page);
+  const std::string html = readFile(dir / page);
   ASSERT_FALSE(html.empty()) << page;
   const std::string open = "<img src=\"";
   int count = 0;
@@ -304,7 +291,7 @@ nlohmann::json floorScene(double length, double orthoMag) {
 }
 
 TEST(ReportArtefacts, PageAndPlotsHoldTheRunsNumbersAndTheAnalyticCurves) {
-  const fs::path dir = tempFolder("artefacts");
+  const fs::path dir = tempDir("report-page-artefacts", TempDirState::Absent);
   generate::SphereOptions so;
   so.segments = 8;
   so.rings = 4;
@@ -321,32 +308,32 @@ TEST(ReportArtefacts, PageAndPlotsHoldTheRunsNumbersAndTheAnalyticCurves) {
 
   // The page, linked from the index and from README.md, with its images present.
   ASSERT_TRUE(fs::exists(out / "artefacts.html"));
-  EXPECT_NE(slurp(out / "index.html").find("href=\"artefacts.html\""), std::string::npos);
-  const std::string readme = slurp(out / "README.md");
+  EXPECT_NE(readFile(out / "index.html").find("href=\"artefacts.html\""), std::string::npos);
+  const std::string readme = readFile(out / "README.md");
   EXPECT_NE(readme.find("## Artefacts"), std::string::npos);
   for (const std::string& svg : {s.artefacts.perspectiveSvg, s.artefacts.orientationSvg, s.artefacts.silhouetteSvg}) {
     EXPECT_TRUE(fs::exists(out / svg)) << svg;
-    EXPECT_NE(slurp(out / "artefacts.html").find("src=\"" + svg + "\""), std::string::npos) << svg;
+    EXPECT_NE(readFile(out / "artefacts.html").find("src=\"" + svg + "\""), std::string::npos) << svg;
     EXPECT_NE(readme.find("](" + svg + ")"), std::string::npos) << svg;
   }
   expectEveryImageExists(out, "artefacts.html");
   expectEveryImageExists(out, s.pages[0].html);
 
   // Perspective: one marker per floor, the analytic curve dashed without markers.
-  const auto persp = svgSeries(slurp(out / s.artefacts.perspectiveSvg));
+  const auto persp = svgSeries(readFile(out / s.artefacts.perspectiveSvg));
   ASSERT_EQ(persp.size(), 2u);
   EXPECT_EQ(persp.at("measured (Gouraud, screen-space)").markers, 3);
   EXPECT_TRUE(persp.at("(sqrt(r)-1)/(sqrt(r)+1)").dashed);
   EXPECT_EQ(persp.at("(sqrt(r)-1)/(sqrt(r)+1)").markers, 0);
   // Orientation: one series per method, one marker per angle.
-  const auto orient = svgSeries(slurp(out / s.artefacts.orientationSvg));
+  const auto orient = svgSeries(readFile(out / s.artefacts.orientationSvg));
   ASSERT_EQ(orient.size(), 3u);
   for (const auto& [name, series] : orient) {
     EXPECT_EQ(series.markers, 4) << name;
     EXPECT_NE(name.find("(spread "), std::string::npos) << name;
   }
   // Silhouette: raster, tracer mesh and the hull inset per tessellation; the bound dashed.
-  const auto sil = svgSeries(slurp(out / s.artefacts.silhouetteSvg));
+  const auto sil = svgSeries(readFile(out / s.artefacts.silhouetteSvg));
   ASSERT_EQ(sil.size(), 4u);
   EXPECT_EQ(sil.at("raster (Gouraud)").markers, 3);
   EXPECT_EQ(sil.at("tracer on the mesh").markers, 3);
@@ -372,7 +359,7 @@ TEST(ReportArtefacts, PageAndPlotsHoldTheRunsNumbersAndTheAnalyticCurves) {
     EXPECT_DOUBLE_EQ(plot.series[0].y[i], ref.series[i].measured);
     char cell[48];
     std::snprintf(cell, sizeof cell, "<td>%.5f</td>", ref.series[i].measured);
-    EXPECT_NE(slurp(out / "artefacts.html").find(cell), std::string::npos) << cell;
+    EXPECT_NE(readFile(out / "artefacts.html").find(cell), std::string::npos) << cell;
   }
   const Series& bound = plot.series[1];
   ASSERT_EQ(bound.x.size(), std::size_t(kAnalyticSamples));
@@ -380,7 +367,7 @@ TEST(ReportArtefacts, PageAndPlotsHoldTheRunsNumbersAndTheAnalyticCurves) {
   EXPECT_NEAR(bound.x.back(), ref.series.back().r, 1e-9 * ref.series.back().r);
   for (std::size_t i = 0; i < bound.x.size(); ++i)
     EXPECT_DOUBLE_EQ(bound.y[i], (std::sqrt(bound.x[i]) - 1) / (std::sqrt(bound.x[i]) + 1));
-  EXPECT_EQ(slurp(out / s.artefacts.perspectiveSvg), perspectiveSvg(ref));
+  EXPECT_EQ(readFile(out / s.artefacts.perspectiveSvg), perspectiveSvg(ref));
 
   // The silhouette bound is R (1 - cos(pi / N)) with the run's projected radius.
   const Plot sp = silhouettePlot(s.artefacts.silhouette);
@@ -393,7 +380,7 @@ TEST(ReportArtefacts, PageAndPlotsHoldTheRunsNumbersAndTheAnalyticCurves) {
 }
 
 TEST(ReportFigures, EachSceneGetsTheFiguresThatApplyToIt) {
-  const fs::path dir = tempFolder("figures");
+  const fs::path dir = tempDir("report-page-figures", TempDirState::Absent);
   generate::SphereOptions so;
   so.segments = 6;
   so.rings = 3;
@@ -411,13 +398,13 @@ TEST(ReportFigures, EachSceneGetsTheFiguresThatApplyToIt) {
   EXPECT_FALSE(s.artefacts.ran);
   EXPECT_FALSE(fs::exists(out / "artefacts.html"));
   EXPECT_FALSE(fs::exists(out / "artefacts"));
-  EXPECT_EQ(slurp(out / "index.html").find("artefacts.html\""), std::string::npos);
-  const std::string readme = slurp(out / "README.md");
+  EXPECT_EQ(readFile(out / "index.html").find("artefacts.html\""), std::string::npos);
+  const std::string readme = readFile(out / "README.md");
   for (const ReportPage& p : s.pages) {
     ASSERT_EQ(p.figures.size(), 3u) << p.name;
     expectEveryImageExists(out, p.html);
-    EXPECT_NE(slurp(out / p.html).find("<h2>Artefact figures</h2>"), std::string::npos);
-    EXPECT_EQ(slurp(out / p.html).find("href=\"artefacts.html\""), std::string::npos) << "a link to a page not written";
+    EXPECT_NE(readFile(out / p.html).find("<h2>Artefact figures</h2>"), std::string::npos);
+    EXPECT_EQ(readFile(out / p.html).find("href=\"artefacts.html\""), std::string::npos) << "a link to a page not written";
   }
 
   // The exact sphere: its outline differs from the 6-segment mesh's by pixels.
@@ -440,7 +427,7 @@ TEST(ReportFigures, EachSceneGetsTheFiguresThatApplyToIt) {
     EXPECT_FALSE(p.figure("silhouette").applies);
     EXPECT_TRUE(p.figure("silhouette").values.empty());
     EXPECT_NE(p.figure("silhouette").note.find("no exact surface declared"), std::string::npos);
-    EXPECT_NE(slurp(out / p.html).find("no exact surface declared"), std::string::npos);
+    EXPECT_NE(readFile(out / p.html).find("no exact surface declared"), std::string::npos);
     EXPECT_FALSE(p.figure("highlight").applies);
     EXPECT_NE(p.figure("highlight").note.find("lighting is off"), std::string::npos);
   }
@@ -456,14 +443,14 @@ TEST(ReportFigures, EachSceneGetsTheFiguresThatApplyToIt) {
   EXPECT_GT(fp.value("pixels"), 100.0);
   ASSERT_FALSE(fp.image.empty());
   EXPECT_TRUE(fs::exists(out / fp.image));
-  EXPECT_NE(slurp(out / s.pages[1].html).find("src=\"" + fp.image + "\""), std::string::npos);
+  EXPECT_NE(readFile(out / s.pages[1].html).find("src=\"" + fp.image + "\""), std::string::npos);
   EXPECT_NE(readme.find("](" + fp.image + ")"), std::string::npos);
   const SceneFigure& fo = s.pages[2].figure("perspective");
   EXPECT_FALSE(fo.applies);
   EXPECT_GT(fo.value("pixels"), 100.0);  // the floor is in view
   EXPECT_LT(fo.value("max"), 1e-5);
   EXPECT_TRUE(fo.image.empty());
-  EXPECT_NE(slurp(out / s.pages[2].html).find("does not apply: the camera is orthographic"), std::string::npos);
+  EXPECT_NE(readFile(out / s.pages[2].html).find("does not apply: the camera is orthographic"), std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -473,7 +460,7 @@ TEST(ReportFigures, EachSceneGetsTheFiguresThatApplyToIt) {
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).generic_string()] = slurp(e.path());
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).generic_string()] = readFile(e.path());
   return files;
 }
 
@@ -496,7 +483,7 @@ ReportOptions tinyReport() {
 }
 
 TEST(ReportFolder, AFailedRunLeavesNothingAndKeepsThePreviousReport) {
-  const fs::path dir = tempFolder("atomic");
+  const fs::path dir = tempDir("report-page-atomic", TempDirState::Absent);
   generate::SphereOptions so;
   so.segments = 6;
   so.rings = 3;
@@ -527,7 +514,7 @@ TEST(ReportFolder, AFailedRunLeavesNothingAndKeepsThePreviousReport) {
 }
 
 TEST(ReportFolder, ARerunLeavesOnlyItsOwnPages) {
-  const fs::path dir = tempFolder("rerun");
+  const fs::path dir = tempDir("report-page-rerun", TempDirState::Absent);
   generate::SphereOptions so;
   so.segments = 6;
   so.rings = 3;
@@ -541,22 +528,22 @@ TEST(ReportFolder, ARerunLeavesOnlyItsOwnPages) {
   ASSERT_EQ(s.pages.size(), 1u);
   EXPECT_TRUE(fs::exists(out / "a.html"));
   for (const char* f : {"b.html", "b", "sphere-6.html", "sphere-6", "scenes"}) EXPECT_FALSE(fs::exists(out / f)) << f;
-  EXPECT_EQ(slurp(out / "index.html").find("b.html"), std::string::npos);
+  EXPECT_EQ(readFile(out / "index.html").find("b.html"), std::string::npos);
   EXPECT_EQ(entries(out), (std::vector<std::string>{"README.md", "a", "a.html", "index.html"}));
   EXPECT_EQ(entries(dir), (std::vector<std::string>{"in", "out"}));
   fs::remove_all(dir);
 }
 
 TEST(ReportFolder, ReplacesOnlyAnEarlierReport) {
-  const fs::path dir = tempFolder("replace");
+  const fs::path dir = tempDir("report-page-replace", TempDirState::Absent);
   fs::create_directories(dir / "notes");
   writeTextFileAtomically((dir / "notes" / "mine.txt").string(), "not a report");
   writeTextFileAtomically((dir / "file").string(), "a file");
   EXPECT_THROW(writeReport({}, (dir / "notes").string(), tinyReport()), InputError);
-  EXPECT_EQ(slurp(dir / "notes" / "mine.txt"), "not a report");
+  EXPECT_EQ(readFile(dir / "notes" / "mine.txt"), "not a report");
   EXPECT_EQ(entries(dir / "notes"), (std::vector<std::string>{"mine.txt"}));
   EXPECT_THROW(writeReport({}, (dir / "file").string(), tinyReport()), InputError);
-  EXPECT_EQ(slurp(dir / "file"), "a file");
+  EXPECT_EQ(readFile(dir / "file"), "a file");
   // An empty folder is filled; a trailing slash names the same folder.
   fs::create_directories(dir / "empty");
   writeReport({}, (dir / "empty").string() + "/", tinyReport());
@@ -568,20 +555,24 @@ TEST(ReportFolder, ReplacesOnlyAnEarlierReport) {
 // The same from the command line: a run refused for its second scene leaves the previous
 // report as it was; a re-run with fewer scenes leaves no page of the scene it dropped.
 TEST(ReportCommand, FailedRunKeepsThePreviousReportAndARerunDropsStalePages) {
-  const fs::path dir = tempFolder("cli-atomic");
+  const fs::path dir = tempDir("report-page-cli-atomic", TempDirState::Absent);
   fs::create_directories(dir);
   const fs::path out = dir / "r", log = dir / "log.txt";
   const std::string common = " -o " + out.string() + " --size 16x16 --tessellations 6 --reference-spp 1 --no-tradeoff --no-artefacts -q";
   const std::string a = std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf";
   const std::string b = std::string(SHADELAB_SOURCE_DIR) + "/scenes/perspective-receding.gltf";
-  ASSERT_EQ(run("report " + a + " " + b + common), 0);
+  ASSERT_EQ(runShadelab("report " + a + " " + b + common).exitCode, 0);
   ASSERT_TRUE(fs::exists(out / "perspective-receding.html"));
   const auto before = snapshot(out);
-  EXPECT_EQ(run("report " + a + " " + std::string(SHADELAB_TEST_DATA) + "/broken/accessor_bad_type.gltf" + common, log), 2);
-  EXPECT_NE(slurp(log).find("accessor_bad_type.gltf"), std::string::npos) << slurp(log);
-  EXPECT_EQ(run("report " + a + " /nonexistent/second.gltf" + common, log), 2);
+  const std::string toLog = " >" + shellQuote(log.string()) + " 2>&1";
+  EXPECT_EQ(runShadelab("report " + a + " " + std::string(SHADELAB_TEST_DATA) + "/broken/accessor_bad_type.gltf" + common +
+                        toLog)
+                .exitCode,
+            2);
+  EXPECT_NE(readFile(log).find("accessor_bad_type.gltf"), std::string::npos) << readFile(log);
+  EXPECT_EQ(runShadelab("report " + a + " /nonexistent/second.gltf" + common + toLog).exitCode, 2);
   EXPECT_EQ(snapshot(out), before);
-  EXPECT_EQ(run("report " + a + common), 0);
+  EXPECT_EQ(runShadelab("report " + a + common).exitCode, 0);
   EXPECT_TRUE(fs::exists(out / "silhouette-sphere-6.html"));
   EXPECT_FALSE(fs::exists(out / "perspective-receding.html"));
   EXPECT_FALSE(fs::exists(out / "perspective-receding"));
@@ -590,21 +581,20 @@ TEST(ReportCommand, FailedRunKeepsThePreviousReportAndARerunDropsStalePages) {
 }
 
 TEST(ReportCommand, ArtefactsFlag) {
-  const fs::path dir = tempFolder("cli-artefacts");
+  const fs::path dir = tempDir("report-page-cli-artefacts", TempDirState::Absent);
   const std::string common = " --size 32x32 --tessellations 8 --reference-spp 1 --no-tradeoff -q";
-  EXPECT_EQ(run("report -o " + (dir / "with").string() + common), 0);
+  EXPECT_EQ(runShadelab("report -o " + (dir / "with").string() + common).exitCode, 0);
   EXPECT_TRUE(fs::exists(dir / "with" / "artefacts.html"));
   EXPECT_TRUE(fs::exists(dir / "with" / "artefacts" / "perspective.svg"));
-  EXPECT_EQ(run("report -o " + (dir / "without").string() + common + " --no-artefacts"), 0);
+  EXPECT_EQ(runShadelab("report -o " + (dir / "without").string() + common + " --no-artefacts").exitCode, 0);
   EXPECT_TRUE(fs::exists(dir / "without" / "index.html"));
   EXPECT_FALSE(fs::exists(dir / "without" / "artefacts.html"));
   EXPECT_FALSE(fs::exists(dir / "without" / "artefacts"));
   // A flag takes no value.
-  EXPECT_EQ(run("report -o " + (dir / "bad").string() + common + " --no-artefacts=maybe"), 2);
-  const std::string help = (dir / "help.txt").string();
-  fs::create_directories(dir);
-  ASSERT_EQ(std::system((std::string(SHADELAB_BINARY) + " report --help > " + help).c_str()), 0);
-  EXPECT_NE(slurp(help).find("--no-artefacts"), std::string::npos);
+  EXPECT_EQ(runShadelab("report -o " + (dir / "bad").string() + common + " --no-artefacts=maybe").exitCode, 2);
+  const test::CommandResult help = runShadelab("report --help");
+  ASSERT_EQ(help.exitCode, 0);
+  EXPECT_NE(help.out.find("--no-artefacts"), std::string::npos);
   fs::remove_all(dir);
 }
 

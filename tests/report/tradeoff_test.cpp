@@ -1,52 +1,31 @@
 // The trade-off sweep on a tiny sphere case, and the command end to end.
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "src/analysis/report/tradeoff.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/error.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/files.h"
+#include "tests/support/temp_dir.h"
 #include "tracer/tracer.h"
 
 namespace shadelab::report {
 namespace {
 
-std::filesystem::path tempFolder(const std::string& name) {
-  auto p = std::filesystem::temp_directory_path() /
-           ("shadelab-report-test-" + std::to_string(::getpid()) + "-" + name);
-  std::filesystem::remove_all(p);
-  std::filesystem::create_directories(p);
-  return p;
-}
-
-int run(const std::string& args) {
-  const int status = std::system((std::string(SHADELAB_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// Runs the command with stdout and stderr into `log`; the exit code.
-int run(const std::string& args, const std::filesystem::path& log) {
-  const int status =
-      std::system((std::string(SHADELAB_BINARY) + " " + args + " >" + log.string() + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readFile;
+using test::runShadelab;
+using test::Stderr;
+using test::tempDir;
+using test::TempDirState;
 
 TEST(Tradeoff, TinySphereFrontIsSortedSubsetWithDecreasingError) {
-  const auto folder = tempFolder("tiny");
+  const auto folder = tempDir("report-tradeoff-tiny", TempDirState::Emptied);
   const TradeoffGroup g = makeSphereGallery({8, 32}, folder.string());
   TradeoffOptions o;
   o.viewport = {64, 64};
@@ -89,7 +68,7 @@ TEST(Tradeoff, TinySphereFrontIsSortedSubsetWithDecreasingError) {
 }
 
 TEST(Tradeoff, ErrorOfAnImageAgainstItselfIsZero) {
-  const auto folder = tempFolder("self");
+  const auto folder = tempDir("report-tradeoff-self", TempDirState::Emptied);
   const TradeoffGroup g = makeSphereGallery({8}, folder.string());
   tracer::TraceOptions to;
   to.viewport = {32, 32};
@@ -137,39 +116,38 @@ TEST(Tradeoff, FileWithoutSurfacesKeepsItsOwnTessellation) {
 }
 
 TEST(TradeoffCommand, EndToEndWritesJsonAndSvg) {
-  const auto folder = tempFolder("cli");
+  const auto folder = tempDir("report-tradeoff-cli", TempDirState::Emptied);
   const std::string json = (folder / "t.json").string(), svg = (folder / "t.svg").string();
-  ASSERT_EQ(run("tradeoff sphere-gallery --size 48x48 --tessellations 8,16 --spp 1 --reference-spp 4 -q --json " +
-                json + " --svg " + svg),
+  ASSERT_EQ(runShadelab("tradeoff sphere-gallery --size 48x48 --tessellations 8,16 --spp 1 --reference-spp 4 -q --json " +
+                        json + " --svg " + svg)
+                .exitCode,
             0);
   std::ifstream in(json);
   const nlohmann::json doc = nlohmann::json::parse(in);
   ASSERT_EQ(doc["tradeoff"].size(), 1u);
   EXPECT_EQ(doc["tradeoff"][0]["scene"], "sphere-gallery");
   EXPECT_FALSE(doc["tradeoff"][0]["front"].empty());
-  std::ifstream s(svg);
-  std::stringstream text;
-  text << s.rdbuf();
-  EXPECT_NE(text.str().find("<svg"), std::string::npos);
-  EXPECT_NE(text.str().find("Pareto front"), std::string::npos);
+  const std::string text = readFile(svg);
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("Pareto front"), std::string::npos);
   std::filesystem::remove_all(folder);
 }
 
 TEST(TradeoffCommand, BadInputExitsTwo) {
-  EXPECT_EQ(run("tradeoff /nonexistent/scene.gltf"), 2);
-  EXPECT_EQ(run("tradeoff sphere-gallery --tessellations 2"), 2);
-  EXPECT_EQ(run("tradeoff sphere-gallery --spp 0"), 2);
-  EXPECT_EQ(run("tradeoff sphere-gallery --methods gouraud,bogus"), 2);
-  EXPECT_EQ(run("tradeoff " + std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf --tessellations 8,2"), 2);
-  EXPECT_EQ(run("tradeoff"), 2);
+  EXPECT_EQ(runShadelab("tradeoff /nonexistent/scene.gltf").exitCode, 2);
+  EXPECT_EQ(runShadelab("tradeoff sphere-gallery --tessellations 2").exitCode, 2);
+  EXPECT_EQ(runShadelab("tradeoff sphere-gallery --spp 0").exitCode, 2);
+  EXPECT_EQ(runShadelab("tradeoff sphere-gallery --methods gouraud,bogus").exitCode, 2);
+  EXPECT_EQ(runShadelab("tradeoff " + std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf --tessellations 8,2").exitCode, 2);
+  EXPECT_EQ(runShadelab("tradeoff").exitCode, 2);
 }
 
 // Every request is validated before the first render: a sample count the renderers refuse
 // (3 is not a square) stops the command before the reference is traced, with a message naming
 // the option, and no --json or --svg file is written.
 TEST(TradeoffCommand, RefusesEveryBadRequestBeforeRendering) {
-  const auto folder = tempFolder("refuse");
-  const std::filesystem::path json = folder / "t.json", svg = folder / "t.svg", log = folder / "log.txt";
+  const auto folder = tempDir("report-tradeoff-refuse", TempDirState::Emptied);
+  const std::filesystem::path json = folder / "t.json", svg = folder / "t.svg";
   const std::string outputs = " --json " + json.string() + " --svg " + svg.string();
   const std::string file = std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf";
   struct Case {
@@ -179,8 +157,9 @@ TEST(TradeoffCommand, RefusesEveryBadRequestBeforeRendering) {
                         Case{file + " --reference-spp 3", "--reference-spp"},
                         Case{file + " --threads 5000", "--threads"},
                         Case{file + " sphere-gallery /nonexistent/second.gltf", "/nonexistent/second.gltf"}}) {
-    EXPECT_EQ(run("tradeoff " + c.args + " --size 16x16" + outputs, log), 2) << c.args;
-    const std::string text = slurp(log);
+    const test::CommandResult r = runShadelab("tradeoff " + c.args + " --size 16x16" + outputs, Stderr::Merged);
+    EXPECT_EQ(r.exitCode, 2) << c.args;
+    const std::string& text = r.out;
     EXPECT_NE(text.find(c.option), std::string::npos) << c.args << "\n" << text;
     // Refused up front: no render reported, nothing written.
     EXPECT_EQ(text.find("reference:"), std::string::npos) << c.args << "\n" << text;

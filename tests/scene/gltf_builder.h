@@ -5,15 +5,14 @@
 
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "tests/support/files.h"
+#include "tests/support/temp_dir.h"
 
 namespace shadelab::test {
 
@@ -45,18 +44,10 @@ inline std::string base64(const std::vector<unsigned char>& data) {
   return out;
 }
 
-// Per process, so that test binaries (or builds) running in parallel never share a file.
-inline std::filesystem::path testDir() {
-  const std::filesystem::path d = std::filesystem::path(::testing::TempDir()) /
-                                  ("shadelab_scene_tests_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d);
-  return d;
-}
-
+// Writes `text` as file `name` in the scene tests' folder (one per process, shared by the
+// tests, so a .gltf and the files it names can be written one after the other).
 inline std::string writeText(const std::string& name, const std::string& text) {
-  const std::filesystem::path p = testDir() / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
+  return writeFile(tempDir("scene-tests") / name, text);
 }
 
 class GltfBuilder {

@@ -19,13 +19,6 @@ namespace {
 
 using namespace test;
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 const std::string kScenes = std::string(SHADELAB_SOURCE_DIR) + "/tests/data/scenes/";
 
 // Invariants every loaded scene must keep, whatever the input was.

@@ -15,6 +15,7 @@
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/scene/retessellate.h"
 #include "src/core/util/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace shadelab {
 namespace {
@@ -122,8 +123,7 @@ TEST(Retessellate, CylinderAndTorus) {
 }
 
 TEST(Retessellate, MatchesTheGeneratorsSphereAtTheSameSegmentCount) {
-  const auto folder = std::filesystem::temp_directory_path() / "shadelab-retessellate-test";
-  std::filesystem::create_directories(folder);
+  const auto folder = test::tempDir("retessellate");
   const auto write = [&](int n) {
     generate::SphereOptions so;
     so.segments = n;

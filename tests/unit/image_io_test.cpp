@@ -3,27 +3,22 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "src/core/util/error.h"
+#include "tests/support/files.h"
+#include "tests/support/temp_dir.h"
 
 namespace shadelab {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path tempDir() {
-  fs::path d = fs::temp_directory_path() / ("shadelab_io_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+using test::readFile;
+using test::tempDir;
 
 TEST(ImageIo, QuantizeRoundsAndClamps) {
   EXPECT_EQ(quantize8(0.0f), 0);
@@ -40,7 +35,7 @@ TEST(ImageIo, PngHasNoGamma) {
   Image img = Image::rgb(2, 1);
   img.at(0, 0, 0) = 0.5f;
   img.at(1, 0, 2) = 0.2f;
-  const std::string path = (tempDir() / "nogamma.png").string();
+  const std::string path = (tempDir("image-io") / "nogamma.png").string();
   writeImage(path, img);
   const Image back = readImage(path);
   EXPECT_NEAR(back.at(0, 0, 0), 128.0f / 255.0f, 1e-6);
@@ -50,7 +45,7 @@ TEST(ImageIo, PngHasNoGamma) {
 TEST(ImageIo, ExrRoundTripsFloatsAndChannelNames) {
   Image img(3, 2, {"R", "G", "B", "Z"});
   for (std::size_t i = 0; i < img.data().size(); ++i) img.data()[i] = float(i) * 0.37f - 1.0f;
-  const std::string path = (tempDir() / "round.exr").string();
+  const std::string path = (tempDir("image-io") / "round.exr").string();
   writeImage(path, img);
   const Image back = readImage(path);
   ASSERT_EQ(back.channels(), 4);
@@ -60,7 +55,7 @@ TEST(ImageIo, ExrRoundTripsFloatsAndChannelNames) {
 }
 
 TEST(ImageIo, FailedWriteLeavesNothingBehind) {
-  const fs::path dir = tempDir() / "atomic";
+  const fs::path dir = tempDir("image-io") / "atomic";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const Image img = Image::rgb(2, 2, 0.25f);
@@ -69,29 +64,24 @@ TEST(ImageIo, FailedWriteLeavesNothingBehind) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
-std::string fileBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // Identical pixels give identical bytes: nothing time-dependent is written. Instead of sleeping
 // past a clock tick, the header is checked for every attribute that holds a time.
 TEST(ImageIo, WritesAreByteIdenticalAndCarryNoTime) {
   Image img(37, 41, {"R", "G", "B", "coverage"});  // 41 rows: several zip chunks
   for (std::size_t i = 0; i < img.data().size(); ++i) img.data()[i] = float(i % 97) / 96.0f;
   for (const char* ext : {".exr", ".png"}) {
-    const std::string a = (tempDir() / (std::string("same_a") + ext)).string();
-    const std::string b = (tempDir() / (std::string("same_b") + ext)).string();
+    const std::string a = (tempDir("image-io") / (std::string("same_a") + ext)).string();
+    const std::string b = (tempDir("image-io") / (std::string("same_b") + ext)).string();
     writeImage(a, img);
     writeImage(b, img);
-    EXPECT_EQ(fileBytes(a), fileBytes(b)) << ext;
+    EXPECT_EQ(readFile(a), readFile(b)) << ext;
     auto in = OIIO::ImageInput::open(a);
     ASSERT_TRUE(in) << ext;
     for (const char* attr : {"DateTime", "capDate", "openexr:capDate", "DateTimeOriginal", "DateTimeDigitized"})
       EXPECT_EQ(in->spec().find_attribute(attr), nullptr) << ext << " has " << attr;
     in->close();
-    EXPECT_EQ(fileBytes(a).find("capDate"), std::string::npos) << ext;
-    EXPECT_EQ(fileBytes(a).find("tIME"), std::string::npos) << ext;  // PNG's time chunk
+    EXPECT_EQ(readFile(a).find("capDate"), std::string::npos) << ext;
+    EXPECT_EQ(readFile(a).find("tIME"), std::string::npos) << ext;  // PNG's time chunk
     // Removing the attribute kept the file readable, pixels intact.
     const Image back = readImage(a);
     if (std::string(ext) == ".exr") {
@@ -102,7 +92,7 @@ TEST(ImageIo, WritesAreByteIdenticalAndCarryNoTime) {
 
 // A 16-bit PNG (what GPUs' and browsers' captures often are) reads as value / 65535.
 TEST(ImageIo, SixteenBitPngReadsAsValueOver65535) {
-  const std::string path = (tempDir() / "sixteen.png").string();
+  const std::string path = (tempDir("image-io") / "sixteen.png").string();
   const std::uint16_t px[6] = {0, 1, 257, 32768, 65534, 65535};
   {
     auto out = OIIO::ImageOutput::create(path);
