@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "src/analysis/compare/flip.h"
-#include "test_util.h"
+#include "tests/compare/test_util.h"
 
 namespace shadelab::compare {
 namespace {

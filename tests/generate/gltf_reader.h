@@ -12,35 +12,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/base64.h"
+
 namespace shadelab::test {
 
 using Json = nlohmann::json;
-
-inline std::vector<std::uint8_t> base64Decode(const std::string& text) {
-  auto value = [](char c) -> int {
-    if (c >= 'A' && c <= 'Z') return c - 'A';
-    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-    if (c >= '0' && c <= '9') return c - '0' + 52;
-    if (c == '+') return 62;
-    if (c == '/') return 63;
-    return -1;
-  };
-  std::vector<std::uint8_t> out;
-  std::uint32_t bits = 0;
-  int count = 0;
-  for (char c : text) {
-    if (c == '=') break;
-    const int v = value(c);
-    if (v < 0) throw std::runtime_error("bad base64 character");
-    bits = (bits << 6) | std::uint32_t(v);
-    count += 6;
-    if (count >= 8) {
-      count -= 8;
-      out.push_back(std::uint8_t((bits >> count) & 0xff));
-    }
-  }
-  return out;
-}
 
 struct GltfDoc {
   Json json;

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "src/analysis/generate/scenes.h"
-#include "gltf_reader.h"
+#include "tests/generate/gltf_reader.h"
 #include "src/core/util/error.h"
 
 namespace shadelab {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "src/analysis/generate/gltf_writer.h"
-#include "gltf_reader.h"
+#include "tests/generate/gltf_reader.h"
 
 namespace shadelab {
 namespace {

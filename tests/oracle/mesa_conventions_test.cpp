@@ -23,6 +23,7 @@
 #include "src/core/image/image_io.h"
 #include "tests/oracle/mesa_renderer.h"
 #include "tests/oracle/oracle_scenes.h"
+#include "tests/support/base64.h"
 #include "tests/support/scene_builders.h"
 #include "tests/support/temp_dir.h"
 #include "src/core/scene/gltf_loader.h"
@@ -287,24 +288,6 @@ TEST(oracle_mesa_conventions, FogIsPerFragmentAtTheFragmentsDepthEvenWhenFlat) {
 
 // ---- the loader's strips and fans against GL's own ----
 
-std::string base64(const std::vector<unsigned char>& bytes) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  std::size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (bytes[i] << 16) | (bytes[i + 1] << 8) | bytes[i + 2];
-    out += {k[(v >> 18) & 63], k[(v >> 12) & 63], k[(v >> 6) & 63], k[v & 63]};
-  }
-  if (i + 1 == bytes.size()) {
-    const unsigned v = bytes[i] << 16;
-    out += {k[(v >> 18) & 63], k[(v >> 12) & 63], '=', '='};
-  } else if (i + 2 == bytes.size()) {
-    const unsigned v = (bytes[i] << 16) | (bytes[i + 1] << 8);
-    out += {k[(v >> 18) & 63], k[(v >> 12) & 63], k[(v >> 6) & 63], '='};
-  }
-  return out;
-}
-
 struct RawPrimitive {
   GLenum mode;
   std::vector<glm::vec3> positions;
@@ -351,7 +334,7 @@ std::string writeGltf(const std::vector<RawPrimitive>& prims, bool provokingFirs
       "\"materials\":[{\"name\":\"one-sided\"}],"
       "\"meshes\":[{\"primitives\":[" + primitives + "]}],"
       "\"buffers\":[{\"byteLength\":" + std::to_string(bin.size()) +
-      ",\"uri\":\"data:application/octet-stream;base64," + base64(bin) + "\"}],"
+      ",\"uri\":\"data:application/octet-stream;base64," + base64Encode(bin) + "\"}],"
       "\"bufferViews\":[" + views + "],\"accessors\":[" + accessors + "]}";
   std::ofstream(path) << json;
   return path;

@@ -11,38 +11,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/base64.h"
 #include "tests/support/files.h"
 #include "tests/support/temp_dir.h"
 
 namespace shadelab::test {
 
 using Json = nlohmann::json;
-
-inline std::string base64(const std::vector<unsigned char>& data) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  std::size_t i = 0;
-  for (; i + 2 < data.size(); i += 3) {
-    const unsigned v = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
-    out += k[(v >> 18) & 63];
-    out += k[(v >> 12) & 63];
-    out += k[(v >> 6) & 63];
-    out += k[v & 63];
-  }
-  if (i + 1 == data.size()) {
-    const unsigned v = data[i] << 16;
-    out += k[(v >> 18) & 63];
-    out += k[(v >> 12) & 63];
-    out += "==";
-  } else if (i + 2 == data.size()) {
-    const unsigned v = (data[i] << 16) | (data[i + 1] << 8);
-    out += k[(v >> 18) & 63];
-    out += k[(v >> 12) & 63];
-    out += k[(v >> 6) & 63];
-    out += '=';
-  }
-  return out;
-}
 
 // Writes `text` as file `name` in the scene tests' folder (one per process, shared by the
 // tests, so a .gltf and the files it names can be written one after the other).
@@ -126,7 +101,7 @@ class GltfBuilder {
     if (!bin_.empty())
       d["buffers"] = Json::array(
           {{{"byteLength", bin_.size()},
-            {"uri", "data:application/octet-stream;base64," + base64(bin_)}}});
+            {"uri", "data:application/octet-stream;base64," + base64Encode(bin_)}}});
     return d.dump(1);
   }
   std::string write(const std::string& name) const { return writeText(name, gltfText()); }

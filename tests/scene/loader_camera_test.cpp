@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "loader_test_util.h"
+#include "tests/scene/loader_test_util.h"
 
 namespace shadelab {
 namespace {

@@ -12,7 +12,7 @@
 #include <random>
 #include <sstream>
 
-#include "loader_test_util.h"
+#include "tests/scene/loader_test_util.h"
 
 namespace shadelab {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "loader_test_util.h"
 #include "src/core/shading/features.h"
+#include "tests/scene/loader_test_util.h"
 
 namespace shadelab {
 namespace {

@@ -2,8 +2,8 @@
 // feature mask the loader computes.
 #include <gtest/gtest.h>
 
-#include "loader_test_util.h"
 #include "src/core/shading/features.h"
+#include "tests/scene/loader_test_util.h"
 
 namespace shadelab {
 namespace {

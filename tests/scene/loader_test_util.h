@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "gltf_builder.h"
+#include "tests/scene/gltf_builder.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/error.h"
 
