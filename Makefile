@@ -25,12 +25,13 @@ demo: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The GoogleTest binaries (label unit) under AddressSanitizer + UndefinedBehaviorSanitizer,
-# all but the Mesa oracle's (Mesa's own leaks would drown ours).
+# Every GoogleTest binary but the Mesa oracle's (labels unit and integration; Mesa's own leaks
+# would drown ours, so the oracle, label oracle, is not even built) under AddressSanitizer +
+# UndefinedBehaviorSanitizer. The render, helper, browser and validator tests are not run here.
 sanitize: deps
 	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADELAB_SANITIZE=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
 	@cmake --build $(BUILD)-asan -j $(JOBS)
-	@cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L unit
+	@cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L '^(unit|integration)$$'
 
 # Regenerates the published gallery report in reports/ (.ci/gallery-report says what it holds).
 report: build

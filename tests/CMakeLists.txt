@@ -1,21 +1,41 @@
-# Every test is registered with CTest, so `ctest` (and `make test`) runs everything.
+# Every test is registered with CTest, so `ctest` (and `make test`) runs everything. Each CTest
+# carries one label saying what it costs, so a subset can be picked with `ctest -L`:
+#   unit         GoogleTest binaries of library code in-process, fast (a fixture file in a
+#                temporary folder is fine)
+#   integration  GoogleTest binaries that run the shadelab binary (or idiff, node) or write the
+#                output trees the commands write (artefact runs, the report)
+#   oracle       the Mesa (OSMesa) oracle
+#   render       the rasterizer's golden-image suite (tests/regression)
+#   helper       the check of that suite's CMake helper (tests/regression)
+#   browser      the report in headless Chromium (tests/browser)
+#   validator    generated scenes through the Khronos glTF validator (tests/generate)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# shadelab_add_gtest(NAME SOURCES... [LIBS libs...]): one GoogleTest binary registered as one
-# CTest (the binary links OpenImageIO's ~260 shared libraries, so one process per test case
-# would spend most of the suite in the dynamic loader), with SHADELAB_TEST_DATA pointing at
-# tests/data. Run a single case with `NAME --gtest_filter=Suite.Case`.
+# shadelab_add_gtest(NAME LABEL unit|integration|oracle SOURCES... [LIBS libs...]): one
+# GoogleTest binary registered as one CTest (the binary links OpenImageIO's ~260 shared
+# libraries, so one process per test case would spend most of the suite in the dynamic loader),
+# with SHADELAB_TEST_DATA pointing at tests/data, SHADELAB_SOURCE_DIR at the tree and
+# SHADELAB_BINARY at the shadelab executable (tests/support/cli_run.h runs it; an integration
+# binary depends on it, so building the test builds the command). Run a single case with
+# `NAME --gtest_filter=Suite.Case`.
 function(shadelab_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_LABEL MATCHES "^(unit|integration|oracle)$")
+    message(FATAL_ERROR "shadelab_add_gtest(${name}): LABEL unit, integration or oracle is required "
+                        "(got '${ARG_LABEL}'; see the label list at the top of tests/CMakeLists.txt)")
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE shadelab::core ${ARG_LIBS} shadelab_warnings GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SHADELAB_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
+  if(ARG_LABEL STREQUAL "integration")
+    add_dependencies(${name} shadelab)
+  endif()
   add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
-  set_tests_properties(${name} PROPERTIES LABELS unit)
+  set_tests_properties(${name} PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
 add_subdirectory(unit)

@@ -1,18 +1,20 @@
-# The comparison library against idiff itself: the tests run the installed `idiff` on the same
-# pairs and compare figures. idiff missing is a test FAILURE (not a skip): without it nothing
-# proves the figures match.
-find_program(SHADELAB_IDIFF_EXECUTABLE idiff)
-shadelab_add_gtest(compare_tests SOURCES
-  idiff_compat_test.cpp
-  exit_codes_test.cpp
+# The comparison library's metrics on their own (unit), and the library and `shadelab diff`
+# against idiff itself (integration): those tests run the installed `idiff` and the command on
+# the same pairs and compare figures, exit codes, heatmaps and written bytes. idiff missing is a
+# test FAILURE (not a skip): without it nothing proves the figures match.
+shadelab_add_gtest(compare_tests LABEL unit SOURCES
   ciede2000_test.cpp
   ssim_test.cpp
   flip_test.cpp
+  LIBS shadelab::compare)
+
+find_program(SHADELAB_IDIFF_EXECUTABLE idiff)
+shadelab_add_gtest(compare_cli_tests LABEL integration SOURCES
+  idiff_compat_test.cpp
+  exit_codes_test.cpp
   heatmap_test.cpp
   masks_test.cpp
   determinism_test.cpp
   real_input_test.cpp
-  LIBS shadelab::compare)
-target_compile_definitions(compare_tests PRIVATE SHADELAB_IDIFF="${SHADELAB_IDIFF_EXECUTABLE}")
-target_link_libraries(compare_tests PRIVATE TBB::tbb)
-add_dependencies(compare_tests shadelab)
+  LIBS shadelab::compare TBB::tbb)
+target_compile_definitions(compare_cli_tests PRIVATE SHADELAB_IDIFF="${SHADELAB_IDIFF_EXECUTABLE}")

@@ -1,12 +1,12 @@
 # Tests of `shadelab scene`: geometry facts read back from the JSON, option parsing, loading
 # every kind back with the scene loader, the command line, and the Khronos glTF validator.
-shadelab_add_gtest(generate_tests SOURCES
+shadelab_add_gtest(generate_tests LABEL unit SOURCES
   scenes_test.cpp
   options_test.cpp
   writer_test.cpp
   load_back_test.cpp
-  cli_test.cpp
   LIBS shadelab::generate)
+shadelab_add_gtest(generate_cli_tests LABEL integration SOURCES cli_test.cpp)
 
 # Every kind written by the built shadelab, then checked by the Khronos validator. It must
 # fail, not skip, when node or the validator package is missing: find_program leaves

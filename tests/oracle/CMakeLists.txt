@@ -12,7 +12,7 @@ add_library(shadelab_mesa_oracle STATIC mesa_renderer.cpp oracle_scenes.cpp prob
 target_include_directories(shadelab_mesa_oracle PUBLIC ${OSMESA_INCLUDE_DIR})
 target_link_libraries(shadelab_mesa_oracle PUBLIC shadelab::core ${OSMESA_LIB} PRIVATE shadelab_warnings)
 
-shadelab_add_gtest(oracle_tests SOURCES
+shadelab_add_gtest(oracle_tests LABEL oracle SOURCES
   mesa_model_test.cpp
   oracle_test.cpp
   mesa_conventions_test.cpp

@@ -1,4 +1,4 @@
-shadelab_add_gtest(raster_tests SOURCES
+shadelab_add_gtest(raster_tests LABEL unit SOURCES
   fill_rule_test.cpp
   render_test.cpp
   clipping_test.cpp

@@ -1,3 +1,4 @@
-# The render front door: request validation, the renderers' options, the commands' refusals.
-shadelab_add_gtest(render_tests SOURCES render_request_test.cpp LIBS shadelab::render)
-add_dependencies(render_tests shadelab)  # CommandsRefuseBeforeAnyWork runs the command
+# The render front door: request validation and the renderers' options (unit), and the commands'
+# refusals before any work (integration: they run the shadelab binary).
+shadelab_add_gtest(render_tests LABEL unit SOURCES render_request_test.cpp LIBS shadelab::render)
+shadelab_add_gtest(render_cli_tests LABEL integration SOURCES render_cli_test.cpp)

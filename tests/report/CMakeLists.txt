@@ -1,2 +1,2 @@
-shadelab_add_gtest(report_tests SOURCES tradeoff_test.cpp report_test.cpp LIBS shadelab::report)
-add_dependencies(report_tests shadelab)
+# The report and the trade-off sweep: both write output trees, and run the commands.
+shadelab_add_gtest(report_tests LABEL integration SOURCES tradeoff_test.cpp report_test.cpp LIBS shadelab::report)

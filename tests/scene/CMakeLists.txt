@@ -1,4 +1,4 @@
-shadelab_add_gtest(scene_tests SOURCES
+shadelab_add_gtest(scene_tests LABEL unit SOURCES
   loader_geometry_test.cpp
   loader_camera_test.cpp
   loader_lights_test.cpp

@@ -1,6 +1,7 @@
 # The tracer's tests: closed-form images, extremes, determinism, convergence, area lights,
-# exact-surface intersectors, bad input and inspect, Embree errors, and the render command's tracer warnings.
-shadelab_add_gtest(tracer_tests SOURCES
+# exact-surface intersectors, bad input and inspect, Embree errors; and, apart because it runs
+# the command, the render command's tracer warnings.
+shadelab_add_gtest(tracer_tests LABEL unit SOURCES
   closed_form_test.cpp
   extremes_test.cpp
   area_light_test.cpp
@@ -10,6 +11,5 @@ shadelab_add_gtest(tracer_tests SOURCES
   embree_error_test.cpp
   subdivision_test.cpp
   shadows_test.cpp
-  render_cli_test.cpp
   LIBS shadelab::tracer TBB::tbb)
-add_dependencies(tracer_tests shadelab)  # render_cli_test runs the command
+shadelab_add_gtest(tracer_cli_tests LABEL integration SOURCES render_cli_test.cpp)
