@@ -11,5 +11,6 @@ target_link_libraries(lighting_bench PRIVATE shadelab::core shadelab_warnings be
 add_executable(tracer_bench tracer_bench.cpp)
 target_link_libraries(tracer_bench PRIVATE shadelab::tracer benchmark::benchmark TBB::tbb shadelab_warnings)
 
-# ---- raster_bench (raster), when present ----
-include(${CMAKE_CURRENT_SOURCE_DIR}/raster.cmake OPTIONAL)
+# ---- raster_bench (raster): frame time per shading, interpolation and evaluation ----
+add_executable(raster_bench raster_bench.cpp)
+target_link_libraries(raster_bench PRIVATE shadelab::raster shadelab_warnings benchmark::benchmark)

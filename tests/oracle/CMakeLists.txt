@@ -4,8 +4,8 @@
 find_library(OSMESA_LIB OSMesa)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
 if(NOT OSMESA_LIB OR NOT OSMESA_INCLUDE_DIR)
-  message(WARNING "OSMesa not found (libosmesa6-dev): the oracle tests are not built")
-  return()
+  message(FATAL_ERROR "OSMesa not found: install libosmesa6-dev (.ci/install-deps does), or configure "
+                      "with -DSHADELAB_BUILD_ORACLE=OFF to build without the Mesa oracle tests")
 endif()
 
 add_library(shadelab_mesa_oracle STATIC mesa_renderer.cpp oracle_scenes.cpp probe_scenes.cpp)
