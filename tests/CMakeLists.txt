@@ -9,6 +9,7 @@
 #   helper       the check of that suite's CMake helper (tests/regression)
 #   browser      the report in headless Chromium (tests/browser)
 #   validator    generated scenes through the Khronos glTF validator (tests/generate)
+# (unit also labels the layer check's own tests, tests/layers: CMake scripts, no binary.)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -39,6 +40,7 @@ function(shadelab_add_gtest name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(layers)
 add_subdirectory(scene)
 add_subdirectory(generate)
 add_subdirectory(tracer)
