@@ -16,8 +16,8 @@ namespace {
 using shadelab::test::CommandResult;
 using shadelab::test::runShadelab;
 using shadelab::test::Stderr;
-using shadelab::test::TempDirState;
 using shadelab::test::tempDir;
+using shadelab::test::TempDirState;
 
 TEST(ArtefactsCommand, PerspectiveWritesItsJsonAndExitsZero) {
   const std::string dir = tempDir("artefacts-cli", TempDirState::Emptied).string();
@@ -78,7 +78,8 @@ TEST(ArtefactsCommand, TVertexSubpixelBitsHaveTheRasterizersLimits) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.out.find("--subpixel-bits"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(out));
-  EXPECT_EQ(runShadelab("artefacts tvertex --size 64x64 --no-images --subpixel-bits 16 -o " + out).exitCode, 0);
+  EXPECT_EQ(runShadelab("artefacts tvertex --size 64x64 --no-images --subpixel-bits 16 -o " + out).exitCode,
+            0);
 }
 
 }  // namespace

@@ -27,7 +27,8 @@ const Scene& benchScene(int stacks) {
   m.front.specular = {0.6, 0.6, 0.6, 1};
   m.front.shininess = 30;
   s.materials.push_back(m);
-  Mesh sphere = test::sphereMesh({.center = {0, 0, -4}, .radius = 1.5, .stacks = stacks, .slices = 2 * stacks}, 0);
+  Mesh sphere =
+      test::sphereMesh({.center = {0, 0, -4}, .radius = 1.5, .stacks = stacks, .slices = 2 * stacks}, 0);
   s.meshes.push_back(sphere);
   return cache.emplace(stacks, std::move(s)).first->second;
 }

@@ -60,10 +60,13 @@ Scene litScene() {
 const Scene& meshScene() {
   static const Scene s = [] {
     Scene sc = litScene();
-    sc.meshes.push_back(test::sphereMesh({.radius = 1.0, .stacks = 500, .slices = 1000,  // 998,000 triangles
-                                          .style = test::SphereStyle::OpenPoles,
-                                          .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -3))},
-                                         0));
+    sc.meshes.push_back(
+        test::sphereMesh({.radius = 1.0,
+                          .stacks = 500,
+                          .slices = 1000,  // 998,000 triangles
+                          .style = test::SphereStyle::OpenPoles,
+                          .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -3))},
+                         0));
     return sc;
   }();
   return s;
@@ -75,8 +78,12 @@ const Scene& exactScene() {
     for (int j = 0; j < 4; ++j)
       for (int i = 0; i < 4; ++i)
         sc.meshes.push_back(test::sphereMesh(
-            {.radius = 0.45, .stacks = 8, .slices = 16, .style = test::SphereStyle::OpenPoles,
-             .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(-1.5 + i, -1.5 + j, -4.5)), .exactSurface = true},
+            {.radius = 0.45,
+             .stacks = 8,
+             .slices = 16,
+             .style = test::SphereStyle::OpenPoles,
+             .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(-1.5 + i, -1.5 + j, -4.5)),
+             .exactSurface = true},
             0));
     return sc;
   }();

@@ -21,14 +21,16 @@ TEST(Determinism, RenderingTwiceWritesTheSameBytes) {
   for (const char* name : {"a", "b"}) {
     for (const char* ext : {".exr", ".png"}) {
       const auto out = dir / (std::string(name) + ext);
-      const CommandResult r = runShadelab("render " + shellQuote(scene) +
-                                      " --size 32x32 --aov coverage,primid -o " + shellQuote(out.string()),
-                                  Stderr::Merged);
+      const CommandResult r =
+          runShadelab("render " + shellQuote(scene) + " --size 32x32 --aov coverage,primid -o " +
+                          shellQuote(out.string()),
+                      Stderr::Merged);
       ASSERT_EQ(r.exitCode, 0) << r.out;
     }
   }
   for (const char* file : {".exr", ".aov.exr", ".png"}) {
-    const std::string a = readFile(dir / (std::string("a") + file)), b = readFile(dir / (std::string("b") + file));
+    const std::string a = readFile(dir / (std::string("a") + file)),
+                      b = readFile(dir / (std::string("b") + file));
     ASSERT_FALSE(a.empty()) << file;
     EXPECT_EQ(a, b) << file << " differs between two identical renders";
     EXPECT_EQ(a.find("capDate"), std::string::npos) << file;

@@ -84,8 +84,9 @@ TEST(Heatmap, WrittenByTheCli) {
   writeImage(b, withNoise(g, 0.05f));
   for (const std::string metric : {"abs", "deltae2000", "ssim", "flip"}) {
     std::filesystem::remove(out);
-    const CommandResult r = runShadelab("diff " + shellQuote(a) + " " + shellQuote(b) + " --metric " + metric +
-                                        " --heatmap " + shellQuote(out) + " --colormap inferno --scale 0.2");
+    const CommandResult r =
+        runShadelab("diff " + shellQuote(a) + " " + shellQuote(b) + " --metric " + metric + " --heatmap " +
+                    shellQuote(out) + " --colormap inferno --scale 0.2");
     EXPECT_EQ(r.exitCode, 2) << r.out;
     ASSERT_TRUE(std::filesystem::exists(out)) << metric;
     const Image pic = readImage(out);

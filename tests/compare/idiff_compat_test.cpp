@@ -133,9 +133,8 @@ TEST(IdiffCompat, ReportLinesAndVerdictsMatchIdiff) {
     for (const auto& opts : optionSets()) {
       SCOPED_TRACE(c.name + args(opts, "-"));
       const Thresholds t = thresholdsOf(opts);
-      const CommandResult idiff =
-          runCommand(std::string(SHADELAB_IDIFF) + " -v" + args(opts, "-") + " " + shellQuote(refPath) + " " +
-                     shellQuote(testPath));
+      const CommandResult idiff = runCommand(std::string(SHADELAB_IDIFF) + " -v" + args(opts, "-") + " " +
+                                             shellQuote(refPath) + " " + shellQuote(testPath));
       ASSERT_GE(idiff.exitCode, 0);
       ASSERT_LE(idiff.exitCode, 2) << idiff.out;
 

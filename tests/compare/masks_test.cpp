@@ -74,8 +74,8 @@ TEST(Masks, CliWithMaskFileAndAovs) {
     for (int x = 2; x < 6; ++x) maskImage.at(x, y, 0) = 1.0f;
   const std::string mask = (dir / "mask.png").string();
   writeImage(mask, maskImage);
-  CommandResult out =
-      runShadelab("diff " + shellQuote(r) + " " + shellQuote(t) + " --mask " + shellQuote(mask), Stderr::Merged);
+  CommandResult out = runShadelab(
+      "diff " + shellQuote(r) + " " + shellQuote(t) + " --mask " + shellQuote(mask), Stderr::Merged);
   EXPECT_EQ(out.exitCode, 2);
   EXPECT_NE(out.out.find("Max error  = 0.1 @ (3, 4, G)"), std::string::npos) << out.out;
   EXPECT_NE(out.out.find("1 pixels (6.25%) over"), std::string::npos) << out.out;
@@ -91,7 +91,8 @@ TEST(Masks, CliWithMaskFileAndAovs) {
 
   Image wrongSize(5, 5, {"Y"}, 1.0f);
   writeImage(mask, wrongSize);
-  out = runShadelab("diff " + shellQuote(r) + " " + shellQuote(t) + " --mask " + shellQuote(mask), Stderr::Merged);
+  out = runShadelab("diff " + shellQuote(r) + " " + shellQuote(t) + " --mask " + shellQuote(mask),
+                    Stderr::Merged);
   EXPECT_EQ(out.exitCode, 2);
   EXPECT_NE(out.out.find("give a mask of the images' size"), std::string::npos) << out.out;
 }
@@ -111,7 +112,8 @@ TEST(Masks, EmptyMaskIsAnError) {
     for (int x = 0; x < 12; ++x) dense.at(x, y, 0) = float(y * 12 + x);
   writeImage((dir / "ref.aov.exr").string(), dense);
   writeImage((dir / "test.aov.exr").string(), dense);
-  CommandResult out = runShadelab("diff " + shellQuote(r) + " " + shellQuote(t) + " --mask interior", Stderr::Merged);
+  CommandResult out =
+      runShadelab("diff " + shellQuote(r) + " " + shellQuote(t) + " --mask interior", Stderr::Merged);
   EXPECT_EQ(out.exitCode, 2) << out.out;
   EXPECT_NE(out.out.find("interior mask is empty"), std::string::npos) << out.out;
   EXPECT_NE(out.out.find("larger --size"), std::string::npos) << out.out;
@@ -119,7 +121,8 @@ TEST(Masks, EmptyMaskIsAnError) {
 
   const std::string zero = (dir / "zero.png").string();
   writeImage(zero, Image(12, 8, {"Y"}, 0.0f));
-  out = runShadelab("diff " + shellQuote(r) + " " + shellQuote(r) + " --mask " + shellQuote(zero), Stderr::Merged);
+  out = runShadelab("diff " + shellQuote(r) + " " + shellQuote(r) + " --mask " + shellQuote(zero),
+                    Stderr::Merged);
   EXPECT_EQ(out.exitCode, 2) << out.out;  // even for identical images: nothing was compared
   EXPECT_NE(out.out.find("zero.png"), std::string::npos) << out.out;
   EXPECT_NE(out.out.find("the mask is empty"), std::string::npos) << out.out;

@@ -148,7 +148,8 @@ TEST(RealInput, IdiffCommandLineWorksUnchanged) {
   const std::string args = " -fail 0.02 -o ";
   for (const char* extra : {"", "-abs", "-abs -scale 4", "-scale 0.5"}) {
     diff(r, t, std::string(extra) + args + shellQuote(mine));
-    runCommand(std::string(SHADELAB_IDIFF) + " " + extra + args + shellQuote(idiffs) + " " + shellQuote(r) + " " + shellQuote(t));
+    runCommand(std::string(SHADELAB_IDIFF) + " " + extra + args + shellQuote(idiffs) + " " + shellQuote(r) +
+               " " + shellQuote(t));
     const CommandResult same = diff(idiffs, mine);
     EXPECT_EQ(same.exitCode, 0) << extra << "\n" << same.out;
   }

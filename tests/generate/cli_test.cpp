@@ -32,9 +32,11 @@ TEST(GenerateCli, HelpAnswers) {
 TEST(GenerateCli, WritesAScene) {
   const fs::path file = tempDir("generate-cli") / "polygon.gltf";
   fs::remove(file);
-  const CommandResult r = runShadelab("scene polygon --vertices \"-1,-1;1,-1;1,1;-1,1\" --values 1,0,1,0 "
-                                      "--camera-pos 0,0,5 --light directional:0,0,-1 -o \"" + file.string() + "\"",
-                                      Stderr::Merged);
+  const CommandResult r = runShadelab(
+      "scene polygon --vertices \"-1,-1;1,-1;1,1;-1,1\" --values 1,0,1,0 "
+      "--camera-pos 0,0,5 --light directional:0,0,-1 -o \"" +
+          file.string() + "\"",
+      Stderr::Merged);
   ASSERT_EQ(r.exitCode, 0) << r.out;
   std::ifstream in(file);
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -58,7 +60,8 @@ TEST(GenerateCli, BadOptionsExitTwoAndWriteNothing) {
       {"scene tvertex --camera-pos 0,0", "--camera-pos"},
   };
   for (const auto& c : cases) {
-    const CommandResult r = runShadelab(std::string(c.args) + " -o \"" + file.string() + "\"", Stderr::Merged);
+    const CommandResult r =
+        runShadelab(std::string(c.args) + " -o \"" + file.string() + "\"", Stderr::Merged);
     EXPECT_EQ(r.exitCode, 2) << c.args << ": " << r.out;
     EXPECT_NE(r.out.find(c.mentions), std::string::npos) << c.args << ": " << r.out;
     EXPECT_FALSE(fs::exists(file)) << c.args;

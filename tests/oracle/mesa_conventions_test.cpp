@@ -330,12 +330,17 @@ std::string writeGltf(const std::vector<RawPrimitive>& prims, bool provokingFirs
       "\"}},"
       "\"scene\":0,\"scenes\":[{\"nodes\":[0,1]}],"
       "\"nodes\":[{\"name\":\"camera\",\"camera\":0},{\"name\":\"strips\",\"mesh\":0}],"
-      "\"cameras\":[{\"type\":\"perspective\",\"perspective\":{\"yfov\":0.785398163,\"znear\":0.5,\"zfar\":50}}],"
+      "\"cameras\":[{\"type\":\"perspective\",\"perspective\":{\"yfov\":0.785398163,\"znear\":0.5,\"zfar\":"
+      "50}}],"
       "\"materials\":[{\"name\":\"one-sided\"}],"
-      "\"meshes\":[{\"primitives\":[" + primitives + "]}],"
-      "\"buffers\":[{\"byteLength\":" + std::to_string(bin.size()) +
-      ",\"uri\":\"data:application/octet-stream;base64," + base64Encode(bin) + "\"}],"
-      "\"bufferViews\":[" + views + "],\"accessors\":[" + accessors + "]}";
+      "\"meshes\":[{\"primitives\":[" +
+      primitives +
+      "]}],"
+      "\"buffers\":[{\"byteLength\":" +
+      std::to_string(bin.size()) + ",\"uri\":\"data:application/octet-stream;base64," + base64Encode(bin) +
+      "\"}],"
+      "\"bufferViews\":[" +
+      views + "],\"accessors\":[" + accessors + "]}";
   std::ofstream(path) << json;
   return path;
 }

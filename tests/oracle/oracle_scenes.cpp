@@ -134,11 +134,17 @@ OracleScene directionalScene() {
   const int gold = addMaterial(s, material("gold", {0.7, 0.55, 0.2}, {0.9, 0.8, 0.5}, 128.0));
   const int grey = addMaterial(s, material("grey", {0.5, 0.5, 0.5}, {0.2, 0.2, 0.2}, 10.0));
   Mesh a = newMesh("sphere", red);
-  appendSphere(a, {.center = {0.3, 0.0, -5.0}, .radius = 1.0, .stacks = 24, .slices = 48,
+  appendSphere(a, {.center = {0.3, 0.0, -5.0},
+                   .radius = 1.0,
+                   .stacks = 24,
+                   .slices = 48,
                    .style = SphereStyle::Unwelded});
   addMesh(s, std::move(a));
   Mesh b = newMesh("small sphere", gold);
-  appendSphere(b, {.center = {-2.2, 0.4, -7.5}, .radius = 0.8, .stacks = 16, .slices = 32,
+  appendSphere(b, {.center = {-2.2, 0.4, -7.5},
+                   .radius = 0.8,
+                   .stacks = 16,
+                   .slices = 32,
                    .style = SphereStyle::Unwelded});
   addMesh(s, std::move(b));
   addFloor(s, grey, 24);
@@ -158,11 +164,17 @@ OracleScene pointAttenuationScene() {
   const int white = addMaterial(s, material("white", {0.8, 0.8, 0.8}, {0.7, 0.7, 0.7}, 25.0));
   const int floorMat = addMaterial(s, material("floor", {0.6, 0.6, 0.55}, {0.4, 0.4, 0.4}, 60.0));
   Mesh a = newMesh("sphere", white);
-  appendSphere(a, {.center = {0.0, -0.1, -6.0}, .radius = 1.0, .stacks = 24, .slices = 48,
+  appendSphere(a, {.center = {0.0, -0.1, -6.0},
+                   .radius = 1.0,
+                   .stacks = 24,
+                   .slices = 48,
                    .style = SphereStyle::Unwelded});
   addMesh(s, std::move(a));
   Mesh b = newMesh("far sphere", white);
-  appendSphere(b, {.center = {-1.8, -0.3, -10.5}, .radius = 0.8, .stacks = 16, .slices = 32,
+  appendSphere(b, {.center = {-1.8, -0.3, -10.5},
+                   .radius = 0.8,
+                   .stacks = 16,
+                   .slices = 32,
                    .style = SphereStyle::Unwelded});
   addMesh(s, std::move(b));
   addFloor(s, floorMat, 32);
@@ -181,7 +193,10 @@ OracleScene spotScene() {
   const int matte = addMaterial(s, material("matte", {0.8, 0.8, 0.8}, {0.3, 0.3, 0.3}, 8.0));
   const int shiny = addMaterial(s, material("shiny", {0.3, 0.6, 0.8}, {0.8, 0.8, 0.8}, 90.0));
   Mesh a = newMesh("sphere", shiny);
-  appendSphere(a, {.center = {0.1, -0.3, -6.0}, .radius = 0.8, .stacks = 20, .slices = 40,
+  appendSphere(a, {.center = {0.1, -0.3, -6.0},
+                   .radius = 0.8,
+                   .stacks = 20,
+                   .slices = 40,
                    .style = SphereStyle::Unwelded});
   addMesh(s, std::move(a));
   addFloor(s, matte, 48);
@@ -239,11 +254,18 @@ OracleScene colorMaterialScene() {
   const int plain = addMaterial(s, material("plain (no vertex colours)", {0.2, 0.7, 0.3},
                                             {0.1, 0.1, 0.1}, 5.0));
   Mesh a = newMesh("coloured sphere", glossy);
-  appendSphere(a, {.center = {0.4, 0.0, -5.5}, .radius = 1.1, .stacks = 24, .slices = 48,
-                   .style = SphereStyle::Unwelded, .color = smoothColor});
+  appendSphere(a, {.center = {0.4, 0.0, -5.5},
+                   .radius = 1.1,
+                   .stacks = 24,
+                   .slices = 48,
+                   .style = SphereStyle::Unwelded,
+                   .color = smoothColor});
   addMesh(s, std::move(a));
   Mesh b = newMesh("uncoloured sphere", plain);
-  appendSphere(b, {.center = {-2.2, 0.2, -7.5}, .radius = 0.8, .stacks = 16, .slices = 32,
+  appendSphere(b, {.center = {-2.2, 0.2, -7.5},
+                   .radius = 0.8,
+                   .stacks = 16,
+                   .slices = 32,
                    .style = SphereStyle::Unwelded});
   addMesh(s, std::move(b));
   addFloor(s, glossy, 24, smoothColor);
@@ -267,8 +289,12 @@ OracleScene gltfVertexColorScene() {
   const int mat = addMaterial(s, m);
   Mesh a = newMesh("open vertex-coloured sphere", mat);
   const glm::dvec3 ca{0.3, 0.0, -5.5};
-  appendSphere(a, {.center = ca, .radius = 1.1, .stacks = 24, .slices = 48,
-                   .style = SphereStyle::Unwelded, .color = smoothColor});
+  appendSphere(a, {.center = ca,
+                   .radius = 1.1,
+                   .stacks = 24,
+                   .slices = 48,
+                   .style = SphereStyle::Unwelded,
+                   .color = smoothColor});
   cutOpen(a, ca, glm::normalize(glm::dvec3(0.2, 0.3, 1.0)), 0.5);
   a.vertexColorDrivesMaterial = true;
   addMesh(s, std::move(a));
@@ -298,8 +324,12 @@ OracleScene colorMaterialSpecularScene() {
   const int mat = addMaterial(s, m);
   Mesh a = newMesh("open sphere", mat);
   const glm::dvec3 ca{0.2, 0.0, -5.0};
-  appendSphere(a, {.center = ca, .radius = 1.1, .stacks = 24, .slices = 48,
-                   .style = SphereStyle::Unwelded, .color = smoothColor});
+  appendSphere(a, {.center = ca,
+                   .radius = 1.1,
+                   .stacks = 24,
+                   .slices = 48,
+                   .style = SphereStyle::Unwelded,
+                   .color = smoothColor});
   cutOpen(a, ca, glm::normalize(glm::dvec3(-0.2, 0.4, 1.0)), 0.4);
   addMesh(s, std::move(a));
   addFloor(s, mat, 24, smoothColor);
@@ -354,8 +384,12 @@ OracleScene unlitStripsFansScene() {
 
   // A vertex-coloured sphere drawn as triangles: Gouraud shows the interpolation.
   Mesh ball = newMesh("unlit sphere", plain);
-  appendSphere(ball, {.center = {0.8, -0.5, -9.0}, .radius = 0.9, .stacks = 12, .slices = 24,
-                      .style = SphereStyle::Unwelded, .color = hashed});
+  appendSphere(ball, {.center = {0.8, -0.5, -9.0},
+                      .radius = 0.9,
+                      .stacks = 12,
+                      .slices = 24,
+                      .style = SphereStyle::Unwelded,
+                      .color = hashed});
   addMesh(s, std::move(ball));
   return finish("unlit_strips_fans", std::move(s));
 }
@@ -434,7 +468,10 @@ OracleScene fogScene(FogMode mode, const std::string& name) {
   const int grey = addMaterial(s, material("grey", {0.45, 0.45, 0.4}, {0.1, 0.1, 0.1}, 10.0));
   for (int i = 0; i < 4; ++i) {
     Mesh m = newMesh("sphere " + std::to_string(i), i % 2 ? blue : red);
-    appendSphere(m, {.center = {-2.0 + 1.4 * i, -0.4, -3.5 - 3.0 * i}, .radius = 0.7, .stacks = 16, .slices = 32,
+    appendSphere(m, {.center = {-2.0 + 1.4 * i, -0.4, -3.5 - 3.0 * i},
+                     .radius = 0.7,
+                     .stacks = 16,
+                     .slices = 32,
                      .style = SphereStyle::Unwelded});
     addMesh(s, std::move(m));
   }
@@ -563,7 +600,10 @@ Scene timingScene(int triangles) {
   for (int j = 0; j < 7; ++j)
     for (int i = 0; i < 7; ++i) {
       Mesh m = newMesh("sphere", mat);
-      appendSphere(m, {.center = {-3.0 + i * 1.0, -2.25 + j * 0.75, -8.0}, .radius = 0.55, .stacks = stacks, .slices = slices,
+      appendSphere(m, {.center = {-3.0 + i * 1.0, -2.25 + j * 0.75, -8.0},
+                       .radius = 0.55,
+                       .stacks = stacks,
+                       .slices = slices,
                        .style = SphereStyle::Unwelded});
       addMesh(s, std::move(m));
     }

@@ -114,8 +114,8 @@ TEST(Clipping, TriangleThroughWZero) {
 
 TEST(Clipping, FarPlaneAndInfiniteFar) {
   Scene s = emptyScene();
-  s.meshes.push_back(quadMesh({.corner = {-5e5, -5e5, -5e5}, .u = {1e6, 0, 0}, .v = {0, 1e6, 0},
-                               .vertexNormals = false}));
+  s.meshes.push_back(
+      quadMesh({.corner = {-5e5, -5e5, -5e5}, .u = {1e6, 0, 0}, .v = {0, 1e6, 0}, .vertexNormals = false}));
   std::vector<int> hits;
   RasterOptions o = options(16, 16);
   o.sampleHitCounts = &hits;

@@ -89,11 +89,11 @@ TEST(Extremes, FarAwayUnderAHugeDepthRatio) {
   // depth is 1 - n/d to first order: 2e5 and 9.9e5 differ by 4e-7, some 7 float ulps below 1.
   // (9e5 against 9.9e5 would differ by 1e-8, below float resolution: both round to 1.0f and
   // the first drawn wins, as in any float window-z depth buffer.)
-  Mesh back = quadMesh({.corner = {-4e5, -4e5, -9.9e5}, .u = {8e5, 0, 0}, .v = {0, 8e5, 0},
-                        .vertexNormals = false});
+  Mesh back =
+      quadMesh({.corner = {-4e5, -4e5, -9.9e5}, .u = {8e5, 0, 0}, .v = {0, 8e5, 0}, .vertexNormals = false});
   back.material = 0;
-  Mesh front = quadMesh({.corner = {-0.5e5, -0.5e5, -2.0e5}, .u = {1e5, 0, 0}, .v = {0, 1e5, 0},
-                         .vertexNormals = false});
+  Mesh front = quadMesh(
+      {.corner = {-0.5e5, -0.5e5, -2.0e5}, .u = {1e5, 0, 0}, .v = {0, 1e5, 0}, .vertexNormals = false});
   front.material = 1;
   for (int order = 0; order < 2; ++order)
   for (Shading sh : {Shading::Gouraud, Shading::Phong}) {
@@ -139,7 +139,8 @@ TEST(Extremes, ShininessAMillionUnderPhong) {
 TEST(Watertight, ClosedSphereThroughThePipeline) {
   for (int spp : {1, 4}) {
     Scene s = emptyScene();
-    s.meshes.push_back(sphereMesh({.center = {0.1, -0.05, -4}, .radius = 1.3, .stacks = 40, .slices = 80}));  // 6320 triangles
+    s.meshes.push_back(sphereMesh(
+        {.center = {0.1, -0.05, -4}, .radius = 1.3, .stacks = 40, .slices = 80}));  // 6320 triangles
     s.materials.push_back(Material{});
     s.meshes[0].material = 0;
     RasterOptions o = options(120, 100);

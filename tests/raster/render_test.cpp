@@ -28,8 +28,8 @@ glm::dvec3 modelColor(const Scene& s, const glm::dvec3& pEye, const glm::dvec3& 
 TEST(Render, FacingQuadHasTheModelColourEverywhere) {
   Scene s = emptyScene();
   s.lights.push_back(directionalLight({0.3, 0.2, 1.0}));
-  s.meshes.push_back(quadMesh({.corner = {-1.0, -1.0, -3.0}, .u = {2.0, 0, 0}, .v = {0, 2.0, 0},
-                               .vertexNormals = false}));
+  s.meshes.push_back(
+      quadMesh({.corner = {-1.0, -1.0, -3.0}, .u = {2.0, 0, 0}, .v = {0, 2.0, 0}, .vertexNormals = false}));
   const glm::dvec3 expected = modelColor(s, {0, 0, -3}, {0, 0, 1});
   for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
     const RenderOutput out = render(s, options(32, 32, sh));
@@ -41,8 +41,8 @@ TEST(Render, FacingQuadHasTheModelColourEverywhere) {
 
 TEST(Render, SummaryNamesTheMethod) {
   Scene s = emptyScene();
-  s.meshes.push_back(quadMesh({.corner = {-1.0, -1.0, -3.0}, .u = {2.0, 0, 0}, .v = {0, 2.0, 0},
-                               .vertexNormals = false}));
+  s.meshes.push_back(
+      quadMesh({.corner = {-1.0, -1.0, -3.0}, .u = {2.0, 0, 0}, .v = {0, 2.0, 0}, .vertexNormals = false}));
   RasterOptions o = options(16, 8);
   const RenderOutput out = render(s, o);
   EXPECT_EQ(out.summary.rfind("gouraud (perspective, incremental): 16x8, spp 1, 2 triangles in ", 0), 0u)

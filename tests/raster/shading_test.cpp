@@ -220,9 +220,13 @@ TEST(Aovs, PrimidCoverageAndSupersampling) {
   useOrthographic(s, 8.0, 8.0);  // 16 x 16 pixels: one eye unit per pixel
   s.state.background = {1.0, 1.0, 1.0};
   s.state.lighting = false;
-  s.meshes.push_back(quadMesh({.corner = {-6.0, -2.0, -1.0}, .u = {4.0, 0, 0}, .v = {0, 4.0, 0},
+  s.meshes.push_back(quadMesh({.corner = {-6.0, -2.0, -1.0},
+                               .u = {4.0, 0, 0},
+                               .v = {0, 4.0, 0},
                                .vertexNormals = false}));  // triangles 0, 1
-  s.meshes.push_back(quadMesh({.corner = {0.5, -2.0, -1.0}, .u = {5.0, 0, 0}, .v = {0, 4.0, 0},
+  s.meshes.push_back(quadMesh({.corner = {0.5, -2.0, -1.0},
+                               .u = {5.0, 0, 0},
+                               .v = {0, 4.0, 0},
                                .vertexNormals = false}));  // triangles 2, 3: x from 0.5 to 5.5
   s.meshes[0].colors.assign(4, glm::dvec4(0.0, 0.0, 0.0, 1.0));
   s.meshes[1].colors.assign(4, glm::dvec4(0.0, 0.0, 0.0, 1.0));

@@ -115,8 +115,8 @@ TEST(ReportCommand, RefusesEveryBadRequestBeforeWritingAnything) {
                         Case{file + " /nonexistent/second.gltf", "/nonexistent/second.gltf"},
                         Case{file + " " + std::string(SHADELAB_TEST_DATA) + "/broken/accessor_bad_type.gltf",
                              "accessor_bad_type.gltf"}}) {
-    const test::CommandResult r =
-        runShadelab("report " + c.args + " -o " + out.string() + " --size 16x16 --tessellations 8", Stderr::Merged);
+    const test::CommandResult r = runShadelab(
+        "report " + c.args + " -o " + out.string() + " --size 16x16 --tessellations 8", Stderr::Merged);
     EXPECT_EQ(r.exitCode, 2) << c.args;
     const std::string& text = r.out;
     EXPECT_NE(text.find(c.option), std::string::npos) << c.args << "\n" << text;
@@ -128,7 +128,10 @@ TEST(ReportCommand, RefusesEveryBadRequestBeforeWritingAnything) {
 
 TEST(ReportCommand, EndToEndAndBadInput) {
   const fs::path dir = tempDir("report-page-cli", TempDirState::Absent);
-  EXPECT_EQ(runShadelab("report -o " + dir.string() + " --size 32x32 --tessellations 8 --reference-spp 1 --no-tradeoff -q").exitCode, 0);
+  EXPECT_EQ(runShadelab("report -o " + dir.string() +
+                        " --size 32x32 --tessellations 8 --reference-spp 1 --no-tradeoff -q")
+                .exitCode,
+            0);
   EXPECT_TRUE(fs::exists(dir / "index.html"));
   EXPECT_TRUE(fs::exists(dir / "sphere-8.html"));
   EXPECT_TRUE(fs::exists(dir / "README.md"));
@@ -175,8 +178,8 @@ TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
   const int x = 23, y = 11, zoom = 3;
   const std::string out = (dir / "readout.txt").string();
   ASSERT_EQ(runCommand("node " + std::string(SHADELAB_SOURCE_DIR) + "/tests/report/page_script.mjs " +
-                       (dir / s.pages[0].html).string() + " " + std::to_string(x) + " " + std::to_string(y) + " " +
-                       std::to_string(zoom) + " > " + out)
+                       (dir / s.pages[0].html).string() + " " + std::to_string(x) + " " + std::to_string(y) +
+                       " " + std::to_string(zoom) + " > " + out)
                 .exitCode,
             0);
   const std::string text = readFile(out);
@@ -404,7 +407,8 @@ TEST(ReportFigures, EachSceneGetsTheFiguresThatApplyToIt) {
     ASSERT_EQ(p.figures.size(), 3u) << p.name;
     expectEveryImageExists(out, p.html);
     EXPECT_NE(readFile(out / p.html).find("<h2>Artefact figures</h2>"), std::string::npos);
-    EXPECT_EQ(readFile(out / p.html).find("href=\"artefacts.html\""), std::string::npos) << "a link to a page not written";
+    EXPECT_EQ(readFile(out / p.html).find("href=\"artefacts.html\""), std::string::npos)
+        << "a link to a page not written";
   }
 
   // The exact sphere: its outline differs from the 6-segment mesh's by pixels.
@@ -450,7 +454,8 @@ TEST(ReportFigures, EachSceneGetsTheFiguresThatApplyToIt) {
   EXPECT_GT(fo.value("pixels"), 100.0);  // the floor is in view
   EXPECT_LT(fo.value("max"), 1e-5);
   EXPECT_TRUE(fo.image.empty());
-  EXPECT_NE(readFile(out / s.pages[2].html).find("does not apply: the camera is orthographic"), std::string::npos);
+  EXPECT_NE(readFile(out / s.pages[2].html).find("does not apply: the camera is orthographic"),
+            std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -565,8 +570,8 @@ TEST(ReportCommand, FailedRunKeepsThePreviousReportAndARerunDropsStalePages) {
   ASSERT_TRUE(fs::exists(out / "perspective-receding.html"));
   const auto before = snapshot(out);
   const std::string toLog = " >" + shellQuote(log.string()) + " 2>&1";
-  EXPECT_EQ(runShadelab("report " + a + " " + std::string(SHADELAB_TEST_DATA) + "/broken/accessor_bad_type.gltf" + common +
-                        toLog)
+  EXPECT_EQ(runShadelab("report " + a + " " + std::string(SHADELAB_TEST_DATA) +
+                        "/broken/accessor_bad_type.gltf" + common + toLog)
                 .exitCode,
             2);
   EXPECT_NE(readFile(log).find("accessor_bad_type.gltf"), std::string::npos) << readFile(log);
@@ -591,7 +596,8 @@ TEST(ReportCommand, ArtefactsFlag) {
   EXPECT_FALSE(fs::exists(dir / "without" / "artefacts.html"));
   EXPECT_FALSE(fs::exists(dir / "without" / "artefacts"));
   // A flag takes no value.
-  EXPECT_EQ(runShadelab("report -o " + (dir / "bad").string() + common + " --no-artefacts=maybe").exitCode, 2);
+  EXPECT_EQ(runShadelab("report -o " + (dir / "bad").string() + common + " --no-artefacts=maybe").exitCode,
+            2);
   const test::CommandResult help = runShadelab("report --help");
   ASSERT_EQ(help.exitCode, 0);
   EXPECT_NE(help.out.find("--no-artefacts"), std::string::npos);

@@ -118,10 +118,12 @@ TEST(Tradeoff, FileWithoutSurfacesKeepsItsOwnTessellation) {
 TEST(TradeoffCommand, EndToEndWritesJsonAndSvg) {
   const auto folder = tempDir("report-tradeoff-cli", TempDirState::Emptied);
   const std::string json = (folder / "t.json").string(), svg = (folder / "t.svg").string();
-  ASSERT_EQ(runShadelab("tradeoff sphere-gallery --size 48x48 --tessellations 8,16 --spp 1 --reference-spp 4 -q --json " +
-                        json + " --svg " + svg)
-                .exitCode,
-            0);
+  ASSERT_EQ(
+      runShadelab(
+          "tradeoff sphere-gallery --size 48x48 --tessellations 8,16 --spp 1 --reference-spp 4 -q --json " +
+          json + " --svg " + svg)
+          .exitCode,
+      0);
   std::ifstream in(json);
   const nlohmann::json doc = nlohmann::json::parse(in);
   ASSERT_EQ(doc["tradeoff"].size(), 1u);
@@ -138,7 +140,10 @@ TEST(TradeoffCommand, BadInputExitsTwo) {
   EXPECT_EQ(runShadelab("tradeoff sphere-gallery --tessellations 2").exitCode, 2);
   EXPECT_EQ(runShadelab("tradeoff sphere-gallery --spp 0").exitCode, 2);
   EXPECT_EQ(runShadelab("tradeoff sphere-gallery --methods gouraud,bogus").exitCode, 2);
-  EXPECT_EQ(runShadelab("tradeoff " + std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf --tessellations 8,2").exitCode, 2);
+  EXPECT_EQ(runShadelab("tradeoff " + std::string(SHADELAB_SOURCE_DIR) +
+                        "/scenes/silhouette-sphere-6.gltf --tessellations 8,2")
+                .exitCode,
+            2);
   EXPECT_EQ(runShadelab("tradeoff").exitCode, 2);
 }
 
@@ -157,7 +162,8 @@ TEST(TradeoffCommand, RefusesEveryBadRequestBeforeRendering) {
                         Case{file + " --reference-spp 3", "--reference-spp"},
                         Case{file + " --threads 5000", "--threads"},
                         Case{file + " sphere-gallery /nonexistent/second.gltf", "/nonexistent/second.gltf"}}) {
-    const test::CommandResult r = runShadelab("tradeoff " + c.args + " --size 16x16" + outputs, Stderr::Merged);
+    const test::CommandResult r =
+        runShadelab("tradeoff " + c.args + " --size 16x16" + outputs, Stderr::Merged);
     EXPECT_EQ(r.exitCode, 2) << c.args;
     const std::string& text = r.out;
     EXPECT_NE(text.find(c.option), std::string::npos) << c.args << "\n" << text;

@@ -99,9 +99,8 @@ class GltfBuilder {
   std::string gltfText() const {
     Json d = doc;
     if (!bin_.empty())
-      d["buffers"] = Json::array(
-          {{{"byteLength", bin_.size()},
-            {"uri", "data:application/octet-stream;base64," + base64Encode(bin_)}}});
+      d["buffers"] = Json::array({{{"byteLength", bin_.size()},
+                                   {"uri", "data:application/octet-stream;base64," + base64Encode(bin_)}}});
     return d.dump(1);
   }
   std::string write(const std::string& name) const { return writeText(name, gltfText()); }

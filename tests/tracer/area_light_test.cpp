@@ -78,8 +78,13 @@ TEST(AreaLight, SmallFarLightTendsToAPointLight) {
   area.camera.yfovRadians = 45.0 * kPi / 180.0;
   area.materials.push_back(makeMaterial({0.2, 0.2, 0.2}, {0.7, 0.6, 0.5}, {0.4, 0.4, 0.4}, 10.0));
   const glm::dvec3 c(0, 0, -4);
-  area.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
-                                    .eyeFromModel = glm::translate(glm::dmat4(1.0), c), .exactSurface = true}, 0));
+  area.meshes.push_back(sphereMesh({.radius = 1.0,
+                                    .stacks = 8,
+                                    .slices = 16,
+                                    .style = SphereStyle::OpenPoles,
+                                    .eyeFromModel = glm::translate(glm::dmat4(1.0), c),
+                                    .exactSurface = true},
+                                   0));
   const glm::dvec3 lightPos(3.0, 3.0, -1.0);
   Scene point = area;
   AreaLight al;
@@ -153,8 +158,13 @@ TEST(AreaLight, FineEmulationApproachesTheIntegral) {
   s.camera.yfovRadians = 45.0 * kPi / 180.0;
   s.materials.push_back(makeMaterial({0.2, 0.2, 0.2}, {0.6, 0.5, 0.4}, {0.5, 0.5, 0.5}, 8.0));
   const glm::dvec3 c(0, 0, -4);
-  s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
-                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c), .exactSurface = true}, 0));
+  s.meshes.push_back(sphereMesh({.radius = 1.0,
+                                 .stacks = 8,
+                                 .slices = 16,
+                                 .style = SphereStyle::OpenPoles,
+                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c),
+                                 .exactSurface = true},
+                                0));
   AreaLight al;
   al.centerEye = {0.5, 2.5, -2.5};
   al.normalEye = glm::normalize(c - al.centerEye);

@@ -20,9 +20,13 @@ using namespace test;  // tests/support/scene_builders.h
 Scene simpleScene() {
   Scene s;
   s.materials.push_back(makeMaterial({0.2, 0.2, 0.2}, {0.8, 0.8, 0.8}, {0.5, 0.5, 0.5}, 10));
-  s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
+  s.meshes.push_back(sphereMesh({.radius = 1.0,
+                                 .stacks = 8,
+                                 .slices = 16,
+                                 .style = SphereStyle::OpenPoles,
                                  .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -4)),
-                                 .exactSurface = true}, 0));
+                                 .exactSurface = true},
+                                0));
   Light l;
   l.positionEye = glm::dvec4(1, 2, 0, 1);
   l.attenuation = {1, 0.1, 0};

@@ -33,8 +33,13 @@ Scene baseSphereScene(Camera::Projection projection) {
       glm::translate(glm::dmat4(1.0), glm::dvec3(0.1, -0.05, -4.0)) *
       glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(glm::dvec3(1, 2, 3))) *
       glm::scale(glm::dmat4(1.0), glm::dvec3(1.2));
-  s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 12, .slices = 24, .style = SphereStyle::OpenPoles,
-                                 .eyeFromModel = eyeFromModel, .exactSurface = true}, 0));
+  s.meshes.push_back(sphereMesh({.radius = 1.0,
+                                 .stacks = 12,
+                                 .slices = 24,
+                                 .style = SphereStyle::OpenPoles,
+                                 .eyeFromModel = eyeFromModel,
+                                 .exactSurface = true},
+                                0));
   return s;
 }
 
@@ -163,8 +168,12 @@ TEST(PlaneClosedForm, ColourMaterialSpotLocalViewer) {
       return glm::dvec4(0.2 + 0.1 * (p.x + 3.0), 0.7 - 0.05 * (p.y + 3.0), 0.3 + 0.02 * (p.x + p.y + 6.0), 1.0);
     };
     const glm::dvec3 corner(-3, -3, -5), u(6, 0, 0.5), v(0, 6, -0.5);
-    s.meshes.push_back(quadMesh({.corner = corner, .u = u, .v = v,
-                                 .colors = {colorAt(corner), colorAt(corner + u), colorAt(corner + u + v), colorAt(corner + v)}}, 0));
+    s.meshes.push_back(quadMesh(
+        {.corner = corner,
+         .u = u,
+         .v = v,
+         .colors = {colorAt(corner), colorAt(corner + u), colorAt(corner + u + v), colorAt(corner + v)}},
+        0));
     Light l = point({0.3, 0.8, -2.0}, {0.8, 0.1, 0.02});
     l.type = LightType::Spot;
     l.spotDirectionEye = glm::normalize(glm::dvec3(0.2, -0.3, -1.0));

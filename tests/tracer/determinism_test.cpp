@@ -27,15 +27,24 @@ Scene busyScene() {
   twoSided.doubleSided = true;
   twoSided.back.diffuse = glm::dvec4(0.8, 0.2, 0.2, 1.0);
   s.materials.push_back(twoSided);
-  s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 12, .slices = 24, .style = SphereStyle::OpenPoles,
+  s.meshes.push_back(sphereMesh({.radius = 1.0,
+                                 .stacks = 12,
+                                 .slices = 24,
+                                 .style = SphereStyle::OpenPoles,
                                  .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(-0.8, 0, -4)),
-                                 .exactSurface = true}, 0));
-  Mesh tess = sphereMesh({.radius = 0.8, .stacks = 6, .slices = 12, .style = SphereStyle::OpenPoles,
+                                 .exactSurface = true},
+                                0));
+  Mesh tess = sphereMesh({.radius = 0.8,
+                          .stacks = 6,
+                          .slices = 12,
+                          .style = SphereStyle::OpenPoles,
                           .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(1.0, 0.3, -4.5)),
-                          .exactSurface = true}, 0);
+                          .exactSurface = true},
+                         0);
   tess.surface.reset();  // a plain triangle mesh
   s.meshes.push_back(tess);
-  s.meshes.push_back(quadMesh({.corner = {-3, -1.5, -6}, .u = {6, 0, 0}, .v = {0, 0, 3}}, 1));  // seen edge-on-ish, both sides
+  s.meshes.push_back(quadMesh({.corner = {-3, -1.5, -6}, .u = {6, 0, 0}, .v = {0, 0, 3}},
+                              1));  // seen edge-on-ish, both sides
   Light l;
   l.positionEye = glm::dvec4(1, 2, 0, 1);
   l.attenuation = {1, 0.05, 0.01};
@@ -117,9 +126,13 @@ TEST(Convergence, MeshApproachesTheExactSphereAsTessellationGrows) {
     Scene s;
     s.camera.yfovRadians = 45.0 * kPi / 180.0;
     s.materials.push_back(makeMaterial({0.2, 0.2, 0.2}, {0.7, 0.6, 0.5}, {0.5, 0.5, 0.5}, 20.0));
-    s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = segments / 2, .slices = segments, .style = SphereStyle::OpenPoles,
+    s.meshes.push_back(sphereMesh({.radius = 1.0,
+                                   .stacks = segments / 2,
+                                   .slices = segments,
+                                   .style = SphereStyle::OpenPoles,
                                    .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -3.5)),
-                                   .exactSurface = true}, 0));
+                                   .exactSurface = true},
+                                  0));
     Light l;
     l.positionEye = glm::dvec4(1, 1, 1, 0);
     s.lights.push_back(l);

@@ -23,8 +23,14 @@ Scene farSphereScene(const glm::dvec3& centerEye, double yfovRadians, double zne
   s.materials.push_back(makeMaterial({0.2, 0.1, 0.05}, {0.7, 0.5, 0.3}, {0.6, 0.6, 0.6}, 40.0));
   const glm::dvec3 centerModel(3000.0, 0.0, 0.0);
   const glm::dmat4 eyeFromModel = glm::translate(glm::dmat4(1.0), centerEye - centerModel);
-  s.meshes.push_back(sphereMesh({.center = centerModel, .radius = 0.05, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
-                                 .eyeFromModel = eyeFromModel, .exactSurface = true}, 0));
+  s.meshes.push_back(sphereMesh({.center = centerModel,
+                                 .radius = 0.05,
+                                 .stacks = 8,
+                                 .slices = 16,
+                                 .style = SphereStyle::OpenPoles,
+                                 .eyeFromModel = eyeFromModel,
+                                 .exactSurface = true},
+                                0));
   Light p;
   p.positionEye = glm::dvec4(centerEye + glm::dvec3(0.08, 0.1, 0.12), 1.0);
   p.attenuation = {0.3, 2.0, 10.0};
@@ -69,8 +75,12 @@ TEST(Extremes, SmallQuadFarFromTheOriginIsSolvedInDouble) {
   auto colorAt = [&](const glm::dvec3& p) {
     return glm::dvec4(0.5 + 2.0 * (p.x + 0.1), 0.25 + 1.5 * (p.y + 0.1), 0.5 + 40.0 * (p.z + 3000.01), 1.0);
   };
-  s.meshes.push_back(quadMesh({.corner = corner, .u = u, .v = v,
-                               .colors = {colorAt(corner), colorAt(corner + u), colorAt(corner + u + v), colorAt(corner + v)}}, 0));
+  s.meshes.push_back(quadMesh(
+      {.corner = corner,
+       .u = u,
+       .v = v,
+       .colors = {colorAt(corner), colorAt(corner + u), colorAt(corner + u + v), colorAt(corner + v)}},
+      0));
   TraceOptions o;
   o.viewport = {32, 32};
   o.progress = false;
@@ -95,9 +105,13 @@ TEST(Extremes, ShininessZeroHugeAndLarge) {
     Scene s;
     s.camera.yfovRadians = 45.0 * kPi / 180.0;
     s.materials.push_back(makeMaterial({0.1, 0.1, 0.1}, {0.4, 0.3, 0.2}, {0.9, 0.9, 0.9}, shininess));
-    s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
+    s.meshes.push_back(sphereMesh({.radius = 1.0,
+                                   .stacks = 8,
+                                   .slices = 16,
+                                   .style = SphereStyle::OpenPoles,
                                    .eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -3.5)),
-                                   .exactSurface = true}, 0));
+                                   .exactSurface = true},
+                                  0));
     Light l;
     l.positionEye = glm::dvec4(0.3, 0.4, 1.0, 0.0);
     s.lights.push_back(l);
@@ -115,8 +129,13 @@ TEST(Extremes, LightOnTheSurfaceAndGrazingRays) {
   s.camera.yfovRadians = 40.0 * kPi / 180.0;
   s.materials.push_back(makeMaterial({0.1, 0.1, 0.1}, {0.6, 0.6, 0.6}, {0.3, 0.3, 0.3}, 5.0));
   const glm::dvec3 c(0.0, 0.0, -4.0);
-  s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
-                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c), .exactSurface = true}, 0));
+  s.meshes.push_back(sphereMesh({.radius = 1.0,
+                                 .stacks = 8,
+                                 .slices = 16,
+                                 .style = SphereStyle::OpenPoles,
+                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c),
+                                 .exactSurface = true},
+                                0));
   Light l;
   l.positionEye = glm::dvec4(c + glm::dvec3(0.3, 0.2, std::sqrt(1.0 - 0.13)), 1.0);
   l.attenuation = {1.0, 0.5, 0.25};
@@ -137,8 +156,13 @@ TEST(Extremes, TinyNearPlaneAndHugeFarPlane) {
   s.camera.zfar = 1e6;
   s.materials.push_back(makeMaterial({0.1, 0.1, 0.1}, {0.6, 0.5, 0.4}, {0.3, 0.3, 0.3}, 5.0));
   const glm::dvec3 c(1e3, -2e3, -5e5);
-  s.meshes.push_back(sphereMesh({.radius = 1.2e5, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
-                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c), .exactSurface = true}, 0));
+  s.meshes.push_back(sphereMesh({.radius = 1.2e5,
+                                 .stacks = 8,
+                                 .slices = 16,
+                                 .style = SphereStyle::OpenPoles,
+                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c),
+                                 .exactSurface = true},
+                                0));
   Light l;
   l.positionEye = glm::dvec4(1, 2, 3, 0);
   s.lights.push_back(l);
@@ -160,8 +184,13 @@ TEST(Extremes, NearAndFarPlanesClipExactly) {
     s.state.background = glm::dvec3(0.25);
     s.materials.push_back(makeMaterial({0, 0, 0}, {1, 0.5, 0}, {0, 0, 0}, 0));
     const glm::dvec3 c(0, 0, nearCase ? -2.2 : -3.0);
-    s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
-                                   .eyeFromModel = glm::translate(glm::dmat4(1.0), c), .exactSurface = true}, 0));
+    s.meshes.push_back(sphereMesh({.radius = 1.0,
+                                   .stacks = 8,
+                                   .slices = 16,
+                                   .style = SphereStyle::OpenPoles,
+                                   .eyeFromModel = glm::translate(glm::dmat4(1.0), c),
+                                   .exactSurface = true},
+                                  0));
     TraceOptions o;
     o.viewport = {40, 40};
     o.progress = false;
@@ -236,8 +265,13 @@ TEST(Extremes, FloatPrecisionIsWorseByABoundedAmount) {
   s.state.localViewer = true;
   s.materials.push_back(makeMaterial({0.2, 0.1, 0.05}, {0.7, 0.5, 0.3}, {0.6, 0.6, 0.6}, 60.0));
   const glm::dvec3 c(0.2, 0.1, -4.0);
-  s.meshes.push_back(sphereMesh({.radius = 1.1, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
-                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c), .exactSurface = true}, 0));
+  s.meshes.push_back(sphereMesh({.radius = 1.1,
+                                 .stacks = 8,
+                                 .slices = 16,
+                                 .style = SphereStyle::OpenPoles,
+                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c),
+                                 .exactSurface = true},
+                                0));
   Light l;
   l.positionEye = glm::dvec4(2, 2, -1, 1);
   l.attenuation = {0.5, 0.2, 0.05};

@@ -17,8 +17,13 @@ TEST(Shadows, SphereShadowOnAPlaneMatchesItsClosedForm) {
   s.camera.yfovRadians = 60.0 * kPi / 180.0;
   s.materials.push_back(makeMaterial({0.3, 0.3, 0.3}, {0.7, 0.6, 0.5}, {0, 0, 0}, 0));
   const glm::dvec3 c(0.5, 0.0, -4.0);
-  s.meshes.push_back(sphereMesh({.radius = 1.0, .stacks = 8, .slices = 16, .style = SphereStyle::OpenPoles,
-                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c), .exactSurface = true}, 0));
+  s.meshes.push_back(sphereMesh({.radius = 1.0,
+                                 .stacks = 8,
+                                 .slices = 16,
+                                 .style = SphereStyle::OpenPoles,
+                                 .eyeFromModel = glm::translate(glm::dmat4(1.0), c),
+                                 .exactSurface = true},
+                                0));
   const glm::dvec3 corner(-6, -6, -6), u(12, 0, 0), v(0, 12, 0);
   s.meshes.push_back(quadMesh({.corner = corner, .u = u, .v = v}, 0));
   Light l;
