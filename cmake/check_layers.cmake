@@ -24,8 +24,9 @@ set(SHADELAB_LAYER_RULES
   "src/analysis/report|src/core,src/render,src/analysis/compare,src/analysis/generate,src/analysis/artefacts,src/analysis/report"
   "src/cli|src/core,src/render,src/analysis,src/cli")
 
-if(NOT ROOT)
-  message(FATAL_ERROR "check_layers.cmake: pass -DROOT=<the tree to check>")
+if(NOT ROOT OR NOT IS_ABSOLUTE "${ROOT}" OR NOT IS_DIRECTORY "${ROOT}/src")
+  message(FATAL_ERROR "check_layers.cmake: pass -DROOT=<the absolute path of a tree with a src/ folder> "
+                      "(got '${ROOT}')")
 endif()
 
 # The rule of a path relative to ROOT: its longest listed prefix.
