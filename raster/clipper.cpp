@@ -32,14 +32,16 @@ ClipVertex intersect(const ClipVertex& inside, double dIn, const ClipVertex& out
 }
 }  // namespace
 
-bool clipPolygon(std::vector<ClipVertex>& polygon, const std::vector<ClipPlane>& planes,
-                 int attributeCount, std::vector<ClipVertex>& scratch) {
+bool clipPolygon(std::vector<ClipVertex>& polygon, const std::vector<ClipPlane>& planes, int attributeCount,
+                 std::vector<ClipVertex>& scratch) {
   for (const ClipPlane& plane : planes) {
     bool allInside = true, allOutside = true;
     for (const ClipVertex& v : polygon) {
       const double d = glm::dot(plane.coefficients, v.clip);
-      if (d >= 0.0) allOutside = false;
-      else allInside = false;
+      if (d >= 0.0)
+        allOutside = false;
+      else
+        allInside = false;
     }
     if (allOutside) return false;
     if (allInside) continue;

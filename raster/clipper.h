@@ -29,7 +29,7 @@ std::vector<ClipPlane> clipPlanes(const Camera& camera, const Viewport& viewport
 
 // Clips the convex polygon `polygon` (attributes 0..attributeCount) in place; returns false if
 // nothing remains. `scratch` is reused storage.
-bool clipPolygon(std::vector<ClipVertex>& polygon, const std::vector<ClipPlane>& planes,
-                 int attributeCount, std::vector<ClipVertex>& scratch);
+bool clipPolygon(std::vector<ClipVertex>& polygon, const std::vector<ClipPlane>& planes, int attributeCount,
+                 std::vector<ClipVertex>& scratch);
 
 }  // namespace shadelab::raster

@@ -24,7 +24,9 @@ namespace shadelab::raster {
 
 inline constexpr int kMaxQuantities = kMaxAttributes + 2;
 
-inline int quantityCount(int attributeCount) { return attributeCount + 2; }
+inline int quantityCount(int attributeCount) {
+  return attributeCount + 2;
+}
 
 inline void vertexQuantities(const RasterVertex& v, int attributeCount, bool perspective, double* q) {
   q[0] = v.z;
@@ -51,8 +53,8 @@ struct PlaneEquations {
   double f0[kMaxQuantities], dfdx[kMaxQuantities], dfdy[kMaxQuantities];
 
   // False for a degenerate (zero-area) triangle.
-  bool build(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
-             int attributeCount, bool perspective) {
+  bool build(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c, int attributeCount,
+             bool perspective) {
     n = quantityCount(attributeCount);
     const double x1 = b.x - a.x, y1 = b.y - a.y, x2 = c.x - a.x, y2 = c.y - a.y;
     const double area = x1 * y2 - x2 * y1;

@@ -16,8 +16,8 @@ struct EdgeState {
   float x = 0, dx = 0;
   float q[kMaxQuantities], dq[kMaxQuantities];
 
-  void update(int ea, int eb, const std::vector<RasterVertex>& v, const std::vector<double>& vq,
-              int n, double y, const SampleGrid& g, bool incremental) {
+  void update(int ea, int eb, const std::vector<RasterVertex>& v, const std::vector<double>& vq, int n,
+              double y, const SampleGrid& g, bool incremental) {
     const RasterVertex& va = v[std::size_t(ea)];
     const RasterVertex& vb = v[std::size_t(eb)];
     const double* qa = &vq[std::size_t(ea) * kMaxQuantities];
@@ -58,7 +58,8 @@ void drawNativePolygon(const Primitive& p, int rowBegin, int rowEnd, const ScanC
   const int n = quantityCount(ctx.attributeCount);
   std::vector<double> vq(v.size() * kMaxQuantities);
   for (int i = 0; i < nv; ++i)
-    vertexQuantities(v[std::size_t(i)], ctx.attributeCount, ctx.perspective, &vq[std::size_t(i) * kMaxQuantities]);
+    vertexQuantities(v[std::size_t(i)], ctx.attributeCount, ctx.perspective,
+                     &vq[std::size_t(i) * kMaxQuantities]);
 
   const SampleGrid& g = ctx.grid;
   SpanWalker walker(g, fixed.data(), nv);

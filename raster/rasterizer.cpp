@@ -94,7 +94,8 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
     return !m.polygons.empty() && options.polygons == PolygonMode::Native;
   };
   std::int64_t total = 0;
-  for (const Mesh& m : scene.meshes) total += std::int64_t(nativeFor(m) ? m.polygons.size() : m.triangles.size());
+  for (const Mesh& m : scene.meshes)
+    total += std::int64_t(nativeFor(m) ? m.polygons.size() : m.triangles.size());
   std::unique_ptr<ProgressBar> progress;
   if (options.progress) progress = std::make_unique<ProgressBar>("raster", total);
 
@@ -107,19 +108,18 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
     const std::size_t count = native ? mesh.polygons.size() : mesh.triangles.size();
     for (std::size_t first = 0; first < count; first += kChunkPrimitives) {
       const std::size_t n = std::min(kChunkPrimitives, count - first);
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
-                        [&](const tbb::blocked_range<std::size_t>& range) {
-                          std::vector<ClipVertex> work, scratch;
-                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                            const std::size_t p = first + i;
-                            if (native)
-                              setup.polygon(mi, p, primBase + mesh.polygons[p].firstTriangle,
-                                            cache, primitives[i], work, scratch);
-                            else
-                              setup.triangle(mi, p, primBase + std::uint32_t(p), cache,
-                                             primitives[i], work, scratch);
-                          }
-                        });
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
+            std::vector<ClipVertex> work, scratch;
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+              const std::size_t p = first + i;
+              if (native)
+                setup.polygon(mi, p, primBase + mesh.polygons[p].firstTriangle, cache, primitives[i], work,
+                              scratch);
+              else
+                setup.triangle(mi, p, primBase + std::uint32_t(p), cache, primitives[i], work, scratch);
+            }
+          });
       for (auto& bin : bins) bin.clear();
       for (std::size_t i = 0; i < n; ++i) {
         const Primitive& p = primitives[i];
@@ -136,8 +136,10 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
               const int rowBegin = b * bandRows, rowEnd = std::min(rowBegin + bandRows, grid.rows());
               for (std::uint32_t i : bins[std::size_t(b)]) {
                 const Primitive& p = primitives[i];
-                if (p.native) drawNativePolygon(p, rowBegin, rowEnd, ctx, sink);
-                else drawTriangleFan(p, rowBegin, rowEnd, ctx, sink);
+                if (p.native)
+                  drawNativePolygon(p, rowBegin, rowEnd, ctx, sink);
+                else
+                  drawTriangleFan(p, rowBegin, rowEnd, ctx, sink);
               }
             }
           },
@@ -150,12 +152,10 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
 
   RenderOutput out;
   framebuffer.resolve(&out.color, &out.aovs);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   char line[256];
   std::snprintf(line, sizeof line, "%s (%s, %s): %dx%d, spp %d, %zu triangles in %.3f s",
-                name(options.shading),
-                ctx.perspective ? "perspective" : "screen",
+                name(options.shading), ctx.perspective ? "perspective" : "screen",
                 ctx.incremental ? "incremental" : "direct", grid.width, grid.height, options.spp,
                 scene.triangleCount(), seconds);
   out.summary = line;

@@ -9,10 +9,10 @@
 //
 // Pipeline: per-vertex lighting in eye space with the shared model (flat, Gouraud), clipping in
 // homogeneous coordinates, window mapping, facing from the signed area, culling, scanline scan
-// conversion with B subpixel bits and llvmpipe's top-left fill rule (scanline.h), perspective-correct or screen-space
-// interpolation, evaluated incrementally or directly, float depth buffer with LESS, spp
-// samples per pixel (samplePattern) shaded per sample and box-filtered. Bit-identical output
-// for any thread count (rasterizer.cpp says how).
+// conversion with B subpixel bits and llvmpipe's top-left fill rule (scanline.h), perspective-correct or
+// screen-space interpolation, evaluated incrementally or directly, float depth buffer with LESS, spp samples
+// per pixel (samplePattern) shaded per sample and box-filtered. Bit-identical output for any thread count
+// (rasterizer.cpp says how).
 //
 // Memory: colour (3 floats) and depth (1 float) per sample, i.e. 16 spp W H bytes, plus 4 per
 // sample for primid and 4 per AOV channel when AOVs are requested.

@@ -31,22 +31,26 @@ SpanWalker::SpanWalker(const SampleGrid& grid, const FixedPoint* v, int n) : gri
     yMin = std::min(yMin, a.y);
     yMax = std::max(yMax, a.y);
     const Edge e{a.x, a.y, b.x, b.y, std::min(a.y, b.y), std::max(a.y, b.y), i, j};
-    if (b.y < a.y) left_.push_back(e);        // going down: the interior is to its right
-    else if (b.y > a.y) right_.push_back(e);  // going up: the interior is to its left
-    else if (b.x < a.x) excludedRowY_.push_back(a.y);  // interior below (a top edge): excluded
+    if (b.y < a.y)
+      left_.push_back(e);  // going down: the interior is to its right
+    else if (b.y > a.y)
+      right_.push_back(e);  // going up: the interior is to its left
+    else if (b.x < a.x)
+      excludedRowY_.push_back(a.y);  // interior below (a top edge): excluded
     // b.x > a.x is a bottom edge (interior above: inclusive, no constraint); b == a a repeated
     // vertex.
   }
   // The vertices sorted by y, as the edges' lower ends: each side is walked bottom to top.
-  auto byLow = [](const Edge& p, const Edge& q) { return p.yLow < q.yLow || (p.yLow == q.yLow && p.yHigh < q.yHigh); };
+  auto byLow = [](const Edge& p, const Edge& q) {
+    return p.yLow < q.yLow || (p.yLow == q.yLow && p.yHigh < q.yHigh);
+  };
   std::sort(left_.begin(), left_.end(), byLow);
   std::sort(right_.begin(), right_.end(), byLow);
 
   sampleRowRange(grid_, yMin, yMax, &firstRow_, &lastRow_);
 }
 
-void sampleRowRange(const SampleGrid& grid, std::int64_t yMin, std::int64_t yMax, int* first,
-                    int* last) {
+void sampleRowRange(const SampleGrid& grid, std::int64_t yMin, std::int64_t yMax, int* first, int* last) {
   // Row r's centre is (2r + 1) U: yMin <= (2r + 1) U <= yMax.
   const Int128 u = grid.halfSampleUnits();
   const Int128 f = ceilDiv(ceilDiv(yMin, u) - 1, 2);
@@ -103,8 +107,8 @@ Span SpanWalker::span(int row, int* leftEdge, int* rightEdge) {
   return {int(begin), int(end)};
 }
 
-std::vector<int> coverageCounts(const std::vector<std::vector<glm::dvec2>>& windowPolygons,
-                                int width, int height, int subpixelBits, int spp) {
+std::vector<int> coverageCounts(const std::vector<std::vector<glm::dvec2>>& windowPolygons, int width,
+                                int height, int subpixelBits, int spp) {
   SampleGrid grid;
   grid.width = width;
   grid.height = height;
@@ -122,7 +126,8 @@ std::vector<int> coverageCounts(const std::vector<std::vector<glm::dvec2>>& wind
     SpanWalker walker(grid, v.data(), int(v.size()));
     for (int r = walker.firstRow(); r <= walker.lastRow(); ++r) {
       const Span s = walker.span(r);
-      for (int c = s.begin; c < s.end; ++c) ++counts[std::size_t(r) * std::size_t(grid.columns()) + std::size_t(c)];
+      for (int c = s.begin; c < s.end; ++c)
+        ++counts[std::size_t(r) * std::size_t(grid.columns()) + std::size_t(c)];
     }
   }
   return counts;

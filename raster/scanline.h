@@ -84,8 +84,7 @@ Int128 twiceSignedArea(const FixedPoint* v, int n);
 
 // The sample rows whose centres lie in [yMin, yMax] (fixed point), clamped to the grid; none
 // when *first > *last.
-void sampleRowRange(const SampleGrid& grid, std::int64_t yMin, std::int64_t yMax, int* first,
-                    int* last);
+void sampleRowRange(const SampleGrid& grid, std::int64_t yMin, std::int64_t yMax, int* first, int* last);
 
 // [begin, end) sample columns covered on one sample row; empty when begin >= end.
 struct Span {
@@ -124,7 +123,8 @@ class SpanWalker {
   class SmallList {
    public:
     void push_back(const T& v) {
-      if (size_ < kInline) inline_[size_] = v;
+      if (size_ < kInline)
+        inline_[size_] = v;
       else {
         if (size_ == kInline) heap_.assign(inline_, inline_ + kInline);
         heap_.push_back(v);
@@ -154,7 +154,7 @@ class SpanWalker {
 // additive counting and returns the number of times each sample was covered, row-major over
 // the (k W) x (k H) sample grid, GL rows (row 0 at the bottom). Uses the renderer's snapping and
 // span walker.
-std::vector<int> coverageCounts(const std::vector<std::vector<glm::dvec2>>& windowPolygons,
-                                int width, int height, int subpixelBits, int spp);
+std::vector<int> coverageCounts(const std::vector<std::vector<glm::dvec2>>& windowPolygons, int width,
+                                int height, int subpixelBits, int spp);
 
 }  // namespace shadelab::raster

@@ -5,28 +5,28 @@
 
 namespace shadelab::raster {
 
-PrimitiveSetup::PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid,
-                               const Viewport& viewport)
-    : stage_(stage), grid_(grid), viewport_(viewport),
-      planes_(clipPlanes(stage.scene().camera, viewport)) {}
+PrimitiveSetup::PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid, const Viewport& viewport)
+    : stage_(stage), grid_(grid), viewport_(viewport), planes_(clipPlanes(stage.scene().camera, viewport)) {}
 
-void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t primid,
-                              const VertexCache& cache, Primitive& out,
-                              std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const {
+void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t primid, const VertexCache& cache,
+                              Primitive& out, std::vector<ClipVertex>& work,
+                              std::vector<ClipVertex>& scratch) const {
   const Mesh& m = stage_.scene().meshes[mesh];
   const Triangle& tri = m.triangles[t];
   work.clear();
   for (int c = 0; c < 3; ++c) {
     const std::uint32_t v = tri.v[c];
-    work.push_back(cache.empty() ? stage_.vertex(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v))
-                                 : cache.vertex(v));
+    work.push_back(cache.empty()
+                       ? stage_.vertex(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v))
+                       : cache.vertex(v));
   }
   VertexColors provoking;
   if (stage_.shading() == Shading::Flat) {
     const int c = int(tri.provoking);
     const std::uint32_t v = tri.v[c];
-    provoking = cache.empty() ? stage_.colors(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v))
-                              : cache.colors(v);
+    provoking = cache.empty()
+                    ? stage_.colors(mesh, m.positionsEye[v], m.cornerNormalEye(t, c), vertexColorOf(m, v))
+                    : cache.colors(v);
   }
   out.native = false;
   out.mesh = int(mesh);
@@ -34,9 +34,9 @@ void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t pri
   finish(work, provoking, mesh, out, scratch);
 }
 
-void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t primid,
-                             const VertexCache& cache, Primitive& out,
-                             std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const {
+void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t primid, const VertexCache& cache,
+                             Primitive& out, std::vector<ClipVertex>& work,
+                             std::vector<ClipVertex>& scratch) const {
   const Mesh& m = stage_.scene().meshes[mesh];
   const Polygon& poly = m.polygons[p];
   work.clear();
@@ -60,8 +60,8 @@ void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t prim
   finish(work, provoking, mesh, out, scratch);
 }
 
-void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors& provoking,
-                            std::size_t mesh, Primitive& out, std::vector<ClipVertex>& scratch) const {
+void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors& provoking, std::size_t mesh,
+                            Primitive& out, std::vector<ClipVertex>& scratch) const {
   out.firstRow = 0;
   out.lastRow = -1;
   if (polygon.size() < 3) return;

@@ -27,7 +27,7 @@
 namespace shadelab::raster {
 
 struct RasterVertex {
-  FixedPoint fixed;  // snapped, in fixed-point units (scanline.h)
+  FixedPoint fixed;     // snapped, in fixed-point units (scanline.h)
   double x = 0, y = 0;  // the snapped position in window pixels
   double z = 0;         // window depth (z_ndc + 1) / 2
   double invW = 1;      // 1 / w_clip
@@ -40,9 +40,9 @@ struct Primitive {
   bool native = false;  // scan-convert whole (polygon mode native) instead of as a fan
   bool frontFacing = true;
   int mesh = -1;
-  std::uint32_t primid = 0;  // global triangle index (a native polygon: its first triangle)
-  glm::dvec3 flatColor{0.0};  // flat shading: the provoking vertex's colour for this facing
-  int colorAttribute = -1;    // Gouraud: the attribute offset of the colour this facing uses
+  std::uint32_t primid = 0;        // global triangle index (a native polygon: its first triangle)
+  glm::dvec3 flatColor{0.0};       // flat shading: the provoking vertex's colour for this facing
+  int colorAttribute = -1;         // Gouraud: the attribute offset of the colour this facing uses
   int firstRow = 0, lastRow = -1;  // sample rows its y-range touches
   bool visible() const { return firstRow <= lastRow; }
 };

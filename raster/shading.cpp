@@ -3,7 +3,9 @@
 namespace shadelab::raster {
 
 namespace {
-glm::dvec3 get3(const double* attr, int at) { return {attr[at], attr[at + 1], attr[at + 2]}; }
+glm::dvec3 get3(const double* attr, int at) {
+  return {attr[at], attr[at + 1], attr[at + 2]};
+}
 }  // namespace
 
 glm::dvec3 FragmentShader::color(const Primitive& p, const double* attr) const {
@@ -28,8 +30,7 @@ glm::dvec3 FragmentShader::color(const Primitive& p, const double* attr) const {
 
 glm::dvec3 FragmentShader::normal(const Primitive& p, const double* attr) const {
   glm::dvec3 n = normalizeOrZero(get3(attr, stage_.layout().nEye));
-  if (stage_.lightingEnabled() && lightingFace(stage_.scene().state, p.frontFacing) == Face::Back)
-    n = -n;
+  if (stage_.lightingEnabled() && lightingFace(stage_.scene().state, p.frontFacing) == Face::Back) n = -n;
   return n;
 }
 

@@ -40,10 +40,12 @@ class FragmentShader {
 // Where the scan converters send samples: depth test, attribute recovery, shading, writes.
 class FragmentSink {
  public:
-  FragmentSink(Framebuffer& framebuffer, const FragmentShader& shader, int attributeCount,
-               bool perspective)
-      : fb_(framebuffer), shader_(shader), attributeCount_(attributeCount),
-        perspective_(perspective), aovs_(framebuffer.aovs().any()) {}
+  FragmentSink(Framebuffer& framebuffer, const FragmentShader& shader, int attributeCount, bool perspective)
+      : fb_(framebuffer),
+        shader_(shader),
+        attributeCount_(attributeCount),
+        perspective_(perspective),
+        aovs_(framebuffer.aovs().any()) {}
 
   // One sample (column, row) of primitive p with interpolated quantities q (interpolation.h).
   // Test hook: counts every fragment per sample (RasterOptions::sampleHitCounts).
@@ -60,8 +62,7 @@ class FragmentSink {
     fb_.write(i, z, shader_.color(p, attr));
     if (aovs_)
       fb_.writeAovs(i, float(fb_.aovs().depth ? shader_.eyeDistance(attr) : 0.0),
-                    fb_.aovs().normal ? shader_.normal(p, attr) : glm::dvec3(0.0),
-                    std::int32_t(p.primid));
+                    fb_.aovs().normal ? shader_.normal(p, attr) : glm::dvec3(0.0), std::int32_t(p.primid));
   }
 
  private:

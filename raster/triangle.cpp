@@ -8,9 +8,8 @@ namespace shadelab::raster {
 
 namespace {
 
-void drawTriangle(const Primitive& p, const RasterVertex& a, const RasterVertex& b,
-                  const RasterVertex& c, int rowBegin, int rowEnd, const ScanContext& ctx,
-                  FragmentSink& sink) {
+void drawTriangle(const Primitive& p, const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
+                  int rowBegin, int rowEnd, const ScanContext& ctx, FragmentSink& sink) {
   const FixedPoint fixed[3] = {a.fixed, b.fixed, c.fixed};
   // A fan triangle that snapping turned over (or flattened) covers nothing: its edge
   // half-planes do not intersect, and skipping it keeps the fill rule exact.

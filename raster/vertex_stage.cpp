@@ -79,19 +79,20 @@ void VertexCache::build(const VertexStage& stage, std::size_t mesh) {
   data_.resize(n * stride_);
   const bool flat = stage.shading() == Shading::Flat;
   if (flat) colors_.resize(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      const glm::dvec4 color = vertexColorOf(m, std::uint32_t(v));
-      const ClipVertex c = stage.vertex(mesh, m.positionsEye[v], m.normalsEye[v], color);
-      double* d = &data_[v * stride_];
-      d[0] = c.clip.x;
-      d[1] = c.clip.y;
-      d[2] = c.clip.z;
-      d[3] = c.clip.w;
-      for (std::size_t i = 4; i < stride_; ++i) d[i] = c.attr[i - 4];
-      if (flat) colors_[v] = stage.colors(mesh, m.positionsEye[v], m.normalsEye[v], color);
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t v = r.begin(); v != r.end(); ++v) {
+                        const glm::dvec4 color = vertexColorOf(m, std::uint32_t(v));
+                        const ClipVertex c = stage.vertex(mesh, m.positionsEye[v], m.normalsEye[v], color);
+                        double* d = &data_[v * stride_];
+                        d[0] = c.clip.x;
+                        d[1] = c.clip.y;
+                        d[2] = c.clip.z;
+                        d[3] = c.clip.w;
+                        for (std::size_t i = 4; i < stride_; ++i) d[i] = c.attr[i - 4];
+                        if (flat) colors_[v] = stage.colors(mesh, m.positionsEye[v], m.normalsEye[v], color);
+                      }
+                    });
 }
 
 }  // namespace shadelab::raster

@@ -52,7 +52,6 @@ struct VertexColors {
   glm::dvec3 front{0.0}, back{0.0};
 };
 
-
 class VertexStage {
  public:
   VertexStage(const Scene& scene, const RasterOptions& options);

@@ -35,20 +35,26 @@ constexpr double kWeight[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
 
 struct Cell {
   double s0, t0, size;
-  Terms coarse;               // Q1 on the cell
+  Terms coarse;                   // Q1 on the cell
   std::array<Terms, 4> quarters;  // Q1 on each quarter: their sum is Q2
   double error;
 };
 
-bool lessError(const Cell& a, const Cell& b) { return a.error < b.error; }
+bool lessError(const Cell& a, const Cell& b) {
+  return a.error < b.error;
+}
 
 }  // namespace
 
 struct AreaScratch {
   std::vector<Cell> heap;
 };
-void AreaScratchDeleter::operator()(AreaScratch* s) const { delete s; }
-AreaScratch* newAreaScratch() { return new AreaScratch; }
+void AreaScratchDeleter::operator()(AreaScratch* s) const {
+  delete s;
+}
+AreaScratch* newAreaScratch() {
+  return new AreaScratch;
+}
 
 template <typename T>
 AreaLightSetup<T> makeAreaLightSetup(const AreaLight& light) {
@@ -64,10 +70,9 @@ AreaLightSetup<T> makeAreaLightSetup(const AreaLight& light) {
 
 template <typename T>
 AreaIntegral integrateAreaLight(const AreaLightSetup<T>& setup, const gl::MaterialParams<T>& m,
-                                const gl::LightingParams<T>& params, const Vec3<T>& pEye,
-                                const Vec3<T>& nEye, const Vec3<T>& vEye, double tolerance,
-                                std::int64_t maxEvaluations, const Visibility& visibility,
-                                AreaScratch& scratch) {
+                                const gl::LightingParams<T>& params, const Vec3<T>& pEye, const Vec3<T>& nEye,
+                                const Vec3<T>& vEye, double tolerance, std::int64_t maxEvaluations,
+                                const Visibility& visibility, AreaScratch& scratch) {
   const AreaLight& area = *setup.light;
   AreaIntegral result;
   gl::LightParams<T> point = setup.base;
@@ -151,15 +156,13 @@ template AreaLightSetup<double> makeAreaLightSetup<double>(const AreaLight&);
 template AreaLightSetup<float> makeAreaLightSetup<float>(const AreaLight&);
 template AreaIntegral integrateAreaLight<double>(const AreaLightSetup<double>&,
                                                  const gl::MaterialParams<double>&,
-                                                 const gl::LightingParams<double>&,
-                                                 const Vec3<double>&, const Vec3<double>&,
-                                                 const Vec3<double>&, double, std::int64_t,
-                                                 const Visibility&, AreaScratch&);
+                                                 const gl::LightingParams<double>&, const Vec3<double>&,
+                                                 const Vec3<double>&, const Vec3<double>&, double,
+                                                 std::int64_t, const Visibility&, AreaScratch&);
 template AreaIntegral integrateAreaLight<float>(const AreaLightSetup<float>&,
                                                 const gl::MaterialParams<float>&,
-                                                const gl::LightingParams<float>&,
-                                                const Vec3<float>&, const Vec3<float>&,
-                                                const Vec3<float>&, double, std::int64_t,
+                                                const gl::LightingParams<float>&, const Vec3<float>&,
+                                                const Vec3<float>&, const Vec3<float>&, double, std::int64_t,
                                                 const Visibility&, AreaScratch&);
 
 }  // namespace shadelab::tracer

@@ -60,14 +60,15 @@ struct Visibility {
 };
 
 struct AreaScratch;  // per-thread work space, reused between samples
-struct AreaScratchDeleter { void operator()(AreaScratch*) const; };
+struct AreaScratchDeleter {
+  void operator()(AreaScratch*) const;
+};
 AreaScratch* newAreaScratch();
 
 template <typename T>
 AreaIntegral integrateAreaLight(const AreaLightSetup<T>& setup, const gl::MaterialParams<T>& m,
-                                const gl::LightingParams<T>& params, const Vec3<T>& pEye,
-                                const Vec3<T>& nEye, const Vec3<T>& vEye, double tolerance,
-                                std::int64_t maxEvaluations, const Visibility& visibility,
-                                AreaScratch& scratch);
+                                const gl::LightingParams<T>& params, const Vec3<T>& pEye, const Vec3<T>& nEye,
+                                const Vec3<T>& vEye, double tolerance, std::int64_t maxEvaluations,
+                                const Visibility& visibility, AreaScratch& scratch);
 
 }  // namespace shadelab::tracer

@@ -61,8 +61,8 @@ bool solveTriangle(const Mesh& mesh, std::size_t triangle, const RayD& ray, Tria
   return std::isfinite(out->t);
 }
 
-int solveExactPrimitive(const GeomInfo& g, unsigned primID, const RayD& eyeRay, double tMin,
-                        double tMax, SurfaceRoot roots[kMaxSurfaceRoots], RayD* frameRay) {
+int solveExactPrimitive(const GeomInfo& g, unsigned primID, const RayD& eyeRay, double tMin, double tMax,
+                        SurfaceRoot roots[kMaxSurfaceRoots], RayD* frameRay) {
   if (g.kind == GeomKind::Bilinear) {
     *frameRay = eyeRay;
     const auto& q = g.quads[primID];
@@ -78,8 +78,7 @@ int solveExactPrimitive(const GeomInfo& g, unsigned primID, const RayD& eyeRay, 
     case GeomKind::Cylinder:
       return intersectCylinder(s.center, s.axis, s.radius, s.height, *frameRay, tMin, tMax, roots);
     case GeomKind::Torus:
-      return intersectTorus(s.center, s.axis, s.majorRadius, s.minorRadius, *frameRay, tMin, tMax,
-                            roots);
+      return intersectTorus(s.center, s.axis, s.majorRadius, s.minorRadius, *frameRay, tMin, tMax, roots);
     default: return 0;
   }
 }
@@ -105,8 +104,8 @@ TraceContext* traceContext(const RTCIntersectContext* c) {
 // Embree's traversal uses the float ray; the exact ray of a sample differs from it by about
 // one float ulp of the distance travelled, so bounds are padded by well over that.
 void writePaddedBounds(const glm::dvec3& lo, const glm::dvec3& hi, RTCBounds* out) {
-  const double extent = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x),
-                                  std::abs(hi.y), std::abs(hi.z)});
+  const double extent = std::max(
+      {std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
   const double pad = 1e-6 * extent + 1e-6 * glm::length(hi - lo) + 1e-30;
   auto down = [](double x) { return std::nextafter(float(x), -std::numeric_limits<float>::infinity()); };
   auto up = [](double x) { return std::nextafter(float(x), std::numeric_limits<float>::infinity()); };
@@ -225,9 +224,9 @@ void subdivisionFilter(const RTCFilterFunctionNArguments* args) {
       continue;
     }
     if (rec.occlusion || !g.cullBackFaces) continue;
-    const SubdivisionSurfacePoint sp = evaluateSubdivision(
-        g, RTCHitN_primID(args->hit, args->N, i), RTCHitN_u(args->hit, args->N, i),
-        RTCHitN_v(args->hit, args->N, i));
+    const SubdivisionSurfacePoint sp =
+        evaluateSubdivision(g, RTCHitN_primID(args->hit, args->N, i), RTCHitN_u(args->hit, args->N, i),
+                            RTCHitN_v(args->hit, args->N, i));
     if (!(glm::dot(sp.normalEye, rec.eye.direction) < 0.0)) args->valid[i] = 0;
   }
 }
@@ -322,8 +321,9 @@ void EmbreeScene::build(const Scene& scene, bool useExactSurfaces, int subdivisi
 
 void EmbreeScene::createDeviceAndScene() {
   device_ = rtcNewDevice(nullptr);
-  if (!device_) throw std::runtime_error("Embree: rtcNewDevice failed (error " +
-                                         std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+  if (!device_)
+    throw std::runtime_error("Embree: rtcNewDevice failed (error " +
+                             std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   rtcSetDeviceErrorFunction(device_, &EmbreeScene::errorCallback, this);
   rtcSetDeviceMemoryMonitorFunction(device_, &EmbreeScene::memoryCallback, this);
   scene_ = rtcNewScene(device_);

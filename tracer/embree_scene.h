@@ -51,13 +51,13 @@ struct TriangleSolve {
 
 // One ray's exact data, indexed by RTCRay::id.
 struct RayRecord {
-  RayD eye;                  // the double eye-space ray (direction z = -1 for primary rays)
+  RayD eye;                       // the double eye-space ray (direction z = -1 for primary rays)
   double tMin = 0.0, tMax = 0.0;  // accepted t range, in double
-  bool occlusion = false;    // shadow ray: every surface blocks, no culling
+  bool occlusion = false;         // shadow ray: every surface blocks, no culling
   // Written by the user-geometry callbacks when they accept a root.
   bool exactHit = false;
   unsigned geomID = RTC_INVALID_GEOMETRY_ID, primID = 0;
-  SurfaceRoot root;          // t, normal in the surface's frame (model or eye), u, v
+  SurfaceRoot root;  // t, normal in the surface's frame (model or eye), u, v
   bool front = true;
   // Written by finishClosestHit for an accepted triangle hit, so shading does not solve again.
   TriangleSolve triangle;
@@ -66,7 +66,7 @@ struct RayRecord {
 
 // Passed to every rtcIntersect/rtcOccluded call; Embree hands the same pointer to callbacks.
 struct TraceContext {
-  RTCIntersectContext rtc;   // first member: callbacks cast the pointer back
+  RTCIntersectContext rtc;  // first member: callbacks cast the pointer back
   RayRecord* records = nullptr;
 };
 void initTraceContext(TraceContext* ctx, RayRecord* records, bool coherent);
@@ -79,8 +79,8 @@ struct GeomInfo {
   // copy without vertex colours for exact surfaces (docs/SCENE_FORMAT.md §2.2: colours unused).
   const Mesh* materialMesh = nullptr;
   Mesh colorlessMesh;
-  bool cullBackFaces = true;       // material not double-sided
-  glm::dmat4 modelFromEye{1.0};    // sphere, cylinder, torus are solved in model space
+  bool cullBackFaces = true;     // material not double-sided
+  glm::dmat4 modelFromEye{1.0};  // sphere, cylinder, torus are solved in model space
   Surface surface;
   // Bilinear: each patch's corners (p00, p10, p11, p01) as vertex indices, and the triangle
   // (within the mesh) its primid AOV reports.
@@ -98,8 +98,8 @@ struct GeomInfo {
 bool solveTriangle(const Mesh& mesh, std::size_t triangle, const RayD& ray, TriangleSolve* out);
 
 // The exact roots of one user-geometry primitive for a ray, in the surface's frame.
-int solveExactPrimitive(const GeomInfo& g, unsigned primID, const RayD& eyeRay, double tMin,
-                        double tMax, SurfaceRoot roots[kMaxSurfaceRoots], RayD* frameRay);
+int solveExactPrimitive(const GeomInfo& g, unsigned primID, const RayD& eyeRay, double tMin, double tMax,
+                        SurfaceRoot roots[kMaxSurfaceRoots], RayD* frameRay);
 
 struct SubdivisionSurfacePoint {
   glm::dvec3 normalEye{0.0};  // unit limit normal, oriented with the cage face (CCW front)

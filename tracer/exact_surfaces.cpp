@@ -55,9 +55,9 @@ int solveQuadratic(double a, double b, double c, double* t0, double* t1) {
 
 // An orthonormal pair perpendicular to the unit vector n.
 void orthonormalBasis(const glm::dvec3& n, glm::dvec3* e1, glm::dvec3* e2) {
-  const glm::dvec3 helper = std::abs(n.x) < 0.6 ? glm::dvec3(1, 0, 0)
-                           : std::abs(n.y) < 0.6 ? glm::dvec3(0, 1, 0)
-                                                 : glm::dvec3(0, 0, 1);
+  const glm::dvec3 helper = std::abs(n.x) < 0.6   ? glm::dvec3(1, 0, 0)
+                            : std::abs(n.y) < 0.6 ? glm::dvec3(0, 1, 0)
+                                                  : glm::dvec3(0, 0, 1);
   *e1 = glm::normalize(glm::cross(n, helper));
   *e2 = glm::cross(n, *e1);
 }
@@ -94,16 +94,18 @@ int polynomialRootsInInterval(const double* cIn, int n, double lo, double hi, do
   for (int i = 0; i + 1 < ne; ++i) {
     const double a = edges[i], b = edges[i + 1];
     const double fb = horner(c, n, b);
-    if (fa == 0.0) pushRoot(roots, &count, a);
-    else if (fb != 0.0 && ((fa < 0.0) != (fb < 0.0))) pushRoot(roots, &count, bisect(c, n, a, b, fa));
+    if (fa == 0.0)
+      pushRoot(roots, &count, a);
+    else if (fb != 0.0 && ((fa < 0.0) != (fb < 0.0)))
+      pushRoot(roots, &count, bisect(c, n, a, b, fa));
     if (fb == 0.0 && i + 2 == ne) pushRoot(roots, &count, b);
     fa = fb;
   }
   return std::min(count, n);
 }
 
-int intersectSphere(const glm::dvec3& center, double radius, const RayD& ray, double tMin,
-                    double tMax, SurfaceRoot roots[kMaxSurfaceRoots]) {
+int intersectSphere(const glm::dvec3& center, double radius, const RayD& ray, double tMin, double tMax,
+                    SurfaceRoot roots[kMaxSurfaceRoots]) {
   const double len = std::sqrt(glm::dot(ray.direction, ray.direction));
   if (!(len > 0.0)) return 0;
   const glm::dvec3 dir = ray.direction / len;
@@ -127,9 +129,8 @@ int intersectSphere(const glm::dvec3& center, double radius, const RayD& ray, do
   return n;
 }
 
-int intersectCylinder(const glm::dvec3& center, const glm::dvec3& axis, double radius,
-                      double height, const RayD& ray, double tMin, double tMax,
-                      SurfaceRoot roots[kMaxSurfaceRoots]) {
+int intersectCylinder(const glm::dvec3& center, const glm::dvec3& axis, double radius, double height,
+                      const RayD& ray, double tMin, double tMax, SurfaceRoot roots[kMaxSurfaceRoots]) {
   const glm::dvec3 w = ray.origin - center;
   const glm::dvec3 wPerp = w - glm::dot(w, axis) * axis;
   const glm::dvec3 dPerp = ray.direction - glm::dot(ray.direction, axis) * axis;
@@ -155,9 +156,8 @@ int intersectCylinder(const glm::dvec3& center, const glm::dvec3& axis, double r
   return n;
 }
 
-int intersectTorus(const glm::dvec3& center, const glm::dvec3& axis, double majorRadius,
-                   double minorRadius, const RayD& ray, double tMin, double tMax,
-                   SurfaceRoot roots[kMaxSurfaceRoots]) {
+int intersectTorus(const glm::dvec3& center, const glm::dvec3& axis, double majorRadius, double minorRadius,
+                   const RayD& ray, double tMin, double tMax, SurfaceRoot roots[kMaxSurfaceRoots]) {
   const double R = majorRadius, r = minorRadius;
   glm::dvec3 e1, e2;
   orthonormalBasis(axis, &e1, &e2);
@@ -248,7 +248,9 @@ int intersectBilinear(const glm::dvec3& p00, const glm::dvec3& p10, const glm::d
   const int nu = std::abs(qa) <= 1e-14 * scale ? solveQuadratic(0.0, qb, qc, &u0, &u1)
                                                : solveQuadratic(qa, qb, qc, &u0, &u1);
   constexpr double kEdge = 1e-10;  // shared edges: neither neighbour may leave a crack
-  struct Candidate { double t, u, v; };
+  struct Candidate {
+    double t, u, v;
+  };
   Candidate cand[2];
   int nCand = 0;
   for (int i = 0; i < nu; ++i) {
@@ -307,8 +309,7 @@ void surfaceBoundsModel(const Surface& s, glm::dvec3* lo, glm::dvec3* hi) {
       break;
     case Surface::Type::Torus:
       for (int i = 0; i < 3; ++i)
-        ext[i] = s.majorRadius * std::sqrt(std::max(0.0, 1.0 - s.axis[i] * s.axis[i])) +
-                 s.minorRadius;
+        ext[i] = s.majorRadius * std::sqrt(std::max(0.0, 1.0 - s.axis[i] * s.axis[i])) + s.minorRadius;
       break;
     default: break;
   }

@@ -28,25 +28,23 @@ struct RayD {
 
 struct SurfaceRoot {
   double t = 0.0;
-  glm::dvec3 normal{0.0};  // outward, un-normalised, in the ray's frame
+  glm::dvec3 normal{0.0};   // outward, un-normalised, in the ray's frame
   double u = 0.0, v = 0.0;  // bilinear patch parameters (0 for the other surfaces)
 };
 
 // At most four roots (the torus); fewer for the others. Returns how many were written.
 constexpr int kMaxSurfaceRoots = 4;
 
-int intersectSphere(const glm::dvec3& center, double radius, const RayD& ray, double tMin,
-                    double tMax, SurfaceRoot roots[kMaxSurfaceRoots]);
+int intersectSphere(const glm::dvec3& center, double radius, const RayD& ray, double tMin, double tMax,
+                    SurfaceRoot roots[kMaxSurfaceRoots]);
 
 // Open cylinder: the lateral surface from center - axis h/2 to center + axis h/2 (axis unit).
-int intersectCylinder(const glm::dvec3& center, const glm::dvec3& axis, double radius,
-                      double height, const RayD& ray, double tMin, double tMax,
-                      SurfaceRoot roots[kMaxSurfaceRoots]);
+int intersectCylinder(const glm::dvec3& center, const glm::dvec3& axis, double radius, double height,
+                      const RayD& ray, double tMin, double tMax, SurfaceRoot roots[kMaxSurfaceRoots]);
 
 // Torus around `axis` (unit) through `center`, major radius R, minor radius r.
-int intersectTorus(const glm::dvec3& center, const glm::dvec3& axis, double majorRadius,
-                   double minorRadius, const RayD& ray, double tMin, double tMax,
-                   SurfaceRoot roots[kMaxSurfaceRoots]);
+int intersectTorus(const glm::dvec3& center, const glm::dvec3& axis, double majorRadius, double minorRadius,
+                   const RayD& ray, double tMin, double tMax, SurfaceRoot roots[kMaxSurfaceRoots]);
 
 // The bilinear patch P(u, v) = (1-u)(1-v) p00 + u(1-v) p10 + u v p11 + (1-u) v p01 with
 // (u, v) in [0, 1]^2. For a quad (q0, q1, q2, q3) in counter-clockwise order pass

@@ -13,7 +13,7 @@ namespace shadelab::tracer {
 RenderOutput traceImage(const Scene& scene, const TraceOptions& options, const EmbreeScene& es);
 
 // inspectPixel (tracer.h) on an already built scene; the same error check.
-std::string inspectPixel(const Scene& scene, const TraceOptions& options, const EmbreeScene& es,
-                         int x, int y);
+std::string inspectPixel(const Scene& scene, const TraceOptions& options, const EmbreeScene& es, int x,
+                         int y);
 
 }  // namespace shadelab::tracer

@@ -8,8 +8,7 @@
 
 namespace shadelab::tracer {
 
-bool resolveHit(const EmbreeScene& es, const RTCRayHit& rayhit, const RayRecord& rec,
-                SurfaceSample* out) {
+bool resolveHit(const EmbreeScene& es, const RTCRayHit& rayhit, const RayRecord& rec, SurfaceSample* out) {
   if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   const GeomInfo& g = es.geometry(rayhit.hit.geomID);
   out->geom = &g;
@@ -33,8 +32,8 @@ bool resolveHit(const EmbreeScene& es, const RTCRayHit& rayhit, const RayRecord&
                                   s.b2 * mesh.cornerNormalEye(t, 2));
       if (mesh.hasVertexColors()) {
         const Triangle& tri = mesh.triangles[t];
-        out->vertexColor = b0 * mesh.colors[tri.v[0]] + s.b1 * mesh.colors[tri.v[1]] +
-                           s.b2 * mesh.colors[tri.v[2]];
+        out->vertexColor =
+            b0 * mesh.colors[tri.v[0]] + s.b1 * mesh.colors[tri.v[1]] + s.b2 * mesh.colors[tri.v[2]];
       }
       out->sceneTriangle = std::int64_t(g.triangleOffset + t);
       return true;
@@ -72,8 +71,8 @@ bool resolveHit(const EmbreeScene& es, const RTCRayHit& rayhit, const RayRecord&
   return false;
 }
 
-bool occluded(const EmbreeScene& es, RayRecord& record, const glm::dvec3& pEye,
-              const glm::dvec3& direction, double tMin, double tMax) {
+bool occluded(const EmbreeScene& es, RayRecord& record, const glm::dvec3& pEye, const glm::dvec3& direction,
+              double tMin, double tMax) {
   record = RayRecord{};
   record.eye = {pEye, direction};
   record.tMin = tMin;
@@ -141,14 +140,15 @@ gl::LightTerms<double> toDouble(const gl::LightTerms<T>& t) {
 
 template <typename T>
 ShadingSetup<T> makeShadingSetup(const Scene& scene, const EmbreeScene& es, const TraceOptions& o) {
-  ShadingSetup<T> s{&scene, &es, SurfaceShader<T>(scene, /*includeAreaEmulation=*/false), {}, o.areaTolerance, o.shadows};
+  ShadingSetup<T> s{&scene,          &es,      SurfaceShader<T>(scene, /*includeAreaEmulation=*/false), {},
+                    o.areaTolerance, o.shadows};
   for (const AreaLight& a : scene.areaLights) s.areas.push_back(makeAreaLightSetup<T>(a));
   return s;
 }
 
 template <typename T>
-ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit,
-                        ShadingScratch<T>& scratch, ShadeLog* log) {
+ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit, ShadingScratch<T>& scratch,
+                        ShadeLog* log) {
   const Scene& scene = *setup.scene;
   const gl::LightingParams<T>& punctual = setup.shader.lighting();
   const bool general = !setup.areas.empty() || setup.shadows;
@@ -224,7 +224,8 @@ ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit,
       log->material.shininess = double(m.shininess);
       const Vec3<T> vEye = gl::viewerDirection<gl::kAllFeatures>(*params, p);
       for (const gl::LightParams<T>& l : params->lights)
-        log->lights.push_back(toDouble(gl::evaluateLight<gl::kAllFeatures>(l, m, *params, p, shaded.normalUsed, vEye)));
+        log->lights.push_back(
+            toDouble(gl::evaluateLight<gl::kAllFeatures>(l, m, *params, p, shaded.normalUsed, vEye)));
       log->unclamped = glm::dvec3(unclamped);
     }
     log->clamped = glm::dvec3(shaded.beforeFog);

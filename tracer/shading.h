@@ -30,18 +30,17 @@ namespace shadelab::tracer {
 struct SurfaceSample {
   const GeomInfo* geom = nullptr;
   unsigned geomID = 0, primID = 0;
-  double t = 0.0;                // ray parameter = eye-plane depth for primary rays
+  double t = 0.0;  // ray parameter = eye-plane depth for primary rays
   glm::dvec3 pEye{0.0};
-  glm::dvec3 nEye{0.0};          // unit shading normal of the front side (zero if degenerate)
-  bool front = true;             // the ray sees the front (CCW) side
-  glm::dvec4 vertexColor{1.0};   // barycentric vertex colour (triangles with COLOR_0)
+  glm::dvec3 nEye{0.0};             // unit shading normal of the front side (zero if degenerate)
+  bool front = true;                // the ray sees the front (CCW) side
+  glm::dvec4 vertexColor{1.0};      // barycentric vertex colour (triangles with COLOR_0)
   std::int64_t sceneTriangle = -1;  // primid AOV
-  glm::dvec3 barycentric{0.0};   // triangles: weights of v0, v1, v2; patches: (u, v, 0)
+  glm::dvec3 barycentric{0.0};      // triangles: weights of v0, v1, v2; patches: (u, v, 0)
 };
 
 // False when the ray hit nothing.
-bool resolveHit(const EmbreeScene& es, const RTCRayHit& rayhit, const RayRecord& record,
-                SurfaceSample* out);
+bool resolveHit(const EmbreeScene& es, const RTCRayHit& rayhit, const RayRecord& record, SurfaceSample* out);
 
 template <typename T>
 struct ShadingSetup {
@@ -88,11 +87,11 @@ struct ShadeResult {
 };
 
 template <typename T>
-ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit,
-                        ShadingScratch<T>& scratch, ShadeLog* log = nullptr);
+ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit, ShadingScratch<T>& scratch,
+                        ShadeLog* log = nullptr);
 
 // A shadow ray from pEye along `direction` for t in [tMin, tMax]: true when blocked.
-bool occluded(const EmbreeScene& es, RayRecord& record, const glm::dvec3& pEye,
-              const glm::dvec3& direction, double tMin, double tMax);
+bool occluded(const EmbreeScene& es, RayRecord& record, const glm::dvec3& pEye, const glm::dvec3& direction,
+              double tMin, double tMax);
 
 }  // namespace shadelab::tracer

@@ -59,9 +59,9 @@ void validateTraceOptions(const TraceOptions& o) {
   validateSampleCount(o.spp);
   if (!(o.areaTolerance >= kMinAreaTolerance) || !(o.areaTolerance <= 1.0)) {
     std::ostringstream s;
-    s << "area tolerance " << o.areaTolerance << " cannot be met: use a value in ["
-      << kMinAreaTolerance << ", 1] (below that the adaptive integration would need more than "
-      << kMaxAreaEvaluations << " evaluations per sample, or drown in rounding)";
+    s << "area tolerance " << o.areaTolerance << " cannot be met: use a value in [" << kMinAreaTolerance
+      << ", 1] (below that the adaptive integration would need more than " << kMaxAreaEvaluations
+      << " evaluations per sample, or drown in rounding)";
     throw InputError("", "--area-tolerance", s.str());
   }
   if (o.subdivisionLevel < 1 || o.subdivisionLevel > 256)
@@ -194,8 +194,7 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
           if (o.colorDouble) (*o.colorDouble)[std::size_t(fileRow) * W + x] = mean;
           if (!out.aovs.empty()) {
             float* a = out.aovs.pixel(x, fileRow);
-            if (ch.z >= 0)
-              a[ch.z] = hits ? float(depthSum / hits) : std::numeric_limits<float>::infinity();
+            if (ch.z >= 0) a[ch.z] = hits ? float(depthSum / hits) : std::numeric_limits<float>::infinity();
             if (ch.nx >= 0) {
               const glm::dvec3 n = normalizeOrZero(normalSum);
               a[ch.nx] = float(n.x);
@@ -219,8 +218,9 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
   // Re-traces past rejected triangle hits count as rays too.
   const std::int64_t rays = std::int64_t(W) * H * spp + shadowRays.load() + retracedRays.load();
   char buf[512];
-  std::snprintf(buf, sizeof buf, "trace: %dx%d, spp %d, geometry %s, precision %s, %lld rays in %.3f s (%.2f Mrays/s)",
-                W, H, spp, es.usesExactSurfaces() || es.usesSubdivision() ? "exact" : "mesh",
+  std::snprintf(buf, sizeof buf,
+                "trace: %dx%d, spp %d, geometry %s, precision %s, %lld rays in %.3f s (%.2f Mrays/s)", W, H,
+                spp, es.usesExactSurfaces() || es.usesSubdivision() ? "exact" : "mesh",
                 o.precision == Precision::Float ? "float" : "double", static_cast<long long>(rays), seconds,
                 seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0);
   out.summary = buf;
@@ -258,8 +258,8 @@ std::string inspectWith(const Scene& scene, const TraceOptions& o, const EmbreeS
   RTCRayHit rh;
   RayRecord rec;
   makePrimaryRay(scene.camera, EyeRayGenerator(scene.camera, vp), x + 0.5, glRow + 0.5, 0, &rh, &rec);
-  s << "ray: origin " << fmt(rec.eye.origin) << " direction " << fmt(rec.eye.direction)
-    << ", t in [" << fmt(rec.tMin) << ", " << fmt(rec.tMax) << "]\n";
+  s << "ray: origin " << fmt(rec.eye.origin) << " direction " << fmt(rec.eye.direction) << ", t in ["
+    << fmt(rec.tMin) << ", " << fmt(rec.tMax) << "]\n";
   TraceContext ctx;
   initTraceContext(&ctx, &rec, false);
   rtcIntersect1(es.handle(), &ctx.rtc, &rh);
@@ -274,8 +274,8 @@ std::string inspectWith(const Scene& scene, const TraceOptions& o, const EmbreeS
   ShadeLog log;
   const ShadeResult r = shadeSample(setup, hit, scratch, &log);
   const GeomInfo& g = *hit.geom;
-  s << "hit: " << g.mesh->name << ", " << geomKindName(g.kind) << " " << hit.primID
-    << " (primid " << hit.sceneTriangle << "), t " << fmt(hit.t) << "\n";
+  s << "hit: " << g.mesh->name << ", " << geomKindName(g.kind) << " " << hit.primID << " (primid "
+    << hit.sceneTriangle << "), t " << fmt(hit.t) << "\n";
   s << "  pEye " << fmt(hit.pEye) << ", |pEye| " << fmt(glm::length(hit.pEye)) << "\n";
   s << "  nEye " << fmt(hit.nEye) << " (front side), facing " << (hit.front ? "front" : "back") << "\n";
   if (g.kind == GeomKind::Triangles) s << "  barycentrics " << fmt(hit.barycentric) << "\n";
@@ -293,23 +293,25 @@ std::string inspectWith(const Scene& scene, const TraceOptions& o, const EmbreeS
     s << "  specular " << fmt(log.material.specular) << " emission " << fmt(log.material.emission)
       << " shininess " << fmt(log.material.shininess) << "\n";
     s << "global: emission + ambient * lightModelAmbient = "
-      << fmt(log.material.emission + log.material.ambient * glm::dvec3(scene.state.lightModelAmbient)) << "\n";
+      << fmt(log.material.emission + log.material.ambient * glm::dvec3(scene.state.lightModelAmbient))
+      << "\n";
     for (std::size_t i = 0; i < log.lights.size(); ++i) {
       const gl::LightTerms<double>& t = log.lights[i];
       s << "light " << i << " '" << (i < scene.lights.size() ? scene.lights[i].name : "") << "'";
       if (i < log.lightVisible.size()) s << (log.lightVisible[i] ? " (visible)" : " (shadowed)");
       s << ": distance " << fmt(t.distance) << ", att " << fmt(t.attenuation) << ", spot " << fmt(t.spot)
         << ", nDotL " << fmt(t.nDotL) << ", specular factor " << fmt(t.specularFactor) << "\n";
-      s << "  ambient " << fmt(t.ambient) << " diffuse " << fmt(t.diffuse) << " specular " << fmt(t.specular) << "\n";
+      s << "  ambient " << fmt(t.ambient) << " diffuse " << fmt(t.diffuse) << " specular " << fmt(t.specular)
+        << "\n";
       s << "  contribution " << fmt(t.contribution()) << "\n";
     }
     for (std::size_t i = 0; i < log.areas.size(); ++i) {
       const AreaIntegral& a = log.areas[i];
       s << "area light " << i << " '" << scene.areaLights[i].name << "' (integrated, tolerance "
-        << o.areaTolerance << "): ambient " << fmt(a.ambient) << " diffuse " << fmt(a.diffuse)
-        << " specular " << fmt(a.specular) << "\n";
-      s << "  contribution " << fmt(a.contribution()) << ", error estimate " << fmt(a.errorEstimate)
-        << ", " << a.evaluations << " evaluations" << (a.converged ? "" : " (CAP REACHED, not converged)") << "\n";
+        << o.areaTolerance << "): ambient " << fmt(a.ambient) << " diffuse " << fmt(a.diffuse) << " specular "
+        << fmt(a.specular) << "\n";
+      s << "  contribution " << fmt(a.contribution()) << ", error estimate " << fmt(a.errorEstimate) << ", "
+        << a.evaluations << " evaluations" << (a.converged ? "" : " (CAP REACHED, not converged)") << "\n";
     }
     s << "unclamped " << fmt(log.unclamped) << ", clamped " << fmt(log.clamped) << "\n";
   }
@@ -341,15 +343,16 @@ namespace {
 
 void validatePixel(const TraceOptions& options, int x, int y) {
   if (x < 0 || y < 0 || x >= options.viewport.width || y >= options.viewport.height)
-    throw InputError("", "--pixel", "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                                        ") is outside the " + std::to_string(options.viewport.width) +
-                                        "x" + std::to_string(options.viewport.height) + " image");
+    throw InputError("", "--pixel",
+                     "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+                         std::to_string(options.viewport.width) + "x" +
+                         std::to_string(options.viewport.height) + " image");
 }
 
 }  // namespace
 
-std::string inspectPixel(const Scene& scene, const TraceOptions& options, const EmbreeScene& es,
-                         int x, int y) {
+std::string inspectPixel(const Scene& scene, const TraceOptions& options, const EmbreeScene& es, int x,
+                         int y) {
   validatePixel(options, x, y);
   std::string text = options.precision == Precision::Float ? inspectWith<float>(scene, options, es, x, y)
                                                            : inspectWith<double>(scene, options, es, x, y);

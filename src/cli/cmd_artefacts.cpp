@@ -194,11 +194,10 @@ void addArtefactsCommand(CLI::App& app, CommandResult& result) {
       {t->add_option("--t-position", a->tPosition, "Where the T vertex lies on the edge, (0, 1)")
            ->capture_default_str(),
        {"tvertex"}});
-  a->kindOptions.push_back(
-      {t->add_option("--subpixel-bits", a->subpixelBits,
-                     "Rasterizer vertex snapping bits (0 to 16, as render)")
-           ->capture_default_str(),
-       {"tvertex"}});
+  a->kindOptions.push_back({t->add_option("--subpixel-bits", a->subpixelBits,
+                                          "Rasterizer vertex snapping bits (0 to 16, as render)")
+                                ->capture_default_str(),
+                            {"tvertex"}});
   a->kindOptions.push_back({t->add_option("--camera-roll", a->cameraRoll,
                                           "Roll of the camera (degrees): the seam off the pixel rows")
                                 ->capture_default_str(),

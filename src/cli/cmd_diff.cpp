@@ -110,18 +110,21 @@ int runDiff(const DiffArgs& a) {
   using namespace compare;
   for (const std::string& m : a.metrics)
     if (!isMetricName(m))
-      throw InputError("", "--metric", "unknown metric '" + m + "'; use abs, rms, psnr, deltae2000, ssim or flip");
+      throw InputError("", "--metric",
+                       "unknown metric '" + m + "'; use abs, rms, psnr, deltae2000, ssim or flip");
   const std::string heatmapMetric =
       !a.heatmapMetric.empty() ? a.heatmapMetric : (a.metrics.empty() ? "abs" : a.metrics.front());
   if (!isMetricName(heatmapMetric))
     throw InputError("", "--heatmap-metric", "unknown metric '" + heatmapMetric + "'");
   const std::optional<Colormap> colormap = parseColormap(a.colormap);
-  if (!colormap) throw InputError("", "--colormap", "'" + a.colormap + "': use magma, viridis, inferno or gray");
+  if (!colormap)
+    throw InputError("", "--colormap", "'" + a.colormap + "': use magma, viridis, inferno or gray");
   if (a.channels != "all" && a.channels != "RGB")
     throw InputError("", "--channels", "'" + a.channels + "': use all (every channel, as idiff) or RGB");
   if (a.perceptual)
-    std::fprintf(stderr, "shadelab diff: warning: -p (idiff's Yee perceptual test) is not implemented; the verdict "
-                         "uses the numeric thresholds only (add --metric flip for a perceptual figure)\n");
+    std::fprintf(stderr,
+                 "shadelab diff: warning: -p (idiff's Yee perceptual test) is not implemented; the verdict "
+                 "uses the numeric thresholds only (add --metric flip for a perceptual figure)\n");
   double scaleMax = 0;
   if (a.scale != "auto") {
     char* end = nullptr;
@@ -177,7 +180,9 @@ int runDiff(const DiffArgs& a) {
         ra = readImage(refAov);
         ta = readImage(testAov);
       } catch (const InputError& e) {
-        std::fprintf(stderr, "shadelab diff: error: %s (--mask %s needs the AOV side files; render with --aov coverage,primid)\n",
+        std::fprintf(stderr,
+                     "shadelab diff: error: %s (--mask %s needs the AOV side files; render with --aov "
+                     "coverage,primid)\n",
                      e.what(), a.mask.c_str());
         return int(DiffExit::FileError);
       }
@@ -196,12 +201,13 @@ int runDiff(const DiffArgs& a) {
     // A mask that selects nothing would compare nothing and pass: that is never what was meant.
     if (mask.count() == 0) {
       if (parseMaskKind(a.mask))
-        throw InputError("", "--mask",
-                         "the " + a.mask + " mask is empty: it selects no pixel of " + a.ref + " and " + a.test +
-                             (a.mask == "interior"
-                                  ? " (every covered pixel is within one pixel of a triangle edge, as on a "
-                                    "dense mesh); render at a larger --size, or use --mask edges or silhouette"
-                                  : "; check that the AOV side files belong to these renders, or use another --mask"));
+        throw InputError(
+            "", "--mask",
+            "the " + a.mask + " mask is empty: it selects no pixel of " + a.ref + " and " + a.test +
+                (a.mask == "interior"
+                     ? " (every covered pixel is within one pixel of a triangle edge, as on a "
+                       "dense mesh); render at a larger --size, or use --mask edges or silhouette"
+                     : "; check that the AOV side files belong to these renders, or use another --mask"));
       throw InputError(a.mask, "--mask",
                        "the mask is empty: its first channel is > 0.5 at no pixel; mark the pixels to "
                        "compare with 1 (white) in the first channel");
@@ -225,7 +231,8 @@ int runDiff(const DiffArgs& a) {
     for (const MetricResult& r : results) {
       std::printf("  %s:", r.name.c_str());
       for (std::size_t i = 0; i < r.values.size(); ++i)
-        std::printf("%s %s = %s", i ? "," : "", r.values[i].first.c_str(), formatG(r.values[i].second).c_str());
+        std::printf("%s %s = %s", i ? "," : "", r.values[i].first.c_str(),
+                    formatG(r.values[i].second).c_str());
       std::printf("\n");
     }
   }
@@ -240,7 +247,8 @@ int runDiff(const DiffArgs& a) {
       source = &own;
     }
     HeatmapLayout layout;
-    const Image picture = renderHeatmap(source->errorMap, {*colormap, scaleMax, source->mapTitle}, mask, &layout);
+    const Image picture =
+        renderHeatmap(source->errorMap, {*colormap, scaleMax, source->mapTitle}, mask, &layout);
     writeImage(a.heatmap, picture);
     if (!a.quiet)
       std::printf("  Heatmap %s: %s, scale 0..%s\n", a.heatmap.c_str(), source->mapTitle.c_str(),
@@ -278,10 +286,10 @@ int runDiff(const DiffArgs& a) {
     j["warn_percent"] = stats.warnPercent();
     j["fail_percent"] = stats.failPercent();
     j["nonfinite"] = stats.nonfinite;
-    j["thresholds"] = {{"fail", number(a.t.fail)},           {"failpercent", number(a.t.failPercent)},
-                       {"hardfail", number(a.t.hardFail)},   {"failrelative", number(a.t.failRelative)},
-                       {"warn", number(a.t.warn)},           {"warnpercent", number(a.t.warnPercent)},
-                       {"hardwarn", number(a.t.hardWarn)},   {"warnrelative", number(a.t.warnRelative)},
+    j["thresholds"] = {{"fail", number(a.t.fail)},          {"failpercent", number(a.t.failPercent)},
+                       {"hardfail", number(a.t.hardFail)},  {"failrelative", number(a.t.failRelative)},
+                       {"warn", number(a.t.warn)},          {"warnpercent", number(a.t.warnPercent)},
+                       {"hardwarn", number(a.t.hardWarn)},  {"warnrelative", number(a.t.warnRelative)},
                        {"allowfailures", a.t.allowFailures}};
     j["result"] = verdict == DiffExit::Pass ? "pass" : verdict == DiffExit::Warning ? "warning" : "failure";
     j["exit_code"] = int(verdict);
@@ -305,13 +313,23 @@ int runDiff(const DiffArgs& a) {
 std::vector<std::string> idiffSpellings(std::vector<std::string> args) {
   // idiff's single-dash names -> shadelab diff's. Only after "diff", only these exact tokens,
   // and nothing after "--". -scale is the difference image's factor (not --scale, the heatmap's).
-  static const std::pair<const char*, const char*> names[] = {
-      {"-fail", "--fail"},         {"-failpercent", "--failpercent"},   {"-hardfail", "--hardfail"},
-      {"-failrelative", "--failrelative"}, {"-allowfailures", "--allowfailures"},
-      {"-warn", "--warn"},         {"-warnpercent", "--warnpercent"},   {"-hardwarn", "--hardwarn"},
-      {"-warnrelative", "--warnrelative"}, {"-o", "--diff-image"},     {"-od", "--diff-image-if-differs"},
-      {"-abs", "--diff-abs"},      {"-scale", "--diff-scale"},          {"-p", "--perceptual"},
-      {"-a", "--all-subimages"},   {"-v", "--verbose"},                 {"-q", "--quiet"}};
+  static const std::pair<const char*, const char*> names[] = {{"-fail", "--fail"},
+                                                              {"-failpercent", "--failpercent"},
+                                                              {"-hardfail", "--hardfail"},
+                                                              {"-failrelative", "--failrelative"},
+                                                              {"-allowfailures", "--allowfailures"},
+                                                              {"-warn", "--warn"},
+                                                              {"-warnpercent", "--warnpercent"},
+                                                              {"-hardwarn", "--hardwarn"},
+                                                              {"-warnrelative", "--warnrelative"},
+                                                              {"-o", "--diff-image"},
+                                                              {"-od", "--diff-image-if-differs"},
+                                                              {"-abs", "--diff-abs"},
+                                                              {"-scale", "--diff-scale"},
+                                                              {"-p", "--perceptual"},
+                                                              {"-a", "--all-subimages"},
+                                                              {"-v", "--verbose"},
+                                                              {"-q", "--quiet"}};
   if (args.size() < 2 || args[1] != "diff") return args;
   for (std::size_t i = 2; i < args.size(); ++i) {
     if (args[i] == "--") break;
@@ -334,8 +352,10 @@ void addDiffCommand(CLI::App& app, CommandResult& result) {
   cmd->add_option("ref", a->ref, "Reference image")->required();
   cmd->add_option("test", a->test, "Test image")->required();
   auto* th = cmd->add_option_group("thresholds", "idiff's thresholds (per-channel absolute difference)");
-  th->add_option("--fail", a->t.fail, "A pixel fails when any channel differs by more")->capture_default_str();
-  th->add_option("--failpercent", a->t.failPercent, "Pass when at most this percentage (0-100) of pixels fail")
+  th->add_option("--fail", a->t.fail, "A pixel fails when any channel differs by more")
+      ->capture_default_str();
+  th->add_option("--failpercent", a->t.failPercent,
+                 "Pass when at most this percentage (0-100) of pixels fail")
       ->capture_default_str();
   th->add_option("--hardfail", a->t.hardFail, "Fail when any value differs by more, whatever the count")
       ->capture_default_str();
@@ -345,12 +365,15 @@ void addDiffCommand(CLI::App& app, CommandResult& result) {
   th->add_option("--allowfailures", a->t.allowFailures, "Pass when at most this many pixels fail")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  th->add_option("--warn", a->t.warn, "A pixel warns when any channel differs by more")->capture_default_str();
+  th->add_option("--warn", a->t.warn, "A pixel warns when any channel differs by more")
+      ->capture_default_str();
   th->add_option("--warnpercent", a->t.warnPercent, "No warning when at most this percentage of pixels warn")
       ->capture_default_str();
   th->add_option("--hardwarn", a->t.hardWarn, "Warn when any value differs by more")->capture_default_str();
-  th->add_option("--warnrelative", a->t.warnRelative, "Relative threshold for warnings")->capture_default_str();
-  cmd->add_option("--metric", a->metrics, "Extra metrics: abs, rms, psnr, deltae2000, ssim, flip (repeat or comma-separate)")
+  th->add_option("--warnrelative", a->t.warnRelative, "Relative threshold for warnings")
+      ->capture_default_str();
+  cmd->add_option("--metric", a->metrics,
+                  "Extra metrics: abs, rms, psnr, deltae2000, ssim, flip (repeat or comma-separate)")
       ->delimiter(',');
   cmd->add_option("--mask", a->mask,
                   "Only these pixels: FILE (first channel > 0.5), or silhouette | interior | edges "
@@ -361,29 +384,35 @@ void addDiffCommand(CLI::App& app, CommandResult& result) {
   cmd->add_option("--scale", a->scale, "Heatmap scale maximum: auto (the largest error) or a number")
       ->capture_default_str();
   cmd->add_option("--json", a->json, "Write the figures as JSON");
-  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores); figures are identical for any count")
+  cmd->add_option("--threads", a->threads,
+                  "Worker threads (0: all cores); figures are identical for any count")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing but FAILURE (to stderr) on failure");
   auto* in = cmd->add_option_group("input", "Images from GPUs and browsers (applied in this order)");
-  in->add_flag("--flip-y", a->flipY,
-               "TEST's rows are bottom-first (glReadPixels order): flip TEST before comparing (REF is not flipped)");
+  in->add_flag(
+      "--flip-y", a->flipY,
+      "TEST's rows are bottom-first (glReadPixels order): flip TEST before comparing (REF is not flipped)");
   in->add_option("--channels", a->channels,
                  "all: every channel (idiff's; different counts exit 3) | RGB: only R, G, B of both images "
                  "(by name, else the first three), so an RGBA image compares with an RGB one")
       ->capture_default_str();
-  in->add_flag("--input-srgb", a->inputSrgb,
-               "REF and TEST (not the --mask file) hold sRGB-encoded values: decode both to linear before "
-               "comparing, with GL's formula c <= 0.04045 ? c/12.92 : ((c+0.055)/1.055)^2.4 (alpha A unchanged); "
-               "every figure and metric then sees linear values");
-  auto* id = cmd->add_option_group("idiff", "idiff's other options (idiff's -name spellings are accepted too)");
+  in->add_flag(
+      "--input-srgb", a->inputSrgb,
+      "REF and TEST (not the --mask file) hold sRGB-encoded values: decode both to linear before "
+      "comparing, with GL's formula c <= 0.04045 ? c/12.92 : ((c+0.055)/1.055)^2.4 (alpha A unchanged); "
+      "every figure and metric then sees linear values");
+  auto* id =
+      cmd->add_option_group("idiff", "idiff's other options (idiff's -name spellings are accepted too)");
   id->add_option("--diff-image", a->diffImage, "idiff -o: write REF - TEST to this file");
-  id->add_flag("--diff-image-if-differs", a->diffOnlyIfDiffers, "idiff -od: write --diff-image only if the images differ");
+  id->add_flag("--diff-image-if-differs", a->diffOnlyIfDiffers,
+               "idiff -od: write --diff-image only if the images differ");
   id->add_flag("--diff-abs", a->diffAbs, "idiff -abs: write |REF - TEST|");
   id->add_option("--diff-scale", a->diffScale, "idiff -scale: multiply the difference image by this")
       ->capture_default_str();
-  id->add_flag("--perceptual", a->perceptual,
-               "idiff -p: accepted, but the Yee test is not implemented (a warning says so); use --metric flip");
+  id->add_flag(
+      "--perceptual", a->perceptual,
+      "idiff -p: accepted, but the Yee test is not implemented (a warning says so); use --metric flip");
   id->add_flag("--all-subimages", a->allSubimages,
                "idiff -a: accepted; the first subimage is compared (shadelab writes one)");
   id->add_flag("--verbose", a->verbose, "idiff -v: accepted; the figures are always printed");

@@ -15,9 +15,10 @@ void addInspectCommand(CLI::App& app, CommandResult& result) {
     std::string geometry = "auto";
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "inspect", "Print a scene's counts, camera, eye-space lights, materials, feature mask and "
-                 "warnings; with --pixel, every term of the lighting model at that pixel");
+  CLI::App* cmd =
+      app.add_subcommand("inspect",
+                         "Print a scene's counts, camera, eye-space lights, materials, feature mask and "
+                         "warnings; with --pixel, every term of the lighting model at that pixel");
   cmd->add_option("scene", args->scene, "Scene file (.gltf or .glb)")->required();
   addViewOptions(cmd, args->view);
   cmd->add_option("--pixel", args->pixel,
@@ -42,9 +43,9 @@ void addInspectCommand(CLI::App& app, CommandResult& result) {
       if (std::sscanf(args->pixel.c_str(), "%d%c%d%c", &x, &comma, &y, &extra) != 3 || comma != ',')
         throw InputError("", "--pixel", "'" + args->pixel + "' is not X,Y (for example 256,100)");
       if (x < 0 || y < 0 || x >= vp.width || y >= vp.height)
-        throw InputError("", "--pixel", "pixel " + args->pixel + " is outside the " +
-                                            std::to_string(vp.width) + "x" +
-                                            std::to_string(vp.height) + " image");
+        throw InputError("", "--pixel",
+                         "pixel " + args->pixel + " is outside the " + std::to_string(vp.width) + "x" +
+                             std::to_string(vp.height) + " image");
     }
     const Scene scene = loadSceneForCommand(args->scene, args->view);
     if (args->pixel.empty()) {

@@ -29,10 +29,10 @@ struct RenderArgs {
 
 void addRenderCommand(CLI::App& app, CommandResult& result) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "render",
-      "Render a scene with the ground-truth tracer (--method trace) or the rasterizer "
-      "(flat, gouraud, phong)");
+  CLI::App* cmd =
+      app.add_subcommand("render",
+                         "Render a scene with the ground-truth tracer (--method trace) or the rasterizer "
+                         "(flat, gouraud, phong)");
   cmd->add_option("scene", args->scene, "Scene file (.gltf or .glb)")->required();
   cmd->add_option("-o,--output", args->output, "Output image (.exr float, or .png 8-bit)")->required();
   cmd->add_option("--method", args->method, "trace | flat | gouraud | phong")
@@ -46,39 +46,43 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
                   "Extra outputs written to <output stem>.aov.exr: depth,normal,primid,coverage");
   auto* trace = cmd->add_option_group("tracer", "Options of --method trace (refused with the others)");
   CLI::Option* geometry =
-      trace->add_option("--geometry", args->geometry,
-                        "exact (declared surfaces), mesh (the triangles), auto (exact where declared)")
+      trace
+          ->add_option("--geometry", args->geometry,
+                       "exact (declared surfaces), mesh (the triangles), auto (exact where declared)")
           ->capture_default_str()
           ->check(CLI::IsMember({"auto", "exact", "mesh"}));
   CLI::Option* precision =
       trace->add_option("--precision", args->precision, "Scalar type of the lighting evaluation")
           ->capture_default_str()
           ->check(CLI::IsMember({"double", "float"}));
-  CLI::Option* areaTolerance =
-      trace->add_option("--area-tolerance", args->areaTolerance,
-                        "Absolute tolerance of the adaptive area-light integration")
-          ->capture_default_str();
+  CLI::Option* areaTolerance = trace
+                                   ->add_option("--area-tolerance", args->areaTolerance,
+                                                "Absolute tolerance of the adaptive area-light integration")
+                                   ->capture_default_str();
   CLI::Option* shadows = trace->add_flag(
       "--shadows", args->shadows, "Cast shadow rays (not part of the local model; off for the ground truth)");
-  CLI::Option* subdivisionLevel =
-      trace->add_option("--subdivision-level", args->subdivisionLevel,
-                        "Embree tessellation rate for subdivision surfaces")
-          ->capture_default_str();
-  auto* raster = cmd->add_option_group("rasterizer",
-                                       "Options of --method flat|gouraud|phong (refused with trace)");
+  CLI::Option* subdivisionLevel = trace
+                                      ->add_option("--subdivision-level", args->subdivisionLevel,
+                                                   "Embree tessellation rate for subdivision surfaces")
+                                      ->capture_default_str();
+  auto* raster =
+      cmd->add_option_group("rasterizer", "Options of --method flat|gouraud|phong (refused with trace)");
   CLI::Option* interp =
-      raster->add_option("--interp", args->interp,
-                         "perspective (GL's hyperbolic interpolation) or screen (affine in window space)")
+      raster
+          ->add_option("--interp", args->interp,
+                       "perspective (GL's hyperbolic interpolation) or screen (affine in window space)")
           ->capture_default_str()
           ->check(CLI::IsMember({"perspective", "screen"}));
   CLI::Option* eval =
-      raster->add_option("--eval", args->eval,
-                         "incremental (DDA along edges and spans) or direct (plane equations per pixel)")
+      raster
+          ->add_option("--eval", args->eval,
+                       "incremental (DDA along edges and spans) or direct (plane equations per pixel)")
           ->capture_default_str()
           ->check(CLI::IsMember({"incremental", "direct"}));
   CLI::Option* polygons =
-      raster->add_option("--polygons", args->polygons,
-                         "native (scan-convert polygons whole) or triangulate (draw the fan)")
+      raster
+          ->add_option("--polygons", args->polygons,
+                       "native (scan-convert polygons whole) or triangulate (draw the fan)")
           ->capture_default_str()
           ->check(CLI::IsMember({"native", "triangulate"}));
   CLI::Option* subpixelBits =
@@ -119,16 +123,17 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
     const Scene scene = loadSceneForCommand(args->scene, args->view);
     // Asked for exact surfaces on a scene that declares none: the triangles are all there is.
     if (request.trace.geometry == render::Geometry::Exact &&
-        std::none_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.surface.has_value(); }))
+        std::none_of(scene.meshes.begin(), scene.meshes.end(),
+                     [](const Mesh& m) { return m.surface.has_value(); }))
       std::fprintf(stderr,
-                   "warning: %s declares no exact surface (docs/SCENE_FORMAT.md section 2.2); --geometry exact traces its "
+                   "warning: %s declares no exact surface (docs/SCENE_FORMAT.md section 2.2); --geometry "
+                   "exact traces its "
                    "triangles\n",
                    args->scene.c_str());
     const RenderOutput out = render::render(scene, request);
     const std::string side = writeRenderOutput(args->output, out);
     if (!out.summary.empty()) std::fprintf(stderr, "%s\n", out.summary.c_str());
-    std::fprintf(stderr, "wrote %s%s%s\n", args->output.c_str(), side.empty() ? "" : " and ",
-                 side.c_str());
+    std::fprintf(stderr, "wrote %s%s%s\n", args->output.c_str(), side.empty() ? "" : " and ", side.c_str());
     result.exitCode = 0;
   });
 }

@@ -24,20 +24,26 @@ struct ReportArgs {
 
 void addReportCommand(CLI::App& app, CommandResult& result) {
   auto args = std::make_shared<ReportArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "report", "HTML + Markdown comparison report: ground truth, flat, Gouraud, Phong, heatmaps, metrics, plots, artefacts");
-  cmd->add_option("scenes", args->scenes,
-                  "Scene files (.gltf/.glb) and/or sphere-gallery (the generated spheres at --tessellations, with "
-                  "the gallery's trade-off plots); none: sphere-gallery");
-  cmd->add_option("-o,--output", args->output,
-                  "Output folder, written whole: a new folder, an empty one, or an earlier report (replaced; a run "
-                  "that fails leaves it as it was)")
+  CLI::App* cmd = app.add_subcommand("report",
+                                     "HTML + Markdown comparison report: ground truth, flat, Gouraud, Phong, "
+                                     "heatmaps, metrics, plots, artefacts");
+  cmd->add_option(
+      "scenes", args->scenes,
+      "Scene files (.gltf/.glb) and/or sphere-gallery (the generated spheres at --tessellations, with "
+      "the gallery's trade-off plots); none: sphere-gallery");
+  cmd->add_option(
+         "-o,--output", args->output,
+         "Output folder, written whole: a new folder, an empty one, or an earlier report (replaced; a run "
+         "that fails leaves it as it was)")
       ->required();
   cmd->add_option("--size", args->size, "Image size WxH (default 256x256)");
-  cmd->add_option("--tessellations", args->tessellations, "Segment counts: the sphere gallery's spheres, and a file's exact surfaces re-tessellated in its trade-off sweep (default 8,16,32)");
+  cmd->add_option("--tessellations", args->tessellations,
+                  "Segment counts: the sphere gallery's spheres, and a file's exact surfaces re-tessellated "
+                  "in its trade-off sweep (default 8,16,32)");
   cmd->add_option("--reference-spp", args->referenceSpp, "Ground truth samples per pixel (default 16)");
   cmd->add_option("--spp", args->spp, "Rasterizer samples per pixel (default 1)");
-  cmd->add_option("--sweep-spp", args->sweepSpp, "Samples per pixel list of the trade-off sweep (default 1,4)");
+  cmd->add_option("--sweep-spp", args->sweepSpp,
+                  "Samples per pixel list of the trade-off sweep (default 1,4)");
   cmd->add_flag("--no-tradeoff", args->noTradeoff, "Skip the trade-off sweep and its plots");
   cmd->add_flag("--no-artefacts", args->noArtefacts,
                 "Skip the artefacts page (artefacts.html, DIR/artefacts/: the perspective, orientation and "
@@ -55,9 +61,10 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
     o.sweep.spps = parseWholeNumberList(args->sweepSpp, "--sweep-spp", 1);
     o.tradeoff = !args->noTradeoff;
     o.artefacts = !args->noArtefacts;
-    const report::ReportSummary s = report::writeReport(args->scenes, args->output, o, [&](const std::string& line) {
-      if (!args->quiet) std::fprintf(stderr, "report: %s\n", line.c_str());
-    });
+    const report::ReportSummary s =
+        report::writeReport(args->scenes, args->output, o, [&](const std::string& line) {
+          if (!args->quiet) std::fprintf(stderr, "report: %s\n", line.c_str());
+        });
     std::printf("report: %zu scene page(s), %s/index.html, %s/README.md (%.1f s)\n", s.pages.size(),
                 args->output.c_str(), args->output.c_str(), s.seconds);
     if (s.artefacts.ran)

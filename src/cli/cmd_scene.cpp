@@ -46,9 +46,10 @@ void addCommonOptions(CLI::App* cmd, SceneArgs& a) {
   camera->add_option("--ortho", c.ortho, "Orthographic camera with half extents xmag,ymag");
 
   auto* lights = cmd->add_option_group("Lights", "Default: one directional light (tvertex: a point light)");
-  lights->add_option("--light", c.lights,
-                     "Repeatable: directional:DX,DY,DZ (the way the light travels) | point:X,Y,Z | "
-                     "spot:X,Y,Z:DX,DY,DZ:CUTOFF_DEG:EXPONENT | none")
+  lights
+      ->add_option("--light", c.lights,
+                   "Repeatable: directional:DX,DY,DZ (the way the light travels) | point:X,Y,Z | "
+                   "spot:X,Y,Z:DX,DY,DZ:CUTOFF_DEG:EXPONENT | none")
       ->allow_extra_args(false);
   lights->add_option("--light-attenuation", c.lightAttenuation,
                      "k0,k1,k2 for every light (default 1,0,0; GL applies it to point and spot lights)");
@@ -66,7 +67,8 @@ void addCommonOptions(CLI::App* cmd, SceneArgs& a) {
   material->add_option("--back-diffuse", c.backDiffuse,
                        "Diffuse r,g,b[,a] of back faces (seen with --double-sided --two-side)");
 
-  auto* state = cmd->add_option_group("Scene state", "The fixed-function state (docs/SCENE_FORMAT.md section 5)");
+  auto* state =
+      cmd->add_option_group("Scene state", "The fixed-function state (docs/SCENE_FORMAT.md section 5)");
   state->add_flag("--no-lighting", c.noLighting, "Lighting off: vertex colour or diffuse as is");
   state->add_flag("--local-viewer", c.localViewer, "GL_LIGHT_MODEL_LOCAL_VIEWER");
   state->add_flag("--two-side", c.twoSide, "GL_LIGHT_MODEL_TWO_SIDE");
@@ -82,7 +84,8 @@ void addCommonOptions(CLI::App* cmd, SceneArgs& a) {
   state->add_flag("--no-normalize", c.noNormalize, "Do not renormalize transformed normals");
   state->add_option("--provoking", c.provoking, "Flat-shading vertex of triangles: last (default) | first");
   state->add_option("--background", c.background, "Clear colour r,g,b (default 0,0,0)");
-  state->add_option("--global-ambient", c.globalAmbient, "GL_LIGHT_MODEL_AMBIENT r,g,b[,a] (default 0.2,0.2,0.2)");
+  state->add_option("--global-ambient", c.globalAmbient,
+                    "GL_LIGHT_MODEL_AMBIENT r,g,b[,a] (default 0.2,0.2,0.2)");
 }
 
 // Counts for the confirmation line.
@@ -90,10 +93,9 @@ std::string describe(const nlohmann::json& gltf) {
   const auto& primitive = gltf["meshes"][0]["primitives"][0];
   const std::size_t vertices = gltf["accessors"][primitive["attributes"]["POSITION"].get<int>()]["count"];
   const std::size_t indices = gltf["accessors"][primitive["indices"].get<int>()]["count"];
-  const std::size_t lights =
-      gltf.contains("extensions") && gltf["extensions"].contains("KHR_lights_punctual")
-          ? gltf["extensions"]["KHR_lights_punctual"]["lights"].size()
-          : 0;
+  const std::size_t lights = gltf.contains("extensions") && gltf["extensions"].contains("KHR_lights_punctual")
+                                 ? gltf["extensions"]["KHR_lights_punctual"]["lights"].size()
+                                 : 0;
   return std::to_string(vertices) + " vertices, " + std::to_string(indices / 3) + " triangles, " +
          std::to_string(lights) + (lights == 1 ? " light" : " lights");
 }
@@ -107,7 +109,8 @@ void addKind(CLI::App* scene, SceneArgs& a, CommandResult& result, const std::st
   cmd->callback([&a, &result, kind, make] {
     const std::string& path = a.output;
     if (path.size() < 5 || path.substr(path.size() - 5) != ".gltf")
-      throw InputError("", "--output", "'" + path + "': the scene is written as glTF JSON; name it FILE.gltf");
+      throw InputError("", "--output",
+                       "'" + path + "': the scene is written as glTF JSON; name it FILE.gltf");
     const nlohmann::json gltf = make(generate::commonOptionsFrom(a.common));
     writeTextFileAtomically(path, gltf.dump(1) + "\n");
     std::printf("shadelab scene %s: wrote %s (%s)\n", kind.c_str(), path.c_str(), describe(gltf).c_str());
@@ -127,111 +130,121 @@ void addSceneCommand(CLI::App& app, CommandResult& result) {
   // The subcommand's callbacks run after the app has parsed; keep the arguments alive with it.
   scene->callback([args] {});
 
-  addKind(scene, a, result, "sphere",
-          "A UV sphere with smooth vertex normals; declares the exact sphere as its surface",
-          [&a](CLI::App* c) {
-            c->add_option("--segments", a.sphere.segments, "Divisions around the Y axis (>= 3)")->capture_default_str();
-            c->add_option("--rings", a.sphere.rings, "Divisions pole to pole (>= 2)")->capture_default_str();
-            c->add_option("--radius", a.sphere.radius, "Radius")->capture_default_str();
-          },
-          [&a](const generate::CommonOptions& c) { return generate::makeSphereScene(a.sphere, c); });
+  addKind(
+      scene, a, result, "sphere",
+      "A UV sphere with smooth vertex normals; declares the exact sphere as its surface",
+      [&a](CLI::App* c) {
+        c->add_option("--segments", a.sphere.segments, "Divisions around the Y axis (>= 3)")
+            ->capture_default_str();
+        c->add_option("--rings", a.sphere.rings, "Divisions pole to pole (>= 2)")->capture_default_str();
+        c->add_option("--radius", a.sphere.radius, "Radius")->capture_default_str();
+      },
+      [&a](const generate::CommonOptions& c) { return generate::makeSphereScene(a.sphere, c); });
 
-  addKind(scene, a, result, "grid",
-          "A tessellated plane; every vertex normal is the plane normal",
-          [&a](CLI::App* c) {
-            c->add_option("--cells", a.gridCells, "Cells NxM (default 8x8)");
-            c->add_option("--size", a.gridSize, "Side S, or SX,SY (default 2)");
-            c->add_option("--normal", a.gridNormal, "Plane normal x,y,z (default 0,0,1, facing the camera)");
-            c->add_option("--rotate", a.gridRotate, "Then rotate RX,RY,RZ degrees about X, Y, Z");
-          },
-          [&a](const generate::CommonOptions& c) {
-            generate::GridOptions o = a.grid;
-            if (!a.gridCells.empty()) {
-              const glm::ivec2 cells = generate::parseCells(a.gridCells, "--cells");
-              o.cellsU = cells.x;
-              o.cellsV = cells.y;
-            }
-            if (!a.gridSize.empty()) {
-              const auto s = generate::parseNumberList(a.gridSize, "--size");
-              if (s.size() > 2) throw InputError("", "--size", "'" + a.gridSize + "': write S or SX,SY, e.g. 2 or 4,2");
-              o.size = s.size() == 1 ? glm::dvec2(s[0]) : glm::dvec2(s[0], s[1]);
-            }
-            if (!a.gridNormal.empty()) o.normal = generate::parseVec3(a.gridNormal, "--normal", "0,0,1");
-            if (!a.gridRotate.empty()) o.rotateDegrees = generate::parseVec3(a.gridRotate, "--rotate", "30,0,0");
-            return generate::makeGridScene(o, c);
-          });
+  addKind(
+      scene, a, result, "grid", "A tessellated plane; every vertex normal is the plane normal",
+      [&a](CLI::App* c) {
+        c->add_option("--cells", a.gridCells, "Cells NxM (default 8x8)");
+        c->add_option("--size", a.gridSize, "Side S, or SX,SY (default 2)");
+        c->add_option("--normal", a.gridNormal, "Plane normal x,y,z (default 0,0,1, facing the camera)");
+        c->add_option("--rotate", a.gridRotate, "Then rotate RX,RY,RZ degrees about X, Y, Z");
+      },
+      [&a](const generate::CommonOptions& c) {
+        generate::GridOptions o = a.grid;
+        if (!a.gridCells.empty()) {
+          const glm::ivec2 cells = generate::parseCells(a.gridCells, "--cells");
+          o.cellsU = cells.x;
+          o.cellsV = cells.y;
+        }
+        if (!a.gridSize.empty()) {
+          const auto s = generate::parseNumberList(a.gridSize, "--size");
+          if (s.size() > 2)
+            throw InputError("", "--size", "'" + a.gridSize + "': write S or SX,SY, e.g. 2 or 4,2");
+          o.size = s.size() == 1 ? glm::dvec2(s[0]) : glm::dvec2(s[0], s[1]);
+        }
+        if (!a.gridNormal.empty()) o.normal = generate::parseVec3(a.gridNormal, "--normal", "0,0,1");
+        if (!a.gridRotate.empty()) o.rotateDegrees = generate::parseVec3(a.gridRotate, "--rotate", "30,0,0");
+        return generate::makeGridScene(o, c);
+      });
 
-  addKind(scene, a, result, "polygon",
-          "A convex polygon in z = 0 (polygons extension + fan triangles), optional vertex values",
-          [&a](CLI::App* c) {
-            c->add_option("--sides", a.polygon.sides, "Sides of a regular polygon (>= 3)")->capture_default_str();
-            c->add_option("--radius", a.polygon.radius, "Circumradius of the regular polygon")->capture_default_str();
-            c->add_option("--vertices", a.polygonVertices,
-                          "Explicit convex counter-clockwise vertices \"x,y;x,y;...\" (instead of --sides)");
-            c->add_option("--values", a.polygonValues,
-                          "Grey COLOR_0 value per vertex a,b,c,... in [0, 1], e.g. 1,0,1,0");
-            c->add_option("--rotate", a.polygon.rotateDegrees, "Rotate by degrees about +Z (the view axis)")
-                ->capture_default_str();
-          },
-          [&a](const generate::CommonOptions& c) {
-            generate::PolygonOptions o = a.polygon;
-            if (!a.polygonVertices.empty()) o.vertices = generate::parseVertices(a.polygonVertices, "--vertices");
-            if (!a.polygonValues.empty()) o.values = generate::parseNumberList(a.polygonValues, "--values");
-            return generate::makePolygonScene(o, c);
-          });
+  addKind(
+      scene, a, result, "polygon",
+      "A convex polygon in z = 0 (polygons extension + fan triangles), optional vertex values",
+      [&a](CLI::App* c) {
+        c->add_option("--sides", a.polygon.sides, "Sides of a regular polygon (>= 3)")->capture_default_str();
+        c->add_option("--radius", a.polygon.radius, "Circumradius of the regular polygon")
+            ->capture_default_str();
+        c->add_option("--vertices", a.polygonVertices,
+                      "Explicit convex counter-clockwise vertices \"x,y;x,y;...\" (instead of --sides)");
+        c->add_option("--values", a.polygonValues,
+                      "Grey COLOR_0 value per vertex a,b,c,... in [0, 1], e.g. 1,0,1,0");
+        c->add_option("--rotate", a.polygon.rotateDegrees, "Rotate by degrees about +Z (the view axis)")
+            ->capture_default_str();
+      },
+      [&a](const generate::CommonOptions& c) {
+        generate::PolygonOptions o = a.polygon;
+        if (!a.polygonVertices.empty()) o.vertices = generate::parseVertices(a.polygonVertices, "--vertices");
+        if (!a.polygonValues.empty()) o.values = generate::parseNumberList(a.polygonValues, "--values");
+        return generate::makePolygonScene(o, c);
+      });
 
-  addKind(scene, a, result, "tvertex",
-          "One large quad above two small quads: a T-junction on the shared edge",
-          [&a](CLI::App* c) {
-            c->add_option("--size", a.tvertex.size, "Side of the square patch")->capture_default_str();
-            c->add_option("--t-position", a.tvertex.tPosition,
-                          "Where the T vertex lies along the shared edge, in (0, 1)")->capture_default_str();
-            a.tValueOption = c->add_option("--t-value", a.tValue, "Grey COLOR_0 at the T vertex in [0, 1] (default: no colours)");
-            c->add_option("--base-value", a.tvertex.baseValue, "Grey COLOR_0 at the other vertices (with --t-value)")
-                ->capture_default_str();
-          },
-          [&a](const generate::CommonOptions& c) {
-            generate::TVertexOptions o = a.tvertex;
-            if (a.tValueOption->count() > 0) o.tValue = a.tValue;
-            return generate::makeTVertexScene(o, c);
-          });
+  addKind(
+      scene, a, result, "tvertex", "One large quad above two small quads: a T-junction on the shared edge",
+      [&a](CLI::App* c) {
+        c->add_option("--size", a.tvertex.size, "Side of the square patch")->capture_default_str();
+        c->add_option("--t-position", a.tvertex.tPosition,
+                      "Where the T vertex lies along the shared edge, in (0, 1)")
+            ->capture_default_str();
+        a.tValueOption = c->add_option("--t-value", a.tValue,
+                                       "Grey COLOR_0 at the T vertex in [0, 1] (default: no colours)");
+        c->add_option("--base-value", a.tvertex.baseValue,
+                      "Grey COLOR_0 at the other vertices (with --t-value)")
+            ->capture_default_str();
+      },
+      [&a](const generate::CommonOptions& c) {
+        generate::TVertexOptions o = a.tvertex;
+        if (a.tValueOption->count() > 0) o.tValue = a.tValue;
+        return generate::makeTVertexScene(o, c);
+      });
 
-  addKind(scene, a, result, "strip",
-          "A corrugated strip of flat quads whose vertex normals are all +Z (exact facets declared)",
-          [&a](CLI::App* c) {
-            c->add_option("--quads", a.strip.quads, "Facets along X")->capture_default_str();
-            c->add_option("--quad-size", a.strip.quadSize, "Width of a facet along X and height of the strip")
-                ->capture_default_str();
-            c->add_option("--depth", a.strip.depth, "Height of the ridges along +Z")->capture_default_str();
-          },
-          [&a](const generate::CommonOptions& c) { return generate::makeStripScene(a.strip, c); });
+  addKind(
+      scene, a, result, "strip",
+      "A corrugated strip of flat quads whose vertex normals are all +Z (exact facets declared)",
+      [&a](CLI::App* c) {
+        c->add_option("--quads", a.strip.quads, "Facets along X")->capture_default_str();
+        c->add_option("--quad-size", a.strip.quadSize, "Width of a facet along X and height of the strip")
+            ->capture_default_str();
+        c->add_option("--depth", a.strip.depth, "Height of the ridges along +Z")->capture_default_str();
+      },
+      [&a](const generate::CommonOptions& c) { return generate::makeStripScene(a.strip, c); });
 
-  addKind(scene, a, result, "receding",
-          "A long floor seen at a grazing angle, with checker or stripe vertex values",
-          [&a](CLI::App* c) {
-            c->add_option("--cells", a.recedingCells, "Cells ACROSSxALONG (default 4x40)");
-            c->add_option("--size", a.recedingSize, "WIDTH,LENGTH (default 4,40)");
-            c->add_option("--pattern", a.recedingPattern, "none | checker | stripes (rows alternate)")
-                ->capture_default_str();
-            c->add_option("--pattern-values", a.recedingValues, "Grey values LO,HI in [0, 1] (default 0,1)");
-          },
-          [&a](const generate::CommonOptions& c) {
-            generate::RecedingOptions o = a.receding;
-            if (!a.recedingCells.empty()) {
-              const glm::ivec2 cells = generate::parseCells(a.recedingCells, "--cells");
-              o.cellsAcross = cells.x;
-              o.cellsAlong = cells.y;
-            }
-            if (!a.recedingSize.empty()) {
-              const glm::dvec2 s = generate::parseVec2(a.recedingSize, "--size", "4,40 (width,length)");
-              o.width = s.x;
-              o.length = s.y;
-            }
-            o.pattern = generate::parsePattern(a.recedingPattern, "--pattern");
-            if (!a.recedingValues.empty())
-              o.patternValues = generate::parseVec2(a.recedingValues, "--pattern-values", "0,1");
-            return generate::makeRecedingScene(o, c);
-          });
+  addKind(
+      scene, a, result, "receding",
+      "A long floor seen at a grazing angle, with checker or stripe vertex values",
+      [&a](CLI::App* c) {
+        c->add_option("--cells", a.recedingCells, "Cells ACROSSxALONG (default 4x40)");
+        c->add_option("--size", a.recedingSize, "WIDTH,LENGTH (default 4,40)");
+        c->add_option("--pattern", a.recedingPattern, "none | checker | stripes (rows alternate)")
+            ->capture_default_str();
+        c->add_option("--pattern-values", a.recedingValues, "Grey values LO,HI in [0, 1] (default 0,1)");
+      },
+      [&a](const generate::CommonOptions& c) {
+        generate::RecedingOptions o = a.receding;
+        if (!a.recedingCells.empty()) {
+          const glm::ivec2 cells = generate::parseCells(a.recedingCells, "--cells");
+          o.cellsAcross = cells.x;
+          o.cellsAlong = cells.y;
+        }
+        if (!a.recedingSize.empty()) {
+          const glm::dvec2 s = generate::parseVec2(a.recedingSize, "--size", "4,40 (width,length)");
+          o.width = s.x;
+          o.length = s.y;
+        }
+        o.pattern = generate::parsePattern(a.recedingPattern, "--pattern");
+        if (!a.recedingValues.empty())
+          o.patternValues = generate::parseVec2(a.recedingValues, "--pattern-values", "0,1");
+        return generate::makeRecedingScene(o, c);
+      });
 }
 
 }  // namespace shadelab::cli

@@ -31,30 +31,36 @@ struct TradeoffArgs {
 std::string svgPathFor(const std::string& svg, std::size_t index, std::size_t count) {
   if (count == 1) return svg;
   std::filesystem::path p(svg);
-  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(index + 1) + p.extension().string())).string();
+  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(index + 1) + p.extension().string()))
+      .string();
 }
 
 }  // namespace
 
 void addTradeoffCommand(CLI::App& app, CommandResult& result) {
   auto args = std::make_shared<TradeoffArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "tradeoff",
-      "Sweep method x tessellation x spp x precision; time and error against an exact high-spp trace; Pareto front");
-  cmd->add_option("scenes", args->scenes, "Scene files (.gltf/.glb), or sphere-gallery (the generated sphere at --tessellations)")
+  CLI::App* cmd = app.add_subcommand("tradeoff",
+                                     "Sweep method x tessellation x spp x precision; time and error against "
+                                     "an exact high-spp trace; Pareto front");
+  cmd->add_option("scenes", args->scenes,
+                  "Scene files (.gltf/.glb), or sphere-gallery (the generated sphere at --tessellations)")
       ->required();
   cmd->add_option("--size", args->size, "Image size WxH (default 256x256)");
-  cmd->add_option("--tessellations", args->tessellations,
-                  "Segment counts N: the sphere-gallery's spheres (rings N/2), and a file's sphere, cylinder and torus "
-                  "surfaces re-tessellated (default 8,16,32,64)");
+  cmd->add_option(
+      "--tessellations", args->tessellations,
+      "Segment counts N: the sphere-gallery's spheres (rings N/2), and a file's sphere, cylinder and torus "
+      "surfaces re-tessellated (default 8,16,32,64)");
   cmd->add_flag("--no-retessellate", args->noRetessellate, "Sweep a file at its own tessellation only");
   cmd->add_option("--spp", args->spps, "Samples per pixel list, default 1,4");
-  cmd->add_option("--methods", args->methods, "Subset of flat,gouraud,phong,trace-mesh,trace-exact (default all)");
+  cmd->add_option("--methods", args->methods,
+                  "Subset of flat,gouraud,phong,trace-mesh,trace-exact (default all)");
   cmd->add_option("--repeat", args->repeat, "Runs per choice; the best wall time counts (default 1)");
-  cmd->add_option("--reference-spp", args->referenceSpp, "Samples per pixel of the exact reference trace (default 16)");
+  cmd->add_option("--reference-spp", args->referenceSpp,
+                  "Samples per pixel of the exact reference trace (default 16)");
   cmd->add_option("--threads", args->threads, "Threads (default: all cores)");
   cmd->add_option("--json", args->json, "Write every point and the front as JSON");
-  cmd->add_option("--svg", args->svg, "Write the time-error plot (several scenes: OUT-1.svg, OUT-2.svg, ...)");
+  cmd->add_option("--svg", args->svg,
+                  "Write the time-error plot (several scenes: OUT-1.svg, OUT-2.svg, ...)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
   cmd->callback([args, &result] {
     report::TradeoffOptions o;
@@ -77,7 +83,8 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
     report::validateTradeoff(o, "--spp");
     for (const std::string& s : args->scenes) {
       if (s == report::kSphereGallery) continue;
-      if (!std::filesystem::exists(s)) throw InputError(s, "SCENE", "no such file; give a .gltf/.glb scene or sphere-gallery");
+      if (!std::filesystem::exists(s))
+        throw InputError(s, "SCENE", "no such file; give a .gltf/.glb scene or sphere-gallery");
       (void)loadScene(s, {"", o.viewport});
     }
     auto threads = limitThreads(args->threads);

@@ -15,7 +15,6 @@
 #include "src/core/camera/camera.h"
 #include "src/core/scene/scene.h"
 
-
 namespace shadelab::cli {
 
 struct CommandResult {

@@ -18,8 +18,9 @@ void addViewOptions(CLI::App* command, ViewOptions& view) {
   command->add_option("--size", view.size, "Image size WxH in pixels")->capture_default_str();
   command->add_option("--camera", view.camera,
                       "Name of the camera node to use (default: the first camera depth-first)");
-  command->add_option("--threads", view.threads,
-                      "Worker threads (0: all cores); output is identical for any count")
+  command
+      ->add_option("--threads", view.threads,
+                   "Worker threads (0: all cores); output is identical for any count")
       ->capture_default_str();
 }
 
@@ -31,8 +32,9 @@ Viewport parseSize(const std::string& text, const std::string& option) {
   try {
     validateViewport({w, h});
   } catch (const InputError&) {
-    throw InputError("", option, "'" + text + "': width and height must be 1 to " +
-                                     std::to_string(kMaxViewportSide) + " pixels");
+    throw InputError(
+        "", option,
+        "'" + text + "': width and height must be 1 to " + std::to_string(kMaxViewportSide) + " pixels");
   }
   return {w, h};
 }
@@ -42,8 +44,9 @@ std::vector<int> parseWholeNumberList(const std::string& text, const std::string
   for (double v : generate::parseNumberList(text, option)) {
     // The range test comes first: converting a value outside int's range is undefined.
     if (v < minimum || v > 1e9 || v != std::floor(v))
-      throw InputError("", option, "'" + text + "' must list whole numbers >= " +
-                                       std::to_string(minimum) + ", e.g. 8,16,32");
+      throw InputError(
+          "", option,
+          "'" + text + "' must list whole numbers >= " + std::to_string(minimum) + ", e.g. 8,16,32");
     out.push_back(int(v));
   }
   return out;
@@ -60,8 +63,7 @@ Scene loadSceneForCommand(const std::string& path, const ViewOptions& view) {
 
 std::shared_ptr<void> limitThreads(int n) {
   if (n <= 0) return nullptr;
-  return std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                               std::size_t(n));
+  return std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism, std::size_t(n));
 }
 
 }  // namespace shadelab::cli

@@ -21,7 +21,9 @@ Method parseMethod(const std::string& name, const std::string& option) {
   throw InputError("", option, "unknown method '" + name + "'; use trace, flat, gouraud or phong");
 }
 
-bool isRasterMethod(Method method) { return method != Method::Trace; }
+bool isRasterMethod(Method method) {
+  return method != Method::Trace;
+}
 
 namespace {
 

@@ -45,9 +45,7 @@ struct TraceSettings {
   std::optional<double> areaTolerance;
   std::optional<bool> shadows;
   std::optional<int> subdivisionLevel;
-  bool any() const {
-    return geometry || precision || areaTolerance || shadows || subdivisionLevel;
-  }
+  bool any() const { return geometry || precision || areaTolerance || shadows || subdivisionLevel; }
 };
 
 // Options of --method flat|gouraud|phong. Unset: the rasterizer's default.

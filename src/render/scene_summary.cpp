@@ -13,7 +13,9 @@ std::string fmt(double v) {
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
-std::string fmt(const glm::dvec3& v) { return "(" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + ")"; }
+std::string fmt(const glm::dvec3& v) {
+  return "(" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + ")";
+}
 std::string fmt(const glm::dvec4& v) {
   return "(" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + ", " + fmt(v.w) + ")";
 }
@@ -46,9 +48,8 @@ const char* surfaceName(Surface::Type t) {
   return "?";
 }
 void describeFace(std::ostringstream& s, const char* label, const MaterialFace& f) {
-  s << "    " << label << ": ambient " << fmt(f.ambient) << " diffuse " << fmt(f.diffuse)
-    << " specular " << fmt(f.specular) << " emission " << fmt(f.emission) << " shininess "
-    << fmt(f.shininess) << "\n";
+  s << "    " << label << ": ambient " << fmt(f.ambient) << " diffuse " << fmt(f.diffuse) << " specular "
+    << fmt(f.specular) << " emission " << fmt(f.emission) << " shininess " << fmt(f.shininess) << "\n";
 }
 }  // namespace
 
@@ -57,10 +58,9 @@ std::string describeScene(const Scene& scene, const Viewport& vp) {
   s << "scene: " << scene.sourceFile << "\n";
   std::size_t polygons = 0;
   for (const Mesh& m : scene.meshes) polygons += m.polygons.size();
-  s << "counts: " << scene.meshes.size() << " primitives, " << scene.triangleCount()
-    << " triangles, " << polygons << " polygons, " << scene.vertexCount() << " vertices, "
-    << scene.lights.size() << " lights, " << scene.areaLights.size() << " area lights, "
-    << scene.materials.size() << " materials\n";
+  s << "counts: " << scene.meshes.size() << " primitives, " << scene.triangleCount() << " triangles, "
+    << polygons << " polygons, " << scene.vertexCount() << " vertices, " << scene.lights.size() << " lights, "
+    << scene.areaLights.size() << " area lights, " << scene.materials.size() << " materials\n";
   const Camera& c = scene.camera;
   s << "camera: '" << c.name << "'" << (c.isDefault ? " (default, framing the scene)" : "") << ", ";
   if (c.projection == Camera::Projection::Perspective)
@@ -68,28 +68,26 @@ std::string describeScene(const Scene& scene, const Viewport& vp) {
       << fmt(c.effectiveAspect(vp)) << (c.aspectRatio > 0 ? " (camera's)" : " (image's)");
   else
     s << "orthographic xmag " << fmt(c.xmag) << " ymag " << fmt(c.ymag);
-  s << ", znear " << fmt(c.znear) << ", zfar " << (c.hasFarPlane() ? fmt(c.zfar) : "infinite")
+  s << ", znear " << fmt(c.znear) << ", zfar " << (c.hasFarPlane() ? fmt(c.zfar) : "infinite") << "\n";
+  s << "  eye in world " << fmt(glm::dvec3(c.worldFromEye[3])) << ", image " << vp.width << "x" << vp.height
     << "\n";
-  s << "  eye in world " << fmt(glm::dvec3(c.worldFromEye[3])) << ", image " << vp.width << "x"
-    << vp.height << "\n";
   s << "lights (eye space):\n";
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
-    s << "  [" << i << "] '" << l.name << "' " << lightTypeName(l.type) << " position "
-      << fmt(l.positionEye) << " ambient " << fmt(l.ambient) << " diffuse " << fmt(l.diffuse)
-      << " specular " << fmt(l.specular);
+    s << "  [" << i << "] '" << l.name << "' " << lightTypeName(l.type) << " position " << fmt(l.positionEye)
+      << " ambient " << fmt(l.ambient) << " diffuse " << fmt(l.diffuse) << " specular " << fmt(l.specular);
     if (l.isPositional()) s << " attenuation " << fmt(l.attenuation);
     if (l.hasSpot())
-      s << " spot direction " << fmt(l.spotDirectionEye) << " exponent " << fmt(l.spotExponent)
-        << " cutoff " << fmt(l.spotCutoffDegrees) << " deg";
+      s << " spot direction " << fmt(l.spotDirectionEye) << " exponent " << fmt(l.spotExponent) << " cutoff "
+        << fmt(l.spotCutoffDegrees) << " deg";
     s << "\n";
   }
   for (std::size_t i = 0; i < scene.areaLights.size(); ++i) {
     const AreaLight& a = scene.areaLights[i];
-    s << "  area [" << i << "] '" << a.name << "' centre " << fmt(a.centerEye) << " edges "
-      << fmt(a.uEye) << " " << fmt(a.vEye) << " facing " << fmt(a.normalEye) << " emulation "
-      << a.emulationM << "x" << a.emulationN << " diffuse " << fmt(a.pointLight.diffuse)
-      << " attenuation " << fmt(a.pointLight.attenuation) << "\n";
+    s << "  area [" << i << "] '" << a.name << "' centre " << fmt(a.centerEye) << " edges " << fmt(a.uEye)
+      << " " << fmt(a.vEye) << " facing " << fmt(a.normalEye) << " emulation " << a.emulationM << "x"
+      << a.emulationN << " diffuse " << fmt(a.pointLight.diffuse) << " attenuation "
+      << fmt(a.pointLight.attenuation) << "\n";
   }
   s << "materials:\n";
   for (std::size_t i = 0; i < scene.materials.size(); ++i) {
@@ -110,12 +108,12 @@ std::string describeScene(const Scene& scene, const Viewport& vp) {
   }
   const SceneState& st = scene.state;
   s << "state: lighting " << (st.lighting ? "on" : "off") << ", light model ambient "
-    << fmt(st.lightModelAmbient) << ", local viewer " << (st.localViewer ? "yes" : "no")
-    << ", two-side " << (st.twoSide ? "yes" : "no") << ", specular "
+    << fmt(st.lightModelAmbient) << ", local viewer " << (st.localViewer ? "yes" : "no") << ", two-side "
+    << (st.twoSide ? "yes" : "no") << ", specular "
     << (st.specular == SpecularModel::Blinn ? "blinn" : "phong") << ", normalize "
     << (st.normalize ? "yes" : "no") << ", provoking vertex "
-    << (st.provokingVertex == ProvokingVertex::Last ? "last" : "first") << ", fog "
-    << fogName(st.fog.mode) << ", background " << fmt(st.background) << "\n";
+    << (st.provokingVertex == ProvokingVertex::Last ? "last" : "first") << ", fog " << fogName(st.fog.mode)
+    << ", background " << fmt(st.background) << "\n";
   s << "features: " << featuresOf(scene).describe() << "\n";
   s << "warnings: " << scene.warnings.size() << "\n";
   for (const std::string& w : scene.warnings) s << "  " << w << "\n";

@@ -50,11 +50,11 @@ TEST(ArtefactsCommand, BadInputExitsTwo) {
 // (render::validate), before the output folder exists: nothing is created, nothing rendered.
 TEST(ArtefactsCommand, BadRenderParametersExitTwoNamingTheOptionAndCreateNothing) {
   const std::string out = tempDir("artefacts-parent", TempDirState::Emptied).string() + "/out";
-  for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
-           {"--threads -1", "--threads"},
-           {"--threads 100000", "--threads"},
-           {"--size 0x64", "--size"},
-           {"--size 12", "--size"}}) {
+  for (const auto& [args, option] :
+       std::vector<std::pair<std::string, std::string>>{{"--threads -1", "--threads"},
+                                                        {"--threads 100000", "--threads"},
+                                                        {"--size 0x64", "--size"},
+                                                        {"--size 12", "--size"}}) {
     const CommandResult r = runShadelab("artefacts perspective " + args + " -o " + out, Stderr::Merged);
     EXPECT_EQ(r.exitCode, 2) << args;
     EXPECT_NE(r.out.find(option), std::string::npos) << args << ": " << r.out;

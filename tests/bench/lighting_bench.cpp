@@ -51,8 +51,8 @@ Workload<T> makeWorkload(bool full) {
     w.normals.push_back(glm::normalize(Vec3<T>(std::cos(a), std::sin(a), T(1))));
   }
   if (full)
-    w.features.bits = kFeatureSpecular | kFeatureAttenuation | kFeatureSpot | kFeatureLocalViewer |
-                      kFeaturePositional;
+    w.features.bits =
+        kFeatureSpecular | kFeatureAttenuation | kFeatureSpot | kFeatureLocalViewer | kFeaturePositional;
   return w;
 }
 

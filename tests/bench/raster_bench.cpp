@@ -49,12 +49,15 @@ void BM_Raster(benchmark::State& state) {
 void arguments(benchmark::internal::Benchmark* b) {
   for (int stacks : {158, 500}) {
     for (int shading : {0, 1, 2}) b->Args({stacks, shading, 0, 0});  // perspective, incremental
-    b->Args({stacks, 1, 1, 0});  // Gouraud, screen
-    b->Args({stacks, 2, 1, 0});  // Phong, screen
-    b->Args({stacks, 1, 0, 1});  // Gouraud, direct
+    b->Args({stacks, 1, 1, 0});                                      // Gouraud, screen
+    b->Args({stacks, 2, 1, 0});                                      // Phong, screen
+    b->Args({stacks, 1, 0, 1});                                      // Gouraud, direct
   }
   // CPU time of the whole process (all TBB workers), besides wall time: the machine is shared.
-  b->ArgNames({"stacks", "shading", "interp", "eval"})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+  b->ArgNames({"stacks", "shading", "interp", "eval"})
+      ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
+      ->UseRealTime();
 }
 
 BENCHMARK(BM_Raster)->Apply(arguments);

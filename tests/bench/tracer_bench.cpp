@@ -159,8 +159,8 @@ struct PlainEmbree {
                                                             12, mesh.positionsEye.size()));
       for (std::size_t i = 0; i < mesh.positionsEye.size(); ++i)
         for (int k = 0; k < 3; ++k) v[3 * i + k] = float(mesh.positionsEye[i][k]);
-      auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                 12, mesh.triangles.size()));
+      auto* idx = static_cast<unsigned*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, mesh.triangles.size()));
       for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
         for (int k = 0; k < 3; ++k) idx[3 * t + k] = mesh.triangles[t].v[k];
       rtcCommitGeometry(g);
@@ -232,11 +232,37 @@ void BM_BuildMemory(benchmark::State& state) {
 }
 
 BENCHMARK(BM_BuildMemory)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Full, mesh1M, true)->Arg(1)->Arg(16)->Iterations(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_TracerSceneTrivialShading, mesh1M, true)->Arg(1)->Arg(16)->Iterations(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PlainEmbreeTrivialShading)->Name("BM_PlainEmbreeTrivialShading/mesh1M")->Arg(1)->Arg(16)->Iterations(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Full, exactSpheres, false)->Arg(1)->Arg(16)->Iterations(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_TracerSceneTrivialShading, exactSpheres, false)->Arg(1)->Arg(16)->Iterations(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Full, mesh1M, true)
+    ->Arg(1)
+    ->Arg(16)
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TracerSceneTrivialShading, mesh1M, true)
+    ->Arg(1)
+    ->Arg(16)
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlainEmbreeTrivialShading)
+    ->Name("BM_PlainEmbreeTrivialShading/mesh1M")
+    ->Arg(1)
+    ->Arg(16)
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Full, exactSpheres, false)
+    ->Arg(1)
+    ->Arg(16)
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TracerSceneTrivialShading, exactSpheres, false)
+    ->Arg(1)
+    ->Arg(16)
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace shadelab::tracer

@@ -90,7 +90,8 @@ TEST(Ciede2000, MapOfImages) {
   ASSERT_EQ(m.channels(), 1);
   EXPECT_EQ(m.at(0, 0, 0), 0.0f);
   EXPECT_GT(m.at(2, 1, 0), 1.0f);
-  EXPECT_NEAR(m.at(2, 1, 0), deltaE2000(labFromDisplayRgb(0.5, 0.5, 0.5), labFromDisplayRgb(0.6, 0.5, 0.5)), 1e-5);
+  EXPECT_NEAR(m.at(2, 1, 0), deltaE2000(labFromDisplayRgb(0.5, 0.5, 0.5), labFromDisplayRgb(0.6, 0.5, 0.5)),
+              1e-5);
 }
 
 }  // namespace

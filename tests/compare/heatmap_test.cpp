@@ -79,7 +79,8 @@ TEST(Heatmap, TextRendersGlyphs) {
 TEST(Heatmap, WrittenByTheCli) {
   const auto dir = tempDir("compare-heatmap");
   const Image g = gradientImage(64, 32);
-  const std::string a = (dir / "a.exr").string(), b = (dir / "b.exr").string(), out = (dir / "h.png").string();
+  const std::string a = (dir / "a.exr").string(), b = (dir / "b.exr").string(),
+                    out = (dir / "h.png").string();
   writeImage(a, g);
   writeImage(b, withNoise(g, 0.05f));
   for (const std::string metric : {"abs", "deltae2000", "ssim", "flip"}) {

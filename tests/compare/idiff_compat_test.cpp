@@ -68,15 +68,24 @@ std::vector<std::vector<Option>> optionSets() {
 Thresholds thresholdsOf(const std::vector<Option>& opts) {
   Thresholds t;
   for (const Option& o : opts) {
-    if (o.flag == "fail") t.fail = o.value;
-    else if (o.flag == "warn") t.warn = o.value;
-    else if (o.flag == "failpercent") t.failPercent = o.value;
-    else if (o.flag == "warnpercent") t.warnPercent = o.value;
-    else if (o.flag == "hardfail") t.hardFail = o.value;
-    else if (o.flag == "hardwarn") t.hardWarn = o.value;
-    else if (o.flag == "failrelative") t.failRelative = o.value;
-    else if (o.flag == "warnrelative") t.warnRelative = o.value;
-    else if (o.flag == "allowfailures") t.allowFailures = std::int64_t(o.value);
+    if (o.flag == "fail")
+      t.fail = o.value;
+    else if (o.flag == "warn")
+      t.warn = o.value;
+    else if (o.flag == "failpercent")
+      t.failPercent = o.value;
+    else if (o.flag == "warnpercent")
+      t.warnPercent = o.value;
+    else if (o.flag == "hardfail")
+      t.hardFail = o.value;
+    else if (o.flag == "hardwarn")
+      t.hardWarn = o.value;
+    else if (o.flag == "failrelative")
+      t.failRelative = o.value;
+    else if (o.flag == "warnrelative")
+      t.warnRelative = o.value;
+    else if (o.flag == "allowfailures")
+      t.allowFailures = std::int64_t(o.value);
   }
   return t;
 }
@@ -85,8 +94,10 @@ std::string args(const std::vector<Option>& opts, const std::string& dashes) {
   std::ostringstream s;
   for (const Option& o : opts) {
     s << " " << dashes << o.flag << " ";
-    if (o.flag == "allowfailures") s << int(o.value);
-    else s << formatShortest(o.value);
+    if (o.flag == "allowfailures")
+      s << int(o.value);
+    else
+      s << formatShortest(o.value);
   }
   return s.str();
 }

@@ -29,17 +29,17 @@ Image aov(bool shifted = false) {
 
 TEST(Masks, Silhouette) {
   const PixelMask m = maskFromAovs(MaskKind::Silhouette, aov(), "r", aov(true), "t");
-  EXPECT_TRUE(m.included(3, 1));    // partial coverage
-  EXPECT_FALSE(m.included(3, 3));   // fully covered in both
-  EXPECT_TRUE(m.included(11, 4));   // covered in test only
-  EXPECT_FALSE(m.included(0, 0));   // empty in both
+  EXPECT_TRUE(m.included(3, 1));   // partial coverage
+  EXPECT_FALSE(m.included(3, 3));  // fully covered in both
+  EXPECT_TRUE(m.included(11, 4));  // covered in test only
+  EXPECT_FALSE(m.included(0, 0));  // empty in both
 }
 
 TEST(Masks, EdgesAndInterior) {
   const PixelMask e = maskFromAovs(MaskKind::Edges, aov(), "r", aov(), "t");
-  EXPECT_TRUE(e.included(5, 4));   // primid 0 next to 1
+  EXPECT_TRUE(e.included(5, 4));  // primid 0 next to 1
   EXPECT_TRUE(e.included(6, 4));
-  EXPECT_TRUE(e.included(1, 4));   // next to the background
+  EXPECT_TRUE(e.included(1, 4));  // next to the background
   EXPECT_FALSE(e.included(3, 4));
   const PixelMask i = maskFromAovs(MaskKind::Interior, aov(), "r", aov(), "t");
   EXPECT_TRUE(i.included(3, 4));
@@ -59,7 +59,9 @@ TEST(Masks, MissingChannelSaysHowToFix) {
   }
 }
 
-TEST(Masks, SidePath) { EXPECT_EQ(aovSidePath("out/gouraud.exr"), "out/gouraud.aov.exr"); }
+TEST(Masks, SidePath) {
+  EXPECT_EQ(aovSidePath("out/gouraud.exr"), "out/gouraud.aov.exr");
+}
 
 TEST(Masks, CliWithMaskFileAndAovs) {
   const auto dir = tempDir("compare-masks");

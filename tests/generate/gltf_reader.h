@@ -92,6 +92,8 @@ inline glm::dvec3 nodeForward(const Json& node) {
   return -zAxis;
 }
 
-inline glm::dvec3 vec3Of(const Json& a) { return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()}; }
+inline glm::dvec3 vec3Of(const Json& a) {
+  return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
+}
 
 }  // namespace shadelab::test

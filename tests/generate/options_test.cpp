@@ -22,7 +22,9 @@ std::string errorOf(F&& f) {
   return "no error";
 }
 
-bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+bool startsWith(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
 
 TEST(GenerateOptions, NumbersAndVectors) {
   EXPECT_EQ(generate::parseNumber(" 2.5", "--x"), 2.5);
@@ -85,7 +87,10 @@ TEST(GenerateOptions, Fog) {
   EXPECT_EQ(f.nearScale, 1.0);
   EXPECT_EQ(f.farScale, 0.25);
   for (const char* bad : {"linear:1", "exp:a", "fog", "depthcue:1:2:3"}) {
-    const std::string e = errorOf([&] { Fog g; generate::parseFog(bad, g); });
+    const std::string e = errorOf([&] {
+      Fog g;
+      generate::parseFog(bad, g);
+    });
     EXPECT_TRUE(startsWith(e, "--fog: ")) << bad << " -> " << e;
   }
 }

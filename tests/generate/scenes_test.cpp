@@ -175,7 +175,8 @@ TEST(GenerateGrid, RotateTurnsTheNormal) {
   o.normal = {0.0, 0.0, -2.0};  // the opposite of +Z: a half turn
   const GltfDoc back(generate::makeGridScene(o, {}));
   expectWellFormed(back);
-  for (const auto& n : back.attribute("NORMAL")) EXPECT_NEAR(glm::length(n - glm::dvec3(0, 0, -1)), 0.0, 1e-7);
+  for (const auto& n : back.attribute("NORMAL"))
+    EXPECT_NEAR(glm::length(n - glm::dvec3(0, 0, -1)), 0.0, 1e-7);
 }
 
 // ---- polygon ----

@@ -12,7 +12,9 @@ namespace {
 using generate::GltfWriter;
 using test::Json;
 
-std::vector<std::uint8_t> bytes(const std::string& s) { return {s.begin(), s.end()}; }
+std::vector<std::uint8_t> bytes(const std::string& s) {
+  return {s.begin(), s.end()};
+}
 
 TEST(GenerateWriter, Base64MatchesRfc4648Vectors) {
   EXPECT_EQ(generate::base64Encode(bytes("")), "");
@@ -36,7 +38,8 @@ TEST(GenerateWriter, AccessorsViewsAndBounds) {
   const int pos = w.addPositions({{0.1, -2.0, 3.0}, {-0.5, 7.25, 1.0 / 3.0}});
   const int idx = w.addIndices({0, 1, 0});
   const int counts = w.addScalarUints({3});
-  const int mesh = w.addMesh({{"primitives", Json::array({{{"attributes", {{"POSITION", pos}}}, {"indices", idx}}})}});
+  const int mesh =
+      w.addMesh({{"primitives", Json::array({{{"attributes", {{"POSITION", pos}}}, {"indices", idx}}})}});
   w.addNode({{"mesh", mesh}});
   w.addNode({{"name", "child"}}, false);
   const test::GltfDoc doc(w.finish());

@@ -35,7 +35,9 @@ using namespace test;  // tests/support/
 
 namespace {
 
-int q8(double c) { return int(quantize8(float(c))); }
+int q8(double c) {
+  return int(quantize8(float(c)));
+}
 
 Scene unlitScene(const Camera& camera) {
   Scene s;
@@ -77,13 +79,16 @@ TEST(oracle_mesa_conventions, FillRuleForEdgesThroughPixelCentres) {
   for (int j = 0; j < vp.height; ++j)
     for (int i = 0; i < vp.width; ++i)
       if (covered(i, j)) {
-        minX = std::min(minX, i), maxX = std::max(maxX, i), minY = std::min(minY, j), maxY = std::max(maxY, j);
+        minX = std::min(minX, i), maxX = std::max(maxX, i), minY = std::min(minY, j),
+        maxY = std::max(maxY, j);
         ++count;
       }
   const bool left = minX == 10, right = maxX == 20, bottom = minY == 10, top = maxY == 20;
-  std::printf("Mesa fill rule (GL window coordinates, y up): left edge %s, right %s, bottom %s, "
-              "top %s; %d pixels\n", left ? "drawn" : "not drawn", right ? "drawn" : "not drawn",
-              bottom ? "drawn" : "not drawn", top ? "drawn" : "not drawn", count);
+  std::printf(
+      "Mesa fill rule (GL window coordinates, y up): left edge %s, right %s, bottom %s, "
+      "top %s; %d pixels\n",
+      left ? "drawn" : "not drawn", right ? "drawn" : "not drawn", bottom ? "drawn" : "not drawn",
+      top ? "drawn" : "not drawn", count);
   // Each pixel centre on a shared boundary belongs to exactly one side: 10 x 10 pixels.
   EXPECT_EQ(count, 100);
   // Mesa 22.3 llvmpipe through OSMesa draws the left and the BOTTOM edge (GL's y up): that is
@@ -103,14 +108,20 @@ TEST(oracle_mesa_conventions, FillRuleInAFramebufferObject) {
   ASSERT_NE(ctx, nullptr);
   std::vector<unsigned char> window(std::size_t(size) * size * 4), fbo(window.size());
   ASSERT_TRUE(OSMesaMakeCurrent(ctx, window.data(), GL_UNSIGNED_BYTE, size, size));
-  auto genFramebuffers = reinterpret_cast<PFNGLGENFRAMEBUFFERSPROC>(OSMesaGetProcAddress("glGenFramebuffers"));
-  auto bindFramebuffer = reinterpret_cast<PFNGLBINDFRAMEBUFFERPROC>(OSMesaGetProcAddress("glBindFramebuffer"));
-  auto genRenderbuffers = reinterpret_cast<PFNGLGENRENDERBUFFERSPROC>(OSMesaGetProcAddress("glGenRenderbuffers"));
-  auto bindRenderbuffer = reinterpret_cast<PFNGLBINDRENDERBUFFERPROC>(OSMesaGetProcAddress("glBindRenderbuffer"));
-  auto renderbufferStorage = reinterpret_cast<PFNGLRENDERBUFFERSTORAGEPROC>(OSMesaGetProcAddress("glRenderbufferStorage"));
-  auto framebufferRenderbuffer = reinterpret_cast<PFNGLFRAMEBUFFERRENDERBUFFERPROC>(OSMesaGetProcAddress("glFramebufferRenderbuffer"));
-  ASSERT_TRUE(genFramebuffers && bindFramebuffer && genRenderbuffers && bindRenderbuffer && renderbufferStorage &&
-              framebufferRenderbuffer);
+  auto genFramebuffers =
+      reinterpret_cast<PFNGLGENFRAMEBUFFERSPROC>(OSMesaGetProcAddress("glGenFramebuffers"));
+  auto bindFramebuffer =
+      reinterpret_cast<PFNGLBINDFRAMEBUFFERPROC>(OSMesaGetProcAddress("glBindFramebuffer"));
+  auto genRenderbuffers =
+      reinterpret_cast<PFNGLGENRENDERBUFFERSPROC>(OSMesaGetProcAddress("glGenRenderbuffers"));
+  auto bindRenderbuffer =
+      reinterpret_cast<PFNGLBINDRENDERBUFFERPROC>(OSMesaGetProcAddress("glBindRenderbuffer"));
+  auto renderbufferStorage =
+      reinterpret_cast<PFNGLRENDERBUFFERSTORAGEPROC>(OSMesaGetProcAddress("glRenderbufferStorage"));
+  auto framebufferRenderbuffer =
+      reinterpret_cast<PFNGLFRAMEBUFFERRENDERBUFFERPROC>(OSMesaGetProcAddress("glFramebufferRenderbuffer"));
+  ASSERT_TRUE(genFramebuffers && bindFramebuffer && genRenderbuffers && bindRenderbuffer &&
+              renderbufferStorage && framebufferRenderbuffer);
   GLuint fb = 0, rb = 0;
   genFramebuffers(1, &fb);
   bindFramebuffer(GL_FRAMEBUFFER, fb);
@@ -141,12 +152,15 @@ TEST(oracle_mesa_conventions, FillRuleInAFramebufferObject) {
   for (int j = 0; j < size; ++j)
     for (int i = 0; i < size; ++i)
       if (fbo[(std::size_t(j) * size + i) * 4] > 127) {
-        minX = std::min(minX, i), maxX = std::max(maxX, i), minY = std::min(minY, j), maxY = std::max(maxY, j);
+        minX = std::min(minX, i), maxX = std::max(maxX, i), minY = std::min(minY, j),
+        maxY = std::max(maxY, j);
         ++count;
       }
-  std::printf("Mesa fill rule in an FBO (GL window coordinates, y up): left %s, right %s, bottom %s, top %s; "
-              "%d pixels\n", minX == 10 ? "drawn" : "not drawn", maxX == 20 ? "drawn" : "not drawn",
-              minY == 10 ? "drawn" : "not drawn", maxY == 20 ? "drawn" : "not drawn", count);
+  std::printf(
+      "Mesa fill rule in an FBO (GL window coordinates, y up): left %s, right %s, bottom %s, top %s; "
+      "%d pixels\n",
+      minX == 10 ? "drawn" : "not drawn", maxX == 20 ? "drawn" : "not drawn",
+      minY == 10 ? "drawn" : "not drawn", maxY == 20 ? "drawn" : "not drawn", count);
   EXPECT_EQ(count, 100);
   EXPECT_TRUE(minX == 10 && maxX == 19);
   EXPECT_TRUE(minY == 10 && maxY == 19);
@@ -162,7 +176,8 @@ TEST(oracle_mesa_conventions, GouraudIsPerspectiveCorrect) {
   t.material = 0;
   const std::array<glm::dvec3, 3> p = {glm::dvec3{-2.0, -1.0, -1.5}, glm::dvec3{3.0, -1.2, -14.0},
                                        glm::dvec3{-1.0, 2.5, -9.0}};
-  const std::array<glm::dvec4, 3> col = {glm::dvec4{1, 0, 0, 1}, glm::dvec4{0, 1, 0, 1}, glm::dvec4{0, 0, 1, 1}};
+  const std::array<glm::dvec4, 3> col = {glm::dvec4{1, 0, 0, 1}, glm::dvec4{0, 1, 0, 1},
+                                         glm::dvec4{0, 0, 1, 1}};
   for (int k = 0; k < 3; ++k) addVertex(t, p[k], {0, 0, 1}, [&, k](const glm::dvec3&) { return col[k]; });
   t.triangles.push_back({{0, 1, 2}, 2});
   computeFacetNormals(t);
@@ -203,8 +218,10 @@ TEST(oracle_mesa_conventions, GouraudIsPerspectiveCorrect) {
       perspectiveOff += dPersp > 1;
       screenOff += dScreen > 1;
     }
-  std::printf("Gouraud: %ld interior pixels; off the perspective-correct value by >1/255: %ld (max %d); "
-              "off the screen-space value: %ld\n", inside, perspectiveOff, worst, screenOff);
+  std::printf(
+      "Gouraud: %ld interior pixels; off the perspective-correct value by >1/255: %ld (max %d); "
+      "off the screen-space value: %ld\n",
+      inside, perspectiveOff, worst, screenOff);
   EXPECT_GT(inside, 1000);
   EXPECT_EQ(perspectiveOff, 0);
   EXPECT_GT(screenOff, inside / 4);  // the test can tell the two apart
@@ -264,7 +281,8 @@ TEST(oracle_mesa_conventions, FogIsPerFragmentAtTheFragmentsDepthEvenWhenFlat) {
             pEye += (l[k] / wClip[k]) / sum * p[k];
             fInterp += (l[k] / wClip[k]) / sum * fVertex[k];
           }
-          const glm::dvec3 perFragment = gl::applyFog(fog, glm::dvec3(c), gl::fogFactor(fog, gl::fogDistance(fog, pEye)));
+          const glm::dvec3 perFragment =
+              gl::applyFog(fog, glm::dvec3(c), gl::fogFactor(fog, gl::fogDistance(fog, pEye)));
           const glm::dvec3 perVertex = gl::applyFog(fog, glm::dvec3(c), fInterp);
           const float* got = img.pixel(i, fileRowFromGlRow(j, vp.height));
           int dF = 0, dV = 0;
@@ -277,9 +295,10 @@ TEST(oracle_mesa_conventions, FogIsPerFragmentAtTheFragmentsDepthEvenWhenFlat) {
           vertexOff += dV > 1;
         }
       const char* name = mode == FogMode::Linear ? "linear" : mode == FogMode::Exp ? "exp" : "exp2";
-      std::printf("fog %s %s: %ld interior pixels; off per-fragment fog by >1/255: %ld (max %d); off "
-                  "interpolated per-vertex factors: %ld\n", name, flat ? "flat" : "smooth", inside,
-                  fragmentOff, worst, vertexOff);
+      std::printf(
+          "fog %s %s: %ld interior pixels; off per-fragment fog by >1/255: %ld (max %d); off "
+          "interpolated per-vertex factors: %ld\n",
+          name, flat ? "flat" : "smooth", inside, fragmentOff, worst, vertexOff);
       EXPECT_GT(inside, 1000);
       EXPECT_EQ(fragmentOff, 0) << name;
     }
@@ -306,9 +325,11 @@ std::string writeGltf(const std::vector<RawPrimitive>& prims, bool provokingFirs
     const auto* b = static_cast<const unsigned char*>(data);
     bin.insert(bin.end(), b, b + size);
     if (index) views += ",", accessors += ",";
-    views += "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" + std::to_string(size) + "}";
-    accessors += "{\"bufferView\":" + std::to_string(index) + ",\"componentType\":5126,\"count\":" +
-                 std::to_string(count) + ",\"type\":\"" + type + "\"" + minmax + "}";
+    views += "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) +
+             ",\"byteLength\":" + std::to_string(size) + "}";
+    accessors += "{\"bufferView\":" + std::to_string(index) +
+                 ",\"componentType\":5126,\"count\":" + std::to_string(count) + ",\"type\":\"" + type + "\"" +
+                 minmax + "}";
     return index++;
   };
   for (std::size_t k = 0; k < prims.size(); ++k) {
@@ -316,11 +337,15 @@ std::string writeGltf(const std::vector<RawPrimitive>& prims, bool provokingFirs
     glm::vec3 lo(1e30f), hi(-1e30f);
     for (const glm::vec3& v : p.positions) lo = glm::min(lo, v), hi = glm::max(hi, v);
     char mm[256];
-    std::snprintf(mm, sizeof mm, ",\"min\":[%.9g,%.9g,%.9g],\"max\":[%.9g,%.9g,%.9g]", lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
-    const int pos = append(p.positions.data(), p.positions.size() * sizeof(glm::vec3), "VEC3", int(p.positions.size()), mm);
-    const int col = append(p.colors.data(), p.colors.size() * sizeof(glm::vec4), "VEC4", int(p.colors.size()), "");
+    std::snprintf(mm, sizeof mm, ",\"min\":[%.9g,%.9g,%.9g],\"max\":[%.9g,%.9g,%.9g]", lo.x, lo.y, lo.z, hi.x,
+                  hi.y, hi.z);
+    const int pos = append(p.positions.data(), p.positions.size() * sizeof(glm::vec3), "VEC3",
+                           int(p.positions.size()), mm);
+    const int col =
+        append(p.colors.data(), p.colors.size() * sizeof(glm::vec4), "VEC4", int(p.colors.size()), "");
     if (k) primitives += ",";
-    primitives += "{\"attributes\":{\"POSITION\":" + std::to_string(pos) + ",\"COLOR_0\":" + std::to_string(col) +
+    primitives += "{\"attributes\":{\"POSITION\":" + std::to_string(pos) +
+                  ",\"COLOR_0\":" + std::to_string(col) +
                   "},\"mode\":" + std::to_string(p.mode == GL_TRIANGLE_STRIP ? 5 : 6) + ",\"material\":0}";
   }
   const std::string json =
@@ -405,7 +430,8 @@ TEST(oracle_mesa_conventions, LoadedStripsAndFansDrawAsGlDrawsThem) {
   const Viewport vp{160, 120};
   const std::filesystem::path dir = tempDir("oracle-strips");
   for (bool first : {false, true}) {
-    const std::string path = writeGltf(prims, first, (dir / (first ? "strips_first.gltf" : "strips_last.gltf")).string());
+    const std::string path =
+        writeGltf(prims, first, (dir / (first ? "strips_first.gltf" : "strips_last.gltf")).string());
     LoadOptions options;
     options.viewport = vp;
     const Scene s = loadScene(path, options);

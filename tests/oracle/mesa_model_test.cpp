@@ -87,7 +87,8 @@ glm::dvec3 mesaShininessZeroColor(const Scene& s, const Probe& probe) {
     if (m.shininess == 0.0) {
       const Light& l = s.lights[i];
       if (Rule == SpecularRule::NdotLPowNdotL) {
-        const bool attenuated = (l.isPositional() && l.attenuation != glm::dvec3(1.0, 0.0, 0.0)) || l.hasSpot();
+        const bool attenuated =
+            (l.isPositional() && l.attenuation != glm::dvec3(1.0, 0.0, 0.0)) || l.hasSpot();
         if (attenuated) factor = terms.nDotL > 0.0 ? std::pow(terms.nDotL, terms.nDotL) : 0.0;
       } else {
         const glm::dvec3 toLight = light.positional ? normalizeOrZero(glm::dvec3(light.positionEye) - pEye)
@@ -96,12 +97,15 @@ glm::dvec3 mesaShininessZeroColor(const Scene& s, const Probe& probe) {
         factor = (terms.nDotL > 0.0 && nDotH > 0.0) ? 1.0 : 0.0;
       }
     }
-    c += (terms.attenuation * terms.spot) * (terms.ambient + terms.diffuse + factor * (m.specular * light.specular));
+    c += (terms.attenuation * terms.spot) *
+         (terms.ambient + terms.diffuse + factor * (m.specular * light.specular));
   }
   return clamp01(c);
 }
 
-int quantize(double c) { return int(std::lround(std::clamp(c, 0.0, 1.0) * 255.0)); }
+int quantize(double c) {
+  return int(std::lround(std::clamp(c, 0.0, 1.0) * 255.0));
+}
 
 std::string describe(const Scene& s, const Probe& p) {
   const Mesh& mesh = s.meshes[p.mesh];
@@ -110,11 +114,12 @@ std::string describe(const Scene& s, const Probe& p) {
   const Material& m = materialOf(s, mesh);
   const glm::dvec3 pe = mesh.positionsEye[v], n = mesh.normalsEye[v];
   std::ostringstream o;
-  o << mesh.name << (p.frontFacing ? " front" : " back") << " p=(" << pe.x << "," << pe.y << ","
-    << pe.z << ") n=(" << n.x << "," << n.y << "," << n.z << ") shininess front "
-    << m.front.shininess << " back " << m.back.shininess;
+  o << mesh.name << (p.frontFacing ? " front" : " back") << " p=(" << pe.x << "," << pe.y << "," << pe.z
+    << ") n=(" << n.x << "," << n.y << "," << n.z << ") shininess front " << m.front.shininess << " back "
+    << m.back.shininess;
   if (s.state.colorMaterial.enabled)
-    o << " colorMaterial face " << int(s.state.colorMaterial.face) << " mode " << int(s.state.colorMaterial.mode);
+    o << " colorMaterial face " << int(s.state.colorMaterial.face) << " mode "
+      << int(s.state.colorMaterial.mode);
   if (mesh.hasVertexColors()) {
     const glm::dvec4 c = mesh.colors[v];
     o << " colour (" << c.x << "," << c.y << "," << c.z << "," << c.w << ")";
@@ -138,7 +143,8 @@ ProbeStats runProbes(const std::string& label, const ProbeConfig& cfg, int scene
   for (int k = 0; k < scenes; ++k) {
     std::vector<Probe> probes;
     const Scene s = probeScene(r, cfg, &probes);
-    const Image img = renderWithMesa(s, Viewport{kSize, kSize}, /*flat=*/true, nullptr, cfg.workAroundMesaBugs);
+    const Image img =
+        renderWithMesa(s, Viewport{kSize, kSize}, /*flat=*/true, nullptr, cfg.workAroundMesaBugs);
     for (const Probe& p : probes) {
       const glm::dvec3 want = expected(s, p);
       const float* got = img.pixel(p.pixelX, fileRowFromGlRow(p.glRow, kSize));
@@ -155,8 +161,8 @@ ProbeStats runProbes(const std::string& label, const ProbeConfig& cfg, int scene
       if (diff > tolerance) {
         ++stats.failures;
         std::ostringstream o;
-        o << "scene " << k << " " << describe(s, p) << ": model (" << w[0] << "," << w[1] << ","
-          << w[2] << ") Mesa (" << g[0] << "," << g[1] << "," << g[2] << ")";
+        o << "scene " << k << " " << describe(s, p) << ": model (" << w[0] << "," << w[1] << "," << w[2]
+          << ") Mesa (" << g[0] << "," << g[1] << "," << g[2] << ")";
         worst.push_back({diff, o.str()});
       }
     }
@@ -400,10 +406,12 @@ TEST(oracle_mesa_bugs, ShininessZeroWithAttenuationIsNdotLPowNdotLInMesa) {
   c.attenuation = true;
   c.shininessZero = true;
   const ProbeStats model = runProbes("shininess 0, attenuated: vs the model", c, 6, 1500, 255);
-  std::printf("  -> %d of %d probes differ from the model, max %d/255\n",
-              model.probes - model.exact, model.probes, model.maxDiff);
+  std::printf("  -> %d of %d probes differ from the model, max %d/255\n", model.probes - model.exact,
+              model.probes, model.maxDiff);
   EXPECT_EQ(runProbes("shininess 0, attenuated: vs Mesa's (n.VP)^(n.VP)", c, 6, 1500, 1,
-                      &mesaShininessZeroColor<SpecularRule::NdotLPowNdotL>).failures, 0);
+                      &mesaShininessZeroColor<SpecularRule::NdotLPowNdotL>)
+                .failures,
+            0);
 }
 
 // Shininess 0 on one face while the other face's is not (two-sided lighting): Mesa's LIT takes
@@ -416,10 +424,12 @@ TEST(oracle_mesa_bugs, ShininessZeroOnOneFaceIsZeroPowZeroEqualsZeroInMesa) {
   c.backFacing = true;
   c.frontShininessZero = true;
   const ProbeStats model = runProbes("front shininess 0, two-side: vs the model", c, 6, 1600, 255);
-  std::printf("  -> %d of %d probes differ from the model, max %d/255\n",
-              model.probes - model.exact, model.probes, model.maxDiff);
+  std::printf("  -> %d of %d probes differ from the model, max %d/255\n", model.probes - model.exact,
+              model.probes, model.maxDiff);
   EXPECT_EQ(runProbes("front shininess 0, two-side: vs Mesa's LIT 0^0 = 0", c, 6, 1600, 1,
-                      &mesaShininessZeroColor<SpecularRule::LitZeroPowZero>).failures, 0);
+                      &mesaShininessZeroColor<SpecularRule::LitZeroPowZero>)
+                .failures,
+            0);
 }
 
 }  // namespace

@@ -84,8 +84,8 @@ void color4(GLenum light, GLenum pname, const glm::dvec4& c) {
 void requireRange(double value, double lo, double hi, const std::string& what) {
   if (!(value >= lo && value <= hi))
     throw std::invalid_argument("Mesa oracle: " + what + " = " + std::to_string(value) +
-                                " is outside GL's range [" + std::to_string(lo) + ", " +
-                                std::to_string(hi) + "]");
+                                " is outside GL's range [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                "]");
 }
 
 void setLight(GLenum id, const Light& light) {
@@ -155,8 +155,10 @@ void setupGlobalState(const Scene& scene, const Viewport& vp, bool flat) {
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
 
-  if (st.normalize) glEnable(GL_NORMALIZE);
-  else glDisable(GL_NORMALIZE);
+  if (st.normalize)
+    glEnable(GL_NORMALIZE);
+  else
+    glDisable(GL_NORMALIZE);
 
   if (st.lighting) {
     if (st.specular != SpecularModel::Blinn)
@@ -175,8 +177,7 @@ void setupGlobalState(const Scene& scene, const Viewport& vp, bool flat) {
     glGetIntegerv(GL_MAX_LIGHTS, &maxLights);
     if (lights.size() > std::size_t(maxLights))
       throw std::invalid_argument("Mesa oracle: " + std::to_string(lights.size()) +
-                                  " lights (area emulation included), GL has " +
-                                  std::to_string(maxLights));
+                                  " lights (area emulation included), GL has " + std::to_string(maxLights));
     for (std::size_t i = 0; i < lights.size(); ++i) setLight(GLenum(GL_LIGHT0 + i), lights[i]);
     for (GLint i = GLint(lights.size()); i < maxLights; ++i) glDisable(GLenum(GL_LIGHT0 + i));
   } else {
@@ -278,8 +279,10 @@ void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs) {
   glDisable(GL_COLOR_MATERIAL);
   glFrontFace(GL_CCW);
   glCullFace(GL_BACK);
-  if (mat.doubleSided) glDisable(GL_CULL_FACE);
-  else glEnable(GL_CULL_FACE);
+  if (mat.doubleSided)
+    glDisable(GL_CULL_FACE);
+  else
+    glEnable(GL_CULL_FACE);
 
   if (!st.lighting) {
     drawTriangles(scene, mesh, /*colorArray=*/true, false);
@@ -294,8 +297,8 @@ void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs) {
   // Mesa 22.3's fixed-function vertex program (ffvertex_prog.c, build_lighting) multiplies
   // the light colour by a per-vertex BACK material with writemask X only, so back faces whose
   // ambient, diffuse or specular track the vertex colour get only their red channel right
-  // (oracle_mesa_bugs.BackFaceColorMaterialOnlyRedIsRight shows it). Where that would matter, draw the back-facing
-  // triangles in a pass of their own as front faces — clockwise front, back material on the
+  // (oracle_mesa_bugs.BackFaceColorMaterialOnlyRedIsRight shows it). Where that would matter, draw the
+  // back-facing triangles in a pass of their own as front faces — clockwise front, back material on the
   // front, normals negated — which is exactly what GL 2.1 defines for a back face with
   // two-sided lighting.
   const bool backFacesVisible = mat.doubleSided && st.twoSide;

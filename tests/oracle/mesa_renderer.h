@@ -43,8 +43,8 @@ struct MesaTiming {
 // flat: GL_FLAT, else GL_SMOOTH (Gouraud, perspective-correct as GL interpolates colours).
 // workAroundMesaBugs: draw around the Mesa defects this oracle has found (see
 // mesa_renderer.cpp, drawMesh); false draws the plain GL calls, for the tests that show them.
-Image renderWithMesa(const Scene& scene, const Viewport& viewport, bool flat,
-                     MesaTiming* timing = nullptr, bool workAroundMesaBugs = true);
+Image renderWithMesa(const Scene& scene, const Viewport& viewport, bool flat, MesaTiming* timing = nullptr,
+                     bool workAroundMesaBugs = true);
 
 // GL_RENDERER and GL_VERSION of the OSMesa context, for messages.
 std::string mesaDescription();

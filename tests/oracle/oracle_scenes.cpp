@@ -52,9 +52,9 @@ Light point(const std::string& name, const glm::dvec3& pEye, const glm::dvec3& d
   return l;
 }
 
-Light spot(const std::string& name, const glm::dvec3& pEye, const glm::dvec3& targetEye,
-           double cutoffDegrees, double exponent, const glm::dvec3& diffuse,
-           const glm::dvec3& specular, const glm::dvec3& attenuation = {1.0, 0.0, 0.0}) {
+Light spot(const std::string& name, const glm::dvec3& pEye, const glm::dvec3& targetEye, double cutoffDegrees,
+           double exponent, const glm::dvec3& diffuse, const glm::dvec3& specular,
+           const glm::dvec3& attenuation = {1.0, 0.0, 0.0}) {
   Light l = point(name, pEye, diffuse, specular, attenuation);
   l.type = LightType::Spot;
   l.spotDirectionEye = glm::normalize(targetEye - pEye);
@@ -100,7 +100,8 @@ void addMesh(Scene& scene, Mesh mesh) {
 void cutOpen(Mesh& mesh, const glm::dvec3& center, const glm::dvec3& axis, double keepBelow) {
   std::vector<Triangle> kept;
   for (const Triangle& t : mesh.triangles) {
-    const glm::dvec3 c = (mesh.positionsEye[t.v[0]] + mesh.positionsEye[t.v[1]] + mesh.positionsEye[t.v[2]]) / 3.0;
+    const glm::dvec3 c =
+        (mesh.positionsEye[t.v[0]] + mesh.positionsEye[t.v[1]] + mesh.positionsEye[t.v[2]]) / 3.0;
     if (glm::dot(c - center, axis) < keepBelow) kept.push_back(t);
   }
   mesh.triangles = std::move(kept);
@@ -128,8 +129,8 @@ OracleScene finish(std::string name, Scene scene) {
 OracleScene directionalScene() {
   Scene s = baseScene();
   s.lights.push_back(directional("key", {-1.0, 1.5, 1.0}, {0.85, 0.8, 0.75}, {1.0, 1.0, 1.0}));
-  s.lights.push_back(directional("fill", {1.5, -0.2, 0.6}, {0.15, 0.2, 0.45}, {0.3, 0.3, 0.5},
-                                 {0.05, 0.05, 0.05}));
+  s.lights.push_back(
+      directional("fill", {1.5, -0.2, 0.6}, {0.15, 0.2, 0.45}, {0.3, 0.3, 0.5}, {0.05, 0.05, 0.05}));
   const int red = addMaterial(s, material("red", {0.8, 0.2, 0.15}, {0.6, 0.6, 0.6}, 40.0));
   const int gold = addMaterial(s, material("gold", {0.7, 0.55, 0.2}, {0.9, 0.8, 0.5}, 128.0));
   const int grey = addMaterial(s, material("grey", {0.5, 0.5, 0.5}, {0.2, 0.2, 0.2}, 10.0));
@@ -155,12 +156,11 @@ OracleScene pointAttenuationScene() {
   Scene s = baseScene();
   s.state.localViewer = true;
   s.state.lightModelAmbient = {0.1, 0.1, 0.1, 1.0};
-  s.lights.push_back(point("constant", {-2.0, 1.5, -3.0}, {1.0, 0.9, 0.8}, {1.0, 1.0, 1.0},
-                           {2.0, 0.0, 0.0}, {0.05, 0.05, 0.05}));
-  s.lights.push_back(point("linear", {2.5, 1.0, -6.0}, {0.3, 0.9, 0.4}, {0.5, 1.0, 0.5},
-                           {0.2, 0.35, 0.0}));
-  s.lights.push_back(point("quadratic", {0.0, 0.3, -9.5}, {0.9, 0.3, 1.0}, {1.0, 0.5, 1.0},
-                           {0.5, 0.0, 0.15}));
+  s.lights.push_back(point("constant", {-2.0, 1.5, -3.0}, {1.0, 0.9, 0.8}, {1.0, 1.0, 1.0}, {2.0, 0.0, 0.0},
+                           {0.05, 0.05, 0.05}));
+  s.lights.push_back(point("linear", {2.5, 1.0, -6.0}, {0.3, 0.9, 0.4}, {0.5, 1.0, 0.5}, {0.2, 0.35, 0.0}));
+  s.lights.push_back(
+      point("quadratic", {0.0, 0.3, -9.5}, {0.9, 0.3, 1.0}, {1.0, 0.5, 1.0}, {0.5, 0.0, 0.15}));
   const int white = addMaterial(s, material("white", {0.8, 0.8, 0.8}, {0.7, 0.7, 0.7}, 25.0));
   const int floorMat = addMaterial(s, material("floor", {0.6, 0.6, 0.55}, {0.4, 0.4, 0.4}, 60.0));
   Mesh a = newMesh("sphere", white);
@@ -184,12 +184,12 @@ OracleScene pointAttenuationScene() {
 OracleScene spotScene() {
   Scene s = baseScene();
   s.state.lightModelAmbient = {0.05, 0.05, 0.05, 1.0};
-  s.lights.push_back(spot("wide soft", {-1.5, 2.0, -5.0}, {-1.5, -1.2, -6.5}, 25.0, 0.0,
-                          {1.0, 0.8, 0.5}, {1.0, 1.0, 1.0}));
-  s.lights.push_back(spot("narrow", {1.5, 2.5, -7.0}, {1.6, -1.2, -7.5}, 40.0, 30.0,
-                          {0.5, 0.7, 1.0}, {0.5, 0.7, 1.0}, {0.6, 0.05, 0.01}));
-  s.lights.push_back(spot("cone 90", {0.0, 0.5, -2.0}, {0.0, -0.3, -6.0}, 90.0, 128.0,
-                          {0.9, 0.9, 0.9}, {0.5, 0.5, 0.5}));
+  s.lights.push_back(
+      spot("wide soft", {-1.5, 2.0, -5.0}, {-1.5, -1.2, -6.5}, 25.0, 0.0, {1.0, 0.8, 0.5}, {1.0, 1.0, 1.0}));
+  s.lights.push_back(spot("narrow", {1.5, 2.5, -7.0}, {1.6, -1.2, -7.5}, 40.0, 30.0, {0.5, 0.7, 1.0},
+                          {0.5, 0.7, 1.0}, {0.6, 0.05, 0.01}));
+  s.lights.push_back(
+      spot("cone 90", {0.0, 0.5, -2.0}, {0.0, -0.3, -6.0}, 90.0, 128.0, {0.9, 0.9, 0.9}, {0.5, 0.5, 0.5}));
   const int matte = addMaterial(s, material("matte", {0.8, 0.8, 0.8}, {0.3, 0.3, 0.3}, 8.0));
   const int shiny = addMaterial(s, material("shiny", {0.3, 0.6, 0.8}, {0.8, 0.8, 0.8}, 90.0));
   Mesh a = newMesh("sphere", shiny);
@@ -249,10 +249,10 @@ OracleScene colorMaterialScene() {
   s.state.colorMaterial.mode = ColorMaterialMode::Diffuse;
   s.lights.push_back(directional("key", {-1.0, 1.0, 1.2}, {0.9, 0.9, 0.9}, {1.0, 1.0, 1.0}));
   s.lights.push_back(point("warm", {2.0, 1.5, -4.0}, {0.5, 0.35, 0.2}, {0.5, 0.4, 0.3}, {1.0, 0.0, 0.03}));
-  const int glossy = addMaterial(s, material("glossy", {0.5, 0.5, 0.5}, {0.7, 0.7, 0.7}, 50.0,
-                                             glm::dvec3(0.4)));
-  const int plain = addMaterial(s, material("plain (no vertex colours)", {0.2, 0.7, 0.3},
-                                            {0.1, 0.1, 0.1}, 5.0));
+  const int glossy =
+      addMaterial(s, material("glossy", {0.5, 0.5, 0.5}, {0.7, 0.7, 0.7}, 50.0, glm::dvec3(0.4)));
+  const int plain =
+      addMaterial(s, material("plain (no vertex colours)", {0.2, 0.7, 0.3}, {0.1, 0.1, 0.1}, 5.0));
   Mesh a = newMesh("coloured sphere", glossy);
   appendSphere(a, {.center = {0.4, 0.0, -5.5},
                    .radius = 1.1,
@@ -377,7 +377,8 @@ OracleScene unlitStripsFansScene() {
   idx.push_back(addVertex(flatFan, c2, {0.0, 0.0, 1.0}));
   for (int i = 0; i <= 6; ++i) {
     const double a = 2.0 * kPi * i / 7.0;
-    idx.push_back(addVertex(flatFan, c2 + glm::dvec3(0.9 * std::cos(a), 0.7 * std::sin(a), 0.0), {0.0, 0.0, 1.0}));
+    idx.push_back(
+        addVertex(flatFan, c2 + glm::dvec3(0.9 * std::cos(a), 0.7 * std::sin(a), 0.0), {0.0, 0.0, 1.0}));
   }
   appendFan(flatFan, idx);
   addMesh(s, std::move(flatFan));
@@ -413,8 +414,10 @@ OracleScene fillRuleScene() {
     for (int i = 0; i < n; ++i) {
       Mesh& m = meshes[(i + j) % 2];
       const double x0 = eye(2.5 + 4 * i), x1 = eye(6.5 + 4 * i), y0 = eye(2.5 + 4 * j), y1 = eye(6.5 + 4 * j);
-      const std::uint32_t v0 = addVertex(m, {x0, y0, -2.0}, {0, 0, 1}), v1 = addVertex(m, {x1, y0, -2.0}, {0, 0, 1}),
-                          v2 = addVertex(m, {x1, y1, -2.0}, {0, 0, 1}), v3 = addVertex(m, {x0, y1, -2.0}, {0, 0, 1});
+      const std::uint32_t v0 = addVertex(m, {x0, y0, -2.0}, {0, 0, 1}),
+                          v1 = addVertex(m, {x1, y0, -2.0}, {0, 0, 1}),
+                          v2 = addVertex(m, {x1, y1, -2.0}, {0, 0, 1}),
+                          v3 = addVertex(m, {x0, y1, -2.0}, {0, 0, 1});
       // Alternate the diagonal, so both diagonal directions meet pixel centres too.
       if ((i + 2 * j) % 3 == 0) {
         m.triangles.push_back({{v0, v1, v2}, 2});
@@ -528,10 +531,12 @@ OracleScene polygonScene() {
     poly.firstTriangle = std::uint32_t(mesh.triangles.size());
     for (int i = 0; i < n; ++i) {
       const double a = 2.0 * kPi * i / n + 0.3 * k;
-      mesh.polygonVertices.push_back(addVertex(mesh, c + 0.75 * std::cos(a) * u + 0.55 * std::sin(a) * v, nrm, hashed));
+      mesh.polygonVertices.push_back(
+          addVertex(mesh, c + 0.75 * std::cos(a) * u + 0.55 * std::sin(a) * v, nrm, hashed));
     }
     const std::uint32_t* pv = mesh.polygonVertices.data() + poly.first;
-    for (int i = 1; i + 1 < n; ++i) mesh.triangles.push_back({{pv[0], pv[i], pv[i + 1]}, 0});  // first vertex provokes
+    for (int i = 1; i + 1 < n; ++i)
+      mesh.triangles.push_back({{pv[0], pv[i], pv[i + 1]}, 0});  // first vertex provokes
     mesh.polygons.push_back(poly);
   }
   mesh.vertexColorDrivesMaterial = true;
@@ -543,8 +548,10 @@ OracleScene polygonScene() {
 
 void appendStrip(Mesh& mesh, const std::vector<std::uint32_t>& idx) {
   for (std::size_t i = 0; i + 2 < idx.size(); ++i) {
-    if (i % 2 == 0) mesh.triangles.push_back({{idx[i], idx[i + 1], idx[i + 2]}, 2});
-    else mesh.triangles.push_back({{idx[i + 1], idx[i], idx[i + 2]}, 2});
+    if (i % 2 == 0)
+      mesh.triangles.push_back({{idx[i], idx[i + 1], idx[i + 2]}, 2});
+    else
+      mesh.triangles.push_back({{idx[i + 1], idx[i], idx[i + 2]}, 2});
   }
 }
 

@@ -46,7 +46,8 @@ struct Agreement {
 
 int channelDiff(const Image& a, const Image& b, int x, int y) {
   int d = 0;
-  for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(quantize8(a.at(x, y, c))) - int(quantize8(b.at(x, y, c)))));
+  for (int c = 0; c < 3; ++c)
+    d = std::max(d, std::abs(int(quantize8(a.at(x, y, c))) - int(quantize8(b.at(x, y, c)))));
   return d;
 }
 
@@ -75,8 +76,10 @@ void writeEvidence(const std::string& stem, const Image& ours, const Image& mesa
         side.at(w + x, y, c) = mesa.at(x, y, c);
       }
       float* p = side.pixel(2 * w + x, y);
-      if (d == 1) p[0] = p[1] = p[2] = 0.25f;
-      else if (d > 1) p[0] = std::min(1.0f, 0.3f + float(d) * 8.0f / 255.0f);
+      if (d == 1)
+        p[0] = p[1] = p[2] = 0.25f;
+      else if (d > 1)
+        p[0] = std::min(1.0f, 0.3f + float(d) * 8.0f / 255.0f);
     }
   std::filesystem::create_directories("oracle_evidence");
   writeImage("oracle_evidence/" + stem + "_raster.png", ours);
@@ -87,7 +90,9 @@ void writeEvidence(const std::string& stem, const Image& ours, const Image& mesa
 }
 
 void printWorstPixels(const Image& ours, const Image& mesa, int count) {
-  struct P { int d, x, y; };
+  struct P {
+    int d, x, y;
+  };
   std::vector<P> all;
   for (int y = 0; y < ours.height(); ++y)
     for (int x = 0; x < ours.width(); ++x)
@@ -118,7 +123,8 @@ class oracle_raster_vs_mesa : public testing::TestWithParam<std::tuple<std::stri
 TEST_P(oracle_raster_vs_mesa, AgreesWithin1On995PercentOfPixels) {
   const auto& [name, flat] = GetParam();
   const std::vector<OracleScene> scenes = oracleScenes();
-  const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const OracleScene& s) { return s.name == name; });
+  const auto it =
+      std::find_if(scenes.begin(), scenes.end(), [&](const OracleScene& s) { return s.name == name; });
   ASSERT_NE(it, scenes.end());
   raster::RasterOptions options;
   options.viewport = it->viewport;
@@ -195,22 +201,77 @@ TEST(oracle_raster_vs_mesa_known, NativePolygonsAgreeFlatAndDifferGouraud) {
 // viewer, two-sided lighting with back faces, colour material in every mode and face, the glTF
 // rule, unlit, normalize off, the three fogs), drawn whole by the rasterizer and by Mesa.
 TEST(oracle_raster_vs_mesa_probes, RandomFixedFunctionStatesAgreeWithin1On995Percent) {
-  struct Named { const char* name; ProbeConfig config; };
+  struct Named {
+    const char* name;
+    ProbeConfig config;
+  };
   std::vector<Named> configs;
-  auto add = [&](const char* name, auto setup) { ProbeConfig c; setup(c); configs.push_back({name, c}); };
+  auto add = [&](const char* name, auto setup) {
+    ProbeConfig c;
+    setup(c);
+    configs.push_back({name, c});
+  };
   add("directional", [](ProbeConfig& c) { c.directional = 3; });
-  add("point_attenuation", [](ProbeConfig& c) { c.point = 3; c.attenuation = true; });
-  add("spot", [](ProbeConfig& c) { c.spot = 4; c.attenuation = true; });
-  add("local_viewer", [](ProbeConfig& c) { c.directional = 1; c.point = 2; c.localViewer = true; });
-  add("two_side", [](ProbeConfig& c) { c.directional = 1; c.point = 2; c.twoSide = true; c.backFacing = true; c.emission = true; });
-  add("color_material", [](ProbeConfig& c) { c.point = 2; c.vertexColors = true; c.colorMaterial = true; c.twoSide = true; c.backFacing = true; });
-  add("gltf_rule", [](ProbeConfig& c) { c.directional = 2; c.vertexColors = true; c.gltfRule = true; c.twoSide = true; c.backFacing = true; });
-  add("unlit", [](ProbeConfig& c) { c.lighting = false; c.vertexColors = true; });
-  add("unnormalized", [](ProbeConfig& c) { c.directional = 1; c.point = 2; c.unnormalized = true; });
-  add("fog_exp2", [](ProbeConfig& c) { c.directional = 1; c.point = 1; c.fog = FogMode::Exp2; });
+  add("point_attenuation", [](ProbeConfig& c) {
+    c.point = 3;
+    c.attenuation = true;
+  });
+  add("spot", [](ProbeConfig& c) {
+    c.spot = 4;
+    c.attenuation = true;
+  });
+  add("local_viewer", [](ProbeConfig& c) {
+    c.directional = 1;
+    c.point = 2;
+    c.localViewer = true;
+  });
+  add("two_side", [](ProbeConfig& c) {
+    c.directional = 1;
+    c.point = 2;
+    c.twoSide = true;
+    c.backFacing = true;
+    c.emission = true;
+  });
+  add("color_material", [](ProbeConfig& c) {
+    c.point = 2;
+    c.vertexColors = true;
+    c.colorMaterial = true;
+    c.twoSide = true;
+    c.backFacing = true;
+  });
+  add("gltf_rule", [](ProbeConfig& c) {
+    c.directional = 2;
+    c.vertexColors = true;
+    c.gltfRule = true;
+    c.twoSide = true;
+    c.backFacing = true;
+  });
+  add("unlit", [](ProbeConfig& c) {
+    c.lighting = false;
+    c.vertexColors = true;
+  });
+  add("unnormalized", [](ProbeConfig& c) {
+    c.directional = 1;
+    c.point = 2;
+    c.unnormalized = true;
+  });
+  add("fog_exp2", [](ProbeConfig& c) {
+    c.directional = 1;
+    c.point = 1;
+    c.fog = FogMode::Exp2;
+  });
   add("everything", [](ProbeConfig& c) {
-    c.directional = 2; c.point = 3; c.spot = 3; c.attenuation = true; c.localViewer = true; c.twoSide = true;
-    c.backFacing = true; c.vertexColors = true; c.colorMaterial = true; c.emission = true; c.fog = FogMode::Exp;
+    c.directional = 2;
+    c.point = 3;
+    c.spot = 3;
+    c.attenuation = true;
+    c.localViewer = true;
+    c.twoSide = true;
+    c.backFacing = true;
+    c.vertexColors = true;
+    c.colorMaterial = true;
+    c.emission = true;
+    c.fog = FogMode::Exp;
   });
   Random r(4242);
   for (const Named& n : configs)
@@ -226,7 +287,8 @@ TEST(oracle_raster_vs_mesa_probes, RandomFixedFunctionStatesAgreeWithin1On995Per
         options.progress = false;
         const Image ours = raster::render(s, options).color;
         const Image mesa = renderWithMesa(s, options.viewport, flat);
-        const std::string label = std::string("probes_") + n.name + "_" + std::to_string(k) + (flat ? "_flat" : "_gouraud");
+        const std::string label =
+            std::string("probes_") + n.name + "_" + std::to_string(k) + (flat ? "_flat" : "_gouraud");
         EXPECT_GE(reportAgreement(label, ours, mesa).fraction(), kRequiredAgreement) << label;
       }
     }
@@ -254,7 +316,8 @@ TEST(oracle_scenes, DrawInMesaAndAreNotEmpty) {
   for (const OracleScene& s : scenes) {
     for (bool flat : {true, false}) {
       const Image img = renderWithMesa(s.scene, s.viewport, flat);
-      if (dump) writeImage(std::string(dump) + "/mesa_" + s.name + (flat ? "_flat.png" : "_gouraud.png"), img);
+      if (dump)
+        writeImage(std::string(dump) + "/mesa_" + s.name + (flat ? "_flat.png" : "_gouraud.png"), img);
       long covered = 0;
       const glm::dvec3 bg = s.scene.state.background;
       for (int y = 0; y < img.height(); ++y)
@@ -319,14 +382,17 @@ TEST(oracle_scenes, ExpandedStripsAndFansMatchGlsOwn) {
   std::vector<std::uint32_t> strip, fan;
   for (int i = 0; i < 10; ++i) {
     const double x = -1.6 + 0.35 * i, y = (i % 2 == 0) ? -0.2 : -0.9;  // counter-clockwise
-    strip.push_back(addVertex(mesh, {x, y, -3.0 - 0.1 * i}, {0, 0, 1},
-                              [i](const glm::dvec3&) { return glm::dvec4((i * 37 % 11) / 10.0, (i * 53 % 7) / 6.0, i / 9.0, 1); }));
+    strip.push_back(addVertex(mesh, {x, y, -3.0 - 0.1 * i}, {0, 0, 1}, [i](const glm::dvec3&) {
+      return glm::dvec4((i * 37 % 11) / 10.0, (i * 53 % 7) / 6.0, i / 9.0, 1);
+    }));
   }
-  fan.push_back(addVertex(mesh, {0.0, 0.7, -3.0}, {0, 0, 1}, [](const glm::dvec3&) { return glm::dvec4(1, 1, 1, 1); }));
+  fan.push_back(
+      addVertex(mesh, {0.0, 0.7, -3.0}, {0, 0, 1}, [](const glm::dvec3&) { return glm::dvec4(1, 1, 1, 1); }));
   for (int i = 0; i < 7; ++i) {
     const double a = 0.5 * i;
-    fan.push_back(addVertex(mesh, {0.9 * std::cos(a), 0.7 + 0.5 * std::sin(a), -3.0}, {0, 0, 1},
-                            [i](const glm::dvec3&) { return glm::dvec4(i / 6.0, 1 - i / 6.0, (i % 3) / 2.0, 1); }));
+    fan.push_back(
+        addVertex(mesh, {0.9 * std::cos(a), 0.7 + 0.5 * std::sin(a), -3.0}, {0, 0, 1},
+                  [i](const glm::dvec3&) { return glm::dvec4(i / 6.0, 1 - i / 6.0, (i % 3) / 2.0, 1); }));
   }
   appendStrip(mesh, strip);
   appendFan(mesh, fan);
@@ -355,7 +421,8 @@ TEST(oracle_scenes, ExpandedStripsAndFansMatchGlsOwn) {
   glLoadIdentity();
   glClearColor(0, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  for (auto [mode, idx] : {std::pair{GLenum(GL_TRIANGLE_STRIP), &strip}, std::pair{GLenum(GL_TRIANGLE_FAN), &fan}}) {
+  for (auto [mode, idx] :
+       {std::pair{GLenum(GL_TRIANGLE_STRIP), &strip}, std::pair{GLenum(GL_TRIANGLE_FAN), &fan}}) {
     glBegin(mode);
     for (std::uint32_t v : *idx) {
       glColor4d(mesh.colors[v].x, mesh.colors[v].y, mesh.colors[v].z, 1.0);
@@ -391,10 +458,11 @@ TEST(oracle_mesa_timing, GouraudHundredThousandTrianglesAt1024) {
     renderWithMesa(s, vp, false, &t);
     if (t.drawSeconds < best.drawSeconds) best = t;
   }
-  std::printf("Mesa (%s): %zu triangles, 1024x1024 Gouraud: draw %.1f ms (best of 5), "
-              "context+state %.1f ms; llvmpipe threads: LP_NUM_THREADS=%s\n", mesaDescription().c_str(), s.triangleCount(),
-              1e3 * best.drawSeconds, 1e3 * best.setupSeconds,
-              std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default: one per CPU)");
+  std::printf(
+      "Mesa (%s): %zu triangles, 1024x1024 Gouraud: draw %.1f ms (best of 5), "
+      "context+state %.1f ms; llvmpipe threads: LP_NUM_THREADS=%s\n",
+      mesaDescription().c_str(), s.triangleCount(), 1e3 * best.drawSeconds, 1e3 * best.setupSeconds,
+      std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default: one per CPU)");
   EXPECT_GT(s.triangleCount(), 90000u);
 
   // shadelab's rasterizer on the same scene, for scale (its own benchmarks are the reference).
@@ -406,7 +474,8 @@ TEST(oracle_mesa_timing, GouraudHundredThousandTrianglesAt1024) {
   for (int run = 0; run < 3; ++run) {
     const auto t0 = std::chrono::steady_clock::now();
     const RenderOutput out = raster::render(s, options);
-    bestRaster = std::min(bestRaster, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    bestRaster =
+        std::min(bestRaster, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::printf("shadelab raster, same scene: %.1f ms (best of 3, default threads)\n", 1e3 * bestRaster);
 }

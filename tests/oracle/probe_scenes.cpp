@@ -118,8 +118,10 @@ Scene probeScene(Random& r, const ProbeConfig& cfg, std::vector<Probe>* probes) 
         return glm::dvec3(xNdc * tanHalf * vp.aspect() * depth, yNdc * tanHalf * depth, -depth);
       };
       glm::dvec3 n = r.unit();
-      if (!cfg.unnormalized || r.chance(0.2)) n = glm::normalize(n);
-      else n *= r.uniform(0.5, 1.6);
+      if (!cfg.unnormalized || r.chance(0.2))
+        n = glm::normalize(n);
+      else
+        n *= r.uniform(0.5, 1.6);
       // Normals toward the viewer's half mostly, so diffuse and specular are exercised.
       if (n.z < 0.0 && r.chance(0.7)) n.z = -n.z;
       if (!front) n = -n;  // the back side's lighting uses -n: keep it lit as often
@@ -133,8 +135,10 @@ Scene probeScene(Random& r, const ProbeConfig& cfg, std::vector<Probe>* probes) 
         mesh.colors[b] = glm::dvec4(r.color(), 1.0);
         mesh.colors[c] = glm::dvec4(r.color(), 1.0);
       }
-      if (front) mesh.triangles.push_back({{a, b, c}, 0});
-      else mesh.triangles.push_back({{a, c, b}, 0});
+      if (front)
+        mesh.triangles.push_back({{a, b, c}, 0});
+      else
+        mesh.triangles.push_back({{a, c, b}, 0});
       mesh.vertexColorDrivesMaterial = cfg.gltfRule && cfg.vertexColors && !cfg.colorMaterial;
       computeFacetNormals(mesh);
       probes->push_back({s.meshes.size(), ci * kCellPixels + 12, cj * kCellPixels + 12, front});

@@ -32,7 +32,9 @@ class Random {
     return lo + (hi - lo) * u;
   }
   bool chance(double p) { return uniform() < p; }
-  glm::dvec3 color(double lo = 0.0, double hi = 1.0) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
+  glm::dvec3 color(double lo = 0.0, double hi = 1.0) {
+    return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)};
+  }
   glm::dvec3 unit() {
     for (;;) {
       const glm::dvec3 v{uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)};
@@ -50,19 +52,19 @@ struct ProbeConfig {
   bool attenuation = false;
   bool localViewer = false;
   bool twoSide = false;
-  bool backFacing = false;     // some probes face away (double-sided materials)
+  bool backFacing = false;  // some probes face away (double-sided materials)
   bool vertexColors = false;
   bool colorMaterial = false;  // random mode and face per scene
   bool gltfRule = false;       // Mesh::vertexColorDrivesMaterial
   bool lighting = true;
-  bool unnormalized = false;   // normalize off, normals of random length
+  bool unnormalized = false;  // normalize off, normals of random length
   bool emission = false;
   FogMode fog = FogMode::None;
   // Shininess 0 is where Mesa and the model part (oracle_mesa_bugs.*): the general tests keep every
   // shininess in [0.5, 128]; these force it.
-  bool shininessZero = false;         // both faces of every material
-  bool frontShininessZero = false;    // front 0, back in [0.5, 128]
-  int colorMaterialFace = -1;         // -1: random; else a Face
+  bool shininessZero = false;       // both faces of every material
+  bool frontShininessZero = false;  // front 0, back in [0.5, 128]
+  int colorMaterialFace = -1;       // -1: random; else a Face
   bool workAroundMesaBugs = true;
 };
 

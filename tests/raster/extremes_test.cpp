@@ -31,19 +31,19 @@ TEST(Extremes, TriangleAMillionPixelsWide) {
   // At depth 1 a pixel of a 64-pixel-high image is 2 tan(22.5 deg) / 64 = 0.0129 units. 1e6
   // pixels fit the fixed-point range; 1e9 pixels go through the guard-band clip planes.
   for (double pixels : {1e6, 1e9})
-  for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
-    for (Evaluation ev : {Evaluation::Incremental, Evaluation::Direct}) {
-      const double e = pixels * 0.0129;
-      s.meshes = {makeMesh({{-e, -e, -1}, {e, -e, -1}, {0, e, -1}}, {0, 1, 2})};
-      RasterOptions o = options(64, 64, sh);
-      o.evaluation = ev;
-      std::vector<int> hits;
-      o.sampleHitCounts = &hits;
-      const RenderOutput out = render(s, o);
-      expectFiniteInRange(out);
-      for (int n : hits) EXPECT_EQ(n, 1);
-      EXPECT_NEAR(pixel(out, 32, 32).x, 0.84, 1e-3);  // 0.2 * 0.2 + 0.8
-    }
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+      for (Evaluation ev : {Evaluation::Incremental, Evaluation::Direct}) {
+        const double e = pixels * 0.0129;
+        s.meshes = {makeMesh({{-e, -e, -1}, {e, -e, -1}, {0, e, -1}}, {0, 1, 2})};
+        RasterOptions o = options(64, 64, sh);
+        o.evaluation = ev;
+        std::vector<int> hits;
+        o.sampleHitCounts = &hits;
+        const RenderOutput out = render(s, o);
+        expectFiniteInRange(out);
+        for (int n : hits) EXPECT_EQ(n, 1);
+        EXPECT_NEAR(pixel(out, 32, 32).x, 0.84, 1e-3);  // 0.2 * 0.2 + 0.8
+      }
 }
 
 TEST(Extremes, SliversAndDegenerates) {
@@ -96,18 +96,18 @@ TEST(Extremes, FarAwayUnderAHugeDepthRatio) {
       {.corner = {-0.5e5, -0.5e5, -2.0e5}, .u = {1e5, 0, 0}, .v = {0, 1e5, 0}, .vertexNormals = false});
   front.material = 1;
   for (int order = 0; order < 2; ++order)
-  for (Shading sh : {Shading::Gouraud, Shading::Phong}) {
-    s.meshes = order == 0 ? std::vector<Mesh>{back, front} : std::vector<Mesh>{front, back};
-    RasterOptions o = options(64, 64, sh);
-    o.aovs.depth = true;
-    const RenderOutput out = render(s, o);
-    expectFiniteInRange(out);
-    const glm::dvec3 c = pixel(out, 32, 32);
-    EXPECT_GT(c.y, 0.8);
-    EXPECT_LT(c.x, 0.1);
-    EXPECT_NEAR(aov(out, "Z", 32, 32), 2.0e5, 2.0e5 * 1e-4);
-    EXPECT_GT(pixel(out, 2, 32).x, 0.8);  // the red square around it
-  }
+    for (Shading sh : {Shading::Gouraud, Shading::Phong}) {
+      s.meshes = order == 0 ? std::vector<Mesh>{back, front} : std::vector<Mesh>{front, back};
+      RasterOptions o = options(64, 64, sh);
+      o.aovs.depth = true;
+      const RenderOutput out = render(s, o);
+      expectFiniteInRange(out);
+      const glm::dvec3 c = pixel(out, 32, 32);
+      EXPECT_GT(c.y, 0.8);
+      EXPECT_LT(c.x, 0.1);
+      EXPECT_NEAR(aov(out, "Z", 32, 32), 2.0e5, 2.0e5 * 1e-4);
+      EXPECT_GT(pixel(out, 2, 32).x, 0.8);  // the red square around it
+    }
 }
 
 TEST(Extremes, ShininessAMillionUnderPhong) {
@@ -166,7 +166,8 @@ TEST(Watertight, ClosedSphereThroughThePipeline) {
         const EyeRay ray = eyeRayThroughWindow(s.camera, o.viewport, (c + 0.5) / k, (r + 0.5) / k);
         const glm::dvec3 d = glm::normalize(ray.direction), centre(0.1, -0.05, -4);
         const double distance = glm::length(glm::cross(d, centre));  // ray to sphere centre
-        if (distance < 1.3 * 0.99) holes += single[std::size_t(r) * std::size_t(120 * k) + std::size_t(c)] != 1;
+        if (distance < 1.3 * 0.99)
+          holes += single[std::size_t(r) * std::size_t(120 * k) + std::size_t(c)] != 1;
       }
     EXPECT_EQ(holes, 0);
   }

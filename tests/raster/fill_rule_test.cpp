@@ -43,8 +43,8 @@ Polygons jitteredGrid(int nx, int ny, double x0, double y0, double x1, double y1
 
 // Every sample whose centre lies strictly inside [x0, x1] x [y0, y1] is hit exactly once; every
 // sample strictly outside is never hit.
-void expectExactlyOnceInside(const std::vector<int>& counts, int w, int h, int k, double x0,
-                             double y0, double x1, double y1) {
+void expectExactlyOnceInside(const std::vector<int>& counts, int w, int h, int k, double x0, double y0,
+                             double x1, double y1) {
   int wrong = 0;
   for (int r = 0; r < h * k; ++r)
     for (int c = 0; c < w * k; ++c) {
@@ -85,7 +85,8 @@ TEST(FillRule, SupersampledAndOtherSubpixelBits) {
 // A grid whose vertices sit exactly on pixel centres: every edge passes through sample
 // positions, horizontal and vertical edges lie on sample rows and columns, and the diagonal
 // edges hit samples exactly; the whole closed square [0.5, 40.5]^2 counts each sample once
-// except the boundary, which follows the fill rule (left and bottom in, right and top out: llvmpipe's rule in GL's row order).
+// except the boundary, which follows the fill rule (left and bottom in, right and top out: llvmpipe's rule in
+// GL's row order).
 TEST(FillRule, VerticesOnPixelCentres) {
   Polygons tris;
   for (int j = 0; j < 40; ++j)
@@ -141,7 +142,8 @@ TEST(FillRule, TinyTrianglesAndHugeOnes) {
   const Polygons tiny = jitteredGrid(300, 300, 10.0, 10.0, 13.0, 13.0, 0.25, 11);
   expectExactlyOnceInside(coverageCounts(tiny, 24, 24, 8, 1), 24, 24, 1, 10.0, 10.0, 13.0, 13.0);
   // Two triangles a million pixels across, sharing a diagonal through the viewport.
-  const Polygons huge = {{{-1e6, -1e6}, {1e6, -0.9e6}, {0.9e6, 1e6}}, {{-1e6, -1e6}, {0.9e6, 1e6}, {-1.1e6, 1e6}}};
+  const Polygons huge = {{{-1e6, -1e6}, {1e6, -0.9e6}, {0.9e6, 1e6}},
+                         {{-1e6, -1e6}, {0.9e6, 1e6}, {-1.1e6, 1e6}}};
   const std::vector<int> counts = coverageCounts(huge, 64, 64, 8, 1);
   for (int n : counts) EXPECT_EQ(n, 1);
 }
@@ -149,7 +151,11 @@ TEST(FillRule, TinyTrianglesAndHugeOnes) {
 TEST(FillRule, SliverProducesNoDoubleHitsWithItsNeighbours) {
   // A sliver one hundredth of a pixel thick between two large triangles.
   const glm::dvec2 a{1.0, 1.0}, b{60.0, 30.0}, b2{60.0, 30.01};
-  const Polygons tris = {{a, b, {60.0, 1.0}}, {a, b2, b}, {a, {1.0, 60.0}, b2}, {b2, {1.0, 60.0}, {60.0, 60.0}}, {b, b2, {60.0, 60.0}}};
+  const Polygons tris = {{a, b, {60.0, 1.0}},
+                         {a, b2, b},
+                         {a, {1.0, 60.0}, b2},
+                         {b2, {1.0, 60.0}, {60.0, 60.0}},
+                         {b, b2, {60.0, 60.0}}};
   const std::vector<int> counts = coverageCounts(tris, 64, 64, 8, 1);
   expectExactlyOnceInside(counts, 64, 64, 1, 1.0, 1.0, 60.0, 60.0);
 }

@@ -80,7 +80,8 @@ TEST(Interpolation, ScreenErrorIsTheAnalyticWorstCase) {
     const RenderOutput out = render(s, o);
     const ColumnErrors e = columnErrors(s, out, o.viewport, w0, w1);
     const double bound = (std::sqrt(r) - 1.0) / (std::sqrt(r) + 1.0);
-    std::printf("r = %g: screen max error %.6f, analytic %.6f (%d samples)\n", r, e.maxError, bound, e.samples);
+    std::printf("r = %g: screen max error %.6f, analytic %.6f (%d samples)\n", r, e.maxError, bound,
+                e.samples);
     EXPECT_LE(e.maxError, bound + 1e-5);
     EXPECT_GE(e.maxError, bound - 2e-3);
   }
@@ -114,7 +115,8 @@ TEST(Interpolation, IncrementalDriftOverLongSpansIsBounded) {
         covered += direct.color.data()[i] != 0.0f;
       }
       std::printf("%s%s: max |incremental - direct| over 16384-sample spans = %.3g\n",
-                  in == Interpolation::Screen ? "screen" : "perspective", receding ? ", receding" : "", drift);
+                  in == Interpolation::Screen ? "screen" : "perspective", receding ? ", receding" : "",
+                  drift);
       EXPECT_GT(covered, width * height);  // the spans do run the whole width
       EXPECT_LE(drift, 16384.0 * std::ldexp(1.0, -24) + 1e-6);
       EXPECT_GT(drift, 0.0);  // float accumulation does drift: the test measures something

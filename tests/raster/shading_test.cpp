@@ -20,13 +20,16 @@ glm::dvec2 windowOf(const Scene& s, const RasterOptions& o, const glm::dvec3& pE
   return glm::dvec2(windowFromEye(s.camera, o.viewport, pEye));
 }
 
-glm::dvec3 at(const RenderOutput& out, const glm::dvec2& w) { return pixel(out, int(w.x), int(w.y)); }
+glm::dvec3 at(const RenderOutput& out, const glm::dvec2& w) {
+  return pixel(out, int(w.x), int(w.y));
+}
 
 // Flat shading takes Triangle::provoking's colour, for every provoking index and for lists,
 // strips and fans expanded the way the loader expands them; clipping away the provoking vertex
 // does not change it.
 TEST(Provoking, ListsStripsFans) {
-  const std::vector<glm::dvec3> p = {{-2, -1, -5}, {-1, 1, -5}, {0, -1, -5}, {1, 1, -5}, {2, -1, -5}, {3, 1, -5}};
+  const std::vector<glm::dvec3> p = {{-2, -1, -5}, {-1, 1, -5}, {0, -1, -5},
+                                     {1, 1, -5},   {2, -1, -5}, {3, 1, -5}};
   std::vector<glm::dvec4> colors;
   for (int i = 0; i < 6; ++i) colors.push_back({i / 5.0, 1.0 - i / 5.0, (i % 2) * 0.5 + 0.25, 1.0});
   struct Case {
@@ -39,15 +42,19 @@ TEST(Provoking, ListsStripsFans) {
   // CCW, provoking vertex i+2 wherever it lands.
   Case strip{"strip", {}, {}};
   for (std::uint32_t i = 0; i + 2 < 6; ++i) {
-    if (i % 2 == 0) strip.triangles.push_back({{i, i + 1, i + 2}, 2});
-    else strip.triangles.push_back({{i + 1, i, i + 2}, 2});
+    if (i % 2 == 0)
+      strip.triangles.push_back({{i, i + 1, i + 2}, 2});
+    else
+      strip.triangles.push_back({{i + 1, i, i + 2}, 2});
   }
   cases.push_back(strip);
   // The same strip under the first-vertex convention: provoking vertex i.
   Case stripFirst{"strip first", {}, {}};
   for (std::uint32_t i = 0; i + 2 < 6; ++i) {
-    if (i % 2 == 0) stripFirst.triangles.push_back({{i, i + 1, i + 2}, 0});
-    else stripFirst.triangles.push_back({{i + 1, i, i + 2}, 1});
+    if (i % 2 == 0)
+      stripFirst.triangles.push_back({{i, i + 1, i + 2}, 0});
+    else
+      stripFirst.triangles.push_back({{i + 1, i, i + 2}, 1});
   }
   cases.push_back(stripFirst);
   // Lists with each provoking index.
@@ -57,7 +64,8 @@ TEST(Provoking, ListsStripsFans) {
   // (last) or i+1 (first: GL's first-vertex convention for fans is not the hub).
   std::vector<glm::dvec3> disc = {{0, -1, -5}};
   for (int i = 0; i < 5; ++i)
-    disc.push_back(glm::dvec3(0, -1, -5) + 2.0 * glm::dvec3(std::cos(M_PI * i / 4), std::sin(M_PI * i / 4), 0));
+    disc.push_back(glm::dvec3(0, -1, -5) +
+                   2.0 * glm::dvec3(std::cos(M_PI * i / 4), std::sin(M_PI * i / 4), 0));
   Case fanLast{"fan last", {}, disc}, fanFirst{"fan first", {}, disc};
   for (std::uint32_t i = 0; i + 2 < 6; ++i) {
     fanLast.triangles.push_back({{0, i + 1, i + 2}, 2});
@@ -303,9 +311,9 @@ TEST(Gouraud, VertexColourIsTheSharedModel) {
     const RenderOutput out = render(t, options(65, 65, Shading::Gouraud));
     const auto params = makeLightingParams<double>(t, true);
     const Face face = flip ? Face::Back : Face::Front;
-    const glm::dvec3 expected = gl::shade<gl::kAllFeatures>(
-        params, resolveMaterial<double>(t, t.meshes[0], face, glm::dvec4(1.0)), hub,
-        flip ? -hubNormal : hubNormal);
+    const glm::dvec3 expected =
+        gl::shade<gl::kAllFeatures>(params, resolveMaterial<double>(t, t.meshes[0], face, glm::dvec4(1.0)),
+                                    hub, flip ? -hubNormal : hubNormal);
     const glm::dvec3 c = pixel(out, 30, 27);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i], expected[i], 1e-6) << flip;
     EXPECT_GT(expected.x + expected.y + expected.z, 0.1);

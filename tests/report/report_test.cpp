@@ -185,7 +185,8 @@ TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
   const std::string text = readFile(out);
   EXPECT_NE(text.find("ia.width " + std::to_string(40 * zoom) + "px"), std::string::npos) << text;
   EXPECT_NE(text.find("clip inset(0 0 0 50%)"), std::string::npos) << text;
-  EXPECT_NE(text.find("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")"), std::string::npos) << text;
+  EXPECT_NE(text.find("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")"), std::string::npos)
+      << text;
   int checked = 0;
   for (const ReportImage& im : s.pages[0].images()) {
     const Image png = readImage((dir / im.file).string());
@@ -233,7 +234,8 @@ std::map<std::string, SvgSeries> svgSeries(const std::string& svg) {
     if (nameEnd == std::string::npos || bodyBegin == std::string::npos || bodyEnd == std::string::npos) break;
     const std::string body = svg.substr(bodyBegin + 1, bodyEnd - bodyBegin - 1);
     SvgSeries s;
-    for (std::size_t p = body.find("<circle"); p != std::string::npos; p = body.find("<circle", p + 1)) ++s.markers;
+    for (std::size_t p = body.find("<circle"); p != std::string::npos; p = body.find("<circle", p + 1))
+      ++s.markers;
     s.dashed = body.find("<path") != std::string::npos && body.find("stroke-dasharray") != std::string::npos;
     out[svg.substr(nameBegin, nameEnd - nameBegin)] = s;
   }
@@ -314,7 +316,8 @@ TEST(ReportArtefacts, PageAndPlotsHoldTheRunsNumbersAndTheAnalyticCurves) {
   EXPECT_NE(readFile(out / "index.html").find("href=\"artefacts.html\""), std::string::npos);
   const std::string readme = readFile(out / "README.md");
   EXPECT_NE(readme.find("## Artefacts"), std::string::npos);
-  for (const std::string& svg : {s.artefacts.perspectiveSvg, s.artefacts.orientationSvg, s.artefacts.silhouetteSvg}) {
+  for (const std::string& svg :
+       {s.artefacts.perspectiveSvg, s.artefacts.orientationSvg, s.artefacts.silhouetteSvg}) {
     EXPECT_TRUE(fs::exists(out / svg)) << svg;
     EXPECT_NE(readFile(out / "artefacts.html").find("src=\"" + svg + "\""), std::string::npos) << svg;
     EXPECT_NE(readme.find("](" + svg + ")"), std::string::npos) << svg;
@@ -501,7 +504,8 @@ TEST(ReportFolder, AFailedRunLeavesNothingAndKeepsThePreviousReport) {
 
   // Refused up front: a second scene that does not exist, or does not load.
   const std::string broken = std::string(SHADELAB_TEST_DATA) + "/broken/accessor_bad_type.gltf";
-  EXPECT_THROW(writeReport({sphere, (dir / "in" / "missing.gltf").string()}, out.string(), tinyReport()), InputError);
+  EXPECT_THROW(writeReport({sphere, (dir / "in" / "missing.gltf").string()}, out.string(), tinyReport()),
+               InputError);
   EXPECT_THROW(writeReport({kSphereGallery, broken}, out.string(), tinyReport()), InputError);
   // Failing late: the artefacts section refuses its options only after every scene rendered.
   ReportOptions late = tinyReport();
@@ -532,7 +536,8 @@ TEST(ReportFolder, ARerunLeavesOnlyItsOwnPages) {
   const ReportSummary s = writeReport({a}, out.string(), tinyReport());
   ASSERT_EQ(s.pages.size(), 1u);
   EXPECT_TRUE(fs::exists(out / "a.html"));
-  for (const char* f : {"b.html", "b", "sphere-6.html", "sphere-6", "scenes"}) EXPECT_FALSE(fs::exists(out / f)) << f;
+  for (const char* f : {"b.html", "b", "sphere-6.html", "sphere-6", "scenes"})
+    EXPECT_FALSE(fs::exists(out / f)) << f;
   EXPECT_EQ(readFile(out / "index.html").find("b.html"), std::string::npos);
   EXPECT_EQ(entries(out), (std::vector<std::string>{"README.md", "a", "a.html", "index.html"}));
   EXPECT_EQ(entries(dir), (std::vector<std::string>{"in", "out"}));
@@ -563,7 +568,9 @@ TEST(ReportCommand, FailedRunKeepsThePreviousReportAndARerunDropsStalePages) {
   const fs::path dir = tempDir("report-page-cli-atomic", TempDirState::Absent);
   fs::create_directories(dir);
   const fs::path out = dir / "r", log = dir / "log.txt";
-  const std::string common = " -o " + out.string() + " --size 16x16 --tessellations 6 --reference-spp 1 --no-tradeoff --no-artefacts -q";
+  const std::string common =
+      " -o " + out.string() +
+      " --size 16x16 --tessellations 6 --reference-spp 1 --no-tradeoff --no-artefacts -q";
   const std::string a = std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf";
   const std::string b = std::string(SHADELAB_SOURCE_DIR) + "/scenes/perspective-receding.gltf";
   ASSERT_EQ(runShadelab("report " + a + " " + b + common).exitCode, 0);

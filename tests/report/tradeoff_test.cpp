@@ -83,7 +83,10 @@ TEST(Tradeoff, ErrorOfAnImageAgainstItselfIsZero) {
 }
 
 TEST(Tradeoff, FileWithAnExactSphereIsSweptOverRetessellations) {
-  TradeoffGroup g{"silhouette-sphere-6", {std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf"}, {0}, {6, 32}};
+  TradeoffGroup g{"silhouette-sphere-6",
+                  {std::string(SHADELAB_SOURCE_DIR) + "/scenes/silhouette-sphere-6.gltf"},
+                  {0},
+                  {6, 32}};
   TradeoffOptions o;
   o.viewport = {48, 48};
   o.spps = {1};
@@ -98,11 +101,16 @@ TEST(Tradeoff, FileWithAnExactSphereIsSweptOverRetessellations) {
   // Re-tessellating at the file's own N draws the same sphere; a finer one is closer to the truth.
   EXPECT_NEAR(r.points[1].rms, r.points[0].rms, 0.1 * r.points[0].rms);
   EXPECT_LT(r.points[2].rms, 0.5 * r.points[0].rms);
-  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) { return l.find("re-tessellated") != std::string::npos; }));
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) {
+    return l.find("re-tessellated") != std::string::npos;
+  }));
 }
 
 TEST(Tradeoff, FileWithoutSurfacesKeepsItsOwnTessellation) {
-  TradeoffGroup g{"perspective-receding", {std::string(SHADELAB_SOURCE_DIR) + "/scenes/perspective-receding.gltf"}, {0}, {8, 16}};
+  TradeoffGroup g{"perspective-receding",
+                  {std::string(SHADELAB_SOURCE_DIR) + "/scenes/perspective-receding.gltf"},
+                  {0},
+                  {8, 16}};
   TradeoffOptions o;
   o.viewport = {32, 32};
   o.spps = {1};
@@ -112,7 +120,9 @@ TEST(Tradeoff, FileWithoutSurfacesKeepsItsOwnTessellation) {
   const TradeoffResult r = runTradeoff(g, o, [&](const std::string& l) { lines.push_back(l); });
   ASSERT_EQ(r.points.size(), 1u);
   EXPECT_EQ(r.points[0].tessellation, 0);
-  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) { return l.find("only the file's own") != std::string::npos; }));
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) {
+    return l.find("only the file's own") != std::string::npos;
+  }));
 }
 
 TEST(TradeoffCommand, EndToEndWritesJsonAndSvg) {
@@ -158,10 +168,10 @@ TEST(TradeoffCommand, RefusesEveryBadRequestBeforeRendering) {
   struct Case {
     std::string args, option;
   };
-  for (const Case& c : {Case{"sphere-gallery --spp 3", "--spp"}, Case{file + " --spp 1,4,3", "--spp"},
-                        Case{file + " --reference-spp 3", "--reference-spp"},
-                        Case{file + " --threads 5000", "--threads"},
-                        Case{file + " sphere-gallery /nonexistent/second.gltf", "/nonexistent/second.gltf"}}) {
+  for (const Case& c :
+       {Case{"sphere-gallery --spp 3", "--spp"}, Case{file + " --spp 1,4,3", "--spp"},
+        Case{file + " --reference-spp 3", "--reference-spp"}, Case{file + " --threads 5000", "--threads"},
+        Case{file + " sphere-gallery /nonexistent/second.gltf", "/nonexistent/second.gltf"}}) {
     const test::CommandResult r =
         runShadelab("tradeoff " + c.args + " --size 16x16" + outputs, Stderr::Merged);
     EXPECT_EQ(r.exitCode, 2) << c.args;

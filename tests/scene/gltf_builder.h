@@ -40,8 +40,8 @@ class GltfBuilder {
     doc["bufferViews"].push_back(v);
     return int(doc["bufferViews"].size() - 1);
   }
-  int addAccessor(int view, int componentType, std::size_t count, const char* type,
-                  bool normalized = false, std::size_t byteOffset = 0) {
+  int addAccessor(int view, int componentType, std::size_t count, const char* type, bool normalized = false,
+                  std::size_t byteOffset = 0) {
     Json a = {{"componentType", componentType}, {"count", count}, {"type", type}};
     if (view >= 0) a["bufferView"] = view;
     if (normalized) a["normalized"] = true;
@@ -50,8 +50,8 @@ class GltfBuilder {
     return int(doc["accessors"].size() - 1);
   }
   template <typename T>
-  int addData(const std::vector<T>& values, int componentType, const char* type,
-              std::size_t components, bool normalized = false) {
+  int addData(const std::vector<T>& values, int componentType, const char* type, std::size_t components,
+              bool normalized = false) {
     const int view = addView(values.data(), values.size() * sizeof(T));
     return addAccessor(view, componentType, values.size() / components, type, normalized);
   }
@@ -92,9 +92,7 @@ class GltfBuilder {
   Json& rootExtension() { return doc["extensions"]["SHADELAB_fixed_function"]; }
 
   // A unit right triangle in the z = 0 plane facing +Z; returns the primitive JSON.
-  Json triangle() {
-    return {{"attributes", {{"POSITION", addVec3({0, 0, 0, 1, 0, 0, 0, 1, 0})}}}};
-  }
+  Json triangle() { return {{"attributes", {{"POSITION", addVec3({0, 0, 0, 1, 0, 0, 0, 1, 0})}}}}; }
 
   std::string gltfText() const {
     Json d = doc;
@@ -116,7 +114,8 @@ class GltfBuilder {
     auto u32 = [&](std::uint32_t v) {
       for (int i = 0; i < 4; ++i) out.push_back((v >> (8 * i)) & 0xff);
     };
-    const std::uint32_t total = 12 + 8 + std::uint32_t(json.size()) + (bin.empty() ? 0 : 8 + std::uint32_t(bin.size()));
+    const std::uint32_t total =
+        12 + 8 + std::uint32_t(json.size()) + (bin.empty() ? 0 : 8 + std::uint32_t(bin.size()));
     out.insert(out.end(), {'g', 'l', 'T', 'F'});
     u32(2);
     u32(total);

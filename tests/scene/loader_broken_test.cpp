@@ -21,7 +21,8 @@
 namespace shadelab {
 namespace {
 
-const std::filesystem::path kBroken = std::filesystem::path(SHADELAB_SOURCE_DIR) / "tests" / "data" / "broken";
+const std::filesystem::path kBroken =
+    std::filesystem::path(SHADELAB_SOURCE_DIR) / "tests" / "data" / "broken";
 const std::filesystem::path kContract =
     std::filesystem::path(SHADELAB_SOURCE_DIR) / "docs" / "SCENE_FORMAT.md";
 
@@ -127,16 +128,18 @@ TEST(scene_broken, EveryFileNamesASectionOfTheContract) {
 
 // The check above can fail: rows with a missing, malformed or unknown section are reported.
 TEST(scene_broken, SectionCheckReportsMissingAndUnknownSections) {
-  std::istringstream doc("# Title\n## 0. Files\n### 0.1 JSON\n## 2. Geometry\n### 2.1 Polygons\n"
-                         "#### not numbered\n##no space 3.\n");
+  std::istringstream doc(
+      "# Title\n## 0. Files\n### 0.1 JSON\n## 2. Geometry\n### 2.1 Polygons\n"
+      "#### not numbered\n##no space 3.\n");
   const std::set<std::string> headings = sectionHeadings(doc);
   EXPECT_EQ(headings, (std::set<std::string>{"0", "0.1", "2", "2.1"}));
-  std::istringstream tsv("# header\n"
-                         "ok.gltf\tasset\t§0.1\n"
-                         "two_columns.gltf\tasset\n"
-                         "empty.gltf\tasset\t\n"
-                         "no_sign.gltf\tasset\t2.1\n"
-                         "unknown.gltf\tasset\t§7\n");
+  std::istringstream tsv(
+      "# header\n"
+      "ok.gltf\tasset\t§0.1\n"
+      "two_columns.gltf\tasset\n"
+      "empty.gltf\tasset\t\n"
+      "no_sign.gltf\tasset\t2.1\n"
+      "unknown.gltf\tasset\t§7\n");
   const std::vector<ExpectedRow> rows = parseExpected(tsv);
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[0].path, "asset");
@@ -166,8 +169,7 @@ TEST_P(BrokenFile, IsRefusedNamingFileAndJsonPath) {
     EXPECT_EQ(e.file(), path);
     // The path is the error's own `where` (or starts it), not just somewhere in the text.
     EXPECT_EQ(e.where().rfind(expected.at(name), 0), 0u)
-        << name << ": expected the path '" << expected.at(name) << "', got '" << e.where()
-        << "' in: " << msg;
+        << name << ": expected the path '" << expected.at(name) << "', got '" << e.where() << "' in: " << msg;
     EXPECT_FALSE(e.problem().empty());
   }
 }
@@ -178,8 +180,7 @@ std::string testName(const ::testing::TestParamInfo<std::string>& info) {
   return s;
 }
 
-INSTANTIATE_TEST_SUITE_P(scene_broken, BrokenFile,
-                         ::testing::ValuesIn([] {
+INSTANTIATE_TEST_SUITE_P(scene_broken, BrokenFile, ::testing::ValuesIn([] {
                            const std::set<std::string> files = corpusFiles();
                            return std::vector<std::string>(files.begin(), files.end());
                          }()),

@@ -19,9 +19,10 @@ GltfBuilder withTriangle() {
 
 TEST(scene_camera, PerspectiveWithAndWithoutFarPlane) {
   GltfBuilder b = withTriangle();
-  const int finite = b.addCamera({{"type", "perspective"},
-                                  {"perspective", {{"yfov", 0.5}, {"znear", 0.25}, {"zfar", 50}}}});
-  const int infinite = b.addCamera({{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.5}}}});
+  const int finite =
+      b.addCamera({{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.25}, {"zfar", 50}}}});
+  const int infinite =
+      b.addCamera({{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.5}}}});
   b.addNode({{"name", "near"}, {"camera", finite}, {"translation", {0, 0, 5}}});
   b.addNode({{"name", "far"}, {"camera", infinite}, {"translation", {0, 0, 5}}});
   const Scene s = load(b, "cam_persp.gltf");
@@ -44,8 +45,8 @@ TEST(scene_camera, PerspectiveWithAndWithoutFarPlane) {
 
 TEST(scene_camera, OrthographicKeepsMagnifications) {
   GltfBuilder b = withTriangle();
-  const int c = b.addCamera({{"type", "orthographic"},
-                             {"orthographic", {{"xmag", 2}, {"ymag", 1.5}, {"znear", 0}, {"zfar", 20}}}});
+  const int c = b.addCamera(
+      {{"type", "orthographic"}, {"orthographic", {{"xmag", 2}, {"ymag", 1.5}, {"znear", 0}, {"zfar", 20}}}});
   b.addNode({{"name", "ortho"}, {"camera", c}, {"translation", {0, 0, 5}}});
   const Scene s = load(b, "cam_ortho.gltf");
   EXPECT_EQ(s.camera.projection, Camera::Projection::Orthographic);
@@ -102,8 +103,8 @@ TEST(scene_camera, UnknownCameraNameListsTheCameraNodes) {
 
 TEST(scene_camera, AspectRatioDifferentFromTheImageWarns) {
   GltfBuilder b = withTriangle();
-  const int c = b.addCamera({{"type", "perspective"},
-                             {"perspective", {{"yfov", 0.8}, {"znear", 0.1}, {"aspectRatio", 2.0}}}});
+  const int c = b.addCamera(
+      {{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}, {"aspectRatio", 2.0}}}});
   b.addNode({{"name", "cam"}, {"camera", c}, {"translation", {0, 0, 3}}});
   LoadOptions o;
   o.viewport = {512, 512};

@@ -57,9 +57,30 @@ TEST(scene_fuzz, MutatedJsonIsLoadedOrRefusedNeverCrashes) {
   const Json base = Json::parse(readFile(kScenes + "base_everything.gltf"));
   std::vector<Json::json_pointer> places;
   collect(base, Json::json_pointer(), places);
-  const std::vector<Json> values = {-1, 0, 1, 2, 3, 4, 5, 6, 7, 255, 65536, 4294967295u, -0.5, 0.5,
-                                    1e300, -1e300, 1e-300, "x", "VEC3", true, Json::array(),
-                                    Json::object(), Json::array({0, 0, 0}), nullptr};
+  const std::vector<Json> values = {-1,
+                                    0,
+                                    1,
+                                    2,
+                                    3,
+                                    4,
+                                    5,
+                                    6,
+                                    7,
+                                    255,
+                                    65536,
+                                    4294967295u,
+                                    -0.5,
+                                    0.5,
+                                    1e300,
+                                    -1e300,
+                                    1e-300,
+                                    "x",
+                                    "VEC3",
+                                    true,
+                                    Json::array(),
+                                    Json::object(),
+                                    Json::array({0, 0, 0}),
+                                    nullptr};
   std::mt19937 rng(12345);
   int loaded = 0, refused = 0;
   for (int iter = 0; iter < 600; ++iter) {

@@ -42,9 +42,13 @@ TEST(scene_geometry, MatrixAndTrsNodesComposeIdentically) {
   const int mesh = b.addMesh(Json::array({b.triangle()}));
   const double h = std::sqrt(0.5);
   const int childTrs = b.addNode({{"mesh", mesh}, {"translation", {0, 1, 0}}}, false);
-  b.addNode({{"name", "trs"}, {"translation", {1, 2, 3}}, {"rotation", {0, h, 0, h}}, {"scale", {2, 2, 2}},
+  b.addNode({{"name", "trs"},
+             {"translation", {1, 2, 3}},
+             {"rotation", {0, h, 0, h}},
+             {"scale", {2, 2, 2}},
              {"children", {childTrs}}});
-  const int childM = b.addNode({{"mesh", mesh}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 1, 0, 1}}}, false);
+  const int childM =
+      b.addNode({{"mesh", mesh}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 1, 0, 1}}}, false);
   b.addNode({{"name", "matrix"}, {"matrix", matrix}, {"children", {childM}}});
   const Scene s = load(b, "hierarchy.gltf");
   ASSERT_EQ(s.meshes.size(), 2u);
@@ -129,10 +133,10 @@ TEST(scene_geometry, ColourComponentTypesAreNormalizedAndScaledByBaseColor) {
   const int pos = b.addVec3({0, 0, -1, 1, 0, -1, 0, 1, -1});
   const int mat = b.addMaterial({{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 1, 1, 0.5}}}}});
   const int cf = b.addVec4({1, 0.5, 0.25, 1, 0, 0, 0, 0, 1, 1, 1, 1});
-  const int cb = b.addData(std::vector<std::uint8_t>{255, 51, 0, 255, 0, 0, 0, 0, 255, 255, 255, 255},
-                           5121, "VEC4", 4, true);
-  const int cs = b.addData(std::vector<std::uint16_t>{65535, 13107, 0, 0, 0, 0, 65535, 65535, 65535},
-                           5123, "VEC3", 3, true);
+  const int cb = b.addData(std::vector<std::uint8_t>{255, 51, 0, 255, 0, 0, 0, 0, 255, 255, 255, 255}, 5121,
+                           "VEC4", 4, true);
+  const int cs = b.addData(std::vector<std::uint16_t>{65535, 13107, 0, 0, 0, 0, 65535, 65535, 65535}, 5123,
+                           "VEC3", 3, true);
   Json prims = Json::array();
   for (int c : {cf, cb, cs})
     prims.push_back({{"attributes", {{"POSITION", pos}, {"COLOR_0", c}}}, {"material", mat}});
@@ -225,8 +229,8 @@ TEST(scene_geometry, NormalsRenormalisedOnlyWhenNormalizeIsOn) {
 TEST(scene_geometry, MirroredNodeKeepsFrontFacesCounterClockwise) {
   GltfBuilder b;
   addIdentityCamera(b);
-  b.addNode({{"scale", {-1, 1, 1}}, {"translation", {0, 0, -3}},
-             {"mesh", b.addMesh(Json::array({b.triangle()}))}});
+  b.addNode(
+      {{"scale", {-1, 1, 1}}, {"translation", {0, 0, -3}}, {"mesh", b.addMesh(Json::array({b.triangle()}))}});
   const Scene s = load(b, "mirrored.gltf");
   const Mesh& m = s.meshes.at(0);
   const Triangle& t = m.triangles.at(0);

@@ -25,12 +25,15 @@ GltfBuilder sceneWithCamera() {
 
 TEST(scene_lights, WithoutExtensionMapsColorIntensityAndTypeDefaults) {
   GltfBuilder b = sceneWithCamera();
-  const int dir = b.addLight({{"type", "directional"}, {"name", "sun"}, {"color", {1, 0.5, 0.25}}, {"intensity", 2}});
+  const int dir =
+      b.addLight({{"type", "directional"}, {"name", "sun"}, {"color", {1, 0.5, 0.25}}, {"intensity", 2}});
   const int point = b.addLight({{"type", "point"}});
   const int spot = b.addLight({{"type", "spot"}, {"spot", {{"outerConeAngle", 0.5}}}, {"color", {0, 1, 0}}});
   const int spotDefault = b.addLight({{"type", "spot"}, {"spot", Json::object()}});
   b.addNode({{"extensions", {{"KHR_lights_punctual", {{"light", dir}}}}}});
-  b.addNode({{"name", "bulb"}, {"translation", {1, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", point}}}}}});
+  b.addNode({{"name", "bulb"},
+             {"translation", {1, 2, 3}},
+             {"extensions", {{"KHR_lights_punctual", {{"light", point}}}}}});
   b.addNode({{"translation", {0, 0, 5}}, {"extensions", {{"KHR_lights_punctual", {{"light", spot}}}}}});
   b.addNode({{"extensions", {{"KHR_lights_punctual", {{"light", spotDefault}}}}}});
   const Scene s = load(b, "lights_plain.gltf");
@@ -68,15 +71,21 @@ TEST(scene_lights, WithoutExtensionMapsColorIntensityAndTypeDefaults) {
 
 TEST(scene_lights, WithExtensionIgnoresColorAndTakesGlDefaultsForAbsentKeys) {
   GltfBuilder b = sceneWithCamera();
-  const int full = b.addLight({{"type", "point"}, {"color", {9, 9, 9}}, {"intensity", 9},
-                               {"extensions", {{kFF, {{"ambient", {0.1, 0.2, 0.3, 1}},
-                                                      {"diffuse", {0.4, 0.5, 0.6, 1}},
-                                                      {"specular", {0.7, 0.8, 0.9, 1}},
-                                                      {"attenuation", {1, 0.5, 0.25}},
-                                                      {"spotExponent", 3},
-                                                      {"spotCutoff", 60}}}}}});
-  const int empty = b.addLight({{"type", "point"}, {"color", {9, 9, 9}}, {"extensions", {{kFF, Json::object()}}}});
-  const int spot = b.addLight({{"type", "spot"}, {"spot", {{"outerConeAngle", 0.25}}},
+  const int full = b.addLight({{"type", "point"},
+                               {"color", {9, 9, 9}},
+                               {"intensity", 9},
+                               {"extensions",
+                                {{kFF,
+                                  {{"ambient", {0.1, 0.2, 0.3, 1}},
+                                   {"diffuse", {0.4, 0.5, 0.6, 1}},
+                                   {"specular", {0.7, 0.8, 0.9, 1}},
+                                   {"attenuation", {1, 0.5, 0.25}},
+                                   {"spotExponent", 3},
+                                   {"spotCutoff", 60}}}}}});
+  const int empty =
+      b.addLight({{"type", "point"}, {"color", {9, 9, 9}}, {"extensions", {{kFF, Json::object()}}}});
+  const int spot = b.addLight({{"type", "spot"},
+                               {"spot", {{"outerConeAngle", 0.25}}},
                                {"extensions", {{kFF, {{"diffuse", {1, 0, 0, 1}}}}}}});
   for (int l : {full, empty, spot}) b.addNode({{"extensions", {{"KHR_lights_punctual", {{"light", l}}}}}});
   const Scene s = load(b, "lights_ext.gltf");
@@ -113,7 +122,8 @@ TEST(scene_lights, DirectionsFollowTheNodeMinusZInEyeSpace) {
   const int sun = b.addLight({{"type", "directional"}});
   const int spot = b.addLight({{"type", "spot"}, {"spot", Json::object()}});
   b.addNode({{"rotation", {-h, 0, 0, h}}, {"extensions", {{"KHR_lights_punctual", {{"light", sun}}}}}});
-  b.addNode({{"rotation", {0, h, 0, h}}, {"translation", {0, 0, -3}},
+  b.addNode({{"rotation", {0, h, 0, h}},
+             {"translation", {0, 0, -3}},
              {"extensions", {{"KHR_lights_punctual", {{"light", spot}}}}}});
   const Scene s = load(b, "lights_dirs.gltf");
   ASSERT_EQ(s.lights.size(), 2u);
@@ -140,12 +150,18 @@ TEST(scene_lights, RangeIsIgnoredWithOneWarning) {
 TEST(scene_lights, AreaLightInEyeSpaceWithDefaultsAndEmulation) {
   GltfBuilder b = sceneWithCamera();
   // Scaled by 2 in x, turned 180 degrees about X so that it faces world +Z (toward the camera).
-  b.addNode({{"name", "panel"}, {"translation", {0, 1, 2}}, {"rotation", {1, 0, 0, 0}}, {"scale", {2, 1, 1}},
-             {"extensions", {{kFF, {{"areaLight", {{"size", {1, 0.5}}, {"emulation", {4, 2}},
-                                                   {"diffuse", {0.5, 0.5, 0.5, 1}},
-                                                   {"spotCutoff", 90}}}}}}}});
-  b.addNode({{"name", "bare"},
-             {"extensions", {{kFF, {{"areaLight", {{"size", {3, 3}}}}}}}}});
+  b.addNode({{"name", "panel"},
+             {"translation", {0, 1, 2}},
+             {"rotation", {1, 0, 0, 0}},
+             {"scale", {2, 1, 1}},
+             {"extensions",
+              {{kFF,
+                {{"areaLight",
+                  {{"size", {1, 0.5}},
+                   {"emulation", {4, 2}},
+                   {"diffuse", {0.5, 0.5, 0.5, 1}},
+                   {"spotCutoff", 90}}}}}}}});
+  b.addNode({{"name", "bare"}, {"extensions", {{kFF, {{"areaLight", {{"size", {3, 3}}}}}}}}});
   const Scene s = load(b, "area.gltf");
   ASSERT_EQ(s.areaLights.size(), 2u);
   const AreaLight& a = s.areaLights[0];

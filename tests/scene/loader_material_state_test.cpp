@@ -64,13 +64,18 @@ TEST(scene_material, PlainGltfMapsBaseColorAndEmission) {
 
 TEST(scene_material, ExtensionFrontBackShorthandAndGlDefaults) {
   GltfBuilder b;
-  const int both = b.addMaterial(
-      {{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.5, 0.5, 1}}}},
-       {"extensions", {{kFF, {{"front", {{"ambient", {0.2, 0, 0, 1}}, {"diffuse", {1, 0, 0, 1}},
-                                         {"specular", {1, 1, 1, 1}}, {"shininess", 32}}},
-                              {"back", {{"diffuse", {0, 0, 1, 1}}}}}}}}});
+  const int both = b.addMaterial({{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.5, 0.5, 1}}}},
+                                  {"extensions",
+                                   {{kFF,
+                                     {{"front",
+                                       {{"ambient", {0.2, 0, 0, 1}},
+                                        {"diffuse", {1, 0, 0, 1}},
+                                        {"specular", {1, 1, 1, 1}},
+                                        {"shininess", 32}}},
+                                      {"back", {{"diffuse", {0, 0, 1, 1}}}}}}}}});
   const int shorthand = b.addMaterial(
-      {{"extensions", {{kFF, {{"diffuse", {0, 1, 0, 1}}, {"emission", {0.1, 0.1, 0.1, 1}}, {"shininess", 200}}}}}});
+      {{"extensions",
+        {{kFF, {{"diffuse", {0, 1, 0, 1}}, {"emission", {0.1, 0.1, 0.1, 1}}, {"shininess", 200}}}}}});
   const int empty = b.addMaterial({{"extensions", {{kFF, Json::object()}}}});
   const Scene s = loadWithMaterials(b, {both, shorthand, empty}, false, "mat_ext.gltf");
   const Material& m = s.materials.at(0);
@@ -160,15 +165,21 @@ TEST(scene_state, DefaultsWithoutTheRootExtension) {
 
 TEST(scene_state, EveryKeyIsRead) {
   GltfBuilder b;
-  b.rootExtension() = {{"lighting", false},
-                       {"lightModel", {{"ambient", {0.1, 0.2, 0.3, 1}}, {"localViewer", true}, {"twoSide", true}}},
-                       {"specular", "phong"},
-                       {"colorMaterial", Json::object()},
-                       {"normalize", false},
-                       {"provokingVertex", "first"},
-                       {"fog", {{"mode", "linear"}, {"color", {0.5, 0.6, 0.7}}, {"start", 2}, {"end", 8},
-                                {"density", 0.5}, {"distance", "radial"}}},
-                       {"background", {0.1, 0.2, 0.3}}};
+  b.rootExtension() = {
+      {"lighting", false},
+      {"lightModel", {{"ambient", {0.1, 0.2, 0.3, 1}}, {"localViewer", true}, {"twoSide", true}}},
+      {"specular", "phong"},
+      {"colorMaterial", Json::object()},
+      {"normalize", false},
+      {"provokingVertex", "first"},
+      {"fog",
+       {{"mode", "linear"},
+        {"color", {0.5, 0.6, 0.7}},
+        {"start", 2},
+        {"end", 8},
+        {"density", 0.5},
+        {"distance", "radial"}}},
+      {"background", {0.1, 0.2, 0.3}}};
   const Scene s = loadWithMaterials(b, {-1}, false, "state_all.gltf");
   const SceneState& st = s.state;
   EXPECT_FALSE(st.lighting);
@@ -196,7 +207,8 @@ TEST(scene_state, EveryKeyIsRead) {
 
 TEST(scene_state, FogModesAndDefaults) {
   GltfBuilder b;
-  b.rootExtension()["fog"] = {{"mode", "depthcue"}, {"near", 1}, {"far", 5}, {"nearScale", 0.9}, {"farScale", 0.1}};
+  b.rootExtension()["fog"] = {
+      {"mode", "depthcue"}, {"near", 1}, {"far", 5}, {"nearScale", 0.9}, {"farScale", 0.1}};
   const Scene s = loadWithMaterials(b, {-1}, false, "fog_depthcue.gltf");
   EXPECT_EQ(s.state.fog.mode, FogMode::DepthCue);
   EXPECT_EQ(s.state.fog.nearDistance, 1.0);
@@ -231,7 +243,8 @@ TEST(scene_polygons, FanTrianglesBecomePolygonsWithFirstVertexProvoking) {
                              5, 0, -2, 6, 0, -2, 5, 1, -2});
   const int ind = b.addIndices({0, 1, 2, 0, 2, 3, 0, 3, 4, 5, 6, 7});
   const int counts = b.addIndices32({5, 3});
-  b.addNode({{"mesh", b.addMesh(Json::array({{{"attributes", {{"POSITION", pos}}}, {"indices", ind},
+  b.addNode({{"mesh", b.addMesh(Json::array({{{"attributes", {{"POSITION", pos}}},
+                                              {"indices", ind},
                                               {"extensions", {{kFF, {{"polygons", counts}}}}}}}))}});
   const Scene s = load(b, "polygons_fan.gltf");
   const Mesh& m = s.meshes.at(0);
@@ -257,8 +270,9 @@ TEST(scene_polygons, ConsecutiveVertexListsAreAcceptedToo) {
   // form would need 6 + 9 = 15).
   const int pos = b.addVec3({0, 0, -2, 1, 0, -2, 1, 1, -2, 0, 1, -2,  //
                              0, 0, -3, 2, 0, -3, 3, 1, -3, 1, 3, -3, -1, 1, -3});
-  b.addNode({{"mesh", b.addMesh(Json::array({{{"attributes", {{"POSITION", pos}}},
-                                              {"extensions", {{kFF, {{"polygons", b.addIndices32({4, 5})}}}}}}}))}});
+  b.addNode({{"mesh",
+              b.addMesh(Json::array({{{"attributes", {{"POSITION", pos}}},
+                                      {"extensions", {{kFF, {{"polygons", b.addIndices32({4, 5})}}}}}}}))}});
   const Mesh m = load(b, "polygons_consecutive.gltf").meshes.at(0);
   ASSERT_EQ(m.polygons.size(), 2u);
   EXPECT_EQ(m.polygons[1].first, 4u);
@@ -275,9 +289,11 @@ TEST(scene_polygons, MirroredNodeReversesPolygonsKeepingTheFirstVertex) {
   addIdentityCamera(b);
   const int pos = b.addVec3({0, 0, -2, 1, 0, -2, 1, 1, -2, 0, 1, -2});
   const int ind = b.addIndices({0, 1, 2, 0, 2, 3});
-  b.addNode({{"scale", {-1, 1, 1}},
-             {"mesh", b.addMesh(Json::array({{{"attributes", {{"POSITION", pos}}}, {"indices", ind},
-                                              {"extensions", {{kFF, {{"polygons", b.addIndices32({4})}}}}}}}))}});
+  b.addNode(
+      {{"scale", {-1, 1, 1}},
+       {"mesh", b.addMesh(Json::array({{{"attributes", {{"POSITION", pos}}},
+                                        {"indices", ind},
+                                        {"extensions", {{kFF, {{"polygons", b.addIndices32({4})}}}}}}}))}});
   const Mesh m = load(b, "polygons_mirrored.gltf").meshes.at(0);
   const std::vector<std::uint32_t> expected = {0, 3, 2, 1};
   EXPECT_EQ(m.polygonVertices, expected);
@@ -294,9 +310,10 @@ GltfBuilder polygonScene(const std::vector<float>& xy) {
   const std::uint16_t n = std::uint16_t(xy.size() / 2);
   std::vector<std::uint16_t> fan;
   for (std::uint16_t i = 1; i + 1 < n; ++i) fan.insert(fan.end(), {0, i, std::uint16_t(i + 1)});
-  b.addNode({{"mesh", b.addMesh(Json::array({{{"attributes", {{"POSITION", b.addVec3(pos)}}},
-                                              {"indices", b.addIndices(fan)},
-                                              {"extensions", {{kFF, {{"polygons", b.addIndices32({n})}}}}}}}))}});
+  b.addNode(
+      {{"mesh", b.addMesh(Json::array({{{"attributes", {{"POSITION", b.addVec3(pos)}}},
+                                        {"indices", b.addIndices(fan)},
+                                        {"extensions", {{kFF, {{"polygons", b.addIndices32({n})}}}}}}}))}});
   return b;
 }
 
@@ -325,10 +342,12 @@ TEST(scene_surfaces, EveryTypeIsReadInModelSpace) {
   addIdentityCamera(b);
   const int mesh = b.addMesh(Json::array({b.triangle()}));
   // A bilinear surface needs quads: a unit square as the triangle pair (0, 1, 2), (0, 2, 3).
-  const int quad = b.addMesh(Json::array({{{"attributes", {{"POSITION", b.addVec3({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0})}}},
-                                           {"indices", b.addIndices({0, 1, 2, 0, 2, 3})}}}));
+  const int quad =
+      b.addMesh(Json::array({{{"attributes", {{"POSITION", b.addVec3({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0})}}},
+                              {"indices", b.addIndices({0, 1, 2, 0, 2, 3})}}}));
   auto node = [&](const Json& surface, int nodeMesh = -1) {
-    b.addNode({{"mesh", nodeMesh < 0 ? mesh : nodeMesh}, {"translation", {0, 0, -5}},
+    b.addNode({{"mesh", nodeMesh < 0 ? mesh : nodeMesh},
+               {"translation", {0, 0, -5}},
                {"extensions", {{kFF, {{"surface", surface}}}}}});
   };
   node({{"type", "sphere"}, {"center", {1, 2, 3}}, {"radius", 0.5}});
@@ -387,15 +406,16 @@ TEST(scene_features, DiffuseOnlyDirectionalSceneNeedsNoSpecularAttenuationOrSpot
   const int plain = b.addMaterial({{"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.2, 0.2, 1}}}}});
   const Scene s = loadWithMaterials(b, {plain}, false, "features_diffuse.gltf");
   EXPECT_TRUE(featuresOf(s).has(kFeatureLighting));
-  for (Feature f : {kFeatureSpecular, kFeatureAttenuation, kFeatureSpot, kFeaturePositional,
-                    kFeatureFog, kFeatureEmission, kFeatureVertexColor, kFeatureColorMaterial,
-                    kFeatureAreaLights, kFeaturePolygons, kFeatureExactSurfaces})
+  for (Feature f : {kFeatureSpecular, kFeatureAttenuation, kFeatureSpot, kFeaturePositional, kFeatureFog,
+                    kFeatureEmission, kFeatureVertexColor, kFeatureColorMaterial, kFeatureAreaLights,
+                    kFeaturePolygons, kFeatureExactSurfaces})
     EXPECT_FALSE(featuresOf(s).has(f)) << featuresOf(s).describe();
 }
 
 TEST(scene_features, SpecularSpotAndAttenuationAppearWhenUsed) {
   GltfBuilder b;
-  const int spot = b.addLight({{"type", "spot"}, {"spot", Json::object()}});  // glTF spot: inverse square, 45 degrees
+  const int spot =
+      b.addLight({{"type", "spot"}, {"spot", Json::object()}});  // glTF spot: inverse square, 45 degrees
   b.addNode({{"translation", {0, 0, 2}}, {"extensions", {{"KHR_lights_punctual", {{"light", spot}}}}}});
   const int shiny = b.addMaterial({{"extensions", {{kFF, {{"specular", {1, 1, 1, 1}}, {"shininess", 16}}}}}});
   const Scene s = loadWithMaterials(b, {shiny}, false, "features_spot.gltf");

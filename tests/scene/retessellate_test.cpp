@@ -55,7 +55,8 @@ void expectOnSurface(const Mesh& m, const std::function<double(const glm::dvec3&
   ASSERT_EQ(m.facetNormalsEye.size(), m.triangles.size());
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     const Triangle& tri = m.triangles[t];
-    const glm::dvec3 centroid = (m.positionsEye[tri.v[0]] + m.positionsEye[tri.v[1]] + m.positionsEye[tri.v[2]]) / 3.0;
+    const glm::dvec3 centroid =
+        (m.positionsEye[tri.v[0]] + m.positionsEye[tri.v[1]] + m.positionsEye[tri.v[2]]) / 3.0;
     const glm::dvec3 outward = m.normalsEye[tri.v[0]] + m.normalsEye[tri.v[1]] + m.normalsEye[tri.v[2]];
     EXPECT_GT(glm::dot(m.facetNormalsEye[t], outward), 0.0) << "triangle " << t << " at " << centroid.x;
     EXPECT_NEAR(glm::length(m.facetNormalsEye[t]), 1.0, 1e-12) << "triangle " << t << " is degenerate";
@@ -77,8 +78,9 @@ TEST(Retessellate, SphereLiesOnTheSurfaceWithOutwardFrontFaces) {
   // 12 segments x 6 rings: two pole fans of 12 triangles, 4 bands of 24
   EXPECT_EQ(m.triangles.size(), 2u * 12 + 4u * 24);
   for (const Triangle& t : m.triangles) EXPECT_EQ(t.provoking, 2u);  // GL's last vertex
-  expectOnSurface(m, [&](const glm::dvec3& p) { return glm::length(p - s.center) - s.radius; },
-                  [&](const glm::dvec3& p) { return glm::normalize(p - s.center); });
+  expectOnSurface(
+      m, [&](const glm::dvec3& p) { return glm::length(p - s.center) - s.radius; },
+      [&](const glm::dvec3& p) { return glm::normalize(p - s.center); });
 }
 
 TEST(Retessellate, MirroringTransformStillWindsFrontFacesOutward) {
@@ -87,8 +89,9 @@ TEST(Retessellate, MirroringTransformStillWindsFrontFacesOutward) {
   const glm::dmat4 mirrored = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -5)) *
                               glm::scale(glm::dmat4(1.0), glm::dvec3(-1.0, 1.0, 1.0));
   const Scene out = retessellate(sceneOf({surfaceMesh(s, mirrored)}), 8);
-  expectOnSurface(out.meshes[0], [](const glm::dvec3& p) { return glm::length(p) - 1.0; },
-                  [](const glm::dvec3& p) { return glm::normalize(p); });
+  expectOnSurface(
+      out.meshes[0], [](const glm::dvec3& p) { return glm::length(p) - 1.0; },
+      [](const glm::dvec3& p) { return glm::normalize(p); });
 }
 
 TEST(Retessellate, CylinderAndTorus) {
@@ -110,16 +113,18 @@ TEST(Retessellate, CylinderAndTorus) {
   EXPECT_EQ(out.meshes[1].triangles.size(), 10u * 5 * 2);
   const auto alongAxis = [&](const glm::dvec3& p) { return glm::dot(p - c.center, c.axis); };
   const auto radialC = [&](const glm::dvec3& p) { return p - c.center - alongAxis(p) * c.axis; };
-  expectOnSurface(out.meshes[0], [&](const glm::dvec3& p) { return glm::length(radialC(p)) - c.radius; },
-                  [&](const glm::dvec3& p) { return glm::normalize(radialC(p)); });
+  expectOnSurface(
+      out.meshes[0], [&](const glm::dvec3& p) { return glm::length(radialC(p)) - c.radius; },
+      [&](const glm::dvec3& p) { return glm::normalize(radialC(p)); });
   for (const glm::dvec3& pEye : out.meshes[0].positionsEye)
     EXPECT_LE(std::abs(alongAxis(pEye - glm::dvec3(0, 0, -6))), c.height / 2 + 1e-12);
   const auto tubeCentre = [&](const glm::dvec3& p) {
     const glm::dvec3 inPlane(p.x, p.y, 0.0);
     return t.majorRadius * glm::normalize(inPlane);
   };
-  expectOnSurface(out.meshes[1], [&](const glm::dvec3& p) { return glm::length(p - tubeCentre(p)) - t.minorRadius; },
-                  [&](const glm::dvec3& p) { return glm::normalize(p - tubeCentre(p)); });
+  expectOnSurface(
+      out.meshes[1], [&](const glm::dvec3& p) { return glm::length(p - tubeCentre(p)) - t.minorRadius; },
+      [&](const glm::dvec3& p) { return glm::normalize(p - tubeCentre(p)); });
 }
 
 TEST(Retessellate, MatchesTheGeneratorsSphereAtTheSameSegmentCount) {
@@ -194,7 +199,8 @@ TEST(Retessellate, KeepsFacetShadingPolygonsAndTheProvokingVertex) {
   const Mesh& q = out.meshes[1];
   // 8 x 4: 16 pole triangles and 16 planar quads
   ASSERT_EQ(q.polygons.size(), 32u);
-  EXPECT_EQ(std::count_if(q.polygons.begin(), q.polygons.end(), [](const Polygon& p) { return p.count == 4; }), 16);
+  EXPECT_EQ(
+      std::count_if(q.polygons.begin(), q.polygons.end(), [](const Polygon& p) { return p.count == 4; }), 16);
   EXPECT_EQ(q.triangles.size(), 16u + 2u * 16u);
   for (const Polygon& p : q.polygons) {
     if (p.count != 4) continue;

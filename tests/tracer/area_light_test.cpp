@@ -193,7 +193,8 @@ TEST(AreaLight, FineEmulationApproachesTheIntegral) {
     o.colorDouble = &emulated;
     render(e, o);
     double worst = 0.0;
-    for (std::size_t i = 0; i < emulated.size(); ++i) worst = std::max(worst, glm::length(emulated[i] - integral[i]));
+    for (std::size_t i = 0; i < emulated.size(); ++i)
+      worst = std::max(worst, glm::length(emulated[i] - integral[i]));
     std::printf("emulation %dx%d: worst |emulated - integral| %.3g\n", m, m, worst);
     EXPECT_LT(worst, previous);
     previous = worst;

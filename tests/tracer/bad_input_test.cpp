@@ -129,12 +129,13 @@ TEST(Inspect, EveryTermOfTheCentreSample) {
   o.colorDouble = &color;
   render(s, o);
   const std::string text = inspectPixel(s, o, 4, 4);
-  for (const char* word : {"hit: sphere", "pEye", "nEye", "facing front", "material 'test'", "light 0",
-                           "att", "spot", "nDotL", "ambient", "diffuse", "specular", "contribution",
-                           "unclamped", "clamped", "fog: distance", "factor", "colour"})
+  for (const char* word : {"hit: sphere", "pEye", "nEye", "facing front", "material 'test'", "light 0", "att",
+                           "spot", "nDotL", "ambient", "diffuse", "specular", "contribution", "unclamped",
+                           "clamped", "fog: distance", "factor", "colour"})
     EXPECT_NE(text.find(word), std::string::npos) << word << "\n" << text;
   char expected[128];
-  std::snprintf(expected, sizeof expected, "colour (%.9g, %.9g, %.9g)", color[40].x, color[40].y, color[40].z);
+  std::snprintf(expected, sizeof expected, "colour (%.9g, %.9g, %.9g)", color[40].x, color[40].y,
+                color[40].z);
   EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
   const std::string miss = inspectPixel(s, o, 0, 0);
   EXPECT_NE(miss.find("no hit: background"), std::string::npos) << miss;

@@ -17,8 +17,8 @@ namespace {
 using namespace testing;
 using namespace test;  // tests/support/scene_builders.h
 
-constexpr double kTolerance = 1e-6;   // the tracer's promised accuracy; see the printed maximum
-constexpr double kMargin = 1e-7;      // distance to a discontinuity below which a pixel is skipped
+constexpr double kTolerance = 1e-6;  // the tracer's promised accuracy; see the printed maximum
+constexpr double kMargin = 1e-7;     // distance to a discontinuity below which a pixel is skipped
 
 Scene baseSphereScene(Camera::Projection projection) {
   Scene s;
@@ -29,10 +29,9 @@ Scene baseSphereScene(Camera::Projection projection) {
   s.state.background = glm::dvec3(0.1, 0.2, 0.3);
   s.materials.push_back(makeMaterial({0.2, 0.1, 0.05}, {0.7, 0.5, 0.3}, {0.6, 0.6, 0.6}, 20.0));
   // Rotated and scaled in its node: the normal matrix is exercised.
-  const glm::dmat4 eyeFromModel =
-      glm::translate(glm::dmat4(1.0), glm::dvec3(0.1, -0.05, -4.0)) *
-      glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(glm::dvec3(1, 2, 3))) *
-      glm::scale(glm::dmat4(1.0), glm::dvec3(1.2));
+  const glm::dmat4 eyeFromModel = glm::translate(glm::dmat4(1.0), glm::dvec3(0.1, -0.05, -4.0)) *
+                                  glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(glm::dvec3(1, 2, 3))) *
+                                  glm::scale(glm::dmat4(1.0), glm::dvec3(1.2));
   s.meshes.push_back(sphereMesh({.radius = 1.0,
                                  .stacks = 12,
                                  .slices = 24,
@@ -77,7 +76,8 @@ std::vector<SphereCase> sphereCases() {
   cases.push_back({"spot_cutoff_exponent", [](Scene& s) {
                      Light l = point({0.5, 3, -2}, {1, 0.1, 0});
                      l.type = LightType::Spot;
-                     l.spotDirectionEye = glm::normalize(glm::dvec3(0.1, -0.05, -4.0) - glm::dvec3(0.5, 3, -2));
+                     l.spotDirectionEye =
+                         glm::normalize(glm::dvec3(0.1, -0.05, -4.0) - glm::dvec3(0.5, 3, -2));
                      l.spotCutoffDegrees = 25.0;
                      l.spotExponent = 8.0;
                      s.lights.push_back(l);
@@ -108,25 +108,28 @@ std::vector<SphereCase> sphereCases() {
                      s.state.lighting = false;
                      s.lights.push_back(directional({1, 1, 1}));
                    }});
-  const std::pair<const char*, FogMode> modes[] = {
-      {"linear", FogMode::Linear}, {"exp", FogMode::Exp}, {"exp2", FogMode::Exp2}, {"depthcue", FogMode::DepthCue}};
+  const std::pair<const char*, FogMode> modes[] = {{"linear", FogMode::Linear},
+                                                   {"exp", FogMode::Exp},
+                                                   {"exp2", FogMode::Exp2},
+                                                   {"depthcue", FogMode::DepthCue}};
   for (const auto& [modeName, mode] : modes)
     for (FogDistance dist : {FogDistance::EyePlane, FogDistance::Radial})
-      cases.push_back({std::string("fog_") + modeName + (dist == FogDistance::Radial ? "_radial" : "_eyeplane"),
-                       [mode, dist](Scene& s) {
-                         s.lights.push_back(point({2, 2, -1}, {0.5, 0.2, 0.05}));
-                         Fog& f = s.state.fog;
-                         f.mode = mode;
-                         f.distance = dist;
-                         f.color = glm::dvec3(0.5, 0.6, 0.7);
-                         f.start = 2.5;
-                         f.end = 6.0;
-                         f.density = 0.25;
-                         f.nearDistance = 3.0;
-                         f.farDistance = 4.5;
-                         f.nearScale = 0.9;
-                         f.farScale = 0.1;
-                       }});
+      cases.push_back(
+          {std::string("fog_") + modeName + (dist == FogDistance::Radial ? "_radial" : "_eyeplane"),
+           [mode, dist](Scene& s) {
+             s.lights.push_back(point({2, 2, -1}, {0.5, 0.2, 0.05}));
+             Fog& f = s.state.fog;
+             f.mode = mode;
+             f.distance = dist;
+             f.color = glm::dvec3(0.5, 0.6, 0.7);
+             f.start = 2.5;
+             f.end = 6.0;
+             f.density = 0.25;
+             f.nearDistance = 3.0;
+             f.farDistance = 4.5;
+             f.nearScale = 0.9;
+             f.farScale = 0.1;
+           }});
   return cases;
 }
 
@@ -138,19 +141,21 @@ TEST_P(SphereClosedForm, EveryPixelMatchesTheFormula) {
   c.configure(s);
   int compared = 0, hits = 0;
   const double worst = compareSphereImage(s, {0.1, -0.05, -4.0}, 1.2, 40, 32, &compared, &hits, kTolerance);
-  std::printf("[ %s ] worst |diff| %.3g over %d pixels (%d on the sphere)\n", c.name.c_str(), worst, compared, hits);
+  std::printf("[ %s ] worst |diff| %.3g over %d pixels (%d on the sphere)\n", c.name.c_str(), worst, compared,
+              hits);
   EXPECT_GT(hits, 300);
   EXPECT_GT(compared, 40 * 32 - 200);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, SphereClosedForm,
-    ::testing::Combine(::testing::Range(0, int(sphereCases().size())),
-                       ::testing::Values(Camera::Projection::Perspective, Camera::Projection::Orthographic)),
-    [](const auto& info) {
-      return sphereCases()[std::size_t(std::get<0>(info.param))].name +
-             (std::get<1>(info.param) == Camera::Projection::Perspective ? "_persp" : "_ortho");
-    });
+INSTANTIATE_TEST_SUITE_P(Cases, SphereClosedForm,
+                         ::testing::Combine(::testing::Range(0, int(sphereCases().size())),
+                                            ::testing::Values(Camera::Projection::Perspective,
+                                                              Camera::Projection::Orthographic)),
+                         [](const auto& info) {
+                           return sphereCases()[std::size_t(std::get<0>(info.param))].name +
+                                  (std::get<1>(info.param) == Camera::Projection::Perspective ? "_persp"
+                                                                                              : "_ortho");
+                         });
 
 // A plane of two triangles with affine vertex colours driving ambient and diffuse (colour
 // material): barycentric interpolation of an affine function is exact, so the closed form is
@@ -165,7 +170,8 @@ TEST(PlaneClosedForm, ColourMaterialSpotLocalViewer) {
     s.state.colorMaterial.mode = ColorMaterialMode::AmbientAndDiffuse;
     s.materials.push_back(makeMaterial({0.2, 0.2, 0.2}, {0.8, 0.8, 0.8}, {0.5, 0.4, 0.3}, 12.0));
     auto colorAt = [](const glm::dvec3& p) {
-      return glm::dvec4(0.2 + 0.1 * (p.x + 3.0), 0.7 - 0.05 * (p.y + 3.0), 0.3 + 0.02 * (p.x + p.y + 6.0), 1.0);
+      return glm::dvec4(0.2 + 0.1 * (p.x + 3.0), 0.7 - 0.05 * (p.y + 3.0), 0.3 + 0.02 * (p.x + p.y + 6.0),
+                        1.0);
     };
     const glm::dvec3 corner(-3, -3, -5), u(6, 0, 0.5), v(0, 6, -0.5);
     s.meshes.push_back(quadMesh(

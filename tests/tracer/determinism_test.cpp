@@ -76,10 +76,12 @@ TEST(Determinism, IdenticalBytesForAnyThreadCount) {
     for (int threads : {2, 4}) {
       const RenderOutput many = renderWithThreads(s, threads, spp);
       ASSERT_EQ(one.color.data().size(), many.color.data().size());
-      EXPECT_EQ(0, std::memcmp(one.color.data().data(), many.color.data().data(), one.color.data().size() * sizeof(float)))
+      EXPECT_EQ(0, std::memcmp(one.color.data().data(), many.color.data().data(),
+                               one.color.data().size() * sizeof(float)))
           << threads << " threads, spp " << spp;
       ASSERT_EQ(one.aovs.data().size(), many.aovs.data().size());
-      EXPECT_EQ(0, std::memcmp(one.aovs.data().data(), many.aovs.data().data(), one.aovs.data().size() * sizeof(float)));
+      EXPECT_EQ(0, std::memcmp(one.aovs.data().data(), many.aovs.data().data(),
+                               one.aovs.data().size() * sizeof(float)));
     }
   }
 }
@@ -102,7 +104,8 @@ TEST(Supersampling, BoxFilterOfTheStratifiedGridAndAovs) {
   o.progress = false;
   o.aovs.depth = o.aovs.coverage = o.aovs.primid = o.aovs.normal = true;
   const RenderOutput out = render(s, o);
-  const int cov = out.aovs.channelIndex("coverage"), z = out.aovs.channelIndex("Z"), pid = out.aovs.channelIndex("primid");
+  const int cov = out.aovs.channelIndex("coverage"), z = out.aovs.channelIndex("Z"),
+            pid = out.aovs.channelIndex("primid");
   for (int y = 0; y < 2; ++y) {
     // Left pixel: window x in [0, 1] -> eye x in [-1, 0]; samples at x = -0.75, -0.25: one hits.
     EXPECT_FLOAT_EQ(out.aovs.at(0, y, cov), 0.5f);

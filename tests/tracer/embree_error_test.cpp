@@ -76,7 +76,8 @@ TEST(EmbreeError, AnErrorTheDeviceReportedFailsTraceAndInspectWithItsCodeAndMess
   std::string msg = runtimeErrorOf([&] { traceImage(s, o, es); });
   std::printf("%s\n", msg.c_str());
   EXPECT_EQ(msg.rfind("tracing the image: Embree error RTC_ERROR_INVALID_OPERATION (3): ", 0), 0u) << msg;
-  EXPECT_GT(msg.size(), std::string("tracing the image: Embree error RTC_ERROR_INVALID_OPERATION (3): ").size())
+  EXPECT_GT(msg.size(),
+            std::string("tracing the image: Embree error RTC_ERROR_INVALID_OPERATION (3): ").size())
       << "Embree's own message is missing: " << msg;
   msg = runtimeErrorOf([&] { inspectPixel(s, o, es, 4, 4); });
   EXPECT_EQ(msg.rfind("inspecting the pixel: Embree error RTC_ERROR_INVALID_OPERATION (3): ", 0), 0u) << msg;

@@ -173,7 +173,8 @@ TEST(Torus, ExactRenderMatchesAFineTessellation) {
     if (d < 1e-2) ++agree;
     if (exact[i] == s.state.background) ++hole;
   }
-  std::printf("torus: mean |exact - mesh| %.3g, %d of %zu pixels within 1e-2\n", sum / exact.size(), agree, exact.size());
+  std::printf("torus: mean |exact - mesh| %.3g, %d of %zu pixels within 1e-2\n", sum / exact.size(), agree,
+              exact.size());
   EXPECT_LT(sum / exact.size(), 5e-3);
   EXPECT_GT(agree, int(exact.size()) * 9 / 10);
   // The centre pixel looks through the hole.

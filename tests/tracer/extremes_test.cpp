@@ -205,7 +205,8 @@ TEST(Extremes, NearAndFarPlanesClipExactly) {
         const auto t = testRaySphere(ray, c, 1.0, &tangency);
         if (std::abs(tangency) < 1e-7) continue;
         bool seen = t.has_value() && *t >= s.camera.znear && *t <= s.camera.zfar;
-        if (t.has_value() && (std::abs(*t - s.camera.znear) < 1e-9 || std::abs(*t - s.camera.zfar) < 1e-9)) continue;
+        if (t.has_value() && (std::abs(*t - s.camera.znear) < 1e-9 || std::abs(*t - s.camera.zfar) < 1e-9))
+          continue;
         if (t.has_value() && !seen) ++clipped;
         if (seen) ++visible;
         const glm::dvec3 expected = seen ? glm::dvec3(1, 0.5, 0) : glm::dvec3(0.25);
@@ -244,10 +245,14 @@ TEST(Extremes, TrianglesClipAtTheNearAndFarPlanesInDouble) {
       const TestRay ray = testRay(s.camera, 40, 40, x + 0.5, 39 - y + 0.5);
       const double t1 = glm::dot(corner - ray.origin, n) / glm::dot(ray.direction, n);
       const double t2 = 5.0;  // the back plane at z = -5, t = eye-plane depth
-      if (std::abs(t1 - s.camera.znear) < 1e-9 || std::abs(t1 - s.camera.zfar) < 1e-9 || std::abs(t1 - t2) < 1e-9) continue;
+      if (std::abs(t1 - s.camera.znear) < 1e-9 || std::abs(t1 - s.camera.zfar) < 1e-9 ||
+          std::abs(t1 - t2) < 1e-9)
+        continue;
       glm::dvec3 expected(0.25);
-      if (t1 >= s.camera.znear && t1 <= s.camera.zfar && t1 < t2) expected = glm::dvec3(1, 0.5, 0);
-      else expected = glm::dvec3(0, 0.5, 1);
+      if (t1 >= s.camera.znear && t1 <= s.camera.zfar && t1 < t2)
+        expected = glm::dvec3(1, 0.5, 0);
+      else
+        expected = glm::dvec3(0, 0.5, 1);
       if (t1 < s.camera.znear) ++nearClipped;
       if (t1 > s.camera.zfar) ++farClipped;
       ASSERT_EQ(color[std::size_t(y) * 40 + x], expected) << x << "," << y << " t1 " << t1;

@@ -19,7 +19,8 @@ Mesh cubeCage(const glm::dvec3& c) {
   m.material = 0;
   for (int i = 0; i < 8; ++i)
     m.positionsEye.push_back(c + glm::dvec3((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1));
-  const std::uint32_t faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const std::uint32_t faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                     {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& f : faces) {
     Polygon p;
     p.first = std::uint32_t(m.polygonVertices.size());
@@ -62,7 +63,8 @@ TEST(Subdivision, CubeCageLimitSurface) {
         ++exactCovered;
         const float* a = exact.aovs.pixel(x, y);
         const int n0 = exact.aovs.channelIndex("N.X");
-        const double len = std::sqrt(double(a[n0]) * a[n0] + double(a[n0 + 1]) * a[n0 + 1] + double(a[n0 + 2]) * a[n0 + 2]);
+        const double len =
+            std::sqrt(double(a[n0]) * a[n0] + double(a[n0 + 1]) * a[n0 + 1] + double(a[n0 + 2]) * a[n0 + 2]);
         EXPECT_NEAR(len, 1.0, 1e-6);
         EXPECT_GT(a[nz], 0.0f);  // seen from the front
       }

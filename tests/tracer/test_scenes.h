@@ -42,9 +42,8 @@ inline ExactAndMesh traceExactAndMesh(const Scene& s, const Viewport& viewport) 
   return r;
 }
 
-inline Material makeMaterial(const glm::dvec3& ambient, const glm::dvec3& diffuse,
-                             const glm::dvec3& specular, double shininess,
-                             const glm::dvec3& emission = glm::dvec3(0.0)) {
+inline Material makeMaterial(const glm::dvec3& ambient, const glm::dvec3& diffuse, const glm::dvec3& specular,
+                             double shininess, const glm::dvec3& emission = glm::dvec3(0.0)) {
   Material mat;
   mat.name = "test";
   mat.hasExtension = true;
@@ -115,7 +114,9 @@ inline glm::dvec3 testLightingUnclamped(const Scene& s, const MaterialFace& m, c
       const double cosAngle = glm::dot(-l, glm::normalize(L.spotDirectionEye));
       const double cosCutoff = std::cos(L.spotCutoffDegrees * kPi / 180.0);
       if (disc) disc->spotEdge = std::min(disc->spotEdge, std::abs(cosAngle - cosCutoff));
-      spot = cosAngle >= cosCutoff ? (L.spotExponent == 0.0 ? 1.0 : std::pow(std::max(cosAngle, 0.0), L.spotExponent)) : 0.0;
+      spot = cosAngle >= cosCutoff
+                 ? (L.spotExponent == 0.0 ? 1.0 : std::pow(std::max(cosAngle, 0.0), L.spotExponent))
+                 : 0.0;
     }
     const double nl = glm::dot(n, l);
     if (disc) disc->horizon = std::min(disc->horizon, std::abs(nl));
@@ -123,8 +124,10 @@ inline glm::dvec3 testLightingUnclamped(const Scene& s, const MaterialFace& m, c
     if (nl > 0.0) {
       const glm::dvec3 v = s.state.localViewer ? glm::normalize(-p) : glm::dvec3(0, 0, 1);
       double base;
-      if (s.state.specular == SpecularModel::Phong) base = glm::dot(2.0 * nl * n - l, v);
-      else base = glm::dot(n, glm::normalize(l + v));
+      if (s.state.specular == SpecularModel::Phong)
+        base = glm::dot(2.0 * nl * n - l, v);
+      else
+        base = glm::dot(n, glm::normalize(l + v));
       const double sf = m.shininess == 0.0 ? 1.0 : std::pow(std::max(base, 0.0), m.shininess);
       term += sf * ms * glm::dvec3(L.specular);
     }
@@ -133,7 +136,9 @@ inline glm::dvec3 testLightingUnclamped(const Scene& s, const MaterialFace& m, c
   return c;
 }
 
-inline glm::dvec3 testClamp(const glm::dvec3& c) { return glm::clamp(c, glm::dvec3(0.0), glm::dvec3(1.0)); }
+inline glm::dvec3 testClamp(const glm::dvec3& c) {
+  return glm::clamp(c, glm::dvec3(0.0), glm::dvec3(1.0));
+}
 
 // GL 2.1 §3.10: the fog blend at eye-space point p.
 inline glm::dvec3 testFog(const Fog& fog, const glm::dvec3& color, const glm::dvec3& p) {
@@ -145,10 +150,13 @@ inline glm::dvec3 testFog(const Fog& fog, const glm::dvec3& color, const glm::dv
     case FogMode::Exp: f = std::exp(-fog.density * c); break;
     case FogMode::Exp2: f = std::exp(-std::pow(fog.density * c, 2.0)); break;
     case FogMode::DepthCue:
-      if (c <= fog.nearDistance) f = fog.nearScale;
-      else if (c >= fog.farDistance) f = fog.farScale;
+      if (c <= fog.nearDistance)
+        f = fog.nearScale;
+      else if (c >= fog.farDistance)
+        f = fog.farScale;
       else
-        f = fog.nearScale + (fog.farScale - fog.nearScale) * (c - fog.nearDistance) / (fog.farDistance - fog.nearDistance);
+        f = fog.nearScale +
+            (fog.farScale - fog.nearScale) * (c - fog.nearDistance) / (fog.farDistance - fog.nearDistance);
       break;
     case FogMode::None: break;
   }
@@ -159,8 +167,9 @@ inline glm::dvec3 testFog(const Fog& fog, const glm::dvec3& color, const glm::dv
 // Compares every pixel of a render of `s` with the test's own evaluation. Returns the largest
 // difference; `compared` counts the pixels checked.
 inline double compareSphereImage(const Scene& s, const glm::dvec3& centerEye, double radiusEye, int W, int H,
-                          int* compared, int* hits, double tolerance, Precision precision = Precision::Double,
-                                 double margin = 1e-7, Geometry geometry = Geometry::Auto) {
+                                 int* compared, int* hits, double tolerance,
+                                 Precision precision = Precision::Double, double margin = 1e-7,
+                                 Geometry geometry = Geometry::Auto) {
   TraceOptions o;
   o.viewport = {W, H};
   o.progress = false;

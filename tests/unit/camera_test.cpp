@@ -35,8 +35,10 @@ TEST(Camera, NearAndFarPlanesMapToDepthRangeEnds) {
   for (double zfar : {20.0, std::numeric_limits<double>::infinity()}) {
     const Camera c = perspective(45.0, 0.5, zfar);
     EXPECT_NEAR(windowFromEye(c, vp, {0, 0, -0.5}).z, 0.0, 1e-15);
-    if (std::isfinite(zfar)) EXPECT_NEAR(windowFromEye(c, vp, {0, 0, -20.0}).z, 1.0, 1e-15);
-    else EXPECT_NEAR(windowFromEye(c, vp, {0, 0, -1e12}).z, 1.0, 1e-12);
+    if (std::isfinite(zfar))
+      EXPECT_NEAR(windowFromEye(c, vp, {0, 0, -20.0}).z, 1.0, 1e-15);
+    else
+      EXPECT_NEAR(windowFromEye(c, vp, {0, 0, -1e12}).z, 1.0, 1e-12);
   }
 }
 
@@ -66,8 +68,8 @@ TEST(Camera, RayThroughProjectedPointHitsThePoint) {
   ortho.znear = 0.1;
   ortho.zfar = 100.0;
   for (const Camera& c : {persp, ortho}) {
-    for (const glm::dvec3 p : {glm::dvec3(0.3, -0.2, -4.0), glm::dvec3(-1.1, 0.7, -9.5),
-                               glm::dvec3(0.0, 0.0, -0.5)}) {
+    for (const glm::dvec3 p :
+         {glm::dvec3(0.3, -0.2, -4.0), glm::dvec3(-1.1, 0.7, -9.5), glm::dvec3(0.0, 0.0, -0.5)}) {
       const glm::dvec3 w = windowFromEye(c, vp, p);
       const EyeRay ray = eyeRayThroughWindow(c, vp, w.x, w.y);
       EXPECT_DOUBLE_EQ(ray.direction.z, -1.0);

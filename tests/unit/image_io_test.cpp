@@ -77,7 +77,8 @@ TEST(ImageIo, WritesAreByteIdenticalAndCarryNoTime) {
     EXPECT_EQ(readFile(a), readFile(b)) << ext;
     auto in = OIIO::ImageInput::open(a);
     ASSERT_TRUE(in) << ext;
-    for (const char* attr : {"DateTime", "capDate", "openexr:capDate", "DateTimeOriginal", "DateTimeDigitized"})
+    for (const char* attr :
+         {"DateTime", "capDate", "openexr:capDate", "DateTimeOriginal", "DateTimeDigitized"})
       EXPECT_EQ(in->spec().find_attribute(attr), nullptr) << ext << " has " << attr;
     in->close();
     EXPECT_EQ(readFile(a).find("capDate"), std::string::npos) << ext;
@@ -104,8 +105,7 @@ TEST(ImageIo, SixteenBitPngReadsAsValueOver65535) {
   }
   const Image back = readImage(path);
   ASSERT_EQ(back.channels(), 3);
-  for (int i = 0; i < 6; ++i)
-    EXPECT_FLOAT_EQ(back.data()[std::size_t(i)], float(px[i]) / 65535.0f) << i;
+  for (int i = 0; i < 6; ++i) EXPECT_FLOAT_EQ(back.data()[std::size_t(i)], float(px[i]) / 65535.0f) << i;
 }
 
 TEST(ImageIo, MissingFileIsAnInputError) {

@@ -82,8 +82,8 @@ TYPED_TEST(LightingModel, LightBehindSurfaceGivesNoDiffuseNoSpecular) {
   auto p = this->params({this->directional(Vec3<T>(0, 0, -1))});
   auto m = this->material();
   m.specular = Vec3<T>(1);
-  const auto terms = gl::evaluateLight<kAll>(p.lights[0], m, p, Vec3<T>(0), Vec3<T>(0, 0, 1),
-                                             Vec3<T>(0, 0, 1));
+  const auto terms =
+      gl::evaluateLight<kAll>(p.lights[0], m, p, Vec3<T>(0), Vec3<T>(0, 0, 1), Vec3<T>(0, 0, 1));
   EXPECT_EQ(terms.nDotL, T(0));
   EXPECT_EQ(terms.specularFactor, T(0));  // f_i = 0 gates the specular term
   this->expectNear(terms.contribution(), Vec3<T>(0));
@@ -96,8 +96,7 @@ TYPED_TEST(LightingModel, GrazingLightNDotLZeroGatesSpecularEvenWithShininessZer
   auto m = this->material();
   m.specular = Vec3<T>(1);
   m.shininess = T(0);
-  const auto t = gl::evaluateLight<kAll>(p.lights[0], m, p, Vec3<T>(0), Vec3<T>(0, 0, 1),
-                                         Vec3<T>(0, 0, 1));
+  const auto t = gl::evaluateLight<kAll>(p.lights[0], m, p, Vec3<T>(0), Vec3<T>(0, 0, 1), Vec3<T>(0, 0, 1));
   EXPECT_EQ(t.nDotL, T(0));
   EXPECT_EQ(t.specularFactor, T(0));
 }

@@ -37,7 +37,8 @@ TEST(SvgPlot, RendersEverySeriesAndSkipsUnplottablePoints) {
   EXPECT_NE(svg.find("2 points outside"), std::string::npos);
   // Three markers for gouraud, none for the dashed bound.
   std::size_t circles = 0;
-  for (std::size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++circles;
+  for (std::size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1))
+    ++circles;
   EXPECT_EQ(circles, 3u);
 }
 

@@ -1,4 +1,5 @@
-// The fog artefact (artefact_runs.h): per-vertex vs per-pixel, eye-plane vs radial distance as the camera turns.
+// The fog artefact (artefact_runs.h): per-vertex vs per-pixel, eye-plane vs radial distance as the camera
+// turns.
 #include "src/analysis/artefacts/artefact_runs.h"
 
 #include <cmath>

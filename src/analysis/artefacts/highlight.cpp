@@ -1,4 +1,5 @@
-// The highlight artefact (artefact_runs.h): how much of the specular peak interpolated shading keeps, and where.
+// The highlight artefact (artefact_runs.h): how much of the specular peak interpolated shading keeps, and
+// where.
 #include "src/analysis/artefacts/artefact_runs.h"
 
 #include <algorithm>

@@ -24,8 +24,7 @@ const MachbandMethod& MachbandResult::method(const std::string& name) const {
 }
 
 void validate(const MachbandOptions& o, const RunContext& c) {
-  if (o.segments < 3 || o.segments > 4096)
-    throw InputError("", "--sphere-segments", "must be in 3..4096");
+  if (o.segments < 3 || o.segments > 4096) throw InputError("", "--sphere-segments", "must be in 3..4096");
   if (!(o.rowOffset > -0.9 && o.rowOffset < 0.9))
     throw InputError("", "--row-offset", "must be in (-0.9, 0.9)");
   if (!(o.dogSigma > 0 && o.dogSigma < 50)) throw InputError("", "--dog-sigma", "must be in (0, 50)");

@@ -20,7 +20,9 @@ double polygonalSilhouetteBound(double radius, int segments) {
 
 namespace {
 
-bool inside(const Image& img, int c, int x, int y) { return img.at(x, y, c) > 0.5f; }
+bool inside(const Image& img, int c, int x, int y) {
+  return img.at(x, y, c) > 0.5f;
+}
 
 // Boundary pixels: inside pixels with at least one 4-neighbour outside (or at the border).
 std::vector<char> boundary(const Image& img, int c) {
@@ -30,8 +32,7 @@ std::vector<char> boundary(const Image& img, int c) {
     for (int x = 0; x < w; ++x) {
       if (!inside(img, c, x, y)) continue;
       const bool edge = x == 0 || y == 0 || x == w - 1 || y == h - 1 || !inside(img, c, x - 1, y) ||
-                        !inside(img, c, x + 1, y) || !inside(img, c, x, y - 1) ||
-                        !inside(img, c, x, y + 1);
+                        !inside(img, c, x + 1, y) || !inside(img, c, x, y - 1) || !inside(img, c, x, y + 1);
       b[std::size_t(y) * std::size_t(w) + std::size_t(x)] = edge;
     }
   return b;
@@ -125,8 +126,10 @@ CoverageDefects coverageDefects(const Image& count, int cc, const Image& expecte
       const float n = count.at(x, y, cc);
       if (n > 1.5f) ++d.doubleHits;
       if (!inside(expected, ce, x, y)) continue;
-      if (n < 0.5f) ++d.cracks;
-      else ++d.covered;
+      if (n < 0.5f)
+        ++d.cracks;
+      else
+        ++d.covered;
     }
   return d;
 }
@@ -155,7 +158,8 @@ std::vector<double> differenceOfGaussians(const std::vector<double>& profile, do
     const int radius = std::max(1, int(std::ceil(3.0 * s)));
     std::vector<double> kernel(std::size_t(2 * radius + 1));
     double sum = 0.0;
-    for (int k = -radius; k <= radius; ++k) sum += kernel[std::size_t(k + radius)] = std::exp(-0.5 * k * k / (s * s));
+    for (int k = -radius; k <= radius; ++k)
+      sum += kernel[std::size_t(k + radius)] = std::exp(-0.5 * k * k / (s * s));
     const int n = int(profile.size());
     std::vector<double> out(profile.size(), 0.0);
     for (int i = 0; i < n; ++i) {

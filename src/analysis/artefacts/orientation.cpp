@@ -1,4 +1,5 @@
-// The orientation artefact (artefact_runs.h): a quad's interpolation depends on its rotation about the view axis.
+// The orientation artefact (artefact_runs.h): a quad's interpolation depends on its rotation about the view
+// axis.
 #include "src/analysis/artefacts/artefact_runs.h"
 
 #include <algorithm>

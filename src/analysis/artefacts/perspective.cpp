@@ -1,4 +1,5 @@
-// The perspective artefact (artefact_runs.h): screen-space vs perspective-correct interpolation on a receding floor.
+// The perspective artefact (artefact_runs.h): screen-space vs perspective-correct interpolation on a receding
+// floor.
 #include "src/analysis/artefacts/artefact_runs.h"
 
 #include <algorithm>

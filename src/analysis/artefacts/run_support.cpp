@@ -162,7 +162,9 @@ MethodError errorOf(const std::string& name, const Image& test, const Image& tru
   return e;
 }
 
-json errorJson(const MethodError& e) { return json{{"name", e.name}, {"rms", e.rms}, {"max", e.max}}; }
+json errorJson(const MethodError& e) {
+  return json{{"name", e.name}, {"rms", e.rms}, {"max", e.max}};
+}
 
 // The mask shrunk by `radius` pixels (Chebyshev): interior pixels only.
 std::vector<std::uint8_t> eroded(const std::vector<std::uint8_t>& mask, int w, int h, int radius) {

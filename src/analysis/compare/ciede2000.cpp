@@ -46,8 +46,10 @@ double deltaE2000(const Lab& c1, const Lab& c2) {
   double dh = 0.0;
   if (chromaProduct != 0.0) {
     dh = h2 - h1;
-    if (dh > 180.0) dh -= 360.0;
-    else if (dh < -180.0) dh += 360.0;
+    if (dh > 180.0)
+      dh -= 360.0;
+    else if (dh < -180.0)
+      dh += 360.0;
   }
   const double dH = 2.0 * std::sqrt(chromaProduct) * std::sin(0.5 * dh * kRadians);
 
@@ -56,13 +58,15 @@ double deltaE2000(const Lab& c1, const Lab& c2) {
   const double Cmean = 0.5 * (C1 + C2);
   double hMean = h1 + h2;
   if (chromaProduct != 0.0) {
-    if (std::fabs(h1 - h2) <= 180.0) hMean = 0.5 * (h1 + h2);
-    else if (h1 + h2 < 360.0) hMean = 0.5 * (h1 + h2 + 360.0);
-    else hMean = 0.5 * (h1 + h2 - 360.0);
+    if (std::fabs(h1 - h2) <= 180.0)
+      hMean = 0.5 * (h1 + h2);
+    else if (h1 + h2 < 360.0)
+      hMean = 0.5 * (h1 + h2 + 360.0);
+    else
+      hMean = 0.5 * (h1 + h2 - 360.0);
   }
   const double T = 1.0 - 0.17 * std::cos((hMean - 30.0) * kRadians) +
-                   0.24 * std::cos(2.0 * hMean * kRadians) +
-                   0.32 * std::cos((3.0 * hMean + 6.0) * kRadians) -
+                   0.24 * std::cos(2.0 * hMean * kRadians) + 0.32 * std::cos((3.0 * hMean + 6.0) * kRadians) -
                    0.20 * std::cos((4.0 * hMean - 63.0) * kRadians);
   const double dTheta = 30.0 * std::exp(-std::pow((hMean - 275.0) / 25.0, 2.0));
   const double Cmean7 = pow7(Cmean);

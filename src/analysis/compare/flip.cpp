@@ -18,12 +18,11 @@ namespace {
 constexpr double kQc = 0.7, kQf = 0.5, kPc = 0.4, kPt = 0.95, kGw = 0.082;
 
 // Linear sRGB <-> XYZ (D65), IEC 61966-2-1; the white is the XYZ of RGB (1, 1, 1).
-constexpr double kRgbToXyz[3][3] = {{0.4124564, 0.3575761, 0.1804375},
-                                     {0.2126729, 0.7151522, 0.0721750},
-                                     {0.0193339, 0.1191920, 0.9503041}};
+constexpr double kRgbToXyz[3][3] = {
+    {0.4124564, 0.3575761, 0.1804375}, {0.2126729, 0.7151522, 0.0721750}, {0.0193339, 0.1191920, 0.9503041}};
 constexpr double kXyzToRgb[3][3] = {{3.2404542, -1.5371385, -0.4985314},
-                                     {-0.9692660, 1.8760108, 0.0415560},
-                                     {0.0556434, -0.2040259, 1.0572252}};
+                                    {-0.9692660, 1.8760108, 0.0415560},
+                                    {0.0556434, -0.2040259, 1.0572252}};
 constexpr double kWhite[3] = {0.4124564 + 0.3575761 + 0.1804375, 0.2126729 + 0.7151522 + 0.0721750,
                               0.0193339 + 0.1191920 + 0.9503041};
 
@@ -56,7 +55,9 @@ V3 huntLabFromLinearRgb(V3 rgb) {
   const V3 lab = labFromXyz(mul(kRgbToXyz, rgb));
   return {lab.x, 0.01 * lab.x * lab.y, 0.01 * lab.x * lab.z};
 }
-double hyab(V3 a, V3 b) { return std::fabs(a.x - b.x) + std::hypot(a.y - b.y, a.z - b.z); }
+double hyab(V3 a, V3 b) {
+  return std::fabs(a.x - b.x) + std::hypot(a.y - b.y, a.z - b.z);
+}
 
 double decodeSrgb(float v) {
   double c = std::isnan(v) ? 0.0 : std::clamp(double(v), 0.0, 1.0);
@@ -164,7 +165,8 @@ Opponent toOpponent(const Image& img) {
     for (int y = rows.begin(); y != rows.end(); ++y)
       for (int x = 0; x < img.width(); ++x) {
         const float* p = img.pixel(x, y);
-        const V3 c = ycxczFromXyz(mul(kRgbToXyz, {decodeSrgb(p[ch.r]), decodeSrgb(p[ch.g]), decodeSrgb(p[ch.b])}));
+        const V3 c =
+            ycxczFromXyz(mul(kRgbToXyz, {decodeSrgb(p[ch.r]), decodeSrgb(p[ch.g]), decodeSrgb(p[ch.b])}));
         o.y(x, y) = float(c.x);
         o.cx(x, y) = float(c.y);
         o.cz(x, y) = float(c.z);
@@ -247,8 +249,8 @@ FlipResult computeFlip(const Image& ref, const Image& test, const PixelMask& mas
           return huntLabFromLinearRgb(rgb);
         };
         double colour = std::pow(hyab(hunt(fRef), hunt(fTest)), kQc);
-        colour = colour < pccmax ? colour * kPt / pccmax
-                                 : kPt + (colour - pccmax) / (cmax - pccmax) * (1.0 - kPt);
+        colour =
+            colour < pccmax ? colour * kPt / pccmax : kPt + (colour - pccmax) / (cmax - pccmax) * (1.0 - kPt);
         const double dEdge = std::fabs(double(featRef.edge.v[i]) - double(featTest.edge.v[i]));
         const double dPoint = std::fabs(double(featRef.point.v[i]) - double(featTest.point.v[i]));
         const double feature = std::pow(std::max(dEdge, dPoint) / std::numbers::sqrt2, kQf);

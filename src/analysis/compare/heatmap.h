@@ -37,15 +37,15 @@ struct HeatmapOptions {
 
 // Where the parts of the picture are, for tests and callers that annotate further.
 struct HeatmapLayout {
-  int mapWidth = 0, mapHeight = 0;          // the map occupies (0, 0)..(mapWidth, mapHeight)
+  int mapWidth = 0, mapHeight = 0;                 // the map occupies (0, 0)..(mapWidth, mapHeight)
   int barX0 = 0, barX1 = 0, barY0 = 0, barY1 = 0;  // colour bar: [x0, x1) x [y0, y1)
   int titleY = 0, labelsY = 0, glyphScale = 1;
   double scaleMax = 1;
 };
 
 // errorMap: one channel (channel 0 is used). Returns an RGB image.
-Image renderHeatmap(const Image& errorMap, const HeatmapOptions& options,
-                    const PixelMask& mask = {}, HeatmapLayout* layout = nullptr);
+Image renderHeatmap(const Image& errorMap, const HeatmapOptions& options, const PixelMask& mask = {},
+                    HeatmapLayout* layout = nullptr);
 
 // Draws text in the 5x7 font at (x, y) (top-left) with each font pixel `scale` pixels wide.
 // Letters are drawn as capitals, except the 'e' of an exponent ("1e-06"); unknown characters

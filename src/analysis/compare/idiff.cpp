@@ -33,9 +33,8 @@ std::int64_t PixelMask::count() const {
 
 std::optional<std::string> incompatibility(const Image& ref, const Image& test) {
   if (ref.width() != test.width() || ref.height() != test.height())
-    return "the images differ in size: " + std::to_string(ref.width()) + "x" +
-           std::to_string(ref.height()) + " vs " + std::to_string(test.width()) + "x" +
-           std::to_string(test.height());
+    return "the images differ in size: " + std::to_string(ref.width()) + "x" + std::to_string(ref.height()) +
+           " vs " + std::to_string(test.width()) + "x" + std::to_string(test.height());
   if (ref.channels() != test.channels())
     return "the images differ in channel count: " + std::to_string(ref.channels()) + " vs " +
            std::to_string(test.channels());
@@ -61,8 +60,8 @@ bool nonFiniteEqual(float a, float b) {
   return a == b;  // both infinite here when they are equal and one is non-finite
 }
 
-void compareRow(const Image& ref, const Image& test, const Thresholds& t, const PixelMask& mask,
-                int y, RowStats& r) {
+void compareRow(const Image& ref, const Image& test, const Thresholds& t, const PixelMask& mask, int y,
+                RowStats& r) {
   const int nc = ref.channels();
   for (int x = 0; x < ref.width(); ++x) {
     if (!mask.included(x, y)) continue;
@@ -108,13 +107,13 @@ void compareRow(const Image& ref, const Image& test, const Thresholds& t, const 
 
 }  // namespace
 
-DiffStats compareImages(const Image& ref, const Image& test, const Thresholds& t,
-                        const PixelMask& mask) {
+DiffStats compareImages(const Image& ref, const Image& test, const Thresholds& t, const PixelMask& mask) {
   SHADELAB_CHECK(!incompatibility(ref, test));
   SHADELAB_CHECK(mask.empty() || (mask.width == ref.width() && mask.height == ref.height()));
   std::vector<RowStats> rows(std::size_t(ref.height()));
   tbb::parallel_for(tbb::blocked_range<int>(0, ref.height()), [&](const tbb::blocked_range<int>& range) {
-    for (int y = range.begin(); y != range.end(); ++y) compareRow(ref, test, t, mask, y, rows[std::size_t(y)]);
+    for (int y = range.begin(); y != range.end(); ++y)
+      compareRow(ref, test, t, mask, y, rows[std::size_t(y)]);
   });
 
   DiffStats s;
@@ -195,8 +194,7 @@ std::string formatG(double v, int precision) {
   return buf;
 }
 
-std::string formatIdiffReport(const DiffStats& s, const Thresholds& t, const Image& ref,
-                              const Image& test) {
+std::string formatIdiffReport(const DiffStats& s, const Thresholds& t, const Image& ref, const Image& test) {
   std::string out;
   out += "  Mean error = " + formatG(s.meanError) + "\n";
   out += "  RMS error = " + formatG(s.rmsError) + "\n";

@@ -102,8 +102,8 @@ struct DiffStats {
   double meanError = 0, rmsError = 0, psnr = std::numeric_limits<double>::infinity();
   float maxError = 0;
   int maxX = 0, maxY = 0, maxChannel = 0;
-  float peak = 1;              // the PSNR peak (max(1, largest |value|))
-  std::int64_t npixels = 0;    // pixels that took part
+  float peak = 1;            // the PSNR peak (max(1, largest |value|))
+  std::int64_t npixels = 0;  // pixels that took part
   std::int64_t nwarn = 0, nfail = 0;
   std::int64_t nonfinite = 0;  // values with a non-finite mismatch (see point 4 above)
   double warnPercent() const { return npixels ? 100.0 * double(nwarn) / double(npixels) : 0.0; }
@@ -116,8 +116,7 @@ std::optional<std::string> incompatibility(const Image& ref, const Image& test);
 // Compares ref with test (same size and channel count: check incompatibility() first; a
 // mismatch here is a bug). Rows run in parallel; per-row partial results are reduced in row
 // order, so the result is identical for any thread count.
-DiffStats compareImages(const Image& ref, const Image& test, const Thresholds& t,
-                        const PixelMask& mask = {});
+DiffStats compareImages(const Image& ref, const Image& test, const Thresholds& t, const PixelMask& mask = {});
 
 // The verdict, with the deviations from idiff listed at the top of this file.
 DiffExit judge(const DiffStats& s, const Thresholds& t);
@@ -131,7 +130,6 @@ std::string formatG(double v, int precision = 6);
 // idiff's report lines (without "Comparing ..." and the verdict line):
 //   "  Mean error = ...\n  RMS error = ...\n  Peak SNR = ...\n  Max error  = ... @ (x, y, C)
 //    values are a, b, c vs d, e, f\n  N pixels (P%) over W\n  N pixels (P%) over F\n"
-std::string formatIdiffReport(const DiffStats& s, const Thresholds& t, const Image& ref,
-                              const Image& test);
+std::string formatIdiffReport(const DiffStats& s, const Thresholds& t, const Image& ref, const Image& test);
 
 }  // namespace shadelab::compare

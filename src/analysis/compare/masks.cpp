@@ -23,9 +23,8 @@ std::optional<MaskKind> parseMaskKind(const std::string& text) {
 PixelMask maskFromImage(const Image& image, int width, int height, const std::string& file) {
   if (image.width() != width || image.height() != height)
     throw InputError(file, "--mask",
-                     "the mask is " + std::to_string(image.width()) + "x" +
-                         std::to_string(image.height()) + " but the images are " +
-                         std::to_string(width) + "x" + std::to_string(height) +
+                     "the mask is " + std::to_string(image.width()) + "x" + std::to_string(image.height()) +
+                         " but the images are " + std::to_string(width) + "x" + std::to_string(height) +
                          "; give a mask of the images' size");
   PixelMask m{width, height, std::vector<std::uint8_t>(std::size_t(width) * std::size_t(height))};
   for (int y = 0; y < height; ++y)
@@ -39,9 +38,9 @@ namespace {
 int requireChannel(const Image& aov, const std::string& file, const std::string& name) {
   const int c = aov.channelIndex(name);
   if (c < 0)
-    throw InputError(file, "--mask",
-                     "the AOV file has no '" + name +
-                         "' channel; render both images with --aov coverage,primid");
+    throw InputError(
+        file, "--mask",
+        "the AOV file has no '" + name + "' channel; render both images with --aov coverage,primid");
   return c;
 }
 
@@ -65,9 +64,8 @@ PixelMask maskFromAovs(MaskKind kind, const Image& refAov, const std::string& re
                        const Image& testAov, const std::string& testAovFile) {
   if (refAov.width() != testAov.width() || refAov.height() != testAov.height())
     throw InputError(testAovFile, "--mask",
-                     "the AOV files differ in size (" + refAovFile + " is " +
-                         std::to_string(refAov.width()) + "x" + std::to_string(refAov.height()) +
-                         "); render both images at the same --size");
+                     "the AOV files differ in size (" + refAovFile + " is " + std::to_string(refAov.width()) +
+                         "x" + std::to_string(refAov.height()) + "); render both images at the same --size");
   const int w = refAov.width(), h = refAov.height();
   const int covR = requireChannel(refAov, refAovFile, "coverage");
   const int covT = requireChannel(testAov, testAovFile, "coverage");

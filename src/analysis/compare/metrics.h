@@ -23,10 +23,10 @@
 namespace shadelab::compare {
 
 struct MetricResult {
-  std::string name;                                   // as given to --metric
-  std::vector<std::pair<std::string, double>> values; // in print order
-  Image errorMap;                                     // one channel
-  std::string mapTitle;                               // what the map shows, for the heatmap
+  std::string name;                                    // as given to --metric
+  std::vector<std::pair<std::string, double>> values;  // in print order
+  Image errorMap;                                      // one channel
+  std::string mapTitle;                                // what the map shows, for the heatmap
 };
 
 const std::vector<std::string>& metricNames();

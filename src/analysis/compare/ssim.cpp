@@ -86,8 +86,8 @@ SsimResult computeSsim(const Image& ref, const Image& test, const PixelMask& mas
         const double mx = planes[0][i], my = planes[1][i];
         const double vx = double(planes[2][i]) - mx * mx, vy = double(planes[3][i]) - my * my;
         const double cxy = double(planes[4][i]) - mx * my;
-        const double s = ((2 * mx * my + kC1) * (2 * cxy + kC2)) /
-                         ((mx * mx + my * my + kC1) * (vx + vy + kC2));
+        const double s =
+            ((2 * mx * my + kC1) * (2 * cxy + kC2)) / ((mx * mx + my * my + kC1) * (vx + vy + kC2));
         mapSum[i] += s;
         if (mask.included(x, y)) {
           rowSum += s;

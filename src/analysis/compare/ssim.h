@@ -21,8 +21,8 @@
 namespace shadelab::compare {
 
 struct SsimResult {
-  Image map;                 // one channel "ssim": the mean over R, G, B of the local SSIM
-  double mean = 1;           // mean of the map over the mask
+  Image map;                          // one channel "ssim": the mean over R, G, B of the local SSIM
+  double mean = 1;                    // mean of the map over the mask
   double channelMean[3] = {1, 1, 1};  // per R, G, B over the mask
 };
 

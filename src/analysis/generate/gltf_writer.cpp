@@ -18,14 +18,13 @@ constexpr int kUnsignedInt = 5125;
 }  // namespace
 
 std::string base64Encode(const std::vector<std::uint8_t>& bytes) {
-  static const char* alphabet =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 3 <= bytes.size(); i += 3) {
-    const std::uint32_t n = (std::uint32_t(bytes[i]) << 16) | (std::uint32_t(bytes[i + 1]) << 8) |
-                            std::uint32_t(bytes[i + 2]);
+    const std::uint32_t n =
+        (std::uint32_t(bytes[i]) << 16) | (std::uint32_t(bytes[i + 1]) << 8) | std::uint32_t(bytes[i + 2]);
     out += alphabet[(n >> 18) & 63];
     out += alphabet[(n >> 12) & 63];
     out += alphabet[(n >> 6) & 63];
@@ -43,8 +42,12 @@ std::string base64Encode(const std::vector<std::uint8_t>& bytes) {
   return out;
 }
 
-nlohmann::json jsonArray(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
-nlohmann::json jsonArray(const glm::dvec4& v) { return {v.x, v.y, v.z, v.w}; }
+nlohmann::json jsonArray(const glm::dvec3& v) {
+  return {v.x, v.y, v.z};
+}
+nlohmann::json jsonArray(const glm::dvec4& v) {
+  return {v.x, v.y, v.z, v.w};
+}
 
 GltfWriter::GltfWriter(std::string generator) : generator_(std::move(generator)) {}
 
@@ -69,10 +72,8 @@ int GltfWriter::addVec3Floats(const std::vector<glm::dvec3>& values, int target,
   for (const glm::dvec3& v : values)
     for (int c = 0; c < 3; ++c) floats.push_back(float(v[c]));
   const int view = addBufferView(floats.data(), floats.size() * sizeof(float), target);
-  nlohmann::json accessor = {{"bufferView", view},
-                             {"componentType", kFloat},
-                             {"count", values.size()},
-                             {"type", "VEC3"}};
+  nlohmann::json accessor = {
+      {"bufferView", view}, {"componentType", kFloat}, {"count", values.size()}, {"type", "VEC3"}};
   if (minMax) {
     // The bounds of the stored float32 values, written as the exact doubles of those floats,
     // so a validator comparing them with the buffer finds them equal.
@@ -105,22 +106,17 @@ int GltfWriter::addColors(const std::vector<glm::dvec3>& colors) {
 
 int GltfWriter::addIndices(const std::vector<std::uint32_t>& indices) {
   SHADELAB_CHECK(!indices.empty());
-  const int view =
-      addBufferView(indices.data(), indices.size() * sizeof(std::uint32_t), kElementArrayBuffer);
-  accessors_.push_back({{"bufferView", view},
-                        {"componentType", kUnsignedInt},
-                        {"count", indices.size()},
-                        {"type", "SCALAR"}});
+  const int view = addBufferView(indices.data(), indices.size() * sizeof(std::uint32_t), kElementArrayBuffer);
+  accessors_.push_back(
+      {{"bufferView", view}, {"componentType", kUnsignedInt}, {"count", indices.size()}, {"type", "SCALAR"}});
   return int(accessors_.size()) - 1;
 }
 
 int GltfWriter::addScalarUints(const std::vector<std::uint32_t>& values) {
   SHADELAB_CHECK(!values.empty());
   const int view = addBufferView(values.data(), values.size() * sizeof(std::uint32_t), kNoTarget);
-  accessors_.push_back({{"bufferView", view},
-                        {"componentType", kUnsignedInt},
-                        {"count", values.size()},
-                        {"type", "SCALAR"}});
+  accessors_.push_back(
+      {{"bufferView", view}, {"componentType", kUnsignedInt}, {"count", values.size()}, {"type", "SCALAR"}});
   return int(accessors_.size()) - 1;
 }
 
@@ -186,9 +182,9 @@ nlohmann::json GltfWriter::finish() {
   if (!accessors_.empty()) gltf["accessors"] = accessors_;
   if (!bufferViews_.empty()) gltf["bufferViews"] = bufferViews_;
   if (!buffer_.empty())
-    gltf["buffers"] = nlohmann::json::array(
-        {{{"byteLength", buffer_.size()},
-          {"uri", "data:application/octet-stream;base64," + base64Encode(buffer_)}}});
+    gltf["buffers"] =
+        nlohmann::json::array({{{"byteLength", buffer_.size()},
+                                {"uri", "data:application/octet-stream;base64," + base64Encode(buffer_)}}});
   *this = GltfWriter(generator_);
   return gltf;
 }

@@ -46,19 +46,21 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
   return values;
 }
 
-std::vector<double> parseNumberList(const std::string& text, const std::string& option,
-                                    std::size_t count, const std::string& example) {
+std::vector<double> parseNumberList(const std::string& text, const std::string& option, std::size_t count,
+                                    const std::string& example) {
   const std::vector<std::string> parts = split(text, ',');
   if (parts.size() != count)
-    throw InputError("", option, "'" + text + "' needs " + std::to_string(count) +
-                                     " comma-separated numbers, e.g. " + example);
+    throw InputError(
+        "", option,
+        "'" + text + "' needs " + std::to_string(count) + " comma-separated numbers, e.g. " + example);
   std::vector<double> values;
   for (const std::string& part : parts) {
     try {
       values.push_back(parseNumber(part, option));
     } catch (const InputError&) {
-      throw InputError("", option, "'" + text + "': '" + part + "' is not a finite number; write " +
-                                       std::to_string(count) + " numbers, e.g. " + example);
+      throw InputError("", option,
+                       "'" + text + "': '" + part + "' is not a finite number; write " +
+                           std::to_string(count) + " numbers, e.g. " + example);
     }
   }
   return values;
@@ -83,9 +85,10 @@ glm::dvec4 parseColor(const std::string& text, const std::string& option) {
 glm::ivec2 parseCells(const std::string& text, const std::string& option) {
   int n = 0, m = 0;
   char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &n, &x, &m, &extra) != 3 || (x != 'x' && x != 'X') ||
-      n < 1 || m < 1)
-    throw InputError("", option, "'" + text + "' is not a cell count; write NxM with whole numbers >= 1, e.g. 8x8");
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &n, &x, &m, &extra) != 3 || (x != 'x' && x != 'X') || n < 1 ||
+      m < 1)
+    throw InputError("", option,
+                     "'" + text + "' is not a cell count; write NxM with whole numbers >= 1, e.g. 8x8");
   return {n, m};
 }
 
@@ -181,7 +184,8 @@ CommonOptions commonOptionsFrom(const CommonArgs& a) {
   if (!a.zfar.empty()) cam.zfar = parseNumber(a.zfar, "--zfar");
   if (!a.ortho.empty()) cam.orthoMag = parseVec2(a.ortho, "--ortho", "1.2,1.2 (xmag,ymag)");
   if (!a.yfov.empty() && cam.orthoMag)
-    throw InputError("", "--yfov", "an orthographic camera (--ortho) has no field of view; give one of the two");
+    throw InputError("", "--yfov",
+                     "an orthographic camera (--ortho) has no field of view; give one of the two");
 
   // lights
   LightsSpec& lights = o.lights;
@@ -217,9 +221,12 @@ CommonOptions commonOptionsFrom(const CommonArgs& a) {
   s.twoSide = a.twoSide;
   s.normalize = !a.noNormalize;
   if (!a.specularModel.empty()) {
-    if (a.specularModel == "blinn") s.specular = SpecularModel::Blinn;
-    else if (a.specularModel == "phong") s.specular = SpecularModel::Phong;
-    else throw InputError("", "--specular-model", "'" + a.specularModel + "': write blinn or phong");
+    if (a.specularModel == "blinn")
+      s.specular = SpecularModel::Blinn;
+    else if (a.specularModel == "phong")
+      s.specular = SpecularModel::Phong;
+    else
+      throw InputError("", "--specular-model", "'" + a.specularModel + "': write blinn or phong");
   }
   if (!a.fog.empty()) parseFog(a.fog, s.fog);
   if (!a.fogColor.empty()) {
@@ -228,9 +235,12 @@ CommonOptions commonOptionsFrom(const CommonArgs& a) {
   }
   if (!a.fogDistance.empty()) {
     if (a.fog.empty()) throw InputError("", "--fog-distance", "needs --fog (the fog mode) as well");
-    if (a.fogDistance == "eye_plane") s.fog.distance = FogDistance::EyePlane;
-    else if (a.fogDistance == "radial") s.fog.distance = FogDistance::Radial;
-    else throw InputError("", "--fog-distance", "'" + a.fogDistance + "': write eye_plane or radial");
+    if (a.fogDistance == "eye_plane")
+      s.fog.distance = FogDistance::EyePlane;
+    else if (a.fogDistance == "radial")
+      s.fog.distance = FogDistance::Radial;
+    else
+      throw InputError("", "--fog-distance", "'" + a.fogDistance + "': write eye_plane or radial");
   }
   if (!a.colorMaterial.empty()) {
     o.colorMaterialExplicit = true;
@@ -238,28 +248,41 @@ CommonOptions commonOptionsFrom(const CommonArgs& a) {
     const std::string& mode = a.colorMaterial;
     cm.enabled = mode != "none";
     if (mode == "none") {
-    } else if (mode == "ambient") cm.mode = ColorMaterialMode::Ambient;
-    else if (mode == "diffuse") cm.mode = ColorMaterialMode::Diffuse;
-    else if (mode == "specular") cm.mode = ColorMaterialMode::Specular;
-    else if (mode == "emission") cm.mode = ColorMaterialMode::Emission;
-    else if (mode == "ambient_and_diffuse") cm.mode = ColorMaterialMode::AmbientAndDiffuse;
+    } else if (mode == "ambient")
+      cm.mode = ColorMaterialMode::Ambient;
+    else if (mode == "diffuse")
+      cm.mode = ColorMaterialMode::Diffuse;
+    else if (mode == "specular")
+      cm.mode = ColorMaterialMode::Specular;
+    else if (mode == "emission")
+      cm.mode = ColorMaterialMode::Emission;
+    else if (mode == "ambient_and_diffuse")
+      cm.mode = ColorMaterialMode::AmbientAndDiffuse;
     else
-      throw InputError("", "--color-material",
-                       "'" + mode + "': write none, ambient, diffuse, specular, emission or ambient_and_diffuse");
+      throw InputError(
+          "", "--color-material",
+          "'" + mode + "': write none, ambient, diffuse, specular, emission or ambient_and_diffuse");
   }
   if (!a.colorMaterialFace.empty()) {
     if (!s.colorMaterial.enabled)
       throw InputError("", "--color-material-face", "needs --color-material MODE as well");
     const std::string& f = a.colorMaterialFace;
-    if (f == "front") s.colorMaterial.face = Face::Front;
-    else if (f == "back") s.colorMaterial.face = Face::Back;
-    else if (f == "front_and_back") s.colorMaterial.face = Face::FrontAndBack;
-    else throw InputError("", "--color-material-face", "'" + f + "': write front, back or front_and_back");
+    if (f == "front")
+      s.colorMaterial.face = Face::Front;
+    else if (f == "back")
+      s.colorMaterial.face = Face::Back;
+    else if (f == "front_and_back")
+      s.colorMaterial.face = Face::FrontAndBack;
+    else
+      throw InputError("", "--color-material-face", "'" + f + "': write front, back or front_and_back");
   }
   if (!a.provoking.empty()) {
-    if (a.provoking == "last") s.provokingVertex = ProvokingVertex::Last;
-    else if (a.provoking == "first") s.provokingVertex = ProvokingVertex::First;
-    else throw InputError("", "--provoking", "'" + a.provoking + "': write first or last");
+    if (a.provoking == "last")
+      s.provokingVertex = ProvokingVertex::Last;
+    else if (a.provoking == "first")
+      s.provokingVertex = ProvokingVertex::First;
+    else
+      throw InputError("", "--provoking", "'" + a.provoking + "': write first or last");
   }
   if (!a.background.empty()) s.background = glm::dvec3(parseColor(a.background, "--background"));
   if (!a.globalAmbient.empty()) s.lightModelAmbient = parseColor(a.globalAmbient, "--global-ambient");

@@ -33,8 +33,8 @@ CommonOptions commonOptionsFrom(const CommonArgs& args);
 // Building blocks (each throws InputError naming `option`).
 double parseNumber(const std::string& text, const std::string& option);
 // Exactly `count` comma-separated finite numbers.
-std::vector<double> parseNumberList(const std::string& text, const std::string& option,
-                                    std::size_t count, const std::string& example);
+std::vector<double> parseNumberList(const std::string& text, const std::string& option, std::size_t count,
+                                    const std::string& example);
 // Any number (>= 1) of comma-separated finite numbers.
 std::vector<double> parseNumberList(const std::string& text, const std::string& option);
 glm::dvec2 parseVec2(const std::string& text, const std::string& option, const std::string& example);

@@ -19,7 +19,9 @@ using nlohmann::json;
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxTessellation = 4096;  // per direction; keeps files and renders reasonable
 
-double radians(double degrees) { return degrees * kPi / 180.0; }
+double radians(double degrees) {
+  return degrees * kPi / 180.0;
+}
 
 [[noreturn]] void badOption(const std::string& option, const std::string& what) {
   throw InputError("", option, what);
@@ -32,8 +34,7 @@ void requireRange(int value, int lo, int hi, const std::string& option) {
 }
 
 void requirePositive(double value, const std::string& option) {
-  if (!(value > 0.0) || !std::isfinite(value))
-    badOption(option, "must be a positive finite number");
+  if (!(value > 0.0) || !std::isfinite(value)) badOption(option, "must be a positive finite number");
 }
 
 // The triangle mesh of a kind, in world space, before it becomes glTF.
@@ -89,7 +90,9 @@ glm::dquat rotationLookingAlong(const glm::dvec3& forward, glm::dvec3 up) {
   return glm::normalize(glm::quat_cast(worldFromLocal));
 }
 
-json quatJson(const glm::dquat& q) { return {q.x, q.y, q.z, q.w}; }
+json quatJson(const glm::dquat& q) {
+  return {q.x, q.y, q.z, q.w};
+}
 
 json rgbClamped(const glm::dvec4& c) {
   return {std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0)};
@@ -165,15 +168,14 @@ void validateFog(const Fog& fog) {
 }
 
 json stateJson(const SceneState& s) {
-  json state = {{"lighting", s.lighting},
-                {"lightModel",
-                 {{"ambient", jsonArray(s.lightModelAmbient)},
-                  {"localViewer", s.localViewer},
-                  {"twoSide", s.twoSide}}},
-                {"specular", s.specular == SpecularModel::Blinn ? "blinn" : "phong"},
-                {"normalize", s.normalize},
-                {"provokingVertex", s.provokingVertex == ProvokingVertex::Last ? "last" : "first"},
-                {"background", jsonArray(s.background)}};
+  json state = {
+      {"lighting", s.lighting},
+      {"lightModel",
+       {{"ambient", jsonArray(s.lightModelAmbient)}, {"localViewer", s.localViewer}, {"twoSide", s.twoSide}}},
+      {"specular", s.specular == SpecularModel::Blinn ? "blinn" : "phong"},
+      {"normalize", s.normalize},
+      {"provokingVertex", s.provokingVertex == ProvokingVertex::Last ? "last" : "first"},
+      {"background", jsonArray(s.background)}};
   if (s.colorMaterial.enabled)
     state["colorMaterial"] = {{"face", faceName(s.colorMaterial.face)},
                               {"mode", colorMaterialModeName(s.colorMaterial.mode)}};
@@ -236,8 +238,7 @@ void addCamera(GltfWriter& writer, const CameraSpec& spec, const Framing& framin
     badOption("--znear", ortho ? "must be >= 0 for an orthographic camera" : "must be > 0");
   json camera;
   if (ortho) {
-    const double zfar =
-        spec.zfar.value_or(glm::length(framing.center - position) + 2.0 * framing.radius);
+    const double zfar = spec.zfar.value_or(glm::length(framing.center - position) + 2.0 * framing.radius);
     if (!(zfar > znear)) badOption("--zfar", "must be greater than --znear");
     camera = {{"name", "camera"},
               {"type", "orthographic"},
@@ -264,8 +265,7 @@ void addLights(GltfWriter& writer, const LightsSpec& spec, const Framing& framin
   const glm::dvec3 attenuation = spec.attenuation.value_or(glm::dvec3(1.0, 0.0, 0.0));
   if (!(attenuation.x >= 0.0 && attenuation.y >= 0.0 && attenuation.z >= 0.0) ||
       attenuation == glm::dvec3(0.0))
-    badOption("--light-attenuation",
-              "k0, k1, k2 must be >= 0 and not all zero; write K0,K1,K2, e.g. 1,0,0");
+    badOption("--light-attenuation", "k0, k1, k2 must be >= 0 and not all zero; write K0,K1,K2, e.g. 1,0,0");
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const LightSpec& l = lights[i];
     const bool directed = l.type != LightType::Point;
@@ -311,8 +311,8 @@ void addLights(GltfWriter& writer, const LightsSpec& spec, const Framing& framin
 }
 
 // Assembles the whole asset around one mesh.
-json buildScene(const std::string& kind, const MeshData& mesh, const json& surface,
-                const Framing& framing, const CommonOptions& common) {
+json buildScene(const std::string& kind, const MeshData& mesh, const json& surface, const Framing& framing,
+                const CommonOptions& common) {
   SHADELAB_CHECK(!mesh.positions.empty());
   SHADELAB_CHECK_EQ(mesh.positions.size(), mesh.normals.size());
   SHADELAB_CHECK(mesh.colors.empty() || mesh.colors.size() == mesh.positions.size());
@@ -442,16 +442,15 @@ json makeGridScene(const GridOptions& o, const CommonOptions& common) {
   requirePositive(o.size.x, "--size");
   requirePositive(o.size.y, "--size");
   if (!(glm::length(o.normal) > 0.0)) badOption("--normal", "must not be the zero vector; e.g. 0,0,1");
-  const glm::dmat3 worldFromPlane = rotationAbout(2, o.rotateDegrees.z) *
-                                    rotationAbout(1, o.rotateDegrees.y) *
-                                    rotationAbout(0, o.rotateDegrees.x) *
-                                    rotationFromZTo(glm::normalize(o.normal));
+  const glm::dmat3 worldFromPlane =
+      rotationAbout(2, o.rotateDegrees.z) * rotationAbout(1, o.rotateDegrees.y) *
+      rotationAbout(0, o.rotateDegrees.x) * rotationFromZTo(glm::normalize(o.normal));
   const glm::dvec3 normal = glm::normalize(worldFromPlane * glm::dvec3(0.0, 0.0, 1.0));
   MeshData m;
   for (int j = 0; j <= o.cellsV; ++j)
     for (int i = 0; i <= o.cellsU; ++i) {
-      const glm::dvec3 local((double(i) / o.cellsU - 0.5) * o.size.x,
-                             (double(j) / o.cellsV - 0.5) * o.size.y, 0.0);
+      const glm::dvec3 local((double(i) / o.cellsU - 0.5) * o.size.x, (double(j) / o.cellsV - 0.5) * o.size.y,
+                             0.0);
       m.positions.push_back(worldFromPlane * local);
       m.normals.push_back(normal);
     }
@@ -484,11 +483,13 @@ json makePolygonScene(const PolygonOptions& o, const CommonOptions& common) {
     const glm::dvec2 a = vertices[k], b = vertices[(k + 1) % n], d = vertices[(k + 2) % n];
     const double cross = (b.x - a.x) * (d.y - b.y) - (b.y - a.y) * (d.x - b.x);
     if (!(cross > 1e-12 * extent * extent))
-      badOption("--vertices", "the polygon must be strictly convex and counter-clockwise (seen from "
-                              "+Z); vertex " + std::to_string((k + 1) % n) +
-                                  (cross < 0.0 ? " turns clockwise: list the vertices in the "
-                                                 "other order, or fix that vertex"
-                                               : " is collinear with its neighbours: remove it"));
+      badOption("--vertices",
+                "the polygon must be strictly convex and counter-clockwise (seen from "
+                "+Z); vertex " +
+                    std::to_string((k + 1) % n) +
+                    (cross < 0.0 ? " turns clockwise: list the vertices in the "
+                                   "other order, or fix that vertex"
+                                 : " is collinear with its neighbours: remove it"));
   }
   if (!o.values.empty()) {
     if (o.values.size() != n)
@@ -528,8 +529,8 @@ json makeTVertexScene(const TVertexOptions& o, const CommonOptions& common) {
   //   |      |       |
   //   0 ---- 1 ----- 2
   MeshData m;
-  m.positions = {{-h, -h, 0.0}, {xT, -h, 0.0}, {h, -h, 0.0}, {-h, 0.0, 0.0},
-                 {xT, 0.0, 0.0}, {h, 0.0, 0.0}, {-h, h, 0.0},  {h, h, 0.0}};
+  m.positions = {{-h, -h, 0.0},  {xT, -h, 0.0}, {h, -h, 0.0}, {-h, 0.0, 0.0},
+                 {xT, 0.0, 0.0}, {h, 0.0, 0.0}, {-h, h, 0.0}, {h, h, 0.0}};
   m.normals.assign(m.positions.size(), glm::dvec3(0.0, 0.0, 1.0));
   m.indices = {0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 4, 3, 5, 7, 3, 7, 6};
   if (o.tValue) {
@@ -589,8 +590,8 @@ json makeRecedingScene(const RecedingOptions& o, const CommonOptions& common) {
   MeshData m;
   for (int j = 0; j <= o.cellsAlong; ++j)
     for (int i = 0; i <= o.cellsAcross; ++i) {
-      m.positions.push_back({(double(i) / o.cellsAcross - 0.5) * o.width, 0.0,
-                             -double(j) / o.cellsAlong * o.length});
+      m.positions.push_back(
+          {(double(i) / o.cellsAcross - 0.5) * o.width, 0.0, -double(j) / o.cellsAlong * o.length});
       m.normals.push_back({0.0, 1.0, 0.0});
       if (o.pattern != Pattern::None) {
         const int cls = o.pattern == Pattern::Checker ? (i + j) % 2 : j % 2;

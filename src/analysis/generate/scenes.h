@@ -33,17 +33,17 @@ struct CameraSpec {
   std::optional<glm::dvec3> lookAt;    // default: the object's centre
   glm::dvec3 up{0.0, 1.0, 0.0};        // world up hint for the camera's +Y
   double yfovDegrees = 45.0;
-  std::optional<double> znear;  // default: from the framing distance
-  std::optional<double> zfar;   // perspective: absent = infinite far plane
+  std::optional<double> znear;         // default: from the framing distance
+  std::optional<double> zfar;          // perspective: absent = infinite far plane
   std::optional<glm::dvec2> orthoMag;  // xmag, ymag: orthographic when set
 };
 
 // One light; its GL colours and attenuation come from LightsSpec (shared by all lights).
 struct LightSpec {
   LightType type = LightType::Directional;
-  glm::dvec3 position{0.0};                 // point, spot (world)
-  glm::dvec3 direction{-1.0, -1.0, -1.0};   // directional, spot: the way the light travels
-  double spotCutoffDegrees = 180.0;         // spot: [0, 90]
+  glm::dvec3 position{0.0};                // point, spot (world)
+  glm::dvec3 direction{-1.0, -1.0, -1.0};  // directional, spot: the way the light travels
+  double spotCutoffDegrees = 180.0;        // spot: [0, 90]
   double spotExponent = 0.0;
 };
 
@@ -58,8 +58,8 @@ struct LightsSpec {
 };
 
 struct MaterialSpec {
-  MaterialFace front{{0.2, 0.2, 0.2, 1.0}, {0.8, 0.8, 0.8, 1.0}, {1.0, 1.0, 1.0, 1.0},
-                     {0.0, 0.0, 0.0, 1.0}, 32.0};
+  MaterialFace front{
+      {0.2, 0.2, 0.2, 1.0}, {0.8, 0.8, 0.8, 1.0}, {1.0, 1.0, 1.0, 1.0}, {0.0, 0.0, 0.0, 1.0}, 32.0};
   std::optional<glm::dvec4> backDiffuse;  // the back face's diffuse; others as the front
   bool doubleSided = false;
 };
@@ -92,16 +92,16 @@ struct GridOptions {
 };
 
 struct PolygonOptions {
-  int sides = 4;                       // regular polygon, when `vertices` is empty
-  double radius = 1.0;                 // regular polygon's circumradius
-  std::vector<glm::dvec2> vertices;    // explicit convex CCW vertices in the z = 0 plane
-  std::vector<double> values;          // COLOR_0 grey per vertex (empty: no COLOR_0)
-  double rotateDegrees = 0.0;          // about +Z (the default view axis)
+  int sides = 4;                     // regular polygon, when `vertices` is empty
+  double radius = 1.0;               // regular polygon's circumradius
+  std::vector<glm::dvec2> vertices;  // explicit convex CCW vertices in the z = 0 plane
+  std::vector<double> values;        // COLOR_0 grey per vertex (empty: no COLOR_0)
+  double rotateDegrees = 0.0;        // about +Z (the default view axis)
 };
 
 struct TVertexOptions {
-  double size = 2.0;       // the patch is size x size
-  double tPosition = 0.5;  // where the T vertex lies along the large quad's bottom edge, (0, 1)
+  double size = 2.0;             // the patch is size x size
+  double tPosition = 0.5;        // where the T vertex lies along the large quad's bottom edge, (0, 1)
   std::optional<double> tValue;  // COLOR_0 grey at the T vertex (others: baseValue)
   double baseValue = 0.0;
 };

@@ -45,8 +45,12 @@ std::string perspectiveImageStem(double length) {
   std::snprintf(b, sizeof b, "perspective_L%.4g", length);
   return b;
 }
-std::string orientationImageStem(int angleIndex) { return "orientation_" + std::to_string(angleIndex); }
-std::string silhouetteImageStem(int segments) { return "silhouette_N" + std::to_string(segments); }
+std::string orientationImageStem(int angleIndex) {
+  return "orientation_" + std::to_string(angleIndex);
+}
+std::string silhouetteImageStem(int segments) {
+  return "silhouette_N" + std::to_string(segments);
+}
 
 Plot perspectivePlot(const artefacts::PerspectiveResult& r) {
   Plot plot;
@@ -71,7 +75,8 @@ Plot perspectivePlot(const artefacts::PerspectiveResult& r) {
   // The error grows with r: the top-left corner is free for the legend.
   plot.legendLeft = true;
   plot.legendWidth = 240;
-  if (!measured.x.empty()) plot.x.max = 1.25 * *std::max_element(measured.x.begin(), measured.x.end()), plot.x.min = 1.0;
+  if (!measured.x.empty())
+    plot.x.max = 1.25 * *std::max_element(measured.x.begin(), measured.x.end()), plot.x.min = 1.0;
   return plot;
 }
 
@@ -82,8 +87,13 @@ Plot orientationPlot(const artefacts::OrientationResult& r) {
   plot.y = Axis{"value at the centre", false, 0.0, 0.0};
   double lo = 0.0, hi = 1.0;
   for (const artefacts::OrientationMethod& m : r.methods) {
-    Series s{m.name + " (spread " + spreadText(m.centreSpread) + ")", r.anglesDegrees, m.centreValues,
-             true, true, false, ""};
+    Series s{m.name + " (spread " + spreadText(m.centreSpread) + ")",
+             r.anglesDegrees,
+             m.centreValues,
+             true,
+             true,
+             false,
+             ""};
     plot.series.push_back(s);
     for (double v : m.centreValues)
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);

@@ -10,8 +10,8 @@
 //     prediction at the run's finite camera distance) dashed as a second curve.
 // The *Plot functions give the Plot (tests read its data); the *Svg functions render it.
 //
-// What it does not do: write HTML or Markdown (report_html.cpp and report_markdown.cpp do, from these results), run
-// the other artefact kinds, or judge the numbers.
+// What it does not do: write HTML or Markdown (report_html.cpp and report_markdown.cpp do, from these
+// results), run the other artefact kinds, or judge the numbers.
 #pragma once
 
 #include <string>
@@ -40,7 +40,7 @@ struct ArtefactSection {
   artefacts::SilhouetteResult silhouette;
   Viewport viewport;
   std::vector<double> orientationValues;  // the quad's four vertex values, for the page
-  double seconds = 0;  // wall time of the three runs and their plots
+  double seconds = 0;                     // wall time of the three runs and their plots
   bool ran = false;
 };
 
@@ -54,13 +54,19 @@ constexpr int kAnalyticSamples = 64;
 Plot perspectivePlot(const artefacts::PerspectiveResult& result);
 Plot orientationPlot(const artefacts::OrientationResult& result);
 Plot silhouettePlot(const artefacts::SilhouetteResult& result);
-inline std::string perspectiveSvg(const artefacts::PerspectiveResult& r) { return renderSvg(perspectivePlot(r)); }
-inline std::string orientationSvg(const artefacts::OrientationResult& r) { return renderSvg(orientationPlot(r)); }
-inline std::string silhouetteSvg(const artefacts::SilhouetteResult& r) { return renderSvg(silhouettePlot(r)); }
+inline std::string perspectiveSvg(const artefacts::PerspectiveResult& r) {
+  return renderSvg(perspectivePlot(r));
+}
+inline std::string orientationSvg(const artefacts::OrientationResult& r) {
+  return renderSvg(orientationPlot(r));
+}
+inline std::string silhouetteSvg(const artefacts::SilhouetteResult& r) {
+  return renderSvg(silhouettePlot(r));
+}
 
 // The file names the runs give their images (artefact_runs.cpp), relative to the section's
 // folder: the report links only those that exist.
-std::string perspectiveImageStem(double length);  // "perspective_L2"
+std::string perspectiveImageStem(double length);   // "perspective_L2"
 std::string orientationImageStem(int angleIndex);  // "orientation_3"
 std::string silhouetteImageStem(int segments);     // "silhouette_N8"
 

@@ -9,7 +9,8 @@
 namespace shadelab::report {
 
 ReportSummary writeReport(const std::vector<std::string>& scenes, const std::string& dir,
-                          const ReportOptions& options, const std::function<void(const std::string&)>& progress) {
+                          const ReportOptions& options,
+                          const std::function<void(const std::string&)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   // Everything that can be refused is refused here, before any output.
   checkReportDestination(dir);

@@ -4,7 +4,11 @@
 
 namespace shadelab::report {
 
-std::string_view reportCss() { return assets::kReportCss; }
-std::string_view reportScript() { return assets::kReportScript; }
+std::string_view reportCss() {
+  return assets::kReportCss;
+}
+std::string_view reportScript() {
+  return assets::kReportScript;
+}
 
 }  // namespace shadelab::report

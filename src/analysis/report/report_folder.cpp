@@ -45,7 +45,8 @@ bool holdsReport(const fs::path& dir) {
 
 std::string uniqueName(const fs::path& dest, const char* kind) {
   static std::atomic<unsigned> counter{0};
-  return "." + dest.filename().string() + "." + kind + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  return "." + dest.filename().string() + "." + kind + std::to_string(::getpid()) + "-" +
+         std::to_string(counter++);
 }
 
 }  // namespace
@@ -58,9 +59,10 @@ void checkReportDestination(const std::string& destination) {
   if (!fs::is_directory(st))
     throw InputError(destination, "-o", "is a file, not a folder; name a folder for the report");
   if (fs::is_empty(dest, ec) || holdsReport(dest)) return;
-  throw InputError(destination, "-o",
-                   "holds files that are not a shadelab report; a report replaces its folder whole, so name a new "
-                   "or empty folder (or remove this one)");
+  throw InputError(
+      destination, "-o",
+      "holds files that are not a shadelab report; a report replaces its folder whole, so name a new "
+      "or empty folder (or remove this one)");
 }
 
 StagedFolder::StagedFolder(const std::string& destination) {
@@ -88,7 +90,8 @@ StagedFolder::StagedFolder(const std::string& destination) {
     } else if (ec || attempt > 100) {
       const std::string why = ec ? ec.message() : "it exists";
       for (const std::string& p : createdParents_) fs::remove(p, ec);
-      throw InputError(destination, "-o", "cannot create the temporary folder " + stage.string() + ": " + why);
+      throw InputError(destination, "-o",
+                       "cannot create the temporary folder " + stage.string() + ": " + why);
     }
   }
 }
@@ -119,7 +122,8 @@ void StagedFolder::commit() {
     return;
   }
   if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
-    throw InputError(destination_, "-o", std::string("cannot move the report into place: ") + std::strerror(errno));
+    throw InputError(destination_, "-o",
+                     std::string("cannot move the report into place: ") + std::strerror(errno));
 #endif
   // A file system without the exchange: the old report aside, the new one in, the old one gone.
   const fs::path old = dest.parent_path() / uniqueName(dest, "old");

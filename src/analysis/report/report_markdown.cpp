@@ -29,8 +29,10 @@ void figuresMarkdown(std::ostringstream& md, const ReportPage& page) {
 }
 
 void artefactsMarkdown(std::ostringstream& md, const ArtefactSection& a) {
-  md << "## Artefacts\n\n[artefacts page](" << a.html << ") (with every image); three of `shadelab artefacts`' "
-     << "kinds at " << a.viewport.width << "x" << a.viewport.height << ", written to `" << a.folder << "/`.\n\n";
+  md << "## Artefacts\n\n[artefacts page](" << a.html
+     << ") (with every image); three of `shadelab artefacts`' "
+     << "kinds at " << a.viewport.width << "x" << a.viewport.height << ", written to `" << a.folder
+     << "/`.\n\n";
   md << "![perspective error against depth ratio](" << a.perspectiveSvg << ")\n\n"
      << "| floor length | r | measured | (sqrt(r)-1)/(sqrt(r)+1) | \\|perspective - truth\\| |\n"
         "| ---: | ---: | ---: | ---: | ---: |\n";
@@ -40,14 +42,15 @@ void artefactsMarkdown(std::ostringstream& md, const ArtefactSection& a) {
   md << "\n![value at the quad's centre against rotation](" << a.orientationSvg << ")\n\n"
      << "| method | centre spread | max spread | mean spread |\n| --- | ---: | ---: | ---: |\n";
   for (const artefacts::OrientationMethod& m : a.orientation.methods)
-    md << "| " << m.name << " | " << num(m.centreSpread) << " | " << num(m.maxSpread) << " | " << num(m.meanSpread)
-       << " |\n";
+    md << "| " << m.name << " | " << num(m.centreSpread) << " | " << num(m.maxSpread) << " | "
+       << num(m.meanSpread) << " |\n";
   md << "\n![Hausdorff distance against tessellation](" << a.silhouetteSvg << ")\n\n"
      << "| N | R (px) | R(1-cos(pi/N)) | hull inset | raster | tracer on the mesh |\n"
         "| ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const artefacts::SilhouettePoint& p : a.silhouette.series)
     md << "| " << p.segments << " | " << num(p.radiusPixels, "%.1f") << " | " << num(p.bound, "%.3f") << " | "
-       << num(p.hullInset, "%.3f") << " | " << num(p.raster, "%.3f") << " | " << num(p.tracerMesh, "%.3f") << " |\n";
+       << num(p.hullInset, "%.3f") << " | " << num(p.raster, "%.3f") << " | " << num(p.tracerMesh, "%.3f")
+       << " |\n";
   md << "\n";
 }
 
@@ -56,16 +59,19 @@ void artefactsMarkdown(std::ostringstream& md, const ArtefactSection& a) {
 std::string reportMarkdown(const ReportSummary& summary) {
   const int W = summary.viewport.width, H = summary.viewport.height;
   std::ostringstream md;
-  md << "# shadelab report\n\n" << summary.pages.size() << " scene(s) at " << W << "x" << H
+  md << "# shadelab report\n\n"
+     << summary.pages.size() << " scene(s) at " << W << "x" << H
      << ". Ground truth: the Embree tracer on the exact surfaces, spp " << summary.referenceSpp
      << "; the rasterizer at spp " << summary.rasterSpp
-     << ". Errors are colour values in [0, 1] (1/255 = 0.0039). Open `index.html` for the interactive pages.\n\n";
+     << ". Errors are colour values in [0, 1] (1/255 = 0.0039). Open `index.html` for the interactive "
+        "pages.\n\n";
   if (summary.gallery) {
     const GallerySweep& g = *summary.gallery;
-    md << "![error against tessellation](" << g.tessellationSvg << ")\n\n![time against error](" << g.tradeoffSvg
-       << ")\n\n";
+    md << "![error against tessellation](" << g.tessellationSvg << ")\n\n![time against error]("
+       << g.tradeoffSvg << ")\n\n";
     if (!g.result.front.empty()) {
-      md << "Pareto front: the cheapest choice for a given RMS error (wall time on the machine that wrote this).\n\n"
+      md << "Pareto front: the cheapest choice for a given RMS error (wall time on the machine that wrote "
+            "this).\n\n"
             "| choice | ms | RMS | RMS x 255 |\n| --- | ---: | ---: | ---: |\n";
       for (std::size_t i : g.result.front) {
         const TradeoffPoint& p = g.result.points[i];
@@ -100,8 +106,11 @@ std::string reportMarkdown(const ReportSummary& summary) {
     for (const ReportImage& im : images) md << " ![" << im.id << "](" << im.file << ") |";
     md << "\n|";
     for (const ReportImage& im : images)
-      md << " " << (im.heatmap.empty() ? std::string("reference") : "![error of " + im.id + "](" + im.heatmap + ")") << " |";
-    md << "\n\n| image | mean | RMS | max | PSNR (dB) | FLIP mean | ΔE2000 mean |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+      md << " "
+         << (im.heatmap.empty() ? std::string("reference") : "![error of " + im.id + "](" + im.heatmap + ")")
+         << " |";
+    md << "\n\n| image | mean | RMS | max | PSNR (dB) | FLIP mean | ΔE2000 mean |\n| --- | ---: | ---: | "
+          "---: | ---: | ---: | ---: |\n";
     for (const ReportImage& im : p.compared()) {
       md << "| " << im.title << " | " << num(im.mean) << " | " << num(im.rms) << " | " << num(im.max) << " | "
          << num(im.psnr, "%.2f") << " | " << num(im.flipMean) << " | " << num(im.deltaE, "%.3f") << " |\n";

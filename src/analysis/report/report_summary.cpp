@@ -49,7 +49,8 @@ render::Request pageRequest(const ReportOptions& o, render::Method method, int s
   return r;
 }
 
-render::Request rasterRequest(const ReportOptions& o, render::Method method, render::Interpolation interpolation) {
+render::Request rasterRequest(const ReportOptions& o, render::Method method,
+                              render::Interpolation interpolation) {
   render::Request r = pageRequest(o, method, o.spp);
   r.raster.interpolation = interpolation;
   return r;
@@ -79,8 +80,8 @@ double metricValue(const compare::MetricResult& m, const std::string& key) {
 // Renders one rasterized image of a page, writes it, and measures it against the truth; its
 // abs-error map goes to `absMap` (the heatmaps share one scale, drawn when all are measured).
 RenderOutput renderImage(const Scene& scene, const render::Request& request, const RenderOutput& truth,
-                         const std::string& dir, const std::string& sceneName, const char* id, const char* title,
-                         ReportImage& image, compare::MetricResult& absMap) {
+                         const std::string& dir, const std::string& sceneName, const char* id,
+                         const char* title, ReportImage& image, compare::MetricResult& absMap) {
   RenderOutput out = render::render(scene, request);
   const compare::DiffStats s = compare::compareImages(truth.color, out.color, compare::Thresholds{});
   image.id = id;
@@ -98,8 +99,8 @@ RenderOutput renderImage(const Scene& scene, const render::Request& request, con
   return out;
 }
 
-ReportPage buildPage(const PlannedScene& in, const Scene& scene, const ReportPlan& plan, const std::string& dir,
-                     const std::function<void(const std::string&)>& say) {
+ReportPage buildPage(const PlannedScene& in, const Scene& scene, const ReportPlan& plan,
+                     const std::string& dir, const std::function<void(const std::string&)>& say) {
   const ReportOptions& o = plan.options;
   const PageRequests& q = plan.requests;
   ReportPage page;
@@ -121,10 +122,10 @@ ReportPage buildPage(const PlannedScene& in, const Scene& scene, const ReportPla
     return renderImage(scene, request, truth, dir, in.name, id, title, im, absMap);
   };
   image(q.flat, "flat", "flat", page.flat, absFlat);
-  const RenderOutput gouraud =
-      image(q.gouraud, "gouraud-perspective", "Gouraud, perspective-correct", page.gouraud.perspective, absGouraud);
-  const RenderOutput gouraudScreen =
-      image(q.gouraudScreen, "gouraud-screen", "Gouraud, screen-space", page.gouraud.screen, absGouraudScreen);
+  const RenderOutput gouraud = image(q.gouraud, "gouraud-perspective", "Gouraud, perspective-correct",
+                                     page.gouraud.perspective, absGouraud);
+  const RenderOutput gouraudScreen = image(q.gouraudScreen, "gouraud-screen", "Gouraud, screen-space",
+                                           page.gouraud.screen, absGouraudScreen);
   const RenderOutput phong =
       image(q.phong, "phong-perspective", "Phong, perspective-correct", page.phong.perspective, absPhong);
   image(q.phongScreen, "phong-screen", "Phong, screen-space", page.phong.screen, absPhongScreen);
@@ -158,7 +159,8 @@ ReportPage buildPage(const PlannedScene& in, const Scene& scene, const ReportPla
     page.tradeoff = runTradeoff(g, plan.sweep);
     page.tradeoffSvg = in.name + "/tradeoff.svg";
     writeTextFileAtomically((fs::path(dir) / page.tradeoffSvg).string(), tradeoffSvg(*page.tradeoff));
-    writeTextFileAtomically((fs::path(dir) / in.name / "tradeoff.json").string(), tradeoffJson({*page.tradeoff}));
+    writeTextFileAtomically((fs::path(dir) / in.name / "tradeoff.json").string(),
+                            tradeoffJson({*page.tradeoff}));
   }
   if (o.tradeoff && in.gallerySphere) page.tradeoffSvg = "tradeoff.svg";
   return page;
@@ -210,7 +212,9 @@ ReportPlan planReport(const std::vector<std::string>& sceneArgs, const ReportOpt
         addScene("sphere-" + std::to_string(n), "scenes/sphere-" + std::to_string(n) + ".gltf", true);
     } else {
       if (!fs::exists(s))
-        throw InputError(s, "SCENE", "no such file; give .gltf/.glb scenes, sphere-gallery, or none for the default gallery");
+        throw InputError(
+            s, "SCENE",
+            "no such file; give .gltf/.glb scenes, sphere-gallery, or none for the default gallery");
       addScene(fs::path(s).stem().string(), s, false).scene = loadScene(s, lo);
     }
   }
@@ -219,7 +223,9 @@ ReportPlan planReport(const std::vector<std::string>& sceneArgs, const ReportOpt
 
 ReportSummary buildReport(const ReportPlan& plan, const std::string& dir,
                           const std::function<void(const std::string&)>& progress) {
-  const auto say = [&](const std::string& s) { if (progress) progress(s); };
+  const auto say = [&](const std::string& s) {
+    if (progress) progress(s);
+  };
   const ReportOptions& o = plan.options;
   ReportSummary summary;
   summary.viewport = o.viewport;

@@ -44,15 +44,15 @@ namespace shadelab::report {
 struct ReportOptions {
   Viewport viewport{256, 256};
   int referenceSpp = 16;
-  int spp = 1;                                  // the rasterizer's samples per pixel
-  int threads = 0;                              // 0: all cores; else render::Request::threads
+  int spp = 1;      // the rasterizer's samples per pixel
+  int threads = 0;  // 0: all cores; else render::Request::threads
   // The sphere gallery's segment counts, and those at which a file's declared surfaces are
   // re-tessellated in its trade-off sweep (tradeoff.h).
   std::vector<int> galleryTessellations{8, 16, 32};
-  bool tradeoff = true;                         // run the sweep for the plots
-  TradeoffOptions sweep;                        // viewport, referenceSpp, threads, tessellations are overridden
-  bool artefacts = true;                        // the artefacts page (artefacts.html, artefacts/)
-  ArtefactSectionOptions artefactRuns;          // viewport is overridden by `viewport`
+  bool tradeoff = true;                 // run the sweep for the plots
+  TradeoffOptions sweep;                // viewport, referenceSpp, threads, tessellations are overridden
+  bool artefacts = true;                // the artefacts page (artefacts.html, artefacts/)
+  ArtefactSectionOptions artefactRuns;  // viewport is overridden by `viewport`
 };
 
 // One image of a scene page and, for all but the truth, its error against the truth.
@@ -72,17 +72,17 @@ struct InterpolatedImages {
 
 // One scene: its page and its images, by name.
 struct ReportPage {
-  std::string name;        // scene name (file stem or sphere-N)
-  std::string html;        // its page, relative to the report folder
-  std::string scene;       // the scene as shown: the file as given; a gallery sphere relative to the folder
+  std::string name;   // scene name (file stem or sphere-N)
+  std::string html;   // its page, relative to the report folder
+  std::string scene;  // the scene as shown: the file as given; a gallery sphere relative to the folder
   bool gallerySphere = false;
-  ReportImage truth;       // the tracer
+  ReportImage truth;  // the tracer
   ReportImage flat;
   InterpolatedImages gouraud;
   InterpolatedImages phong;
-  std::string tradeoffSvg;                // relative; the gallery's for a gallery sphere; empty when not run
+  std::string tradeoffSvg;                 // relative; the gallery's for a gallery sphere; empty when not run
   std::optional<TradeoffResult> tradeoff;  // the scene's own sweep (scene files)
-  std::vector<SceneFigure> figures;       // silhouette, perspective, highlight: always all three
+  std::vector<SceneFigure> figures;        // silhouette, perspective, highlight: always all three
 
   // In page order: truth, flat, gouraud-perspective, gouraud-screen, phong-perspective, phong-screen.
   std::vector<std::reference_wrapper<const ReportImage>> images() const;

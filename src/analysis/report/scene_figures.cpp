@@ -17,10 +17,13 @@ namespace fs = std::filesystem;
 namespace {
 
 bool hasExactSurface(const Scene& scene) {
-  return std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.surface.has_value(); });
+  return std::any_of(scene.meshes.begin(), scene.meshes.end(),
+                     [](const Mesh& m) { return m.surface.has_value(); });
 }
 
-bool nonZeroRgb(const glm::dvec4& c) { return c.x > 0 || c.y > 0 || c.z > 0; }
+bool nonZeroRgb(const glm::dvec4& c) {
+  return c.x > 0 || c.y > 0 || c.z > 0;
+}
 
 // Whether any specular term can light a pixel; when not, why (for the page).
 bool hasLitSpecular(const Scene& scene, std::string& why) {
@@ -45,7 +48,8 @@ double peakMaxChannel(const Image& color) {
   double peak = 0;
   for (int y = 0; y < color.height(); ++y)
     for (int x = 0; x < color.width(); ++x)
-      for (int c = 0; c < std::min(3, color.channels()); ++c) peak = std::max(peak, double(color.at(x, y, c)));
+      for (int c = 0; c < std::min(3, color.channels()); ++c)
+        peak = std::max(peak, double(color.at(x, y, c)));
   return peak;
 }
 
@@ -62,8 +66,9 @@ SceneFigure silhouetteFigure(const Scene& scene, const RenderOutput& truth, cons
   f.id = "silhouette";
   f.title = "silhouette: outline of the exact surface against the rasterized mesh";
   if (!hasExactSurface(scene)) {
-    f.note = "does not apply: no exact surface declared (the ground truth traces the same triangles, so the "
-             "outlines are the mesh's in both)";
+    f.note =
+        "does not apply: no exact surface declared (the ground truth traces the same triangles, so the "
+        "outlines are the mesh's in both)";
     return f;
   }
   f.applies = true;
@@ -72,9 +77,12 @@ SceneFigure silhouetteFigure(const Scene& scene, const RenderOutput& truth, cons
   long count = 0;
   for (const Mesh& m : scene.meshes) count += m.surface.has_value();
   f.values = {{"Hausdorff distance (px)", h}, {"meshes with an exact surface", double(count)}};
-  f.note = "symmetric Hausdorff distance in pixels between the boundaries of the ground truth's coverage (exact "
-           "surfaces, spp " + std::to_string(referenceSpp) + ") and the rasterizer's (Gouraud, perspective-correct); "
-           "a pixel is in when its coverage is > 0.5";
+  f.note =
+      "symmetric Hausdorff distance in pixels between the boundaries of the ground truth's coverage (exact "
+      "surfaces, spp " +
+      std::to_string(referenceSpp) +
+      ") and the rasterizer's (Gouraud, perspective-correct); "
+      "a pixel is in when its coverage is > 0.5";
   return f;
 }
 
@@ -105,12 +113,15 @@ SceneFigure perspectiveFigure(const Scene& scene, const RenderOutput& screen, co
   const double rms = n ? std::sqrt(sumSq / double(n)) : 0.0;
   f.values = {{"max", maxDiff}, {"RMS", rms}, {"pixels", double(n)}};
   if (scene.camera.projection != Camera::Projection::Perspective) {
-    f.note = "does not apply: the camera is orthographic (w_clip = 1 at every vertex, so screen-space and "
-             "perspective-correct interpolation agree); measured anyway: max " + num(maxDiff);
+    f.note =
+        "does not apply: the camera is orthographic (w_clip = 1 at every vertex, so screen-space and "
+        "perspective-correct interpolation agree); measured anyway: max " +
+        num(maxDiff);
     return f;
   }
   f.applies = true;
-  f.note = "per pixel the largest of the R, G, B differences; max and RMS over the pixels either render covers";
+  f.note =
+      "per pixel the largest of the R, G, B differences; max and RMS over the pixels either render covers";
   compare::HeatmapOptions ho;
   ho.title = "screen vs perspective";
   writeImage((fs::path(dir) / heatmap).string(), compare::renderHeatmap(d, ho, mask));
@@ -129,13 +140,15 @@ SceneFigure highlightFigure(const Scene& scene, const RenderOutput& truth, const
     return f;
   }
   f.applies = true;
-  const double t = peakMaxChannel(truth.color), g = peakMaxChannel(gouraud.color), p = peakMaxChannel(phong.color);
+  const double t = peakMaxChannel(truth.color), g = peakMaxChannel(gouraud.color),
+               p = peakMaxChannel(phong.color);
   f.values = {{"ground truth peak", t},
               {"Gouraud peak / truth peak", t > 0 ? g / t : NAN},
               {"Phong peak / truth peak", t > 0 ? p / t : NAN}};
-  f.note = "peak = the largest of R, G, B over all pixels, as rendered (GL clamps colours to [0, 1], so a "
-           "saturated highlight peaks at 1); Gouraud and Phong with perspective-correct interpolation. The peak "
-           "includes the ambient and diffuse terms, so a fraction below 1 is highlight that the method lost";
+  f.note =
+      "peak = the largest of R, G, B over all pixels, as rendered (GL clamps colours to [0, 1], so a "
+      "saturated highlight peaks at 1); Gouraud and Phong with perspective-correct interpolation. The peak "
+      "includes the ambient and diffuse terms, so a fraction below 1 is highlight that the method lost";
   return f;
 }
 

@@ -24,10 +24,10 @@ struct SceneFigure {
   std::string id;     // "silhouette" | "perspective" | "highlight"
   std::string title;  // for people
   bool applies = false;
-  std::string note;   // how it was measured, or why it does not apply
+  std::string note;  // how it was measured, or why it does not apply
   // The numbers, in order (empty when it does not apply and nothing was measured).
   std::vector<std::pair<std::string, double>> values;
-  std::string image;  // a heatmap relative to the report folder, or empty
+  std::string image;                           // a heatmap relative to the report folder, or empty
   double value(const std::string& key) const;  // NaN when absent
 };
 

@@ -28,7 +28,9 @@ std::string escapeXml(const std::string& s) {
   return out;
 }
 
-bool usable(double v, bool log) { return std::isfinite(v) && (!log || v > 0.0); }
+bool usable(double v, bool log) {
+  return std::isfinite(v) && (!log || v > 0.0);
+}
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
@@ -63,8 +65,10 @@ std::string formatTick(double v) {
   char buf[32];
   if (v == 0.0) return "0";
   const double a = std::abs(v);
-  if (a >= 1e-3 && a < 1e5) std::snprintf(buf, sizeof buf, "%g", v);
-  else std::snprintf(buf, sizeof buf, "%.0e", v);
+  if (a >= 1e-3 && a < 1e5)
+    std::snprintf(buf, sizeof buf, "%g", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.0e", v);
   return buf;
 }
 
@@ -114,8 +118,8 @@ std::string renderSvg(const Plot& plot) {
 
   std::ostringstream s;
   s.precision(6);
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << plot.width << "\" height=\""
-    << plot.height << "\" viewBox=\"0 0 " << plot.width << " " << plot.height
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << plot.width << "\" height=\"" << plot.height
+    << "\" viewBox=\"0 0 " << plot.width << " " << plot.height
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   if (!plot.title.empty())
@@ -125,21 +129,21 @@ std::string renderSvg(const Plot& plot) {
   for (double t : niceTicks(rx.lo, rx.hi, plot.x.log)) {
     const double x = px(t);
     s << "<line x1=\"" << x << "\" y1=\"" << top << "\" x2=\"" << x << "\" y2=\"" << top + h
-      << "\" stroke=\"#ddd\"/>\n<text x=\"" << x << "\" y=\"" << top + h + 16
-      << "\" text-anchor=\"middle\">" << formatTick(t) << "</text>\n";
+      << "\" stroke=\"#ddd\"/>\n<text x=\"" << x << "\" y=\"" << top + h + 16 << "\" text-anchor=\"middle\">"
+      << formatTick(t) << "</text>\n";
   }
   for (double t : niceTicks(ry.lo, ry.hi, plot.y.log)) {
     const double y = py(t);
     s << "<line x1=\"" << left << "\" y1=\"" << y << "\" x2=\"" << left + w << "\" y2=\"" << y
-      << "\" stroke=\"#ddd\"/>\n<text x=\"" << left - 6 << "\" y=\"" << y + 4
-      << "\" text-anchor=\"end\">" << formatTick(t) << "</text>\n";
+      << "\" stroke=\"#ddd\"/>\n<text x=\"" << left - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">"
+      << formatTick(t) << "</text>\n";
   }
   s << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << w << "\" height=\"" << h
     << "\" fill=\"none\" stroke=\"#333\"/>\n";
-  s << "<text x=\"" << left + w / 2 << "\" y=\"" << plot.height - 12
-    << "\" text-anchor=\"middle\">" << escapeXml(plot.x.label) << "</text>\n";
-  s << "<text transform=\"translate(16," << top + h / 2
-    << ") rotate(-90)\" text-anchor=\"middle\">" << escapeXml(plot.y.label) << "</text>\n";
+  s << "<text x=\"" << left + w / 2 << "\" y=\"" << plot.height - 12 << "\" text-anchor=\"middle\">"
+    << escapeXml(plot.x.label) << "</text>\n";
+  s << "<text transform=\"translate(16," << top + h / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
+    << escapeXml(plot.y.label) << "</text>\n";
 
   int skipped = 0;
   for (std::size_t si = 0; si < plot.series.size(); ++si) {
@@ -163,16 +167,15 @@ std::string renderSvg(const Plot& plot) {
         s << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"3\" fill=\"" << color << "\"/>\n";
     }
     if (ser.lines && !path.str().empty())
-      s << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << color
-        << "\" stroke-width=\"1.5\"" << (ser.dashed ? " stroke-dasharray=\"5,4\"" : "") << "/>\n";
+      s << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.5\""
+        << (ser.dashed ? " stroke-dasharray=\"5,4\"" : "") << "/>\n";
     s << "</g>\n";
     // Legend entry.
     const double ly = top + 8 + 16 * double(si);
     const double lx = plot.legendLeft ? left + 10 : left + w - plot.legendWidth;
-    s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 20
-      << "\" y2=\"" << ly << "\" stroke=\"" << color << "\" stroke-width=\"2\""
-      << (ser.dashed ? " stroke-dasharray=\"5,4\"" : "") << "/>\n<text x=\"" << lx + 25
-      << "\" y=\"" << ly + 4 << "\">" << escapeXml(ser.name) << "</text>\n";
+    s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 20 << "\" y2=\"" << ly
+      << "\" stroke=\"" << color << "\" stroke-width=\"2\"" << (ser.dashed ? " stroke-dasharray=\"5,4\"" : "")
+      << "/>\n<text x=\"" << lx + 25 << "\" y=\"" << ly + 4 << "\">" << escapeXml(ser.name) << "</text>\n";
   }
   if (skipped) s << "<!-- " << skipped << " points outside the axes' domain were skipped -->\n";
   s << "</svg>\n";

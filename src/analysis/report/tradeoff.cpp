@@ -65,7 +65,9 @@ render::Request referenceRequest(const TradeoffOptions& o) {
 }
 
 // Untimed warm-up: the first render of a process also pays for thread-pool start-up.
-render::Request warmUpRequest(const TradeoffOptions& o) { return baseRequest(o, render::Method::Gouraud, 1); }
+render::Request warmUpRequest(const TradeoffOptions& o) {
+  return baseRequest(o, render::Method::Gouraud, 1);
+}
 
 // "flat" | "gouraud" | "phong", perspective-correct (the rasterizer's default).
 render::Request rasterRequest(const TradeoffOptions& o, const std::string& method, int spp) {
@@ -91,9 +93,10 @@ const std::vector<std::string>& tradeoffMethods() {
 }
 
 std::string TradeoffPoint::label() const {
-  const std::string tess = tessellation ? std::to_string(tessellation) : method == "trace-exact" ? "exact" : "own";
-  std::string s = method + "/" + tess +
-                  "/spp" + std::to_string(spp);
+  const std::string tess = tessellation              ? std::to_string(tessellation)
+                           : method == "trace-exact" ? "exact"
+                                                     : "own";
+  std::string s = method + "/" + tess + "/spp" + std::to_string(spp);
   if (method.rfind("trace", 0) == 0) s += "/" + precision;
   return s;
 }
@@ -102,7 +105,9 @@ TradeoffGroup makeSphereGallery(const std::vector<int>& tessellations, const std
   TradeoffGroup g;
   g.name = kSphereGallery;
   for (int n : tessellations) {
-    if (n < 3) throw InputError("", "--tessellations", "each segment count must be >= 3 (got " + std::to_string(n) + "); write e.g. 8,16,32");
+    if (n < 3)
+      throw InputError("", "--tessellations",
+                       "each segment count must be >= 3 (got " + std::to_string(n) + "); write e.g. 8,16,32");
     generate::SphereOptions so;
     so.segments = n;
     so.rings = std::max(2, n / 2);
@@ -126,7 +131,8 @@ void measureError(const Image& ref, const Image& test, TradeoffPoint& p) {
 void validateTradeoff(const TradeoffOptions& o, const std::string& sppOption) {
   for (const std::string& m : o.methods)
     if (std::find(tradeoffMethods().begin(), tradeoffMethods().end(), m) == tradeoffMethods().end())
-      throw InputError("", "--methods", "unknown method '" + m + "'; use flat, gouraud, phong, trace-mesh, trace-exact");
+      throw InputError("", "--methods",
+                       "unknown method '" + m + "'; use flat, gouraud, phong, trace-mesh, trace-exact");
   if (o.repeat < 1) throw InputError("", "--repeat", "must be >= 1 (got " + std::to_string(o.repeat) + ")");
   for (int n : o.tessellations)
     if (n < 3)
@@ -151,7 +157,9 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
   result.group = group.name;
   result.viewport = o.viewport;
   result.referenceSpp = o.referenceSpp;
-  const auto say = [&](const std::string& s) { if (progress) progress(s); };
+  const auto say = [&](const std::string& s) {
+    if (progress) progress(s);
+  };
   LoadOptions lo;
   lo.viewport = o.viewport;
 
@@ -168,19 +176,23 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
         if (n == group.retessellations.front())
           for (const std::string& kept : r.kept) say("not re-tessellated: " + kept);
       }
-      say("exact surfaces re-tessellated at " + std::to_string(group.retessellations.size()) + " segment counts");
+      say("exact surfaces re-tessellated at " + std::to_string(group.retessellations.size()) +
+          " segment counts");
     } else {
       say("no sphere, cylinder or torus surface declared: only the file's own tessellation");
     }
   }
 
   RenderOutput reference;
-  result.referenceSeconds =
-      bestSeconds(1, [&] { return render::render(scenes.front(), referenceRequest(o)); }, reference);
-  say("reference: tracer exact spp " + std::to_string(o.referenceSpp) + " " + fmt("%.1f ms", result.referenceSeconds * 1e3));
+  result.referenceSeconds = bestSeconds(
+      1, [&] { return render::render(scenes.front(), referenceRequest(o)); }, reference);
+  say("reference: tracer exact spp " + std::to_string(o.referenceSpp) + " " +
+      fmt("%.1f ms", result.referenceSeconds * 1e3));
 
   (void)render::render(scenes.front(), warmUpRequest(o));
-  const auto has = [&](const char* m) { return std::find(o.methods.begin(), o.methods.end(), m) != o.methods.end(); };
+  const auto has = [&](const char* m) {
+    return std::find(o.methods.begin(), o.methods.end(), m) != o.methods.end();
+  };
   const auto record = [&](TradeoffPoint p, const RenderOutput& out) {
     measureError(reference.color, out.color, p);
     say(p.label() + ": " + fmt("%.2f ms", p.seconds * 1e3) + fmt("  rms %.5f", p.rms));
@@ -198,7 +210,8 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
         p.spp = spp;
         p.precision = "float";
         RenderOutput out;
-        p.seconds = bestSeconds(o.repeat, [&] { return render::render(scenes[i], request); }, out);
+        p.seconds = bestSeconds(
+            o.repeat, [&] { return render::render(scenes[i], request); }, out);
         record(p, out);
       }
       const auto trace = [&](const char* m, render::Geometry geometry, int tess) {
@@ -210,7 +223,8 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
           p.spp = spp;
           p.precision = prec == render::Precision::Double ? "double" : "float";
           RenderOutput out;
-          p.seconds = bestSeconds(o.repeat, [&] { return render::render(scenes[i], request); }, out);
+          p.seconds = bestSeconds(
+              o.repeat, [&] { return render::render(scenes[i], request); }, out);
           record(p, out);
         }
       };
@@ -244,8 +258,8 @@ std::string formatTradeoffTable(const TradeoffResult& r) {
   s += "Pareto front (cheapest choice for a given RMS error, by increasing cost):\n";
   for (std::size_t i : r.front) {
     const TradeoffPoint& p = r.points[i];
-    std::snprintf(line, sizeof line, "  %-32s %10.2f ms  rms %.6f (%.2f/255)\n", p.label().c_str(), p.seconds * 1e3,
-                  p.rms, p.rms * 255.0);
+    std::snprintf(line, sizeof line, "  %-32s %10.2f ms  rms %.6f (%.2f/255)\n", p.label().c_str(),
+                  p.seconds * 1e3, p.rms, p.rms * 255.0);
     s += line;
   }
   return s;
@@ -262,8 +276,13 @@ std::string tradeoffJson(const std::vector<TradeoffResult>& results) {
     nlohmann::json pts = nlohmann::json::array();
     for (std::size_t i = 0; i < r.points.size(); ++i) {
       const TradeoffPoint& p = r.points[i];
-      pts.push_back({{"method", p.method}, {"tessellation", p.tessellation}, {"spp", p.spp},
-                     {"precision", p.precision}, {"seconds", p.seconds}, {"rms", p.rms}, {"max", p.max},
+      pts.push_back({{"method", p.method},
+                     {"tessellation", p.tessellation},
+                     {"spp", p.spp},
+                     {"precision", p.precision},
+                     {"seconds", p.seconds},
+                     {"rms", p.rms},
+                     {"max", p.max},
                      {"flip_mean", p.flipMean},
                      {"on_front", std::find(r.front.begin(), r.front.end(), i) != r.front.end()}});
     }
@@ -304,7 +323,8 @@ std::string tradeoffSvg(const TradeoffResult& r) {
 
 std::string errorVsTessellationSvg(const TradeoffResult& r) {
   Plot plot;
-  plot.title = "RMS error against tessellation (spp " + std::to_string(r.points.empty() ? 1 : r.points.front().spp) + "): " + r.group;
+  plot.title = "RMS error against tessellation (spp " +
+               std::to_string(r.points.empty() ? 1 : r.points.front().spp) + "): " + r.group;
   plot.x = Axis{"segments around the sphere", true, 0.0, 0.0};
   plot.y = Axis{"RMS error vs exact trace", true, 0.0, 0.0};
   const int spp = r.points.empty() ? 1 : r.points.front().spp;

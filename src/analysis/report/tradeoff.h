@@ -38,7 +38,7 @@ namespace shadelab::report {
 inline const std::string kSphereGallery = "sphere-gallery";
 
 struct TradeoffGroup {
-  std::string name;              // kSphereGallery or the file name
+  std::string name;                // kSphereGallery or the file name
   std::vector<std::string> paths;  // one scene per tessellation (a file: one entry)
   std::vector<int> tessellations;  // segments per path; 0 = the file's own
   // A file group: the segment counts at which its exact surfaces are also re-tessellated
@@ -57,8 +57,8 @@ struct TradeoffOptions {
 };
 
 struct TradeoffPoint {
-  std::string method;     // flat | gouraud | phong | trace-mesh | trace-exact
-  int tessellation = 0;   // segments (0: the file's own, or exact)
+  std::string method;    // flat | gouraud | phong | trace-mesh | trace-exact
+  int tessellation = 0;  // segments (0: the file's own, or exact)
   int spp = 1;
   std::string precision;  // tracer: double | float; rasterizer: float
   double seconds = 0;     // best wall time over the repeats
@@ -86,8 +86,8 @@ TradeoffGroup makeSphereGallery(const std::vector<int>& tessellations, const std
 void measureError(const Image& ref, const Image& test, TradeoffPoint& point);
 
 // Throws InputError for options the sweep would refuse: an unknown method, a repeat count
-// below 1, a segment count of `tessellations` below 3, and every render request it makes (render::validate: size,
-// samples, threads). Errors about the swept samples name `sppOption` (`shadelab tradeoff`
+// below 1, a segment count of `tessellations` below 3, and every render request it makes (render::validate:
+// size, samples, threads). Errors about the swept samples name `sppOption` (`shadelab tradeoff`
 // --spp, `shadelab report` --sweep-spp); those about the reference name --reference-spp.
 void validateTradeoff(const TradeoffOptions& options, const std::string& sppOption = "--spp");
 

@@ -39,8 +39,7 @@ glm::dvec3 ndcFromWindow(const glm::dvec3& w, const Viewport& vp) {
   return {2.0 * w.x / vp.width - 1.0, 2.0 * w.y / vp.height - 1.0, 2.0 * w.z - 1.0};
 }
 
-glm::dvec3 windowFromEye(const Camera& camera, const Viewport& vp, const glm::dvec3& pEye,
-                         double* wClip) {
+glm::dvec3 windowFromEye(const Camera& camera, const Viewport& vp, const glm::dvec3& pEye, double* wClip) {
   const glm::dvec4 clip = camera.clipFromEye(vp) * glm::dvec4(pEye, 1.0);
   if (wClip) *wClip = clip.w;
   return windowFromNdc(glm::dvec3(clip) / clip.w, vp);
@@ -78,14 +77,13 @@ void validateViewport(const Viewport& vp) {
   if (vp.width < 1 || vp.height < 1 || vp.width > kMaxViewportSide || vp.height > kMaxViewportSide)
     throw InputError("", "--size",
                      std::to_string(vp.width) + "x" + std::to_string(vp.height) +
-                         ": width and height must be 1 to " + std::to_string(kMaxViewportSide) +
-                         " pixels");
+                         ": width and height must be 1 to " + std::to_string(kMaxViewportSide) + " pixels");
 }
 
 void validateSampleCount(int spp) {
   if (!isValidSampleCount(spp))
-    throw InputError("", "--spp", std::to_string(spp) +
-                                      " samples: use 1 or a square k*k up to 4096 (4, 9, 16, ...)");
+    throw InputError("", "--spp",
+                     std::to_string(spp) + " samples: use 1 or a square k*k up to 4096 (4, 9, 16, ...)");
 }
 
 std::vector<glm::dvec2> samplePattern(int spp) {

@@ -31,18 +31,16 @@ struct Camera {
   std::string name;  // node name, or "default"
   Projection projection = Projection::Perspective;
   double yfovRadians = 0.7853981633974483;  // 45 degrees
-  double aspectRatio = 0.0;  // 0: not given, the image's aspect is used
+  double aspectRatio = 0.0;                 // 0: not given, the image's aspect is used
   double znear = 0.1;
   double zfar = std::numeric_limits<double>::infinity();  // infinity: no far plane
-  double xmag = 1.0, ymag = 1.0;  // orthographic half extents
-  glm::dmat4 worldFromEye{1.0};   // for reports; the scene is already in eye space
-  bool isDefault = false;         // no camera in the file: framed automatically
+  double xmag = 1.0, ymag = 1.0;                          // orthographic half extents
+  glm::dmat4 worldFromEye{1.0};                           // for reports; the scene is already in eye space
+  bool isDefault = false;                                 // no camera in the file: framed automatically
 
   bool hasFarPlane() const { return std::isfinite(zfar); }
   // The aspect ratio the projection uses for an image of this viewport.
-  double effectiveAspect(const Viewport& vp) const {
-    return aspectRatio > 0.0 ? aspectRatio : vp.aspect();
-  }
+  double effectiveAspect(const Viewport& vp) const { return aspectRatio > 0.0 ? aspectRatio : vp.aspect(); }
   glm::dmat4 clipFromEye(const Viewport& vp) const;
 };
 
@@ -65,8 +63,7 @@ struct EyeRay {
   glm::dvec3 origin;
   glm::dvec3 direction;
 };
-EyeRay eyeRayThroughWindow(const Camera& camera, const Viewport& vp, double xWindow,
-                           double yWindow);
+EyeRay eyeRayThroughWindow(const Camera& camera, const Viewport& vp, double xWindow, double yWindow);
 
 // eyeRayThroughWindow for one camera and viewport, with the per-camera factors (the tangent of
 // half the field of view, the aspect) computed once: what a renderer calls per sample. Gives
@@ -100,6 +97,8 @@ inline constexpr int kMaxViewportSide = 32768;
 void validateViewport(const Viewport& viewport);
 void validateSampleCount(int spp);
 
-inline int fileRowFromGlRow(int glRow, int height) { return height - 1 - glRow; }
+inline int fileRowFromGlRow(int glRow, int height) {
+  return height - 1 - glRow;
+}
 
 }  // namespace shadelab

@@ -21,13 +21,16 @@ AovRequest parseAovList(const std::string& list, const std::string& option) {
   std::string item;
   while (std::getline(ss, item, ',')) {
     if (item.empty()) continue;
-    if (item == "depth") r.depth = true;
-    else if (item == "normal") r.normal = true;
-    else if (item == "primid") r.primid = true;
-    else if (item == "coverage") r.coverage = true;
+    if (item == "depth")
+      r.depth = true;
+    else if (item == "normal")
+      r.normal = true;
+    else if (item == "primid")
+      r.primid = true;
+    else if (item == "coverage")
+      r.coverage = true;
     else
-      throw InputError("", option, "unknown AOV '" + item +
-                                       "'; choose from depth, normal, primid, coverage");
+      throw InputError("", option, "unknown AOV '" + item + "'; choose from depth, normal, primid, coverage");
   }
   return r;
 }

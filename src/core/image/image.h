@@ -50,7 +50,7 @@ class Image {
 //   coverage: "coverage" (fraction of the pixel's samples that hit geometry)
 struct RenderOutput {
   Image color;
-  Image aovs;  // all requested AOV channels together; empty when none were requested
+  Image aovs;           // all requested AOV channels together; empty when none were requested
   std::string summary;  // one line for stderr: method, size, samples, time, rays or triangles
 };
 

@@ -28,7 +28,8 @@ unsigned char quantize8(float c) {
 namespace {
 std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return char(std::tolower(ch)); });
   return ext;
 }
 
@@ -102,20 +103,18 @@ bool isFloatFormat(const std::string& path) {
 
 void writeImage(const std::string& path, const Image& image) {
   const std::string ext = lowerExtension(path);
-  if (ext.empty())
-    throw InputError(path, "", "the output file has no extension; use .png or .exr");
+  if (ext.empty()) throw InputError(path, "", "the output file has no extension; use .png or .exr");
   writeFileAtomically(path, [&](const std::string& tmp) {
     auto out = OIIO::ImageOutput::create(tmp);
     if (!out)
-      throw InputError(path, "", "no image writer for '" + ext + "'; use .png or .exr (" +
-                                     OIIO::geterror() + ")");
+      throw InputError(path, "",
+                       "no image writer for '" + ext + "'; use .png or .exr (" + OIIO::geterror() + ")");
     const bool asFloat = isFloatFormat(path);
     OIIO::ImageSpec spec(image.width(), image.height(), image.channels(),
                          asFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
     spec.channelnames = image.channelNames();
     if (ext == ".exr") spec.attribute("compression", "zip");
-    if (!out->open(tmp, spec))
-      throw InputError(path, "", "cannot open for writing: " + out->geterror());
+    if (!out->open(tmp, spec)) throw InputError(path, "", "cannot open for writing: " + out->geterror());
     bool ok;
     if (asFloat) {
       ok = out->write_image(OIIO::TypeDesc::FLOAT, image.data().data());

@@ -15,11 +15,16 @@
 
 namespace shadelab {
 
-template <typename T> using Vec2 = glm::vec<2, T, glm::defaultp>;
-template <typename T> using Vec3 = glm::vec<3, T, glm::defaultp>;
-template <typename T> using Vec4 = glm::vec<4, T, glm::defaultp>;
-template <typename T> using Mat3 = glm::mat<3, 3, T, glm::defaultp>;
-template <typename T> using Mat4 = glm::mat<4, 4, T, glm::defaultp>;
+template <typename T>
+using Vec2 = glm::vec<2, T, glm::defaultp>;
+template <typename T>
+using Vec3 = glm::vec<3, T, glm::defaultp>;
+template <typename T>
+using Vec4 = glm::vec<4, T, glm::defaultp>;
+template <typename T>
+using Mat3 = glm::mat<3, 3, T, glm::defaultp>;
+template <typename T>
+using Mat4 = glm::mat<4, 4, T, glm::defaultp>;
 
 template <typename T>
 inline Vec3<T> transformPoint(const Mat4<T>& m, const Vec3<T>& p) {

@@ -60,9 +60,8 @@ BufferViewInfo parseView(const JsonNode& v, const std::vector<BufferInfo>& buffe
   const std::uint64_t bufferLength = buffers[info.buffer].byteLength;
   if (info.byteOffset + info.byteLength > bufferLength)
     v.fail("byteOffset " + std::to_string(info.byteOffset) + " + byteLength " +
-           std::to_string(info.byteLength) + " runs past the end of buffers[" +
-           std::to_string(info.buffer) + "] (" + std::to_string(bufferLength) +
-           " bytes); shorten the view or fix the buffer");
+           std::to_string(info.byteLength) + " runs past the end of buffers[" + std::to_string(info.buffer) +
+           "] (" + std::to_string(bufferLength) + " bytes); shorten the view or fix the buffer");
   return info;
 }
 
@@ -100,22 +99,23 @@ AccessorInfo parseAccessor(const JsonNode& a, const std::vector<BufferViewInfo>&
     const std::uint64_t stride = view.byteStride ? view.byteStride : elementSize;
     if (stride < elementSize)
       a.fail("its elements (" + info.describe() + ", " + std::to_string(elementSize) +
-             " bytes) are larger than bufferViews[" + std::to_string(info.bufferView) +
-             "].byteStride " + std::to_string(stride) + "; fix the stride");
+             " bytes) are larger than bufferViews[" + std::to_string(info.bufferView) + "].byteStride " +
+             std::to_string(stride) + "; fix the stride");
     const std::uint64_t end = info.byteOffset + stride * (info.count - 1) + elementSize;
     if (end > view.byteLength)
       a.fail("byteOffset " + std::to_string(info.byteOffset) + " + " + std::to_string(info.count) +
-             " elements of " + std::to_string(elementSize) + " bytes (stride " +
-             std::to_string(stride) + ") need " + std::to_string(end) + " bytes, but bufferViews[" +
-             std::to_string(info.bufferView) + "] has " + std::to_string(view.byteLength) +
-             "; fix count, byteOffset or the view");
+             " elements of " + std::to_string(elementSize) + " bytes (stride " + std::to_string(stride) +
+             ") need " + std::to_string(end) + " bytes, but bufferViews[" + std::to_string(info.bufferView) +
+             "] has " + std::to_string(view.byteLength) + "; fix count, byteOffset or the view");
   } else {
     if (info.byteOffset != 0)
       a["byteOffset"].fail("must be absent (or 0) when the accessor has no bufferView");
     // Its zeros cost memory the file does not pay for; bound them.
     if (info.count > kMaxZeroCount)
-      a["count"].fail("is " + std::to_string(info.count) + "; an accessor without a bufferView "
-                      "may have at most " + std::to_string(kMaxZeroCount) + " elements");
+      a["count"].fail("is " + std::to_string(info.count) +
+                      "; an accessor without a bufferView "
+                      "may have at most " +
+                      std::to_string(kMaxZeroCount) + " elements");
   }
   const JsonNode sparse = a["sparse"];
   if (sparse.present()) {
@@ -124,8 +124,8 @@ AccessorInfo parseAccessor(const JsonNode& a, const std::vector<BufferViewInfo>&
     info.sparseCount = sparse["count"].unsignedInteger(kMaxCount);
     if (info.sparseCount == 0) sparse["count"].fail("must be at least 1");
     if (info.sparseCount > info.count)
-      sparse["count"].fail("is " + std::to_string(info.sparseCount) +
-                           ", more than the accessor's count " + std::to_string(info.count));
+      sparse["count"].fail("is " + std::to_string(info.sparseCount) + ", more than the accessor's count " +
+                           std::to_string(info.count));
     const JsonNode idx = sparse["indices"];
     idx.expectObject();
     info.sparseIndexView = int(idx["bufferView"].index(views.size(), "bufferViews"));
@@ -221,9 +221,8 @@ BufferLayout parseBufferLayout(const JsonNode& root) {
   return layout;
 }
 
-std::vector<double> decodeAccessor(const BufferLayout& layout, const BufferBytes& bytes,
-                                   std::size_t index, const std::string& file,
-                                   const std::string& usePath) {
+std::vector<double> decodeAccessor(const BufferLayout& layout, const BufferBytes& bytes, std::size_t index,
+                                   const std::string& file, const std::string& usePath) {
   SHADELAB_CHECK_LT(index, layout.accessors.size());
   const AccessorInfo& a = layout.accessors[index];
   const std::size_t nc = std::size_t(a.components);

@@ -28,14 +28,14 @@ struct BufferViewInfo {
 };
 
 struct AccessorInfo {
-  std::string path;       // "accessors[4]"
-  int bufferView = -1;    // -1: all zeros (then usually sparse)
+  std::string path;     // "accessors[4]"
+  int bufferView = -1;  // -1: all zeros (then usually sparse)
   std::uint64_t byteOffset = 0;
   int componentType = 0;  // GL enum: 5120 byte .. 5126 float
   bool normalized = false;
   std::uint64_t count = 0;
-  int components = 0;      // 1 SCALAR, 2 VEC2, 3 VEC3, 4 VEC4, 4/9/16 MAT2/3/4
-  std::string typeName;    // "VEC3"
+  int components = 0;    // 1 SCALAR, 2 VEC2, 3 VEC3, 4 VEC4, 4/9/16 MAT2/3/4
+  std::string typeName;  // "VEC3"
   bool sparse = false;
   std::uint64_t sparseCount = 0;
   int sparseIndexView = -1, sparseIndexType = 0;
@@ -69,8 +69,7 @@ using BufferBytes = std::vector<const std::vector<unsigned char>*>;
 // Decodes accessor `index` to count * components doubles (normalized integers mapped to
 // [0, 1] or [-1, 1] as glTF says), sparse substitution applied. Throws InputError at `usePath`
 // (the JSON path that referenced it) for sparse indices out of order or range.
-std::vector<double> decodeAccessor(const BufferLayout& layout, const BufferBytes& bytes,
-                                   std::size_t index, const std::string& file,
-                                   const std::string& usePath);
+std::vector<double> decodeAccessor(const BufferLayout& layout, const BufferBytes& bytes, std::size_t index,
+                                   const std::string& file, const std::string& usePath);
 
 }  // namespace shadelab::gltf

@@ -15,8 +15,7 @@ void readFaceKeys(const JsonNode& o, MaterialFace& face) {
   face.diffuse = o["diffuse"].vec4Or(face.diffuse);
   face.specular = o["specular"].vec4Or(face.specular);
   face.emission = o["emission"].vec4Or(face.emission);
-  if (o["shininess"].present())
-    face.shininess = o["shininess"].numberIn(0.0, kMaxExponent, "in [0, 1e6]");
+  if (o["shininess"].present()) face.shininess = o["shininess"].numberIn(0.0, kMaxExponent, "in [0, 1e6]");
 }
 
 // The GL light keys shared by punctual lights with the extension and area lights, over `l`.
@@ -31,8 +30,9 @@ void readGlLightKeys(const JsonNode& o, Light& l) {
       if (l.attenuation[i] < 0.0)
         att[std::size_t(i)].fail("is negative; attenuation factors (k0, k1, k2) must be >= 0");
     if (l.attenuation == glm::dvec3(0.0))
-      att.fail("is (0, 0, 0), which divides by zero; set k0 = 1 for no attenuation or k2 = 1 "
-               "for inverse-square falloff");
+      att.fail(
+          "is (0, 0, 0), which divides by zero; set k0 = 1 for no attenuation or k2 = 1 "
+          "for inverse-square falloff");
   }
   if (o["spotExponent"].present())
     l.spotExponent = o["spotExponent"].numberIn(0.0, kMaxExponent, "in [0, 1e6]");
@@ -62,8 +62,7 @@ MaterialInfo readMaterial(const JsonNode& m, std::vector<std::string>& warnings)
   info.baseColorFactor = pbr["baseColorFactor"].vec4Or(glm::dvec4(1.0));
   const glm::dvec3 emissive = m["emissiveFactor"].vec3Or(glm::dvec3(0.0));
   info.usesTextures = pbr.has("baseColorTexture") || pbr.has("metallicRoughnessTexture") ||
-                      m.has("normalTexture") || m.has("occlusionTexture") ||
-                      m.has("emissiveTexture");
+                      m.has("normalTexture") || m.has("occlusionTexture") || m.has("emissiveTexture");
 
   const JsonNode ext = m["extensions"][kExtension];
   if (!ext.present()) {
@@ -79,8 +78,7 @@ MaterialInfo readMaterial(const JsonNode& m, std::vector<std::string>& warnings)
     return info;
   }
   ext.expectObject();
-  ext.warnUnknownKeys({"front", "back", "ambient", "diffuse", "specular", "emission", "shininess"},
-                      warnings);
+  ext.warnUnknownKeys({"front", "back", "ambient", "diffuse", "specular", "emission", "shininess"}, warnings);
   mat.hasExtension = true;
   // GL defaults, then the keys meaning both faces, then the front's own; the back starts from
   // the resolved front (§3: keys absent from back come from front).
@@ -108,8 +106,7 @@ PunctualLightInfo readPunctualLight(const JsonNode& o, std::vector<std::string>&
   const int type = o["type"].enumeration({"directional", "point", "spot"});
   l.type = type == 0 ? LightType::Directional : (type == 1 ? LightType::Point : LightType::Spot);
   const glm::dvec3 color = o["color"].vec3Or(glm::dvec3(1.0));
-  const double intensity = o["intensity"].present() ? o["intensity"].numberIn(0.0, 1e300, ">= 0")
-                                                    : 1.0;
+  const double intensity = o["intensity"].present() ? o["intensity"].numberIn(0.0, 1e300, ">= 0") : 1.0;
   if (o["range"].present()) {
     o["range"].positive();
     info.hasRange = true;
@@ -118,14 +115,14 @@ PunctualLightInfo readPunctualLight(const JsonNode& o, std::vector<std::string>&
   if (l.type == LightType::Spot) {
     const JsonNode spot = o["spot"];
     if (!spot.present())
-      spot.fail("missing; KHR_lights_punctual requires a spot object on a spot light (write "
-                "\"spot\": {} for the default cone of pi/4)");
+      spot.fail(
+          "missing; KHR_lights_punctual requires a spot object on a spot light (write "
+          "\"spot\": {} for the default cone of pi/4)");
     spot.expectObject();
     if (spot["innerConeAngle"].present())
       spot["innerConeAngle"].numberIn(0.0, kPi / 2, "in [0, pi/2] radians");
     if (spot["outerConeAngle"].present())
-      outerConeDegrees =
-          spot["outerConeAngle"].numberIn(0.0, kPi / 2, "in [0, pi/2] radians") * 180.0 / kPi;
+      outerConeDegrees = spot["outerConeAngle"].numberIn(0.0, kPi / 2, "in [0, pi/2] radians") * 180.0 / kPi;
   }
 
   const JsonNode ext = o["extensions"][kExtension];
@@ -133,15 +130,14 @@ PunctualLightInfo readPunctualLight(const JsonNode& o, std::vector<std::string>&
     // §4 without the extension.
     l.ambient = glm::dvec4(0.0, 0.0, 0.0, 1.0);
     l.diffuse = l.specular = glm::dvec4(color * intensity, 1.0);
-    l.attenuation = l.type == LightType::Directional ? glm::dvec3(1.0, 0.0, 0.0)
-                                                     : glm::dvec3(0.0, 0.0, 1.0);
+    l.attenuation = l.type == LightType::Directional ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0);
     l.spotExponent = 0.0;
     l.spotCutoffDegrees = l.type == LightType::Spot ? outerConeDegrees : 180.0;
     return info;
   }
   ext.expectObject();
-  ext.warnUnknownKeys(
-      {"ambient", "diffuse", "specular", "attenuation", "spotExponent", "spotCutoff"}, warnings);
+  ext.warnUnknownKeys({"ambient", "diffuse", "specular", "attenuation", "spotExponent", "spotCutoff"},
+                      warnings);
   // With the extension color and intensity are ignored; absent keys take the GL defaults,
   // except that a glTF spot keeps its outerConeAngle as the cutoff (only color and intensity
   // are overridden by the extension).
@@ -156,9 +152,9 @@ PunctualLightInfo readPunctualLight(const JsonNode& o, std::vector<std::string>&
 
 AreaLightInfo readAreaLight(const JsonNode& o, std::vector<std::string>& warnings) {
   o.expectObject();
-  o.warnUnknownKeys({"size", "emulation", "ambient", "diffuse", "specular", "attenuation",
-                     "spotExponent", "spotCutoff"},
-                    warnings);
+  o.warnUnknownKeys(
+      {"size", "emulation", "ambient", "diffuse", "specular", "attenuation", "spotExponent", "spotCutoff"},
+      warnings);
   AreaLightInfo info;
   const JsonNode size = o["size"];
   info.size = size.vec2();
@@ -173,12 +169,12 @@ AreaLightInfo readAreaLight(const JsonNode& o, std::vector<std::string>& warning
       const JsonNode e = emu[i];
       const Json* v = e.raw();
       const bool integral =
-          v->is_number_integer() ||
-          (v->is_number_float() && std::isfinite(v->get<double>()) &&
-           v->get<double>() == std::floor(v->get<double>()));
+          v->is_number_integer() || (v->is_number_float() && std::isfinite(v->get<double>()) &&
+                                     v->get<double>() == std::floor(v->get<double>()));
       if (!integral || e.number() < 1.0 || e.number() > 4096.0)
-        e.fail("must be a positive integer (1 to 4096): the number of emulating point lights "
-               "along this edge");
+        e.fail(
+            "must be a positive integer (1 to 4096): the number of emulating point lights "
+            "along this edge");
       mn[i] = int(e.number());
     }
     info.areaLight.emulationM = mn[0];
@@ -228,9 +224,7 @@ Surface readSurface(const JsonNode& o, std::vector<std::string>& warnings) {
       s.minorRadius = o["minor"].positive();
       break;
     case Surface::Type::Bilinear:
-    case Surface::Type::Subdivision:
-      o.warnUnknownKeys({"type"}, warnings);
-      break;
+    case Surface::Type::Subdivision: o.warnUnknownKeys({"type"}, warnings); break;
   }
   return s;
 }
@@ -239,8 +233,8 @@ SceneState readSceneState(const JsonNode& ext, std::vector<std::string>& warning
   SceneState s;
   if (!ext.present()) return s;
   ext.expectObject();
-  ext.warnUnknownKeys({"lighting", "lightModel", "specular", "colorMaterial", "normalize",
-                       "provokingVertex", "fog", "background"},
+  ext.warnUnknownKeys({"lighting", "lightModel", "specular", "colorMaterial", "normalize", "provokingVertex",
+                       "fog", "background"},
                       warnings);
   s.lighting = ext["lighting"].booleanOr(true);
   const JsonNode lm = ext["lightModel"];
@@ -250,8 +244,8 @@ SceneState readSceneState(const JsonNode& ext, std::vector<std::string>& warning
   s.localViewer = lm["localViewer"].booleanOr(false);
   s.twoSide = lm["twoSide"].booleanOr(false);
   if (ext["specular"].present())
-    s.specular = ext["specular"].enumeration({"blinn", "phong"}) == 0 ? SpecularModel::Blinn
-                                                                      : SpecularModel::Phong;
+    s.specular =
+        ext["specular"].enumeration({"blinn", "phong"}) == 0 ? SpecularModel::Blinn : SpecularModel::Phong;
   const JsonNode cm = ext["colorMaterial"];
   if (cm.present()) {
     cm.expectObject();
@@ -260,20 +254,19 @@ SceneState readSceneState(const JsonNode& ext, std::vector<std::string>& warning
     if (cm["face"].present())
       s.colorMaterial.face = Face(cm["face"].enumeration({"front", "back", "front_and_back"}));
     if (cm["mode"].present())
-      s.colorMaterial.mode = ColorMaterialMode(cm["mode"].enumeration(
-          {"ambient", "diffuse", "specular", "emission", "ambient_and_diffuse"}));
+      s.colorMaterial.mode = ColorMaterialMode(
+          cm["mode"].enumeration({"ambient", "diffuse", "specular", "emission", "ambient_and_diffuse"}));
   }
   s.normalize = ext["normalize"].booleanOr(true);
   if (ext["provokingVertex"].present())
-    s.provokingVertex = ext["provokingVertex"].enumeration({"last", "first"}) == 0
-                            ? ProvokingVertex::Last
-                            : ProvokingVertex::First;
+    s.provokingVertex = ext["provokingVertex"].enumeration({"last", "first"}) == 0 ? ProvokingVertex::Last
+                                                                                   : ProvokingVertex::First;
   const JsonNode fog = ext["fog"];
   if (fog.present()) {
     fog.expectObject();
-    fog.warnUnknownKeys({"mode", "color", "start", "end", "density", "near", "far", "nearScale",
-                         "farScale", "distance"},
-                        warnings);
+    fog.warnUnknownKeys(
+        {"mode", "color", "start", "end", "density", "near", "far", "nearScale", "farScale", "distance"},
+        warnings);
     Fog& f = s.fog;
     // GL's default fog mode is EXP when a fog object names none.
     static const FogMode kModes[] = {FogMode::Linear, FogMode::Exp, FogMode::Exp2, FogMode::DepthCue};

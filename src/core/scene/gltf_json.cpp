@@ -29,8 +29,7 @@ JsonNode JsonNode::operator[](const std::string& key) const {
 
 JsonNode JsonNode::operator[](std::size_t i) const {
   std::string p = path_ + "[" + std::to_string(i) + "]";
-  if (!value_ || !value_->is_array() || i >= value_->size())
-    return JsonNode(nullptr, std::move(p), file_);
+  if (!value_ || !value_->is_array() || i >= value_->size()) return JsonNode(nullptr, std::move(p), file_);
   return JsonNode(&(*value_)[i], std::move(p), file_);
 }
 
@@ -38,7 +37,9 @@ bool JsonNode::has(const std::string& key) const {
   return value_ && value_->is_object() && value_->contains(key);
 }
 
-void JsonNode::fail(const std::string& what) const { throw InputError(*file_, path_, what); }
+void JsonNode::fail(const std::string& what) const {
+  throw InputError(*file_, path_, what);
+}
 
 void JsonNode::expectObjectIfPresent() const {
   if (value_ && !value_->is_object()) fail("must be an object, not " + jsonTypeName(*value_));
@@ -111,8 +112,7 @@ std::uint64_t JsonNode::unsignedInteger(std::uint64_t max) const {
   }
   if (value_->is_number_float()) {
     const double d = value_->get<double>();
-    if (std::isfinite(d) && d >= 0.0 && d <= double(max) && d == std::floor(d))
-      return std::uint64_t(d);
+    if (std::isfinite(d) && d >= 0.0 && d <= double(max) && d == std::floor(d)) return std::uint64_t(d);
     fail("must be a non-negative integer (at most " + std::to_string(max) + ")");
   }
   fail("must be a non-negative integer, not " + jsonTypeName(*value_));
@@ -120,8 +120,8 @@ std::uint64_t JsonNode::unsignedInteger(std::uint64_t max) const {
 
 std::size_t JsonNode::index(std::size_t count, const char* arrayName) const {
   if (!value_) fail(std::string("missing; an index into ") + arrayName + " is required");
-  if (!value_->is_number()) fail(std::string("must be an index into ") + arrayName + ", not " +
-                                 jsonTypeName(*value_));
+  if (!value_->is_number())
+    fail(std::string("must be an index into ") + arrayName + ", not " + jsonTypeName(*value_));
   bool ok = false;
   std::uint64_t u = 0;
   if (value_->is_number_unsigned()) {
@@ -138,10 +138,9 @@ std::size_t JsonNode::index(std::size_t count, const char* arrayName) const {
   }
   if (!ok || u >= count) {
     const std::string shown = value_->dump();
-    if (count == 0)
-      fail("is " + shown + ", but the file has no " + arrayName);
-    fail("is " + shown + ", but " + arrayName + " has " + std::to_string(count) +
-         " entries (valid: 0 to " + std::to_string(count - 1) + ")");
+    if (count == 0) fail("is " + shown + ", but the file has no " + arrayName);
+    fail("is " + shown + ", but " + arrayName + " has " + std::to_string(count) + " entries (valid: 0 to " +
+         std::to_string(count - 1) + ")");
   }
   return std::size_t(u);
 }

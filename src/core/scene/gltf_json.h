@@ -56,9 +56,7 @@ class JsonNode {
   bool boolean() const;
   bool booleanOr(bool fallback) const { return present() ? boolean() : fallback; }
   std::string string() const;
-  std::string stringOr(const std::string& fallback) const {
-    return present() ? string() : fallback;
-  }
+  std::string stringOr(const std::string& fallback) const { return present() ? string() : fallback; }
   // A non-negative integer (JSON integer, or a number with no fraction) up to `max`.
   std::uint64_t unsignedInteger(std::uint64_t max = (std::uint64_t(1) << 53)) const;
   // An index into an array of `count` elements named `arrayName` ("accessors").
@@ -76,8 +74,7 @@ class JsonNode {
   std::vector<double> numbers(std::size_t n) const;
 
   // Appends one warning naming keys of this object that are not in `known` (a likely typo).
-  void warnUnknownKeys(std::initializer_list<const char*> known,
-                       std::vector<std::string>& warnings) const;
+  void warnUnknownKeys(std::initializer_list<const char*> known, std::vector<std::string>& warnings) const;
 
  private:
   const Json* value_;

@@ -22,12 +22,14 @@ namespace shadelab {
 
 namespace {
 
-using gltf::JsonNode;
 using gltf::Json;
+using gltf::JsonNode;
 
 constexpr int kMaxJsonDepth = 64;
 
-std::string inQuotes(const std::string& s) { return "'" + s + "'"; }
+std::string inQuotes(const std::string& s) {
+  return "'" + s + "'";
+}
 std::string idx(const char* array, std::size_t i) {
   return std::string(array) + "[" + std::to_string(i) + "]";
 }
@@ -63,8 +65,9 @@ std::string glbJsonChunk(const std::string& file, const std::vector<unsigned cha
                          " bytes, too short for a GLB header and JSON chunk (truncated?)");
   const std::uint32_t version = readU32(b, 4), length = readU32(b, 8);
   if (version != 2)
-    throw InputError(file, "GLB header", "container version " + std::to_string(version) +
-                                             "; only glTF 2.0 (version 2) is supported");
+    throw InputError(
+        file, "GLB header",
+        "container version " + std::to_string(version) + "; only glTF 2.0 (version 2) is supported");
   if (length != b.size())
     throw InputError(file, "GLB header",
                      "declares " + std::to_string(length) + " bytes but the file has " +
@@ -91,8 +94,9 @@ Json parseJson(const std::string& file, const std::string& text) {
   // Bounding the depth keeps every later walk over the document (ours and tinygltf's) shallow.
   const Json::parser_callback_t limitDepth = [&](int depth, Json::parse_event_t, Json&) {
     if (depth > kMaxJsonDepth)
-      throw InputError(file, "(JSON)", "nested deeper than " + std::to_string(kMaxJsonDepth) +
-                                           " levels; this is not a glTF scene");
+      throw InputError(
+          file, "(JSON)",
+          "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels; this is not a glTF scene");
     return true;
   };
   try {
@@ -107,8 +111,8 @@ Json parseJson(const std::string& file, const std::string& text) {
 }
 
 // tinygltf's image callback: textures are ignored (with one warning), so nothing is decoded.
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-               const unsigned char*, int, void*) {
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+               void*) {
   return true;
 }
 
@@ -126,8 +130,7 @@ struct NodeInfo {
 glm::dmat4 readNodeTransform(const JsonNode& n) {
   const bool hasTrs = n.has("translation") || n.has("rotation") || n.has("scale");
   if (n.has("matrix")) {
-    if (hasTrs)
-      n["matrix"].fail("a node has either a matrix or translation/rotation/scale, not both");
+    if (hasTrs) n["matrix"].fail("a node has either a matrix or translation/rotation/scale, not both");
     const std::vector<double> m = n["matrix"].numbers(16);
     glm::dmat4 out;
     for (int c = 0; c < 4; ++c)
@@ -177,8 +180,7 @@ class Loader {
     const bool glb = looksLikeGlb(bytes);
     if (bytes.size() > 0xFFFFFFF0u)
       throw InputError(file_, "", "the file is larger than 4 GiB, which tinygltf cannot load");
-    const std::string text =
-        glb ? glbJsonChunk(file_, bytes) : std::string(bytes.begin(), bytes.end());
+    const std::string text = glb ? glbJsonChunk(file_, bytes) : std::string(bytes.begin(), bytes.end());
     doc_ = parseJson(file_, text);
     root_.emplace(&doc_, "", &file_);
     scene_.sourceFile = file_;
@@ -219,8 +221,8 @@ class Loader {
 
   void checkAsset() {
     if (!doc_.is_object())
-      throw InputError(file_, "(JSON)", "the document is " + gltf::jsonTypeName(doc_) +
-                                            ", not a glTF object");
+      throw InputError(file_, "(JSON)",
+                       "the document is " + gltf::jsonTypeName(doc_) + ", not a glTF object");
     const JsonNode asset = root()["asset"];
     if (!asset.present()) asset.fail("missing; this is not a glTF 2.0 file");
     asset.expectObject();
@@ -278,11 +280,11 @@ class Loader {
     const std::string baseDir = std::filesystem::path(file_).parent_path().string();
     bool ok = false;
     try {
-      ok = glb ? loader.LoadBinaryFromMemory(&model_, &err, &twarn, bytes.data(),
-                                             unsigned(bytes.size()), baseDir)
-               : loader.LoadASCIIFromString(&model_, &err, &twarn,
-                                            reinterpret_cast<const char*>(bytes.data()),
-                                            unsigned(bytes.size()), baseDir);
+      ok =
+          glb ? loader.LoadBinaryFromMemory(&model_, &err, &twarn, bytes.data(), unsigned(bytes.size()),
+                                            baseDir)
+              : loader.LoadASCIIFromString(&model_, &err, &twarn, reinterpret_cast<const char*>(bytes.data()),
+                                           unsigned(bytes.size()), baseDir);
     } catch (const std::exception& e) {
       ok = false;
       err += e.what();
@@ -303,15 +305,14 @@ class Loader {
       throw InputError(file_, where, "tinygltf cannot load the file: " + err);
     }
     if (model_.buffers.size() != layout_.buffers.size())
-      throw InputError(file_, "buffers", "tinygltf loaded " + std::to_string(model_.buffers.size()) +
-                                             " buffers, the file lists " +
-                                             std::to_string(layout_.buffers.size()));
+      throw InputError(file_, "buffers",
+                       "tinygltf loaded " + std::to_string(model_.buffers.size()) +
+                           " buffers, the file lists " + std::to_string(layout_.buffers.size()));
     for (std::size_t i = 0; i < layout_.buffers.size(); ++i) {
       if (model_.buffers[i].data.size() < layout_.buffers[i].byteLength)
         throw InputError(file_, idx("buffers", i),
                          "holds " + std::to_string(model_.buffers[i].data.size()) +
-                             " bytes but byteLength is " +
-                             std::to_string(layout_.buffers[i].byteLength) +
+                             " bytes but byteLength is " + std::to_string(layout_.buffers[i].byteLength) +
                              "; fix byteLength or the data");
       bufferBytes_.push_back(&model_.buffers[i].data);
     }
@@ -339,8 +340,8 @@ class Loader {
         const JsonNode p = c["perspective"];
         p.expectObject();
         cam.projection = Camera::Projection::Perspective;
-        cam.yfovRadians = p["yfov"].numberIn(1e-9, 3.14159265358979323846 - 1e-9,
-                                             "an angle in radians in (0, pi)");
+        cam.yfovRadians =
+            p["yfov"].numberIn(1e-9, 3.14159265358979323846 - 1e-9, "an angle in radians in (0, pi)");
         cam.znear = p["znear"].positive();
         cam.aspectRatio = p["aspectRatio"].present() ? p["aspectRatio"].positive() : 0.0;
         if (p["zfar"].present()) {
@@ -397,8 +398,7 @@ class Loader {
       const JsonNode lightRef = ext[gltf::kLightsExtension];
       if (lightRef.present()) {
         lightRef.expectObject();
-        info.light = int(lightRef["light"].index(lights_.size(),
-                                                 "extensions.KHR_lights_punctual.lights"));
+        info.light = int(lightRef["light"].index(lights_.size(), "extensions.KHR_lights_punctual.lights"));
       }
       const JsonNode ff = ext[gltf::kExtension];
       if (ff.present()) {
@@ -409,8 +409,7 @@ class Loader {
             ff["surface"].fail("the node has no mesh; an exact surface describes the node's mesh");
           info.surface = gltf::readSurface(ff["surface"], scene_.warnings);
         }
-        if (ff["areaLight"].present())
-          info.areaLight = gltf::readAreaLight(ff["areaLight"], scene_.warnings);
+        if (ff["areaLight"].present()) info.areaLight = gltf::readAreaLight(ff["areaLight"], scene_.warnings);
       }
     }
   }
@@ -485,8 +484,8 @@ class Loader {
         if (col.present()) {
           const gltf::AccessorInfo& a = layout_.accessors[col.index(accessorCount, "accessors")];
           const bool typeOk = a.typeName == "VEC3" || a.typeName == "VEC4";
-          const bool compOk = a.isFloat() || ((a.componentType == 5121 || a.componentType == 5123) &&
-                                              a.normalized);
+          const bool compOk =
+              a.isFloat() || ((a.componentType == 5121 || a.componentType == 5123) && a.normalized);
           if (!typeOk || !compOk)
             col.fail(a.path + " is " + a.describe() +
                      "; COLOR_0 must be VEC3 or VEC4 of float, normalized unsigned byte or "
@@ -518,8 +517,9 @@ class Loader {
               polys.fail(a.path + " is " + a.describe() +
                          "; polygons must be a SCALAR unsigned-int accessor of vertex counts");
             if (mode.present() && mode.unsignedInteger(1000) != 4)
-              polys.fail("the polygons extension needs mode 4 (TRIANGLES): the primitive's "
-                         "triangles are the polygons' fans");
+              polys.fail(
+                  "the polygons extension needs mode 4 (TRIANGLES): the primitive's "
+                  "triangles are the polygons' fans");
           }
         }
       }
@@ -590,8 +590,7 @@ class Loader {
       if (n.camera >= 0) cameraNodes_.push_back({at.node, world});
       if (n.light >= 0) lightNodes_.push_back({at.node, world});
       if (n.areaLight) areaNodes_.push_back({at.node, world});
-      for (auto it = n.children.rbegin(); it != n.children.rend(); ++it)
-        stack.push_back({*it, world});
+      for (auto it = n.children.rbegin(); it != n.children.rend(); ++it) stack.push_back({*it, world});
     }
   }
 
@@ -681,8 +680,7 @@ class Loader {
     const bool first = scene_.state.provokingVertex == ProvokingVertex::First;
     const std::size_t n = seq.size();
     const char* modeName = mode == 4 ? "TRIANGLES" : (mode == 5 ? "TRIANGLE_STRIP" : "TRIANGLE_FAN");
-    if (n < 3)
-      countRef.fail("has " + std::to_string(n) + " elements; " + modeName + " needs at least 3");
+    if (n < 3) countRef.fail("has " + std::to_string(n) + " elements; " + modeName + " needs at least 3");
     if (mode == 4 && n % 3 != 0)
       countRef.fail("has " + std::to_string(n) + " elements; TRIANGLES needs a multiple of 3");
 
@@ -778,10 +776,10 @@ class Loader {
         std::string names;
         for (const NodeAt& c : cameraNodes_)
           names += (names.empty() ? "" : ", ") + inQuotes(nodes_[c.node].name);
-        throw InputError(file_, "nodes",
-                         "no camera node is named " + inQuotes(options_.cameraName) +
-                             (names.empty() ? "; the scene has no camera nodes"
-                                            : "; the camera nodes are: " + names));
+        throw InputError(
+            file_, "nodes",
+            "no camera node is named " + inQuotes(options_.cameraName) +
+                (names.empty() ? "; the scene has no camera nodes" : "; the camera nodes are: " + names));
       }
     } else if (!cameraNodes_.empty()) {
       chosen = cameraNodes_.front();
@@ -797,7 +795,8 @@ class Loader {
     if (cam.projection == Camera::Projection::Perspective && cam.aspectRatio > 0.0 &&
         std::abs(cam.aspectRatio - options_.viewport.aspect()) > 1e-6 * options_.viewport.aspect()) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "camera aspectRatio %.6g differs from the image's %dx%d (%.6g); "
+      std::snprintf(buf, sizeof buf,
+                    "camera aspectRatio %.6g differs from the image's %dx%d (%.6g); "
                     "using the camera's (the image is stretched, as GL would)",
                     cam.aspectRatio, options_.viewport.width, options_.viewport.height,
                     options_.viewport.aspect());
@@ -944,7 +943,8 @@ class Loader {
         }
         if (prim["material"].present())
           mesh.material = int(prim["material"].index(materials_.size(), "materials"));
-        mesh.vertexColorDrivesMaterial = mesh.material >= 0 && !materials_[std::size_t(mesh.material)].material.hasExtension &&
+        mesh.vertexColorDrivesMaterial = mesh.material >= 0 &&
+                                         !materials_[std::size_t(mesh.material)].material.hasExtension &&
                                          mesh.hasVertexColors() && !scene_.state.colorMaterial.enabled;
         mesh.surface = node.surface;
         if (mesh.surface) checkSurfaceCage(mesh, inst.node, inst.mesh, p);
@@ -952,8 +952,9 @@ class Loader {
       }
     }
     if (texturesSeen_)
-      warn(file_ + ": textures are ignored (shadelab renders the fixed-function lighting model "
-                   "without texturing)");
+      warn(file_ +
+           ": textures are ignored (shadelab renders the fixed-function lighting model "
+           "without texturing)");
   }
 
   // §2.2: a bilinear surface's mesh is made of quads, each a bilinear patch: the polygons of
@@ -979,14 +980,14 @@ class Loader {
     }
     if (mesh.triangles.size() % 2 != 0)
       surface.fail("is bilinear, but " + prim + " has an odd number of triangles (" +
-                   std::to_string(mesh.triangles.size()) + "), so they cannot pair into quads" +
-                   howToPair);
+                   std::to_string(mesh.triangles.size()) + "), so they cannot pair into quads" + howToPair);
     for (std::size_t t = 0; t + 1 < mesh.triangles.size(); t += 2)
       if (!quadOfTrianglePair(mesh.triangles[t], mesh.triangles[t + 1]))
-        surface.fail("is bilinear, but triangles " + std::to_string(t) + " and " +
-                     std::to_string(t + 1) + " of " + prim +
+        surface.fail("is bilinear, but triangles " + std::to_string(t) + " and " + std::to_string(t + 1) +
+                     " of " + prim +
                      " are not the two halves of a quad (they share no edge in opposite "
-                     "directions)" + howToPair);
+                     "directions)" +
+                     howToPair);
   }
 
   // ---- lights in eye space ----
@@ -997,8 +998,9 @@ class Loader {
     const glm::dvec3 n = normalizeOrZero(d);
     if (n == glm::dvec3(0.0))
       throw InputError(file_, idx("nodes", node),
-                       std::string("the ") + what + " node's transform collapses its -Z axis (zero "
-                       "scale); give it a non-degenerate transform");
+                       std::string("the ") + what +
+                           " node's transform collapses its -Z axis (zero "
+                           "scale); give it a non-degenerate transform");
     return n;
   }
 
@@ -1024,8 +1026,9 @@ class Loader {
         l.positionEye = glm::dvec4(transformPoint(eyeFromWorld_, glm::dvec3(at.worldFromNode[3])), 1.0);
       requireFiniteEye(glm::dvec3(l.positionEye), at.node);
       if (info.hasRange && !rangeWarned) {
-        warn(file_ + ": KHR_lights_punctual 'range' is ignored (the GL lighting model has no "
-                     "cut-off distance; attenuation applies)");
+        warn(file_ +
+             ": KHR_lights_punctual 'range' is ignored (the GL lighting model has no "
+             "cut-off distance; attenuation applies)");
         rangeWarned = true;
       }
       scene_.lights.push_back(l);

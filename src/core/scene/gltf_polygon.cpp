@@ -6,15 +6,15 @@
 namespace shadelab::gltf {
 
 namespace {
-constexpr double kPlanarTolerance = 1e-6;   // distance off the plane / polygon size
-constexpr double kDegenerateArea = 1e-12;   // |area| / size^2
-constexpr double kConvexTolerance = 1e-9;   // signed area of a turn / size^2
+constexpr double kPlanarTolerance = 1e-6;  // distance off the plane / polygon size
+constexpr double kDegenerateArea = 1e-12;  // |area| / size^2
+constexpr double kConvexTolerance = 1e-9;  // signed area of a turn / size^2
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 void validatePolygons(const std::vector<glm::dvec3>& positions,
-                      const std::vector<std::uint32_t>& polygonVertices,
-                      const std::vector<Polygon>& polygons, const JsonNode& where) {
+                      const std::vector<std::uint32_t>& polygonVertices, const std::vector<Polygon>& polygons,
+                      const JsonNode& where) {
   std::vector<glm::dvec3> p;
   for (std::size_t k = 0; k < polygons.size(); ++k) {
     const Polygon& poly = polygons[k];
@@ -30,16 +30,17 @@ void validatePolygons(const std::vector<glm::dvec3>& positions,
     for (std::size_t i = 1; i + 1 < n; ++i) newell += glm::cross(p[i] - p[0], p[i + 1] - p[0]);
     const double area2 = glm::length(newell);
     if (!(size > 0.0) || !(area2 > kDegenerateArea * size * size))
-      where.fail(label + " is degenerate (zero area or all vertices collinear); remove it or fix "
-                         "its vertices");
+      where.fail(label +
+                 " is degenerate (zero area or all vertices collinear); remove it or fix "
+                 "its vertices");
     const glm::dvec3 normal = newell / area2;
     for (std::size_t i = 0; i < n; ++i) {
       if (glm::length(p[(i + 1) % n] - p[i]) <= kDegenerateArea * size)
         where.fail(label + " repeats vertex " + std::to_string(i) + " (a zero-length edge)");
       const double off = std::abs(glm::dot(p[i] - p[0], normal));
       if (off > kPlanarTolerance * size)
-        where.fail(label + " is not planar: vertex " + std::to_string(i) + " lies " +
-                   std::to_string(off) + " off the polygon's plane; split it into planar polygons");
+        where.fail(label + " is not planar: vertex " + std::to_string(i) + " lies " + std::to_string(off) +
+                   " off the polygon's plane; split it into planar polygons");
     }
     // Convex and simple, in linear time: in the polygon's plane every turn is to the left
     // (or straight, within tolerance), and the turns add up to one full revolution. The sum

@@ -16,7 +16,7 @@ namespace shadelab::gltf {
 
 // Throws InputError at `where` (the primitive's polygons path) naming the first bad polygon.
 void validatePolygons(const std::vector<glm::dvec3>& positions,
-                      const std::vector<std::uint32_t>& polygonVertices,
-                      const std::vector<Polygon>& polygons, const JsonNode& where);
+                      const std::vector<std::uint32_t>& polygonVertices, const std::vector<Polygon>& polygons,
+                      const JsonNode& where);
 
 }  // namespace shadelab::gltf

@@ -62,8 +62,9 @@ bool retessellatable(const Mesh& m, std::string* why) {
   if (!m.surface) return false;
   const Surface::Type t = m.surface->type;
   if (t == Surface::Type::Bilinear || t == Surface::Type::Subdivision) {
-    if (why) *why = m.name + ": a " + std::string(t == Surface::Type::Bilinear ? "bilinear" : "subdivision") +
-                    " surface's tessellation is its control mesh; kept as it is";
+    if (why)
+      *why = m.name + ": a " + std::string(t == Surface::Type::Bilinear ? "bilinear" : "subdivision") +
+             " surface's tessellation is its control mesh; kept as it is";
     return false;
   }
   for (const glm::dvec4& c : m.colors)
@@ -106,9 +107,12 @@ Mesh retessellateMesh(const Mesh& old, int segments, const SceneState& state) {
   for (int j = 0; j < g.across; ++j)
     for (int i = 0; i < g.around; ++i) {
       const std::uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
-      if (g.poles && j == 0) cells.push_back({a, c, d});
-      else if (g.poles && j == g.across - 1) cells.push_back({a, b, c});
-      else cells.push_back({a, b, c, d});
+      if (g.poles && j == 0)
+        cells.push_back({a, c, d});
+      else if (g.poles && j == g.across - 1)
+        cells.push_back({a, b, c});
+      else
+        cells.push_back({a, b, c, d});
     }
   // One orientation for the whole grid: the one whose geometric normals agree with the outward
   // normals in eye space (a mirroring eyeFromModel flips it, as it flips the loader's files).
@@ -147,12 +151,15 @@ Mesh retessellateMesh(const Mesh& old, int segments, const SceneState& state) {
 }  // namespace
 
 bool hasRetessellatableSurface(const Scene& scene) {
-  return std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return retessellatable(m, nullptr); });
+  return std::any_of(scene.meshes.begin(), scene.meshes.end(),
+                     [](const Mesh& m) { return retessellatable(m, nullptr); });
 }
 
 Scene retessellate(const Scene& scene, int segments, RetessellationReport* report, const std::string& where) {
   if (segments < 3)
-    throw InputError("", where, "each segment count must be >= 3 (got " + std::to_string(segments) + "); write e.g. 8,16,32");
+    throw InputError(
+        "", where,
+        "each segment count must be >= 3 (got " + std::to_string(segments) + "); write e.g. 8,16,32");
   Scene out = scene;
   RetessellationReport r;
   for (Mesh& m : out.meshes) {

@@ -30,8 +30,8 @@
 namespace shadelab {
 
 struct RetessellationReport {
-  int retessellated = 0;            // meshes given new triangles
-  std::vector<std::string> kept;    // "mesh 'x' ...: why", one per surface mesh left as it was
+  int retessellated = 0;          // meshes given new triangles
+  std::vector<std::string> kept;  // "mesh 'x' ...: why", one per surface mesh left as it was
 };
 
 // True when retessellate() would change at least one mesh of `scene`.

@@ -30,8 +30,7 @@ std::optional<std::array<std::uint32_t, 4>> quadOfTrianglePair(const Triangle& f
   for (int r = 0; r < 3; ++r) {
     const std::uint32_t a = A[r], b = A[(r + 1) % 3], c = A[(r + 2) % 3];
     for (int s = 0; s < 3; ++s)
-      if (B[s] == a && B[(s + 1) % 3] == c)
-        return std::array<std::uint32_t, 4>{a, b, c, B[(s + 2) % 3]};
+      if (B[s] == a && B[(s + 1) % 3] == c) return std::array<std::uint32_t, 4>{a, b, c, B[(s + 2) % 3]};
   }
   return std::nullopt;
 }
@@ -57,6 +56,5 @@ const Material& materialOf(const Scene& scene, const Mesh& mesh) {
   if (mesh.material < 0 || std::size_t(mesh.material) >= scene.materials.size()) return kGlDefault;
   return scene.materials[std::size_t(mesh.material)];
 }
-
 
 }  // namespace shadelab

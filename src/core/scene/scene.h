@@ -81,9 +81,7 @@ struct AreaLight {
 
   // A point of the rectangle for (s, t) in [0, 1]^2: centre + (s - 1/2) u + (t - 1/2) v, where
   // u and v are the full edges (length size[0] and size[1]) in eye space.
-  glm::dvec3 pointEye(double s, double t) const {
-    return centerEye + (s - 0.5) * uEye + (t - 0.5) * vEye;
-  }
+  glm::dvec3 pointEye(double s, double t) const { return centerEye + (s - 0.5) * uEye + (t - 0.5) * vEye; }
   // The m x n point lights, each weighted 1/(m n), that local-model renderers use instead.
   std::vector<Light> emulation() const;
 };
@@ -95,14 +93,14 @@ struct Surface {
   enum class Type { Sphere, Cylinder, Torus, Bilinear, Subdivision };
   Type type = Type::Sphere;
   glm::dvec3 center{0.0};
-  glm::dvec3 axis{0.0, 1.0, 0.0};  // unit; cylinder and torus
-  double radius = 1.0;             // sphere, cylinder
-  double height = 1.0;             // cylinder: from center - axis h/2 to center + axis h/2
+  glm::dvec3 axis{0.0, 1.0, 0.0};                // unit; cylinder and torus
+  double radius = 1.0;                           // sphere, cylinder
+  double height = 1.0;                           // cylinder: from center - axis h/2 to center + axis h/2
   double majorRadius = 1.0, minorRadius = 0.25;  // torus
 };
 
 struct Triangle {
-  std::uint32_t v[3];     // vertex indices into Mesh arrays, counter-clockwise for a front face
+  std::uint32_t v[3];       // vertex indices into Mesh arrays, counter-clockwise for a front face
   std::uint32_t provoking;  // the vertex (0, 1 or 2 of v) whose colour flat shading takes
 };
 
@@ -118,8 +116,7 @@ struct Polygon {
 // rotation of either triangle, i.e. the two share the edge a-c in opposite directions. Returns
 // that quad, or nothing when the pair shares no edge that way. The loader refuses a bilinear
 // mesh whose triangles do not pair; the tracer builds its patches with the same function.
-std::optional<std::array<std::uint32_t, 4>> quadOfTrianglePair(const Triangle& first,
-                                                               const Triangle& second);
+std::optional<std::array<std::uint32_t, 4>> quadOfTrianglePair(const Triangle& first, const Triangle& second);
 
 struct Mesh {
   std::string name;  // "mesh 'name' primitive 0 on node 'name'" for messages
@@ -208,6 +205,5 @@ struct Scene {
 
 // The material a primitive uses, or the GL default material.
 const Material& materialOf(const Scene& scene, const Mesh& mesh);
-
 
 }  // namespace shadelab

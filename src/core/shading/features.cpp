@@ -9,14 +9,22 @@ std::string FeatureMask::describe() const {
     Feature f;
     const char* name;
   } kNames[] = {
-      {kFeatureLighting, "lighting"},         {kFeatureSpecular, "specular"},
-      {kFeaturePhongSpecular, "phong-specular"}, {kFeaturePositional, "positional"},
-      {kFeatureAttenuation, "attenuation"},   {kFeatureSpot, "spot"},
-      {kFeatureLocalViewer, "local-viewer"},  {kFeatureTwoSide, "two-side"},
-      {kFeatureColorMaterial, "color-material"}, {kFeatureVertexColor, "vertex-color"},
-      {kFeatureEmission, "emission"},         {kFeatureFog, "fog"},
-      {kFeatureAreaLights, "area-lights"},    {kFeatureExactSurfaces, "exact-surfaces"},
-      {kFeaturePolygons, "polygons"},         {kFeatureUnnormalized, "unnormalized"},
+      {kFeatureLighting, "lighting"},
+      {kFeatureSpecular, "specular"},
+      {kFeaturePhongSpecular, "phong-specular"},
+      {kFeaturePositional, "positional"},
+      {kFeatureAttenuation, "attenuation"},
+      {kFeatureSpot, "spot"},
+      {kFeatureLocalViewer, "local-viewer"},
+      {kFeatureTwoSide, "two-side"},
+      {kFeatureColorMaterial, "color-material"},
+      {kFeatureVertexColor, "vertex-color"},
+      {kFeatureEmission, "emission"},
+      {kFeatureFog, "fog"},
+      {kFeatureAreaLights, "area-lights"},
+      {kFeatureExactSurfaces, "exact-surfaces"},
+      {kFeaturePolygons, "polygons"},
+      {kFeatureUnnormalized, "unnormalized"},
   };
   std::string s;
   for (const auto& n : kNames)
@@ -25,7 +33,9 @@ std::string FeatureMask::describe() const {
 }
 
 namespace {
-bool nonZero(const glm::dvec4& c) { return c.x != 0.0 || c.y != 0.0 || c.z != 0.0; }
+bool nonZero(const glm::dvec4& c) {
+  return c.x != 0.0 || c.y != 0.0 || c.z != 0.0;
+}
 }  // namespace
 
 FeatureMask featuresOf(const Scene& scene) {
@@ -66,11 +76,9 @@ FeatureMask featuresOf(const Scene& scene) {
       if (nonZero(face->emission)) f.set(kFeatureEmission);
     }
     // Colour material may write the specular colour from vertex colours.
-    if (s.colorMaterial.enabled && m.hasVertexColors() &&
-        s.colorMaterial.mode == ColorMaterialMode::Specular)
+    if (s.colorMaterial.enabled && m.hasVertexColors() && s.colorMaterial.mode == ColorMaterialMode::Specular)
       anyMaterialSpecular = true;
-    if (s.colorMaterial.enabled && m.hasVertexColors() &&
-        s.colorMaterial.mode == ColorMaterialMode::Emission)
+    if (s.colorMaterial.enabled && m.hasVertexColors() && s.colorMaterial.mode == ColorMaterialMode::Emission)
       f.set(kFeatureEmission);
   }
   if (anyLightSpecular && anyMaterialSpecular) f.set(kFeatureSpecular);

@@ -18,22 +18,22 @@ struct Scene;
 
 enum Feature : std::uint32_t {
   kFeatureNone = 0,
-  kFeatureSpecular = gl::kModelSpecular,       // some material and light both have non-zero specular
-  kFeatureAttenuation = gl::kModelAttenuation,    // some positional light has attenuation != (1, 0, 0)
-  kFeatureSpot = gl::kModelSpot,           // some light has spotCutoff != 180
-  kFeatureLocalViewer = gl::kModelLocalViewer,    // lightModel.localViewer
-  kFeaturePositional = gl::kModelPositional,     // some light is point or spot (needs VP per point)
-  kFeatureFog = 1u << 5,            // fog of any mode
-  kFeatureTwoSide = 1u << 6,        // lightModel.twoSide
-  kFeatureColorMaterial = 1u << 7,  // colorMaterial, or the plain-glTF vertex colour rule
-  kFeatureAreaLights = 1u << 8,     // SHADELAB areaLight nodes
-  kFeatureEmission = 1u << 9,       // some material has non-zero emission
-  kFeatureVertexColor = 1u << 10,   // some primitive has COLOR_0
-  kFeatureLighting = 1u << 11,      // lighting on (off: vertex colours only)
-  kFeaturePhongSpecular = gl::kModelPhongSpecular, // specular model "phong" rather than "blinn"
-  kFeatureExactSurfaces = 1u << 13, // some node declares an exact surface
-  kFeaturePolygons = 1u << 14,      // some primitive has the polygons extension
-  kFeatureUnnormalized = 1u << 15,  // normalize: false
+  kFeatureSpecular = gl::kModelSpecular,            // some material and light both have non-zero specular
+  kFeatureAttenuation = gl::kModelAttenuation,      // some positional light has attenuation != (1, 0, 0)
+  kFeatureSpot = gl::kModelSpot,                    // some light has spotCutoff != 180
+  kFeatureLocalViewer = gl::kModelLocalViewer,      // lightModel.localViewer
+  kFeaturePositional = gl::kModelPositional,        // some light is point or spot (needs VP per point)
+  kFeatureFog = 1u << 5,                            // fog of any mode
+  kFeatureTwoSide = 1u << 6,                        // lightModel.twoSide
+  kFeatureColorMaterial = 1u << 7,                  // colorMaterial, or the plain-glTF vertex colour rule
+  kFeatureAreaLights = 1u << 8,                     // SHADELAB areaLight nodes
+  kFeatureEmission = 1u << 9,                       // some material has non-zero emission
+  kFeatureVertexColor = 1u << 10,                   // some primitive has COLOR_0
+  kFeatureLighting = 1u << 11,                      // lighting on (off: vertex colours only)
+  kFeaturePhongSpecular = gl::kModelPhongSpecular,  // specular model "phong" rather than "blinn"
+  kFeatureExactSurfaces = 1u << 13,                 // some node declares an exact surface
+  kFeaturePolygons = 1u << 14,                      // some primitive has the polygons extension
+  kFeatureUnnormalized = 1u << 15,                  // normalize: false
 };
 
 struct FeatureMask {

@@ -52,7 +52,7 @@ enum ModelBit : std::uint32_t {
 
 template <typename T>
 struct LightParams {
-  Vec4<T> positionEye{T(0), T(0), T(1), T(0)};  // GL_POSITION in eye space
+  Vec4<T> positionEye{T(0), T(0), T(1), T(0)};    // GL_POSITION in eye space
   Vec3<T> directionToLightEye{T(0), T(0), T(1)};  // unit; used when positionEye.w == 0
   Vec3<T> spotDirectionEye{T(0), T(0), T(-1)};    // unit
   Vec3<T> ambient{T(0)}, diffuse{T(1)}, specular{T(1)};
@@ -80,11 +80,11 @@ struct LightingParams {
 // Every term of one light at one point, for `inspect` and for area-light integration.
 template <typename T>
 struct LightTerms {
-  T distance = T(0);     // |VP| for positional lights, 0 for directional
-  T attenuation = T(1);  // att_i
-  T spot = T(1);         // spot_i
-  T nDotL = T(0);        // (n . VP_i)+
-  T specularFactor = T(0);  // f_i spec_i
+  T distance = T(0);                                     // |VP| for positional lights, 0 for directional
+  T attenuation = T(1);                                  // att_i
+  T spot = T(1);                                         // spot_i
+  T nDotL = T(0);                                        // (n . VP_i)+
+  T specularFactor = T(0);                               // f_i spec_i
   Vec3<T> ambient{T(0)}, diffuse{T(0)}, specular{T(0)};  // before att and spot
   Vec3<T> contribution() const { return (attenuation * spot) * (ambient + diffuse + specular); }
 };
@@ -96,8 +96,8 @@ inline constexpr std::uint32_t kAllFeatures = ~0u;
 // viewer). Feature bits that are off skip their work and take their identity value.
 template <std::uint32_t F, typename T>
 inline LightTerms<T> evaluateLight(const LightParams<T>& light, const MaterialParams<T>& m,
-                                   const LightingParams<T>& params, const Vec3<T>& pEye,
-                                   const Vec3<T>& nEye, const Vec3<T>& vEye) {
+                                   const LightingParams<T>& params, const Vec3<T>& pEye, const Vec3<T>& nEye,
+                                   const Vec3<T>& vEye) {
   LightTerms<T> t;
   Vec3<T> l = light.directionToLightEye;
   if ((F & kModelPositional) && light.positional) {
@@ -152,21 +152,20 @@ inline Vec3<T> evaluateUnclamped(const LightingParams<T>& params, const Material
 
 // The lit colour, clamped to [0, 1] as GL does before fog.
 template <std::uint32_t F, typename T>
-inline Vec3<T> shade(const LightingParams<T>& params, const MaterialParams<T>& m,
-                     const Vec3<T>& pEye, const Vec3<T>& nEye) {
+inline Vec3<T> shade(const LightingParams<T>& params, const MaterialParams<T>& m, const Vec3<T>& pEye,
+                     const Vec3<T>& nEye) {
   return clamp01(evaluateUnclamped<F>(params, m, pEye, nEye));
 }
 
 // ---- specialisation: a function pointer chosen once per scene ----
 
 template <typename T>
-using ShadeFunction = Vec3<T> (*)(const LightingParams<T>&, const MaterialParams<T>&,
-                                  const Vec3<T>&, const Vec3<T>&);
+using ShadeFunction = Vec3<T> (*)(const LightingParams<T>&, const MaterialParams<T>&, const Vec3<T>&,
+                                  const Vec3<T>&);
 
 // The bits that select a specialisation; other feature bits do not change the evaluation.
-inline constexpr std::uint32_t kModelBits = kModelSpecular | kModelAttenuation |
-                                            kModelSpot | kModelLocalViewer |
-                                            kModelPositional | kModelPhongSpecular;
+inline constexpr std::uint32_t kModelBits = kModelSpecular | kModelAttenuation | kModelSpot |
+                                            kModelLocalViewer | kModelPositional | kModelPhongSpecular;
 
 namespace detail {
 template <typename T, std::uint32_t... Masks>
@@ -233,10 +232,13 @@ inline T fogFactor(const FogParams<T>& fog, T c) {
       break;
     }
     case FogKind::DepthCue:
-      if (c <= fog.nearDistance) f = fog.nearScale;
-      else if (c >= fog.farDistance) f = fog.farScale;
-      else f = fog.nearScale + (fog.farScale - fog.nearScale) * ((c - fog.nearDistance) /
-                                                                (fog.farDistance - fog.nearDistance));
+      if (c <= fog.nearDistance)
+        f = fog.nearScale;
+      else if (c >= fog.farDistance)
+        f = fog.farScale;
+      else
+        f = fog.nearScale +
+            (fog.farScale - fog.nearScale) * ((c - fog.nearDistance) / (fog.farDistance - fog.nearDistance));
       break;
   }
   return clamp01(f);

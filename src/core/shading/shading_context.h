@@ -20,8 +20,8 @@ gl::LightParams<T> makeLightParams(const Light& light) {
   gl::LightParams<T> p;
   p.positionEye = Vec4<T>(light.positionEye);
   p.positional = light.isPositional();
-  p.directionToLightEye = p.positional ? Vec3<T>(T(0), T(0), T(1))
-                                       : Vec3<T>(normalizeOrZero(glm::dvec3(light.positionEye)));
+  p.directionToLightEye =
+      p.positional ? Vec3<T>(T(0), T(0), T(1)) : Vec3<T>(normalizeOrZero(glm::dvec3(light.positionEye)));
   p.spotDirectionEye = Vec3<T>(normalizeOrZero(light.spotDirectionEye));
   p.ambient = Vec3<T>(light.ambient);
   p.diffuse = Vec3<T>(light.diffuse);
@@ -110,7 +110,10 @@ gl::MaterialParams<T> resolveMaterial(const Scene& scene, const Mesh& mesh, Face
       case ColorMaterialMode::Diffuse: m.diffuse = c; break;
       case ColorMaterialMode::Specular: m.specular = c; break;
       case ColorMaterialMode::Emission: m.emission = c; break;
-      case ColorMaterialMode::AmbientAndDiffuse: m.ambient = c; m.diffuse = c; break;
+      case ColorMaterialMode::AmbientAndDiffuse:
+        m.ambient = c;
+        m.diffuse = c;
+        break;
     }
   }
   return m;

@@ -14,21 +14,17 @@ namespace shadelab {
 
 namespace fs = std::filesystem;
 
-void writeFileAtomically(const std::string& path,
-                         const std::function<void(const std::string&)>& write) {
+void writeFileAtomically(const std::string& path, const std::function<void(const std::string&)>& write) {
   static std::atomic<unsigned> counter{0};
   const fs::path target(path);
-  if (target.filename().empty())
-    throw InputError(path, "", "the output path names a folder, not a file");
+  if (target.filename().empty()) throw InputError(path, "", "the output path names a folder, not a file");
   fs::path dir = target.parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw InputError(path, "", "the output folder '" + dir.string() +
-                                   "' does not exist; create it first");
-  const std::string tmpName = "." + target.stem().string() + ".tmp" +
-                              std::to_string(::getpid()) + "-" + std::to_string(counter++) +
-                              target.extension().string();
+    throw InputError(path, "", "the output folder '" + dir.string() + "' does not exist; create it first");
+  const std::string tmpName = "." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" +
+                              std::to_string(counter++) + target.extension().string();
   const fs::path tmp = dir / tmpName;
   try {
     write(tmp.string());

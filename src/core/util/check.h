@@ -10,8 +10,8 @@
 
 namespace shadelab::detail {
 [[noreturn]] inline void checkFailed(const char* file, int line, const std::string& message) {
-  std::fprintf(stderr, "shadelab: internal error (a bug, please report it) at %s:%d: %s\n", file,
-               line, message.c_str());
+  std::fprintf(stderr, "shadelab: internal error (a bug, please report it) at %s:%d: %s\n", file, line,
+               message.c_str());
   std::abort();
 }
 template <typename A, typename B>
@@ -22,18 +22,18 @@ std::string describeBinary(const char* expr, const A& a, const B& b) {
 }
 }  // namespace shadelab::detail
 
-#define SHADELAB_CHECK(cond)                                                         \
-  do {                                                                               \
+#define SHADELAB_CHECK(cond)                                                                     \
+  do {                                                                                           \
     if (!(cond)) ::shadelab::detail::checkFailed(__FILE__, __LINE__, "CHECK(" #cond ") failed"); \
   } while (0)
 
-#define SHADELAB_CHECK_OP(a, op, b)                                                       \
-  do {                                                                                    \
-    const auto& shadelab_va = (a);                                                        \
-    const auto& shadelab_vb = (b);                                                        \
-    if (!(shadelab_va op shadelab_vb))                                                    \
-      ::shadelab::detail::checkFailed(                                                    \
-          __FILE__, __LINE__,                                                             \
+#define SHADELAB_CHECK_OP(a, op, b)                                                         \
+  do {                                                                                      \
+    const auto& shadelab_va = (a);                                                          \
+    const auto& shadelab_vb = (b);                                                          \
+    if (!(shadelab_va op shadelab_vb))                                                      \
+      ::shadelab::detail::checkFailed(                                                      \
+          __FILE__, __LINE__,                                                               \
           ::shadelab::detail::describeBinary(#a " " #op " " #b, shadelab_va, shadelab_vb)); \
   } while (0)
 

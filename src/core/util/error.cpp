@@ -3,8 +3,7 @@
 namespace shadelab {
 
 namespace {
-std::string formatInputError(const std::string& file, const std::string& where,
-                             const std::string& what) {
+std::string formatInputError(const std::string& file, const std::string& where, const std::string& what) {
   std::string s;
   if (!file.empty()) s += file;
   if (!where.empty()) s += (s.empty() ? "" : ": ") + where;

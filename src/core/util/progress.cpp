@@ -13,7 +13,9 @@ ProgressBar::ProgressBar(std::string label, std::int64_t total)
       lastDraw_(start_),
       enabled_(::isatty(STDERR_FILENO) != 0) {}
 
-ProgressBar::~ProgressBar() { done(); }
+ProgressBar::~ProgressBar() {
+  done();
+}
 
 void ProgressBar::advance(std::int64_t n) {
   const std::int64_t v = value_.fetch_add(n, std::memory_order_relaxed) + n;
@@ -38,12 +40,11 @@ void ProgressBar::draw(std::int64_t value, bool final) {
   constexpr int kWidth = 40;
   const double f = value >= total_ ? 1.0 : double(value) / double(total_);
   const int filled = int(f * kWidth);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::string bar(filled, '#');
   bar.resize(kWidth, '.');
-  std::fprintf(stderr, "\r%s [%s] %3d%% %.1fs%s", label_.c_str(), bar.c_str(), int(f * 100 + 0.5),
-               seconds, final ? "\n" : "");
+  std::fprintf(stderr, "\r%s [%s] %3d%% %.1fs%s", label_.c_str(), bar.c_str(), int(f * 100 + 0.5), seconds,
+               final ? "\n" : "");
   std::fflush(stderr);
   drawn_ = true;
 }
