@@ -39,12 +39,7 @@ namespace {
 // ---- planning ----
 
 render::Request pageRequest(const ReportOptions& o, render::Method method, int spp) {
-  render::Request r;
-  r.method = method;
-  r.viewport = o.viewport;
-  r.spp = spp;
-  r.threads = o.threads;
-  r.progress = false;
+  render::Request r = quietRequest(method, o.viewport, spp, o.threads);
   r.aovs.coverage = true;  // the silhouette and perspective figures
   return r;
 }

@@ -4,6 +4,16 @@
 
 namespace shadelab::report {
 
+render::Request quietRequest(render::Method method, const Viewport& viewport, int spp, int threads) {
+  render::Request r;
+  r.method = method;
+  r.viewport = viewport;
+  r.spp = spp;
+  r.threads = threads;
+  r.progress = false;
+  return r;
+}
+
 void validateRequest(const render::Request& request, const std::string& sppOption) {
   try {
     render::validate(request);

@@ -10,6 +10,10 @@
 
 namespace shadelab::report {
 
+// A render without a progress bar (the report and the sweep print their own) at `viewport`, spp
+// and threads; callers add AOVs and method options.
+render::Request quietRequest(render::Method method, const Viewport& viewport, int spp, int threads);
+
 // render::validate(request); an InputError about the samples names `sppOption` instead of
 // --spp. Every other refusal (--size, --threads, a method option) is passed on as it is.
 void validateRequest(const render::Request& request, const std::string& sppOption);

@@ -48,13 +48,7 @@ std::string fmt(const char* format, double v) {
 // The requests of the sweep, one function per kind, shared by validateTradeoff() and
 // runTradeoff() so that what is validated is what is rendered.
 render::Request baseRequest(const TradeoffOptions& o, render::Method method, int spp) {
-  render::Request r;
-  r.method = method;
-  r.viewport = o.viewport;
-  r.spp = spp;
-  r.threads = o.threads;
-  r.progress = false;
-  return r;
+  return quietRequest(method, o.viewport, spp, o.threads);
 }
 
 // The ground truth: the tracer on the exact surfaces.
