@@ -52,6 +52,9 @@ void validateOptions(const RasterOptions& o) {
   validateSampleCount(o.spp);
   if (o.subpixelBits < 0 || o.subpixelBits > 16)
     throw InputError("", "--subpixel-bits", "must be between 0 and 16");
+  if (!std::isfinite(o.windowOffset.x) || !std::isfinite(o.windowOffset.y) ||
+      std::abs(o.windowOffset.x) > 1.0 || std::abs(o.windowOffset.y) > 1.0)
+    throw InputError("", "--window-offset", "must be finite and within one pixel (-1 to 1 on each axis)");
   // The sample buffers take 16 bytes per sample (more with AOVs): refuse what cannot fit
   // rather than fail in the allocator.
   const double samples = double(o.viewport.width) * double(o.viewport.height) * double(o.spp);
@@ -72,9 +75,10 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
   grid.height = options.viewport.height;
   grid.k = int(std::lround(std::sqrt(double(options.spp))));
   grid.subpixelBits = options.subpixelBits;
+  grid.ownership = options.ownership;
 
   const VertexStage stage(scene, options);
-  const PrimitiveSetup setup(stage, grid, options.viewport);
+  const PrimitiveSetup setup(stage, grid, options.viewport, options.windowOffset);
   Framebuffer framebuffer(grid, scene.state.background, options.aovs);
   const FragmentShader shader(stage);
   ScanContext ctx;

@@ -23,6 +23,7 @@
 
 #include <vector>
 
+#include "raster/scanline.h"
 #include "src/core/image/aov.h"
 #include "src/core/image/image.h"
 #include "src/core/scene/scene.h"
@@ -33,6 +34,10 @@ enum class Shading { Flat, Gouraud, Phong };
 enum class Interpolation { Perspective, Screen };
 enum class Evaluation { Incremental, Direct };
 enum class PolygonMode { Native, Triangulate };
+// What flat and Gouraud fragments interpolate for fog: GL 2.1 §3.10's fog coordinate c, whose
+// factor each fragment computes (Coordinate, the default), or the factor f computed per
+// vertex (Factor: a known shortcut, wrong wherever f is not linear in c). Phong ignores it.
+enum class FogInterpolation { Coordinate, Factor };
 
 struct RasterOptions {
   Viewport viewport;
@@ -42,6 +47,13 @@ struct RasterOptions {
   PolygonMode polygons = PolygonMode::Native;
   int spp = 1;
   int subpixelBits = 8;
+  // Variant switches, for `verify` (src/analysis/verify): the owner of samples on shared edges
+  // (scanline.h), the fog quantity interpolated, and an offset in pixels added to every window
+  // position before snapping (the whole image moved by a sub-pixel amount, as a different
+  // viewport rounding would).
+  EdgeOwnership ownership = EdgeOwnership::LeftBottom;
+  FogInterpolation fogInterpolation = FogInterpolation::Coordinate;
+  glm::dvec2 windowOffset{0.0, 0.0};
   int threads = 0;  // 0: TBB's current limit (the caller may set it); > 0: that many
   AovRequest aovs;
   bool progress = true;

@@ -35,10 +35,9 @@ SpanWalker::SpanWalker(const SampleGrid& grid, const FixedPoint* v, int n) : gri
       left_.push_back(e);  // going down: the interior is to its right
     else if (b.y > a.y)
       right_.push_back(e);  // going up: the interior is to its left
-    else if (b.x < a.x)
-      excludedRowY_.push_back(a.y);  // interior below (a top edge): excluded
-    // b.x > a.x is a bottom edge (interior above: inclusive, no constraint); b == a a repeated
-    // vertex.
+    else if ((b.x < a.x) == (grid_.ownership == EdgeOwnership::LeftBottom) && b.x != a.x)
+      excludedRowY_.push_back(a.y);  // LeftBottom: a top edge (interior below) is excluded
+    // The other horizontal edges own their row (no constraint); b == a is a repeated vertex.
   }
   // The vertices sorted by y, as the edges' lower ends: each side is walked bottom to top.
   auto byLow = [](const Edge& p, const Edge& q) {
@@ -59,24 +58,27 @@ void sampleRowRange(const SampleGrid& grid, std::int64_t yMin, std::int64_t yMax
   *last = int(std::clamp<Int128>(l, -1, grid.rows() - 1));
 }
 
-// Left edge (dy < 0, inclusive): the sample X = (2c + 1) U is inside when
+// Left edge (dy < 0, inclusive under LeftBottom): the sample X = (2c + 1) U is inside when
 // E = dx (Y - ya) - dy (X - xa) >= 0, i.e. D X >= D xa - dx (Y - ya) with D = -dy > 0.
 std::int64_t SpanWalker::leftBound(const Edge& e, std::int64_t ys) const {
   const Int128 u = grid_.halfSampleUnits();
   const Int128 d = Int128(e.ya) - Int128(e.yb);
   const Int128 m = d * Int128(e.xa) - Int128(e.xb - e.xa) * Int128(ys - e.ya);
-  const Int128 q = ceilDiv(m, d * u);  // smallest odd-or-even 2c + 1 allowed
+  // The smallest 2c + 1 allowed: >= m / (d u) when the left edge owns its samples, > otherwise.
+  const Int128 q = grid_.ownership == EdgeOwnership::LeftBottom ? ceilDiv(m, d * u) : floorDiv(m, d * u) + 1;
   const Int128 c = ceilDiv(q - 1, 2);
   return std::int64_t(std::clamp<Int128>(c, 0, grid_.columns()));
 }
 
-// Right edge (dy > 0, exclusive): inside when E > 0, i.e. dy X < dy xa + dx (Y - ya).
+// Right edge (dy > 0, exclusive under LeftBottom): inside when E > 0, i.e. dy X < dy xa + dx (Y - ya).
 std::int64_t SpanWalker::rightBound(const Edge& e, std::int64_t ys) const {
   const Int128 u = grid_.halfSampleUnits();
   const Int128 dy = Int128(e.yb) - Int128(e.ya);
   const Int128 m = dy * Int128(e.xa) + Int128(e.xb - e.xa) * Int128(ys - e.ya);
-  const Int128 q = ceilDiv(m, dy * u);  // 2c + 1 must be < q
-  const Int128 end = floorDiv(q - 2, 2) + 1;
+  // 2c + 1 must be < m / (dy u) when the right edge does not own its samples, <= otherwise.
+  const Int128 limit =
+      grid_.ownership == EdgeOwnership::LeftBottom ? ceilDiv(m, dy * u) - 1 : floorDiv(m, dy * u);
+  const Int128 end = floorDiv(limit - 1, 2) + 1;
   return std::int64_t(std::clamp<Int128>(end, 0, grid_.columns()));
 }
 

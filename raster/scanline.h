@@ -52,11 +52,19 @@ inline Int128 ceilDiv(Int128 a, Int128 b) {
   return q;
 }
 
+// Which primitive owns a sample exactly on a shared edge. GL 2.1 §3.5.1 requires only that
+// exactly one of two polygons sharing the edge produces the fragment; LeftBottom is llvmpipe's
+// top-left rule in GL rows (the header comment), the default. RightTop is its mirror (right
+// and top edges own their samples), the other rule a conforming implementation may use: a
+// variant for `verify`'s catalogue, never needed for GL's images.
+enum class EdgeOwnership { LeftBottom, RightTop };
+
 // The fixed-point sample grid of one render.
 struct SampleGrid {
   int width = 0, height = 0;  // in pixels
   int k = 1;                  // samples per pixel along each axis (spp = k * k)
   int subpixelBits = 8;
+  EdgeOwnership ownership = EdgeOwnership::LeftBottom;
 
   int columns() const { return width * k; }
   int rows() const { return height * k; }
@@ -145,7 +153,7 @@ class SpanWalker {
 
   SampleGrid grid_;
   SmallList<Edge> left_, right_;
-  SmallList<std::int64_t> excludedRowY_;  // horizontal top edges (interior below)
+  SmallList<std::int64_t> excludedRowY_;  // horizontal edges that do not own their row
   std::size_t leftNext_ = 0, rightNext_ = 0;
   int firstRow_ = 0, lastRow_ = -1;
 };

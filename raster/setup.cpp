@@ -5,8 +5,13 @@
 
 namespace shadelab::raster {
 
-PrimitiveSetup::PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid, const Viewport& viewport)
-    : stage_(stage), grid_(grid), viewport_(viewport), planes_(clipPlanes(stage.scene().camera, viewport)) {}
+PrimitiveSetup::PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid, const Viewport& viewport,
+                               glm::dvec2 windowOffset)
+    : stage_(stage),
+      grid_(grid),
+      viewport_(viewport),
+      windowOffset_(windowOffset),
+      planes_(clipPlanes(stage.scene().camera, viewport)) {}
 
 void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t primid, const VertexCache& cache,
                               Primitive& out, std::vector<ClipVertex>& work,
@@ -78,7 +83,7 @@ void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors
     const ClipVertex& c = polygon[vi];
     RasterVertex& r = out.vertices[vi];
     const glm::dvec3 window = windowFromNdc(glm::dvec3(c.clip) / c.clip.w, viewport_);
-    r.fixed = {grid_.snap(window.x), grid_.snap(window.y)};
+    r.fixed = {grid_.snap(window.x + windowOffset_.x), grid_.snap(window.y + windowOffset_.y)};
     r.x = grid_.toWindow(r.fixed.x);
     r.y = grid_.toWindow(r.fixed.y);
     r.z = window.z;

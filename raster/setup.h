@@ -49,7 +49,10 @@ struct Primitive {
 
 class PrimitiveSetup {
  public:
-  PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid, const Viewport& viewport);
+  // windowOffset (pixels) is added to every window position before snapping
+  // (RasterOptions::windowOffset).
+  PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid, const Viewport& viewport,
+                 glm::dvec2 windowOffset = {0.0, 0.0});
 
   // Triangle t of mesh `mesh` (as one of the fan triangles, not a native polygon). `cache`
   // holds the mesh's per-vertex results when its normals are per vertex (else empty).
@@ -66,6 +69,7 @@ class PrimitiveSetup {
   const VertexStage& stage_;
   SampleGrid grid_;
   Viewport viewport_;
+  glm::dvec2 windowOffset_;
   std::vector<ClipPlane> planes_;
 };
 

@@ -1,5 +1,7 @@
 #include "raster/shading.h"
 
+#include <algorithm>
+
 namespace shadelab::raster {
 
 namespace {
@@ -24,7 +26,11 @@ glm::dvec3 FragmentShader::color(const Primitive& p, const double* attr) const {
       return shadeSurfacePoint(stage_.shader(), point, FogHere::Yes).color;
     }
   }
-  if (l.fog >= 0) c = gl::applyFog(fog, clamp01(c), gl::fogFactor(fog, attr[l.fog]));
+  if (l.fog >= 0) {
+    const double f =
+        stage_.fogAttributeIsFactor() ? std::clamp(attr[l.fog], 0.0, 1.0) : gl::fogFactor(fog, attr[l.fog]);
+    c = gl::applyFog(fog, clamp01(c), f);
+  }
   return clamp01(c);
 }
 

@@ -61,7 +61,11 @@ ClipVertex VertexStage::vertex(std::size_t mesh, const glm::dvec3& pEye, const g
     put3(l.colorFront, c.front);
     if (l.colorBack >= 0) put3(l.colorBack, c.back);
   }
-  if (l.fog >= 0) v.attr[l.fog] = gl::fogDistance(shader_.fog(), pEye);
+  if (l.fog >= 0) {
+    const double c = gl::fogDistance(shader_.fog(), pEye);
+    v.attr[l.fog] =
+        options_.fogInterpolation == FogInterpolation::Factor ? gl::fogFactor(shader_.fog(), c) : c;
+  }
   if (l.pEye >= 0) put3(l.pEye, pEye);
   if (l.nEye >= 0) put3(l.nEye, nEye);
   if (l.vertexColor >= 0) put3(l.vertexColor, unlitColor<double>(scene_, scene_.meshes[mesh], vertexColor));

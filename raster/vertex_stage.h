@@ -65,6 +65,8 @@ class VertexStage {
   bool fogEnabled() const { return shader_.fogEnabled(); }
   bool lightingEnabled() const { return shader_.lightingEnabled(); }
   Shading shading() const { return options_.shading; }
+  // The fog attribute holds the factor f, not the coordinate c (FogInterpolation::Factor).
+  bool fogAttributeIsFactor() const { return options_.fogInterpolation == FogInterpolation::Factor; }
   // glTF: a mesh's back faces are culled unless its material is double-sided.
   bool doubleSided(std::size_t mesh) const { return doubleSided_[mesh]; }
 

@@ -45,7 +45,10 @@ std::string firstSetOption(const RasterSettings& s) {
   if (s.interpolation) return "--interp";
   if (s.evaluation) return "--eval";
   if (s.polygons) return "--polygons";
-  return "--subpixel-bits";
+  if (s.subpixelBits) return "--subpixel-bits";
+  if (s.ownership) return "--edge-ownership";
+  if (s.fogInterpolation) return "--fog-interpolation";
+  return "--window-offset";
 }
 
 }  // namespace
@@ -101,6 +104,9 @@ raster::RasterOptions rasterOptions(const Request& r) {
   o.evaluation = r.raster.evaluation.value_or(o.evaluation);
   o.polygons = r.raster.polygons.value_or(o.polygons);
   o.subpixelBits = r.raster.subpixelBits.value_or(o.subpixelBits);
+  o.ownership = r.raster.ownership.value_or(o.ownership);
+  o.fogInterpolation = r.raster.fogInterpolation.value_or(o.fogInterpolation);
+  o.windowOffset = r.raster.windowOffset.value_or(o.windowOffset);
   o.sampleHitCounts = r.sampleHitCounts;
   return o;
 }

@@ -35,6 +35,8 @@ enum class Method { Trace, Flat, Gouraud, Phong };
 using Interpolation = raster::Interpolation;
 using Evaluation = raster::Evaluation;
 using PolygonMode = raster::PolygonMode;
+using EdgeOwnership = raster::EdgeOwnership;
+using FogInterpolation = raster::FogInterpolation;
 using Geometry = tracer::Geometry;
 using Precision = tracer::Precision;
 
@@ -54,7 +56,15 @@ struct RasterSettings {
   std::optional<Evaluation> evaluation;
   std::optional<PolygonMode> polygons;
   std::optional<int> subpixelBits;
-  bool any() const { return interpolation || evaluation || polygons || subpixelBits; }
+  // The variant switches (raster::RasterOptions), for verify and for users reproducing a
+  // mistake: edge ownership, the fog quantity interpolated, a sub-pixel window offset.
+  std::optional<EdgeOwnership> ownership;
+  std::optional<FogInterpolation> fogInterpolation;
+  std::optional<glm::dvec2> windowOffset;
+  bool any() const {
+    return interpolation || evaluation || polygons || subpixelBits || ownership || fogInterpolation ||
+           windowOffset;
+  }
 };
 
 // The largest --threads count accepted (0 means all cores).

@@ -191,6 +191,7 @@ class Loader {
     layout_ = gltf::parseBufferLayout(*root_);
     checkBufferUris(glb);
     scene_.state = gltf::readSceneState((*root_)["extensions"][gltf::kExtension], scene_.warnings);
+    if (options_.adjustState) options_.adjustState(scene_.state);
     readMaterials();
     readCameras();
     readLights();

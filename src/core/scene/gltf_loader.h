@@ -23,6 +23,7 @@
 // the file has them), KHR_mesh_quantization, Draco, meshopt (refused when required).
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "src/core/scene/scene.h"
@@ -32,6 +33,10 @@ namespace shadelab {
 struct LoadOptions {
   std::string cameraName;  // "" = the first camera depth-first over the default scene
   Viewport viewport;       // the image size, for the aspect-ratio check and the default camera
+  // When set, called with the file's scene state (§5) before anything uses it: the scene
+  // loads as if its extension said what this leaves there (verify renders its catalogue of
+  // wrong behaviours this way: provokingVertex, normalize).
+  std::function<void(SceneState&)> adjustState;
 };
 
 Scene loadScene(const std::string& path, const LoadOptions& options = {});
