@@ -21,6 +21,7 @@ set(SHADELAB_LAYER_RULES
   "src/analysis/compare|src/core,src/analysis/compare"
   "src/analysis/generate|src/core,src/analysis/generate"
   "src/analysis/artefacts|src/core,src/render,src/analysis/compare,src/analysis/generate,src/analysis/artefacts"
+  "src/analysis/verify|src/core,src/render,src/analysis/compare,src/analysis/verify"
   "src/analysis/report|src/core,src/render,src/analysis/compare,src/analysis/generate,src/analysis/artefacts,src/analysis/report"
   "src/cli|src/core,src/render,src/analysis,src/cli")
 

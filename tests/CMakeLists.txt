@@ -51,6 +51,7 @@ if(SHADELAB_BUILD_ORACLE)  # Mesa is not built with the sanitizers; its own leak
   add_subdirectory(oracle)
 endif()
 add_subdirectory(artefacts)
+add_subdirectory(verify)
 add_subdirectory(report)
 add_subdirectory(browser)
 add_subdirectory(regression)

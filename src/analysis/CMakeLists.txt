@@ -4,11 +4,12 @@
 #   compare    idiff-compatible statistics, perceptual metrics, masks, heatmaps   -> core
 #   generate   procedural scenes for `shadelab scene` (glTF writer)               -> core
 #   artefacts  the classic artefacts: scenes, renders, measurements               -> render, compare, generate
+#   verify     conformance envelope, verdict and diagnosis of other renderers' images -> render, compare
 #   report     the trade-off sweep, the HTML/Markdown report, SVG plots           -> artefacts
 
 add_library(shadelab_compare STATIC
   compare/idiff.cpp compare/masks.cpp compare/ciede2000.cpp compare/ssim.cpp compare/flip.cpp
-  compare/heatmap.cpp compare/metrics.cpp)
+  compare/heatmap.cpp compare/metrics.cpp compare/image_inputs.cpp)
 add_library(shadelab::compare ALIAS shadelab_compare)
 target_link_libraries(shadelab_compare PUBLIC shadelab::core PRIVATE shadelab_warnings)
 
@@ -25,6 +26,11 @@ add_library(shadelab_artefacts STATIC
 add_library(shadelab::artefacts ALIAS shadelab_artefacts)
 target_link_libraries(shadelab_artefacts
   PUBLIC shadelab::render shadelab::compare shadelab::generate PRIVATE shadelab_warnings)
+
+add_library(shadelab_verify STATIC
+  verify/envelope.cpp verify/verdict.cpp verify/catalogue.cpp verify/verify.cpp)
+add_library(shadelab::verify ALIAS shadelab_verify)
+target_link_libraries(shadelab_verify PUBLIC shadelab::render shadelab::compare PRIVATE shadelab_warnings)
 
 add_library(shadelab_report STATIC
   report/svg_plot.cpp report/pareto.cpp report/requests.cpp report/tradeoff.cpp

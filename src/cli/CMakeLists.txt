@@ -7,5 +7,6 @@ add_executable(shadelab
   cmd_diff.cpp
   cmd_artefacts.cpp
   cmd_report.cpp
-  cmd_tradeoff.cpp)
-target_link_libraries(shadelab PRIVATE shadelab::report shadelab_warnings CLI11::CLI11)
+  cmd_tradeoff.cpp
+  cmd_verify.cpp)
+target_link_libraries(shadelab PRIVATE shadelab::report shadelab::verify shadelab_warnings CLI11::CLI11)

@@ -29,6 +29,7 @@
 #include "src/cli/commands.h"
 #include "src/analysis/compare/heatmap.h"
 #include "src/analysis/compare/idiff.h"
+#include "src/analysis/compare/image_inputs.h"
 #include "src/analysis/compare/masks.h"
 #include "src/analysis/compare/metrics.h"
 #include "src/core/image/image_io.h"
@@ -54,45 +55,6 @@ struct DiffArgs {
   bool diffOnlyIfDiffers = false, diffAbs = false, perceptual = false, allSubimages = false, verbose = false;
   float diffScale = 1.0f;
 };
-
-// GL's sRGB decode (EXT_texture_sRGB / GL 2.1 spec, 3.8.15): c <= 0.04045 ? c / 12.92
-// : ((c + 0.055) / 1.055)^2.4, on every channel but alpha ("A"), which is stored linearly.
-void decodeSrgb(Image& img) {
-  const int alpha = img.channelIndex("A");
-  for (int y = 0; y < img.height(); ++y)
-    for (int x = 0; x < img.width(); ++x)
-      for (int c = 0; c < img.channels(); ++c) {
-        if (c == alpha) continue;
-        float& v = img.at(x, y, c);
-        const double d = v;
-        v = float(d <= 0.04045 ? d / 12.92 : std::pow((d + 0.055) / 1.055, 2.4));
-      }
-}
-
-// glReadPixels returns the bottom row first: reverse the rows.
-void flipRows(Image& img) {
-  for (int y = 0; y < img.height() / 2; ++y)
-    for (int x = 0; x < img.width(); ++x)
-      for (int c = 0; c < img.channels(); ++c) std::swap(img.at(x, y, c), img.at(x, img.height() - 1 - y, c));
-}
-
-// --channels RGB: the channels named R, G, B, or else the first three.
-Image colourChannels(const Image& img, const std::string& file) {
-  std::vector<int> idx;
-  for (const char* n : {"R", "G", "B"}) idx.push_back(img.channelIndex(n));
-  if (std::find(idx.begin(), idx.end(), -1) != idx.end()) {
-    if (img.channels() < 3)
-      throw InputError(file, "--channels",
-                       "has " + std::to_string(img.channels()) +
-                           " channel(s); --channels RGB needs channels R, G, B or at least three channels");
-    idx = {0, 1, 2};
-  }
-  Image out(img.width(), img.height(), {"R", "G", "B"});
-  for (int y = 0; y < img.height(); ++y)
-    for (int x = 0; x < img.width(); ++x)
-      for (int c = 0; c < 3; ++c) out.at(x, y, c) = img.at(x, y, idx[std::size_t(c)]);
-  return out;
-}
 
 // JSON has no infinity or NaN: such values are written as the strings "inf", "-inf", "nan".
 nlohmann::json number(double v) {
@@ -154,14 +116,14 @@ int runDiff(const DiffArgs& a) {
     if (refError) return fileError(*refError);
     if (testError) return fileError(*testError);
   }
-  if (a.flipY) flipRows(test);
+  if (a.flipY) compare::flipRows(test);
   if (a.channels == "RGB") {
-    ref = colourChannels(ref, a.ref);
-    test = colourChannels(test, a.test);
+    ref = compare::colourChannels(ref, a.ref);
+    test = compare::colourChannels(test, a.test);
   }
   if (a.inputSrgb) {
-    decodeSrgb(ref);
-    decodeSrgb(test);
+    compare::decodeSrgb(ref);
+    compare::decodeSrgb(test);
   }
   if (auto why = incompatibility(ref, test)) {
     std::fprintf(stderr, "shadelab diff: error: %s and %s: %s; compare images rendered at the same --size\n",

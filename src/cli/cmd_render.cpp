@@ -24,6 +24,7 @@ struct RenderArgs {
   // rasterizer
   std::string interp = "perspective", eval = "incremental", polygons = "native";
   int subpixelBits = 8;
+  std::string ownership = "left-bottom", fogInterpolation = "coordinate", windowOffset;
 };
 }  // namespace
 
@@ -88,6 +89,25 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
   CLI::Option* subpixelBits =
       raster->add_option("--subpixel-bits", args->subpixelBits, "Vertex snapping precision in bits (0 to 16)")
           ->capture_default_str();
+  CLI::Option* ownership =
+      raster
+          ->add_option("--edge-ownership", args->ownership,
+                       "Owner of samples exactly on a shared edge: left-bottom (llvmpipe's top-left rule in "
+                       "GL rows) or right-top (its mirror; GL 2.1 section 3.5.1 allows either)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"left-bottom", "right-top"}));
+  CLI::Option* fogInterpolation =
+      raster
+          ->add_option("--fog-interpolation", args->fogInterpolation,
+                       "Flat and Gouraud fog: coordinate (GL: interpolate c, factor per fragment) or factor "
+                       "(interpolate the per-vertex factor: a known mistake, for verify)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"coordinate", "factor"}));
+
+  CLI::Option* windowOffset =
+      raster->add_option("--window-offset", args->windowOffset,
+                         "DX,DY: move the whole image by a sub-pixel amount (pixels, each within -1..1) "
+                         "before snapping, as verify's envelope does");
 
   cmd->callback([=, &result] {
     // The whole request first: nothing is loaded, rendered or written before it is valid.
@@ -117,6 +137,22 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
       request.raster.polygons =
           args->polygons == "triangulate" ? render::PolygonMode::Triangulate : render::PolygonMode::Native;
     if (subpixelBits->count()) request.raster.subpixelBits = args->subpixelBits;
+    if (ownership->count())
+      request.raster.ownership = args->ownership == "right-top" ? render::EdgeOwnership::RightTop
+                                                                : render::EdgeOwnership::LeftBottom;
+    if (fogInterpolation->count())
+      request.raster.fogInterpolation = args->fogInterpolation == "factor"
+                                            ? render::FogInterpolation::Factor
+                                            : render::FogInterpolation::Coordinate;
+    if (windowOffset->count()) {
+      double dx = 0, dy = 0;
+      char comma = 0, extra = 0;
+      if (std::sscanf(args->windowOffset.c_str(), "%lf%c%lf%c", &dx, &comma, &dy, &extra) != 3 ||
+          comma != ',')
+        throw InputError("", "--window-offset",
+                         "'" + args->windowOffset + "' is not DX,DY (for example 0.05,-0.02)");
+      request.raster.windowOffset = glm::dvec2(dx, dy);
+    }
     render::validate(request);
 
     auto threads = limitThreads(request.threads);

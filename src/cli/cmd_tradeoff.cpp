@@ -85,7 +85,7 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
       if (s == report::kSphereGallery) continue;
       if (!std::filesystem::exists(s))
         throw InputError(s, "SCENE", "no such file; give a .gltf/.glb scene or sphere-gallery");
-      (void)loadScene(s, {"", o.viewport});
+      (void)loadScene(s, {"", o.viewport, {}});
     }
     auto threads = limitThreads(args->threads);
 

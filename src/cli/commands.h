@@ -31,6 +31,7 @@ void addDiffCommand(CLI::App& app, CommandResult& result);
 void addArtefactsCommand(CLI::App& app, CommandResult& result);
 void addReportCommand(CLI::App& app, CommandResult& result);
 void addTradeoffCommand(CLI::App& app, CommandResult& result);
+void addVerifyCommand(CLI::App& app, CommandResult& result);
 
 // Options every rendering command shares.
 struct ViewOptions {

@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
   cli::addArtefactsCommand(app, result);
   cli::addReportCommand(app, result);
   cli::addTradeoffCommand(app, result);
+  cli::addVerifyCommand(app, result);
 
   std::string command = argc > 1 ? argv[1] : "";
   try {

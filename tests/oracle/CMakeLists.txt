@@ -17,3 +17,14 @@ shadelab_add_gtest(oracle_tests LABEL oracle SOURCES
   oracle_test.cpp
   mesa_conventions_test.cpp
   LIBS shadelab::raster shadelab_mesa_oracle ${OSMESA_LIB})
+
+# shadelab-mesa: a scene file drawn by Mesa, for `make demo` and the verify tests.
+add_executable(shadelab-mesa mesa_render_main.cpp)
+target_link_libraries(shadelab-mesa PRIVATE shadelab_mesa_oracle shadelab::compare ${OSMESA_LIB} shadelab_warnings)
+
+# verify against Mesa's own images: zero false alarms on llvmpipe and softpipe, and the
+# mistakes GL state can express diagnosed as themselves.
+shadelab_add_gtest(oracle_verify_tests LABEL oracle SOURCES verify_mesa_test.cpp
+  LIBS shadelab::verify shadelab_mesa_oracle ${OSMESA_LIB})
+add_test(NAME oracle_verify_tests_softpipe COMMAND oracle_verify_tests --gtest_color=no)
+set_tests_properties(oracle_verify_tests_softpipe PROPERTIES LABELS oracle ENVIRONMENT GALLIUM_DRIVER=softpipe)

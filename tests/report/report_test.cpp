@@ -153,7 +153,7 @@ TEST(GalleryScenes, EveryCommittedSceneLoads) {
   for (const auto& e : std::filesystem::directory_iterator(std::string(SHADELAB_SOURCE_DIR) + "/scenes")) {
     if (e.path().extension() != ".gltf") continue;
     ++count;
-    EXPECT_NO_THROW(loadScene(e.path().string(), {"", {64, 64}})) << e.path();
+    EXPECT_NO_THROW(loadScene(e.path().string(), {"", {64, 64}, {}})) << e.path();
   }
   EXPECT_GE(count, 30);
 }

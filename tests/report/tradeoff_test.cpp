@@ -73,7 +73,7 @@ TEST(Tradeoff, ErrorOfAnImageAgainstItselfIsZero) {
   tracer::TraceOptions to;
   to.viewport = {32, 32};
   to.progress = false;
-  const RenderOutput out = tracer::render(loadScene(g.paths[0], {"", to.viewport}), to);
+  const RenderOutput out = tracer::render(loadScene(g.paths[0], {"", to.viewport, {}}), to);
   TradeoffPoint p;
   measureError(out.color, out.color, p);
   EXPECT_EQ(p.rms, 0.0);

@@ -1,0 +1,48 @@
+// shadelab verify, as a library: is an image a legitimate rendering of the scene under GL
+// 2.1's rules (envelope.h, verdict.h), and if not, what did the renderer do wrong
+// (catalogue.h)? The CLI (src/cli/cmd_verify.cpp) reads the files and prints; this runs the
+// job and builds its JSON record.
+//
+// JSON: scene, image, method, spp, width, height, pixels, violating, violating_percent,
+// max_excess_steps, tolerate_percent, result ("conformant" | "within-tolerance" |
+// "not-conformant"), exit_code, worst[{x, y, channel, value_code, admitted[lo, hi],
+// excess_steps}], envelope{renders, min_subpixel_bits, snapping_radius_px, offsets_px[[x, y]],
+// allow_affine, ambiguous_pixels, seconds}, diagnosis (absent when conformant or not asked){renders, seconds,
+// entries[{id, description, status ("ranked" | "not-applicable" | "indistinguishable"),
+// explained_pixels, explained_fraction, differing_pixels, note}]}.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "src/analysis/verify/catalogue.h"
+#include "src/analysis/verify/envelope.h"
+#include "src/analysis/verify/verdict.h"
+
+namespace shadelab::verify {
+
+struct VerifyOptions {
+  EnvelopeOptions envelope;
+  double tolerancePercent = 0.0;
+  bool diagnose = true;  // run the catalogue when the image is not conformant
+};
+
+struct VerifyResult {
+  Envelope envelope;
+  Verdict verdict;
+  std::optional<Diagnosis> diagnosis;
+};
+
+// `image`: RGB (at least three channels, R, G, B first) of the envelope's viewport.
+VerifyResult verifyImage(const Scene& scene, const SceneReloader& reload, const VerifyOptions& options,
+                         const Image& image);
+
+nlohmann::json toJson(const VerifyResult& result, const VerifyOptions& options, const std::string& sceneFile,
+                      const std::string& imageFile);
+
+// The human summary: the verdict line, the worst pixels, the diagnosis' top entries.
+std::string describe(const VerifyResult& result, const VerifyOptions& options);
+
+}  // namespace shadelab::verify

@@ -1,0 +1,4 @@
+# shadelab verify: the envelope, the verdict and the catalogue on the rasterizer's own images
+# (Mesa's are judged in tests/oracle), and the command line.
+shadelab_add_gtest(verify_tests LABEL integration SOURCES verify_test.cpp LIBS shadelab::verify)
+shadelab_add_gtest(verify_cli_tests LABEL integration SOURCES verify_cli_test.cpp)
