@@ -14,3 +14,7 @@ target_link_libraries(tracer_bench PRIVATE shadelab::tracer benchmark::benchmark
 # ---- raster_bench (raster): frame time per shading, interpolation and evaluation ----
 add_executable(raster_bench raster_bench.cpp)
 target_link_libraries(raster_bench PRIVATE shadelab::raster shadelab_warnings benchmark::benchmark)
+
+# ---- verify_bench (verify): the verdict and the diagnosis against one render of the scene ----
+add_executable(verify_bench verify_bench.cpp)
+target_link_libraries(verify_bench PRIVATE shadelab::verify shadelab_warnings benchmark::benchmark)

@@ -83,11 +83,14 @@ Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
         render::Request request = envelopeRequest(options, offset);
         request.raster.interpolation = rule;
         request.raster.polygons = polygons;
-        request.aovs.primid = request.aovs.coverage = true;
+        // The owner: the primitive id, and with several samples per pixel the coverage too.
+        request.aovs.primid = true;
+        request.aovs.coverage = options.spp > 1;
         const RenderOutput out = render::render(scene, request);
         const Image& img = out.color;
         const int idChannel = out.aovs.channelIndex("primid"),
                   coverageChannel = out.aovs.channelIndex("coverage");
+        const bool hasCoverage = coverageChannel >= 0;
         for (int y = 0; y < e.height; ++y)
           for (int x = 0; x < e.width; ++x) {
             for (int c = 0; c < 3; ++c) {
@@ -97,7 +100,8 @@ Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
               e.hi[i] = std::max(e.hi[i], v);
             }
             const std::size_t p = std::size_t(y) * std::size_t(e.width) + std::size_t(x);
-            const float id = out.aovs.at(x, y, idChannel), coverage = out.aovs.at(x, y, coverageChannel);
+            const float id = out.aovs.at(x, y, idChannel);
+            const float coverage = hasCoverage ? out.aovs.at(x, y, coverageChannel) : 0.0f;
             if (e.renders == 0) {
               firstId[p] = id;
               firstCoverage[p] = coverage;

@@ -1,0 +1,92 @@
+// verify's cost against its peer, one rasterizer render of the same scene, in the same run: a
+// ~100k-triangle sphere at 1024x1024, Gouraud. BM_Render is the peer; BM_Verdict builds the
+// envelope and judges a correct image (the goal: at most 3x the peer); BM_Diagnosis renders
+// the catalogue for an image with a mistake (screen-space interpolation); its counter
+// seconds_per_render is the cost of one catalogue entry (the goal: at most one render each).
+#include <benchmark/benchmark.h>
+
+#include "src/analysis/verify/verify.h"
+#include "tests/raster/test_scenes.h"
+#include "tests/support/scene_builders.h"
+
+namespace {
+
+using namespace shadelab;
+
+const Scene& benchScene() {
+  static const Scene scene = [] {
+    Scene s = raster::testing::emptyScene();
+    Light l;
+    l.positionEye = {3, 3, 0, 1};
+    s.lights.push_back(l);
+    Material m;
+    m.front.specular = {0.6, 0.6, 0.6, 1};
+    m.front.shininess = 30;
+    s.materials.push_back(m);
+    s.meshes.push_back(test::sphereMesh({.center = {0, 0, -4}, .radius = 1.5, .stacks = 158, .slices = 316}, 0));
+    return s;
+  }();
+  return scene;
+}
+
+constexpr int kSide = 1024;
+
+render::Request request(render::Interpolation rule = render::Interpolation::Perspective) {
+  render::Request r;
+  r.method = render::Method::Gouraud;
+  r.viewport = {kSide, kSide};
+  r.progress = false;
+  r.raster.interpolation = rule;
+  return r;
+}
+
+verify::VerifyOptions options() {
+  verify::VerifyOptions o;
+  o.envelope.method = render::Method::Gouraud;
+  o.envelope.viewport = {kSide, kSide};
+  return o;
+}
+
+void BM_Render(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(render::render(benchScene(), request()).color.data().data());
+  state.counters["triangles"] = double(benchScene().triangleCount());
+}
+
+void BM_Verdict(benchmark::State& state) {
+  const Image image = render::render(benchScene(), request()).color;
+  verify::VerifyOptions o = options();
+  o.diagnose = false;
+  long violating = 0;
+  for (auto _ : state) violating = verify::verifyImage(benchScene(), {}, o, image).verdict.violating;
+  state.counters["violating"] = double(violating);
+}
+
+void BM_Diagnosis(benchmark::State& state) {
+  const Image image = render::render(benchScene(), request(render::Interpolation::Screen)).color;
+  const verify::VerifyOptions o = options();
+  const verify::Verdict verdict = verify::judge(verify::buildEnvelope(benchScene(), o.envelope), image);
+  int renders = 0;
+  double seconds = 0;
+  for (auto _ : state) {
+    const verify::Diagnosis d = verify::diagnose(benchScene(), {}, o.envelope, image, verdict);
+    renders = d.renders;
+    seconds = d.seconds;
+  }
+  state.counters["renders"] = renders;
+  state.counters["seconds_per_render"] = seconds / renders;
+}
+
+void BM_RenderVariant(benchmark::State& state) {
+  render::Request r = request();
+  if (state.range(0)) r.raster.evaluation = render::Evaluation::Direct;
+  if (state.range(1)) r.aovs.primid = r.aovs.coverage = true;
+  for (auto _ : state) benchmark::DoNotOptimize(render::render(benchScene(), r).color.data().data());
+}
+BENCHMARK(BM_RenderVariant)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Verdict)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Diagnosis)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+}  // namespace
+
+BENCHMARK_MAIN();
