@@ -107,8 +107,63 @@ TEST(TVertexRun, WatertightHasNoDefectsAndGouraudJumpsAtTheSeam) {
   EXPECT_GT(r.watertight.covered, 1000);
   EXPECT_EQ(r.tvertex.cracks, 0);
   EXPECT_EQ(r.tvertex.doubleHits, 0);
-  EXPECT_GT(r.seamColumns, 50);
+  EXPECT_TRUE(r.seamMeasurable);
+  EXPECT_GT(r.seamSamples, 40);
   EXPECT_GT(r.gouraudMaxJump, 5.0 * r.truthMaxJump + 0.02);
+}
+
+// The seam's jump is measured along the seam whatever its direction in the image (the bug:
+// at roll 90 a column walk found "0 columns, jump 0", at 45 a jump of 0.0009 beside a sharp
+// seam). Lighting is in eye space with an infinite viewer, so a roll about the view axis
+// changes nothing the vertices see: the prediction from the lit vertex values is one number
+// for every roll, and the measurement must find it at every roll.
+//
+// Tolerance 0.002 (the worst seen at 128 x 128 is 3e-5). The renders are float images: there is
+// no 8-bit quantisation to allow for (it happens only in the PNGs written for viewing; on 8-bit
+// values each side's extrapolation 2 v(1.5) - v(3) would carry up to 3 x 0.5/255, 0.012 on the
+// jump, and this test would need a tolerance above that). Gouraud is linear inside each
+// triangle and every bilinear footprint stays inside one of the two triangles either side (the
+// edge clearance), so interpolating across the offsets and extrapolating back to the seam is
+// exact up to the rasterizer's float stepping along edges and spans (~1e-5) and its 8-bit
+// subpixel snapping of the vertices (1/512 px times a shading gradient under 0.02 per px:
+// < 1e-4). The fit at the T vertex extrapolates lines over a few pixels from samples ~40 px
+// long: the same errors, a few times larger at most.
+TEST(TVertexRun, SeamJumpMatchesTheVertexValuesAtEveryRoll) {
+  constexpr double kTolerance = 0.002;
+  double predictedAtRollZero = -1;
+  for (int roll = 0; roll < 360; roll += 15) {
+    TVertexRunOptions o;
+    o.cameraRollDegrees = roll;
+    const TVertexResult r = runTVertex(o, smallContext(freshDir("troll"), 128));
+    ASSERT_TRUE(r.seamMeasurable) << "roll " << roll << ": " << r.seamSamples << " samples";
+    EXPECT_GT(r.seamSamples, 40) << "roll " << roll;
+    EXPECT_EQ(r.predictedJumpProfile.size(), std::size_t(r.seamSamples));
+    if (predictedAtRollZero < 0) predictedAtRollZero = r.predictedJumpAtT;
+    EXPECT_NEAR(r.predictedJumpAtT, predictedAtRollZero, 1e-9) << "roll " << roll;
+    EXPECT_GT(r.predictedJumpAtT, 0.5) << "roll " << roll;  // the point light's highlight at T
+    EXPECT_NEAR(r.gouraudJumpAtT, r.predictedJumpAtT, kTolerance) << "roll " << roll;
+    EXPECT_NEAR(r.gouraudMaxJump, r.predictedMaxJump, kTolerance) << "roll " << roll;
+    EXPECT_NEAR(r.gouraudMeanJump, r.predictedMeanJump, kTolerance) << "roll " << roll;
+    EXPECT_LE(r.maxDeviation, kTolerance) << "roll " << roll;
+    // The samples nearest the T vertex lie a few pixels from it (its own edges are skipped):
+    // the largest predicted sample is a little below the peak, never above it.
+    EXPECT_LE(r.predictedMaxJump, r.predictedJumpAtT + 1e-9) << "roll " << roll;
+    EXPECT_GT(r.predictedMaxJump, 0.8 * r.predictedJumpAtT) << "roll " << roll;
+    // The per-pixel truth has no seam: what is left is the curvature of its lighting.
+    EXPECT_LT(r.truthMaxJump, 0.2 * r.gouraudMaxJump) << "roll " << roll;
+  }
+}
+
+// A seam too short in the image to sample (a 24 x 24 image leaves it ~16 px, most of which is
+// near its ends or the T vertex's edges) is reported as not measurable, not as a jump of 0.
+TEST(TVertexRun, ASeamTooSmallToSampleIsNotMeasurable) {
+  const TVertexResult r = runTVertex(TVertexRunOptions{}, smallContext(freshDir("tsmall"), 24));
+  EXPECT_FALSE(r.seamMeasurable);
+  EXPECT_LT(r.seamSamples, kMinSeamSamples);
+  const nlohmann::json j = r.toJson();
+  EXPECT_FALSE(j.at("seam").at("measurable").get<bool>());
+  EXPECT_TRUE(j.at("seam").at("gouraud").at("max_jump").is_null());
+  EXPECT_NE(r.table().find("NOT MEASURABLE"), std::string::npos) << r.table();
 }
 
 }  // namespace
