@@ -2,7 +2,9 @@
 // the ground truth and measures it (artefacts/artefact_runs.h). Writes DIR/KIND.json, the
 // scenes and images behind the numbers, and prints a short table. The render parameters
 // (--size, --threads: render::validate's limits, as `shadelab render`) and the kind's options
-// are validated before the output folder is created or anything is rendered.
+// are validated before the output folder is created or anything is rendered. A kind that ran
+// but could not measure (tvertex: a seam too short in the image to sample) exits 2 after
+// writing KIND.json, which says so.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -59,7 +61,9 @@ std::string kindList() {
   return s;
 }
 
-void run(const ArtefactsArgs& a) {
+// Returns the exit code: Failure when the kind could not measure what it is for (tvertex: a
+// seam that is not measurable), after KIND.json and the table say so.
+ExitCode run(const ArtefactsArgs& a) {
   bool known = false;
   for (const std::string& k : artefacts::artefactKinds()) known = known || k == a.kind;
   if (!known) throw InputError("", "KIND", "unknown kind '" + a.kind + "'; choose one of: " + kindList());
@@ -78,7 +82,7 @@ void run(const ArtefactsArgs& a) {
   artefacts::validate(context);
 
   nlohmann::json j;
-  std::string table;
+  std::string table, notMeasured;
   // The kind's options are validated whole with the context before the output folder exists:
   // bad input leaves nothing behind.
   auto measure = [&](const auto& options, auto runKind) {
@@ -144,12 +148,19 @@ void run(const ArtefactsArgs& a) {
     o.subpixelBits = a.subpixelBits;
     o.cameraRollDegrees = a.cameraRoll;
     measure(o, artefacts::runTVertex);
+    if (!j["seam"]["measurable"].get<bool>())
+      notMeasured = "the seam is not measurable: " + std::to_string(j["seam"]["samples"].get<int>()) +
+                    " samples along it (need " + std::to_string(artefacts::kMinSeamSamples) +
+                    "); a larger --size shows more of it";
   }
   j["size"] = {context.viewport.width, context.viewport.height};
   const std::string path = (std::filesystem::path(a.output) / (a.kind + ".json")).string();
   writeTextFileAtomically(path, j.dump(2) + "\n");
   std::printf("%s", table.c_str());
   std::printf("wrote %s\n", path.c_str());
+  if (notMeasured.empty()) return ExitCode::Ok;
+  std::fprintf(stderr, "shadelab artefacts: error: %s: %s\n", a.kind.c_str(), notMeasured.c_str());
+  return ExitCode::Failure;
 }
 
 }  // namespace
@@ -233,10 +244,7 @@ void addArtefactsCommand(CLI::App& app, CommandResult& result) {
       {at->add_option("--light-height", a->lightHeight, "Point light height over the plane")
            ->capture_default_str(),
        {"attenuation"}});
-  cmd->callback([a, &result] {
-    run(*a);
-    result.exitCode = 0;
-  });
+  cmd->callback([a, &result] { result.exitCode = int(run(*a)); });
 }
 
 }  // namespace shadelab::cli

@@ -82,4 +82,33 @@ TEST(ArtefactsCommand, TVertexSubpixelBitsHaveTheRasterizersLimits) {
             0);
 }
 
+// tvertex at roll 90 (the seam vertical in the image) measures the seam and says how many
+// samples along it it measured; a seam too short to sample exits 2 with a message and a JSON
+// that says it was not measurable, never "0 samples, jump 0, exit 0".
+TEST(ArtefactsCommand, TVertexMeasuresAVerticalSeamAndRefusesAnUnmeasurableOne) {
+  const std::string dir = tempDir("artefacts-tvertex", TempDirState::Emptied).string();
+  const CommandResult r =
+      runShadelab("artefacts tvertex --size 128x128 --no-images --camera-roll 90 -o " + dir);
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("samples along the seam"), std::string::npos) << r.out;
+  std::ifstream in(dir + "/tvertex.json");
+  ASSERT_TRUE(in.good());
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j.at("seam").at("measurable").get<bool>());
+  EXPECT_GT(j.at("seam").at("samples").get<int>(), 40);
+  EXPECT_GT(j.at("seam").at("gouraud").at("max_jump").get<double>(), 0.4);
+  EXPECT_NEAR(j.at("seam").at("gouraud").at("at_t_vertex").get<double>(),
+              j.at("seam").at("predicted").at("at_t_vertex").get<double>(), 0.002);
+
+  const std::string small = tempDir("artefacts-tvertex-small", TempDirState::Emptied).string();
+  const CommandResult s = runShadelab("artefacts tvertex --size 24x24 --no-images -o " + small);
+  EXPECT_EQ(s.exitCode, 2) << s.out << s.err;
+  EXPECT_NE(s.err.find("not measurable"), std::string::npos) << s.err;
+  std::ifstream sin(small + "/tvertex.json");
+  ASSERT_TRUE(sin.good());
+  const nlohmann::json sj = nlohmann::json::parse(sin);
+  EXPECT_FALSE(sj.at("seam").at("measurable").get<bool>());
+  EXPECT_TRUE(sj.at("seam").at("gouraud").at("max_jump").is_null());
+}
+
 }  // namespace
