@@ -30,7 +30,7 @@ target_link_libraries(shadelab_artefacts
 add_library(shadelab_verify STATIC
   verify/envelope.cpp verify/verdict.cpp verify/catalogue.cpp verify/verify.cpp)
 add_library(shadelab::verify ALIAS shadelab_verify)
-target_link_libraries(shadelab_verify PUBLIC shadelab::render shadelab::compare PRIVATE shadelab_warnings)
+target_link_libraries(shadelab_verify PUBLIC shadelab::render shadelab::compare PRIVATE shadelab_warnings TBB::tbb)
 
 add_library(shadelab_report STATIC
   report/svg_plot.cpp report/pareto.cpp report/requests.cpp report/tradeoff.cpp

@@ -23,7 +23,8 @@ const Scene& benchScene() {
     m.front.specular = {0.6, 0.6, 0.6, 1};
     m.front.shininess = 30;
     s.materials.push_back(m);
-    s.meshes.push_back(test::sphereMesh({.center = {0, 0, -4}, .radius = 1.5, .stacks = 158, .slices = 316}, 0));
+    s.meshes.push_back(
+        test::sphereMesh({.center = {0, 0, -4}, .radius = 1.5, .stacks = 158, .slices = 316}, 0));
     return s;
   }();
   return scene;
@@ -82,7 +83,13 @@ void BM_RenderVariant(benchmark::State& state) {
   if (state.range(1)) r.aovs.primid = r.aovs.coverage = true;
   for (auto _ : state) benchmark::DoNotOptimize(render::render(benchScene(), r).color.data().data());
 }
-BENCHMARK(BM_RenderVariant)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderVariant)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Verdict)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Diagnosis)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <memory>
 
+#include <tbb/parallel_for.h>
+
 #include "src/analysis/compare/image_inputs.h"
 #include "src/core/math/vecmath.h"
 
@@ -20,14 +22,23 @@ struct Candidate {
   std::function<Image()> image;  // the entry's render
 };
 
-int code(float v) {
-  return int(std::lround(std::clamp(double(std::isfinite(v) ? v : 0.0f), 0.0, 1.0) * 255.0));
+// The 8-bit codes of an image's R, G, B, pixel by pixel.
+std::vector<std::uint8_t> codesOf(const Image& img) {
+  std::vector<std::uint8_t> codes(std::size_t(img.width()) * std::size_t(img.height()) * 3);
+  tbb::parallel_for(0, img.height(), [&](int y) {
+    for (int x = 0; x < img.width(); ++x) {
+      const float* p = img.pixel(x, y);
+      for (int c = 0; c < 3; ++c)
+        codes[(std::size_t(y) * std::size_t(img.width()) + std::size_t(x)) * 3 + std::size_t(c)] =
+            std::uint8_t(eightBitCode(p[c]));
+    }
+  });
+  return codes;
 }
 
-bool within1(const Image& a, const Image& b, int x, int y) {
-  for (int c = 0; c < 3; ++c)
-    if (std::abs(code(a.at(x, y, c)) - code(b.at(x, y, c))) > 1) return false;
-  return true;
+bool within1(const std::uint8_t* a, const std::uint8_t* b) {
+  return std::abs(int(a[0]) - int(b[0])) <= 1 && std::abs(int(a[1]) - int(b[1])) <= 1 &&
+         std::abs(int(a[2]) - int(b[2])) <= 1;
 }
 
 Scene withState(const Scene& scene, const std::function<void(SceneState&)>& change) {
@@ -250,6 +261,7 @@ Diagnosis diagnose(const Scene& scene, const SceneReloader& reload, const Envelo
   quiet.progress = false;
   const Image correct = render::render(scene, envelopeRequest(quiet, {0.0, 0.0})).color;
   d.renders = 1;
+  const std::vector<std::uint8_t> correctCodes = codesOf(correct), imageCodes = codesOf(image);
   std::vector<Explanation> ranked, others;
   for (Candidate& c : candidates(scene, reload, quiet, correct)) {
     Explanation e;
@@ -260,13 +272,14 @@ Diagnosis diagnose(const Scene& scene, const SceneReloader& reload, const Envelo
       others.push_back(e);
       continue;
     }
-    const Image variant = c.image();
+    const std::vector<std::uint8_t> variant = codesOf(c.image());
     ++d.renders;
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        if (!within1(variant, correct, x, y)) ++e.differing;
-        if (verdict.violates(x, y, w) && within1(variant, image, x, y)) ++e.explained;
-      }
+    const std::size_t pixels = std::size_t(w) * std::size_t(h);
+    for (std::size_t i = 0; i < pixels; ++i) {
+      const std::uint8_t* v = &variant[3 * i];
+      if (!within1(v, &correctCodes[3 * i])) ++e.differing;
+      if (verdict.excess[i] > 0.0f && within1(v, &imageCodes[3 * i])) ++e.explained;
+    }
     if (e.differing == 0) {
       e.status = EntryStatus::Indistinguishable;
       e.note = "changes no pixel of this scene";

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+
+#include <tbb/parallel_for.h>
 
 #include "src/core/util/error.h"
 
@@ -39,19 +42,6 @@ render::Request envelopeRequest(const EnvelopeOptions& o, glm::dvec2 offset) {
   r.raster.interpolation = render::Interpolation::Perspective;
   if (offset != glm::dvec2(0.0)) r.raster.windowOffset = offset;
   return r;
-}
-
-namespace {
-int code(float v) {
-  return int(std::lround(std::clamp(double(v), 0.0, 1.0) * 255.0));
-}
-}  // namespace
-
-int Envelope::lowCode(int x, int y, int c) const {
-  return code(lo[index(x, y, c)]) - 1;
-}
-int Envelope::highCode(int x, int y, int c) const {
-  return code(hi[index(x, y, c)]) + 1;
 }
 
 Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
@@ -91,24 +81,27 @@ Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
         const int idChannel = out.aovs.channelIndex("primid"),
                   coverageChannel = out.aovs.channelIndex("coverage");
         const bool hasCoverage = coverageChannel >= 0;
-        for (int y = 0; y < e.height; ++y)
+        const bool first = e.renders == 0;
+        tbb::parallel_for(0, e.height, [&](int y) {
           for (int x = 0; x < e.width; ++x) {
+            const float* v = img.pixel(x, y);
+            const std::size_t i = e.index(x, y, 0);
             for (int c = 0; c < 3; ++c) {
-              const float v = img.at(x, y, c);
-              const std::size_t i = e.index(x, y, c);
-              e.lo[i] = std::min(e.lo[i], v);
-              e.hi[i] = std::max(e.hi[i], v);
+              e.lo[i + std::size_t(c)] = std::min(e.lo[i + std::size_t(c)], v[c]);
+              e.hi[i + std::size_t(c)] = std::max(e.hi[i + std::size_t(c)], v[c]);
             }
             const std::size_t p = std::size_t(y) * std::size_t(e.width) + std::size_t(x);
-            const float id = out.aovs.at(x, y, idChannel);
-            const float coverage = hasCoverage ? out.aovs.at(x, y, coverageChannel) : 0.0f;
-            if (e.renders == 0) {
+            const float* a = out.aovs.pixel(x, y);
+            const float id = a[idChannel];
+            const float coverage = hasCoverage ? a[coverageChannel] : 0.0f;
+            if (first) {
               firstId[p] = id;
               firstCoverage[p] = coverage;
             } else if (id != firstId[p] || coverage != firstCoverage[p]) {
               ambiguous[p] = 1;
             }
           }
+        });
         ++e.renders;
       }
   // A sample within eps of a projected vertex: the tip of a narrow primitive there may hold
@@ -142,10 +135,10 @@ Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
   // 3 x 3 neighbourhood ("either neighbour's value, or the background"), a conservative
   // superset of the owners' values at the centre.
   const std::vector<float> lo = e.lo, hi = e.hi;
-  for (int y = 0; y < e.height; ++y)
+  for (char a : ambiguous) e.ambiguousPixels += a;
+  tbb::parallel_for(0, e.height, [&](int y) {
     for (int x = 0; x < e.width; ++x) {
       if (!ambiguous[std::size_t(y) * std::size_t(e.width) + std::size_t(x)]) continue;
-      ++e.ambiguousPixels;
       for (int ny = std::max(0, y - 1); ny <= std::min(e.height - 1, y + 1); ++ny)
         for (int nx = std::max(0, x - 1); nx <= std::min(e.width - 1, x + 1); ++nx)
           for (int c = 0; c < 3; ++c) {
@@ -154,6 +147,13 @@ Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
             e.hi[i] = std::max(e.hi[i], hi[j]);
           }
     }
+  });
+  e.lowCodes.resize(n);
+  e.highCodes.resize(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    e.lowCodes[i] = std::int16_t(eightBitCode(e.lo[i]) - 1);
+    e.highCodes[i] = std::int16_t(eightBitCode(e.hi[i]) + 1);
+  });
   e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return e;
 }

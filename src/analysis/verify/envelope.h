@@ -49,6 +49,7 @@
 // per-fragment effect GL does not have.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -65,6 +66,12 @@ double snappingRadius(int minSubpixelBits = kMinSubpixelBits);
 // The window offsets the envelope renders: none, then three of length 2 snappingRadius, 120
 // degrees apart.
 std::vector<glm::dvec2> envelopeOffsets(int minSubpixelBits = kMinSubpixelBits);
+
+// A value's 8-bit code: round(255 c) of c clamped to [0, 1] (NaN as 0), as GL stores it.
+inline int eightBitCode(float v) {
+  const double c = v >= 0.0f ? (v <= 1.0f ? double(v) : 1.0) : 0.0;
+  return int(c * 255.0 + 0.5);
+}
 
 struct EnvelopeOptions {
   render::Method method = render::Method::Gouraud;  // flat, gouraud or phong
@@ -89,9 +96,10 @@ struct Envelope {
   std::size_t index(int x, int y, int c) const {
     return (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3 + std::size_t(c);
   }
-  // The admitted 8-bit codes of pixel (x, y), channel c: [round(255 lo) - 1, round(255 hi) + 1].
-  int lowCode(int x, int y, int c) const;
-  int highCode(int x, int y, int c) const;
+  // The admitted 8-bit codes, same layout: [round(255 lo) - 1, round(255 hi) + 1].
+  std::vector<std::int16_t> lowCodes, highCodes;
+  int lowCode(int x, int y, int c) const { return lowCodes[index(x, y, c)]; }
+  int highCode(int x, int y, int c) const { return highCodes[index(x, y, c)]; }
 };
 
 Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options);

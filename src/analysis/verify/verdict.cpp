@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+
+#include <tbb/parallel_for.h>
 
 #include "src/core/util/check.h"
 
@@ -30,34 +33,49 @@ Verdict judge(const Envelope& e, const Image& image, double tolerancePercent) {
   v.excess.assign(std::size_t(v.pixels), 0.0f);
   // Values read from 8-bit files are k / 255 in float: allow their rounding error.
   constexpr double kSlack = 1e-3;
-  for (int y = 0; y < e.height; ++y)
+  std::vector<std::int8_t> channelOf(v.excess.size(), 0);
+  tbb::parallel_for(0, e.height, [&](int y) {
     for (int x = 0; x < e.width; ++x) {
-      Violation worst;
-      worst.x = x;
-      worst.y = y;
+      const float* p = image.pixel(x, y);
+      const std::size_t i = e.index(x, y, 0);
+      double worst = 0;
+      int channel = 0;
       for (int c = 0; c < 3; ++c) {
-        const float value = image.at(x, y, c);
-        const double steps = std::isfinite(value) ? double(value) * 255.0 : 1e9;
-        const int lo = e.lowCode(x, y, c), hi = e.highCode(x, y, c);
-        const double out = std::max({double(lo) - steps, steps - double(hi), 0.0});
-        if (out > kSlack && out > worst.excess) {
-          worst.excess = out;
-          worst.channel = c;
-          worst.value = value;
-          worst.lowCode = lo;
-          worst.highCode = hi;
-        }
+        const double steps = std::isfinite(p[c]) ? double(p[c]) * 255.0 : 1e9;
+        const double out = std::max({double(e.lowCodes[i + std::size_t(c)]) - steps,
+                                     steps - double(e.highCodes[i + std::size_t(c)]), 0.0});
+        if (out > kSlack && out > worst) worst = out, channel = c;
       }
-      if (worst.excess <= 0) continue;
-      ++v.violating;
-      v.excess[std::size_t(y) * std::size_t(e.width) + std::size_t(x)] = float(worst.excess);
-      v.maxExcess = std::max(v.maxExcess, worst.excess);
-      v.worst.push_back(worst);
-      std::sort(v.worst.begin(), v.worst.end(), [](const Violation& a, const Violation& b) {
-        return a.excess > b.excess || (a.excess == b.excess && (a.y < b.y || (a.y == b.y && a.x < b.x)));
-      });
-      if (v.worst.size() > 10) v.worst.pop_back();
+      const std::size_t at = std::size_t(y) * std::size_t(e.width) + std::size_t(x);
+      v.excess[at] = float(worst);
+      channelOf[at] = std::int8_t(channel);
     }
+  });
+  std::vector<std::size_t> violating;
+  for (std::size_t i = 0; i < v.excess.size(); ++i)
+    if (v.excess[i] > 0.0f) {
+      violating.push_back(i);
+      v.maxExcess = std::max(v.maxExcess, double(v.excess[i]));
+    }
+  v.violating = long(violating.size());
+  // The largest excesses, largest first, then in file order.
+  const std::size_t shown = std::min<std::size_t>(10, violating.size());
+  std::partial_sort(violating.begin(), violating.begin() + long(shown), violating.end(),
+                    [&](std::size_t a, std::size_t b) {
+                      return v.excess[a] > v.excess[b] || (v.excess[a] == v.excess[b] && a < b);
+                    });
+  for (std::size_t k = 0; k < shown; ++k) {
+    const std::size_t i = violating[k];
+    Violation w;
+    w.x = int(i % std::size_t(e.width));
+    w.y = int(i / std::size_t(e.width));
+    w.channel = channelOf[i];
+    w.excess = v.excess[i];
+    w.value = image.at(w.x, w.y, w.channel);
+    w.lowCode = e.lowCode(w.x, w.y, w.channel);
+    w.highCode = e.highCode(w.x, w.y, w.channel);
+    v.worst.push_back(w);
+  }
   v.violatingPercent = v.pixels ? 100.0 * double(v.violating) / double(v.pixels) : 0.0;
   v.outcome = v.violating == 0                         ? Outcome::Conformant
               : v.violatingPercent <= tolerancePercent ? Outcome::WithinTolerance
