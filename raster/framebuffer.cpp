@@ -32,13 +32,16 @@ void Framebuffer::resolve(Image* color, Image* aovImage) const {
   for (int j = 0; j < h; ++j) {
     const int fileRow = fileRowFromGlRow(j, h);
     for (int i = 0; i < w; ++i) {
-      double rgb[3] = {0, 0, 0}, z = 0, n[3] = {0, 0, 0};
+      double rgb[3] = {0, 0, 0}, z = 0, n[3] = {0, 0, 0}, zw = 0;
       int hits = 0;
       std::int32_t id = -1;
       for (int s = 0; s < k * k; ++s) {  // pattern order (camera.h), as the tracer
         const std::size_t x = index(k * i + s % k, k * j + s / k);
         for (int c = 0; c < 3; ++c) rgb[c] += color_[3 * x + c];
-        if (names.empty() || primid_[x] < 0) continue;
+        if (names.empty()) continue;
+        // The depth buffer as GL holds it: the tested z_w, clamped; 1 (cleared) where not hit.
+        zw += primid_[x] < 0 ? 1.0 : std::clamp(double(depth_[x]), 0.0, 1.0);
+        if (primid_[x] < 0) continue;
         ++hits;
         if (id < 0) id = primid_[x];
         if (aovs_.depth) z += eyeDistance_[x];
@@ -59,6 +62,7 @@ void Framebuffer::resolve(Image* color, Image* aovImage) const {
       }
       if (aovs_.primid) a[ch++] = float(id);
       if (aovs_.coverage) a[ch++] = float(hits * inv);
+      if (aovs_.windowDepth) a[ch++] = float(zw * inv);
     }
   }
 }

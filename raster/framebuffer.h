@@ -8,7 +8,9 @@
 //  * Resolve (box filter): colour = mean of the pixel's samples; coverage = fraction of its
 //    samples hit; Z = mean |pEye| over the hit samples (+inf when none); N = normalised mean of
 //    the hit samples' normals; primid = that of the first hit sample in pattern order
-//    (samplePattern), -1 when none: the tracer's rules, so masks built from either agree.
+//    (samplePattern), -1 when none: the tracer's rules, so masks built from either agree;
+//    windowdepth = mean over the samples of the depth buffer (the tested z_w clamped to [0, 1],
+//    GL's 1.0 where no fragment was written).
 //    GL rows become file rows (top first).
 //
 // Each sample is written by exactly one band task (rasterizer.cpp), so no locking.

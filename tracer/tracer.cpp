@@ -17,6 +17,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -107,8 +108,15 @@ struct ThreadScratch {
 };
 
 struct Channels {
-  int z = -1, nx = -1, primid = -1, coverage = -1;
+  int z = -1, nx = -1, primid = -1, coverage = -1, windowDepth = -1;
 };
+
+// GL's depth-buffer value of an eye-space point: window z of its clip-space position, clamped
+// to [0, 1] as a depth buffer stores it (the windowdepth AOV).
+double windowDepthOf(const glm::dmat4& clipFromEye, const Viewport& vp, const glm::dvec3& pEye) {
+  const glm::dvec4 clip = clipFromEye * glm::dvec4(pEye, 1.0);
+  return std::clamp(windowFromNdc(glm::dvec3(clip) / clip.w, vp).z, 0.0, 1.0);
+}
 
 template <typename T>
 RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeScene& es) {
@@ -129,7 +137,9 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
     ch.nx = out.aovs.channelIndex("N.X");
     ch.primid = out.aovs.channelIndex("primid");
     ch.coverage = out.aovs.channelIndex("coverage");
+    ch.windowDepth = out.aovs.channelIndex("windowdepth");
   }
+  const glm::dmat4 clipFromEye = scene.camera.clipFromEye(vp);
 
   if (o.colorDouble) o.colorDouble->assign(std::size_t(W) * H, glm::dvec3(0.0));
   const int tilesX = (W + kTileSize - 1) / kTileSize, tilesY = (H + kTileSize - 1) / kTileSize;
@@ -168,7 +178,7 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
         const int fileRow = fileRowFromGlRow(glRow, H);
         for (int px = 0; px < rowPixels; ++px) {
           glm::dvec3 colorSum(0.0), normalSum(0.0);
-          double depthSum = 0.0;
+          double depthSum = 0.0, windowDepthSum = 0.0;
           int hits = 0;
           std::int64_t primid = -1;
           for (int s = 0; s < spp; ++s) {
@@ -176,12 +186,14 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
             SurfaceSample hit;
             if (!resolveHit(es, scratch.rays[id], scratch.records[id], &hit)) {
               colorSum += scene.state.background;
+              windowDepthSum += 1.0;  // the cleared depth
               continue;
             }
             const ShadeResult r = shadeSample(setup, hit, scratch.shading);
             colorSum += r.color;
             normalSum += r.normalUsed;
             depthSum += glm::length(hit.pEye);
+            if (ch.windowDepth >= 0) windowDepthSum += windowDepthOf(clipFromEye, vp, hit.pEye);
             if (hits == 0) primid = hit.sceneTriangle;
             ++hits;
           }
@@ -203,6 +215,7 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
             }
             if (ch.primid >= 0) a[ch.primid] = float(primid);
             if (ch.coverage >= 0) a[ch.coverage] = float(double(hits) / double(spp));
+            if (ch.windowDepth >= 0) a[ch.windowDepth] = float(windowDepthSum / double(spp));
           }
         }
       }

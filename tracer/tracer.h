@@ -22,12 +22,15 @@
 // none); primid the concatenated-mesh triangle index of the first sample in samplePattern()
 // order that hit (the centre sample for spp 1; -1 if none), for exact surfaces the first
 // triangle of the mesh (bilinear: of the quad; subdivision: of the cage face); coverage the
-// fraction of samples that hit.
+// fraction of samples that hit; windowdepth the mean over all samples of the window z that
+// camera.clipFromEye gives the hit point (GL's depth-buffer value, clamped to [0, 1]), 1 for a
+// sample that hits nothing (the cleared depth).
 //
 // What it does not do: global illumination, reflections, refraction, textures; shadows only on
 // request (the local model has none).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 

@@ -43,7 +43,8 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
                   "Samples per pixel: 1 (the pixel centre) or k*k (a stratified k x k grid)")
       ->capture_default_str();
   cmd->add_option("--aov", args->aovs,
-                  "Extra outputs written to <output stem>.aov.exr: depth,normal,primid,coverage");
+                  "Extra outputs written to <output stem>.aov.exr: depth (eye distance), normal, primid, "
+                  "coverage, windowdepth (GL's depth buffer, window z in [0, 1])");
   auto* trace = cmd->add_option_group("tracer", "Options of --method trace (refused with the others)");
   CLI::Option* geometry =
       trace

@@ -12,6 +12,7 @@ std::vector<std::string> AovRequest::channelNames() const {
   if (normal) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
   if (primid) names.push_back("primid");
   if (coverage) names.push_back("coverage");
+  if (windowDepth) names.push_back("windowdepth");
   return names;
 }
 
@@ -29,8 +30,11 @@ AovRequest parseAovList(const std::string& list, const std::string& option) {
       r.primid = true;
     else if (item == "coverage")
       r.coverage = true;
+    else if (item == "windowdepth")
+      r.windowDepth = true;
     else
-      throw InputError("", option, "unknown AOV '" + item + "'; choose from depth, normal, primid, coverage");
+      throw InputError(
+          "", option, "unknown AOV '" + item + "'; choose from depth, normal, primid, coverage, windowdepth");
   }
   return r;
 }

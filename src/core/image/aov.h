@@ -10,13 +10,16 @@ namespace shadelab {
 
 struct AovRequest {
   bool depth = false, normal = false, primid = false, coverage = false;
-  bool any() const { return depth || normal || primid || coverage; }
-  // The channel names, in the fixed order depth, normal, primid, coverage.
+  // GL's depth buffer: window z in [0, 1] (glDepthRange 0..1), 1 (the cleared depth) where
+  // nothing is hit. Channel "windowdepth".
+  bool windowDepth = false;
+  bool any() const { return depth || normal || primid || coverage || windowDepth; }
+  // The channel names, in the fixed order depth, normal, primid, coverage, windowdepth.
   std::vector<std::string> channelNames() const;
 };
 
-// Parses "depth,normal,primid,coverage" (any subset, any order). Throws InputError naming
-// `option` on an unknown name.
+// Parses "depth,normal,primid,coverage,windowdepth" (any subset, any order). Throws InputError
+// naming `option` on an unknown name.
 AovRequest parseAovList(const std::string& list, const std::string& option = "--aov");
 
 }  // namespace shadelab

@@ -48,6 +48,8 @@ class Image {
 //   normal: "N.X", "N.Y", "N.Z" (eye-space unit shading normal, facing the viewer's side used)
 //   primid: "primid" (triangle index within the scene's concatenated meshes, -1 background)
 //   coverage: "coverage" (fraction of the pixel's samples that hit geometry)
+//   windowdepth: "windowdepth" (GL's depth buffer: window z = (z_ndc + 1) / 2 in [0, 1], the mean
+//     over the pixel's samples with 1, the cleared depth, for a sample that hits nothing)
 struct RenderOutput {
   Image color;
   Image aovs;           // all requested AOV channels together; empty when none were requested
