@@ -8,6 +8,7 @@ add_library(shadelab_raster STATIC
   triangle.cpp
   polygon.cpp
   shading.cpp
-  framebuffer.cpp)
+  framebuffer.cpp
+  pixel_probe.cpp)
 add_library(shadelab::raster ALIAS shadelab_raster)
 target_link_libraries(shadelab_raster PUBLIC shadelab::core PRIVATE shadelab_warnings TBB::tbb)

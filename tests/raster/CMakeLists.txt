@@ -6,4 +6,5 @@ shadelab_add_gtest(raster_tests LABEL unit SOURCES
   interpolation_test.cpp
   polygon_test.cpp
   extremes_test.cpp
+  pixel_probe_test.cpp
   LIBS shadelab::raster)
