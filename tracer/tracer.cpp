@@ -380,4 +380,52 @@ std::string inspectPixel(const Scene& scene, const TraceOptions& options, int x,
   return inspectPixel(scene, options, es, x, y);
 }
 
+namespace {
+
+template <typename T>
+SampleTruth sampleWith(const Scene& scene, const TraceOptions& o, const EmbreeScene& es, double xw,
+                       double yw) {
+  ScopedFlushDenormals denormals;
+  RTCRayHit rh;
+  RayRecord rec;
+  makePrimaryRay(scene.camera, EyeRayGenerator(scene.camera, o.viewport), xw, yw, 0, &rh, &rec);
+  TraceContext ctx;
+  initTraceContext(&ctx, &rec, false);
+  rtcIntersect1(es.handle(), &ctx.rtc, &rh);
+  finishClosestHit(es, rh, rec, &ctx.rtc);
+  SampleTruth truth;
+  SurfaceSample hit;
+  glm::dvec3 color = scene.state.background;
+  if (resolveHit(es, rh, rec, &hit)) {
+    const ShadingSetup<T> setup = makeShadingSetup<T>(scene, es, o);
+    ShadingScratch<T> scratch;
+    color = shadeSample(setup, hit, scratch).color;
+    truth.hit = true;
+    truth.primid = hit.sceneTriangle;
+    truth.meshName = hit.geom->mesh->name;
+    truth.pEye = hit.pEye;
+    truth.windowDepth = windowDepthOf(scene.camera.clipFromEye(o.viewport), o.viewport, hit.pEye);
+  }
+  truth.color = glm::vec3(float(color.x), float(color.y), float(color.z));  // as the image stores it
+  return truth;
+}
+
+}  // namespace
+
+SampleTruth traceWindowSample(const Scene& scene, const TraceOptions& options, double xWindow,
+                              double yWindow) {
+  validateTraceOptions(options);
+  if (!(xWindow >= 0.0 && xWindow < options.viewport.width && yWindow >= 0.0 &&
+        yWindow < options.viewport.height))
+    throw InputError("", "--pixel",
+                     "the sample point is outside the " + std::to_string(options.viewport.width) + "x" +
+                         std::to_string(options.viewport.height) + " image");
+  const EmbreeScene es(scene, options.geometry != Geometry::Mesh, options.subdivisionLevel);
+  SampleTruth truth = options.precision == Precision::Float
+                          ? sampleWith<float>(scene, options, es, xWindow, yWindow)
+                          : sampleWith<double>(scene, options, es, xWindow, yWindow);
+  es.checkNoError("tracing the sample");
+  return truth;
+}
+
 }  // namespace shadelab::tracer

@@ -76,4 +76,21 @@ RenderOutput render(const Scene& scene, const TraceOptions& options);
 // render() does.
 std::string inspectPixel(const Scene& scene, const TraceOptions& options, int x, int y);
 
+// The ground truth at one window-space sample point (x_w, y_w; pixels, y up, so a pixel centre
+// is (i + 0.5, j + 0.5)), traced and shaded as render() traces and shades a sample: the colour
+// (the background when nothing is hit) rounded to float as the image stores it, so at a pixel
+// centre with spp 1 it equals render()'s pixel. windowDepth is the hit's window z (the
+// windowdepth AOV's value, 1 when nothing is hit). Throws as render() does, and InputError
+// naming --pixel for a point outside the viewport.
+struct SampleTruth {
+  bool hit = false;
+  glm::vec3 color{0.0f};
+  std::int64_t primid = -1;
+  std::string meshName;
+  glm::dvec3 pEye{0.0};
+  double windowDepth = 1.0;
+};
+SampleTruth traceWindowSample(const Scene& scene, const TraceOptions& options, double xWindow,
+                              double yWindow);
+
 }  // namespace shadelab::tracer

@@ -118,4 +118,25 @@ std::string inspectPixel(const Scene& scene, const Request& request, int x, int 
   return tracer::inspectPixel(scene, traceOptions(request), x, y);
 }
 
+RasterSampleReport inspectRasterSample(const Scene& scene, const Request& request, double xWindow,
+                                       double yWindow) {
+  validate(request);
+  if (!isRasterMethod(request.method))
+    throw InputError("", "--method", "a rasterizer explanation needs --method flat, gouraud or phong");
+  RasterSampleReport report;
+  raster::RasterOptions options = rasterOptions(request);
+  options.progress = false;
+  options.sampleHitCounts = nullptr;
+  report.probe = raster::probeSample(scene, options, {xWindow, yWindow});
+  // The ground truth there: the same view, the tracer's defaults.
+  Request truth;
+  truth.method = Method::Trace;
+  truth.viewport = request.viewport;
+  truth.threads = request.threads;
+  truth.progress = false;
+  validate(truth);
+  report.truth = tracer::traceWindowSample(scene, traceOptions(truth), xWindow, yWindow);
+  return report;
+}
+
 }  // namespace shadelab::render

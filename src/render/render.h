@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "raster/pixel_probe.h"
 #include "raster/rasterizer.h"
 #include "tracer/tracer.h"
 
@@ -95,5 +96,18 @@ RenderOutput render(const Scene& scene, const Request& request);
 // Every term of the lighting model at the centre sample of pixel (x, y), file rows from the
 // top (tracer::inspectPixel); the request's method must be trace.
 std::string inspectPixel(const Scene& scene, const Request& request, int x, int y);
+
+// The rasterizer's explanation of the sample at window point (xWindow, yWindow) (pixels, y up as
+// GL's rows; a pixel centre is (i + 0.5, j + 0.5)) for a request of a raster method
+// (raster::probeSample: the covering primitive, its vertices, barycentrics, the interpolated
+// value and the colour render() writes there), beside the ground truth at the same point (the
+// tracer with its default options, tracer::traceWindowSample). Validates the request first; a
+// trace request is refused naming --method.
+struct RasterSampleReport {
+  raster::PixelProbe probe;
+  tracer::SampleTruth truth;
+};
+RasterSampleReport inspectRasterSample(const Scene& scene, const Request& request, double xWindow,
+                                       double yWindow);
 
 }  // namespace shadelab::render
