@@ -150,7 +150,10 @@ std::string describeRasterSample(const render::Request& request, const SamplePoi
     if (p.hasFog) s << "  fog coordinate " << fmt(p.fogCoordinate) << "\n";
   }
   const glm::dvec3 raster = p.covered ? glm::dvec3(p.color) : p.background;
-  s << "rasterizer colour " << fmt(raster) << (p.covered ? " (written to the framebuffer)" : " (background)")
+  s << "rasterizer colour " << fmt(raster)
+    << (!p.covered       ? " (background)"
+        : p.onSampleGrid ? " (written to the framebuffer)"
+                         : " (what a sample here would receive)")
     << "\n";
   const tracer::SampleTruth& t = report.truth;
   s << "ground truth (trace, exact surfaces where declared) " << fmt(glm::dvec3(t.color));
