@@ -22,12 +22,15 @@
 // none); primid the concatenated-mesh triangle index of the first sample in samplePattern()
 // order that hit (the centre sample for spp 1; -1 if none), for exact surfaces the first
 // triangle of the mesh (bilinear: of the quad; subdivision: of the cage face); coverage the
-// fraction of samples that hit.
+// fraction of samples that hit; windowdepth the mean over all samples of the window z that
+// camera.clipFromEye gives the hit point (GL's depth-buffer value, clamped to [0, 1]), 1 for a
+// sample that hits nothing (the cleared depth).
 //
 // What it does not do: global illumination, reflections, refraction, textures; shadows only on
 // request (the local model has none).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -72,5 +75,22 @@ RenderOutput render(const Scene& scene, const TraceOptions& options);
 // normal), then per light att, spot, ambient, diffuse, specular, and the fog. Throws as
 // render() does.
 std::string inspectPixel(const Scene& scene, const TraceOptions& options, int x, int y);
+
+// The ground truth at one window-space sample point (x_w, y_w; pixels, y up, so a pixel centre
+// is (i + 0.5, j + 0.5)), traced and shaded as render() traces and shades a sample: the colour
+// (the background when nothing is hit) rounded to float as the image stores it, so at a pixel
+// centre with spp 1 it equals render()'s pixel. windowDepth is the hit's window z (the
+// windowdepth AOV's value, 1 when nothing is hit). Throws as render() does, and InputError
+// naming --pixel for a point outside the viewport.
+struct SampleTruth {
+  bool hit = false;
+  glm::vec3 color{0.0f};
+  std::int64_t primid = -1;
+  std::string meshName;
+  glm::dvec3 pEye{0.0};
+  double windowDepth = 1.0;
+};
+SampleTruth traceWindowSample(const Scene& scene, const TraceOptions& options, double xWindow,
+                              double yWindow);
 
 }  // namespace shadelab::tracer
