@@ -276,9 +276,10 @@ PixelProbe probeSample(const Scene& scene, const RasterOptions& options, const g
   grid.height = vp.height;
   grid.k = int(std::lround(std::sqrt(double(options.spp))));
   grid.subpixelBits = options.subpixelBits;
+  grid.ownership = options.ownership;
 
   const VertexStage stage(scene, options);
-  const PrimitiveSetup setup(stage, grid, vp);
+  const PrimitiveSetup setup(stage, grid, vp, options.windowOffset);
   const FragmentShader shader(stage);
   ScanContext ctx;
   ctx.grid = grid;
