@@ -271,12 +271,7 @@ PixelProbe probeSample(const Scene& scene, const RasterOptions& options, const g
     throw InputError("", "--pixel",
                      "the sample point is outside the " + std::to_string(vp.width) + "x" +
                          std::to_string(vp.height) + " image");
-  SampleGrid grid;
-  grid.width = vp.width;
-  grid.height = vp.height;
-  grid.k = int(std::lround(std::sqrt(double(options.spp))));
-  grid.subpixelBits = options.subpixelBits;
-  grid.ownership = options.ownership;
+  const SampleGrid grid = sampleGridOf(options);
 
   const VertexStage stage(scene, options);
   const PrimitiveSetup setup(stage, grid, vp, options.windowOffset);

@@ -66,16 +66,21 @@ void validateOptions(const RasterOptions& o) {
                          "sample buffers); lower --size or --spp");
 }
 
-namespace {
-
-RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+SampleGrid sampleGridOf(const RasterOptions& options) {
   SampleGrid grid;
   grid.width = options.viewport.width;
   grid.height = options.viewport.height;
   grid.k = int(std::lround(std::sqrt(double(options.spp))));
   grid.subpixelBits = options.subpixelBits;
   grid.ownership = options.ownership;
+  return grid;
+}
+
+namespace {
+
+RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const SampleGrid grid = sampleGridOf(options);
 
   const VertexStage stage(scene, options);
   const PrimitiveSetup setup(stage, grid, options.viewport, options.windowOffset);

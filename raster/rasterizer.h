@@ -69,4 +69,7 @@ void validateOptions(const RasterOptions& options);
 
 RenderOutput render(const Scene& scene, const RasterOptions& options);
 
+// The fixed-point sample grid render() uses for these options (size, spp, bits, edge owner).
+SampleGrid sampleGridOf(const RasterOptions& options);
+
 }  // namespace shadelab::raster

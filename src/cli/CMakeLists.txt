@@ -8,5 +8,6 @@ add_executable(shadelab
   cmd_artefacts.cpp
   cmd_report.cpp
   cmd_tradeoff.cpp
-  cmd_verify.cpp)
+  cmd_verify.cpp
+  raster_flags.cpp)
 target_link_libraries(shadelab PRIVATE shadelab::report shadelab::verify shadelab_warnings CLI11::CLI11)

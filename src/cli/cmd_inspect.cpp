@@ -176,8 +176,7 @@ void addInspectCommand(CLI::App& app, CommandResult& result) {
     ViewOptions view;
     std::string geometry = "auto";
     bool glRows = false;
-    std::string interp = "perspective", eval = "incremental", polygons = "native";
-    int subpixelBits = 8;
+    RasterFlags raster;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -205,27 +204,7 @@ void addInspectCommand(CLI::App& app, CommandResult& result) {
           ->check(CLI::IsMember({"auto", "exact", "mesh"}));
   auto* raster = cmd->add_option_group(
       "rasterizer", "With --pixel and --method flat|gouraud|phong, as for render (refused with trace)");
-  CLI::Option* interp =
-      raster
-          ->add_option("--interp", args->interp,
-                       "perspective (GL's hyperbolic interpolation) or screen (affine in window space)")
-          ->capture_default_str()
-          ->check(CLI::IsMember({"perspective", "screen"}));
-  CLI::Option* eval =
-      raster
-          ->add_option("--eval", args->eval,
-                       "incremental (DDA along edges and spans) or direct (plane equations per pixel)")
-          ->capture_default_str()
-          ->check(CLI::IsMember({"incremental", "direct"}));
-  CLI::Option* polygons =
-      raster
-          ->add_option("--polygons", args->polygons,
-                       "native (scan-convert polygons whole) or triangulate (draw the fan)")
-          ->capture_default_str()
-          ->check(CLI::IsMember({"native", "triangulate"}));
-  CLI::Option* subpixelBits =
-      raster->add_option("--subpixel-bits", args->subpixelBits, "Vertex snapping precision in bits (0 to 16)")
-          ->capture_default_str();
+  args->raster.add(raster);
   cmd->callback([=, &result] {
     const Viewport vp = parseSize(args->view.size);
     render::Request request;
@@ -237,16 +216,7 @@ void addInspectCommand(CLI::App& app, CommandResult& result) {
       request.trace.geometry = args->geometry == "exact"  ? render::Geometry::Exact
                                : args->geometry == "mesh" ? render::Geometry::Mesh
                                                           : render::Geometry::Auto;
-    if (interp->count())
-      request.raster.interpolation =
-          args->interp == "screen" ? render::Interpolation::Screen : render::Interpolation::Perspective;
-    if (eval->count())
-      request.raster.evaluation =
-          args->eval == "direct" ? render::Evaluation::Direct : render::Evaluation::Incremental;
-    if (polygons->count())
-      request.raster.polygons =
-          args->polygons == "triangulate" ? render::PolygonMode::Triangulate : render::PolygonMode::Native;
-    if (subpixelBits->count()) request.raster.subpixelBits = args->subpixelBits;
+    args->raster.apply(request.raster);
     render::validate(request);
     if (args->pixel.empty() && (request.method != render::Method::Trace || args->glRows))
       throw InputError("", render::isRasterMethod(request.method) ? "--method" : "--gl-rows",

@@ -22,9 +22,7 @@ struct RenderArgs {
   bool shadows = false;
   int subdivisionLevel = 16;
   // rasterizer
-  std::string interp = "perspective", eval = "incremental", polygons = "native";
-  int subpixelBits = 8;
-  std::string ownership = "left-bottom", fogInterpolation = "coordinate", windowOffset;
+  RasterFlags raster;
 };
 }  // namespace
 
@@ -69,46 +67,7 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
                                       ->capture_default_str();
   auto* raster =
       cmd->add_option_group("rasterizer", "Options of --method flat|gouraud|phong (refused with trace)");
-  CLI::Option* interp =
-      raster
-          ->add_option("--interp", args->interp,
-                       "perspective (GL's hyperbolic interpolation) or screen (affine in window space)")
-          ->capture_default_str()
-          ->check(CLI::IsMember({"perspective", "screen"}));
-  CLI::Option* eval =
-      raster
-          ->add_option("--eval", args->eval,
-                       "incremental (DDA along edges and spans) or direct (plane equations per pixel)")
-          ->capture_default_str()
-          ->check(CLI::IsMember({"incremental", "direct"}));
-  CLI::Option* polygons =
-      raster
-          ->add_option("--polygons", args->polygons,
-                       "native (scan-convert polygons whole) or triangulate (draw the fan)")
-          ->capture_default_str()
-          ->check(CLI::IsMember({"native", "triangulate"}));
-  CLI::Option* subpixelBits =
-      raster->add_option("--subpixel-bits", args->subpixelBits, "Vertex snapping precision in bits (0 to 16)")
-          ->capture_default_str();
-  CLI::Option* ownership =
-      raster
-          ->add_option("--edge-ownership", args->ownership,
-                       "Owner of samples exactly on a shared edge: left-bottom (llvmpipe's top-left rule in "
-                       "GL rows) or right-top (its mirror; GL 2.1 section 3.5.1 allows either)")
-          ->capture_default_str()
-          ->check(CLI::IsMember({"left-bottom", "right-top"}));
-  CLI::Option* fogInterpolation =
-      raster
-          ->add_option("--fog-interpolation", args->fogInterpolation,
-                       "Flat and Gouraud fog: coordinate (GL: interpolate c, factor per fragment) or factor "
-                       "(interpolate the per-vertex factor: a known mistake, for verify)")
-          ->capture_default_str()
-          ->check(CLI::IsMember({"coordinate", "factor"}));
-
-  CLI::Option* windowOffset =
-      raster->add_option("--window-offset", args->windowOffset,
-                         "DX,DY: move the whole image by a sub-pixel amount (pixels, each within -1..1) "
-                         "before snapping, as verify's envelope does");
+  args->raster.add(raster);
 
   cmd->callback([=, &result] {
     // The whole request first: nothing is loaded, rendered or written before it is valid.
@@ -128,32 +87,7 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
     if (areaTolerance->count()) request.trace.areaTolerance = args->areaTolerance;
     if (shadows->count()) request.trace.shadows = args->shadows;
     if (subdivisionLevel->count()) request.trace.subdivisionLevel = args->subdivisionLevel;
-    if (interp->count())
-      request.raster.interpolation =
-          args->interp == "screen" ? render::Interpolation::Screen : render::Interpolation::Perspective;
-    if (eval->count())
-      request.raster.evaluation =
-          args->eval == "direct" ? render::Evaluation::Direct : render::Evaluation::Incremental;
-    if (polygons->count())
-      request.raster.polygons =
-          args->polygons == "triangulate" ? render::PolygonMode::Triangulate : render::PolygonMode::Native;
-    if (subpixelBits->count()) request.raster.subpixelBits = args->subpixelBits;
-    if (ownership->count())
-      request.raster.ownership = args->ownership == "right-top" ? render::EdgeOwnership::RightTop
-                                                                : render::EdgeOwnership::LeftBottom;
-    if (fogInterpolation->count())
-      request.raster.fogInterpolation = args->fogInterpolation == "factor"
-                                            ? render::FogInterpolation::Factor
-                                            : render::FogInterpolation::Coordinate;
-    if (windowOffset->count()) {
-      double dx = 0, dy = 0;
-      char comma = 0, extra = 0;
-      if (std::sscanf(args->windowOffset.c_str(), "%lf%c%lf%c", &dx, &comma, &dy, &extra) != 3 ||
-          comma != ',')
-        throw InputError("", "--window-offset",
-                         "'" + args->windowOffset + "' is not DX,DY (for example 0.05,-0.02)");
-      request.raster.windowOffset = glm::dvec2(dx, dy);
-    }
+    args->raster.apply(request.raster);
     render::validate(request);
 
     auto threads = limitThreads(request.threads);

@@ -14,6 +14,7 @@
 
 #include "src/core/camera/camera.h"
 #include "src/core/scene/scene.h"
+#include "src/render/render.h"
 
 namespace shadelab::cli {
 
@@ -40,6 +41,24 @@ struct ViewOptions {
   int threads = 0;
 };
 void addViewOptions(CLI::App* command, ViewOptions& view);
+
+// The rasterizer's options, as render and inspect share them: --interp, --eval, --polygons,
+// --subpixel-bits, --edge-ownership, --fog-interpolation, --window-offset. add() declares them
+// on a command's option group; apply() sets on a request those the command line gave
+// (throwing InputError for a malformed --window-offset), leaving the others to the default.
+class RasterFlags {
+ public:
+  void add(CLI::Option_group* group);
+  void apply(render::RasterSettings& settings) const;
+
+  std::string interp = "perspective", eval = "incremental", polygons = "native";
+  int subpixelBits = 8;
+  std::string ownership = "left-bottom", fogInterpolation = "coordinate", windowOffset;
+
+ private:
+  CLI::Option *interp_ = nullptr, *eval_ = nullptr, *polygons_ = nullptr, *subpixelBits_ = nullptr,
+              *ownership_ = nullptr, *fogInterpolation_ = nullptr, *windowOffset_ = nullptr;
+};
 
 // "WxH" -> Viewport; throws InputError naming `option`.
 Viewport parseSize(const std::string& text, const std::string& option = "--size");
