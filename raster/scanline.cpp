@@ -110,13 +110,14 @@ Span SpanWalker::span(int row, int* leftEdge, int* rightEdge) {
 }
 
 std::vector<int> coverageCounts(const std::vector<std::vector<glm::dvec2>>& windowPolygons, int width,
-                                int height, int subpixelBits, int spp) {
+                                int height, int subpixelBits, int spp, EdgeOwnership ownership) {
   SampleGrid grid;
   grid.width = width;
   grid.height = height;
   grid.k = int(std::lround(std::sqrt(double(spp))));
   SHADELAB_CHECK_EQ(grid.k * grid.k, spp);
   grid.subpixelBits = subpixelBits;
+  grid.ownership = ownership;
   std::vector<int> counts(std::size_t(grid.columns()) * std::size_t(grid.rows()), 0);
   std::vector<FixedPoint> v;
   for (const std::vector<glm::dvec2>& polygon : windowPolygons) {

@@ -163,6 +163,7 @@ class SpanWalker {
 // the (k W) x (k H) sample grid, GL rows (row 0 at the bottom). Uses the renderer's snapping and
 // span walker.
 std::vector<int> coverageCounts(const std::vector<std::vector<glm::dvec2>>& windowPolygons, int width,
-                                int height, int subpixelBits, int spp);
+                                int height, int subpixelBits, int spp,
+                                EdgeOwnership ownership = EdgeOwnership::LeftBottom);
 
 }  // namespace shadelab::raster

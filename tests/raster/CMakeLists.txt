@@ -7,4 +7,5 @@ shadelab_add_gtest(raster_tests LABEL unit SOURCES
   polygon_test.cpp
   extremes_test.cpp
   pixel_probe_test.cpp
+  variant_switch_test.cpp
   LIBS shadelab::raster)
