@@ -93,6 +93,23 @@ TEST(VerifyOwnImages, OtherThreadCountsSamplesAndTheOtherFillRuleAreConformant) 
   EXPECT_EQ(verifyImage(scene, {}, four, multi).verdict.violating, 0);
 }
 
+TEST(VerifyOwnImages, TheVerdictIsTheSameOnAnyThreadCount) {
+  const Scene scene = load("silhouette-sphere-12");
+  const Image wrong = renderWith(scene, render::Method::Gouraud,
+                                 [](render::Request& r) { r.raster.interpolation = render::Interpolation::Screen; });
+  VerifyOptions one = optionsFor(render::Method::Gouraud), two = one;
+  one.envelope.threads = 1;
+  two.envelope.threads = 2;
+  const VerifyResult a = verifyImage(scene, {}, one, wrong), b = verifyImage(scene, {}, two, wrong);
+  EXPECT_GT(a.verdict.violating, 0);
+  EXPECT_EQ(a.envelope.lowCodes, b.envelope.lowCodes);
+  EXPECT_EQ(a.envelope.highCodes, b.envelope.highCodes);
+  EXPECT_EQ(a.verdict.excess, b.verdict.excess);
+  ASSERT_TRUE(a.diagnosis && b.diagnosis);
+  for (std::size_t i = 0; i < a.diagnosis->ranked.size(); ++i)
+    EXPECT_EQ(a.diagnosis->ranked[i].explained, b.diagnosis->ranked[i].explained);
+}
+
 struct Mistake {
   std::string expected;  // catalogue id
   std::string scene;
