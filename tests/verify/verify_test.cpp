@@ -95,8 +95,9 @@ TEST(VerifyOwnImages, OtherThreadCountsSamplesAndTheOtherFillRuleAreConformant) 
 
 TEST(VerifyOwnImages, TheVerdictIsTheSameOnAnyThreadCount) {
   const Scene scene = load("silhouette-sphere-12");
-  const Image wrong = renderWith(scene, render::Method::Gouraud,
-                                 [](render::Request& r) { r.raster.interpolation = render::Interpolation::Screen; });
+  const Image wrong = renderWith(scene, render::Method::Gouraud, [](render::Request& r) {
+    r.raster.interpolation = render::Interpolation::Screen;
+  });
   VerifyOptions one = optionsFor(render::Method::Gouraud), two = one;
   one.envelope.threads = 1;
   two.envelope.threads = 2;
