@@ -65,11 +65,13 @@ void BM_Verdict(benchmark::State& state) {
 void BM_Diagnosis(benchmark::State& state) {
   const Image image = render::render(benchScene(), request(render::Interpolation::Screen)).color;
   const verify::VerifyOptions o = options();
-  const verify::Verdict verdict = verify::judge(verify::buildEnvelope(benchScene(), o.envelope), image);
+  const verify::Envelope envelope = verify::buildEnvelope(benchScene(), o.envelope);
+  const verify::Verdict verdict = verify::judge(envelope, image);
   int renders = 0;
   double seconds = 0;
   for (auto _ : state) {
-    const verify::Diagnosis d = verify::diagnose(benchScene(), {}, o.envelope, image, verdict);
+    const verify::Diagnosis d =
+        verify::diagnose(benchScene(), {}, o.envelope, image, verdict, envelope.asDrawn);
     renders = d.renders;
     seconds = d.seconds;
   }

@@ -252,15 +252,13 @@ std::vector<std::string> catalogueIds() {
 }
 
 Diagnosis diagnose(const Scene& scene, const SceneReloader& reload, const EnvelopeOptions& options,
-                   const Image& image, const Verdict& verdict) {
+                   const Image& image, const Verdict& verdict, const Image& correct) {
   const auto start = std::chrono::steady_clock::now();
   Diagnosis d;
   d.violating = verdict.violating;
   const int w = image.width(), h = image.height();
   EnvelopeOptions quiet = options;
   quiet.progress = false;
-  const Image correct = render::render(scene, envelopeRequest(quiet, {0.0, 0.0})).color;
-  d.renders = 1;
   const std::vector<std::uint8_t> correctCodes = codesOf(correct), imageCodes = codesOf(image);
   std::vector<Explanation> ranked, others;
   for (Candidate& c : candidates(scene, reload, quiet, correct)) {

@@ -60,7 +60,7 @@ struct Explanation {
 struct Diagnosis {
   std::vector<Explanation> ranked;  // Ranked entries, best first, then the others
   long violating = 0;
-  int renders = 0;
+  int renders = 0;  // the catalogue's renders
   double seconds = 0;
 };
 
@@ -68,9 +68,10 @@ struct Diagnosis {
 std::vector<std::string> catalogueIds();
 
 // Renders every applicable entry and ranks it against `image`'s violations (verdict.violating
-// must be > 0). `reload` may be empty.
+// must be > 0). `correct` is the scene as drawn (Envelope::asDrawn), what the entries vary
+// and are compared with. `reload` may be empty.
 Diagnosis diagnose(const Scene& scene, const SceneReloader& reload, const EnvelopeOptions& options,
-                   const Image& image, const Verdict& verdict);
+                   const Image& image, const Verdict& verdict, const Image& correct);
 
 // "87.3% of the violating pixels match 'screen-space interpolation' (...)", one line per
 // ranked entry, at most `top`.

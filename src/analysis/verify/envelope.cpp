@@ -51,8 +51,8 @@ Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
   e.width = options.viewport.width;
   e.height = options.viewport.height;
   const std::size_t n = std::size_t(e.width) * std::size_t(e.height) * 3;
-  e.lo.assign(n, 1.0f);
-  e.hi.assign(n, 0.0f);
+  // The rendered range of each pixel and channel, before quantisation.
+  std::vector<float> lo(n, 1.0f), hi(n, 0.0f);
   std::vector<render::Interpolation> rules{render::Interpolation::Perspective};
   if (options.allowAffine) rules.push_back(render::Interpolation::Screen);
   // A polygon may take any convex combination of its vertex values: both the scanline
@@ -82,13 +82,14 @@ Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
                   coverageChannel = out.aovs.channelIndex("coverage");
         const bool hasCoverage = coverageChannel >= 0;
         const bool first = e.renders == 0;
+        if (first) e.asDrawn = img;  // offset 0, perspective, polygons native
         tbb::parallel_for(0, e.height, [&](int y) {
           for (int x = 0; x < e.width; ++x) {
             const float* v = img.pixel(x, y);
             const std::size_t i = e.index(x, y, 0);
             for (int c = 0; c < 3; ++c) {
-              e.lo[i + std::size_t(c)] = std::min(e.lo[i + std::size_t(c)], v[c]);
-              e.hi[i + std::size_t(c)] = std::max(e.hi[i + std::size_t(c)], v[c]);
+              lo[i + std::size_t(c)] = std::min(lo[i + std::size_t(c)], v[c]);
+              hi[i + std::size_t(c)] = std::max(hi[i + std::size_t(c)], v[c]);
             }
             const std::size_t p = std::size_t(y) * std::size_t(e.width) + std::size_t(x);
             const float* a = out.aovs.pixel(x, y);
@@ -134,7 +135,7 @@ Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
   // than the radius (a plane near its horizon). There the envelope takes every value of the
   // 3 x 3 neighbourhood ("either neighbour's value, or the background"), a conservative
   // superset of the owners' values at the centre.
-  const std::vector<float> lo = e.lo, hi = e.hi;
+  std::vector<float> lowest = lo, highest = hi;
   for (char a : ambiguous) e.ambiguousPixels += a;
   tbb::parallel_for(0, e.height, [&](int y) {
     for (int x = 0; x < e.width; ++x) {
@@ -143,16 +144,16 @@ Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
         for (int nx = std::max(0, x - 1); nx <= std::min(e.width - 1, x + 1); ++nx)
           for (int c = 0; c < 3; ++c) {
             const std::size_t i = e.index(x, y, c), j = e.index(nx, ny, c);
-            e.lo[i] = std::min(e.lo[i], lo[j]);
-            e.hi[i] = std::max(e.hi[i], hi[j]);
+            lowest[i] = std::min(lowest[i], lo[j]);
+            highest[i] = std::max(highest[i], hi[j]);
           }
     }
   });
   e.lowCodes.resize(n);
   e.highCodes.resize(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
-    e.lowCodes[i] = std::int16_t(eightBitCode(e.lo[i]) - 1);
-    e.highCodes[i] = std::int16_t(eightBitCode(e.hi[i]) + 1);
+    e.lowCodes[i] = std::int16_t(eightBitCode(lowest[i]) - 1);
+    e.highCodes[i] = std::int16_t(eightBitCode(highest[i]) + 1);
   });
   e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return e;

@@ -87,16 +87,17 @@ void validateEnvelopeOptions(const EnvelopeOptions& options);
 
 struct Envelope {
   int width = 0, height = 0;
-  // Per pixel and channel (R, G, B), file rows top first: the smallest and largest rendered
-  // value in [0, 1], before quantisation.
-  std::vector<float> lo, hi;
+  // The first render: the scene as drawn (no offset), the correct image verify's catalogue
+  // varies.
+  Image asDrawn;
   int renders = 0;
   long ambiguousPixels = 0;  // pixels whose owner differs between the moved renders
   double seconds = 0;        // rendering and combining
   std::size_t index(int x, int y, int c) const {
     return (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3 + std::size_t(c);
   }
-  // The admitted 8-bit codes, same layout: [round(255 lo) - 1, round(255 hi) + 1].
+  // Per pixel and channel (R, G, B), file rows top first: the admitted 8-bit codes
+  // [round(255 lo) - 1, round(255 hi) + 1] of the rendered range [lo, hi].
   std::vector<std::int16_t> lowCodes, highCodes;
   int lowCode(int x, int y, int c) const { return lowCodes[index(x, y, c)]; }
   int highCode(int x, int y, int c) const { return highCodes[index(x, y, c)]; }

@@ -37,9 +37,6 @@ struct Verdict {
   Outcome outcome = Outcome::Conformant;
   std::vector<float> excess;     // per pixel, 0 inside the envelope
   std::vector<Violation> worst;  // the largest excesses, largest first (at most 10)
-  bool violates(int x, int y, int width) const {
-    return excess[std::size_t(y) * std::size_t(width) + std::size_t(x)] > 0.0f;
-  }
 };
 
 // `image` must have the envelope's size and at least three channels (R, G, B first: callers

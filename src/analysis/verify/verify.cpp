@@ -10,7 +10,7 @@ VerifyResult verifyImage(const Scene& scene, const SceneReloader& reload, const 
   r.envelope = buildEnvelope(scene, options.envelope);
   r.verdict = judge(r.envelope, image, options.tolerancePercent);
   if (options.diagnose && r.verdict.violating > 0)
-    r.diagnosis = diagnose(scene, reload, options.envelope, image, r.verdict);
+    r.diagnosis = diagnose(scene, reload, options.envelope, image, r.verdict, r.envelope.asDrawn);
   return r;
 }
 
