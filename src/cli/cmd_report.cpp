@@ -16,7 +16,7 @@ namespace {
 struct ReportArgs {
   std::vector<std::string> scenes;
   std::string output, size = "256x256", tessellations = "8,16,32", sweepSpp = "1,4";
-  int referenceSpp = 16, spp = 1, threads = 0;
+  int referenceSpp = 16, spp = 1, threads = 0, sweepRepeat = 5;
   bool noTradeoff = false, noArtefacts = false, quiet = false;
 };
 
@@ -44,6 +44,9 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
   cmd->add_option("--spp", args->spp, "Rasterizer samples per pixel (default 1)");
   cmd->add_option("--sweep-spp", args->sweepSpp,
                   "Samples per pixel list of the trade-off sweep (default 1,4)");
+  cmd->add_option("--sweep-repeat", args->sweepRepeat,
+                  "Timed runs per choice of the trade-off sweep: the median is the cost, min..max the error "
+                  "bar (default 5)");
   cmd->add_flag("--no-tradeoff", args->noTradeoff, "Skip the trade-off sweep and its plots");
   cmd->add_flag("--no-artefacts", args->noArtefacts,
                 "Skip the artefacts page (artefacts.html, DIR/artefacts/: the perspective, orientation and "
@@ -59,6 +62,7 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
     o.spp = args->spp;
     o.threads = args->threads;
     o.sweep.spps = parseWholeNumberList(args->sweepSpp, "--sweep-spp", 1);
+    o.sweep.repeat = args->sweepRepeat;
     o.tradeoff = !args->noTradeoff;
     o.artefacts = !args->noArtefacts;
     const report::ReportSummary s =

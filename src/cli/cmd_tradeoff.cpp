@@ -23,7 +23,7 @@ struct TradeoffArgs {
   std::vector<std::string> scenes;
   std::string size = "256x256";
   std::string tessellations = "8,16,32,64", spps = "1,4", methods;
-  int repeat = 1, referenceSpp = 16, threads = 0;
+  int repeat = 5, referenceSpp = 16, threads = 0;
   std::string json, svg;
   bool quiet = false, noRetessellate = false;
 };
@@ -54,7 +54,8 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
   cmd->add_option("--spp", args->spps, "Samples per pixel list, default 1,4");
   cmd->add_option("--methods", args->methods,
                   "Subset of flat,gouraud,phong,trace-mesh,trace-exact (default all)");
-  cmd->add_option("--repeat", args->repeat, "Runs per choice; the best wall time counts (default 1)");
+  cmd->add_option("--repeat", args->repeat,
+                  "Timed runs per choice: the median is the cost, min..max the error bar (default 5)");
   cmd->add_option("--reference-spp", args->referenceSpp,
                   "Samples per pixel of the exact reference trace (default 16)");
   cmd->add_option("--threads", args->threads, "Threads (default: all cores)");

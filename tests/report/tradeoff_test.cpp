@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "src/analysis/report/pareto.h"
 #include "src/analysis/report/tradeoff.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/error.h"
@@ -34,6 +35,15 @@ TEST(Tradeoff, TinySphereFrontIsSortedSubsetWithDecreasingError) {
   const TradeoffResult r = runTradeoff(g, o);
   // 2 tessellations x 2 spp x (3 raster + 2 trace-mesh) + 2 spp x 2 trace-exact
   EXPECT_EQ(r.points.size(), 2u * 2u * 5u + 2u * 2u);
+  EXPECT_TRUE(r.referenceExact);
+  // Five timed runs by default: the cost is their median, inside their range.
+  EXPECT_EQ(r.repeat, 5);
+  for (const TradeoffPoint& p : r.points) {
+    EXPECT_EQ(p.repeats, 5) << p.label();
+    EXPECT_LE(p.secondsMin, p.seconds) << p.label();
+    EXPECT_LE(p.seconds, p.secondsMax) << p.label();
+    EXPECT_GT(p.secondsMin, 0.0) << p.label();
+  }
   ASSERT_FALSE(r.front.empty());
   for (std::size_t k = 0; k < r.front.size(); ++k) {
     ASSERT_LT(r.front[k], r.points.size());
@@ -43,10 +53,16 @@ TEST(Tradeoff, TinySphereFrontIsSortedSubsetWithDecreasingError) {
     EXPECT_LE(a.seconds, b.seconds);
     EXPECT_GT(a.rms, b.rms);
   }
-  // No point off the front is both cheaper and more accurate than a front point.
+  // No point is at least as good as a front point in both and strictly better in one (errors
+  // equal within the front's resolution).
   for (std::size_t f : r.front)
-    for (const TradeoffPoint& p : r.points)
-      EXPECT_FALSE(p.seconds < r.points[f].seconds && p.rms < r.points[f].rms) << p.label();
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+      if (i == f) continue;
+      const TradeoffPoint &p = r.points[i], &q = r.points[f];
+      const bool same = sameError(p.rms, q.rms);
+      EXPECT_FALSE(p.seconds <= q.seconds && (same || p.rms < q.rms) && (p.seconds < q.seconds || !same))
+          << p.label() << " dominates " << q.label();
+    }
   // The exact trace at the reference's own spp in double is the reference: error ~0.
   bool sawReference = false;
   for (const TradeoffPoint& p : r.points)
@@ -123,6 +139,42 @@ TEST(Tradeoff, FileWithoutSurfacesKeepsItsOwnTessellation) {
   EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) {
     return l.find("only the file's own") != std::string::npos;
   }));
+}
+
+// A scene without an exact surface has nothing for trace-exact to trace: the sweep has no such
+// row, its reference says it traced the triangles, and the table, JSON and plot say so too.
+TEST(Tradeoff, NoExactSurfaceMeansNoExactRowsAndAnHonestReference) {
+  TradeoffGroup g{"perspective-receding",
+                  {std::string(SHADELAB_SOURCE_DIR) + "/scenes/perspective-receding.gltf"},
+                  {0},
+                  {}};
+  TradeoffOptions o;
+  o.viewport = {24, 24};
+  o.spps = {1};
+  o.referenceSpp = 1;
+  o.repeat = 3;
+  std::vector<std::string> lines;
+  const TradeoffResult r = runTradeoff(g, o, [&](const std::string& l) { lines.push_back(l); });
+  EXPECT_FALSE(r.referenceExact);
+  EXPECT_EQ(r.points.size(), 5u);  // flat, gouraud, phong, trace-mesh double and float
+  for (const TradeoffPoint& p : r.points) {
+    EXPECT_NE(p.method, "trace-exact") << p.label();
+    EXPECT_EQ(p.repeats, 3) << p.label();
+  }
+  const std::string table = formatTradeoffTable(r);
+  EXPECT_NE(table.find("on the triangles"), std::string::npos) << table;
+  EXPECT_EQ(table.find("trace-exact"), std::string::npos) << table;
+  EXPECT_NE(table.find("median of 3 runs"), std::string::npos) << table;
+  const nlohmann::json doc = nlohmann::json::parse(tradeoffJson({r}));
+  EXPECT_EQ(doc["tradeoff"][0]["reference"]["method"], "trace-mesh");
+  EXPECT_EQ(doc["tradeoff"][0]["repeat"], 3);
+  for (const auto& p : doc["tradeoff"][0]["points"]) {
+    EXPECT_LE(p["seconds_min"].get<double>(), p["seconds"].get<double>());
+    EXPECT_LE(p["seconds"].get<double>(), p["seconds_max"].get<double>());
+  }
+  const std::string svg = tradeoffSvg(r);
+  EXPECT_NE(svg.find("trace of the triangles"), std::string::npos);
+  EXPECT_NE(svg.find("class=\"error-bar\""), std::string::npos);
 }
 
 TEST(TradeoffCommand, EndToEndWritesJsonAndSvg) {

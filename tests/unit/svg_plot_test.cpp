@@ -27,8 +27,8 @@ TEST(SvgPlot, RendersEverySeriesAndSkipsUnplottablePoints) {
   p.title = "error <vs> N";
   p.x = {"segments", true, 0.0, 0.0};
   p.y = {"RMS", true, 0.0, 0.0};
-  p.series.push_back({"gouraud", {4, 8, 16}, {0.1, 0.03, 0.008}, true, true, false, ""});
-  p.series.push_back({"bound", {4, 8, 16, 32}, {0.2, 0.05, -1.0, NAN}, true, false, true, ""});
+  p.series.push_back({"gouraud", {4, 8, 16}, {0.1, 0.03, 0.008}, {}, {}, true, true, false, ""});
+  p.series.push_back({"bound", {4, 8, 16, 32}, {0.2, 0.05, -1.0, NAN}, {}, {}, true, false, true, ""});
   const std::string svg = renderSvg(p);
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("error &lt;vs&gt; N"), std::string::npos);  // escaped
@@ -40,6 +40,29 @@ TEST(SvgPlot, RendersEverySeriesAndSkipsUnplottablePoints) {
   for (std::size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1))
     ++circles;
   EXPECT_EQ(circles, 3u);
+}
+
+// Error bars span [xLow, xHigh] at the point's height, with end caps, and widen the x range so
+// a bar is never cut off by the frame.
+TEST(SvgPlot, HorizontalErrorBarsSpanTheirRange) {
+  Plot p;
+  p.x = {"ms", false, 0.0, 0.0};
+  p.y = {"RMS", false, 0.0, 0.0};
+  p.series.push_back({"timed", {2.0, 4.0}, {1.0, 2.0}, {1.0, 3.5}, {3.0, 9.0}, false, true, false, ""});
+  p.series.push_back({"plain", {3.0}, {1.5}, {}, {}, false, true, false, ""});
+  const std::string svg = renderSvg(p);
+  std::size_t bars = 0;
+  for (std::size_t at = svg.find("class=\"error-bar\""); at != std::string::npos;
+       at = svg.find("class=\"error-bar\"", at + 1))
+    ++bars;
+  EXPECT_EQ(bars, 2u);  // the plain series has none
+  // The frame runs from x = 72 to width - 16 = 624; the widest bar ends at the range's top (9
+  // plus the 5 % margin), so inside the frame, and its start (1) after the frame's left.
+  const std::size_t first = svg.find("class=\"error-bar\" d=\"M");
+  ASSERT_NE(first, std::string::npos);
+  const double x0 = std::stod(svg.substr(first + std::string("class=\"error-bar\" d=\"M").size()));
+  EXPECT_GT(x0, 72.0);
+  EXPECT_LT(x0, 624.0);
 }
 
 TEST(SvgPlot, TickLabelsAreShort) {

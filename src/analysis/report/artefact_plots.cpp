@@ -57,12 +57,12 @@ Plot perspectivePlot(const artefacts::PerspectiveResult& r) {
   plot.title = "perspective: screen-space interpolation error against depth ratio";
   plot.x = Axis{"depth ratio r = w_far / w_near", true, 0.0, 0.0};
   plot.y = Axis{"max |screen-space - ground truth|", false, 0.0, 0.0};
-  Series measured{"measured (Gouraud, screen-space)", {}, {}, true, true, false, ""};
+  Series measured{"measured (Gouraud, screen-space)", {}, {}, {}, {}, true, true, false, ""};
   for (const artefacts::PerspectivePoint& p : r.series) {
     measured.x.push_back(p.r);
     measured.y.push_back(p.measured);
   }
-  Series bound{"(sqrt(r)-1)/(sqrt(r)+1)", {}, {}, true, false, true, "#000000"};
+  Series bound{"(sqrt(r)-1)/(sqrt(r)+1)", {}, {}, {}, {}, true, false, true, "#000000"};
   if (!measured.x.empty()) {
     const auto [lo, hi] = std::minmax_element(measured.x.begin(), measured.x.end());
     const double a = std::max(1.0, *lo), b = std::max(a * 1.0001, *hi);
@@ -90,6 +90,8 @@ Plot orientationPlot(const artefacts::OrientationResult& r) {
     Series s{m.name + " (spread " + spreadText(m.centreSpread) + ")",
              r.anglesDegrees,
              m.centreValues,
+             {},
+             {},
              true,
              true,
              false,
@@ -110,9 +112,9 @@ Plot silhouettePlot(const artefacts::SilhouetteResult& r) {
   plot.title = "silhouette: Hausdorff distance to the exact sphere against tessellation";
   plot.x = Axis{"segments N", true, 0.0, 0.0};
   plot.y = Axis{"Hausdorff distance (px)", false, 0.0, 0.0};
-  Series raster{"raster (Gouraud)", {}, {}, true, true, false, ""};
-  Series mesh{"tracer on the mesh", {}, {}, true, true, false, ""};
-  Series hull{"predicted: hull inset", {}, {}, true, true, true, "#777777"};
+  Series raster{"raster (Gouraud)", {}, {}, {}, {}, true, true, false, ""};
+  Series mesh{"tracer on the mesh", {}, {}, {}, {}, true, true, false, ""};
+  Series hull{"predicted: hull inset", {}, {}, {}, {}, true, true, true, "#777777"};
   for (const artefacts::SilhouettePoint& p : r.series) {
     raster.x.push_back(p.segments);
     raster.y.push_back(p.raster);
@@ -123,7 +125,7 @@ Plot silhouettePlot(const artefacts::SilhouetteResult& r) {
   }
   // The run frames every tessellation with the same camera, so R is one number; the curve is
   // drawn for continuous N between the measured extremes.
-  Series bound{"R(1-cos(pi/N))", {}, {}, true, false, true, "#000000"};
+  Series bound{"R(1-cos(pi/N))", {}, {}, {}, {}, true, false, true, "#000000"};
   if (!r.series.empty()) {
     const double R = r.series.front().radiusPixels;
     const auto [lo, hi] = std::minmax_element(raster.x.begin(), raster.x.end());

@@ -248,12 +248,15 @@ std::string indexHtml(const ReportSummary& summary) {
         << "\" alt=\"error against tessellation\"></p>\n"
         << "<h2>Time against error</h2><p><img src=\"" << g.tradeoffSvg << "\" alt=\"trade-off\"></p>\n";
     if (!g.result.front.empty()) {
-      idx << "<h2>Pareto front</h2>\n<p>The cheapest choice for a given RMS error (wall time, this "
-             "machine).</p>\n"
-             "<table><tr><th>choice</th><th>ms</th><th>RMS</th><th>RMS x 255</th></tr>\n";
+      idx << "<h2>Pareto front</h2>\n<p>The cheapest choice for a given RMS error (wall time on this "
+             "machine, median of "
+          << g.result.repeat
+          << " runs; errors within 0.1 % count as equal).</p>\n"
+             "<table><tr><th>choice</th><th>ms</th><th>range ms</th><th>RMS</th><th>RMS x 255</th></tr>\n";
       for (std::size_t i : g.result.front) {
         const TradeoffPoint& p = g.result.points[i];
         idx << "<tr><td>" << p.label() << "</td><td>" << num(p.seconds * 1e3, "%.2f") << "</td><td>"
+            << num(p.secondsMin * 1e3, "%.2f") << "..." << num(p.secondsMax * 1e3, "%.2f") << "</td><td>"
             << num(p.rms) << "</td><td>" << num(p.rms * 255.0, "%.2f") << "</td></tr>\n";
       }
       idx << "</table>\n";

@@ -71,12 +71,15 @@ std::string reportMarkdown(const ReportSummary& summary) {
        << g.tradeoffSvg << ")\n\n";
     if (!g.result.front.empty()) {
       md << "Pareto front: the cheapest choice for a given RMS error (wall time on the machine that wrote "
-            "this).\n\n"
-            "| choice | ms | RMS | RMS x 255 |\n| --- | ---: | ---: | ---: |\n";
+            "this, median of "
+         << g.result.repeat
+         << " runs; errors within 0.1 % count as equal).\n\n"
+            "| choice | ms | range ms | RMS | RMS x 255 |\n| --- | ---: | ---: | ---: | ---: |\n";
       for (std::size_t i : g.result.front) {
         const TradeoffPoint& p = g.result.points[i];
-        md << "| " << p.label() << " | " << num(p.seconds * 1e3, "%.2f") << " | " << num(p.rms) << " | "
-           << num(p.rms * 255.0, "%.2f") << " |\n";
+        md << "| " << p.label() << " | " << num(p.seconds * 1e3, "%.2f") << " | "
+           << num(p.secondsMin * 1e3, "%.2f") << ".." << num(p.secondsMax * 1e3, "%.2f") << " | "
+           << num(p.rms) << " | " << num(p.rms * 255.0, "%.2f") << " |\n";
       }
       md << "\n";
     }

@@ -181,7 +181,7 @@ ReportPlan planReport(const std::vector<std::string>& sceneArgs, const ReportOpt
     plan.sweep.referenceSpp = o.referenceSpp;
     plan.sweep.threads = o.threads;
     plan.sweep.tessellations = o.galleryTessellations;
-    validateTradeoff(plan.sweep, "--sweep-spp");
+    validateTradeoff(plan.sweep, "--sweep-spp", "--sweep-repeat");
   }
 
   // The scene list: files, and the name sphere-gallery (also what no scene at all means) for

@@ -32,6 +32,10 @@ bool usable(double v, bool log) {
   return std::isfinite(v) && (!log || v > 0.0);
 }
 
+bool hasXBars(const Series& s) {
+  return s.xLow.size() == s.x.size() && s.xHigh.size() == s.x.size() && !s.x.empty();
+}
+
 struct Range {
   double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
 };
@@ -47,6 +51,13 @@ Range dataRange(const Plot& plot, bool xAxis) {
       const double v = xAxis ? s.x[i] : s.y[i];
       r.lo = std::min(r.lo, v);
       r.hi = std::max(r.hi, v);
+      if (xAxis && hasXBars(s)) {
+        for (double b : {s.xLow[i], s.xHigh[i]}) {
+          if (!usable(b, plot.x.log)) continue;
+          r.lo = std::min(r.lo, b);
+          r.hi = std::max(r.hi, b);
+        }
+      }
     }
   }
   if (!(r.lo <= r.hi)) return axis.log ? Range{1.0, 10.0} : Range{0.0, 1.0};
@@ -161,6 +172,12 @@ std::string renderSvg(const Plot& plot) {
         continue;
       }
       const double x = px(ser.x[i]), y = py(ser.y[i]);
+      if (hasXBars(ser) && usable(ser.xLow[i], plot.x.log) && usable(ser.xHigh[i], plot.x.log)) {
+        const double x0 = px(ser.xLow[i]), x1 = px(ser.xHigh[i]);
+        s << "<path class=\"error-bar\" d=\"M" << x0 << " " << y << " L" << x1 << " " << y << " M" << x0
+          << " " << y - 3 << " L" << x0 << " " << y + 3 << " M" << x1 << " " << y - 3 << " L" << x1 << " "
+          << y + 3 << "\" stroke=\"" << color << "\" stroke-width=\"1\" fill=\"none\"/>\n";
+      }
       path << (pen ? " L" : " M") << x << " " << y;
       pen = true;
       if (ser.markers)

@@ -1,5 +1,6 @@
 // Plots as standalone SVG text for the reports: line and scatter series on linear or log axes,
-// with ticks, labels, a legend, and optional highlighted points (a Pareto front).
+// with ticks, labels, a legend, horizontal error bars, and optional highlighted points (a Pareto
+// front).
 //
 // What this does not do: bar charts, text layout beyond one line per label, interactivity (the
 // report's HTML adds that around the SVG).
@@ -13,6 +14,9 @@ namespace shadelab::report {
 struct Series {
   std::string name;
   std::vector<double> x, y;
+  // Optional horizontal error bars: point i spans [xLow[i], xHigh[i]] (e.g. the min and max of
+  // repeated timings). Used only when both have the size of x; they widen the x range.
+  std::vector<double> xLow, xHigh;
   bool lines = true;    // connect points in order
   bool markers = true;  // draw a dot at each point
   bool dashed = false;  // e.g. an analytic curve

@@ -27,16 +27,38 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+struct Timing {
+  double median = 0, min = 0, max = 0;
+  int runs = 0;
+};
+
+// Runs `render` `repeat` times (at least once) and keeps the last output. The median is robust
+// to the one slow run a shared machine adds; min and max are the spread the plots show.
 template <typename F>
-double bestSeconds(int repeat, F&& render, RenderOutput& out) {
-  double best = INFINITY;
+Timing timed(int repeat, F&& render, RenderOutput& out) {
+  std::vector<double> seconds;
   for (int r = 0; r < std::max(1, repeat); ++r) {
     const auto t0 = Clock::now();
     out = render();
-    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-    best = std::min(best, s);
+    seconds.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
   }
-  return best;
+  std::sort(seconds.begin(), seconds.end());
+  const std::size_t n = seconds.size();
+  const double median = n % 2 ? seconds[n / 2] : 0.5 * (seconds[n / 2 - 1] + seconds[n / 2]);
+  return {median, seconds.front(), seconds.back(), int(n)};
+}
+
+void setTiming(TradeoffPoint& p, const Timing& t) {
+  p.seconds = t.median;
+  p.secondsMin = t.min;
+  p.secondsMax = t.max;
+  p.repeats = t.runs;
+}
+
+bool declaresExactSurface(const Scene& scene) {
+  for (const Mesh& m : scene.meshes)
+    if (m.surface) return true;
+  return false;
 }
 
 std::string fmt(const char* format, double v) {
@@ -122,12 +144,14 @@ void measureError(const Image& ref, const Image& test, TradeoffPoint& p) {
   p.flipMean = compare::computeFlip(ref, test).mean;
 }
 
-void validateTradeoff(const TradeoffOptions& o, const std::string& sppOption) {
+void validateTradeoff(const TradeoffOptions& o, const std::string& sppOption,
+                      const std::string& repeatOption) {
   for (const std::string& m : o.methods)
     if (std::find(tradeoffMethods().begin(), tradeoffMethods().end(), m) == tradeoffMethods().end())
       throw InputError("", "--methods",
                        "unknown method '" + m + "'; use flat, gouraud, phong, trace-mesh, trace-exact");
-  if (o.repeat < 1) throw InputError("", "--repeat", "must be >= 1 (got " + std::to_string(o.repeat) + ")");
+  if (o.repeat < 1 || o.repeat > 1000)
+    throw InputError("", repeatOption, "must be 1 to 1000 timed runs (got " + std::to_string(o.repeat) + ")");
   for (int n : o.tessellations)
     if (n < 3)
       throw InputError("", "--tessellations",
@@ -177,11 +201,16 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
     }
   }
 
+  result.repeat = o.repeat;
+  result.referenceExact = declaresExactSurface(scenes.front());
   RenderOutput reference;
-  result.referenceSeconds = bestSeconds(
-      1, [&] { return render::render(scenes.front(), referenceRequest(o)); }, reference);
-  say("reference: tracer exact spp " + std::to_string(o.referenceSpp) + " " +
-      fmt("%.1f ms", result.referenceSeconds * 1e3));
+  result.referenceSeconds =
+      timed(
+          1, [&] { return render::render(scenes.front(), referenceRequest(o)); }, reference)
+          .median;
+  say("reference: tracer " +
+      std::string(result.referenceExact ? "exact" : "on the triangles (no exact surface)") + " spp " +
+      std::to_string(o.referenceSpp) + " " + fmt("%.1f ms", result.referenceSeconds * 1e3));
 
   (void)render::render(scenes.front(), warmUpRequest(o));
   const auto has = [&](const char* m) {
@@ -189,7 +218,8 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
   };
   const auto record = [&](TradeoffPoint p, const RenderOutput& out) {
     measureError(reference.color, out.color, p);
-    say(p.label() + ": " + fmt("%.2f ms", p.seconds * 1e3) + fmt("  rms %.5f", p.rms));
+    say(p.label() + ": " + fmt("%.2f ms", p.seconds * 1e3) + fmt(" (%.2f", p.secondsMin * 1e3) +
+        fmt("..%.2f)", p.secondsMax * 1e3) + fmt("  rms %.5f", p.rms));
     result.points.push_back(p);
   };
 
@@ -204,8 +234,8 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
         p.spp = spp;
         p.precision = "float";
         RenderOutput out;
-        p.seconds = bestSeconds(
-            o.repeat, [&] { return render::render(scenes[i], request); }, out);
+        setTiming(p, timed(
+                         o.repeat, [&] { return render::render(scenes[i], request); }, out));
         record(p, out);
       }
       const auto trace = [&](const char* m, render::Geometry geometry, int tess) {
@@ -217,13 +247,15 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
           p.spp = spp;
           p.precision = prec == render::Precision::Double ? "double" : "float";
           RenderOutput out;
-          p.seconds = bestSeconds(
-              o.repeat, [&] { return render::render(scenes[i], request); }, out);
+          setTiming(p, timed(
+                           o.repeat, [&] { return render::render(scenes[i], request); }, out));
           record(p, out);
         }
       };
       if (has("trace-mesh")) trace("trace-mesh", render::Geometry::Mesh, tessellations[i]);
-      if (has("trace-exact") && i == 0) trace("trace-exact", render::Geometry::Exact, 0);
+      // Without an exact surface the exact trace is the mesh trace again: no row for it.
+      if (has("trace-exact") && i == 0 && result.referenceExact)
+        trace("trace-exact", render::Geometry::Exact, 0);
     }
   }
 
@@ -235,18 +267,24 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
 
 std::string formatTradeoffTable(const TradeoffResult& r) {
   std::string s = "scene " + r.group + "  " + std::to_string(r.viewport.width) + "x" +
-                  std::to_string(r.viewport.height) + "  reference: tracer exact spp " +
+                  std::to_string(r.viewport.height) + "  reference: tracer " +
+                  (r.referenceExact ? "exact" : "on the triangles (no exact surface declared)") + " spp " +
                   std::to_string(r.referenceSpp) + fmt(" (%.1f ms)\n", r.referenceSeconds * 1e3);
+  s += "  times: median of " + std::to_string(r.repeat) + (r.repeat == 1 ? " run" : " runs") +
+       " per choice, range min..max; errors within 0.1 % are ties on the front\n";
   char line[256];
-  std::snprintf(line, sizeof line, "  %-12s %5s %4s %-6s %10s %10s %10s %10s\n", "method", "tess", "spp",
-                "prec", "ms", "rms", "max", "flip");
+  std::snprintf(line, sizeof line, "  %-12s %5s %4s %-6s %10s %19s %10s %10s %10s\n", "method", "tess", "spp",
+                "prec", "ms", "range ms", "rms", "max", "flip");
   s += line;
   for (std::size_t i = 0; i < r.points.size(); ++i) {
     const TradeoffPoint& p = r.points[i];
     const bool front = std::find(r.front.begin(), r.front.end(), i) != r.front.end();
-    std::snprintf(line, sizeof line, "%c %-12s %5s %4d %-6s %10.2f %10.6f %10.6f %10.6f\n", front ? '*' : ' ',
-                  p.method.c_str(), p.tessellation ? std::to_string(p.tessellation).c_str() : "-", p.spp,
-                  p.precision.c_str(), p.seconds * 1e3, p.rms, p.max, p.flipMean);
+    char range[32];
+    std::snprintf(range, sizeof range, "%.2f..%.2f", p.secondsMin * 1e3, p.secondsMax * 1e3);
+    std::snprintf(line, sizeof line, "%c %-12s %5s %4d %-6s %10.2f %19s %10.6f %10.6f %10.6f\n",
+                  front ? '*' : ' ', p.method.c_str(),
+                  p.tessellation ? std::to_string(p.tessellation).c_str() : "-", p.spp, p.precision.c_str(),
+                  p.seconds * 1e3, range, p.rms, p.max, p.flipMean);
     s += line;
   }
   s += "Pareto front (cheapest choice for a given RMS error, by increasing cost):\n";
@@ -266,7 +304,10 @@ std::string tradeoffJson(const std::vector<TradeoffResult>& results) {
     g["scene"] = r.group;
     g["width"] = r.viewport.width;
     g["height"] = r.viewport.height;
-    g["reference"] = {{"method", "trace-exact"}, {"spp", r.referenceSpp}, {"seconds", r.referenceSeconds}};
+    g["reference"] = {{"method", r.referenceExact ? "trace-exact" : "trace-mesh"},
+                      {"spp", r.referenceSpp},
+                      {"seconds", r.referenceSeconds}};
+    g["repeat"] = r.repeat;
     nlohmann::json pts = nlohmann::json::array();
     for (std::size_t i = 0; i < r.points.size(); ++i) {
       const TradeoffPoint& p = r.points[i];
@@ -275,6 +316,9 @@ std::string tradeoffJson(const std::vector<TradeoffResult>& results) {
                      {"spp", p.spp},
                      {"precision", p.precision},
                      {"seconds", p.seconds},
+                     {"seconds_min", p.secondsMin},
+                     {"seconds_max", p.secondsMax},
+                     {"repeats", p.repeats},
                      {"rms", p.rms},
                      {"max", p.max},
                      {"flip_mean", p.flipMean},
@@ -290,8 +334,9 @@ std::string tradeoffJson(const std::vector<TradeoffResult>& results) {
 std::string tradeoffSvg(const TradeoffResult& r) {
   Plot plot;
   plot.title = "time against RMS error: " + r.group;
-  plot.x = Axis{"wall time (ms, best of repeats)", true, 0.0, 0.0};
-  plot.y = Axis{"RMS error vs exact trace", true, 0.0, 0.0};
+  plot.x = Axis{"wall time (ms, median of " + std::to_string(r.repeat) + "; bars: min..max)", true, 0.0, 0.0};
+  plot.y = Axis{r.referenceExact ? "RMS error vs exact trace" : "RMS error vs trace of the triangles", true,
+                0.0, 0.0};
   std::map<std::string, Series> byMethod;
   std::vector<std::string> order;
   for (const TradeoffPoint& p : r.points) {
@@ -303,10 +348,12 @@ std::string tradeoffSvg(const TradeoffResult& r) {
     }
     // The rasterizer's RMS can be exactly 0 only if it equals the reference; keep it visible.
     byMethod[key].x.push_back(p.seconds * 1e3);
+    byMethod[key].xLow.push_back(p.secondsMin * 1e3);
+    byMethod[key].xHigh.push_back(p.secondsMax * 1e3);
     byMethod[key].y.push_back(std::max(p.rms, 1e-9));
   }
   for (const std::string& k : order) plot.series.push_back(byMethod[k]);
-  Series front{"Pareto front", {}, {}, true, true, false, "#000000"};
+  Series front{"Pareto front", {}, {}, {}, {}, true, true, false, "#000000"};
   for (std::size_t i : r.front) {
     front.x.push_back(r.points[i].seconds * 1e3);
     front.y.push_back(std::max(r.points[i].rms, 1e-9));
@@ -320,7 +367,8 @@ std::string errorVsTessellationSvg(const TradeoffResult& r) {
   plot.title = "RMS error against tessellation (spp " +
                std::to_string(r.points.empty() ? 1 : r.points.front().spp) + "): " + r.group;
   plot.x = Axis{"segments around the sphere", true, 0.0, 0.0};
-  plot.y = Axis{"RMS error vs exact trace", true, 0.0, 0.0};
+  plot.y = Axis{r.referenceExact ? "RMS error vs exact trace" : "RMS error vs trace of the triangles", true,
+                0.0, 0.0};
   const int spp = r.points.empty() ? 1 : r.points.front().spp;
   std::map<std::string, Series> byMethod;
   std::vector<std::string> order;
