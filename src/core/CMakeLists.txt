@@ -8,7 +8,7 @@ add_library(shadelab_core STATIC
   image/image.cpp image/image_io.cpp image/aov.cpp
   scene/scene.cpp scene/gltf_loader.cpp scene/gltf_json.cpp
   scene/gltf_accessor.cpp scene/gltf_fixed_function.cpp scene/gltf_polygon.cpp
-  scene/retessellate.cpp
+  scene/retessellate.cpp scene/scene_lint.cpp
   shading/features.cpp)
 add_library(shadelab::core ALIAS shadelab_core)
 target_link_libraries(shadelab_core

@@ -6,4 +6,5 @@ shadelab_add_gtest(scene_tests LABEL unit SOURCES
   loader_broken_test.cpp
   loader_fuzz_test.cpp
   retessellate_test.cpp
+  scene_lint_test.cpp
   LIBS shadelab::generate)

@@ -281,7 +281,10 @@ TEST(scene_geometry, CommittedBaseScenesLoad) {
     EXPECT_EQ(s.lights.size(), 2u);
     EXPECT_EQ(s.areaLights.size(), 1u);
     EXPECT_EQ(s.camera.name, "cam");
-    EXPECT_TRUE(s.warnings.empty());
+    // Its only finding: the area light's 2 x 4 emulation and 2 lights are more than GL's 8.
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_NE(s.warnings[0].find("the scene has 10 lights (8 of them the m x n emulation"),
+              std::string::npos);
   }
 }
 

@@ -15,6 +15,7 @@
 #include "src/core/scene/gltf_fixed_function.h"
 #include "src/core/scene/gltf_json.h"
 #include "src/core/scene/gltf_polygon.h"
+#include "src/core/scene/scene_lint.h"
 #include "src/core/util/check.h"
 #include "src/core/util/error.h"
 
@@ -804,6 +805,7 @@ class Loader {
       warn(file_ + ": " + idx("cameras", std::size_t(node.camera)) + ": " + buf);
     }
     scene_.camera = cam;
+    scene_.cameraSource = idx("cameras", std::size_t(node.camera));
     eyeFromWorld_ = glm::inverse(cam.worldFromEye);
   }
 
@@ -1019,6 +1021,7 @@ class Loader {
       const gltf::PunctualLightInfo& info = lights_[std::size_t(node.light)];
       Light l = info.light;
       if (l.name.empty()) l.name = node.name.empty() ? idx("nodes", at.node) : node.name;
+      l.source = idx("nodes", at.node);
       const glm::dvec3 dirEye = eyeDirection(at.worldFromNode, glm::dvec3(0, 0, -1), at.node, "light");
       l.spotDirectionEye = dirEye;
       if (l.type == LightType::Directional)
@@ -1039,6 +1042,7 @@ class Loader {
       const gltf::AreaLightInfo& info = *node.areaLight;
       AreaLight a = info.areaLight;
       a.name = node.name.empty() ? idx("nodes", at.node) : node.name;
+      a.source = idx("nodes", at.node);
       const glm::dmat4 eyeFromModel = eyeFromWorld_ * at.worldFromNode;
       a.centerEye = transformPoint(eyeFromModel, glm::dvec3(0.0));
       a.uEye = transformVector(eyeFromModel, glm::dvec3(info.size.x, 0.0, 0.0));
@@ -1079,7 +1083,9 @@ class Loader {
 
 Scene loadScene(const std::string& path, const LoadOptions& options) {
   Loader loader(path, options);
-  return loader.load();
+  Scene scene = loader.load();
+  for (std::string& w : lintScene(scene, path)) scene.warnings.push_back(std::move(w));
+  return scene;
 }
 
 }  // namespace shadelab

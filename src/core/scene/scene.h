@@ -50,6 +50,7 @@ enum class LightType { Directional, Point, Spot };
 
 struct Light {
   std::string name;
+  std::string source;  // where the file declares it ("nodes[3]"), for messages; "" for built lights
   LightType type = LightType::Point;
   // GL_POSITION in eye space: w = 0 is a direction toward the light, w = 1 a position.
   glm::dvec4 positionEye{0.0, 0.0, 1.0, 0.0};
@@ -71,6 +72,7 @@ struct Light {
 // spot direction the rectangle's -Z.
 struct AreaLight {
   std::string name;
+  std::string source;  // where the file declares it ("nodes[3]"), for messages
   glm::dvec3 centerEye{0.0};
   // The rectangle's full edges in eye space (node local X * size[0] and Y * size[1]).
   glm::dvec3 uEye{1.0, 0.0, 0.0};
@@ -189,8 +191,9 @@ struct SceneState {
 };
 
 struct Scene {
-  std::string sourceFile;  // for messages
-  Camera camera;           // the chosen camera, projection and eye frame
+  std::string sourceFile;    // for messages
+  Camera camera;             // the chosen camera, projection and eye frame
+  std::string cameraSource;  // its glTF camera ("cameras[0]"), for messages; "" for the default camera
   SceneState state;
   std::vector<Material> materials;
   std::vector<Light> lights;  // punctual lights, eye space
