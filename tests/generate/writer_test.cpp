@@ -70,5 +70,41 @@ TEST(GenerateWriter, ExtensionsAreUsedNeverRequired) {
   EXPECT_EQ(j["extensions"]["SHADELAB_fixed_function"]["lighting"], false);
 }
 
+TEST(GenerateWriter, Base64DecodeInvertsEncode) {
+  for (const char* text : {"", "f", "fo", "foo", "foob", "fooba", "foobar"}) {
+    const std::optional<std::vector<std::uint8_t>> back =
+        generate::base64Decode(generate::base64Encode(bytes(text)));
+    ASSERT_TRUE(back.has_value()) << text;
+    EXPECT_EQ(*back, bytes(text));
+  }
+  for (const char* bad : {"Zg=", "Z===", "Zm9v!A==", "=Zm9"})
+    EXPECT_FALSE(generate::base64Decode(bad)) << bad;
+}
+
+TEST(GenerateWriter, FinishPartsKeepsTheBufferApart) {
+  const auto build = [] {
+    GltfWriter w("test");
+    const int pos = w.addPositions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    const int col = w.addColors(std::vector<glm::dvec4>{{1, 0, 0, 0.5}, {0, 1, 0, 1}, {0, 0, 1, 1}});
+    w.addMesh({{"primitives", Json::array({{{"attributes", {{"POSITION", pos}, {"COLOR_0", col}}}}})}});
+    return w;
+  };
+  GltfWriter a = build(), b = build();
+  const generate::GltfParts parts = a.finishParts();
+  const Json embedded = b.finish();
+  EXPECT_FALSE(parts.json["buffers"][0].contains("uri"));
+  EXPECT_EQ(parts.json["accessors"][1]["type"], "VEC4");
+  const generate::GltfParts split = generate::splitEmbeddedBuffer(embedded);
+  EXPECT_EQ(split.json, parts.json) << "the same JSON but for the uri";
+  EXPECT_EQ(split.buffer, parts.buffer);
+  // The GLB's BIN chunk is padded to 4 bytes with zeros, its JSON chunk with spaces.
+  const std::vector<std::uint8_t> glb = generate::encodeGlb(parts.json, {1, 2, 3, 4, 5});
+  EXPECT_EQ(glb.size() % 4, 0u);
+  EXPECT_EQ(std::vector<std::uint8_t>(glb.end() - 8, glb.end()),
+            (std::vector<std::uint8_t>{1, 2, 3, 4, 5, 0, 0, 0}));
+  const std::uint32_t jsonLength = glb[12] | glb[13] << 8 | glb[14] << 16 | std::uint32_t(glb[15]) << 24;
+  EXPECT_EQ(glb[20 + jsonLength - 1] == ' ' || glb[20 + jsonLength - 1] == '}', true);
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -42,6 +42,83 @@ std::string base64Encode(const std::vector<std::uint8_t>& bytes) {
   return out;
 }
 
+std::optional<std::vector<std::uint8_t>> base64Decode(const std::string& text) {
+  if (text.size() % 4 != 0) return std::nullopt;
+  const auto value = [](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    if (c == '+') return 62;
+    if (c == '/') return 63;
+    return -1;
+  };
+  std::vector<std::uint8_t> out;
+  out.reserve(text.size() / 4 * 3);
+  for (std::size_t i = 0; i < text.size(); i += 4) {
+    const bool last = i + 4 == text.size();
+    const int pad = last ? (text[i + 3] == '=') + (text[i + 2] == '=') : 0;
+    if (pad == 1 && text[i + 2] == '=') return std::nullopt;  // "x=y=" is not padding
+    std::uint32_t n = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int v = k >= 4 - pad ? 0 : value(text[i + k]);
+      if (v < 0) return std::nullopt;
+      n = (n << 6) | std::uint32_t(v);
+    }
+    out.push_back(std::uint8_t(n >> 16));
+    if (pad < 2) out.push_back(std::uint8_t(n >> 8));
+    if (pad < 1) out.push_back(std::uint8_t(n));
+  }
+  return out;
+}
+
+namespace {
+void appendUint32(std::vector<std::uint8_t>& out, std::uint32_t v) {  // little-endian, as GLB is
+  for (int k = 0; k < 4; ++k) out.push_back(std::uint8_t(v >> (8 * k)));
+}
+}  // namespace
+
+std::vector<std::uint8_t> encodeGlb(const nlohmann::json& json, const std::vector<std::uint8_t>& buffer) {
+  std::string text = json.dump();
+  while (text.size() % 4 != 0) text += ' ';
+  std::vector<std::uint8_t> bin = buffer;
+  while (bin.size() % 4 != 0) bin.push_back(0);
+  const std::size_t total = 12 + 8 + text.size() + (bin.empty() ? 0 : 8 + bin.size());
+  SHADELAB_CHECK(total < (std::size_t(1) << 32));
+  std::vector<std::uint8_t> out;
+  out.reserve(total);
+  out.insert(out.end(), {'g', 'l', 'T', 'F'});
+  appendUint32(out, 2);
+  appendUint32(out, std::uint32_t(total));
+  appendUint32(out, std::uint32_t(text.size()));
+  out.insert(out.end(), {'J', 'S', 'O', 'N'});
+  out.insert(out.end(), text.begin(), text.end());
+  if (!bin.empty()) {
+    appendUint32(out, std::uint32_t(bin.size()));
+    out.insert(out.end(), {'B', 'I', 'N', 0});
+    out.insert(out.end(), bin.begin(), bin.end());
+  }
+  SHADELAB_CHECK_EQ(out.size(), total);
+  return out;
+}
+
+GltfParts splitEmbeddedBuffer(nlohmann::json gltf) {
+  GltfParts parts;
+  if (gltf.contains("buffers")) {
+    nlohmann::json& buffers = gltf["buffers"];
+    SHADELAB_CHECK_EQ(buffers.size(), std::size_t(1));
+    const std::string uri = buffers[0]["uri"].get<std::string>();
+    const std::string prefix = "data:application/octet-stream;base64,";
+    SHADELAB_CHECK(uri.rfind(prefix, 0) == 0);
+    std::optional<std::vector<std::uint8_t>> bytes = base64Decode(uri.substr(prefix.size()));
+    SHADELAB_CHECK(bytes.has_value());
+    SHADELAB_CHECK_EQ(bytes->size(), buffers[0]["byteLength"].get<std::size_t>());
+    buffers[0].erase("uri");
+    parts.buffer = std::move(*bytes);
+  }
+  parts.json = std::move(gltf);
+  return parts;
+}
+
 nlohmann::json jsonArray(const glm::dvec3& v) {
   return {v.x, v.y, v.z};
 }
@@ -104,6 +181,18 @@ int GltfWriter::addColors(const std::vector<glm::dvec3>& colors) {
   return addVec3Floats(colors, kArrayBuffer, false);
 }
 
+int GltfWriter::addColors(const std::vector<glm::dvec4>& colors) {
+  SHADELAB_CHECK(!colors.empty());
+  std::vector<float> floats;
+  floats.reserve(colors.size() * 4);
+  for (const glm::dvec4& c : colors)
+    for (int k = 0; k < 4; ++k) floats.push_back(float(c[k]));
+  const int view = addBufferView(floats.data(), floats.size() * sizeof(float), kArrayBuffer);
+  accessors_.push_back(
+      {{"bufferView", view}, {"componentType", kFloat}, {"count", colors.size()}, {"type", "VEC4"}});
+  return int(accessors_.size()) - 1;
+}
+
 int GltfWriter::addIndices(const std::vector<std::uint32_t>& indices) {
   SHADELAB_CHECK(!indices.empty());
   const int view = addBufferView(indices.data(), indices.size() * sizeof(std::uint32_t), kElementArrayBuffer);
@@ -161,7 +250,7 @@ nlohmann::json& GltfWriter::rootFixedFunction() {
   return fixedFunction_;
 }
 
-nlohmann::json GltfWriter::finish() {
+nlohmann::json GltfWriter::assemble() const {
   nlohmann::json gltf;
   gltf["asset"] = {{"version", "2.0"}, {"generator", generator_}};
   nlohmann::json used = nlohmann::json::array();
@@ -181,12 +270,26 @@ nlohmann::json GltfWriter::finish() {
   if (!materials_.empty()) gltf["materials"] = materials_;
   if (!accessors_.empty()) gltf["accessors"] = accessors_;
   if (!bufferViews_.empty()) gltf["bufferViews"] = bufferViews_;
+  return gltf;
+}
+
+nlohmann::json GltfWriter::finish() {
+  nlohmann::json gltf = assemble();
   if (!buffer_.empty())
     gltf["buffers"] =
         nlohmann::json::array({{{"byteLength", buffer_.size()},
                                 {"uri", "data:application/octet-stream;base64," + base64Encode(buffer_)}}});
   *this = GltfWriter(generator_);
   return gltf;
+}
+
+GltfParts GltfWriter::finishParts() {
+  GltfParts parts;
+  parts.json = assemble();
+  if (!buffer_.empty()) parts.json["buffers"] = nlohmann::json::array({{{"byteLength", buffer_.size()}}});
+  parts.buffer = std::move(buffer_);
+  *this = GltfWriter(generator_);
+  return parts;
 }
 
 }  // namespace shadelab::generate

@@ -4,13 +4,15 @@
 // creates the accessors that describe them (POSITION accessors carry the exact float32
 // min/max the glTF rules require) and collects meshes, materials, nodes, cameras and
 // KHR_lights_punctual lights. finish() embeds the buffer as a base64 data URI, so a scene is
-// one self-contained .gltf file.
+// one self-contained .gltf file; finishParts() gives the JSON and the buffer bytes apart, and
+// encodeGlb() packs them as a binary glTF (glTF 2.0, "GLB File Format").
 //
 // What it does not do: decide anything about a scene (that is scenes.h), write files (the
-// caller writes the JSON atomically), GLB containers, sparse or interleaved accessors, textures.
+// caller writes the bytes atomically), sparse or interleaved accessors, textures.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,24 @@ inline constexpr const char* kLightsExtension = "KHR_lights_punctual";
 
 // Base64 (RFC 4648, with padding) of a byte string; used for the data URI.
 std::string base64Encode(const std::vector<std::uint8_t>& bytes);
+// The inverse of base64Encode; nothing when `text` is not padded base64.
+std::optional<std::vector<std::uint8_t>> base64Decode(const std::string& text);
+
+// An asset whose single buffer (if any) is given as bytes: buffers[0] has its byteLength and
+// no uri, as the BIN chunk of a GLB wants.
+struct GltfParts {
+  nlohmann::json json;
+  std::vector<std::uint8_t> buffer;
+};
+
+// A GLB container: the 12-byte header (magic "glTF", version 2, total length), the JSON chunk
+// (compact JSON padded with spaces to 4 bytes) and, when `buffer` is not empty, the BIN chunk
+// (padded with zeros to 4 bytes). `json` must describe buffers[0] without a uri.
+std::vector<std::uint8_t> encodeGlb(const nlohmann::json& json, const std::vector<std::uint8_t>& buffer);
+
+// The parts of an asset as finish() returns it (at most one buffer, an embedded base64 data
+// URI): the JSON without the uri, and the decoded bytes. SHADELAB_CHECKs that shape.
+GltfParts splitEmbeddedBuffer(nlohmann::json gltf);
 
 class GltfWriter {
  public:
@@ -35,6 +55,7 @@ class GltfWriter {
   int addPositions(const std::vector<glm::dvec3>& positions);  // with min/max
   int addNormals(const std::vector<glm::dvec3>& normals);
   int addColors(const std::vector<glm::dvec3>& colors);  // COLOR_0, VEC3 float
+  int addColors(const std::vector<glm::dvec4>& colors);  // COLOR_0, VEC4 float (RGBA)
   // Triangle indices (UNSIGNED_INT, target ELEMENT_ARRAY_BUFFER).
   int addIndices(const std::vector<std::uint32_t>& indices);
   // A SCALAR UNSIGNED_INT accessor without a buffer view target (the polygons extension).
@@ -51,12 +72,15 @@ class GltfWriter {
   // The root SHADELAB_fixed_function object (scene state), created on first use.
   nlohmann::json& rootFixedFunction();
 
-  // The complete asset. The writer is left empty.
+  // The complete asset, its buffer embedded as a data URI. The writer is left empty.
   nlohmann::json finish();
+  // The complete asset with its buffer apart (for a GLB). The writer is left empty.
+  GltfParts finishParts();
 
  private:
   int addBufferView(const void* data, std::size_t byteLength, int target);
   int addVec3Floats(const std::vector<glm::dvec3>& values, int target, bool minMax);
+  nlohmann::json assemble() const;  // everything but buffers
 
   std::string generator_;
   std::vector<std::uint8_t> buffer_;
