@@ -5,6 +5,7 @@ shadelab_add_gtest(generate_tests LABEL unit SOURCES
   options_test.cpp
   writer_test.cpp
   load_back_test.cpp
+  kinds_test.cpp
   LIBS shadelab::generate)
 shadelab_add_gtest(generate_cli_tests LABEL integration SOURCES cli_test.cpp)
 
@@ -17,3 +18,8 @@ add_test(NAME generate_khronos_validator
     $<TARGET_FILE:shadelab> "${SHADELAB_NODE}" ${PROJECT_SOURCE_DIR}/tests/node
     ${CMAKE_CURRENT_BINARY_DIR}/validated ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(generate_khronos_validator PROPERTIES LABELS "validator")
+
+# The tracer's exact cylinder and torus against the rasterizer's fine tessellation, after an
+# object transform.
+shadelab_add_gtest(generate_render_tests LABEL unit SOURCES exact_render_test.cpp
+  LIBS shadelab::generate shadelab::render)

@@ -194,5 +194,89 @@ TEST(GenerateOptions, CommonArgsMistakesNameTheOption) {
   EXPECT_EQ(where(a), "--background");
 }
 
+TEST(GenerateOptions, TransformAndAreaLight) {
+  EXPECT_EQ(generate::parseRotation("45", "--rotate"), glm::dvec3(0, 0, 45));
+  EXPECT_EQ(generate::parseRotation("10,20,30", "--rotate"), glm::dvec3(10, 20, 30));
+  EXPECT_EQ(generate::parseScale("0.5", "--scale"), glm::dvec3(0.5));
+  EXPECT_EQ(generate::parseScale("1,2,3", "--scale"), glm::dvec3(1, 2, 3));
+  const generate::AreaLightSpec a = generate::parseAreaLight("0,1,2:3,4");
+  EXPECT_EQ(a.position, glm::dvec3(0, 1, 2));
+  EXPECT_EQ(a.size, glm::dvec2(3, 4));
+  EXPECT_EQ(a.emulation, glm::ivec2(4, 4));
+  EXPECT_EQ(generate::parseAreaLight("0,1,2:3,4:2,8").emulation, glm::ivec2(2, 8));
+  glm::dvec3 corners[4];
+  generate::parseCorners("0,0,0;1,0,0;1,1,1;0,1,0", "--corners", corners);
+  EXPECT_EQ(corners[2], glm::dvec3(1, 1, 1));
+
+  CommonArgs args;
+  args.translate = "1,2,3";
+  args.rotate = "90";
+  args.scale = "2,1,1";
+  args.areaLights = {"0,0,3:1,1", "1,1,1:2,2:1,1"};
+  const generate::CommonOptions o = generate::commonOptionsFrom(args);
+  EXPECT_EQ(o.transform.translation, glm::dvec3(1, 2, 3));
+  EXPECT_EQ(o.transform.rotationDegrees, glm::dvec3(0, 0, 90));
+  EXPECT_EQ(o.transform.scale, glm::dvec3(2, 1, 1));
+  ASSERT_EQ(o.areaLights.size(), 2u);
+  EXPECT_EQ(o.areaLights[1].emulation, glm::ivec2(1, 1));
+
+  for (const char* bad : {"1,2", "x", "1,2,3,4"})
+    EXPECT_TRUE(startsWith(errorOf([&] { generate::parseRotation(bad, "--rotate"); }), "--rotate: ")) << bad;
+  for (const char* bad : {"1,2", "big"})
+    EXPECT_TRUE(startsWith(errorOf([&] { generate::parseScale(bad, "--scale"); }), "--scale: ")) << bad;
+  for (const char* bad : {"0,0,1", "0,0,1:1", "0,0:1,1", "0,0,1:0,1", "0,0,1:1,-1", "0,0,1:1,1:0,1",
+                          "0,0,1:1,1:4", "0,0,1:1,1:4,4:1", "0,0,1:1,1:5000,1", "0,0,1:1,1:2.5,2"}) {
+    const std::string e = errorOf([&] { generate::parseAreaLight(bad); });
+    EXPECT_TRUE(startsWith(e, "--area-light: ")) << bad << " -> " << e;
+  }
+  for (const char* bad : {"0,0,0;1,0,0;1,1,1", "0,0,0;1,0,0;1,1;0,1,0", "a"}) {
+    const std::string e = errorOf([&] { generate::parseCorners(bad, "--corners", corners); });
+    EXPECT_TRUE(startsWith(e, "--corners: ")) << bad << " -> " << e;
+  }
+  CommonArgs t;
+  t.translate = "1,2";
+  EXPECT_TRUE(startsWith(errorOf([&] { generate::commonOptionsFrom(t); }), "--translate: "));
+}
+
+TEST(GenerateOptions, NewKindRangesNameTheOption) {
+  const auto where = [](auto&& make) {
+    const std::string e = errorOf(make);
+    return e.substr(0, e.find(':'));
+  };
+  generate::CylinderOptions cyl;
+  cyl.segments = 2;
+  EXPECT_EQ(where([&] { generate::makeCylinderScene(cyl, {}); }), "--segments");
+  cyl = {};
+  cyl.height = 0.0;
+  EXPECT_EQ(where([&] { generate::makeCylinderScene(cyl, {}); }), "--height");
+  cyl = {};
+  cyl.radius = -1.0;
+  EXPECT_EQ(where([&] { generate::makeCylinderScene(cyl, {}); }), "--radius");
+  generate::TorusOptions tor;
+  tor.minor = 1.0;
+  EXPECT_EQ(where([&] { generate::makeTorusScene(tor, {}); }), "--minor");
+  tor = {};
+  tor.rings = 2;
+  EXPECT_EQ(where([&] { generate::makeTorusScene(tor, {}); }), "--rings");
+  tor = {};
+  tor.major = 0.0;
+  EXPECT_EQ(where([&] { generate::makeTorusScene(tor, {}); }), "--major");
+  generate::BilinearOptions bil;
+  for (glm::dvec3& c : bil.corners) c = glm::dvec3(1.0);
+  EXPECT_EQ(where([&] { generate::makeBilinearScene(bil, {}); }), "--corners");
+  bil = {};
+  bil.corners[2] = bil.corners[1];  // two corners coincide: a degenerate corner
+  EXPECT_EQ(where([&] { generate::makeBilinearScene(bil, {}); }), "--corners");
+  bil = {};
+  bil.cellsU = 0;
+  EXPECT_EQ(where([&] { generate::makeBilinearScene(bil, {}); }), "--cells");
+  generate::SubdivisionOptions sub;
+  sub.size = 0.0;
+  EXPECT_EQ(where([&] { generate::makeSubdivisionScene(sub, {}); }), "--size");
+  generate::CommonOptions c;
+  c.transform.scale = {1.0, 1.0, 0.0};
+  EXPECT_EQ(where([&] { generate::makeGridScene({}, c); }), "--scale");
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "src/core/util/error.h"
@@ -172,8 +173,63 @@ Pattern parsePattern(const std::string& text, const std::string& option) {
   throw InputError("", option, "'" + text + "' is not a pattern; write none, checker or stripes");
 }
 
+glm::dvec3 parseRotation(const std::string& text, const std::string& option) {
+  const std::size_t n = split(text, ',').size();
+  if (n == 1) return {0.0, 0.0, parseNumber(text, option)};
+  return parseVec3(text, option, "45 (degrees about +Z) or 30,0,0 (degrees about X, then Y, then Z)");
+}
+
+glm::dvec3 parseScale(const std::string& text, const std::string& option) {
+  const std::size_t n = split(text, ',').size();
+  if (n == 1) return glm::dvec3(parseNumber(text, option));
+  return parseVec3(text, option, "0.5 (uniform) or 1,2,1 (SX,SY,SZ)");
+}
+
+AreaLightSpec parseAreaLight(const std::string& text) {
+  const std::string option = "--area-light";
+  const std::string usage = "write X,Y,Z:W,H or X,Y,Z:W,H:M,N, e.g. 0,0,1.5:1,1:4,4";
+  const std::vector<std::string> p = split(text, ':');
+  if (p.size() != 2 && p.size() != 3)
+    throw InputError("", option, "'" + text + "' is not an area light; " + usage);
+  AreaLightSpec a;
+  a.position = parseVec3(p[0], option, "0,0,1.5:1,1 (position X,Y,Z, then :W,H)");
+  a.size = parseVec2(p[1], option, "0,0,1.5:1,1 (the rectangle's W,H after the position)");
+  if (!(a.size.x > 0.0 && a.size.y > 0.0))
+    throw InputError("", option,
+                     "'" + text + "': the rectangle's width and height must be positive; " + usage);
+  if (p.size() == 3) {
+    int m = 0, n = 0;
+    char comma = 0, extra = 0;
+    if (std::sscanf(p[2].c_str(), "%d%c%d%c", &m, &comma, &n, &extra) != 3 || comma != ',' || m < 1 ||
+        n < 1 || m > 4096 || n > 4096)
+      throw InputError("", option,
+                       "'" + text + "': the emulation grid '" + p[2] +
+                           "' must be two whole numbers M,N from 1 to 4096; " + usage);
+    a.emulation = {m, n};
+  }
+  return a;
+}
+
+void parseCorners(const std::string& text, const std::string& option, glm::dvec3 corners[4]) {
+  std::vector<std::string> parts = split(text, ';');
+  if (parts.size() > 1 && trim(parts.back()).empty()) parts.pop_back();
+  const std::string example = "\"-1,-1,-0.5;1,-1,0.5;1,1,-0.5;-1,1,0.5\"";
+  if (parts.size() != 4)
+    throw InputError("", option,
+                     "'" + text + "' has " + std::to_string(parts.size()) +
+                         " corners; write four x,y,z points separated by ';', counter-clockwise, e.g. " +
+                         example);
+  for (int k = 0; k < 4; ++k) corners[k] = parseVec3(parts[k], option, example);
+}
+
 CommonOptions commonOptionsFrom(const CommonArgs& a) {
   CommonOptions o;
+  // the object node's transform
+  if (!a.translate.empty()) o.transform.translation = parseVec3(a.translate, "--translate", "0,1,0");
+  if (!a.rotate.empty()) o.transform.rotationDegrees = parseRotation(a.rotate, "--rotate");
+  if (!a.scale.empty()) o.transform.scale = parseScale(a.scale, "--scale");
+  for (const std::string& l : a.areaLights) o.areaLights.push_back(parseAreaLight(l));
+
   // camera
   CameraSpec& cam = o.camera;
   if (!a.cameraPos.empty()) cam.position = parseVec3(a.cameraPos, "--camera-pos", "0,0,4");

@@ -26,6 +26,8 @@ struct CommonArgs {
   bool localViewer = false, twoSide = false, noLighting = false, noNormalize = false;
   std::string specularModel, fog, fogColor, fogDistance, colorMaterial, colorMaterialFace;
   std::string provoking, background, globalAmbient;
+  std::string translate, scale, rotate;  // the object node's transform
+  std::vector<std::string> areaLights;
 };
 
 CommonOptions commonOptionsFrom(const CommonArgs& args);
@@ -50,5 +52,13 @@ void parseFog(const std::string& text, Fog& fog);
 // "x,y;x,y;..." (polygon vertices in the z = 0 plane).
 std::vector<glm::dvec2> parseVertices(const std::string& text, const std::string& option);
 Pattern parsePattern(const std::string& text, const std::string& option);
+// --rotate: "DEG" (about +Z) or "X,Y,Z" (degrees about X, then Y, then Z); Euler degrees.
+glm::dvec3 parseRotation(const std::string& text, const std::string& option);
+// --scale: "S" (uniform) or "SX,SY,SZ".
+glm::dvec3 parseScale(const std::string& text, const std::string& option);
+// --area-light: "X,Y,Z:W,H" or "X,Y,Z:W,H:M,N" (position, rectangle size, emulation grid).
+AreaLightSpec parseAreaLight(const std::string& text);
+// --corners: four "x,y,z" points separated by ';'.
+void parseCorners(const std::string& text, const std::string& option, glm::dvec3 corners[4]);
 
 }  // namespace shadelab::generate

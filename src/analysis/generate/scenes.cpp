@@ -1,6 +1,7 @@
 #include "src/analysis/generate/scenes.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -37,20 +38,26 @@ void requirePositive(double value, const std::string& option) {
   if (!(value > 0.0) || !std::isfinite(value)) badOption(option, "must be a positive finite number");
 }
 
-// The triangle mesh of a kind, in world space, before it becomes glTF.
+// The triangle mesh of a kind, in the object node's local frame, before it becomes glTF.
 struct MeshData {
-  std::vector<glm::dvec3> positions, normals;
-  std::vector<glm::dvec3> colors;  // COLOR_0, empty = none
-  std::vector<std::uint32_t> indices;
-  std::vector<std::uint32_t> polygonCounts;  // the polygons extension, empty = none
+  std::vector<glm::dvec3> positions, normals;  // normals: one per position, or none (makeMeshScene)
+  std::vector<glm::dvec3> colors;              // COLOR_0 VEC3, empty = none
+  std::vector<glm::dvec4> colorsRgba;          // COLOR_0 VEC4 (makeMeshScene), empty = none
+  std::vector<std::uint32_t> indices;          // empty: the vertices in order (makeMeshScene)
+  std::vector<std::uint32_t> polygonCounts;    // the polygons extension, empty = none
 };
 
-// What the camera and the default lights are fitted to.
+// What the camera and the default lights are fitted to, in the frame the kind gives them
+// (local to the object node; worldFraming carries them through the node transform).
 struct Framing {
   glm::dvec3 center{0.0};
   double radius = 1.0;
   std::optional<glm::dvec3> cameraPosition;  // the kind's own default, else on +Z
   std::vector<LightSpec> defaultLights;
+  // center and radius are the bounding sphere of the mesh positions (framingOf), so after a
+  // transform they are recomputed from the transformed positions; else the kind's own sphere,
+  // carried through the transform.
+  bool fromPositions = false;
 };
 
 LightSpec defaultDirectionalLight() {
@@ -72,6 +79,68 @@ Framing framingOf(const std::vector<glm::dvec3>& positions) {
   for (const glm::dvec3& p : positions) f.radius = std::max(f.radius, glm::length(p - f.center));
   if (!(f.radius > 0.0)) f.radius = 1.0;
   f.defaultLights = {defaultDirectionalLight()};
+  f.fromPositions = true;
+  return f;
+}
+
+// ---- the object node's transform ----
+
+glm::dquat nodeRotation(const TransformSpec& t) {
+  const glm::dvec3 r = t.rotationDegrees;
+  return glm::normalize(glm::angleAxis(radians(r.z), glm::dvec3(0, 0, 1)) *
+                        glm::angleAxis(radians(r.y), glm::dvec3(0, 1, 0)) *
+                        glm::angleAxis(radians(r.x), glm::dvec3(1, 0, 0)));
+}
+
+// world-from-local = T * R * S, as the loader composes a node's TRS (§2).
+glm::dmat4 worldFromLocal(const TransformSpec& t) {
+  glm::dmat4 m = glm::mat4_cast(nodeRotation(t));
+  for (int c = 0; c < 3; ++c) m[c] *= t.scale[c];
+  m[3] = glm::dvec4(t.translation, 1.0);
+  return m;
+}
+
+glm::dvec3 transformPoint(const glm::dmat4& m, const glm::dvec3& p) {
+  return glm::dvec3(m * glm::dvec4(p, 1.0));
+}
+
+void validateTransform(const TransformSpec& t) {
+  for (int c = 0; c < 3; ++c) {
+    if (!std::isfinite(t.translation[c])) badOption("--translate", "must be finite numbers X,Y,Z");
+    if (!std::isfinite(t.rotationDegrees[c])) badOption("--rotate", "must be finite angles in degrees");
+    if (!(std::isfinite(t.scale[c]) && t.scale[c] != 0.0))
+      badOption("--scale",
+                "every factor must be a finite non-zero number (a zero scale flattens the object); "
+                "write S or SX,SY,SZ, e.g. 0.5 or 1,2,1");
+  }
+}
+
+// The kind's framing after the object node's transform: the bounding sphere of the transformed
+// positions (or the kind's sphere moved and scaled by the largest factor), and its default
+// camera position and positional default lights carried along. The default directional light
+// stays in world space, like the default camera's view axis (+Z).
+Framing worldFraming(const Framing& local, const MeshData& mesh, const TransformSpec& t) {
+  if (t.isIdentity()) return local;
+  const glm::dmat4 m = worldFromLocal(t);
+  Framing f = local;
+  if (local.fromPositions) {
+    std::vector<glm::dvec3> world;
+    world.reserve(mesh.positions.size());
+    for (const glm::dvec3& p : mesh.positions) world.push_back(transformPoint(m, p));
+    const Framing w = framingOf(world);
+    f.center = w.center;
+    f.radius = w.radius;
+  } else {
+    f.center = transformPoint(m, local.center);
+    f.radius = local.radius * std::max({std::abs(t.scale.x), std::abs(t.scale.y), std::abs(t.scale.z)});
+  }
+  if (f.cameraPosition) f.cameraPosition = transformPoint(m, *f.cameraPosition);
+  const glm::dmat3 rotation = glm::mat3_cast(nodeRotation(t));
+  for (LightSpec& l : f.defaultLights) {
+    if (l.type == LightType::Directional) continue;
+    l.position = transformPoint(m, l.position);
+    if (l.type == LightType::Spot) l.direction = rotation * l.direction;
+  }
   return f;
 }
 
@@ -259,13 +328,21 @@ void addCamera(GltfWriter& writer, const CameraSpec& spec, const Framing& framin
                   {"rotation", quatJson(rotationLookingAlong(target - position, spec.up))}});
 }
 
-void addLights(GltfWriter& writer, const LightsSpec& spec, const Framing& framing) {
-  if (spec.none) return;
-  const std::vector<LightSpec>& lights = spec.lights.empty() ? framing.defaultLights : spec.lights;
+glm::dvec3 attenuationOf(const LightsSpec& spec) {
   const glm::dvec3 attenuation = spec.attenuation.value_or(glm::dvec3(1.0, 0.0, 0.0));
   if (!(attenuation.x >= 0.0 && attenuation.y >= 0.0 && attenuation.z >= 0.0) ||
       attenuation == glm::dvec3(0.0))
     badOption("--light-attenuation", "k0, k1, k2 must be >= 0 and not all zero; write K0,K1,K2, e.g. 1,0,0");
+  return attenuation;
+}
+
+void addLights(GltfWriter& writer, const LightsSpec& spec, bool withAreaLights, const Framing& framing) {
+  if (spec.none) return;
+  const std::vector<LightSpec> none;
+  const std::vector<LightSpec>& lights = !spec.lights.empty() ? spec.lights
+                                         : withAreaLights     ? none
+                                                              : framing.defaultLights;
+  const glm::dvec3 attenuation = attenuationOf(spec);
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const LightSpec& l = lights[i];
     const bool directed = l.type != LightType::Point;
@@ -310,40 +387,81 @@ void addLights(GltfWriter& writer, const LightsSpec& spec, const Framing& framin
   }
 }
 
-// Assembles the whole asset around one mesh.
-json buildScene(const std::string& kind, const MeshData& mesh, const json& surface, const Framing& framing,
-                const CommonOptions& common) {
+// The §4.1 rectangle lights, each facing the object's centre.
+void addAreaLights(GltfWriter& writer, const std::vector<AreaLightSpec>& areaLights, const LightsSpec& spec,
+                   const Framing& framing) {
+  for (std::size_t i = 0; i < areaLights.size(); ++i) {
+    const AreaLightSpec& a = areaLights[i];
+    const std::string usage = "; write X,Y,Z:W,H[:M,N], e.g. 0,0,1.5:1,1:4,4";
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(a.position[c])) badOption("--area-light", "the position must be finite" + usage);
+    if (!(a.size.x > 0.0 && a.size.y > 0.0 && std::isfinite(a.size.x) && std::isfinite(a.size.y)))
+      badOption("--area-light", "the rectangle's width and height must be positive" + usage);
+    if (a.emulation.x < 1 || a.emulation.y < 1 || a.emulation.x > 4096 || a.emulation.y > 4096)
+      badOption("--area-light", "the emulation grid M,N must be whole numbers from 1 to 4096" + usage);
+    const glm::dvec3 toObject = framing.center - a.position;
+    if (!(glm::length(toObject) > 1e-9 * std::max(1.0, framing.radius)))
+      badOption("--area-light",
+                "the light stands on the object's centre, so it cannot face it; place it apart" + usage);
+    json ff = {{"size", {a.size.x, a.size.y}},
+               {"emulation", {a.emulation.x, a.emulation.y}},
+               {"ambient", jsonArray(spec.ambient)},
+               {"diffuse", jsonArray(spec.diffuse)},
+               {"specular", jsonArray(spec.specular)},
+               {"attenuation", jsonArray(attenuationOf(spec))},
+               {"spotExponent", 0.0},
+               {"spotCutoff", 180.0}};
+    writer.addNode({{"name", i == 0 ? std::string("area-light") : "area-light-" + std::to_string(i)},
+                    {"translation", jsonArray(a.position)},
+                    {"rotation", quatJson(rotationLookingAlong(toObject, {0.0, 1.0, 0.0}))},
+                    {"extensions", {{kFixedFunctionExtension, {{"areaLight", ff}}}}}});
+  }
+}
+
+// Assembles the whole asset around one mesh (in the object node's local frame).
+json buildScene(const std::string& kind, const MeshData& mesh, const json& surface,
+                const Framing& localFraming, const CommonOptions& common,
+                const std::string& generator = std::string()) {
   SHADELAB_CHECK(!mesh.positions.empty());
-  SHADELAB_CHECK_EQ(mesh.positions.size(), mesh.normals.size());
+  SHADELAB_CHECK(mesh.normals.empty() || mesh.normals.size() == mesh.positions.size());
   SHADELAB_CHECK(mesh.colors.empty() || mesh.colors.size() == mesh.positions.size());
+  SHADELAB_CHECK(mesh.colorsRgba.empty() || mesh.colorsRgba.size() == mesh.positions.size());
   SHADELAB_CHECK_EQ(mesh.indices.size() % 3, std::size_t(0));
   validateMaterial(common.material);
   validateFog(common.state.fog);
+  validateTransform(common.transform);
+  const Framing framing = worldFraming(localFraming, mesh, common.transform);
 
-  GltfWriter writer("shadelab scene " + kind);
-  const bool hasColors = !mesh.colors.empty();
+  GltfWriter writer(generator.empty() ? "shadelab scene " + kind : generator);
+  const bool hasColors = !mesh.colors.empty() || !mesh.colorsRgba.empty();
   SceneState state = common.state;
   // Vertex colours with a fixed-function material show only through colorMaterial (§3).
   if (hasColors && state.lighting && !common.colorMaterialExplicit)
     state.colorMaterial = ColorMaterial{true, Face::FrontAndBack, ColorMaterialMode::AmbientAndDiffuse};
 
-  json attributes = {{"POSITION", writer.addPositions(mesh.positions)},
-                     {"NORMAL", writer.addNormals(mesh.normals)}};
-  if (hasColors) attributes["COLOR_0"] = writer.addColors(mesh.colors);
+  json attributes = {{"POSITION", writer.addPositions(mesh.positions)}};
+  if (!mesh.normals.empty()) attributes["NORMAL"] = writer.addNormals(mesh.normals);
+  if (!mesh.colors.empty()) attributes["COLOR_0"] = writer.addColors(mesh.colors);
+  if (!mesh.colorsRgba.empty()) attributes["COLOR_0"] = writer.addColors(mesh.colorsRgba);
   json primitive = {{"attributes", attributes},
-                    {"indices", writer.addIndices(mesh.indices)},
                     {"material", writer.addMaterial(materialJson(common.material, hasColors))},
                     {"mode", 4}};
+  if (!mesh.indices.empty()) primitive["indices"] = writer.addIndices(mesh.indices);
   if (!mesh.polygonCounts.empty())
     primitive["extensions"] = {
         {kFixedFunctionExtension, {{"polygons", writer.addScalarUints(mesh.polygonCounts)}}}};
   const int meshIndex = writer.addMesh({{"name", kind}, {"primitives", json::array({primitive})}});
   json object = {{"name", kind}, {"mesh", meshIndex}};
+  const TransformSpec& t = common.transform;
+  if (t.translation != glm::dvec3(0.0)) object["translation"] = jsonArray(t.translation);
+  if (t.rotationDegrees != glm::dvec3(0.0)) object["rotation"] = quatJson(nodeRotation(t));
+  if (t.scale != glm::dvec3(1.0)) object["scale"] = jsonArray(t.scale);
   if (!surface.is_null()) object["extensions"] = {{kFixedFunctionExtension, {{"surface", surface}}}};
   writer.addNode(object);
 
   addCamera(writer, common.camera, framing);
-  addLights(writer, common.lights, framing);
+  addLights(writer, common.lights, !common.areaLights.empty(), framing);
+  addAreaLights(writer, common.areaLights, common.lights, framing);
   writer.rootFixedFunction() = stateJson(state);
   return writer.finish();
 }
@@ -389,7 +507,9 @@ std::vector<std::uint32_t> gridIndices(int nu, int nv) {
 }  // namespace
 
 const std::vector<std::string>& sceneKinds() {
-  static const std::vector<std::string> kinds = {"sphere", "grid", "polygon", "tvertex", "strip", "receding"};
+  static const std::vector<std::string> kinds = {"sphere",   "grid",       "polygon",  "tvertex",
+                                                 "strip",    "receding",   "cylinder", "torus",
+                                                 "bilinear", "subdivision"};
   return kinds;
 }
 
@@ -603,6 +723,205 @@ json makeRecedingScene(const RecedingOptions& o, const CommonOptions& common) {
   // A grazing view: the eye a little above the near edge, looking down the floor.
   framing.cameraPosition = glm::dvec3(0.0, 0.3, 0.5);
   return buildScene("receding", m, json(), framing, common);
+}
+
+// ---- cylinder ----
+
+json makeCylinderScene(const CylinderOptions& o, const CommonOptions& common) {
+  requireRange(o.segments, 3, kMaxTessellation, "--segments");
+  requireRange(o.rings, 1, kMaxTessellation, "--rings");
+  requirePositive(o.radius, "--radius");
+  requirePositive(o.height, "--height");
+  // Circles k = 0 .. rings from y = -h/2 up; meridian j at angle phi from +Z toward +X (the
+  // sphere's parametrisation), so j then k runs counter-clockwise seen from outside.
+  MeshData m;
+  for (int k = 0; k <= o.rings; ++k) {
+    const double y = (double(k) / o.rings - 0.5) * o.height;
+    for (int j = 0; j < o.segments; ++j) {
+      const double phi = 2.0 * kPi * j / o.segments;
+      const glm::dvec3 radial(std::sin(phi), 0.0, std::cos(phi));
+      m.positions.push_back(o.radius * radial + glm::dvec3(0.0, y, 0.0));
+      m.normals.push_back(radial);
+    }
+  }
+  const auto at = [&](int k, int j) { return std::uint32_t(k * o.segments + (j % o.segments)); };
+  for (int k = 0; k < o.rings; ++k)
+    for (int j = 0; j < o.segments; ++j) {
+      const std::uint32_t a = at(k, j), b = at(k, j + 1), c = at(k + 1, j + 1), d = at(k + 1, j);
+      m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+    }
+  Framing framing;
+  framing.center = glm::dvec3(0.0);
+  framing.radius = std::hypot(o.radius, 0.5 * o.height);
+  framing.defaultLights = {defaultDirectionalLight()};
+  const json surface = {{"type", "cylinder"},
+                        {"center", {0.0, 0.0, 0.0}},
+                        {"axis", {0.0, 1.0, 0.0}},
+                        {"radius", o.radius},
+                        {"height", o.height}};
+  return buildScene("cylinder", m, surface, framing, common);
+}
+
+// ---- torus ----
+
+json makeTorusScene(const TorusOptions& o, const CommonOptions& common) {
+  requireRange(o.segments, 3, kMaxTessellation, "--segments");
+  requireRange(o.rings, 3, kMaxTessellation, "--rings");
+  requirePositive(o.major, "--major");
+  requirePositive(o.minor, "--minor");
+  if (!(o.minor < o.major))
+    badOption("--minor", "must be smaller than --major (a ring torus; a larger tube intersects itself)");
+  // phi around the +Z axis from +X, psi around the tube from the outer equator toward +Z: the
+  // point (R + r cos psi) radial + r sin psi z. dP/dphi x dP/dpsi points outward, so j then k
+  // runs counter-clockwise seen from outside.
+  MeshData m;
+  for (int k = 0; k < o.rings; ++k) {
+    const double psi = 2.0 * kPi * k / o.rings;
+    for (int j = 0; j < o.segments; ++j) {
+      const double phi = 2.0 * kPi * j / o.segments;
+      const glm::dvec3 radial(std::cos(phi), std::sin(phi), 0.0);
+      const glm::dvec3 n = std::cos(psi) * radial + std::sin(psi) * glm::dvec3(0.0, 0.0, 1.0);
+      m.positions.push_back(o.major * radial + o.minor * n);
+      m.normals.push_back(n);
+    }
+  }
+  const auto at = [&](int k, int j) { return std::uint32_t((k % o.rings) * o.segments + (j % o.segments)); };
+  for (int k = 0; k < o.rings; ++k)
+    for (int j = 0; j < o.segments; ++j) {
+      const std::uint32_t a = at(k, j), b = at(k, j + 1), c = at(k + 1, j + 1), d = at(k + 1, j);
+      m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+    }
+  Framing framing;
+  framing.center = glm::dvec3(0.0);
+  framing.radius = o.major + o.minor;
+  framing.defaultLights = {defaultDirectionalLight()};
+  const json surface = {{"type", "torus"},
+                        {"center", {0.0, 0.0, 0.0}},
+                        {"axis", {0.0, 0.0, 1.0}},
+                        {"major", o.major},
+                        {"minor", o.minor}};
+  return buildScene("torus", m, surface, framing, common);
+}
+
+// ---- bilinear ----
+
+json makeBilinearScene(const BilinearOptions& o, const CommonOptions& common) {
+  requireRange(o.cellsU, 1, kMaxTessellation, "--cells");
+  requireRange(o.cellsV, 1, kMaxTessellation, "--cells");
+  const glm::dvec3 &p00 = o.corners[0], &p10 = o.corners[1], &p11 = o.corners[2], &p01 = o.corners[3];
+  double extent = 0.0;
+  for (const glm::dvec3& c : o.corners) {
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(c[k])) badOption("--corners", "the corners must be finite");
+    extent = std::max(extent, glm::length(c - p00));
+  }
+  if (!(extent > 0.0)) badOption("--corners", "the four corners coincide");
+  MeshData m;
+  for (int j = 0; j <= o.cellsV; ++j)
+    for (int i = 0; i <= o.cellsU; ++i) {
+      const double u = double(i) / o.cellsU, v = double(j) / o.cellsV;
+      m.positions.push_back((1 - u) * (1 - v) * p00 + u * (1 - v) * p10 + u * v * p11 + (1 - u) * v * p01);
+      // The patch's own normal dP/du x dP/dv at the vertex.
+      const glm::dvec3 du = (1 - v) * (p10 - p00) + v * (p11 - p01);
+      const glm::dvec3 dv = (1 - u) * (p01 - p00) + u * (p11 - p10);
+      const glm::dvec3 n = glm::cross(du, dv);
+      if (!(glm::length(n) > 1e-9 * extent * extent))
+        badOption("--corners", "the patch is degenerate at (u, v) = (" + std::to_string(u) + ", " +
+                                   std::to_string(v) +
+                                   "): its tangents are parallel there; give four corners counter-clockwise "
+                                   "around a quadrilateral, e.g. \"-1,-1,-0.5;1,-1,0.5;1,1,-0.5;-1,1,0.5\"");
+      m.normals.push_back(glm::normalize(n));
+    }
+  // Each cell as the triangle pair (a, b, c), (a, c, d): the quads the loader pairs (§2.2).
+  m.indices = gridIndices(o.cellsU, o.cellsV);
+  for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+    const glm::dvec3 g = glm::cross(m.positions[m.indices[t + 1]] - m.positions[m.indices[t]],
+                                    m.positions[m.indices[t + 2]] - m.positions[m.indices[t]]);
+    if (!(glm::length(g) > 1e-12 * extent * extent))
+      badOption("--corners", "the patch folds onto itself: triangle " + std::to_string(t / 3) +
+                                 " of its mesh is degenerate; list the corners counter-clockwise");
+  }
+  return buildScene("bilinear", m, json{{"type", "bilinear"}}, framingOf(m.positions), common);
+}
+
+// ---- subdivision ----
+
+json makeSubdivisionScene(const SubdivisionOptions& o, const CommonOptions& common) {
+  requirePositive(o.size, "--size");
+  const double h = 0.5 * o.size;
+  MeshData m;
+  for (int i = 0; i < 8; ++i)  // vertex i: x, y, z from bits 0, 1, 2
+    m.positions.push_back({i & 1 ? h : -h, i & 2 ? h : -h, i & 4 ? h : -h});
+  // The six faces, each a cycle around its face; oriented below to wind counter-clockwise
+  // seen from outside.
+  std::vector<std::array<std::uint32_t, 4>> faces = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                                     {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+  std::vector<glm::dvec3> sum(8, glm::dvec3(0.0));
+  for (auto& f : faces) {
+    glm::dvec3 n = glm::cross(m.positions[f[1]] - m.positions[f[0]], m.positions[f[2]] - m.positions[f[0]]);
+    const glm::dvec3 centre =
+        0.25 * (m.positions[f[0]] + m.positions[f[1]] + m.positions[f[2]] + m.positions[f[3]]);
+    if (glm::dot(n, centre) < 0.0) {
+      std::swap(f[1], f[3]);
+      n = -n;
+    }
+    for (std::uint32_t v : f) sum[v] += glm::normalize(n);
+    // The fan of the polygons extension (§2.1).
+    m.indices.insert(m.indices.end(), {f[0], f[1], f[2], f[0], f[2], f[3]});
+    m.polygonCounts.push_back(4);
+  }
+  for (const glm::dvec3& n : sum) m.normals.push_back(glm::normalize(n));
+  Framing framing = framingOf(m.positions);
+  return buildScene("subdivision", m, json{{"type", "subdivision"}}, framing, common);
+}
+
+// ---- a user's mesh ----
+
+json makeMeshScene(const MeshGeometry& g, const CommonOptions& common) {
+  const auto fail = [](const std::string& where, const std::string& what) {
+    throw InputError("", where, what);
+  };
+  const std::size_t n = g.positions.size();
+  if (n == 0) fail("positions", "the mesh has no vertices");
+  if (n > std::size_t(std::numeric_limits<std::uint32_t>::max()))
+    fail("positions", "the mesh has more than 2^32 - 1 vertices");
+  const auto finite = [](const auto& v) {
+    for (int k = 0; k < v.length(); ++k)
+      if (!std::isfinite(v[k])) return false;
+    return true;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    if (!finite(g.positions[i])) fail("positions[" + std::to_string(i) + "]", "is not finite");
+  if (!g.normals.empty()) {
+    if (g.normals.size() != n)
+      fail("normals", std::to_string(g.normals.size()) + " normals for " + std::to_string(n) +
+                          " vertices; give one per vertex, or none");
+    for (std::size_t i = 0; i < n; ++i)
+      if (!finite(g.normals[i])) fail("normals[" + std::to_string(i) + "]", "is not finite");
+  }
+  if (!g.colors.empty()) {
+    if (g.colors.size() != n)
+      fail("colors", std::to_string(g.colors.size()) + " colours for " + std::to_string(n) +
+                         " vertices; give one per vertex, or none");
+    for (std::size_t i = 0; i < n; ++i)
+      if (!finite(g.colors[i])) fail("colors[" + std::to_string(i) + "]", "is not finite");
+  }
+  const std::size_t elements = g.indices.empty() ? n : g.indices.size();
+  if (elements < 3 || elements % 3 != 0)
+    fail(g.indices.empty() ? "positions" : "indices",
+         "has " + std::to_string(elements) + " elements; triangles need a multiple of 3 (at least 3)");
+  for (std::size_t i = 0; i < g.indices.size(); ++i)
+    if (g.indices[i] >= n)
+      fail("indices[" + std::to_string(i) + "]",
+           "is " + std::to_string(g.indices[i]) + ", past the " + std::to_string(n) + " vertices");
+
+  MeshData m;
+  m.positions = g.positions;
+  m.normals = g.normals;
+  m.colorsRgba = g.colors;
+  m.indices = g.indices;
+  const std::string name = g.name.empty() ? "mesh" : g.name;
+  return buildScene(name, m, json(), framingOf(m.positions), common, "shadelab scene wrap");
 }
 
 }  // namespace shadelab::generate
