@@ -2,6 +2,7 @@
 add_executable(shadelab
   main.cpp
   cmd_scene.cpp
+  scene_options.cpp
   cmd_inspect.cpp
   cmd_render.cpp
   cmd_diff.cpp

@@ -21,7 +21,8 @@ using shadelab::test::tempDir;
 TEST(GenerateCli, HelpAnswers) {
   const CommandResult scene = runShadelab("scene --help", Stderr::Merged);
   EXPECT_EQ(scene.exitCode, 0);
-  for (const char* kind : {"sphere", "grid", "polygon", "tvertex", "strip", "receding"})
+  for (const char* kind : {"sphere", "grid", "polygon", "tvertex", "strip", "receding", "cylinder", "torus",
+                           "bilinear", "subdivision"})
     EXPECT_NE(scene.out.find(kind), std::string::npos) << kind;
   const CommandResult sphere = runShadelab("scene sphere --help", Stderr::Merged);
   EXPECT_EQ(sphere.exitCode, 0);
@@ -66,10 +67,54 @@ TEST(GenerateCli, BadOptionsExitTwoAndWriteNothing) {
     EXPECT_NE(r.out.find(c.mentions), std::string::npos) << c.args << ": " << r.out;
     EXPECT_FALSE(fs::exists(file)) << c.args;
   }
-  const CommandResult glb =
-      runShadelab("scene sphere -o \"" + (tempDir("generate-cli") / "x.glb").string() + "\"", Stderr::Merged);
-  EXPECT_EQ(glb.exitCode, 2);
-  EXPECT_NE(glb.out.find(".gltf"), std::string::npos) << glb.out;
+  const CommandResult obj =
+      runShadelab("scene sphere -o \"" + (tempDir("generate-cli") / "x.obj").string() + "\"", Stderr::Merged);
+  EXPECT_EQ(obj.exitCode, 2);
+  EXPECT_NE(obj.out.find(".glb"), std::string::npos) << obj.out;
+}
+
+TEST(GenerateCli, NewKindsTransformsAreaLightAndGlb) {
+  const struct {
+    const char* args;
+    const char* mentions;
+  } bad[] = {
+      {"scene torus --minor 2 --major 1", "--minor"},
+      {"scene cylinder --rings 0", "--rings"},
+      {"scene bilinear --corners \"0,0,0;1,0,0;1,1,0\"", "--corners"},
+      {"scene subdivision --size -1", "--size"},
+      {"scene sphere --scale 0", "--scale"},
+      {"scene grid --rotate 1,2", "--rotate"},
+      {"scene grid --translate x,0,0", "--translate"},
+      {"scene grid --area-light 0,0,1:0,1", "--area-light"},
+      {"scene grid --area-light 0,0,1:1,1:0,4", "--area-light"},
+  };
+  const fs::path file = tempDir("generate-cli") / "bad2.glb";
+  fs::remove(file);
+  for (const auto& c : bad) {
+    const CommandResult r =
+        runShadelab(std::string(c.args) + " -o \"" + file.string() + "\"", Stderr::Merged);
+    EXPECT_EQ(r.exitCode, 2) << c.args << ": " << r.out;
+    EXPECT_NE(r.out.find(c.mentions), std::string::npos) << c.args << ": " << r.out;
+    EXPECT_FALSE(fs::exists(file)) << c.args;
+  }
+  for (const char* kind : {"cylinder", "torus", "bilinear", "subdivision"}) {
+    const fs::path out = tempDir("generate-cli") / (std::string(kind) + ".glb");
+    fs::remove(out);
+    const CommandResult r = runShadelab(
+        std::string("scene ") + kind +
+            " --rotate 30 --scale 2 --translate 0,1,0 --area-light 0,0,5:1,1 -o \"" + out.string() + "\"",
+        Stderr::Merged);
+    ASSERT_EQ(r.exitCode, 0) << kind << ": " << r.out;
+    EXPECT_NE(r.out.find("1 light"), std::string::npos) << r.out;
+    std::ifstream in(out, std::ios::binary);
+    char magic[4] = {};
+    in.read(magic, 4);
+    EXPECT_EQ(std::string(magic, 4), "glTF") << kind;
+  }
+  const CommandResult help = runShadelab("scene torus --help", Stderr::Merged);
+  for (const char* flag :
+       {"--major", "--minor", "--translate", "--rotate", "--scale", "--area-light", ".glb"})
+    EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
 }
 
 }  // namespace

@@ -18,10 +18,11 @@ fi
 rm -rf "$out"
 mkdir -p "$out"
 status=0
-gen() {  # gen NAME KIND ARGS...
+gen() {  # gen NAME KIND ARGS...   (NAME may end in .glb; else .gltf is added)
   local name="$1"; shift
-  if ! "$shadelab" scene "$@" -o "$out/$name.gltf" >/dev/null; then
-    echo "FAIL: shadelab scene $* did not write $name.gltf" >&2
+  [[ "$name" == *.glb ]] || name="$name.gltf"
+  if ! "$shadelab" scene "$@" -o "$out/$name" >/dev/null; then
+    echo "FAIL: shadelab scene $* did not write $name" >&2
     status=1
   fi
 }
@@ -40,8 +41,21 @@ gen strip_deep strip --quads 3 --quad-size 1 --depth 1 --light directional:-1,0,
 gen receding receding
 gen receding_checker receding --cells 8x80 --size 4,80 --pattern checker --pattern-values 0.2,0.8 --zfar 200 --provoking first --color-material diffuse
 gen receding_plain receding --pattern none --light point:0,1,-5 --fog depthcue:1:30:1:0.2 --background 0.2,0.3,0.4 --global-ambient 0,0,0
+gen cylinder cylinder
+gen cylinder_fine cylinder --segments 64 --rings 8 --radius 0.5 --height 3 --rotate 30,0,15 --double-sided
+gen torus torus
+gen torus_moved torus --major 2 --minor 0.5 --segments 7 --rings 3 --translate 1,2,3 --rotate 60 --scale 0.5,1,2
+gen bilinear bilinear
+gen bilinear_single bilinear --corners "0,0,0;2,0,0;2,1,1;0,1,0" --cells 1x1 --area-light 1,0.5,3:0.5,0.5
+gen subdivision subdivision
+gen subdivision_scaled subdivision --size 1 --scale -1,1,1 --area-light 0,3,0:1,2:2,3 --light point:1,1,1
+gen sphere_transformed sphere --translate 0,1,0 --rotate 10,20,30 --scale 0.5 --no-normalize
+gen polygon_area polygon --rotate 45 --area-light 0,0,1.5:1,1:4,4 --area-light 1,1,1:0.2,0.2
+gen strip_glb.glb strip --scale 2 --translate -1,0,0
+gen torus_glb.glb torus --rotate 90,0,0
+gen tvertex_glb.glb tvertex --t-value 1
 
-files=("$out"/*.gltf)
+files=("$out"/*.gltf "$out"/*.glb)
 echo "validating ${#files[@]} generated files"
 if ! "$node" "$node_dir/validate_gltf.mjs" "${files[@]}"; then
   echo "FAIL: the Khronos validator found errors in generated scenes" >&2
