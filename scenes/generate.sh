@@ -4,14 +4,11 @@
 #   scenes/generate.sh [path/to/shadelab]      (default: build/src/cli/shadelab)
 #
 # One small glTF per classic topic of local shading (scenes/README.md says which shows what).
-# Two scenes need what `shadelab scene` has no option for, so this script edits the generated JSON
-# with jq: the area light (a node with SHADELAB_fixed_function.areaLight) and the scaled
-# object (a node scale, with and without normalisation).
+# Every scene is written by `shadelab scene` alone; nothing else is needed.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 bin="${1:-$here/../build/src/cli/shadelab}"
 [ -x "$bin" ] || { echo "generate.sh: no shadelab at $bin; build it or pass its path" >&2; exit 2; }
-command -v jq >/dev/null || { echo "generate.sh: needs jq (apt-get install jq)" >&2; exit 2; }
 cd "$here"
 s() { local out="$1"; shift; "$bin" scene "$@" -o "$out.gltf" >/dev/null; echo "$out.gltf"; }
 
@@ -54,19 +51,9 @@ s viewer-local grid --cells 16x16 --shininess 64 --local-viewer
 s color-material polygon --sides 6 --values 1,0.2,1,0.2,1,0.2 --color-material ambient_and_diffuse
 s unlit-vertex-colours polygon --sides 6 --values 1,0,0.5,1,0,0.5 --no-lighting
 
-# Area light against its emulation: no generator option, so a node is added with jq.
-s area-light grid --cells 16x16 --light none >/dev/null
-jq '.nodes += [{"name": "area-light", "translation": [0, 0, 1.5], "extensions": {"SHADELAB_fixed_function":
-      {"areaLight": {"size": [1, 1], "emulation": [4, 4], "ambient": [0, 0, 0, 1], "diffuse": [1, 1, 1, 1],
-       "specular": [1, 1, 1, 1], "attenuation": [1, 0, 0], "spotExponent": 0, "spotCutoff": 180}}}}]
-    | .scenes[0].nodes += [(.nodes | length) - 1]' area-light.gltf > area-light.tmp && mv area-light.tmp area-light.gltf
-echo area-light.gltf
-
-# A scaled object with and without GL_NORMALIZE: a node scale of 0.5 on the sphere.
-for mode in normalize no-normalize; do
-  flag=""; [ "$mode" = no-normalize ] && flag="--no-normalize"
-  s "scaled-$mode" sphere $flag >/dev/null
-  jq '(.nodes[] | select(.name == "sphere")) |= (.scale = [0.5, 0.5, 0.5])' "scaled-$mode.gltf" > "scaled-$mode.tmp" \
-    && mv "scaled-$mode.tmp" "scaled-$mode.gltf"
-  echo "scaled-$mode.gltf"
-done
+# Area light against its emulation: a 1 x 1 rectangle 1.5 above the plane, 4 x 4 point lights.
+s area-light grid --cells 16x16 --area-light 0,0,1.5:1,1:4,4
+# A scaled object with and without GL_NORMALIZE: the sphere's node scaled by 0.5, seen from where
+# the unscaled sphere's default camera stands (so the two differ only in the normals' length).
+s scaled-normalize sphere --scale 0.5 --camera-pos 0,0,2.8744385227280285
+s scaled-no-normalize sphere --scale 0.5 --camera-pos 0,0,2.8744385227280285 --no-normalize
