@@ -54,7 +54,8 @@ void addSceneCommonOptions(CLI::App* cmd, SceneCommonFlags& flags, const std::st
                      "Scale S (uniform) or SX,SY,SZ along the object's local axes; non-zero, negative "
                      "mirrors (default 1)");
 
-  auto* camera = cmd->add_option_group("Camera", "Default: on +Z of the object, framing it");
+  auto* camera = cmd->add_option_group(
+      "Camera", "Default: on world +Z of the (transformed) object, framing its bounding sphere");
   camera->add_option("--camera-pos", c.cameraPos, "Eye position x,y,z (world)");
   camera->add_option("--look-at", c.lookAt, "Point looked at x,y,z (default: the object's centre)");
   camera->add_option("--up", c.up, "Up hint x,y,z (default 0,1,0)");
@@ -73,7 +74,7 @@ void addSceneCommonOptions(CLI::App* cmd, SceneCommonFlags& flags, const std::st
   lights
       ->add_option(
           "--area-light", c.areaLights,
-          "Repeatable: a rectangle light X,Y,Z:W,H[:M,N] (docs/SCENE_FORMAT.md 4.1) centred at X,Y,Z "
+          "Repeatable: a rectangle light X,Y,Z:W,H[:M,N] (docs/SCENE_FORMAT.md section 4.1) centred at X,Y,Z "
           "(world), W x H in its local XY plane, its -Z (emitting side) facing the object's centre; "
           "emulated by M x N point lights in the rasterizer (default 4,4); colours and attenuation "
           "from --light-*")

@@ -3,6 +3,7 @@
 // colours agree closely, and the two silhouettes agree but for a rim of edge pixels. With an
 // object transform this shows the tracer intersects the surface where the node puts it.
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -77,6 +78,8 @@ void expectAgreement(const nlohmann::json& gltf, const std::string& name) {
   const RenderOutput exact = renderWith(scene, render::Method::Trace);
   const RenderOutput mesh = renderWith(scene, render::Method::Phong);
   const Agreement g = compare(exact, mesh);
+  std::printf("%s: %d pixels covered in both, %d of %d in one only, colour difference mean %.5f max %.5f\n",
+              name.c_str(), g.both, g.onlyOne, g.covered, g.meanDifference, g.maxDifference);
   EXPECT_GT(g.both, kSize * kSize / 8) << name << ": the object covers a good part of the image";
   // Silhouettes: a fine tessellation differs from the exact outline by a fraction of a pixel,
   // so only edge pixels may be covered in one image and not the other.
@@ -116,6 +119,7 @@ TEST(GenerateExactRender, AMisplacedSurfaceDisagrees) {
   const Scene movedScene = load(generate::makeTorusScene(o, c), "torus_moved");
   const Agreement g =
       compare(renderWith(still, render::Method::Trace), renderWith(movedScene, render::Method::Phong));
+  std::printf("misplaced: %d of %d covered pixels in one image only\n", g.onlyOne, g.covered);
   EXPECT_GT(g.onlyOne, g.covered / 10);
 }
 
