@@ -136,8 +136,8 @@ TEST(GenerateKinds, BilinearIsTwistedAndPairsIntoQuads) {
   for (const glm::dvec3& pEye : m.positionsEye)
     far = std::max(far, std::abs((modelFromEye * glm::dvec4(pEye, 1.0)).z));
   EXPECT_NEAR(far, 0.5, 1e-6);
-  // The normals are the patch's: for the saddle z = 0.5 (u + v - 2uv) * ... the normal at the
-  // centre (u = v = 1/2) is +Z.
+  // The normals are the patch's: the default saddle is z = u + v - 2uv - 1/2 over x = 2u - 1,
+  // y = 2v - 1, flat at its centre (u = v = 1/2), so the normal there is +Z.
   const std::size_t centre = 4 * 9 + 4;
   EXPECT_NEAR(glm::length(m.normalsEye[centre] - glm::dvec3(0, 0, 1)), 0.0, 1e-6);
   expectFramed(s);
