@@ -76,7 +76,8 @@ void addSceneCommonOptions(CLI::App* cmd, SceneCommonFlags& flags, const std::st
           "--area-light", c.areaLights,
           "Repeatable: a rectangle light X,Y,Z:W,H[:M,N] (docs/SCENE_FORMAT.md section 4.1) centred at X,Y,Z "
           "(world), W x H in its local XY plane, its -Z (emitting side) facing the object's centre; "
-          "emulated by M x N point lights in the rasterizer (default 4,4); colours and attenuation "
+          "emulated by M x N point lights in the rasterizer (default 2,2: GL guarantees 8 lights); colours "
+          "and attenuation "
           "from --light-*")
       ->allow_extra_args(false);
   lights->add_option(

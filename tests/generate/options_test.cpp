@@ -202,7 +202,7 @@ TEST(GenerateOptions, TransformAndAreaLight) {
   const generate::AreaLightSpec a = generate::parseAreaLight("0,1,2:3,4");
   EXPECT_EQ(a.position, glm::dvec3(0, 1, 2));
   EXPECT_EQ(a.size, glm::dvec2(3, 4));
-  EXPECT_EQ(a.emulation, glm::ivec2(4, 4));
+  EXPECT_EQ(a.emulation, glm::ivec2(2, 2));
   EXPECT_EQ(generate::parseAreaLight("0,1,2:3,4:2,8").emulation, glm::ivec2(2, 8));
   glm::dvec3 corners[4];
   generate::parseCorners("0,0,0;1,0,0;1,1,1;0,1,0", "--corners", corners);

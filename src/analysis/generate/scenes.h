@@ -90,7 +90,9 @@ struct TransformSpec {
 struct AreaLightSpec {
   glm::dvec3 position{0.0, 0.0, 1.5};
   glm::dvec2 size{1.0, 1.0};
-  glm::ivec2 emulation{4, 4};  // m x n point lights for the local-model renderers, 1 to 4096 each
+  // m x n point lights for the local-model renderers, 1 to 4096 each; the default 2 x 2 stays
+  // within the 8 lights GL 2.1 guarantees (MAX_LIGHTS), so a GL renderer can draw it.
+  glm::ivec2 emulation{2, 2};
 };
 
 struct CommonOptions {
