@@ -185,7 +185,7 @@ void addInspectCommand(CLI::App& app, CommandResult& result) {
       "what is drawn at that pixel: every term of the lighting model (--method trace), or the rasterizer's "
       "primitive, vertices, barycentrics and interpolated value beside the ground truth (flat, gouraud, "
       "phong)");
-  cmd->add_option("scene", args->scene, "Scene file (.gltf or .glb)")->required();
+  cmd->add_option("scene", args->scene, kSceneFileHelp)->required();
   addViewOptions(cmd, args->view);
   cmd->add_option("--pixel", args->pixel,
                   "X,Y: whole numbers explain the centre sample of pixel X (from the left), Y (file row from "

@@ -32,7 +32,7 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
       app.add_subcommand("render",
                          "Render a scene with the ground-truth tracer (--method trace) or the rasterizer "
                          "(flat, gouraud, phong)");
-  cmd->add_option("scene", args->scene, "Scene file (.gltf or .glb)")->required();
+  cmd->add_option("scene", args->scene, kSceneFileHelp)->required();
   cmd->add_option("-o,--output", args->output, "Output image (.exr float, or .png 8-bit)")->required();
   cmd->add_option("--method", args->method, "trace | flat | gouraud | phong")
       ->capture_default_str()

@@ -15,7 +15,7 @@ namespace {
 
 struct ReportArgs {
   std::vector<std::string> scenes;
-  std::string output, size = "256x256", tessellations = "8,16,32", sweepSpp = "1,4";
+  std::string output, sceneState, size = "256x256", tessellations = "8,16,32", sweepSpp = "1,4";
   int referenceSpp = 16, spp = 1, threads = 0;
   bool noTradeoff = false, noArtefacts = false, quiet = false;
 };
@@ -27,16 +27,19 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
   CLI::App* cmd = app.add_subcommand("report",
                                      "HTML + Markdown comparison report: ground truth, flat, Gouraud, Phong, "
                                      "heatmaps, metrics, plots, artefacts");
-  cmd->add_option(
-      "scenes", args->scenes,
-      "Scene files (.gltf/.glb) and/or sphere-gallery (the generated spheres at --tessellations, with "
-      "the gallery's trade-off plots); none: sphere-gallery");
+  cmd->add_option("scenes", args->scenes,
+                  "Scene files (.gltf/.glb, or meshes .obj/.ply/.stl/.off: docs/MESH_INPUT.md) and/or "
+                  "sphere-gallery (the generated spheres at --tessellations, with "
+                  "the gallery's trade-off plots); none: sphere-gallery");
   cmd->add_option(
          "-o,--output", args->output,
          "Output folder, written whole: a new folder, an empty one, or an earlier report (replaced; a run "
          "that fails leaves it as it was)")
       ->required();
   cmd->add_option("--size", args->size, "Image size WxH (default 256x256)");
+  cmd->add_option(
+      "--scene-state", args->sceneState,
+      std::string(kSceneStateHelp) + "; applied to each scene file, not to the generated spheres");
   cmd->add_option("--tessellations", args->tessellations,
                   "Segment counts: the sphere gallery's spheres, and a file's exact surfaces re-tessellated "
                   "in its trade-off sweep (default 8,16,32)");
@@ -58,6 +61,7 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
     o.referenceSpp = args->referenceSpp;
     o.spp = args->spp;
     o.threads = args->threads;
+    o.sceneStatePath = args->sceneState;
     o.sweep.spps = parseWholeNumberList(args->sweepSpp, "--sweep-spp", 1);
     o.tradeoff = !args->noTradeoff;
     o.artefacts = !args->noArtefacts;

@@ -21,7 +21,7 @@ namespace {
 
 struct TradeoffArgs {
   std::vector<std::string> scenes;
-  std::string size = "256x256";
+  std::string size = "256x256", sceneState;
   std::string tessellations = "8,16,32,64", spps = "1,4", methods;
   int repeat = 1, referenceSpp = 16, threads = 0;
   std::string json, svg;
@@ -43,9 +43,13 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
                                      "Sweep method x tessellation x spp x precision; time and error against "
                                      "an exact high-spp trace; Pareto front");
   cmd->add_option("scenes", args->scenes,
-                  "Scene files (.gltf/.glb), or sphere-gallery (the generated sphere at --tessellations)")
+                  "Scene files (.gltf/.glb, or meshes .obj/.ply/.stl/.off: docs/MESH_INPUT.md), or "
+                  "sphere-gallery (the generated sphere at --tessellations)")
       ->required();
   cmd->add_option("--size", args->size, "Image size WxH (default 256x256)");
+  cmd->add_option(
+      "--scene-state", args->sceneState,
+      std::string(kSceneStateHelp) + "; applied to each scene file, not to the generated spheres");
   cmd->add_option(
       "--tessellations", args->tessellations,
       "Segment counts N: the sphere-gallery's spheres (rings N/2), and a file's sphere, cylinder and torus "
@@ -79,13 +83,19 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
     o.repeat = args->repeat;
     o.referenceSpp = args->referenceSpp;
     o.threads = args->threads;
+    o.sceneStatePath = args->sceneState;
     // Nothing renders until every request and every scene is known to be good.
     report::validateTradeoff(o, "--spp");
     for (const std::string& s : args->scenes) {
       if (s == report::kSphereGallery) continue;
       if (!std::filesystem::exists(s))
-        throw InputError(s, "SCENE", "no such file; give a .gltf/.glb scene or sphere-gallery");
-      (void)loadScene(s, {"", o.viewport, {}});
+        throw InputError(
+            s, "SCENE",
+            "no such file; give a .gltf/.glb scene, a mesh (.obj, .ply, .stl, .off) or sphere-gallery");
+      LoadOptions lo;
+      lo.viewport = o.viewport;
+      lo.sceneStatePath = o.sceneStatePath;
+      (void)loadScene(s, lo);
     }
     auto threads = limitThreads(args->threads);
 

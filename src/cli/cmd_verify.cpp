@@ -23,7 +23,7 @@ namespace shadelab::cli {
 namespace {
 
 struct VerifyArgs {
-  std::string scene, image, method, json, heatmap, camera, channels = "all";
+  std::string scene, image, method, json, heatmap, camera, sceneState, channels = "all";
   int spp = 1, threads = 0, top = 5;
   double tolerate = 0.0;
   bool flipY = false, inputSrgb = false, allowAffine = false, noDiagnosis = false, quiet = false;
@@ -74,6 +74,7 @@ int run(const VerifyArgs& a) {
   LoadOptions load;
   load.cameraName = a.camera;
   load.viewport = options.envelope.viewport;
+  load.sceneStatePath = a.sceneState;
   const Scene scene = loadScene(a.scene, load);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
   const verify::SceneReloader reload = [load,
@@ -106,7 +107,7 @@ void addVerifyCommand(CLI::App& app, CommandResult& result) {
       "Judge another renderer's image of SCENE: is every pixel a value a conforming OpenGL 2.1 "
       "implementation "
       "may produce with this method (exit 0), and if not, which known mistake explains it (exit 2)");
-  cmd->add_option("scene", a->scene, "Scene file (.gltf or .glb)")->required();
+  cmd->add_option("scene", a->scene, kSceneFileHelp)->required();
   cmd->add_option("image", a->image,
                   "The image to judge (PNG 8 or 16 bit, EXR, ...); its size is the render size")
       ->required();
@@ -115,7 +116,10 @@ void addVerifyCommand(CLI::App& app, CommandResult& result) {
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
   cmd->add_option("--spp", a->spp, "Samples per pixel the image was drawn with (1, or k*k box-filtered)")
       ->capture_default_str();
-  cmd->add_option("--camera", a->camera, "Camera node name (default: the first camera depth-first)");
+  cmd->add_option("--camera", a->camera,
+                  "Camera node name (default: the first camera depth-first; with --scene-state, a camera of "
+                  "that file)");
+  cmd->add_option("--scene-state", a->sceneState, kSceneStateHelp);
   cmd->add_option("--threads", a->threads, "0 = all cores; the verdict is identical for any count")
       ->capture_default_str();
   cmd->add_option("--tolerate", a->tolerate,

@@ -34,10 +34,16 @@ void addReportCommand(CLI::App& app, CommandResult& result);
 void addTradeoffCommand(CLI::App& app, CommandResult& result);
 void addVerifyCommand(CLI::App& app, CommandResult& result);
 
-// Options every rendering command shares.
+// Options every rendering command shares. The scene help text of every command that loads one.
+inline constexpr const char* kSceneFileHelp =
+    "Scene file: .gltf or .glb (docs/SCENE_FORMAT.md), or a mesh .obj, .ply, .stl, .off (docs/MESH_INPUT.md)";
+inline constexpr const char* kSceneStateHelp =
+    "A .gltf/.glb whose camera (--camera or the first), lights, scene state and, for a mesh file, first "
+    "material are used instead of the scene's own; its meshes are ignored (docs/MESH_INPUT.md)";
 struct ViewOptions {
   std::string size = "512x512";
   std::string camera;
+  std::string sceneState{};  // --scene-state: LoadOptions::sceneStatePath
   int threads = 0;
 };
 void addViewOptions(CLI::App* command, ViewOptions& view);

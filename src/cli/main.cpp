@@ -17,7 +17,9 @@ namespace shadelab::cli {
 void addViewOptions(CLI::App* command, ViewOptions& view) {
   command->add_option("--size", view.size, "Image size WxH in pixels")->capture_default_str();
   command->add_option("--camera", view.camera,
-                      "Name of the camera node to use (default: the first camera depth-first)");
+                      "Name of the camera node to use (default: the first camera depth-first; with "
+                      "--scene-state, a camera of that file)");
+  command->add_option("--scene-state", view.sceneState, kSceneStateHelp);
   command
       ->add_option("--threads", view.threads,
                    "Worker threads (0: all cores); output is identical for any count")
@@ -56,6 +58,7 @@ Scene loadSceneForCommand(const std::string& path, const ViewOptions& view) {
   LoadOptions options;
   options.cameraName = view.camera;
   options.viewport = parseSize(view.size);
+  options.sceneStatePath = view.sceneState;
   Scene scene = loadScene(path, options);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
   return scene;

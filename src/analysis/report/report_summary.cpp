@@ -199,6 +199,7 @@ ReportPlan planReport(const std::vector<std::string>& sceneArgs, const ReportOpt
   };
   LoadOptions lo;
   lo.viewport = o.viewport;
+  lo.sceneStatePath = o.sceneStatePath;
   for (const std::string& s : sceneArgs.empty() ? std::vector<std::string>{kSphereGallery} : sceneArgs) {
     if (s == kSphereGallery) {
       if (plan.gallery) continue;  // named twice
@@ -209,7 +210,8 @@ ReportPlan planReport(const std::vector<std::string>& sceneArgs, const ReportOpt
       if (!fs::exists(s))
         throw InputError(
             s, "SCENE",
-            "no such file; give .gltf/.glb scenes, sphere-gallery, or none for the default gallery");
+            "no such file; give .gltf/.glb scenes, meshes (.obj, .ply, .stl, .off), sphere-gallery, or none "
+            "for the default gallery");
       addScene(fs::path(s).stem().string(), s, false).scene = loadScene(s, lo);
     }
   }

@@ -53,6 +53,8 @@ struct ReportOptions {
   TradeoffOptions sweep;                // viewport, referenceSpp, threads, tessellations are overridden
   bool artefacts = true;                // the artefacts page (artefacts.html, artefacts/)
   ArtefactSectionOptions artefactRuns;  // viewport is overridden by `viewport`
+  // LoadOptions::sceneStatePath for each scene file ("" = none); not for the sphere gallery.
+  std::string sceneStatePath{};
 };
 
 // One image of a scene page and, for all but the truth, its error against the truth.

@@ -156,6 +156,7 @@ TradeoffResult runTradeoff(const TradeoffGroup& group, const TradeoffOptions& o,
   };
   LoadOptions lo;
   lo.viewport = o.viewport;
+  if (group.name != kSphereGallery) lo.sceneStatePath = o.sceneStatePath;
 
   std::vector<Scene> scenes;
   for (const std::string& p : group.paths) scenes.push_back(loadScene(p, lo));

@@ -54,6 +54,8 @@ struct TradeoffOptions {
   int repeat = 1;
   int referenceSpp = 16;
   int threads = 0;  // 0: all cores; else render::Request::threads
+  // LoadOptions::sceneStatePath for a file group's scene ("" = none); not for the sphere gallery.
+  std::string sceneStatePath{};
 };
 
 struct TradeoffPoint {

@@ -15,6 +15,7 @@
 #include "src/core/scene/gltf_fixed_function.h"
 #include "src/core/scene/gltf_json.h"
 #include "src/core/scene/gltf_polygon.h"
+#include "src/core/scene/mesh_import.h"
 #include "src/core/util/check.h"
 #include "src/core/util/error.h"
 
@@ -151,6 +152,38 @@ glm::dmat4 readNodeTransform(const JsonNode& n) {
   return m;
 }
 
+// §1: no camera in the file. A 45-degree perspective camera on +Z of the world bounding box
+// [lo, hi], looking down -Z at its centre, far enough back that the box's bounding sphere fits
+// both the vertical and the horizontal field of view. `message` says so, for a warning.
+Camera framingCamera(const glm::dvec3& lo, const glm::dvec3& hi, const Viewport& viewport,
+                     std::string& message) {
+  const glm::dvec3 center = 0.5 * (lo + hi);
+  double radius = 0.5 * glm::length(hi - lo);
+  if (!(radius > 0.0) || !std::isfinite(radius)) radius = 1.0;
+  Camera cam;
+  cam.name = "default";
+  cam.isDefault = true;
+  cam.projection = Camera::Projection::Perspective;
+  cam.yfovRadians = 45.0 * 3.14159265358979323846 / 180.0;
+  cam.aspectRatio = 0.0;
+  const double aspect = viewport.aspect();
+  const double halfY = cam.yfovRadians / 2;
+  const double halfX = std::atan(std::tan(halfY) * aspect);
+  const double distance = radius / std::sin(std::min(halfX, halfY));
+  cam.znear = std::max(distance - radius, distance * 1e-3) * 0.5;
+  cam.zfar = std::numeric_limits<double>::infinity();
+  const glm::dvec3 eye = center + glm::dvec3(0.0, 0.0, distance);
+  cam.worldFromEye = glm::dmat4(1.0);
+  cam.worldFromEye[3] = glm::dvec4(eye, 1.0);
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "the file has no camera; using a default perspective camera (yfov 45 degrees) at "
+                "(%.6g, %.6g, %.6g) looking down -Z at the bounding box centre (%.6g, %.6g, %.6g)",
+                eye.x, eye.y, eye.z, center.x, center.y, center.z);
+  message = buf;
+  return cam;
+}
+
 // ---- decoded primitives, in model space ----
 
 struct LocalPrimitive {
@@ -175,22 +208,18 @@ class Loader {
  public:
   Loader(std::string file, const LoadOptions& options) : file_(std::move(file)), options_(options) {}
 
-  Scene load() {
-    const std::vector<unsigned char> bytes = readWholeFile(file_);
+  // The whole scene of a glTF file. With a state file (readStateFile done), the file keeps its
+  // geometry and materials and takes the state file's camera, lights and scene state.
+  Scene load(Loader* view = nullptr) {
+    const std::vector<unsigned char> bytes = readDocument();
     const bool glb = looksLikeGlb(bytes);
-    if (bytes.size() > 0xFFFFFFF0u)
-      throw InputError(file_, "", "the file is larger than 4 GiB, which tinygltf cannot load");
-    const std::string text = glb ? glbJsonChunk(file_, bytes) : std::string(bytes.begin(), bytes.end());
-    doc_ = parseJson(file_, text);
-    root_.emplace(&doc_, "", &file_);
-    scene_.sourceFile = file_;
 
     // 1. Everything the JSON alone can prove, each failure with its path: structure, types,
     //    index ranges, every byte range against the declared buffer lengths, all extensions.
-    checkAsset();
     layout_ = gltf::parseBufferLayout(*root_);
     checkBufferUris(glb);
     scene_.state = gltf::readSceneState((*root_)["extensions"][gltf::kExtension], scene_.warnings);
+    if (view) scene_.state = view->scene_.state;
     if (options_.adjustState) options_.adjustState(scene_.state);
     readMaterials();
     readCameras();
@@ -210,14 +239,65 @@ class Loader {
                        "the scene has no node with a mesh, so there is nothing to render; add a "
                        "mesh node to the scene's node tree");
     decodeAll();
-    chooseCamera();
+    if (view) {
+      view->placeView(worldBounds());
+      scene_.camera = view->scene_.camera;
+      eyeFromWorld_ = view->eyeFromWorld_;
+    } else {
+      chooseCamera();
+    }
     buildMeshes();
-    placeLights();
+    if (view) {
+      scene_.lights = view->scene_.lights;
+      scene_.areaLights = view->scene_.areaLights;
+      scene_.warnings.insert(scene_.warnings.end(), view->scene_.warnings.begin(),
+                             view->scene_.warnings.end());
+    } else {
+      placeLights();
+    }
     return std::move(scene_);
   }
 
+  // A scene-state file (--scene-state), first step: its scene state, materials, cameras,
+  // lights and node tree, checked as in load(). Its meshes are not read (nor its buffers).
+  void readStateFile() {
+    readDocument();
+    scene_.state = gltf::readSceneState((*root_)["extensions"][gltf::kExtension], scene_.warnings);
+    readMaterials();
+    readCameras();
+    readLights();
+    readNodes();
+    checkNoCycles();
+    traverse(sceneRoots());
+  }
+
+  // Second step: the camera (by --camera name, the first, or the framing default around the
+  // geometry it is applied to, given by its world bounds) and the lights in its eye space.
+  void placeView(const std::pair<glm::dvec3, glm::dvec3>& bounds) {
+    externalBounds_ = bounds;
+    chooseCamera();
+    placeLights();
+  }
+
+  const Scene& scene() const { return scene_; }
+  glm::dvec4 baseColorFactor(std::size_t material) const { return materials_[material].baseColorFactor; }
+  const glm::dmat4& eyeFromWorld() const { return eyeFromWorld_; }
+
  private:
   JsonNode root() const { return *root_; }
+
+  std::vector<unsigned char> readDocument() {
+    std::vector<unsigned char> bytes = readWholeFile(file_);
+    const bool glb = looksLikeGlb(bytes);
+    if (bytes.size() > 0xFFFFFFF0u)
+      throw InputError(file_, "", "the file is larger than 4 GiB, which tinygltf cannot load");
+    const std::string text = glb ? glbJsonChunk(file_, bytes) : std::string(bytes.begin(), bytes.end());
+    doc_ = parseJson(file_, text);
+    root_.emplace(&doc_, "", &file_);
+    scene_.sourceFile = file_;
+    checkAsset();
+    return bytes;
+  }
   void warn(const std::string& w) { scene_.warnings.push_back(w); }
 
   void checkAsset() {
@@ -833,10 +913,8 @@ class Loader {
     return r;
   }
 
-  // §1: no camera in the file. A 45-degree perspective camera on +Z of the world bounding box,
-  // looking down -Z at its centre, far enough back that the box's bounding sphere fits both
-  // the vertical and the horizontal field of view.
-  void defaultCamera() {
+  // The world bounding box of every drawn vertex.
+  std::pair<glm::dvec3, glm::dvec3> worldBounds() const {
     glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
     for (const MeshInstance& inst : instances_)
       for (const LocalPrimitive& p : local_[inst.mesh])
@@ -845,32 +923,17 @@ class Loader {
           lo = glm::min(lo, w);
           hi = glm::max(hi, w);
         }
-    const glm::dvec3 center = 0.5 * (lo + hi);
-    double radius = 0.5 * glm::length(hi - lo);
-    if (!(radius > 0.0) || !std::isfinite(radius)) radius = 1.0;
-    Camera cam;
-    cam.name = "default";
-    cam.isDefault = true;
-    cam.projection = Camera::Projection::Perspective;
-    cam.yfovRadians = 45.0 * 3.14159265358979323846 / 180.0;
-    cam.aspectRatio = 0.0;
-    const double aspect = options_.viewport.aspect();
-    const double halfY = cam.yfovRadians / 2;
-    const double halfX = std::atan(std::tan(halfY) * aspect);
-    const double distance = radius / std::sin(std::min(halfX, halfY));
-    cam.znear = std::max(distance - radius, distance * 1e-3) * 0.5;
-    cam.zfar = std::numeric_limits<double>::infinity();
-    const glm::dvec3 eye = center + glm::dvec3(0.0, 0.0, distance);
-    cam.worldFromEye = glm::dmat4(1.0);
-    cam.worldFromEye[3] = glm::dvec4(eye, 1.0);
-    scene_.camera = cam;
-    eyeFromWorld_ = glm::inverse(cam.worldFromEye);
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "the file has no camera; using a default perspective camera (yfov 45 degrees) at "
-                  "(%.6g, %.6g, %.6g) looking down -Z at the bounding box centre (%.6g, %.6g, %.6g)",
-                  eye.x, eye.y, eye.z, center.x, center.y, center.z);
-    warn(file_ + ": " + buf);
+    return {lo, hi};
+  }
+
+  // §1: no camera in the file: framingCamera around the geometry (this file's, or for a state
+  // file the geometry it is applied to).
+  void defaultCamera() {
+    const auto [lo, hi] = externalBounds_ ? *externalBounds_ : worldBounds();
+    std::string message;
+    scene_.camera = framingCamera(lo, hi, options_.viewport, message);
+    eyeFromWorld_ = glm::inverse(scene_.camera.worldFromEye);
+    warn(file_ + ": " + message);
   }
 
   // ---- flattening into eye space ----
@@ -1073,13 +1136,145 @@ class Loader {
   std::vector<std::vector<LocalPrimitive>> local_;
   glm::dmat4 eyeFromWorld_{1.0};
   bool texturesSeen_ = false;
+  std::optional<std::pair<glm::dvec3, glm::dvec3>> externalBounds_;  // a state file's geometry
 };
+
+// ---- user meshes (docs/MESH_INPUT.md) ----
+
+std::pair<glm::dvec3, glm::dvec3> boundsOf(const std::vector<ImportedMesh>& meshes) {
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (const ImportedMesh& m : meshes)
+    for (const glm::dvec3& p : m.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  return {lo, hi};
+}
+
+// The light of a mesh without a scene state: the one `shadelab scene` gives its scenes by
+// default (src/analysis/generate/scenes.cpp, defaultDirectionalLight): directional, shining
+// along world (-1, -1, -1), ambient black, diffuse and specular white, GL's attenuation.
+Light defaultMeshLight(const glm::dmat4& eyeFromWorld) {
+  Light l;
+  l.name = "default";
+  l.type = LightType::Directional;
+  const glm::dvec3 towardEye = normalizeOrZero(transformVector(eyeFromWorld, glm::dvec3(1.0, 1.0, 1.0)));
+  l.positionEye = glm::dvec4(towardEye, 0.0);
+  l.spotDirectionEye = -towardEye;
+  l.ambient = {0.0, 0.0, 0.0, 1.0};
+  l.diffuse = {1.0, 1.0, 1.0, 1.0};
+  l.specular = {1.0, 1.0, 1.0, 1.0};
+  l.attenuation = {1.0, 0.0, 0.0};
+  return l;
+}
+
+Scene loadMeshScene(const std::string& path, const LoadOptions& options) {
+  ImportedFile imported = importMeshFileWithWarnings(path);
+  Scene scene;
+  scene.sourceFile = path;
+  scene.warnings = std::move(imported.warnings);
+  const auto bounds = boundsOf(imported.meshes);
+  std::optional<Material> stateMaterial;
+  glm::dvec4 baseColor(1.0);
+  if (!options.sceneStatePath.empty()) {
+    Loader view(options.sceneStatePath, options);
+    view.readStateFile();
+    scene.state = view.scene().state;
+    if (options.adjustState) options.adjustState(scene.state);
+    view.placeView(bounds);
+    scene.camera = view.scene().camera;
+    scene.lights = view.scene().lights;
+    scene.areaLights = view.scene().areaLights;
+    if (!view.scene().materials.empty()) {
+      stateMaterial = view.scene().materials.front();
+      baseColor = view.baseColorFactor(0);
+    }
+    scene.warnings.insert(scene.warnings.end(), view.scene().warnings.begin(), view.scene().warnings.end());
+  } else {
+    if (!options.cameraName.empty())
+      throw InputError(path, "--camera",
+                       "'" + options.cameraName +
+                           "': a mesh file has no cameras; give the camera in a --scene-state file "
+                           "(docs/MESH_INPUT.md)");
+    if (options.adjustState) options.adjustState(scene.state);
+    std::string message;
+    scene.camera = framingCamera(bounds.first, bounds.second, options.viewport, message);
+    scene.lights.push_back(defaultMeshLight(glm::inverse(scene.camera.worldFromEye)));
+    scene.warnings.push_back(path +
+                             ": no --scene-state given, so the defaults of docs/MESH_INPUT.md apply: a "
+                             "framing camera, one directional light along (-1, -1, -1), the GL default "
+                             "material and the default scene state");
+    scene.warnings.push_back(path + ": " + message);
+  }
+  if (stateMaterial) scene.materials.push_back(*stateMaterial);
+
+  const glm::dmat4 eyeFromWorld = glm::inverse(scene.camera.worldFromEye);
+  const glm::dmat3 normalEyeFromWorld = normalMatrix(eyeFromWorld);
+  const bool first = scene.state.provokingVertex == ProvokingVertex::First;
+  bool colorsHidden = false;
+  for (std::size_t k = 0; k < imported.meshes.size(); ++k) {
+    ImportedMesh& in = imported.meshes[k];
+    Mesh mesh;
+    mesh.name = in.name + " of " + path;
+    mesh.meshIndex = int(k);
+    mesh.eyeFromModel = eyeFromWorld;  // the import applied the file's node transforms
+    mesh.normalEyeFromModel = normalEyeFromWorld;
+    mesh.positionsEye.reserve(in.positions.size());
+    for (const glm::dvec3& p : in.positions) {
+      const glm::dvec3 e = transformPoint(eyeFromWorld, p);
+      if (!std::isfinite(e.x) || !std::isfinite(e.y) || !std::isfinite(e.z))
+        throw InputError(path, in.name,
+                         "transforming its positions into eye space overflows to a non-finite number; "
+                         "reduce the positions");
+      mesh.positionsEye.push_back(e);
+    }
+    mesh.normalsEye.reserve(in.normals.size());
+    for (const glm::dvec3& n : in.normals) {
+      const glm::dvec3 ne = transformNormal(normalEyeFromWorld, n);
+      mesh.normalsEye.push_back(scene.state.normalize ? normalizeOrZero(ne) : ne);
+    }
+    // As COLOR_0 of glTF: baseColorFactor * colour (a factor of 1 without a state material).
+    mesh.colors.reserve(in.colors.size());
+    for (const glm::dvec4& c : in.colors) mesh.colors.push_back(baseColor * c);
+    mesh.triangles.reserve(in.indices.size() / 3);
+    for (std::size_t i = 0; i + 2 < in.indices.size(); i += 3)
+      mesh.triangles.push_back({{in.indices[i], in.indices[i + 1], in.indices[i + 2]}, first ? 0u : 2u});
+    mesh.facetNormalsEye.reserve(mesh.triangles.size());
+    for (const Triangle& t : mesh.triangles) {
+      const glm::dvec3& a = mesh.positionsEye[t.v[0]];
+      const glm::dvec3& b = mesh.positionsEye[t.v[1]];
+      const glm::dvec3& c = mesh.positionsEye[t.v[2]];
+      mesh.facetNormalsEye.push_back(normalizeOrZero(glm::cross(b - a, c - a)));
+    }
+    mesh.material = stateMaterial ? 0 : -1;
+    // The plain-glTF rule of docs/SCENE_FORMAT.md §3, as for a primitive with COLOR_0.
+    mesh.vertexColorDrivesMaterial = stateMaterial && !stateMaterial->hasExtension &&
+                                     mesh.hasVertexColors() && !scene.state.colorMaterial.enabled;
+    if (mesh.hasVertexColors() && scene.state.lighting && !scene.state.colorMaterial.enabled &&
+        !mesh.vertexColorDrivesMaterial)
+      colorsHidden = true;
+    scene.meshes.push_back(std::move(mesh));
+  }
+  if (colorsHidden)
+    scene.warnings.push_back(path +
+                             ": the mesh has vertex colours, but with lighting on and colorMaterial off "
+                             "they do not show (docs/SCENE_FORMAT.md §3); give a --scene-state with "
+                             "colorMaterial enabled, or lighting off");
+  return scene;
+}
 
 }  // namespace
 
 Scene loadScene(const std::string& path, const LoadOptions& options) {
+  if (isMeshFilePath(path)) return loadMeshScene(path, options);
+  if (options.sceneStatePath.empty()) {
+    Loader loader(path, options);
+    return loader.load();
+  }
+  Loader view(options.sceneStatePath, options);
+  view.readStateFile();
   Loader loader(path, options);
-  return loader.load();
+  return loader.load(&view);
 }
 
 }  // namespace shadelab

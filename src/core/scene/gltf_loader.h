@@ -1,4 +1,7 @@
-// Loads a .gltf or .glb scene (docs/SCENE_FORMAT.md, sections 1 to 5) into the render-ready Scene.
+// Loads a .gltf or .glb scene (docs/SCENE_FORMAT.md, sections 1 to 5) into the render-ready Scene;
+// or, by the extension (.obj, .ply, .stl, .off, any case), a user's mesh through mesh_import.h,
+// with the camera, lights, material and scene state of LoadOptions::sceneStatePath or the
+// defaults of docs/MESH_INPUT.md.
 //
 // The loader is the only code that sees glTF. It validates everything the contract says can
 // break and throws InputError with the file, the JSON path and what to fix; it never crashes
@@ -37,6 +40,10 @@ struct LoadOptions {
   // loads as if its extension said what this leaves there (verify renders its catalogue of
   // wrong behaviours this way: provokingVertex, normalize).
   std::function<void(SceneState&)> adjustState;
+  // A .gltf or .glb whose camera (by cameraName, else the first), lights, area lights and root
+  // scene state replace the input's, and whose first material a mesh file's meshes take; its
+  // own meshes are ignored (docs/MESH_INPUT.md, "--scene-state"). "" = none.
+  std::string sceneStatePath{};
 };
 
 Scene loadScene(const std::string& path, const LoadOptions& options = {});
