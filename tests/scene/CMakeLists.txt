@@ -7,3 +7,7 @@ shadelab_add_gtest(scene_tests LABEL unit SOURCES
   loader_fuzz_test.cpp
   retessellate_test.cpp
   LIBS shadelab::generate)
+# User meshes (.obj, .ply, .stl, .off) through assimp, and --scene-state (docs/MESH_INPUT.md).
+shadelab_add_gtest(mesh_import_tests LABEL unit SOURCES mesh_import_test.cpp LIBS shadelab::render)
+shadelab_add_gtest(mesh_broken_tests LABEL unit SOURCES mesh_broken_test.cpp)
+shadelab_add_gtest(mesh_cli_tests LABEL integration SOURCES mesh_cli_test.cpp)

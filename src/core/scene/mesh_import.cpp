@@ -417,39 +417,89 @@ void checkStl(const std::string& file, const std::string& bytes) {
   }
   std::size_t i = 0;
   while (i < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[i]))) ++i;
-  if (bytes.compare(i, 5, "solid") == 0) return;  // ascii; assimp reads it
+  const bool text = bytes.find('\0') == std::string::npos;
+  if (bytes.compare(i, 5, "solid") == 0 && text) return;  // ascii; assimp reads it
   if (bytes.size() < 84)
     throw InputError(file, "",
                      "is " + std::to_string(bytes.size()) +
-                         " bytes: too short for a binary STL (84-byte header) and it does not start "
-                         "with 'solid' (ASCII STL)");
+                         " bytes: too short for a binary STL (84-byte header), and " +
+                         (text ? "it does not start with 'solid' (ASCII STL)"
+                               : "it holds binary data, so it is not an ASCII STL"));
   std::uint32_t n = 0;
   std::memcpy(&n, bytes.data() + 80, 4);
   throw InputError(file, "binary STL header",
                    "declares " + std::to_string(n) + " triangles, which take 84 + 50 x " + std::to_string(n) +
                        " = " + std::to_string(84 + 50 * std::uint64_t(n)) + " bytes, but the file has " +
-                       std::to_string(bytes.size()) + " (truncated?); an ASCII STL starts with 'solid'");
+                       std::to_string(bytes.size()) +
+                       (text ? " (truncated?); an ASCII STL starts with 'solid'"
+                             : " (truncated?); it holds binary data, so it is not an ASCII STL"));
 }
 
-// ---- OFF: the declared counts against the numbers in the file ----
+// ---- OFF: line by line, as assimp reads it ----
+//
+// assimp's OFF importer replaces an out-of-range vertex index by the last vertex without a
+// word, so the indices are checked here, with their lines.
 
 void checkOff(const std::string& file, const std::string& text) {
-  std::vector<std::string> tok = splitWhitespace(text.substr(0, std::min<std::size_t>(text.size(), 4096)));
-  // Comments in the first lines are rare; assimp reads the counts after the keyword.
-  std::size_t k = 0;
-  if (k < tok.size() && tok[k].find("OFF") != std::string::npos) ++k;
-  long long nv = 0, nf = 0;
-  if (k + 1 >= tok.size() || !parseInteger(tok[k], nv) || !parseInteger(tok[k + 1], nf) || nv < 0 || nf < 0)
-    throw InputError(file, "header",
-                     "an OFF file starts with 'OFF' and the vertex and face counts; write 'OFF', then "
-                     "'NV NF 0'");
-  // Every vertex takes three numbers and every face at least four; at least two bytes each.
-  const double needed = 2.0 * (3.0 * double(nv) + 4.0 * double(nf));
-  if (needed > double(text.size()) + 16)
-    throw InputError(file, "header",
-                     "declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-                         " faces, more than the file's " + std::to_string(text.size()) +
-                         " bytes can hold (truncated?)");
+  std::size_t pos = 0, lineNo = 0;
+  // The next line with content (comments after '#' removed), split; false at the end.
+  const auto nextLine = [&](std::vector<std::string>& tok) {
+    while (pos < text.size()) {
+      std::size_t end = text.find('\n', pos);
+      if (end == std::string::npos) end = text.size();
+      std::string line = text.substr(pos, end - pos);
+      pos = end + 1;
+      ++lineNo;
+      const std::size_t hash = line.find('#');
+      if (hash != std::string::npos) line.erase(hash);
+      tok = splitWhitespace(line);
+      if (!tok.empty()) return true;
+    }
+    return false;
+  };
+  std::vector<std::string> tok;
+  if (!nextLine(tok) || tok[0].find("OFF") == std::string::npos)
+    throw InputError(file, lineLabel(lineNo ? lineNo : 1), "an OFF file starts with the keyword 'OFF'");
+  if (tok.size() == 1 && !nextLine(tok))
+    throw InputError(file, lineLabel(lineNo), "the file ends before the vertex and face counts");
+  const std::size_t countsAt = tok[0].find("OFF") != std::string::npos ? 1 : 0;
+  long long nv = -1, nf = -1;
+  if (tok.size() < countsAt + 2 || !parseInteger(tok[countsAt], nv) || !parseInteger(tok[countsAt + 1], nf) ||
+      nv < 0 || nf < 0 || nv > 0xFFFFFFFFll || nf > 0xFFFFFFFFll)
+    throw InputError(file, lineLabel(lineNo), "write the counts as 'NV NF NE' (whole numbers), after 'OFF'");
+  const std::size_t countsLine = lineNo;
+  const auto ended = [&](const char* what, long long i, long long n) {
+    throw InputError(file, lineLabel(lineNo),
+                     std::string("the file ends at ") + what + " " + std::to_string(i) + " of the " +
+                         std::to_string(n) + " that line " + std::to_string(countsLine) +
+                         " declares (truncated?); fix the counts or complete the file");
+  };
+  for (long long v = 0; v < nv; ++v) {
+    if (!nextLine(tok)) ended("vertex", v, nv);
+    if (tok.size() < 3)
+      throw InputError(file, lineLabel(lineNo), "vertex " + std::to_string(v) + " needs 3 numbers, 'X Y Z'");
+    for (std::size_t k = 0; k < 3; ++k) {
+      double x = 0;
+      if (!parseDouble(tok[k], x) || !std::isfinite(x))
+        throw InputError(file, lineLabel(lineNo),
+                         "vertex " + std::to_string(v) + ": '" + tok[k] + "' is not a finite number");
+    }
+  }
+  for (long long f = 0; f < nf; ++f) {
+    if (!nextLine(tok)) ended("face", f, nf);
+    long long n = 0;
+    if (!parseInteger(tok[0], n) || n < 0 || std::size_t(n) + 1 > tok.size())
+      throw InputError(file, lineLabel(lineNo),
+                       "face " + std::to_string(f) + " must be 'N I1 ... IN' with N vertex indices");
+    for (long long k = 1; k <= n; ++k) {
+      long long index = -1;
+      if (!parseInteger(tok[std::size_t(k)], index) || index < 0 || index >= nv)
+        throw InputError(file, lineLabel(lineNo),
+                         "face " + std::to_string(f) + ": vertex index " + tok[std::size_t(k)] +
+                             " >= " + std::to_string(nv) +
+                             " vertices; indices count from 0 and must be below the vertex count");
+    }
+  }
 }
 
 // ---- after assimp ----

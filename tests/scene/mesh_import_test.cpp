@@ -1,0 +1,332 @@
+// User meshes through the Open Asset Import Library (src/core/scene/mesh_import.h) and
+// loadScene's mesh path with --scene-state (docs/MESH_INPUT.md), on the hand-written files of
+// tests/data/meshes and on files the tests write.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "src/core/scene/mesh_import.h"
+#include "src/render/render.h"
+#include "tests/scene/loader_test_util.h"
+#include "tests/support/files.h"
+#include "tests/support/temp_dir.h"
+
+namespace shadelab::test {
+namespace {
+
+std::string meshFile(const std::string& name) {
+  return std::string(SHADELAB_TEST_DATA) + "/meshes/" + name;
+}
+
+std::string writeMesh(const std::string& name, const std::string& text) {
+  return writeFile(tempDir("mesh-import-tests") / name, text);
+}
+
+// The InputError loading `path` throws (fails the test if it loads).
+InputError meshError(const std::string& path, const LoadOptions& o = {}) {
+  try {
+    (void)loadScene(path, o);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << path << " loaded without an error";
+  return InputError("", "", "");
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// A state file: one camera at (0, 0, 5) looking down -Z, one point light at (0, 3, 0), a
+// fixed-function material and scene state, and a mesh of its own that must be ignored.
+GltfBuilder stateFile() {
+  GltfBuilder b;
+  const int cam = b.addCamera({{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.5}}}});
+  b.addNode({{"name", "front"}, {"camera", cam}, {"translation", {0.0, 0.0, 5.0}}});
+  const int cam2 =
+      b.addCamera({{"type", "orthographic"},
+                   {"orthographic", {{"xmag", 2.0}, {"ymag", 2.0}, {"znear", 0.1}, {"zfar", 50.0}}}});
+  b.addNode({{"name", "top"}, {"camera", cam2}, {"translation", {0.0, 0.0, 9.0}}});
+  const int light = b.addLight({{"type", "point"}, {"color", {1.0, 0.5, 0.25}}});
+  b.addNode({{"name", "bulb"},
+             {"translation", {0.0, 3.0, 0.0}},
+             {"extensions", {{"KHR_lights_punctual", {{"light", light}}}}}});
+  b.addMaterial({{"name", "red"},
+                 {"extensions",
+                  {{"SHADELAB_fixed_function",
+                    {{"front",
+                      {{"ambient", {0.1, 0.0, 0.0, 1.0}},
+                       {"diffuse", {0.9, 0.1, 0.1, 1.0}},
+                       {"specular", {0.5, 0.5, 0.5, 1.0}},
+                       {"emission", {0.0, 0.0, 0.0, 1.0}},
+                       {"shininess", 20.0}}}}}}}});
+  b.rootExtension() = {{"lightModel", {{"twoSide", true}}},
+                       {"fog", {{"mode", "linear"}, {"start", 1.0}, {"end", 20.0}}}};
+  b.addNode({{"name", "ignored"}, {"mesh", b.addMesh(Json::array({b.triangle()}))}});
+  return b;
+}
+
+// ---- each format: counts, normals, colours ----
+
+TEST(mesh_import, ObjWithNormalsKeepsThem) {
+  const std::vector<ImportedMesh> m = importMeshFile(meshFile("quad_normals.obj"));
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].name, "mesh 'quad'");
+  EXPECT_EQ(m[0].indices.size(), 6u);
+  EXPECT_EQ(m[0].positions.size(), 6u);  // assimp gives an OBJ one vertex per face corner
+  ASSERT_EQ(m[0].normals.size(), m[0].positions.size());
+  for (const glm::dvec3& n : m[0].normals) expectNear(n, {0.0, 0.0, 1.0});
+  EXPECT_TRUE(m[0].colors.empty());
+}
+
+TEST(mesh_import, ObjWithoutNormalsGetsNoneAndFlatFacetNormals) {
+  const std::vector<ImportedMesh> m = importMeshFile(meshFile("tetra.obj"));
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].indices.size(), 12u);
+  EXPECT_TRUE(m[0].normals.empty());  // nothing generated
+  const Scene s = loadScene(meshFile("tetra.obj"));
+  ASSERT_EQ(s.meshes.size(), 1u);
+  EXPECT_FALSE(s.meshes[0].hasVertexNormals());
+  EXPECT_EQ(s.triangleCount(), 4u);
+  // Face "f 1 3 2" is the z = 0 face wound to face -Z.
+  expectNear(s.meshes[0].facetNormalsEye[0], {0.0, 0.0, -1.0});
+}
+
+TEST(mesh_import, ObjObjectsAreSeparateMeshesAndPolygonsAreTriangulated) {
+  const ImportedFile f = importMeshFileWithWarnings(meshFile("two_objects.obj"));
+  ASSERT_EQ(f.meshes.size(), 2u);
+  EXPECT_EQ(f.meshes[0].name, "mesh 'tri'");
+  EXPECT_EQ(f.meshes[0].indices.size(), 3u);
+  EXPECT_EQ(f.meshes[1].name, "mesh 'square'");
+  EXPECT_EQ(f.meshes[1].indices.size(), 6u);  // the quad: two triangles
+  ASSERT_EQ(f.warnings.size(), 1u);           // the line "l 4 6"
+  EXPECT_TRUE(contains(f.warnings[0], "0 point(s) and 1 line(s) are dropped")) << f.warnings[0];
+}
+
+TEST(mesh_import, PlyColoursAsciiAndBinaryAgree) {
+  for (const char* name : {"colors_ascii.ply", "colors_binary.ply"}) {
+    SCOPED_TRACE(name);
+    const std::vector<ImportedMesh> m = importMeshFile(meshFile(name));
+    ASSERT_EQ(m.size(), 1u);
+    EXPECT_EQ(m[0].positions.size(), 4u);  // PLY keeps its vertices
+    EXPECT_EQ(m[0].indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+    EXPECT_TRUE(m[0].normals.empty());
+    ASSERT_EQ(m[0].colors.size(), 4u);
+    expectNear(m[0].colors[0], {1.0, 0.0, 0.0, 1.0});
+    expectNear(m[0].colors[1], {0.0, 1.0, 0.0, 1.0});
+    expectNear(m[0].colors[2], {0.0, 0.0, 1.0, 1.0});
+    expectNear(m[0].colors[3], {1.0, 1.0, 1.0, 1.0});
+  }
+}
+
+TEST(mesh_import, StlAsciiAndBinaryAreTriangleSoupsWithoutNormals) {
+  for (const char* name : {"tri_ascii.stl", "tri_binary.stl"}) {
+    SCOPED_TRACE(name);
+    const std::vector<ImportedMesh> m = importMeshFile(meshFile(name));
+    ASSERT_EQ(m.size(), 1u);
+    EXPECT_EQ(m[0].positions.size(), 6u);  // not welded
+    EXPECT_EQ(m[0].indices.size(), 6u);
+    EXPECT_TRUE(m[0].normals.empty());  // the facet normals (one is 0 0 0) are not vertex normals
+    const Scene s = loadScene(meshFile(name));
+    expectNear(s.meshes[0].facetNormalsEye[1], {0.0, 0.0, 1.0});
+  }
+}
+
+TEST(mesh_import, OffLoads) {
+  const std::string path = writeMesh("square.OFF", "OFF\n4 1 0\n-1 -1 0\n1 -1 0\n1 1 0\n-1 1 0\n4 0 1 2 3\n");
+  const std::vector<ImportedMesh> m = importMeshFile(path);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].positions.size(), 4u);
+  EXPECT_EQ(m[0].indices.size(), 6u);
+}
+
+TEST(mesh_import, ExtensionsAreCaseInsensitive) {
+  EXPECT_TRUE(isMeshFilePath("a/B.OBJ"));
+  EXPECT_TRUE(isMeshFilePath("x.Ply"));
+  EXPECT_TRUE(isMeshFilePath("x.stl"));
+  EXPECT_TRUE(isMeshFilePath("x.off"));
+  EXPECT_FALSE(isMeshFilePath("x.gltf"));
+  EXPECT_FALSE(isMeshFilePath("x.glb"));
+  EXPECT_FALSE(isMeshFilePath("obj"));
+}
+
+// ---- loadScene: the defaults ----
+
+TEST(mesh_scene, DefaultsAreFramingCameraOneDirectionalLightGlMaterialDefaultState) {
+  const Scene s = loadScene(meshFile("quad_normals.obj"));
+  EXPECT_TRUE(s.camera.isDefault);
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].type, LightType::Directional);
+  // Toward the light: world (1, 1, 1) normalised; the default camera does not rotate.
+  expectNear(glm::dvec3(s.lights[0].positionEye), glm::normalize(glm::dvec3(1.0, 1.0, 1.0)));
+  EXPECT_EQ(s.lights[0].positionEye.w, 0.0);
+  expectNear(s.lights[0].ambient, {0.0, 0.0, 0.0, 1.0});
+  expectNear(s.lights[0].diffuse, {1.0, 1.0, 1.0, 1.0});
+  EXPECT_TRUE(s.materials.empty());
+  EXPECT_EQ(s.meshes[0].material, -1);
+  EXPECT_TRUE(s.state.lighting);
+  EXPECT_FALSE(s.state.twoSide);
+  EXPECT_TRUE(hasWarning(s, "no --scene-state given"));
+  EXPECT_TRUE(hasWarning(s, "using a default perspective camera"));
+}
+
+TEST(mesh_scene, HiddenVertexColoursAreWarnedAbout) {
+  const Scene s = loadScene(meshFile("colors_ascii.ply"));
+  EXPECT_TRUE(s.meshes[0].hasVertexColors());
+  EXPECT_TRUE(hasWarning(s, "they do not show"));
+}
+
+TEST(mesh_scene, CameraNameWithoutStateFileIsRefused) {
+  LoadOptions o;
+  o.cameraName = "front";
+  const InputError e = meshError(meshFile("quad_normals.obj"), o);
+  EXPECT_EQ(e.where(), "--camera");
+  EXPECT_TRUE(contains(e.problem(), "--scene-state")) << e.what();
+}
+
+// The OBJ quad with normals against the same quad written as glTF (4 shared vertices), both
+// without camera, lit by the same state file's light: the same triangles, and the same image.
+TEST(mesh_scene, ObjRendersLikeTheSameMeshAsGltf) {
+  GltfBuilder g;
+  const std::vector<float> pos{-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+  const std::vector<float> nrm{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+  g.addNode({{"mesh", g.addMesh(Json::array(
+                          {{{"attributes", {{"POSITION", g.addVec3(pos)}, {"NORMAL", g.addVec3(nrm)}}},
+                            {"indices", g.addIndices({0, 1, 2, 0, 2, 3})}}}))}});
+  GltfBuilder st;
+  const int light = st.addLight({{"type", "directional"}});
+  st.addNode({{"name", "sun"},
+              {"rotation", {-0.2, 0.1, 0.0, 0.97}},
+              {"extensions", {{"KHR_lights_punctual", {{"light", light}}}}}});
+  st.rootExtension() = {{"specularModel", "blinn"}};
+  LoadOptions o;
+  o.viewport = {24, 16};
+  o.sceneStatePath = st.write("quad_state.gltf");
+  const Scene fromGltf = loadScene(g.write("quad.gltf"), o);
+  const Scene fromObj = loadScene(meshFile("quad_normals.obj"), o);
+  ASSERT_EQ(fromObj.triangleCount(), fromGltf.triangleCount());
+  ASSERT_EQ(fromObj.lights.size(), 1u);
+  ASSERT_EQ(fromGltf.lights.size(), 1u);
+  expectNear(fromObj.lights[0].positionEye, fromGltf.lights[0].positionEye);
+  expectNear(glm::dvec3(fromObj.camera.worldFromEye[3]), glm::dvec3(fromGltf.camera.worldFromEye[3]));
+  const Mesh& a = fromObj.meshes[0];
+  const Mesh& b = fromGltf.meshes[0];
+  for (std::size_t t = 0; t < a.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      expectNear(a.positionsEye[a.triangles[t].v[c]], b.positionsEye[b.triangles[t].v[c]], 0.0);
+      expectNear(a.cornerNormalEye(t, c), b.cornerNormalEye(t, c), 0.0);
+    }
+  for (render::Method m : {render::Method::Gouraud, render::Method::Phong, render::Method::Trace}) {
+    render::Request r;
+    r.method = m;
+    r.viewport = o.viewport;
+    r.progress = false;
+    const RenderOutput ia = render::render(fromObj, r), ib = render::render(fromGltf, r);
+    int lit = 0;
+    for (int y = 0; y < o.viewport.height; ++y)
+      for (int x = 0; x < o.viewport.width; ++x)
+        for (int ch = 0; ch < 3; ++ch) {
+          EXPECT_EQ(ia.color.at(x, y, ch), ib.color.at(x, y, ch)) << x << "," << y;
+          lit += ia.color.at(x, y, ch) > 0.0f;
+        }
+    EXPECT_GT(lit, 0) << "the quad is drawn and lit";
+  }
+}
+
+// ---- --scene-state ----
+
+TEST(mesh_scene, StateFileGivesCameraLightsMaterialAndState) {
+  LoadOptions o;
+  o.sceneStatePath = stateFile().write("state.gltf");
+  const Scene s = loadScene(meshFile("colors_ascii.ply"), o);
+  EXPECT_FALSE(s.camera.isDefault);
+  EXPECT_EQ(s.camera.name, "front");
+  expectNear(glm::dvec3(s.camera.worldFromEye[3]), {0.0, 0.0, 5.0});
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].type, LightType::Point);
+  expectNear(s.lights[0].positionEye, {0.0, 3.0, -5.0, 1.0});  // eye space of "front"
+  ASSERT_EQ(s.materials.size(), 1u);
+  EXPECT_EQ(s.materials[0].name, "red");
+  expectNear(s.materials[0].front.diffuse, {0.9, 0.1, 0.1, 1.0});
+  EXPECT_EQ(s.meshes.size(), 1u);  // the state file's own triangle is not drawn
+  EXPECT_EQ(s.meshes[0].material, 0);
+  EXPECT_TRUE(s.state.twoSide);
+  EXPECT_EQ(s.state.fog.mode, FogMode::Linear);
+  EXPECT_FALSE(hasWarning(s, "no --scene-state given"));
+  expectNear(s.meshes[0].positionsEye[0], {-1.0, -1.0, -5.0});
+}
+
+TEST(mesh_scene, StateFileCameraByName) {
+  LoadOptions o;
+  o.sceneStatePath = stateFile().write("state.gltf");
+  o.cameraName = "top";
+  const Scene s = loadScene(meshFile("quad_normals.obj"), o);
+  EXPECT_EQ(s.camera.name, "top");
+  EXPECT_EQ(s.camera.projection, Camera::Projection::Orthographic);
+  o.cameraName = "nope";
+  const InputError e = meshError(meshFile("quad_normals.obj"), o);
+  EXPECT_EQ(e.file(), o.sceneStatePath);
+  EXPECT_TRUE(contains(e.problem(), "'front', 'top'")) << e.what();
+}
+
+TEST(mesh_scene, StateFileWithoutCameraFramesTheInputMesh) {
+  GltfBuilder st;
+  st.rootExtension() = {{"lighting", false}};
+  LoadOptions o;
+  o.sceneStatePath = st.write("no_camera_state.gltf");
+  const Scene s = loadScene(meshFile("quad_normals.obj"), o);
+  const Scene d = loadScene(meshFile("quad_normals.obj"));
+  EXPECT_TRUE(s.camera.isDefault);
+  expectNear(glm::dvec3(s.camera.worldFromEye[3]), glm::dvec3(d.camera.worldFromEye[3]));
+  EXPECT_TRUE(s.lights.empty());  // the state file's lights: none
+  EXPECT_FALSE(s.state.lighting);
+}
+
+TEST(mesh_scene, StateFileOnGltfInputKeepsGeometryAndMaterials) {
+  GltfBuilder g;
+  const int mat = g.addMaterial({{"name", "own"}});
+  Json prim = g.triangle();
+  prim["material"] = mat;
+  g.addNode({{"mesh", g.addMesh(Json::array({prim}))}});
+  addIdentityCamera(g, "own-camera");
+  const int light = g.addLight({{"type", "directional"}});
+  g.addNode({{"extensions", {{"KHR_lights_punctual", {{"light", light}}}}}});
+  LoadOptions o;
+  o.sceneStatePath = stateFile().write("state.gltf");
+  const Scene s = loadScene(g.write("own.gltf"), o);
+  EXPECT_EQ(s.camera.name, "front");
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].type, LightType::Point);
+  ASSERT_EQ(s.materials.size(), 1u);
+  EXPECT_EQ(s.materials[0].name, "own");
+  EXPECT_EQ(s.meshes.size(), 1u);
+  EXPECT_TRUE(s.state.twoSide);
+  expectNear(s.meshes[0].positionsEye[1], {1.0, 0.0, -5.0});
+}
+
+TEST(mesh_scene, AdjustStateAppliesOnTopOfTheStateFile) {
+  LoadOptions o;
+  o.sceneStatePath = stateFile().write("state.gltf");
+  o.adjustState = [](SceneState& st) { st.provokingVertex = ProvokingVertex::First; };
+  const Scene s = loadScene(meshFile("quad_normals.obj"), o);
+  EXPECT_TRUE(s.state.twoSide);
+  EXPECT_EQ(s.meshes[0].triangles[0].provoking, 0u);
+}
+
+TEST(mesh_scene, StateFileErrorsNameTheStateFileAndPath) {
+  GltfBuilder st;
+  st.rootExtension() = {{"lightModel", {{"ambient", {0.1, 0.2}}}}};
+  LoadOptions o;
+  o.sceneStatePath = st.write("bad_state.gltf");
+  const InputError e = meshError(meshFile("quad_normals.obj"), o);
+  EXPECT_EQ(e.file(), o.sceneStatePath);
+  EXPECT_EQ(e.where(), "extensions.SHADELAB_fixed_function.lightModel.ambient");
+  o.sceneStatePath = meshFile("no-such-state.gltf");
+  const InputError missing = meshError(meshFile("quad_normals.obj"), o);
+  EXPECT_EQ(missing.file(), o.sceneStatePath);
+  EXPECT_TRUE(contains(missing.problem(), "cannot open")) << missing.what();
+}
+
+}  // namespace
+}  // namespace shadelab::test
