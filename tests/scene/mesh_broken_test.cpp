@@ -150,5 +150,37 @@ TEST(mesh_broken, EveryTruncationOfTheGoodFiles) {
   }
 }
 
+// Single-byte changes at fixed pseudo-random places (digits, signs, separators, NUL, 0xFF):
+// each load gives a scene or an InputError; anything else (another exception, a crash, a
+// sanitizer report) fails.
+TEST(mesh_broken, ByteMutationsOfTheGoodFiles) {
+  const char kBytes[] = {'0', '9', '-', '\n', ' ', '/', '\0', '\xff', 'e', '.'};
+  std::uint32_t state = 12345u;
+  const auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
+  for (const char* name : {"quad_normals.obj", "two_objects.obj", "colors_ascii.ply", "colors_binary.ply",
+                           "tri_ascii.stl", "tri_binary.stl"}) {
+    const std::string bytes = readFile(meshFile(name));
+    const std::string ext = std::filesystem::path(name).extension().string();
+    int loaded = 0, refused = 0;
+    for (int i = 0; i < 150; ++i) {
+      std::string mutated = bytes;
+      mutated[next() % mutated.size()] = kBytes[next() % sizeof kBytes];
+      const std::string path = writeMesh(std::string("mutated") + ext, mutated);
+      try {
+        (void)loadScene(path);
+        ++loaded;
+      } catch (const InputError&) {
+        ++refused;
+      }
+    }
+    // Both outcomes occur: the checks are neither blind nor refusing everything.
+    EXPECT_GT(loaded, 0) << name;
+    EXPECT_GT(refused, 0) << name;
+  }
+}
+
 }  // namespace
 }  // namespace shadelab::test

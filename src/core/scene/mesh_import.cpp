@@ -12,7 +12,6 @@
 #include <optional>
 
 #include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include "src/core/util/error.h"
@@ -522,7 +521,7 @@ std::string meshLabel(const aiMesh& m, unsigned index) {
   return name.empty() ? "mesh " + std::to_string(index) : "mesh '" + name + "'";
 }
 
-// The raw scene, before triangulation: the file's faces, each index in range, every value finite.
+// The raw scene: the file's faces, each index in range, every value finite.
 void checkRaw(const std::string& file, Format format, const aiScene& s) {
   // PLY and OFF keep the file's vertex and face order, so their messages can name it.
   const bool fileOrder = (format == Format::Ply || format == Format::Off) && s.mNumMeshes == 1;
@@ -606,9 +605,14 @@ ImportedFile flatten(const std::string& file, Format format, const aiScene& s) {
         const aiFace& face = m.mFaces[f];
         if (face.mNumIndices == 1) ++points;
         if (face.mNumIndices == 2) ++lines;
-        if (face.mNumIndices != 3) continue;
+        // A polygon is its fan (v0, vi, vi+1), as GL draws GL_POLYGON and as the polygons of
+        // docs/SCENE_FORMAT.md §2.1 are triangulated. Not aiProcess_Triangulate: Debian's
+        // assimp is built with its assertions on, and that step aborts the process on faces
+        // whose primitive-type flags disagree with them (seen on mutated files).
         const unsigned* v = face.mIndices;
-        mesh.indices.insert(mesh.indices.end(), {v[0], mirrored ? v[2] : v[1], mirrored ? v[1] : v[2]});
+        for (unsigned i = 1; i + 1 < face.mNumIndices; ++i)
+          mesh.indices.insert(mesh.indices.end(),
+                              {v[0], mirrored ? v[i + 1] : v[i], mirrored ? v[i] : v[i + 1]});
       }
       if (mesh.indices.empty()) continue;
       mesh.positions.reserve(m.mNumVertices);
@@ -709,14 +713,6 @@ ImportedFile importMeshFileWithWarnings(const std::string& path) {
                          nameOf(*format) + " file");
   }
   checkRaw(path, *format, *scene);
-  try {
-    scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
-  } catch (const std::exception& e) {
-    throw InputError(path, "", std::string("assimp cannot triangulate the faces: ") + e.what());
-  }
-  if (!scene)
-    throw InputError(path, "",
-                     std::string("assimp cannot triangulate the faces: ") + importer.GetErrorString());
   return flatten(path, *format, *scene);
 }
 

@@ -11,8 +11,9 @@
 //     the parser with counts it cannot satisfy;
 //   - after assimp: every face's indices in range, every value finite, at least one triangle;
 //     assimp's own failures (null scene, exceptions) become InputError;
-//   - triangulates polygons (aiProcess_Triangulate, after the index checks) and drops points
-//     and lines with a warning;
+//   - triangulates polygons as fans (v0, vi, vi+1), GL's GL_POLYGON and docs/SCENE_FORMAT.md
+//     §2.1's rule (not aiProcess_Triangulate: Debian's assimp has its assertions compiled in,
+//     and that step aborts on some malformed files), and drops points and lines with a warning;
 //   - flattens the node hierarchy: one ImportedMesh per (node, mesh) instance, positions and
 //     normals in world space (normals by the inverse transpose, not renormalised), triangles
 //     rewound where a node mirrors so that front faces stay counter-clockwise.
