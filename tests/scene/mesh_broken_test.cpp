@@ -83,7 +83,8 @@ TEST(mesh_broken, WrittenFiles) {
       {"junk.stl", "binary STL header", "but the file has 200 (truncated?)"},
       {"short.stl", "", "too short for a binary STL (84-byte header), and it does not start with 'solid'"},
       {"solid_binary.stl", "binary STL header", "it holds binary data, so it is not an ASCII STL"},
-      {"truncated_ascii.stl", "", "STL importer (assimp) cannot read the file"},
+      {"truncated_ascii.stl", "line 6", "the file ends inside facet 0, before 'vertex' (truncated?)"},
+      {"bad_word.stl", "line 2", "'facett' where a 'facet' or 'endsolid' belongs"},
       {"huge.off", "line 3", "the file ends at vertex 1 of the 100000000 that line 2 declares"},
       {"bad_index.off", "line 6", "face 0: vertex index 7 >= 3 vertices"},
   };
@@ -111,6 +112,7 @@ TEST(mesh_broken, WrittenFiles) {
             "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n");
   writeMesh("short.stl", "hello");
   writeMesh("solid_binary.stl", std::string("solid but binary") + std::string(90, '\0'));
+  writeMesh("bad_word.stl", "solid x\nfacett normal 0 0 1\n");
   writeMesh("huge.off", "OFF\n100000000 1 0\n0 0 0\n");
   writeMesh("bad_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
   for (const Broken& c : cases) {

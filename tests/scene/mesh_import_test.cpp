@@ -281,6 +281,11 @@ TEST(mesh_scene, StateFileWithoutCameraFramesTheInputMesh) {
   expectNear(glm::dvec3(s.camera.worldFromEye[3]), glm::dvec3(d.camera.worldFromEye[3]));
   EXPECT_TRUE(s.lights.empty());  // the state file's lights: none
   EXPECT_FALSE(s.state.lighting);
+  EXPECT_FALSE(hasWarning(s, "has no lights"));  // lighting is off
+  GltfBuilder lit;
+  lit.rootExtension() = {{"lighting", true}};
+  o.sceneStatePath = lit.write("no_lights_state.gltf");
+  EXPECT_TRUE(hasWarning(loadScene(meshFile("quad_normals.obj"), o), "has no lights and lighting is on"));
 }
 
 TEST(mesh_scene, StateFileOnGltfInputKeepsGeometryAndMaterials) {

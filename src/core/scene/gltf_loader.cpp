@@ -1265,8 +1265,20 @@ Scene loadMeshScene(const std::string& path, const LoadOptions& options) {
 
 }  // namespace
 
+// A state file without lights leaves a lit scene only the light-model ambient: say so.
+void warnIfUnlit(Scene& scene, const std::string& statePath) {
+  if (scene.state.lighting && scene.lights.empty() && scene.areaLights.empty())
+    scene.warnings.push_back(statePath +
+                             ": the scene-state file has no lights and lighting is on, so only the "
+                             "light-model ambient lights the scene; add lights to it, or turn lighting off");
+}
+
 Scene loadScene(const std::string& path, const LoadOptions& options) {
-  if (isMeshFilePath(path)) return loadMeshScene(path, options);
+  if (isMeshFilePath(path)) {
+    Scene scene = loadMeshScene(path, options);
+    if (!options.sceneStatePath.empty()) warnIfUnlit(scene, options.sceneStatePath);
+    return scene;
+  }
   if (options.sceneStatePath.empty()) {
     Loader loader(path, options);
     return loader.load();
@@ -1274,7 +1286,9 @@ Scene loadScene(const std::string& path, const LoadOptions& options) {
   Loader view(options.sceneStatePath, options);
   view.readStateFile();
   Loader loader(path, options);
-  return loader.load(&view);
+  Scene scene = loader.load(&view);
+  warnIfUnlit(scene, options.sceneStatePath);
+  return scene;
 }
 
 }  // namespace shadelab

@@ -408,6 +408,60 @@ void checkPly(const std::string& file, const std::string& text) {
 
 // ---- STL: which of the two encodings, and a binary one's size against its count ----
 
+// The ASCII grammar, token by token with lines: assimp's reader leaks its half-built mesh
+// when it gives up on a truncated file, so it only sees complete ones.
+void checkAsciiStl(const std::string& file, const std::string& text) {
+  std::size_t i = 0, line = 1;
+  std::string token;
+  const auto next = [&]() {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) {
+      if (text[i] == '\n') ++line;
+      ++i;
+    }
+    const std::size_t start = i;
+    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    token = text.substr(start, i - start);
+    return !token.empty();
+  };
+  // "solid NAME": the rest of the first line is the name.
+  next();
+  while (i < text.size() && text[i] != '\n') ++i;
+  std::size_t facets = 0;
+  const auto expect = [&](const char* word) {
+    if (!next())
+      throw InputError(file, lineLabel(line),
+                       "the file ends inside facet " + std::to_string(facets) + ", before '" + word +
+                           "' (truncated?); complete the facet or remove it");
+    if (token != word)
+      throw InputError(file, lineLabel(line),
+                       "'" + token + "' where facet " + std::to_string(facets) + " needs '" + word +
+                           "'; an ASCII STL facet is 'facet normal NX NY NZ', 'outer loop', three "
+                           "'vertex X Y Z', 'endloop', 'endfacet'");
+  };
+  const auto number = [&]() {
+    double v = 0;
+    if (!next() || !parseDouble(token, v) || !std::isfinite(v))
+      throw InputError(file, lineLabel(line),
+                       "facet " + std::to_string(facets) + ": '" + token + "' is not a finite number");
+  };
+  while (next()) {
+    if (token == "endsolid") return;
+    if (token != "facet")
+      throw InputError(file, lineLabel(line), "'" + token + "' where a 'facet' or 'endsolid' belongs");
+    expect("normal");
+    for (int k = 0; k < 3; ++k) number();
+    expect("outer");
+    expect("loop");
+    for (int v = 0; v < 3; ++v) {
+      expect("vertex");
+      for (int k = 0; k < 3; ++k) number();
+    }
+    expect("endloop");
+    expect("endfacet");
+    ++facets;
+  }
+}
+
 void checkStl(const std::string& file, const std::string& bytes) {
   if (bytes.size() >= 84) {
     std::uint32_t n = 0;
@@ -417,7 +471,7 @@ void checkStl(const std::string& file, const std::string& bytes) {
   std::size_t i = 0;
   while (i < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[i]))) ++i;
   const bool text = bytes.find('\0') == std::string::npos;
-  if (bytes.compare(i, 5, "solid") == 0 && text) return;  // ascii; assimp reads it
+  if (bytes.compare(i, 5, "solid") == 0 && text) return checkAsciiStl(file, bytes);
   if (bytes.size() < 84)
     throw InputError(file, "",
                      "is " + std::to_string(bytes.size()) +
