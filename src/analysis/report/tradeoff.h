@@ -58,6 +58,8 @@ struct TradeoffOptions {
   int repeat = 5;  // timed runs per choice (after one untimed warm-up render of the sweep)
   int referenceSpp = 16;
   int threads = 0;  // 0: all cores; else render::Request::threads
+  // LoadOptions::sceneStatePath for a file group's scene ("" = none); not for the sphere gallery.
+  std::string sceneStatePath{};
 };
 
 struct TradeoffPoint {

@@ -18,7 +18,7 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, do
 
 // Where a mesh came from, as a JSON path when it has one.
 std::string meshPath(const Mesh& m) {
-  if (m.meshIndex < 0) return m.name.empty() ? "mesh" : m.name;
+  if (m.meshIndex < 0 || m.primitiveIndex < 0) return m.name.empty() ? "mesh" : m.name;  // not from glTF
   std::string s =
       "meshes[" + std::to_string(m.meshIndex) + "].primitives[" + std::to_string(m.primitiveIndex) + "]";
   if (m.nodeIndex >= 0) s += " (on nodes[" + std::to_string(m.nodeIndex) + "])";
@@ -26,7 +26,7 @@ std::string meshPath(const Mesh& m) {
 }
 
 std::string attributePath(const Mesh& m, const char* attribute, std::uint32_t vertex) {
-  if (m.meshIndex < 0) return meshPath(m) + " vertex " + std::to_string(vertex);
+  if (m.meshIndex < 0 || m.primitiveIndex < 0) return meshPath(m) + " vertex " + std::to_string(vertex);
   return "meshes[" + std::to_string(m.meshIndex) + "].primitives[" + std::to_string(m.primitiveIndex) +
          "].attributes." + attribute + "[" + std::to_string(vertex) + "]";
 }
