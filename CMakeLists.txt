@@ -15,6 +15,13 @@ option(SHADELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(SHADELAB_BUILD_TESTS "Build the tests" ON)
 option(SHADELAB_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(SHADELAB_BUILD_ORACLE "Build the Mesa (OSMesa) oracle tests" ON)
+# The libFuzzer tree of `make fuzz` (clang only): every library instrumented for coverage with
+# AddressSanitizer and UndefinedBehaviorSanitizer, and only the fuzz targets (tests/fuzz) as
+# tests; `make fuzz` builds just the targets and what they link.
+option(SHADELAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(SHADELAB_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SHADELAB_FUZZ needs clang (libFuzzer): configure with CC=clang-14 CXX=clang++-14")
+endif()
 
 # ---- dependencies: all from Debian 12 packages (see .ci/install-deps) ----
 find_package(PkgConfig REQUIRED)
@@ -42,6 +49,12 @@ if(SHADELAB_SANITIZE)
   target_compile_options(shadelab_fp INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(shadelab_fp INTERFACE -fsanitize=address,undefined)
 endif()
+if(SHADELAB_FUZZ)
+  # -g for the stacks of crash reports; a fuzz run wants speed over -O0's exactness.
+  target_compile_options(shadelab_fp INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_link_options(shadelab_fp INTERFACE -fsanitize=address,undefined)
+endif()
 
 # One include root, the top of the tree: every project include names its file's path from
 # here ("src/core/scene/scene.h", "raster/rasterizer.h"), so an include says where it lives.
@@ -60,7 +73,9 @@ add_subdirectory(src/analysis)  # shadelab::compare, ::generate, ::artefacts, ::
 add_subdirectory(src/cli)       # the shadelab executable (thin: parses and prints)
 shadelab_check_layers()
 
-if(SHADELAB_BUILD_TESTS)
+if(SHADELAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(SHADELAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -6,7 +6,9 @@ JOBS ?= $(shell nproc)
 SHADELAB = $(BUILD)/src/cli/shadelab
 DEMO = $(BUILD)/demo
 
-.PHONY: all deps build demo test sanitize bench report scenes goldens format format-check clean
+FUZZ_SECONDS ?= 60
+
+.PHONY: all deps build demo test sanitize fuzz bench report scenes goldens format format-check clean
 
 all: build
 
@@ -32,6 +34,13 @@ sanitize: deps
 	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADELAB_SANITIZE=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
 	@cmake --build $(BUILD)-asan -j $(JOBS)
 	@cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L '^(unit|integration)$$'
+
+# The libFuzzer targets of tests/fuzz (README there): a clang tree of its own, $(BUILD)-fuzz,
+# building only the targets and the libraries they link, each run for FUZZ_SECONDS (.ci/fuzz).
+fuzz: deps
+	@CC=clang-14 CXX=clang++-14 cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=Release -DSHADELAB_FUZZ=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
+	@cmake --build $(BUILD)-fuzz -j $(JOBS) --target $$(sed 's/^/fuzz_/' $(BUILD)-fuzz/fuzz_targets.txt)
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) bash .ci/fuzz $(BUILD)-fuzz
 
 # Regenerates the published gallery report in reports/ (.ci/gallery-report says what it holds).
 report: build
@@ -59,4 +68,4 @@ format-check: deps
 	@clang-format-14 --dry-run --Werror $(FORMAT_FILES) && echo "format-check: $(words $(FORMAT_FILES)) files as .clang-format lays them out"
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-fuzz

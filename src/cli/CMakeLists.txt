@@ -1,5 +1,8 @@
-# The shadelab executable: a thin CLI over the libraries (parse, call, print).
-add_executable(shadelab
+# The shadelab executable: a thin CLI over the libraries (parse, call, print). Everything but
+# main() is the library shadelab_cli, so the option parser's fuzz target (tests/fuzz) runs the
+# same code as the executable.
+add_library(shadelab_cli STATIC
+  app.cpp
   main.cpp
   cmd_scene.cpp
   cmd_inspect.cpp
@@ -10,4 +13,8 @@ add_executable(shadelab
   cmd_tradeoff.cpp
   cmd_verify.cpp
   raster_flags.cpp)
-target_link_libraries(shadelab PRIVATE shadelab::report shadelab::verify shadelab_warnings CLI11::CLI11)
+add_library(shadelab::cli ALIAS shadelab_cli)
+target_link_libraries(shadelab_cli PUBLIC shadelab::report shadelab::verify CLI11::CLI11 PRIVATE shadelab_warnings)
+
+add_executable(shadelab shadelab.cpp)
+target_link_libraries(shadelab PRIVATE shadelab::cli shadelab_warnings)

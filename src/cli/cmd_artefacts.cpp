@@ -87,6 +87,7 @@ ExitCode run(const ArtefactsArgs& a) {
   // bad input leaves nothing behind.
   auto measure = [&](const auto& options, auto runKind) {
     artefacts::validate(options, context);
+    stopAfterValidation();
     std::error_code ec;
     std::filesystem::create_directories(a.output, ec);
     if (!std::filesystem::is_directory(a.output))

@@ -95,6 +95,7 @@ int runDiff(const DiffArgs& a) {
       throw InputError("", "--scale", "'" + a.scale + "': use auto or a positive number");
   }
 
+  stopAfterValidation();
   if (!a.quiet) std::printf("Comparing \"%s\" and \"%s\"\n", a.ref.c_str(), a.test.c_str());
   std::fflush(stdout);
   // The two files are decoded at the same time: on large EXRs reading dominates the run.

@@ -230,6 +230,7 @@ void addInspectCommand(CLI::App& app, CommandResult& result) {
                              "': --method trace explains a pixel's centre; give whole numbers, or a point "
                              "with --method flat, gouraud or phong");
     }
+    stopAfterValidation();
     const Scene scene = loadSceneForCommand(args->scene, args->view);
     if (args->pixel.empty()) {
       std::fputs(describeScene(scene, vp).c_str(), stdout);

@@ -89,6 +89,7 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
     if (subdivisionLevel->count()) request.trace.subdivisionLevel = args->subdivisionLevel;
     args->raster.apply(request.raster);
     render::validate(request);
+    stopAfterValidation();
 
     auto threads = limitThreads(request.threads);
     const Scene scene = loadSceneForCommand(args->scene, args->view);

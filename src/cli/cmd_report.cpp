@@ -61,6 +61,7 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
     o.sweep.spps = parseWholeNumberList(args->sweepSpp, "--sweep-spp", 1);
     o.tradeoff = !args->noTradeoff;
     o.artefacts = !args->noArtefacts;
+    stopAfterValidation();
     const report::ReportSummary s =
         report::writeReport(args->scenes, args->output, o, [&](const std::string& line) {
           if (!args->quiet) std::fprintf(stderr, "report: %s\n", line.c_str());

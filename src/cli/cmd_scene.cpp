@@ -112,6 +112,7 @@ void addKind(CLI::App* scene, SceneArgs& a, CommandResult& result, const std::st
       throw InputError("", "--output",
                        "'" + path + "': the scene is written as glTF JSON; name it FILE.gltf");
     const nlohmann::json gltf = make(generate::commonOptionsFrom(a.common));
+    stopAfterValidation();
     writeTextFileAtomically(path, gltf.dump(1) + "\n");
     std::printf("shadelab scene %s: wrote %s (%s)\n", kind.c_str(), path.c_str(), describe(gltf).c_str());
     result.exitCode = int(ExitCode::Ok);

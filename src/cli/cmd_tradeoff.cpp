@@ -81,6 +81,7 @@ void addTradeoffCommand(CLI::App& app, CommandResult& result) {
     o.threads = args->threads;
     // Nothing renders until every request and every scene is known to be good.
     report::validateTradeoff(o, "--spp");
+    stopAfterValidation();
     for (const std::string& s : args->scenes) {
       if (s == report::kSphereGallery) continue;
       if (!std::filesystem::exists(s))

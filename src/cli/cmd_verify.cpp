@@ -43,6 +43,7 @@ int run(const VerifyArgs& a) {
   if (a.channels != "all" && a.channels != "RGB")
     throw InputError("", "--channels", "'" + a.channels + "': use all (R, G, B only) or RGB (drop alpha)");
 
+  stopAfterValidation();
   Image image;
   try {
     image = readImage(a.image);

@@ -1,6 +1,6 @@
 // The subcommands of `shadelab`. Each file cmd_<name>.cpp registers one subcommand on the app
 // and runs it from its callback; the command only parses options, calls the libraries and
-// prints. main.cpp turns exceptions into messages and exit codes:
+// prints. app.cpp turns exceptions into messages and exit codes:
 //   InputError -> "shadelab <cmd>: error: <file>: <json path>: <what>", exit 2
 //   other std::exception -> the same, exit 2
 // Commands with richer codes (diff: idiff's 0..4) set CommandResult::exitCode themselves.
@@ -68,6 +68,10 @@ std::vector<int> parseWholeNumberList(const std::string& text, const std::string
 
 // Loads a scene for a command, printing the loader's warnings to stderr.
 Scene loadSceneForCommand(const std::string& path, const ViewOptions& view);
+
+// In app.h's RunMode::ParseOnly, ends the command here (app.cpp then exits 0); otherwise does
+// nothing. Each command calls it once its options are validated, before it reads or writes a file.
+void stopAfterValidation();
 
 // Limits TBB to n threads for the command's lifetime (n <= 0: no limit).
 std::shared_ptr<void> limitThreads(int n);

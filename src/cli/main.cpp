@@ -1,8 +1,7 @@
-// shadelab: the command line. Everything it does lives in the libraries; see commands.h.
+// The helpers the commands share (commands.h). The executable is shadelab.cpp; app.cpp builds
+// the command line and maps exceptions to exit codes.
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <new>
 
 #include <CLI/CLI.hpp>
 #include <oneapi/tbb/global_control.h>
@@ -67,57 +66,3 @@ std::shared_ptr<void> limitThreads(int n) {
 }
 
 }  // namespace shadelab::cli
-
-int main(int argc, char** argv) {
-  using namespace shadelab;
-  CLI::App app{
-      "shadelab: how wrong are flat, Gouraud and Phong shading, where, and why.\n"
-      "Renders glTF scenes (docs/SCENE_FORMAT.md) with an exact ray tracer and a GL-style\n"
-      "scanline rasterizer, and measures the difference.",
-      "shadelab"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "shadelab 0.1.0");
-  app.footer(
-      "Exit codes: 0 success; 1 a comparison passed with warnings; 2 failure or bad input;\n"
-      "diff also uses 3 (size or channel mismatch) and 4 (file error), as idiff.");
-  cli::CommandResult result;
-  cli::addSceneCommand(app, result);
-  cli::addInspectCommand(app, result);
-  cli::addRenderCommand(app, result);
-  cli::addDiffCommand(app, result);
-  cli::addArtefactsCommand(app, result);
-  cli::addReportCommand(app, result);
-  cli::addTradeoffCommand(app, result);
-  cli::addVerifyCommand(app, result);
-
-  std::string command = argc > 1 ? argv[1] : "";
-  try {
-    try {
-      // idiff's single-dash spellings, which CLI11 cannot declare, become diff's own names.
-      std::vector<std::string> args = cli::idiffSpellings(std::vector<std::string>(argv, argv + argc));
-      std::vector<char*> rewritten;
-      for (std::string& arg : args) rewritten.push_back(arg.data());
-      app.parse(int(rewritten.size()), rewritten.data());
-    } catch (const CLI::CallForHelp& e) {
-      return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-      return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-      return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-      app.exit(e);
-      return int(ExitCode::Failure);
-    }
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "shadelab %s: error: %s\n", command.c_str(), e.what());
-    return result.exitCode > int(ExitCode::Failure) ? result.exitCode : int(ExitCode::Failure);
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "shadelab %s: error: out of memory; try a smaller --size or --spp\n",
-                 command.c_str());
-    return int(ExitCode::Failure);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "shadelab %s: error: %s\n", command.c_str(), e.what());
-    return int(ExitCode::Failure);
-  }
-  return result.exitCode;
-}

@@ -1,0 +1,37 @@
+# Fuzz targets (tests/fuzz/README.md). Each target is one source defining
+# LLVMFuzzerTestOneInput, built two ways:
+#   * SHADELAB_FUZZ=ON (make fuzz, clang): linked with libFuzzer (-fsanitize=fuzzer); the
+#     libraries it links are instrumented for coverage by the top CMakeLists.txt.
+#   * otherwise (every GoogleTest tree, the sanitizer one included): linked with replay_main.cpp
+#     and registered as the CTest fuzz_<name>_replay (label unit), which runs it on every file
+#     of corpus/<name>/ and crashes/<name>/, so a crash once found is replayed forever.
+#
+# shadelab_add_fuzz_target(NAME SOURCE LIBS libs...): the target fuzz_<NAME>.
+function(shadelab_add_fuzz_target name source)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  set(target fuzz_${name})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} shadelab_root shadelab_warnings)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_SOURCE_DIR}/crashes/${name})
+  if(SHADELAB_FUZZ)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    set_property(GLOBAL APPEND PROPERTY SHADELAB_FUZZ_TARGETS ${name})
+  else()
+    target_sources(${target} PRIVATE replay_main.cpp)
+    add_test(NAME ${target}_replay
+             COMMAND ${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_SOURCE_DIR}/crashes/${name})
+    set_tests_properties(${target}_replay PROPERTIES LABELS unit
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  endif()
+endfunction()
+
+shadelab_add_fuzz_target(gltf fuzz_gltf.cpp LIBS shadelab::core)
+shadelab_add_fuzz_target(image fuzz_image.cpp LIBS shadelab::compare)
+shadelab_add_fuzz_target(cli fuzz_cli.cpp LIBS shadelab::cli)
+
+# The names `make fuzz` runs, one per line, for its loop.
+get_property(fuzz_targets GLOBAL PROPERTY SHADELAB_FUZZ_TARGETS)
+if(SHADELAB_FUZZ)
+  string(REPLACE ";" "\n" fuzz_list "${fuzz_targets}")
+  file(WRITE ${CMAKE_BINARY_DIR}/fuzz_targets.txt "${fuzz_list}\n")
+endif()
