@@ -72,6 +72,13 @@ add_subdirectory(src/render)    # shadelab::render    the front door to both ren
 add_subdirectory(src/analysis)  # shadelab::compare, ::generate, ::artefacts, ::report
 add_subdirectory(src/cli)       # the shadelab executable (thin: parses and prints)
 shadelab_check_layers()
+if(SHADELAB_FUZZ)
+  # -Werror is kept clean for gcc, the compiler of every other tree. clang also warns of
+  # by-reference captures a lambda does not use, which the verify catalogue's uniform capture
+  # lists have on purpose; only there is the warning off, and only in this tree.
+  set_source_files_properties(src/analysis/verify/catalogue.cpp DIRECTORY src/analysis
+    PROPERTIES COMPILE_OPTIONS -Wno-unused-lambda-capture)
+endif()
 
 if(SHADELAB_FUZZ)
   add_subdirectory(tests/fuzz)

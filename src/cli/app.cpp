@@ -26,8 +26,9 @@ std::vector<const CLI::App*> selectedChain(const CLI::App& app) {
   std::vector<const CLI::App*> chain;
   const CLI::App* at = &app;
   for (;;) {
+    // Option groups are nameless subcommands to CLI11; they are not part of the command's name.
     const std::vector<const CLI::App*> next =
-        at->get_subcommands([](const CLI::App* s) { return s->parsed(); });
+        at->get_subcommands([](const CLI::App* s) { return s->parsed() && !s->get_name().empty(); });
     if (next.empty()) break;
     at = next.front();
     chain.push_back(at);
@@ -44,8 +45,9 @@ std::string commandName(const std::vector<const CLI::App*>& chain) {
 // The names of a command's subcommands, "a, b, c".
 std::string subcommandList(const CLI::App& command) {
   std::string s;
-  for (const CLI::App* sub : command.get_subcommands([](const CLI::App*) { return true; }))
-    if (!sub->get_name().empty()) s += (s.empty() ? "" : ", ") + sub->get_name();
+  for (const CLI::App* sub :
+       command.get_subcommands([](const CLI::App* c) { return !c->get_name().empty(); }))
+    s += (s.empty() ? "" : ", ") + sub->get_name();
   return s;
 }
 
@@ -57,8 +59,8 @@ std::string subcommandList(const CLI::App& command) {
 std::string missingSubcommandMessage(const CLI::App& app, const std::vector<std::string>& args) {
   const std::vector<const CLI::App*> chain = selectedChain(app);
   const CLI::App& deepest = chain.empty() ? app : *chain.back();
-  if (deepest.get_subcommands([](const CLI::App*) { return true; }).empty()) return "";
-  if (!deepest.get_subcommands([](const CLI::App* s) { return s->parsed(); }).empty()) return "";
+  const auto named = [](const CLI::App* s) { return !s->get_name().empty(); };
+  if (deepest.get_subcommands(named).empty()) return "";
   // The word after the deepest command's own name (or after the program name at the top).
   std::size_t at = 1;
   for (const CLI::App* c : chain) {
@@ -77,6 +79,23 @@ std::string missingSubcommandMessage(const CLI::App& app, const std::vector<std:
   if (given.empty()) return "give a " + what + ": one of " + subcommandList(deepest) + " (see " + help + ")";
   return "'" + given + "' is not a " + what + "; choose one of " + subcommandList(deepest) + " (see " + help +
          ")";
+}
+
+// CLI11's wording for an option without its value ("--size: 1 required TEXT missing") and
+// for an unknown argument, said in the terms a user can act on. Returns "" for other errors.
+std::string plainerMessage(const CLI::ParseError& e) {
+  const std::string what = e.what();
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) && what.find(" required ") != std::string::npos &&
+      what.find(" missing") != std::string::npos) {
+    const std::string option = what.substr(0, what.find(':'));
+    return option + " needs a value after it (for example " + option + " VALUE)";
+  }
+  if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+    const std::size_t colon = what.find(": ");
+    const std::string extras = colon == std::string::npos ? what : what.substr(colon + 2);
+    return (extras.rfind('-', 0) == 0 ? "unknown option " : "unexpected argument ") + extras;
+  }
+  return "";
 }
 
 void printError(const std::string& command, const std::string& message) {
@@ -130,9 +149,11 @@ int run(const std::vector<std::string>& argsIn, RunMode mode) {
     } catch (const CLI::ParseError& e) {
       const std::vector<const CLI::App*> chain = selectedChain(app);
       const std::string name = commandName(chain);
+      const std::string help = "; see shadelab " + (name.empty() ? "" : name + " ") + "--help";
       std::string message = missingSubcommandMessage(app, args);
-      if (message.empty())
-        message = std::string(e.what()) + "; see shadelab " + (name.empty() ? "" : name + " ") + "--help";
+      if (message.empty()) message = plainerMessage(e);
+      if (message.empty()) message = e.what();
+      if (message.find("--help") == std::string::npos) message += help;
       printError(name, message);
       return int(ExitCode::Failure);
     }

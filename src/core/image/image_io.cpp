@@ -103,6 +103,8 @@ bool isFloatFormat(const std::string& path) {
 
 void writeImage(const std::string& path, const Image& image) {
   const std::string ext = lowerExtension(path);
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path, "", "is a folder; give a file name inside it");
   if (ext.empty()) throw InputError(path, "", "the output file has no extension; use .png or .exr");
   writeFileAtomically(path, [&](const std::string& tmp) {
     auto out = OIIO::ImageOutput::create(tmp);
