@@ -135,6 +135,15 @@ int run(const std::vector<std::string>& argsIn, RunMode mode) {
   std::vector<std::string> args = argsIn.empty() ? std::vector<std::string>{"shadelab"} : argsIn;
   args = idiffSpellings(args);
   std::string command = args.size() > 1 ? args[1] : "";
+  // CLI11 (2.1, Debian 12) loops forever on an empty argument that is followed by an option (found by
+  // tests/fuzz, crashes/cli/empty-argument-hang), so none reaches it; an empty value can still
+  // be given as --name=.
+  for (std::size_t i = 1; i < args.size(); ++i)
+    if (args[i].empty()) {
+      printError(command, "argument " + std::to_string(i) +
+                              " is empty (''); remove it, or give an empty option value as --name=");
+      return int(ExitCode::Failure);
+    }
   try {
     try {
       std::vector<char*> rewritten;

@@ -31,6 +31,8 @@ TEST(Messages, CommonMistakesSayWhatToFix) {
       {"render /nonexistent/scene.gltf -o " + out, {"/nonexistent/scene.gltf", "No such file"}},
       {"render " + scene + " -o " + out + " --method gurad", {"--method", "gouraud"}},
       {"diff only-one.png", {"shadelab diff: error:", "test is required"}},
+      // An empty argument before an option hung CLI11's parser (tests/fuzz/crashes/cli).
+      {"render " + scene + " -o " + out + " '' --spp", {"argument 5 is empty", "--name="}},
   };
   for (const Mistake& m : mistakes) {
     const CommandResult r = runShadelab(m.args);

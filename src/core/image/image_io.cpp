@@ -94,6 +94,32 @@ void removeExrCaptureDate(const std::string& file, const std::string& shownPath)
   out.write(b.data(), std::streamsize(b.size()));
   if (!out) throw InputError(shownPath, "", "writing failed while removing the OpenEXR capDate");
 }
+// OpenEXR allocates what a header attribute's size field says before reading it, so a
+// 400-byte file can ask for gigabytes (found by tests/fuzz, crashes/image/exr-attribute-size).
+// Every attribute of the first header must fit in the file; the walk stops at the header's
+// end or after the first 4 MiB (headers are far smaller).
+void checkExrAttributeSizes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string b(std::size_t(4) << 20, '\0');
+  in.read(b.data(), std::streamsize(b.size()));
+  b.resize(std::size_t(in.gcount()));
+  std::error_code ec;
+  const std::uintmax_t fileSize = fs::file_size(path, ec);
+  if (ec || b.size() < 8 || readLe(b, 0, 4) != 20000630u) return;
+  std::size_t pos = 8;
+  while (pos < b.size() && b[pos] != '\0') {
+    const std::size_t nameEnd = b.find('\0', pos);
+    const std::size_t typeEnd = nameEnd == std::string::npos ? nameEnd : b.find('\0', nameEnd + 1);
+    if (typeEnd == std::string::npos || typeEnd + 5 > b.size()) return;
+    const std::uint64_t size = readLe(b, typeEnd + 1, 4);
+    if (size > fileSize - (typeEnd + 5))
+      throw InputError(path, "",
+                       "cannot read the image: the OpenEXR header attribute '" +
+                           b.substr(pos, nameEnd - pos) + "' declares " + std::to_string(size) +
+                           " bytes, more than the file holds");
+    pos = typeEnd + 5 + std::size_t(size);
+  }
+}
 }  // namespace
 
 bool isFloatFormat(const std::string& path) {
@@ -134,6 +160,7 @@ void writeImage(const std::string& path, const Image& image) {
 Image readImage(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "", "no such file");
+  checkExrAttributeSizes(path);
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw InputError(path, "", "cannot read the image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
