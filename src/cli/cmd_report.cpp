@@ -69,6 +69,7 @@ void addReportCommand(CLI::App& app, CommandResult& result) {
     o.sweep.repeat = args->sweepRepeat;
     o.tradeoff = !args->noTradeoff;
     o.artefacts = !args->noArtefacts;
+    stopAfterValidation();
     const report::ReportSummary s =
         report::writeReport(args->scenes, args->output, o, [&](const std::string& line) {
           if (!args->quiet) std::fprintf(stderr, "report: %s\n", line.c_str());

@@ -43,6 +43,7 @@ void addKind(CLI::App* scene, SceneArgs& a, CommandResult& result, const std::st
   cmd->callback([&a, &result, kind, make] {
     checkSceneOutputPath(a.flags.output);
     const nlohmann::json gltf = make(generate::commonOptionsFrom(a.flags.common));
+    stopAfterValidation();
     writeSceneFile(kind, a.flags.output, gltf);
     result.exitCode = int(ExitCode::Ok);
   });
@@ -231,6 +232,8 @@ void addSceneCommand(CLI::App& app, CommandResult& result) {
             ->capture_default_str();
       },
       [&a](const generate::CommonOptions& c) { return generate::makeSubdivisionScene(a.subdivision, c); });
+
+  addSceneWrapCommand(scene, result);
 }
 
 }  // namespace shadelab::cli

@@ -101,12 +101,14 @@ void addSceneWrapCommand(CLI::App* scene, CommandResult& result) {
                        std::string("scene wrap reads ") + meshFileExtensions() +
                            " meshes; a glTF scene is already a scene (load it with --scene-state to change its "
                            "camera, lights and state)");
+    const generate::CommonOptions common = generate::commonOptionsFrom(args->flags.common);
+    stopAfterValidation();
     const ImportedFile file = importMeshFileWithWarnings(args->mesh);
     for (const std::string& w : file.warnings) std::fprintf(stderr, "shadelab scene wrap: warning: %s\n", w.c_str());
     const generate::MeshGeometry geometry = mergedGeometry(args->mesh, file.meshes);
     nlohmann::json gltf;
     try {
-      gltf = generate::makeMeshScene(geometry, generate::commonOptionsFrom(args->flags.common));
+      gltf = generate::makeMeshScene(geometry, common);
     } catch (const InputError& e) {
       // Geometry errors name the array ("positions[3]"); they are the mesh file's. Option
       // errors name the option and stay the command line's.

@@ -1,6 +1,6 @@
 // The subcommands of `shadelab`. Each file cmd_<name>.cpp registers one subcommand on the app
 // and runs it from its callback; the command only parses options, calls the libraries and
-// prints. main.cpp turns exceptions into messages and exit codes:
+// prints. app.cpp turns exceptions into messages and exit codes:
 //   InputError -> "shadelab <cmd>: error: <file>: <json path>: <what>", exit 2
 //   other std::exception -> the same, exit 2
 // Commands with richer codes (diff: idiff's 0..4) set CommandResult::exitCode themselves.
@@ -23,6 +23,8 @@ struct CommandResult {
 };
 
 void addSceneCommand(CLI::App& app, CommandResult& result);
+// `scene wrap MESH`: a user's mesh with the kinds' options (cmd_scene_wrap.cpp).
+void addSceneWrapCommand(CLI::App* scene, CommandResult& result);
 void addInspectCommand(CLI::App& app, CommandResult& result);
 void addRenderCommand(CLI::App& app, CommandResult& result);
 // idiff's single-dash option names (-fail, -o, -abs, -scale, ...) rewritten to shadelab diff's
@@ -74,6 +76,10 @@ std::vector<int> parseWholeNumberList(const std::string& text, const std::string
 
 // Loads a scene for a command, printing the loader's warnings to stderr.
 Scene loadSceneForCommand(const std::string& path, const ViewOptions& view);
+
+// In app.h's RunMode::ParseOnly, ends the command here (app.cpp then exits 0); otherwise does
+// nothing. Each command calls it once its options are validated, before it reads or writes a file.
+void stopAfterValidation();
 
 // Limits TBB to n threads for the command's lifetime (n <= 0: no limit).
 std::shared_ptr<void> limitThreads(int n);
