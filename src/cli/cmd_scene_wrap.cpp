@@ -41,10 +41,11 @@ generate::MeshGeometry mergedGeometry(const std::string& path, const std::vector
     anyColors = anyColors || !m.colors.empty();
   }
   if (anyNormals && !allNormals)
-    std::fprintf(stderr,
-                 "shadelab scene wrap: warning: %s: only some of its %zu meshes have normals; all are written "
-                 "without (facet normals)\n",
-                 path.c_str(), meshes.size());
+    std::fprintf(
+        stderr,
+        "shadelab scene wrap: warning: %s: only some of its %zu meshes have normals; all are written "
+        "without (facet normals)\n",
+        path.c_str(), meshes.size());
   if (anyColors && !allColors)
     std::fprintf(stderr,
                  "shadelab scene wrap: warning: %s: only some of its %zu meshes have vertex colours; all are "
@@ -53,7 +54,8 @@ generate::MeshGeometry mergedGeometry(const std::string& path, const std::vector
   for (const ImportedMesh& m : meshes) {
     const std::uint32_t base = std::uint32_t(g.positions.size());
     if (g.positions.size() + m.positions.size() > 0xFFFFFFFFull)
-      throw InputError(path, "", "the file has more than 2^32 vertices in all, more than one glTF primitive can index");
+      throw InputError(path, "",
+                       "the file has more than 2^32 vertices in all, more than one glTF primitive can index");
     g.positions.insert(g.positions.end(), m.positions.begin(), m.positions.end());
     if (allNormals) g.normals.insert(g.normals.end(), m.normals.begin(), m.normals.end());
     if (allColors) g.colors.insert(g.colors.end(), m.colors.begin(), m.colors.end());
@@ -73,7 +75,8 @@ void writeWithExternalBuffer(const std::string& path, const nlohmann::json& gltf
     std::ofstream out(temporaryPath, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(parts.buffer.data()), std::streamsize(parts.buffer.size()));
     out.close();
-    if (!out) throw InputError(temporaryPath, "", "cannot write the buffer file (disk full or not writable?)");
+    if (!out)
+      throw InputError(temporaryPath, "", "cannot write the buffer file (disk full or not writable?)");
   });
   writeTextFileAtomically(path, parts.json.dump(1) + "\n");
   std::printf("shadelab scene wrap: wrote %s and %s\n", path.c_str(), binPath.c_str());
@@ -88,23 +91,27 @@ void addSceneWrapCommand(CLI::App* scene, CommandResult& result) {
                   "; docs/MESH_INPUT.md) in a scene with the options below: the mesh as the file has it");
   cmd->add_option("mesh", args->mesh, "The mesh file")->required();
   addSceneCommonOptions(cmd, args->flags, "one directional light, as every kind");
-  cmd->add_flag("--external-buffer", args->externalBuffer,
-                "With a .gltf output: write the geometry beside it as NAME.bin, referenced by a relative URI, "
-                "instead of embedding it");
+  cmd->add_flag(
+      "--external-buffer", args->externalBuffer,
+      "With a .gltf output: write the geometry beside it as NAME.bin, referenced by a relative URI, "
+      "instead of embedding it");
   cmd->callback([args, &result] {
     const std::string& out = args->flags.output;
     checkSceneOutputPath(out);
     if (args->externalBuffer && out.size() > 4 && out.substr(out.size() - 4) == ".glb")
-      throw InputError("", "--external-buffer", "a .glb holds its buffer inside; drop the flag or write a .gltf");
+      throw InputError("", "--external-buffer",
+                       "a .glb holds its buffer inside; drop the flag or write a .gltf");
     if (!isMeshFilePath(args->mesh))
-      throw InputError(args->mesh, "",
-                       std::string("scene wrap reads ") + meshFileExtensions() +
-                           " meshes; a glTF scene is already a scene (load it with --scene-state to change its "
-                           "camera, lights and state)");
+      throw InputError(
+          args->mesh, "",
+          std::string("scene wrap reads ") + meshFileExtensions() +
+              " meshes; a glTF scene is already a scene (load it with --scene-state to change its "
+              "camera, lights and state)");
     const generate::CommonOptions common = generate::commonOptionsFrom(args->flags.common);
     stopAfterValidation();
     const ImportedFile file = importMeshFileWithWarnings(args->mesh);
-    for (const std::string& w : file.warnings) std::fprintf(stderr, "shadelab scene wrap: warning: %s\n", w.c_str());
+    for (const std::string& w : file.warnings)
+      std::fprintf(stderr, "shadelab scene wrap: warning: %s\n", w.c_str());
     const generate::MeshGeometry geometry = mergedGeometry(args->mesh, file.meshes);
     nlohmann::json gltf;
     try {

@@ -7,7 +7,7 @@ shadelab_add_gtest(generate_tests LABEL unit SOURCES
   load_back_test.cpp
   kinds_test.cpp
   LIBS shadelab::generate)
-shadelab_add_gtest(generate_cli_tests LABEL integration SOURCES cli_test.cpp)
+shadelab_add_gtest(generate_cli_tests LABEL integration SOURCES cli_test.cpp wrap_cli_test.cpp)
 
 # Every kind written by the built shadelab, then checked by the Khronos validator. It must
 # fail, not skip, when node or the validator package is missing: find_program leaves

@@ -54,6 +54,12 @@ gen polygon_area polygon --rotate 45 --area-light 0,0,1.5:1,1:4,4 --area-light 1
 gen strip_glb.glb strip --scale 2 --translate -1,0,0
 gen torus_glb.glb torus --rotate 90,0,0
 gen tvertex_glb.glb tvertex --t-value 1
+# scene wrap: users' meshes (tests/data/meshes) with and without normals and colours.
+meshes="$(cd "$(dirname "${BASH_SOURCE[0]}")/../data/meshes" && pwd)"
+gen wrap_obj wrap "$meshes/quad_normals.obj" --light point:0,1,2 --rotate 30 --scale 2
+gen wrap_ply_colors.glb wrap "$meshes/colors_binary.ply" --fog exp:0.3 --area-light 0,0,2:1,1
+gen wrap_stl wrap "$meshes/tri_binary.stl" --double-sided --two-side
+gen wrap_two_objects wrap "$meshes/two_objects.obj" --external-buffer
 
 files=("$out"/*.gltf "$out"/*.glb)
 echo "validating ${#files[@]} generated files"

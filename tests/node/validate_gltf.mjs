@@ -4,6 +4,7 @@
 // allowed: SHADELAB_fixed_function is unknown to the validator by design), 1 when any file
 // has an error, 2 when the validator cannot run.
 import { readFile } from 'node:fs/promises';
+import path from 'node:path';
 import { createRequire } from 'node:module';
 
 const require = createRequire(import.meta.url);
@@ -39,9 +40,12 @@ for (const file of files) {
       uri: file,
       maxIssues: 0,
       writeTimestamp: false,
-      // Every buffer is a data URI; a reference to an external file is itself a defect.
+      // Buffers are data URIs, except `scene wrap --external-buffer`'s NAME.bin beside the file:
+      // a plain file name in the file's own folder is read; any other reference is a defect.
       externalResourceFunction: (uri) =>
-        Promise.reject(`external resource '${uri}' refused: generated scenes embed their buffers`),
+        /^[^/\\:%]+\.bin$/.test(uri)
+          ? readFile(path.join(path.dirname(file), uri)).then((b) => new Uint8Array(b))
+          : Promise.reject(`external resource '${uri}' refused: a scene names only a .bin beside it`),
     });
   } catch (e) {
     console.error(`${file}: the validator could not read it: ${e}`);
