@@ -28,6 +28,7 @@ endfunction()
 shadelab_add_fuzz_target(gltf fuzz_gltf.cpp LIBS shadelab::core)
 shadelab_add_fuzz_target(image fuzz_image.cpp LIBS shadelab::compare)
 shadelab_add_fuzz_target(cli fuzz_cli.cpp LIBS shadelab::cli)
+shadelab_add_fuzz_target(mesh fuzz_mesh.cpp LIBS shadelab::core)
 
 # The names `make fuzz` runs, one per line, for its loop.
 get_property(fuzz_targets GLOBAL PROPERTY SHADELAB_FUZZ_TARGETS)
