@@ -30,15 +30,17 @@ test: build
 # Every GoogleTest binary but the Mesa oracle's (labels unit and integration; Mesa's own leaks
 # would drown ours, so the oracle, label oracle, is not even built) under AddressSanitizer +
 # UndefinedBehaviorSanitizer. The render, helper, browser and validator tests are not run here.
+# -O1 -g1: line-level stacks, and a lighter build than RelWithDebInfo's -O2 -g.
 sanitize: deps
-	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADELAB_SANITIZE=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
+	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DSHADELAB_SANITIZE=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
 	@cmake --build $(BUILD)-asan -j $(JOBS)
 	@cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L '^(unit|integration)$$'
 
 # The libFuzzer targets of tests/fuzz (README there): a clang tree of its own, $(BUILD)-fuzz,
 # building only the targets and the libraries they link, each run for FUZZ_SECONDS (.ci/fuzz).
+# -O1, as libFuzzer's documentation suggests: most of -O2's speed, a faster build.
 fuzz: deps
-	@CC=clang-14 CXX=clang++-14 cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=Release -DSHADELAB_FUZZ=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
+	@CC=clang-14 CXX=clang++-14 cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DSHADELAB_FUZZ=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
 	@cmake --build $(BUILD)-fuzz -j $(JOBS) --target $$(sed 's/^/fuzz_/' $(BUILD)-fuzz/fuzz_targets.txt)
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) bash .ci/fuzz $(BUILD)-fuzz
 
