@@ -113,8 +113,8 @@ int run(const std::vector<std::string>& argsIn, RunMode mode) {
   currentMode = mode;
   CLI::App app{
       "shadelab: how wrong are flat, Gouraud and Phong shading, where, and why.\n"
-      "Renders glTF scenes (docs/SCENE_FORMAT.md) with an exact ray tracer and a GL-style\n"
-      "scanline rasterizer, and measures the difference.",
+      "Renders glTF scenes (docs/SCENE_FORMAT.md) and OBJ/PLY/STL/OFF meshes (docs/MESH_INPUT.md)\n"
+      "with an exact ray tracer and a GL-style scanline rasterizer, and measures the difference.",
       "shadelab"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "shadelab 0.1.0");

@@ -85,14 +85,16 @@ TEST(scene_warnings_cli, NineLightsAreReportedByInspectRenderAndVerify) {
   const std::string scene = dir + "/nine.gltf", png = dir + "/nine.png";
   std::string lights;
   for (int i = 0; i < 9; ++i) lights += " --light point:" + std::to_string(i - 4) + ",0,2";
-  ASSERT_EQ(test::runShadelab("scene grid --cells 2x2" + lights + " -o " + test::shellQuote(scene)).exitCode, 0);
+  ASSERT_EQ(test::runShadelab("scene grid --cells 2x2" + lights + " -o " + test::shellQuote(scene)).exitCode,
+            0);
   const test::CommandResult inspected = test::runShadelab("inspect " + test::shellQuote(scene));
   EXPECT_EQ(inspected.exitCode, 0) << inspected.err;
   EXPECT_NE(inspected.out.find("warnings: 1"), std::string::npos) << inspected.out;
-  EXPECT_NE(inspected.out.find("the scene has 9 lights; GL 2.1 guarantees only MAX_LIGHTS = 8"), std::string::npos)
+  EXPECT_NE(inspected.out.find("the scene has 9 lights; GL 2.1 guarantees only MAX_LIGHTS = 8"),
+            std::string::npos)
       << inspected.out;
-  const test::CommandResult rendered =
-      test::runShadelab("render " + test::shellQuote(scene) + " --method gouraud --size 16x16 -o " + test::shellQuote(png));
+  const test::CommandResult rendered = test::runShadelab(
+      "render " + test::shellQuote(scene) + " --method gouraud --size 16x16 -o " + test::shellQuote(png));
   EXPECT_EQ(rendered.exitCode, 0) << rendered.err;
   EXPECT_NE(rendered.err.find("warning: " + scene + ": nodes["), std::string::npos) << rendered.err;
   EXPECT_NE(rendered.err.find("MAX_LIGHTS"), std::string::npos) << rendered.err;
