@@ -20,8 +20,11 @@ function(shadelab_add_fuzz_target name source)
     target_sources(${target} PRIVATE replay_main.cpp)
     add_test(NAME ${target}_replay
              COMMAND ${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_SOURCE_DIR}/crashes/${name})
+    # fast_unwind_on_malloc=0 (ASan trees): the leak stacks then reach through libstdc++, built
+    # without frame pointers, into the library lsan.supp names; a replay is a few inputs, so the
+    # slow unwinder costs nothing that matters.
     set_tests_properties(${target}_replay PROPERTIES LABELS unit
-      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0")
   endif()
 endfunction()
 
