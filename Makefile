@@ -42,7 +42,7 @@ sanitize: deps
 fuzz: deps
 	@CC=clang-14 CXX=clang++-14 cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DSHADELAB_FUZZ=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
 	@cmake --build $(BUILD)-fuzz -j $(JOBS) --target $$(sed 's/^/fuzz_/' $(BUILD)-fuzz/fuzz_targets.txt)
-	@FUZZ_SECONDS=$(FUZZ_SECONDS) bash .ci/fuzz $(BUILD)-fuzz
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_RUNS=$(FUZZ_RUNS) bash .ci/fuzz $(BUILD)-fuzz
 
 # Regenerates the published gallery report in reports/ (.ci/gallery-report says what it holds).
 report: build

@@ -120,6 +120,36 @@ void checkExrAttributeSizes(const std::string& path) {
     pos = typeEnd + 5 + std::size_t(size);
   }
 }
+
+// libpng allocates what a chunk's length field says before reading it, so a 316-byte PNG can
+// ask for 1.9 GB (found by tests/fuzz, crashes/image/oom-e4c8116768f71ac452759782a91f1c2aefbc2be9).
+// Every chunk must fit in the file (length, type, data, CRC); the walk ends at IEND or at the
+// file's end.
+void checkPngChunkSizes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char signature[8] = {};
+  in.read(reinterpret_cast<char*>(signature), 8);
+  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::error_code ec;
+  const std::uintmax_t fileSize = fs::file_size(path, ec);
+  if (ec || !in || std::memcmp(signature, kPng, 8) != 0) return;
+  std::uintmax_t pos = 8;
+  while (pos + 8 <= fileSize) {
+    unsigned char head[8] = {};
+    in.seekg(std::streamoff(pos));
+    in.read(reinterpret_cast<char*>(head), 8);
+    if (!in) return;
+    const std::uint64_t length = (std::uint64_t(head[0]) << 24) | (head[1] << 16) | (head[2] << 8) | head[3];
+    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    if (length > fileSize - pos - 8 || fileSize - pos - 8 - length < 4)
+      throw InputError(path, "",
+                       "cannot read the image: the PNG chunk '" + type + "' at byte " + std::to_string(pos) +
+                           " declares " + std::to_string(length) +
+                           " bytes, more than the file holds (truncated or corrupt)");
+    if (type == "IEND") return;
+    pos += 12 + length;
+  }
+}
 }  // namespace
 
 bool isFloatFormat(const std::string& path) {
@@ -161,6 +191,7 @@ Image readImage(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "", "no such file");
   checkExrAttributeSizes(path);
+  checkPngChunkSizes(path);
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw InputError(path, "", "cannot read the image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
