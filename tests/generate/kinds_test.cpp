@@ -14,6 +14,7 @@
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/atomic_file.h"
 #include "src/core/util/error.h"
+#include "tests/generate/framing.h"
 #include "tests/support/temp_dir.h"
 
 namespace shadelab {
@@ -46,22 +47,7 @@ glm::dvec3 eyePoint(const Mesh& m, const glm::dvec3& pModel) {
   return glm::dvec3(m.eyeFromModel * glm::dvec4(pModel, 1.0));
 }
 
-// Every vertex projects inside the image, and the object fills a good part of it.
-void expectFramed(const Scene& s) {
-  const Viewport vp;
-  glm::dvec2 lo(1e300), hi(-1e300);
-  for (const glm::dvec3& p : s.meshes[0].positionsEye) {
-    ASSERT_LT(p.z, -s.camera.znear);
-    const glm::dvec3 w = windowFromEye(s.camera, vp, p);
-    lo = glm::min(lo, glm::dvec2(w));
-    hi = glm::max(hi, glm::dvec2(w));
-  }
-  EXPECT_GE(lo.x, 0.0);
-  EXPECT_GE(lo.y, 0.0);
-  EXPECT_LE(hi.x, vp.width);
-  EXPECT_LE(hi.y, vp.height);
-  EXPECT_GT(std::max(hi.x - lo.x, hi.y - lo.y), 0.5 * vp.width);
-}
+using test::expectFramed;
 
 // The loaded vertex normals are the exact surface's normals at the vertices, in eye space.
 void expectNormalsAgree(const Mesh& m, const std::function<glm::dvec3(const glm::dvec3&)>& exactModel) {

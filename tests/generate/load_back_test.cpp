@@ -8,6 +8,7 @@
 #include "src/analysis/generate/scenes.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/atomic_file.h"
+#include "tests/generate/framing.h"
 #include "tests/support/temp_dir.h"
 
 namespace shadelab {
@@ -45,23 +46,7 @@ void expectCentred(const Scene& s, const glm::dvec3& centerWorld) {
   EXPECT_LT(cEye.z, 0.0);
 }
 
-// The default camera frames the object: every vertex projects inside the image, and the
-// object spans a good part of it (not a speck in the middle).
-void expectFramed(const Scene& s) {
-  const Viewport vp;
-  glm::dvec2 lo(1e300), hi(-1e300);
-  for (const glm::dvec3& p : s.meshes[0].positionsEye) {
-    ASSERT_LT(p.z, -s.camera.znear);
-    const glm::dvec3 w = windowFromEye(s.camera, vp, p);
-    lo = glm::min(lo, glm::dvec2(w));
-    hi = glm::max(hi, glm::dvec2(w));
-  }
-  EXPECT_GE(lo.x, 0.0);
-  EXPECT_GE(lo.y, 0.0);
-  EXPECT_LE(hi.x, vp.width);
-  EXPECT_LE(hi.y, vp.height);
-  EXPECT_GT(std::max(hi.x - lo.x, hi.y - lo.y), 0.5 * vp.width);
-}
+using test::expectFramed;
 
 TEST(GenerateLoadBack, DefaultCamerasFrameTheirObjects) {
   expectFramed(writeAndLoad(generate::makeSphereScene({}, {}), "frame_sphere"));

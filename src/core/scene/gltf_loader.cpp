@@ -24,6 +24,26 @@ namespace shadelab {
 
 namespace {
 
+// The positions and normals of a mesh in eye space, by its eyeFromModel and normalEyeFromModel
+// (set before), normals renormalised when the scene state's `normalize` says so (GL_NORMALIZE).
+// Shared by the glTF and the mesh-file paths; a position that overflows is an InputError.
+void placeInEyeSpace(Mesh& mesh, const std::vector<glm::dvec3>& positions,
+                     const std::vector<glm::dvec3>& normals, bool normalize, const std::string& file,
+                     const std::string& where, const std::string& overflow) {
+  mesh.positionsEye.reserve(positions.size());
+  for (const glm::dvec3& q : positions) {
+    const glm::dvec3 e = transformPoint(mesh.eyeFromModel, q);
+    if (!std::isfinite(e.x) || !std::isfinite(e.y) || !std::isfinite(e.z))
+      throw InputError(file, where, overflow);
+    mesh.positionsEye.push_back(e);
+  }
+  mesh.normalsEye.reserve(normals.size());
+  for (const glm::dvec3& n : normals) {
+    const glm::dvec3 ne = transformNormal(mesh.normalEyeFromModel, n);
+    mesh.normalsEye.push_back(normalize ? normalizeOrZero(ne) : ne);
+  }
+}
+
 using gltf::Json;
 using gltf::JsonNode;
 
@@ -964,20 +984,10 @@ class Loader {
         mesh.primitiveIndex = int(p);
         mesh.eyeFromModel = eyeFromModel;
         mesh.normalEyeFromModel = normalEyeFromModel;
-        mesh.positionsEye.reserve(lp.positions.size());
-        for (const glm::dvec3& q : lp.positions) {
-          const glm::dvec3 e = transformPoint(eyeFromModel, q);
-          if (!std::isfinite(e.x) || !std::isfinite(e.y) || !std::isfinite(e.z))
-            throw InputError(file_, idx("nodes", inst.node),
-                             "transforming its mesh's positions into eye space overflows to a "
-                             "non-finite number; reduce the positions or the scales");
-          mesh.positionsEye.push_back(e);
-        }
-        mesh.normalsEye.reserve(lp.normals.size());
-        for (const glm::dvec3& n : lp.normals) {
-          const glm::dvec3 ne = transformNormal(normalEyeFromModel, n);
-          mesh.normalsEye.push_back(scene_.state.normalize ? normalizeOrZero(ne) : ne);
-        }
+        placeInEyeSpace(mesh, lp.positions, lp.normals, scene_.state.normalize, file_,
+                        idx("nodes", inst.node),
+                        "transforming its mesh's positions into eye space overflows to a non-finite number; "
+                        "reduce the positions or the scales");
         mesh.colors = lp.colors;
         if (!lp.polygons.empty()) {
           mesh.polygons = lp.polygons;
@@ -1223,20 +1233,9 @@ Scene loadMeshScene(const std::string& path, const LoadOptions& options) {
     mesh.meshIndex = int(k);
     mesh.eyeFromModel = eyeFromWorld;  // the import applied the file's node transforms
     mesh.normalEyeFromModel = normalEyeFromWorld;
-    mesh.positionsEye.reserve(in.positions.size());
-    for (const glm::dvec3& p : in.positions) {
-      const glm::dvec3 e = transformPoint(eyeFromWorld, p);
-      if (!std::isfinite(e.x) || !std::isfinite(e.y) || !std::isfinite(e.z))
-        throw InputError(path, in.name,
-                         "transforming its positions into eye space overflows to a non-finite number; "
-                         "reduce the positions");
-      mesh.positionsEye.push_back(e);
-    }
-    mesh.normalsEye.reserve(in.normals.size());
-    for (const glm::dvec3& n : in.normals) {
-      const glm::dvec3 ne = transformNormal(normalEyeFromWorld, n);
-      mesh.normalsEye.push_back(scene.state.normalize ? normalizeOrZero(ne) : ne);
-    }
+    placeInEyeSpace(mesh, in.positions, in.normals, scene.state.normalize, path, in.name,
+                    "transforming its positions into eye space overflows to a non-finite number; reduce the "
+                    "positions");
     // As COLOR_0 of glTF: baseColorFactor * colour (a factor of 1 without a state material).
     mesh.colors.reserve(in.colors.size());
     for (const glm::dvec4& c : in.colors) mesh.colors.push_back(baseColor * c);
