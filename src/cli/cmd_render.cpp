@@ -2,10 +2,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "src/cli/commands.h"
 #include "src/core/image/image_io.h"
 #include "src/core/util/error.h"
+#include "src/core/util/frame_times.h"
 #include "src/render/render.h"
 
 namespace shadelab::cli {
@@ -23,7 +28,14 @@ struct RenderArgs {
   int subdivisionLevel = 16;
   // rasterizer
   RasterFlags raster;
+  int repeat = 1;
 };
+
+bool sameBits(const Image& a, const Image& b) {
+  return a.data().size() == b.data().size() &&
+         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
+}
+
 }  // namespace
 
 void addRenderCommand(CLI::App& app, CommandResult& result) {
@@ -68,6 +80,13 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
   auto* raster =
       cmd->add_option_group("rasterizer", "Options of --method flat|gouraud|phong (refused with trace)");
   args->raster.add(raster);
+  cmd->add_option(
+         "--repeat", args->repeat,
+         "Render N frames of the same scene in one process (for timing warm frames: the first frame and "
+         "the min/median of the others are printed; every frame must be bit-identical); the last is "
+         "written")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
 
   cmd->callback([=, &result] {
     // The whole request first: nothing is loaded, rendered or written before it is valid.
@@ -102,9 +121,23 @@ void addRenderCommand(CLI::App& app, CommandResult& result) {
                    "exact traces its "
                    "triangles\n",
                    args->scene.c_str());
-    const RenderOutput out = render::render(scene, request);
+    // Frames after the first are timing runs: no progress bar, and each must equal the first
+    // bit for bit (the renderers are deterministic; a difference is a bug worth stopping on).
+    std::vector<double> seconds;
+    RenderOutput out;
+    for (int frame = 0; frame < args->repeat; ++frame) {
+      const auto start = std::chrono::steady_clock::now();
+      RenderOutput next = render::render(scene, request);
+      seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      if (frame > 0 && !(sameBits(next.color, out.color) && sameBits(next.aovs, out.aovs)))
+        throw std::runtime_error("internal error: frame " + std::to_string(frame + 1) +
+                                 " of --repeat differs from the first");
+      out = std::move(next);
+      request.progress = false;
+    }
     const std::string side = writeRenderOutput(args->output, out);
     if (!out.summary.empty()) std::fprintf(stderr, "%s\n", out.summary.c_str());
+    if (args->repeat > 1) std::fprintf(stderr, "%s\n", describeFrameTimes(seconds).c_str());
     std::fprintf(stderr, "wrote %s%s%s\n", args->output.c_str(), side.empty() ? "" : " and ", side.c_str());
     result.exitCode = 0;
   });

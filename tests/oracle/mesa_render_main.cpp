@@ -3,9 +3,11 @@
 // real GL implementation's picture to hand to `shadelab verify` or `shadelab diff`.
 //
 //   shadelab-mesa SCENE -o OUT.png [--method flat|gouraud] [--size WxH] [--camera NAME]
-//                 [--flip-y] [--srgb]
+//                 [--flip-y] [--srgb] [--repeat N]
 //
 // GALLIUM_DRIVER=softpipe in the environment selects softpipe instead of llvmpipe.
+// --repeat N draws N frames in one context from vertex buffer objects (renderFramesWithMesa)
+// and prints their times as `shadelab render --repeat` does, for `make bench`.
 // --flip-y writes the rows bottom-first, as glReadPixels returns them, and --srgb encodes the
 // values with the sRGB transfer function (two classic ways a capture goes wrong, for demos).
 // Exit codes: 0 written, 2 bad input or a scene GL cannot draw (the message says why).
@@ -18,6 +20,7 @@
 #include "src/core/image/image_io.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/error.h"
+#include "src/core/util/frame_times.h"
 #include "tests/oracle/mesa_renderer.h"
 
 namespace {
@@ -26,7 +29,7 @@ int usage(const char* why) {
   std::fprintf(
       stderr,
       "shadelab-mesa: %s\nusage: shadelab-mesa SCENE -o OUT.png [--method flat|gouraud] [--size WxH] "
-      "[--camera NAME] [--flip-y] [--srgb]\n",
+      "[--camera NAME] [--flip-y] [--srgb] [--repeat N]\n",
       why);
   return 2;
 }
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
   std::string scenePath, output, method = "gouraud", camera;
   int width = 512, height = 512;
   bool flipY = false, srgb = false;
+  int repeat = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&](const char* what) -> std::string {
@@ -62,6 +66,11 @@ int main(int argc, char** argv) {
       if (std::sscanf(s.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 || x != 'x' || width < 1 ||
           height < 1 || width > 16384 || height > 16384)
         return usage(("--size '" + s + "' is not WxH with sides from 1 to 16384").c_str());
+    } else if (a == "--repeat") {
+      const std::string s = next("a frame count");
+      char extra = 0;
+      if (std::sscanf(s.c_str(), "%d%c", &repeat, &extra) != 1 || repeat < 1 || repeat > 100000)
+        return usage(("--repeat '" + s + "' is not a frame count from 1 to 100000").c_str());
     } else if (a == "--flip-y") {
       flipY = true;
     } else if (a == "--srgb") {
@@ -82,7 +91,15 @@ int main(int argc, char** argv) {
     load.cameraName = camera;
     load.viewport = {width, height};
     const Scene scene = loadScene(scenePath, load);
-    Image image = oracle::renderWithMesa(scene, load.viewport, method == "flat");
+    Image image;
+    if (repeat > 0) {
+      oracle::MesaFrames frames =
+          oracle::renderFramesWithMesa(scene, load.viewport, method == "flat", repeat);
+      std::fprintf(stderr, "shadelab-mesa: %s\n", describeFrameTimes(frames.frameSeconds).c_str());
+      image = std::move(frames.image);
+    } else {
+      image = oracle::renderWithMesa(scene, load.viewport, method == "flat");
+    }
     if (flipY) compare::flipRows(image);
     if (srgb) compare::encodeSrgb(image);
     writeImage(output, image);

@@ -1,10 +1,14 @@
 #include "tests/oracle/mesa_renderer.h"
 
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <chrono>
+#include <map>
+#include <tuple>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -214,47 +218,135 @@ void setupGlobalState(const Scene& scene, const Viewport& vp, bool flat) {
   throwOnGlError("global state");
 }
 
-// The corners of a mesh as de-indexed triangle arrays, corners rotated so that the provoking
-// one comes last; normals negated when `negateNormals` (the back-face pass below).
-void drawTriangles(const Scene& scene, const Mesh& mesh, bool colorArray, bool negateNormals) {
-  const SceneState& st = scene.state;
-  const std::size_t n = mesh.triangles.size() * 3;
+// Vertex buffer objects of the meshes' draw calls, uploaded on first use and drawn from in
+// every later frame (renderFramesWithMesa: warm frames, as an application with static geometry
+// draws them). Null in renderWithMesa, which draws from client arrays.
+class BufferCache {
+ public:
+  struct Buffers {
+    GLuint position = 0, normal = 0, color = 0, index = 0;
+    GLsizei count = 0;  // vertices (de-indexed) or indices
+  };
+  BufferCache() = default;
+  BufferCache(const BufferCache&) = delete;
+  BufferCache& operator=(const BufferCache&) = delete;
+  ~BufferCache() {
+    for (auto& [key, b] : buffers_) {
+      const GLuint names[4] = {b.position, b.normal, b.color, b.index};
+      glDeleteBuffers(4, names);
+    }
+  }
+  Buffers* find(const Mesh* mesh, bool colorArray, bool negateNormals) {
+    auto it = buffers_.find({mesh, colorArray, negateNormals});
+    return it == buffers_.end() ? nullptr : &it->second;
+  }
+  Buffers& add(const Mesh* mesh, bool colorArray, bool negateNormals) {
+    return buffers_[{mesh, colorArray, negateNormals}];
+  }
+
+ private:
+  std::map<std::tuple<const Mesh*, bool, bool>, Buffers> buffers_;
+};
+
+GLuint upload(GLenum target, const void* data, std::size_t bytes) {
+  GLuint name = 0;
+  glGenBuffers(1, &name);
+  glBindBuffer(target, name);
+  glBufferData(target, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
+  return name;
+}
+
+// The arrays of one mesh's draw call: corners rotated so that the provoking one comes last;
+// normals negated when `negateNormals` (the back-face pass below). Indexed (one entry per
+// vertex, the triangles as index triples) when `indexed` and the mesh has vertex normals, so
+// GL transforms and lights each vertex once as an application would; de-indexed otherwise (the
+// oracle's own draws, and meshes whose corners have different facet normals).
+struct MeshArrays {
   std::vector<GLfloat> positions, normals, colors;
-  positions.reserve(n * 3);
-  normals.reserve(n * 3);
-  if (colorArray) colors.reserve(n * 4);
+  std::vector<GLuint> indices;
+};
+
+MeshArrays meshArrays(const Scene& scene, const Mesh& mesh, bool colorArray, bool negateNormals,
+                      bool indexed) {
+  const SceneState& st = scene.state;
+  MeshArrays a;
   const double sign = negateNormals ? -1.0 : 1.0;
+  auto vertex = [&](std::uint32_t v, const glm::dvec3& nrm) {
+    const glm::dvec3& p = mesh.positionsEye[v];
+    a.positions.insert(a.positions.end(), {GLfloat(p.x), GLfloat(p.y), GLfloat(p.z)});
+    a.normals.insert(a.normals.end(), {GLfloat(sign * nrm.x), GLfloat(sign * nrm.y), GLfloat(sign * nrm.z)});
+    if (!colorArray) return;
+    const glm::dvec4 vc = mesh.hasVertexColors() ? mesh.colors[v] : glm::dvec4(1.0);
+    if (st.lighting) {
+      a.colors.insert(a.colors.end(), {GLfloat(vc.x), GLfloat(vc.y), GLfloat(vc.z), GLfloat(vc.w)});
+    } else {
+      const glm::dvec3 u = unlitColor<double>(scene, mesh, vc);
+      a.colors.insert(a.colors.end(), {GLfloat(u.x), GLfloat(u.y), GLfloat(u.z), 1.0f});
+    }
+  };
+  if (indexed && mesh.hasVertexNormals()) {
+    for (std::uint32_t v = 0; v < mesh.positionsEye.size(); ++v) vertex(v, mesh.normalsEye[v]);
+    a.indices.reserve(mesh.triangles.size() * 3);
+    for (const Triangle& tri : mesh.triangles)
+      for (int k = 0; k < 3; ++k) a.indices.push_back(tri.v[(tri.provoking + 1 + std::uint32_t(k)) % 3]);
+    return a;
+  }
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Triangle& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
       const int c = int((tri.provoking + 1 + std::uint32_t(k)) % 3);  // provoking corner last
-      const std::uint32_t v = tri.v[c];
-      const glm::dvec3& p = mesh.positionsEye[v];
-      positions.insert(positions.end(), {GLfloat(p.x), GLfloat(p.y), GLfloat(p.z)});
-      const glm::dvec3 nrm = sign * mesh.cornerNormalEye(t, c);
-      normals.insert(normals.end(), {GLfloat(nrm.x), GLfloat(nrm.y), GLfloat(nrm.z)});
-      if (colorArray) {
-        const glm::dvec4 vc = mesh.hasVertexColors() ? mesh.colors[v] : glm::dvec4(1.0);
-        if (st.lighting) {
-          colors.insert(colors.end(), {GLfloat(vc.x), GLfloat(vc.y), GLfloat(vc.z), GLfloat(vc.w)});
-        } else {
-          const glm::dvec3 u = unlitColor<double>(scene, mesh, vc);
-          colors.insert(colors.end(), {GLfloat(u.x), GLfloat(u.y), GLfloat(u.z), 1.0f});
-        }
-      }
+      vertex(tri.v[c], mesh.cornerNormalEye(t, c));
     }
   }
+  return a;
+}
+
+void drawTriangles(const Scene& scene, const Mesh& mesh, bool colorArray, bool negateNormals,
+                   BufferCache* cache) {
+  MeshArrays arrays;
+  BufferCache::Buffers* buffers = cache ? cache->find(&mesh, colorArray, negateNormals) : nullptr;
+  if (!buffers) {
+    arrays = meshArrays(scene, mesh, colorArray, negateNormals, /*indexed=*/cache != nullptr);
+    if (cache) {
+      BufferCache::Buffers& b = cache->add(&mesh, colorArray, negateNormals);
+      b.position =
+          upload(GL_ARRAY_BUFFER, arrays.positions.data(), arrays.positions.size() * sizeof(GLfloat));
+      b.normal = upload(GL_ARRAY_BUFFER, arrays.normals.data(), arrays.normals.size() * sizeof(GLfloat));
+      if (colorArray)
+        b.color = upload(GL_ARRAY_BUFFER, arrays.colors.data(), arrays.colors.size() * sizeof(GLfloat));
+      if (!arrays.indices.empty())
+        b.index =
+            upload(GL_ELEMENT_ARRAY_BUFFER, arrays.indices.data(), arrays.indices.size() * sizeof(GLuint));
+      b.count = GLsizei(arrays.indices.empty() ? arrays.positions.size() / 3 : arrays.indices.size());
+      throwOnGlError("uploading the buffers of " + mesh.name);
+      buffers = &b;
+    }
+  }
+  // From the buffers (pointer arguments are offsets) or from the client arrays.
+  auto source = [&](GLuint buffer, const std::vector<GLfloat>& data) -> const GLvoid* {
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    return buffers ? nullptr : data.data();
+  };
   glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, positions.data());
+  glVertexPointer(3, GL_FLOAT, 0, source(buffers ? buffers->position : 0, arrays.positions));
   glEnableClientState(GL_NORMAL_ARRAY);
-  glNormalPointer(GL_FLOAT, 0, normals.data());
+  glNormalPointer(GL_FLOAT, 0, source(buffers ? buffers->normal : 0, arrays.normals));
   if (colorArray) {
     glEnableClientState(GL_COLOR_ARRAY);
-    glColorPointer(4, GL_FLOAT, 0, colors.data());
+    glColorPointer(4, GL_FLOAT, 0, source(buffers ? buffers->color : 0, arrays.colors));
   } else {
     glDisableClientState(GL_COLOR_ARRAY);
   }
-  glDrawArrays(GL_TRIANGLES, 0, GLsizei(n));
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  const bool indexed = buffers ? buffers->index != 0 : !arrays.indices.empty();
+  if (indexed) {
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers ? buffers->index : 0);
+    glDrawElements(GL_TRIANGLES, buffers ? buffers->count : GLsizei(arrays.indices.size()), GL_UNSIGNED_INT,
+                   buffers ? nullptr : arrays.indices.data());
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  } else {
+    glDrawArrays(GL_TRIANGLES, 0, buffers ? buffers->count : GLsizei(arrays.positions.size() / 3));
+  }
   // Client arrays are read during the call; drop the pointers before the vectors go.
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);
@@ -273,7 +365,7 @@ void setColorMaterial(bool on, GLenum faces, ColorMaterialMode mode) {
   glEnable(GL_COLOR_MATERIAL);
 }
 
-void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs) {
+void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs, BufferCache* cache) {
   const SceneState& st = scene.state;
   const Material& mat = materialOf(scene, mesh);
   glDisable(GL_COLOR_MATERIAL);
@@ -285,7 +377,7 @@ void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs) {
     glEnable(GL_CULL_FACE);
 
   if (!st.lighting) {
-    drawTriangles(scene, mesh, /*colorArray=*/true, false);
+    drawTriangles(scene, mesh, /*colorArray=*/true, false, cache);
     return;
   }
   setMaterialFace(GL_FRONT, mat.front, mat.name);
@@ -306,13 +398,13 @@ void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs) {
   if (workAroundMesaBugs && backFacesVisible && bugBites) {
     glEnable(GL_CULL_FACE);
     setColorMaterial(frontTracks, GL_FRONT, frontMode);
-    drawTriangles(scene, mesh, frontTracks, false);  // front-facing triangles only
+    drawTriangles(scene, mesh, frontTracks, false, cache);  // front-facing triangles only
 
     glDisable(GL_COLOR_MATERIAL);
     setMaterialFace(GL_FRONT, mat.back, mat.name);
     glFrontFace(GL_CW);  // the back-facing triangles are now the front ones
     setColorMaterial(true, GL_FRONT, backMode);
-    drawTriangles(scene, mesh, true, /*negateNormals=*/true);
+    drawTriangles(scene, mesh, true, /*negateNormals=*/true, cache);
     glFrontFace(GL_CCW);
     throwOnGlError("back-face pass of " + mesh.name);
     return;
@@ -323,7 +415,20 @@ void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs) {
   // Both faces track with one glColorMaterial call, so their modes are the scene's one mode.
   setColorMaterial(frontTracks || backTracks, faces, frontTracks ? frontMode : backMode);
   throwOnGlError("material of " + mesh.name);
-  drawTriangles(scene, mesh, frontTracks || backTracks, false);
+  drawTriangles(scene, mesh, frontTracks || backTracks, false, cache);
+}
+
+// The context's colour buffer as an RGB float image (file rows top first, values k/255).
+Image imageOf(const MesaContext& context, const Viewport& vp) {
+  Image image = Image::rgb(vp.width, vp.height);
+  const std::vector<std::uint8_t>& px = context.pixels();
+  for (int j = 0; j < vp.height; ++j)
+    for (int i = 0; i < vp.width; ++i) {
+      const std::uint8_t* p = &px[(std::size_t(j) * std::size_t(vp.width) + std::size_t(i)) * 4];
+      float* out = image.pixel(i, fileRowFromGlRow(j, vp.height));
+      for (int c = 0; c < 3; ++c) out[c] = float(p[c]) / 255.0f;
+    }
+  return image;
 }
 
 }  // namespace
@@ -335,7 +440,7 @@ Image renderWithMesa(const Scene& scene, const Viewport& vp, bool flat, MesaTimi
   setupGlobalState(scene, vp, flat);
   const Clock::time_point t1 = Clock::now();
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  for (const Mesh& mesh : scene.meshes) drawMesh(scene, mesh, workAroundMesaBugs);
+  for (const Mesh& mesh : scene.meshes) drawMesh(scene, mesh, workAroundMesaBugs, nullptr);
   glFinish();
   throwOnGlError("glFinish");
   const Clock::time_point t2 = Clock::now();
@@ -344,15 +449,26 @@ Image renderWithMesa(const Scene& scene, const Viewport& vp, bool flat, MesaTimi
     timing->drawSeconds = std::chrono::duration<double>(t2 - t1).count();
   }
 
-  Image image = Image::rgb(vp.width, vp.height);
-  const std::vector<std::uint8_t>& px = context.pixels();
-  for (int j = 0; j < vp.height; ++j)
-    for (int i = 0; i < vp.width; ++i) {
-      const std::uint8_t* p = &px[(std::size_t(j) * std::size_t(vp.width) + std::size_t(i)) * 4];
-      float* out = image.pixel(i, fileRowFromGlRow(j, vp.height));
-      for (int c = 0; c < 3; ++c) out[c] = float(p[c]) / 255.0f;
-    }
-  return image;
+  return imageOf(context, vp);
+}
+
+MesaFrames renderFramesWithMesa(const Scene& scene, const Viewport& vp, bool flat, int frames) {
+  MesaFrames out;
+  const Clock::time_point t0 = Clock::now();
+  MesaContext context(vp.width, vp.height);
+  setupGlobalState(scene, vp, flat);
+  out.setupSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  BufferCache cache;
+  for (int f = 0; f < std::max(frames, 1); ++f) {
+    const Clock::time_point start = Clock::now();
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (const Mesh& mesh : scene.meshes) drawMesh(scene, mesh, /*workAroundMesaBugs=*/true, &cache);
+    glFinish();
+    throwOnGlError("glFinish");
+    out.frameSeconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  out.image = imageOf(context, vp);
+  return out;
 }
 
 std::string mesaDescription() {

@@ -28,6 +28,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "src/core/image/image.h"
 #include "src/core/scene/scene.h"
@@ -45,6 +46,19 @@ struct MesaTiming {
 // mesa_renderer.cpp, drawMesh); false draws the plain GL calls, for the tests that show them.
 Image renderWithMesa(const Scene& scene, const Viewport& viewport, bool flat, MesaTiming* timing = nullptr,
                      bool workAroundMesaBugs = true);
+
+// `frames` frames of the scene in one context, for timing warm frames against the rasterizer
+// (`shadelab-mesa --repeat`, `make bench`): the state is set once, each mesh's arrays go into
+// vertex buffer objects on the first frame (indexed when the mesh has vertex normals, as an
+// application would draw them), and every frame is glClear, the draws and glFinish. OSMesa
+// renders into client memory, so after glFinish the frame is an image in memory, as the
+// rasterizer's frame is. The image is the last frame's.
+struct MesaFrames {
+  Image image;
+  double setupSeconds = 0.0;         // context creation and state
+  std::vector<double> frameSeconds;  // per frame; the first includes the buffer upload
+};
+MesaFrames renderFramesWithMesa(const Scene& scene, const Viewport& viewport, bool flat, int frames);
 
 // GL_RENDERER and GL_VERSION of the OSMesa context, for messages.
 std::string mesaDescription();
