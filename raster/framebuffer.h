@@ -13,6 +13,12 @@
 //    GL's 1.0 where no fragment was written).
 //    GL rows become file rows (top first).
 //
+// Storage: sample row r (GL rows, from the bottom) is stored at row rows - 1 - r, i.e. the
+// sample grid in file-row order, and the colour buffer is an RGB Image of the sample grid; at
+// 1 spp without AOVs that is the output image itself, so the resolve moves it out instead of
+// copying. The buffers are cleared in parallel (by rows: each value is written once,
+// whatever the thread count).
+//
 // Each sample is written by exactly one band task (rasterizer.cpp), so no locking.
 #pragma once
 
@@ -30,13 +36,13 @@ class Framebuffer {
   Framebuffer(const SampleGrid& grid, const glm::dvec3& background, const AovRequest& aovs);
 
   std::size_t index(int column, int row) const {
-    return std::size_t(row) * std::size_t(grid_.columns()) + std::size_t(column);
+    return std::size_t(grid_.rows() - 1 - row) * std::size_t(grid_.columns()) + std::size_t(column);
   }
   // The LESS test; on success the caller writes the sample.
   bool depthPasses(std::size_t i, float z) const { return z < depth_[i]; }
   void write(std::size_t i, float z, const glm::dvec3& color) {
     depth_[i] = z;
-    float* c = &color_[3 * i];
+    float* c = &color_.data()[3 * i];
     c[0] = float(color.x);
     c[1] = float(color.y);
     c[2] = float(color.z);
@@ -54,13 +60,15 @@ class Framebuffer {
   const AovRequest& aovs() const { return aovs_; }
   const SampleGrid& grid() const { return grid_; }
 
-  // The box-filtered colour image and the AOV image (empty when none were requested).
-  void resolve(Image* color, Image* aovs) const;
+  // The box-filtered colour image and the AOV image (empty when none were requested). Once:
+  // the colour buffer may be moved out.
+  void resolve(Image* color, Image* aovs);
 
  private:
   SampleGrid grid_;
   AovRequest aovs_;
-  std::vector<float> depth_, color_, eyeDistance_, normal_;
+  Image color_;  // the sample grid, RGB, file-row order
+  std::vector<float> depth_, eyeDistance_, normal_;
   std::vector<std::int32_t> primid_;
 };
 

@@ -7,22 +7,16 @@
 
 namespace shadelab::raster {
 
-std::int64_t SampleGrid::snap(double windowCoordinate) const {
-  const double scaled = std::ldexp(windowCoordinate, subpixelBits);
+std::int64_t SampleGrid::snapOutOfRange(double scaled) const {
   return std::int64_t(std::llround(scaled)) * 2 * std::int64_t(k);
 }
 
-Int128 twiceSignedArea(const FixedPoint* v, int n) {
-  Int128 sum = 0;
-  for (int i = 0; i < n; ++i) {
-    const FixedPoint& a = v[i];
-    const FixedPoint& b = v[(i + 1) % n];
-    sum += Int128(a.x) * Int128(b.y) - Int128(b.x) * Int128(a.y);
-  }
-  return sum;
-}
-
 SpanWalker::SpanWalker(const SampleGrid& grid, const FixedPoint* v, int n) : grid_(grid) {
+  // The sample centres reach (2 rows + 1) U and (2 columns + 1) U.
+  const std::int64_t u = grid.halfSampleUnits();
+  small_ =
+      isSmall((2 * std::int64_t(grid.rows()) + 1) * u) && isSmall((2 * std::int64_t(grid.columns()) + 1) * u);
+  for (int i = 0; i < n; ++i) small_ = small_ && isSmall(v[i].x) && isSmall(v[i].y);
   std::int64_t yMin = v[0].y, yMax = v[0].y;
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1) % n;
@@ -50,34 +44,53 @@ SpanWalker::SpanWalker(const SampleGrid& grid, const FixedPoint* v, int n) : gri
 }
 
 void sampleRowRange(const SampleGrid& grid, std::int64_t yMin, std::int64_t yMax, int* first, int* last) {
-  // Row r's centre is (2r + 1) U: yMin <= (2r + 1) U <= yMax.
-  const Int128 u = grid.halfSampleUnits();
-  const Int128 f = ceilDiv(ceilDiv(yMin, u) - 1, 2);
-  const Int128 l = floorDiv(floorDiv(yMax, u) - 1, 2);
-  *first = int(std::clamp<Int128>(f, 0, grid.rows()));
-  *last = int(std::clamp<Int128>(l, -1, grid.rows() - 1));
+  // Row r's centre is (2r + 1) U: yMin <= (2r + 1) U <= yMax. (Snapped values are far inside
+  // 64 bits: the clipper's guard band bounds them.)
+  const std::int64_t u = grid.halfSampleUnits();
+  const std::int64_t f = ceilDiv64(ceilDiv64(yMin, u) - 1, 2);
+  const std::int64_t l = floorDiv64(floorDiv64(yMax, u) - 1, 2);
+  *first = int(std::clamp<std::int64_t>(f, 0, grid.rows()));
+  *last = int(std::clamp<std::int64_t>(l, -1, grid.rows() - 1));
 }
 
 // Left edge (dy < 0, inclusive under LeftBottom): the sample X = (2c + 1) U is inside when
 // E = dx (Y - ya) - dy (X - xa) >= 0, i.e. D X >= D xa - dx (Y - ya) with D = -dy > 0.
+// The same arithmetic in int64 when every value is small (small_), else in Int128.
 std::int64_t SpanWalker::leftBound(const Edge& e, std::int64_t ys) const {
+  const bool owns = grid_.ownership == EdgeOwnership::LeftBottom;
+  if (small_) {
+    const std::int64_t u = grid_.halfSampleUnits();
+    const std::int64_t d = e.ya - e.yb;
+    const std::int64_t m = d * e.xa - (e.xb - e.xa) * (ys - e.ya);
+    const std::int64_t q = owns ? ceilDiv64(m, d * u) : floorDiv64(m, d * u) + 1;
+    const std::int64_t c = ceilDiv64(q - 1, 2);
+    return std::clamp<std::int64_t>(c, 0, grid_.columns());
+  }
   const Int128 u = grid_.halfSampleUnits();
   const Int128 d = Int128(e.ya) - Int128(e.yb);
   const Int128 m = d * Int128(e.xa) - Int128(e.xb - e.xa) * Int128(ys - e.ya);
   // The smallest 2c + 1 allowed: >= m / (d u) when the left edge owns its samples, > otherwise.
-  const Int128 q = grid_.ownership == EdgeOwnership::LeftBottom ? ceilDiv(m, d * u) : floorDiv(m, d * u) + 1;
+  const Int128 q = owns ? ceilDiv(m, d * u) : floorDiv(m, d * u) + 1;
   const Int128 c = ceilDiv(q - 1, 2);
   return std::int64_t(std::clamp<Int128>(c, 0, grid_.columns()));
 }
 
 // Right edge (dy > 0, exclusive under LeftBottom): inside when E > 0, i.e. dy X < dy xa + dx (Y - ya).
 std::int64_t SpanWalker::rightBound(const Edge& e, std::int64_t ys) const {
+  const bool owns = grid_.ownership != EdgeOwnership::LeftBottom;
+  if (small_) {
+    const std::int64_t u = grid_.halfSampleUnits();
+    const std::int64_t dy = e.yb - e.ya;
+    const std::int64_t m = dy * e.xa + (e.xb - e.xa) * (ys - e.ya);
+    const std::int64_t limit = owns ? floorDiv64(m, dy * u) : ceilDiv64(m, dy * u) - 1;
+    const std::int64_t end = floorDiv64(limit - 1, 2) + 1;
+    return std::clamp<std::int64_t>(end, 0, grid_.columns());
+  }
   const Int128 u = grid_.halfSampleUnits();
   const Int128 dy = Int128(e.yb) - Int128(e.ya);
   const Int128 m = dy * Int128(e.xa) + Int128(e.xb - e.xa) * Int128(ys - e.ya);
   // 2c + 1 must be < m / (dy u) when the right edge does not own its samples, <= otherwise.
-  const Int128 limit =
-      grid_.ownership == EdgeOwnership::LeftBottom ? ceilDiv(m, dy * u) - 1 : floorDiv(m, dy * u);
+  const Int128 limit = owns ? floorDiv(m, dy * u) : ceilDiv(m, dy * u) - 1;
   const Int128 end = floorDiv(limit - 1, 2) + 1;
   return std::int64_t(std::clamp<Int128>(end, 0, grid_.columns()));
 }

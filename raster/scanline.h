@@ -31,6 +31,7 @@
 // primitives.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -48,6 +49,18 @@ inline Int128 floorDiv(Int128 a, Int128 b) {
 }
 inline Int128 ceilDiv(Int128 a, Int128 b) {
   Int128 q = a / b;
+  if ((a % b != 0) && (a > 0)) ++q;
+  return q;
+}
+
+// The same in 64 bits (b > 0), for values whose quotient cannot overflow.
+inline std::int64_t floorDiv64(std::int64_t a, std::int64_t b) {
+  std::int64_t q = a / b;
+  if ((a % b != 0) && (a < 0)) --q;
+  return q;
+}
+inline std::int64_t ceilDiv64(std::int64_t a, std::int64_t b) {
+  std::int64_t q = a / b;
   if ((a % b != 0) && (a > 0)) ++q;
   return q;
 }
@@ -71,8 +84,21 @@ struct SampleGrid {
   // 2^B: half the distance between two sample centres, in fixed-point units.
   std::int64_t halfSampleUnits() const { return std::int64_t(1) << subpixelBits; }
   std::int64_t unitsPerPixel() const { return 2 * std::int64_t(k) * halfSampleUnits(); }
-  // A window coordinate (pixels) snapped to B bits, in fixed-point units.
-  std::int64_t snap(double windowCoordinate) const;
+  // A window coordinate (pixels) snapped to B bits, in fixed-point units: llround of x 2^B
+  // (halves away from zero), times 2k. Inline, without libm: x 2^B is exact (a power of two),
+  // and so is its fraction after truncation.
+  std::int64_t snap(double windowCoordinate) const {
+    const double scaled = windowCoordinate * double(halfSampleUnits());
+    if (!(std::abs(scaled) < 0x1p62)) return snapOutOfRange(scaled);
+    std::int64_t units = std::int64_t(scaled);
+    const double fraction = scaled - double(units);
+    if (fraction >= 0.5)
+      ++units;
+    else if (fraction <= -0.5)
+      --units;
+    return units * 2 * std::int64_t(k);
+  }
+  std::int64_t snapOutOfRange(double scaled) const;
   // Fixed-point units back to window pixels.
   double toWindow(std::int64_t units) const { return double(units) / double(unitsPerPixel()); }
   // The window coordinate of sample column (or row) c.
@@ -86,9 +112,40 @@ struct FixedPoint {
   std::int64_t x, y;
 };
 
+// Fixed-point values below this magnitude keep every product of the coverage arithmetic
+// (areas, edge functions, span bounds) within 64 bits, so it runs in int64 instead of Int128
+// with the same exact results. The snapped coordinates of anything on or near the screen are
+// far below it (2^20 units for 1024 pixels at 8 bits); only the guard band's far corners are
+// not.
+inline constexpr std::int64_t kSmallFixed = std::int64_t(1) << 29;
+inline bool isSmall(std::int64_t units) {
+  return units > -kSmallFixed && units < kSmallFixed;
+}
+
 // Twice the signed area of a fixed-point polygon (> 0: counter-clockwise in y-up window space,
-// a front face in GL's default CCW convention).
-Int128 twiceSignedArea(const FixedPoint* v, int n);
+// a front face in GL's default CCW convention). `at(i)` gives vertex i's FixedPoint.
+template <typename At>
+Int128 twiceSignedAreaOf(int n, At at) {
+  bool small = true;
+  for (int i = 0; i < n; ++i) small = small && isSmall(at(i).x) && isSmall(at(i).y);
+  if (small && n <= 8) {  // each product < 2^58, n of them < 2^61
+    std::int64_t sum = 0;
+    for (int i = 0; i < n; ++i) {
+      const FixedPoint a = at(i), b = at(i + 1 == n ? 0 : i + 1);
+      sum += a.x * b.y - b.x * a.y;
+    }
+    return sum;
+  }
+  Int128 sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const FixedPoint a = at(i), b = at(i + 1 == n ? 0 : i + 1);
+    sum += Int128(a.x) * Int128(b.y) - Int128(b.x) * Int128(a.y);
+  }
+  return sum;
+}
+inline Int128 twiceSignedArea(const FixedPoint* v, int n) {
+  return twiceSignedAreaOf(n, [v](int i) { return v[i]; });
+}
 
 // The sample rows whose centres lie in [yMin, yMax] (fixed point), clamped to the grid; none
 // when *first > *last.
@@ -152,6 +209,7 @@ class SpanWalker {
   };
 
   SampleGrid grid_;
+  bool small_ = false;  // every product of leftBound/rightBound fits in 64 bits (kSmallFixed)
   SmallList<Edge> left_, right_;
   SmallList<std::int64_t> excludedRowY_;  // horizontal edges that do not own their row
   std::size_t leftNext_ = 0, rightNext_ = 0;

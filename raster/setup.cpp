@@ -18,6 +18,21 @@ void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t pri
                               std::vector<ClipVertex>& scratch) const {
   const Mesh& m = stage_.scene().meshes[mesh];
   const Triangle& tri = m.triangles[t];
+  if (!cache.empty()) {
+    // Per-vertex results: when the triangle lies inside every clip plane it goes straight from
+    // the cache to window space (what clipPolygon would return is the triangle itself).
+    const double* rows[3] = {cache.row(tri.v[0]), cache.row(tri.v[1]), cache.row(tri.v[2])};
+    if (triviallyInside(3, rows)) {
+      const double* attrs[3] = {rows[0] + 4, rows[1] + 4, rows[2] + 4};
+      static const VertexColors kNone;
+      out.native = false;
+      out.mesh = int(mesh);
+      out.primid = primid;
+      emit(3, rows, attrs, stage_.shading() == Shading::Flat ? cache.colors(tri.v[tri.provoking]) : kNone,
+           mesh, out);
+      return;
+    }
+  }
   work.clear();
   for (int c = 0; c < 3; ++c) {
     const std::uint32_t v = tri.v[c];
@@ -65,6 +80,17 @@ void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t prim
   finish(work, provoking, mesh, out, scratch);
 }
 
+bool PrimitiveSetup::triviallyInside(int n, const double* const* clip) const {
+  for (int i = 0; i < n; ++i) {
+    const double* c = clip[i];
+    if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]) || !std::isfinite(c[3]))
+      return false;
+    for (const ClipPlane& plane : planes_)
+      if (!(glm::dot(plane.coefficients, glm::dvec4(c[0], c[1], c[2], c[3])) >= 0.0)) return false;
+  }
+  return true;
+}
+
 void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors& provoking, std::size_t mesh,
                             Primitive& out, std::vector<ClipVertex>& scratch) const {
   out.firstRow = 0;
@@ -76,28 +102,47 @@ void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors
       return;
   const int attributeCount = stage_.layout().count;
   if (!clipPolygon(polygon, planes_, attributeCount, scratch)) return;
+  constexpr std::size_t kInline = 16;
+  const double* clipInline[kInline];
+  const double* attrInline[kInline];
+  std::vector<const double*> clipHeap, attrHeap;
+  const double** clip = clipInline;
+  const double** attr = attrInline;
+  if (polygon.size() > kInline) {
+    clipHeap.resize(polygon.size());
+    attrHeap.resize(polygon.size());
+    clip = clipHeap.data();
+    attr = attrHeap.data();
+  }
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    clip[i] = &polygon[i].clip.x;
+    attr[i] = polygon[i].attr;
+  }
+  emit(int(polygon.size()), clip, attr, provoking, mesh, out);
+}
 
+void PrimitiveSetup::emit(int n, const double* const* clip, const double* const* attr,
+                          const VertexColors& provoking, std::size_t mesh, Primitive& out) const {
+  out.firstRow = 0;
+  out.lastRow = -1;
+  const int attributeCount = stage_.layout().count;
   std::int64_t yMin = 0, yMax = 0;
-  out.vertices.resize(polygon.size());
-  for (std::size_t vi = 0; vi < polygon.size(); ++vi) {
-    const ClipVertex& c = polygon[vi];
-    RasterVertex& r = out.vertices[vi];
-    const glm::dvec3 window = windowFromNdc(glm::dvec3(c.clip) / c.clip.w, viewport_);
+  out.vertices.resize(std::size_t(n));
+  for (int vi = 0; vi < n; ++vi) {
+    const double* c = clip[vi];
+    RasterVertex& r = out.vertices[std::size_t(vi)];
+    const glm::dvec3 window = windowFromNdc(glm::dvec3(c[0], c[1], c[2]) / c[3], viewport_);
     r.fixed = {grid_.snap(window.x + windowOffset_.x), grid_.snap(window.y + windowOffset_.y)};
     r.x = grid_.toWindow(r.fixed.x);
     r.y = grid_.toWindow(r.fixed.y);
     r.z = window.z;
-    r.invW = 1.0 / c.clip.w;
-    std::copy(c.attr, c.attr + attributeCount, r.attr);
+    r.invW = 1.0 / c[3];
+    std::copy(attr[vi], attr[vi] + attributeCount, r.attr);
     if (vi == 0) yMin = yMax = r.fixed.y;
     yMin = std::min(yMin, r.fixed.y);
     yMax = std::max(yMax, r.fixed.y);
   }
-  Int128 area = 0;
-  for (std::size_t i = 0, n = out.vertices.size(); i < n; ++i) {
-    const FixedPoint a = out.vertices[i].fixed, b = out.vertices[(i + 1) % n].fixed;
-    area += Int128(a.x) * Int128(b.y) - Int128(b.x) * Int128(a.y);  // as twiceSignedArea
-  }
+  const Int128 area = twiceSignedAreaOf(n, [&out](int i) { return out.vertices[std::size_t(i)].fixed; });
   if (area == 0) return;  // (firstRow > lastRow: invisible)
   out.frontFacing = area > 0;
   if (!out.frontFacing && !stage_.doubleSided(mesh)) return;  // culled

@@ -65,6 +65,13 @@ class PrimitiveSetup {
  private:
   void finish(std::vector<ClipVertex>& polygon, const VertexColors& provoking, std::size_t mesh,
               Primitive& out, std::vector<ClipVertex>& scratch) const;
+  // The window mapping, snapping, facing, culling and colour choice of a polygon that needs no
+  // clipping: vertex i has clip coordinates clip[i][0..3] and attributes attr[i].
+  void emit(int n, const double* const* clip, const double* const* attr, const VertexColors& provoking,
+            std::size_t mesh, Primitive& out) const;
+  // Whether every vertex is finite and inside every clip plane, so that clipPolygon would
+  // return the polygon unchanged (the common case, taken without building ClipVertex copies).
+  bool triviallyInside(int n, const double* const* clip) const;
 
   const VertexStage& stage_;
   SampleGrid grid_;

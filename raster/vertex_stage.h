@@ -105,6 +105,9 @@ class VertexCache {
     for (std::size_t i = 4; i < stride_; ++i) out.attr[i - 4] = d[i];
     return out;
   }
+  // The cached row of vertex v: clip x, y, z, w, then the layout's attributes (as a
+  // ClipVertex stores them), without the copy vertex() makes.
+  const double* row(std::uint32_t v) const { return &data_[std::size_t(v) * stride_]; }
   // Flat shading only (empty otherwise).
   const VertexColors& colors(std::uint32_t v) const { return colors_[v]; }
 
