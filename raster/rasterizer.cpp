@@ -9,6 +9,7 @@
 #include "raster/rasterizer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include "raster/shading.h"
 #include "raster/triangle.h"
 #include "raster/vertex_stage.h"
+#include "src/core/util/check.h"
 #include "src/core/util/error.h"
 #include "src/core/util/progress.h"
 
@@ -32,7 +34,9 @@ namespace shadelab::raster {
 
 namespace {
 
-constexpr std::size_t kChunkPrimitives = 16384;
+// Small enough that a chunk's set-up primitives (about 0.5 KB each) stay in the L2 cache
+// between the set-up and the band tasks that read them.
+constexpr std::size_t kChunkPrimitives = 2048;
 constexpr int kBandPixelRows = 8;
 constexpr std::int64_t kMaxSamples = std::int64_t(1) << 30;
 
@@ -105,8 +109,13 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
   std::int64_t total = 0;
   for (const Mesh& m : scene.meshes)
     total += std::int64_t(nativeFor(m) ? m.polygons.size() : m.triangles.size());
+  // Progress in units of work: each primitive is kProgressUnits, a tenth for its setup and
+  // the rest shared among the bands in proportion to what each band draws (its binned
+  // primitives, plus one), so one chunk (a small scene at high spp) still moves the bar band
+  // by band.
+  constexpr std::int64_t kProgressUnits = 1000;
   std::unique_ptr<ProgressBar> progress;
-  if (options.progress) progress = std::make_unique<ProgressBar>("raster", total);
+  if (options.progress) progress = std::make_unique<ProgressBar>("raster", total * kProgressUnits);
 
   std::uint32_t primBase = 0;
   VertexCache cache;
@@ -129,6 +138,7 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
                 setup.triangle(mi, p, primBase + std::uint32_t(p), cache, primitives[i], work, scratch);
             }
           });
+      if (progress) progress->advance(std::int64_t(n) * kProgressUnits / 10);
       for (auto& bin : bins) bin.clear();
       for (std::size_t i = 0; i < n; ++i) {
         const Primitive& p = primitives[i];
@@ -136,6 +146,11 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
         for (int b = p.firstRow / bandRows; b <= p.lastRow / bandRows; ++b)
           bins[std::size_t(b)].push_back(std::uint32_t(i));
       }
+      // The draw's share of this chunk's units, split by binned primitives per band.
+      const std::int64_t drawUnits = std::int64_t(n) * kProgressUnits - std::int64_t(n) * kProgressUnits / 10;
+      std::int64_t binned = 0;
+      for (const auto& bin : bins) binned += std::int64_t(bin.size()) + 1;
+      std::atomic<std::int64_t> drawn{0};
       tbb::parallel_for(
           tbb::blocked_range<int>(0, bands, 1),
           [&](const tbb::blocked_range<int>& range) {
@@ -150,14 +165,23 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
                 else
                   drawTriangleFan(p, rowBegin, rowEnd, ctx, sink);
               }
+              if (progress) {
+                const std::int64_t units =
+                    drawUnits * (std::int64_t(bins[std::size_t(b)].size()) + 1) / binned;
+                drawn += units;
+                progress->advance(units);
+              }
             }
           },
           tbb::simple_partitioner());
-      if (progress) progress->advance(std::int64_t(n));
+      if (progress) progress->advance(drawUnits - drawn.load());  // the rounding remainder
     }
     primBase += std::uint32_t(mesh.triangles.size());
   }
-  if (progress) progress->done();
+  if (progress) {
+    SHADELAB_CHECK_EQ(progress->value(), total * kProgressUnits);  // every unit accounted for
+    progress->done();
+  }
 
   RenderOutput out;
   framebuffer.resolve(&out.color, &out.aovs);

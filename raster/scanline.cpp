@@ -43,14 +43,24 @@ SpanWalker::SpanWalker(const SampleGrid& grid, const FixedPoint* v, int n) : gri
   sampleRowRange(grid_, yMin, yMax, &firstRow_, &lastRow_);
 }
 
-void sampleRowRange(const SampleGrid& grid, std::int64_t yMin, std::int64_t yMax, int* first, int* last) {
-  // Row r's centre is (2r + 1) U: yMin <= (2r + 1) U <= yMax. (Snapped values are far inside
-  // 64 bits: the clipper's guard band bounds them.)
+namespace {
+// The sample indices c with lo <= (2c + 1) U <= hi, clamped to [0, count). (Snapped values are
+// far inside 64 bits: the clipper's guard band bounds them.)
+void sampleRange(const SampleGrid& grid, std::int64_t lo, std::int64_t hi, int count, int* first, int* last) {
   const std::int64_t u = grid.halfSampleUnits();
-  const std::int64_t f = ceilDiv64(ceilDiv64(yMin, u) - 1, 2);
-  const std::int64_t l = floorDiv64(floorDiv64(yMax, u) - 1, 2);
-  *first = int(std::clamp<std::int64_t>(f, 0, grid.rows()));
-  *last = int(std::clamp<std::int64_t>(l, -1, grid.rows() - 1));
+  const std::int64_t f = ceilDiv64(ceilDiv64(lo, u) - 1, 2);
+  const std::int64_t l = floorDiv64(floorDiv64(hi, u) - 1, 2);
+  *first = int(std::clamp<std::int64_t>(f, 0, count));
+  *last = int(std::clamp<std::int64_t>(l, -1, count - 1));
+}
+}  // namespace
+
+void sampleRowRange(const SampleGrid& grid, std::int64_t yMin, std::int64_t yMax, int* first, int* last) {
+  sampleRange(grid, yMin, yMax, grid.rows(), first, last);
+}
+
+void sampleColumnRange(const SampleGrid& grid, std::int64_t xMin, std::int64_t xMax, int* first, int* last) {
+  sampleRange(grid, xMin, xMax, grid.columns(), first, last);
 }
 
 // Left edge (dy < 0, inclusive under LeftBottom): the sample X = (2c + 1) U is inside when

@@ -150,6 +150,9 @@ inline Int128 twiceSignedArea(const FixedPoint* v, int n) {
 // The sample rows whose centres lie in [yMin, yMax] (fixed point), clamped to the grid; none
 // when *first > *last.
 void sampleRowRange(const SampleGrid& grid, std::int64_t yMin, std::int64_t yMax, int* first, int* last);
+// The same for sample columns and [xMin, xMax]: a polygon whose x-range holds no sample column
+// covers no sample (its samples lie inside its bounding box).
+void sampleColumnRange(const SampleGrid& grid, std::int64_t xMin, std::int64_t xMax, int* first, int* last);
 
 // [begin, end) sample columns covered on one sample row; empty when begin >= end.
 struct Span {

@@ -125,8 +125,9 @@ void PrimitiveSetup::emit(int n, const double* const* clip, const double* const*
                           const VertexColors& provoking, std::size_t mesh, Primitive& out) const {
   out.firstRow = 0;
   out.lastRow = -1;
-  const int attributeCount = stage_.layout().count;
-  std::int64_t yMin = 0, yMax = 0;
+  // Positions first: a primitive that is culled or covers no sample row or column (most of a
+  // dense mesh's triangles) is done before any attribute is copied.
+  std::int64_t xMin = 0, xMax = 0, yMin = 0, yMax = 0;
   out.vertices.resize(std::size_t(n));
   for (int vi = 0; vi < n; ++vi) {
     const double* c = clip[vi];
@@ -137,8 +138,9 @@ void PrimitiveSetup::emit(int n, const double* const* clip, const double* const*
     r.y = grid_.toWindow(r.fixed.y);
     r.z = window.z;
     r.invW = 1.0 / c[3];
-    std::copy(attr[vi], attr[vi] + attributeCount, r.attr);
-    if (vi == 0) yMin = yMax = r.fixed.y;
+    if (vi == 0) xMin = xMax = r.fixed.x, yMin = yMax = r.fixed.y;
+    xMin = std::min(xMin, r.fixed.x);
+    xMax = std::max(xMax, r.fixed.x);
     yMin = std::min(yMin, r.fixed.y);
     yMax = std::max(yMax, r.fixed.y);
   }
@@ -146,13 +148,22 @@ void PrimitiveSetup::emit(int n, const double* const* clip, const double* const*
   if (area == 0) return;  // (firstRow > lastRow: invisible)
   out.frontFacing = area > 0;
   if (!out.frontFacing && !stage_.doubleSided(mesh)) return;  // culled
+  int firstColumn = 0, lastColumn = -1, firstRow = 0, lastRow = -1;
+  sampleColumnRange(grid_, xMin, xMax, &firstColumn, &lastColumn);
+  sampleRowRange(grid_, yMin, yMax, &firstRow, &lastRow);
+  if (firstColumn > lastColumn || firstRow > lastRow) return;
+
+  const int attributeCount = stage_.layout().count;
+  for (int vi = 0; vi < n; ++vi)
+    std::copy(attr[vi], attr[vi] + attributeCount, out.vertices[std::size_t(vi)].attr);
   if (!out.frontFacing) std::reverse(out.vertices.begin(), out.vertices.end());
 
   const Face face = lightingFace(stage_.scene().state, out.frontFacing);
   out.flatColor = face == Face::Back ? provoking.back : provoking.front;
   const AttributeLayout& l = stage_.layout();
   out.colorAttribute = (face == Face::Back && l.colorBack >= 0) ? l.colorBack : l.colorFront;
-  sampleRowRange(grid_, yMin, yMax, &out.firstRow, &out.lastRow);
+  out.firstRow = firstRow;
+  out.lastRow = lastRow;
 }
 
 }  // namespace shadelab::raster

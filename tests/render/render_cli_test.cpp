@@ -1,7 +1,9 @@
 // The commands behind the render front door (src/render/render.h): a refused request exits 2
 // naming the option, leaves no output and does not read the scene.
 #include <filesystem>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -32,6 +34,60 @@ TEST(render_request, CommandsRefuseBeforeAnyWork) {
     EXPECT_NE(r.err.find(c.option), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
   }
+}
+
+// --repeat N renders N frames in one process, writes the last and prints the first frame's
+// time and the min/median of the others (every frame bit-identical, or the command fails).
+TEST(render_repeat, PrintsFrameTimesAndWritesTheSameImage) {
+  const std::string scene = std::string(SHADELAB_SOURCE_DIR) + "/scenes/term-diffuse.gltf";
+  const std::filesystem::path dir = test::tempDir("render-repeat");
+  const test::CommandResult one = test::runShadelab("render " + scene + " --method gouraud --size 64x48 -o " +
+                                                    (dir / "one.png").string());
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  const test::CommandResult five = test::runShadelab(
+      "render " + scene + " --method gouraud --size 64x48 --repeat 5 -o " + (dir / "five.png").string());
+  ASSERT_EQ(five.exitCode, 0) << five.err;
+  EXPECT_NE(five.err.find("frames: 5, first "), std::string::npos) << five.err;
+  EXPECT_NE(five.err.find("the other 4: min "), std::string::npos) << five.err;
+  EXPECT_NE(five.err.find("median "), std::string::npos) << five.err;
+  EXPECT_EQ(one.err.find("frames:"), std::string::npos) << "a single frame prints no timing line";
+  EXPECT_EQ(test::readFile(dir / "one.png"), test::readFile(dir / "five.png"));
+  const test::CommandResult bad =
+      test::runShadelab("render " + scene + " --method gouraud --repeat 0 -o " + (dir / "bad.png").string());
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("--repeat"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.png"));
+}
+
+// The rasterizer's progress bar on a terminal: a render of a small scene at 1024 samples per
+// pixel is one chunk of primitives, yet the bar must move band by band while it runs (the
+// renderer advances it after each band) rather than appear only at the end. The terminal is
+// script(1)'s pseudo-terminal; the bar draws once the work has taken a second, so the render is
+// sized to take several on any machine (it only needs to take more than one).
+TEST(render_progress, BarMovesDuringALongRasterRender) {
+  if (test::runCommand("command -v script").exitCode != 0) GTEST_SKIP() << "script(1) is not installed";
+  const std::string scene = std::string(SHADELAB_SOURCE_DIR) + "/scenes/term-specular-high.gltf";
+  const std::filesystem::path dir = test::tempDir("render-progress");
+  const std::string render = test::shellQuote(SHADELAB_BINARY) + " render " + scene +
+                             " --method phong --spp 1024 --size 160x160 --threads 1 -o " +
+                             (dir / "long.png").string();
+  const test::CommandResult r = test::runCommand("script -qec " + test::shellQuote(render) + " /dev/null");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  // Every redraw starts with a carriage return: collect the percentages drawn.
+  std::vector<int> percents;
+  for (std::size_t at = r.out.find("raster ["); at != std::string::npos;
+       at = r.out.find("raster [", at + 1)) {
+    const std::size_t close = r.out.find("] ", at);
+    if (close == std::string::npos) break;
+    percents.push_back(std::atoi(r.out.c_str() + close + 2));
+  }
+  ASSERT_FALSE(percents.empty()) << "no progress bar on a terminal:\n" << r.out;
+  EXPECT_EQ(percents.back(), 100) << r.out;
+  int distinctBelow100 = 0;
+  for (std::size_t i = 0; i < percents.size(); ++i)
+    if (percents[i] < 100 && (i == 0 || percents[i] != percents[i - 1])) ++distinctBelow100;
+  EXPECT_GE(distinctBelow100, 2) << "the bar should track the bands as they finish:\n" << r.out;
+  for (std::size_t i = 1; i < percents.size(); ++i) EXPECT_GE(percents[i], percents[i - 1]) << r.out;
 }
 
 }  // namespace

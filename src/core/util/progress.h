@@ -17,6 +17,8 @@ class ProgressBar {
   ~ProgressBar();  // finishes the line if anything was drawn
   void advance(std::int64_t n = 1);
   void done();
+  // The units advanced so far (for callers that check their own accounting).
+  std::int64_t value() const { return value_.load(std::memory_order_relaxed); }
 
  private:
   void draw(std::int64_t value, bool final);
