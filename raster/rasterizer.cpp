@@ -123,6 +123,7 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
     const Mesh& mesh = scene.meshes[mi];
     const bool native = nativeFor(mesh);
     cache.build(stage, mi);
+    setup.mapToWindow(cache);
     const std::size_t count = native ? mesh.polygons.size() : mesh.triangles.size();
     for (std::size_t first = 0; first < count; first += kChunkPrimitives) {
       const std::size_t n = std::min(kChunkPrimitives, count - first);

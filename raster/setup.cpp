@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace shadelab::raster {
 
 PrimitiveSetup::PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid, const Viewport& viewport,
@@ -18,17 +21,18 @@ void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t pri
                               std::vector<ClipVertex>& scratch) const {
   const Mesh& m = stage_.scene().meshes[mesh];
   const Triangle& tri = m.triangles[t];
-  if (!cache.empty()) {
-    // Per-vertex results: when the triangle lies inside every clip plane it goes straight from
-    // the cache to window space (what clipPolygon would return is the triangle itself).
-    const double* rows[3] = {cache.row(tri.v[0]), cache.row(tri.v[1]), cache.row(tri.v[2])};
-    if (triviallyInside(3, rows)) {
-      const double* attrs[3] = {rows[0] + 4, rows[1] + 4, rows[2] + 4};
+  if (cache.hasWindow()) {
+    // Per-vertex results mapped once: when the triangle's vertices lie inside every clip plane
+    // (what clipPolygon would return is the triangle itself) it is set up from them directly.
+    const WindowVertex* window[3] = {&cache.window(tri.v[0]), &cache.window(tri.v[1]),
+                                     &cache.window(tri.v[2])};
+    if (window[0]->inside && window[1]->inside && window[2]->inside) {
+      const double* attrs[3] = {cache.row(tri.v[0]) + 4, cache.row(tri.v[1]) + 4, cache.row(tri.v[2]) + 4};
       static const VertexColors kNone;
       out.native = false;
       out.mesh = int(mesh);
       out.primid = primid;
-      emit(3, rows, attrs, stage_.shading() == Shading::Flat ? cache.colors(tri.v[tri.provoking]) : kNone,
+      emit(3, window, attrs, stage_.shading() == Shading::Flat ? cache.colors(tri.v[tri.provoking]) : kNone,
            mesh, out);
       return;
     }
@@ -103,42 +107,75 @@ void PrimitiveSetup::finish(std::vector<ClipVertex>& polygon, const VertexColors
   const int attributeCount = stage_.layout().count;
   if (!clipPolygon(polygon, planes_, attributeCount, scratch)) return;
   constexpr std::size_t kInline = 16;
-  const double* clipInline[kInline];
+  WindowVertex windowInline[kInline];
+  const WindowVertex* windowPtrInline[kInline];
   const double* attrInline[kInline];
-  std::vector<const double*> clipHeap, attrHeap;
-  const double** clip = clipInline;
+  std::vector<WindowVertex> windowHeap;
+  std::vector<const WindowVertex*> windowPtrHeap;
+  std::vector<const double*> attrHeap;
+  WindowVertex* window = windowInline;
+  const WindowVertex** windowPtr = windowPtrInline;
   const double** attr = attrInline;
   if (polygon.size() > kInline) {
-    clipHeap.resize(polygon.size());
+    windowHeap.resize(polygon.size());
+    windowPtrHeap.resize(polygon.size());
     attrHeap.resize(polygon.size());
-    clip = clipHeap.data();
+    window = windowHeap.data();
+    windowPtr = windowPtrHeap.data();
     attr = attrHeap.data();
   }
   for (std::size_t i = 0; i < polygon.size(); ++i) {
-    clip[i] = &polygon[i].clip.x;
+    window[i] = toWindow(&polygon[i].clip.x);
+    windowPtr[i] = &window[i];
     attr[i] = polygon[i].attr;
   }
-  emit(int(polygon.size()), clip, attr, provoking, mesh, out);
+  emit(int(polygon.size()), windowPtr, attr, provoking, mesh, out);
 }
 
-void PrimitiveSetup::emit(int n, const double* const* clip, const double* const* attr,
+WindowVertex PrimitiveSetup::toWindow(const double* c) const {
+  WindowVertex r;
+  const glm::dvec3 window = windowFromNdc(glm::dvec3(c[0], c[1], c[2]) / c[3], viewport_);
+  r.fixed = {grid_.snap(window.x + windowOffset_.x), grid_.snap(window.y + windowOffset_.y)};
+  r.x = grid_.toWindow(r.fixed.x);
+  r.y = grid_.toWindow(r.fixed.y);
+  r.z = window.z;
+  r.invW = 1.0 / c[3];
+  return r;
+}
+
+void PrimitiveSetup::mapToWindow(VertexCache& cache) const {
+  std::vector<WindowVertex>& window = cache.windowVertices();
+  window.resize(cache.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, window.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t v = r.begin(); v != r.end(); ++v) {
+                        const double* clip = cache.row(std::uint32_t(v));
+                        if (triviallyInside(1, &clip)) {
+                          window[v] = toWindow(clip);
+                          window[v].inside = true;
+                        } else {
+                          window[v] = WindowVertex{};  // clipped: set up through clipPolygon
+                        }
+                      }
+                    });
+}
+
+void PrimitiveSetup::emit(int n, const WindowVertex* const* window, const double* const* attr,
                           const VertexColors& provoking, std::size_t mesh, Primitive& out) const {
   out.firstRow = 0;
   out.lastRow = -1;
   // Positions first: a primitive that is culled or covers no sample row or column (most of a
   // dense mesh's triangles) is done before any attribute is copied.
-  std::int64_t xMin = 0, xMax = 0, yMin = 0, yMax = 0;
+  std::int64_t xMin = window[0]->fixed.x, xMax = xMin, yMin = window[0]->fixed.y, yMax = yMin;
   out.vertices.resize(std::size_t(n));
   for (int vi = 0; vi < n; ++vi) {
-    const double* c = clip[vi];
+    const WindowVertex& w = *window[vi];
     RasterVertex& r = out.vertices[std::size_t(vi)];
-    const glm::dvec3 window = windowFromNdc(glm::dvec3(c[0], c[1], c[2]) / c[3], viewport_);
-    r.fixed = {grid_.snap(window.x + windowOffset_.x), grid_.snap(window.y + windowOffset_.y)};
-    r.x = grid_.toWindow(r.fixed.x);
-    r.y = grid_.toWindow(r.fixed.y);
-    r.z = window.z;
-    r.invW = 1.0 / c[3];
-    if (vi == 0) xMin = xMax = r.fixed.x, yMin = yMax = r.fixed.y;
+    r.fixed = w.fixed;
+    r.x = w.x;
+    r.y = w.y;
+    r.z = w.z;
+    r.invW = w.invW;
     xMin = std::min(xMin, r.fixed.x);
     xMax = std::max(xMax, r.fixed.x);
     yMin = std::min(yMin, r.fixed.y);

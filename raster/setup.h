@@ -62,13 +62,21 @@ class PrimitiveSetup {
   void polygon(std::size_t mesh, std::size_t p, std::uint32_t primid, const VertexCache& cache,
                Primitive& out, std::vector<ClipVertex>& work, std::vector<ClipVertex>& scratch) const;
 
- private:
   void finish(std::vector<ClipVertex>& polygon, const VertexColors& provoking, std::size_t mesh,
               Primitive& out, std::vector<ClipVertex>& scratch) const;
-  // The window mapping, snapping, facing, culling and colour choice of a polygon that needs no
-  // clipping: vertex i has clip coordinates clip[i][0..3] and attributes attr[i].
-  void emit(int n, const double* const* clip, const double* const* attr, const VertexColors& provoking,
-            std::size_t mesh, Primitive& out) const;
+  // Maps every vertex of a built cache to window space (VertexCache::window), once per vertex:
+  // triangle() then takes a triangle whose three vertices are inside every clip plane straight
+  // from there. In parallel; each vertex is computed as a corner would be, so the results are
+  // the same either way.
+  void mapToWindow(VertexCache& cache) const;
+
+ private:
+  // One vertex's window mapping from its clip coordinates (x, y, z, w).
+  WindowVertex toWindow(const double* clip) const;
+  // Facing, culling, the sample-range test and the colour choice of a polygon that needs no
+  // clipping: vertex i is window[i] with attributes attr[i].
+  void emit(int n, const WindowVertex* const* window, const double* const* attr,
+            const VertexColors& provoking, std::size_t mesh, Primitive& out) const;
   // Whether every vertex is finite and inside every clip plane, so that clipPolygon would
   // return the polygon unchanged (the common case, taken without building ClipVertex copies).
   bool triviallyInside(int n, const double* const* clip) const;

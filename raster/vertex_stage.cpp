@@ -75,12 +75,17 @@ ClipVertex VertexStage::vertex(std::size_t mesh, const glm::dvec3& pEye, const g
 void VertexCache::build(const VertexStage& stage, std::size_t mesh) {
   const Mesh& m = stage.scene().meshes[mesh];
   stride_ = 0;
-  data_.clear();
+  size_ = 0;
   colors_.clear();
+  window_.clear();
   if (!m.hasVertexNormals()) return;
   stride_ = 4 + std::size_t(stage.layout().count);
   const std::size_t n = m.positionsEye.size();
-  data_.resize(n * stride_);
+  size_ = n;
+  if (n * stride_ > capacity_) {
+    data_.reset(new double[n * stride_]);
+    capacity_ = n * stride_;
+  }
   const bool flat = stage.shading() == Shading::Flat;
   if (flat) colors_.resize(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024),

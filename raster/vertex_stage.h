@@ -22,8 +22,11 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "raster/rasterizer.h"
+#include "raster/scanline.h"
 #include "src/core/shading/surface_shading.h"
 
 namespace shadelab::raster {
@@ -88,6 +91,15 @@ class VertexStage {
   std::vector<bool> doubleSided_;
 };
 
+// A vertex in window space, as set-up maps it (PrimitiveSetup): snapped position, window depth
+// and 1 / w_clip. `inside`: the clip coordinates are finite and inside every clip plane, so a
+// primitive made only of such vertices needs no clipping and can use these values as they are.
+struct WindowVertex {
+  FixedPoint fixed{0, 0};
+  double x = 0, y = 0, z = 0, invW = 1;
+  bool inside = false;
+};
+
 // The vertex stage's results for every vertex of one mesh whose normals are per vertex: then
 // every corner of a vertex transforms and shades identically, so each vertex is lit once
 // instead of once per triangle corner (about six times fewer lightings on a closed mesh). The
@@ -110,11 +122,20 @@ class VertexCache {
   const double* row(std::uint32_t v) const { return &data_[std::size_t(v) * stride_]; }
   // Flat shading only (empty otherwise).
   const VertexColors& colors(std::uint32_t v) const { return colors_[v]; }
+  std::size_t size() const { return stride_ ? size_ : 0; }
+
+  // Each vertex mapped to window space once (PrimitiveSetup::mapToWindow fills it), instead of
+  // once per triangle corner; empty until then.
+  bool hasWindow() const { return !window_.empty(); }
+  const WindowVertex& window(std::uint32_t v) const { return window_[v]; }
+  std::vector<WindowVertex>& windowVertices() { return window_; }
 
  private:
-  std::size_t stride_ = 0;
-  std::vector<double> data_;
+  std::size_t stride_ = 0, size_ = 0;
+  std::unique_ptr<double[]> data_;  // size_ rows of stride_ (not value-initialised: build writes all)
+  std::size_t capacity_ = 0;
   std::vector<VertexColors> colors_;
+  std::vector<WindowVertex> window_;
 };
 
 // The vertex colour of vertex v of a mesh (opaque white when it has none).
