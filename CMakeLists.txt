@@ -26,7 +26,11 @@ endif()
 # ---- dependencies: all from Debian 12 packages (see .ci/install-deps) ----
 find_package(PkgConfig REQUIRED)
 # OpenImageIO's own CMake config names /usr/include/opencv4, absent on Debian: use pkg-config.
+# Only the module src/core/image/oiio_module.cpp links it (src/core/CMakeLists.txt says why);
+# the core writes PNG and OpenEXR itself, through libpng and OpenEXR.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(PNG REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)

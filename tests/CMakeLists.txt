@@ -14,8 +14,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # shadelab_add_gtest(NAME LABEL unit|integration|oracle SOURCES... [LIBS libs...]): one
-# GoogleTest binary registered as one CTest (the binary links OpenImageIO's ~260 shared
-# libraries, so one process per test case would spend most of the suite in the dynamic loader),
+# GoogleTest binary registered as one CTest (a binary that reads images loads OpenImageIO's ~260
+# shared libraries, so one process per test case would spend most of the suite in the dynamic
+# loader),
 # with SHADELAB_TEST_DATA pointing at tests/data, SHADELAB_SOURCE_DIR at the tree and
 # SHADELAB_BINARY at the shadelab executable (tests/support/cli_run.h runs it; an integration
 # binary depends on it, so building the test builds the command). Run a single case with

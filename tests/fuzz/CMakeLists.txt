@@ -29,7 +29,7 @@ function(shadelab_add_fuzz_target name source)
 endfunction()
 
 shadelab_add_fuzz_target(gltf fuzz_gltf.cpp LIBS shadelab::core)
-shadelab_add_fuzz_target(image fuzz_image.cpp LIBS shadelab::compare)
+shadelab_add_fuzz_target(image fuzz_image.cpp LIBS shadelab::compare PkgConfig::OIIO)  # OIIO::attribute
 shadelab_add_fuzz_target(cli fuzz_cli.cpp LIBS shadelab::cli)
 shadelab_add_fuzz_target(mesh fuzz_mesh.cpp LIBS shadelab::core)
 

@@ -1,23 +1,28 @@
 #include "src/core/image/image_io.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imageio.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <new>
+#include <vector>
 
+#include "src/core/image/exr_writer.h"
+#include "src/core/image/oiio_module_loader.h"
+#include "src/core/image/png_writer.h"
 #include "src/core/util/atomic_file.h"
 #include "src/core/util/error.h"
 
 namespace shadelab {
 
 namespace fs = std::filesystem;
-namespace OIIO = OIIO_NAMESPACE;
 
 unsigned char quantize8(float c) {
   if (!(c > 0.0f)) return 0;
@@ -39,61 +44,6 @@ std::uint64_t readLe(const std::string& b, std::size_t at, int bytes) {
   return v;
 }
 
-void writeLe64(std::string& b, std::size_t at, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) b[at + std::size_t(i)] = char((v >> (8 * i)) & 0xff);
-}
-
-// OIIO 2.4's OpenEXR writer stores the time of writing as the header attribute "capDate"
-// (OIIO's "DateTime") whenever the spec has none, and an empty DateTime still writes an empty
-// capDate. So the attribute is cut out of the finished file: the header is a list of
-// (name\0 type\0 int32 size, value) ending with a \0 byte, followed by the chunk offset table
-// (absolute uint64 file offsets), which is shifted by the removed length. Only single-part
-// files, the kind writeImage produces; anything unexpected is an error, not a silent skip.
-void removeExrCaptureDate(const std::string& file, const std::string& shownPath) {
-  std::string b;
-  {
-    std::ifstream in(file, std::ios::binary);
-    b.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  const auto malformed = [&] {
-    return InputError(shownPath, "", "internal error: unexpected OpenEXR header while removing its capDate");
-  };
-  if (b.size() < 8 || readLe(b, 0, 4) != 20000630u) throw malformed();
-  if (readLe(b, 4, 4) & 0x1000u) throw malformed();  // multi-part: not written here
-  std::size_t pos = 8, cutBegin = 0, cutEnd = 0;
-  for (;;) {
-    if (pos >= b.size()) throw malformed();
-    if (b[pos] == '\0') {
-      ++pos;
-      break;
-    }
-    const std::size_t start = pos;
-    const std::size_t nameEnd = b.find('\0', pos);
-    if (nameEnd == std::string::npos) throw malformed();
-    const std::string name = b.substr(pos, nameEnd - pos);
-    const std::size_t typeEnd = b.find('\0', nameEnd + 1);
-    if (typeEnd == std::string::npos || typeEnd + 5 > b.size()) throw malformed();
-    const std::uint64_t size = readLe(b, typeEnd + 1, 4);
-    pos = typeEnd + 5 + std::size_t(size);
-    if (name == "capDate") cutBegin = start, cutEnd = pos;
-  }
-  if (cutEnd == 0) return;
-  const std::size_t headerEnd = pos;
-  if (headerEnd + 8 > b.size()) throw malformed();
-  const std::uint64_t first = readLe(b, headerEnd, 8);
-  if (first <= headerEnd || (first - headerEnd) % 8 != 0 || first > b.size()) throw malformed();
-  const std::size_t chunks = std::size_t((first - headerEnd) / 8);
-  const std::uint64_t cut = cutEnd - cutBegin;
-  for (std::size_t i = 0; i < chunks; ++i) {
-    const std::uint64_t off = readLe(b, headerEnd + 8 * i, 8);
-    if (off < first || off >= b.size()) throw malformed();
-    writeLe64(b, headerEnd + 8 * i, off - cut);
-  }
-  b.erase(cutBegin, cutEnd - cutBegin);
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(b.data(), std::streamsize(b.size()));
-  if (!out) throw InputError(shownPath, "", "writing failed while removing the OpenEXR capDate");
-}
 // OpenEXR allocates what a header attribute's size field says before reading it, so a
 // 400-byte file can ask for gigabytes (found by tests/fuzz, crashes/image/exr-attribute-size).
 // Every attribute of the first header must fit in the file; the walk stops at the header's
@@ -157,54 +107,124 @@ bool isFloatFormat(const std::string& path) {
   return ext == ".exr" || ext == ".hdr" || ext == ".pfm" || ext == ".tif" || ext == ".tiff";
 }
 
+namespace {
+
+std::vector<unsigned char> codes8(const Image& image) {
+  std::vector<unsigned char> bytes(image.data().size());
+  std::transform(image.data().begin(), image.data().end(), bytes.begin(), quantize8);
+  return bytes;
+}
+
+// Writes `bytes` into the (already created) temporary file `tmp` of destination `path`.
+void writeBytes(const std::string& tmp, const std::string& path, const std::vector<unsigned char>& bytes) {
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) throw InputError(path, "", std::string("cannot open for writing: ") + std::strerror(errno));
+  int error = 0;
+  for (std::size_t done = 0; done < bytes.size();) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      error = errno;
+      break;
+    }
+    done += std::size_t(n);
+  }
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error) throw InputError(path, "", std::string("writing failed: ") + std::strerror(error));
+}
+
+void writePng(const std::string& tmp, const std::string& path, const Image& image) {
+  // Refused as OpenImageIO's writer refused it, when it opened the file.
+  const std::string layout = pngLayoutError(image.width(), image.height(), image.channels());
+  if (!layout.empty()) throw InputError(path, "", "cannot open for writing: " + layout);
+  std::vector<unsigned char> png;
+  const std::string error = encodePng8(image.width(), image.height(), image.channels(), codes8(image), png);
+  if (!error.empty()) throw InputError(path, "", "writing failed: " + error);
+  writeBytes(tmp, path, png);
+}
+
+void writeExr(const std::string& tmp, const std::string& path, const Image& image) {
+  const std::string error = writeExrFloat(tmp, image);
+  if (!error.empty()) throw InputError(path, "", "writing failed: " + error);
+}
+
+// Any other format, through the OpenImageIO module.
+void writeThroughModule(const std::string& tmp, const std::string& path, const std::string& ext,
+                        const Image& image) {
+  const ShadelabOiioModule& oiio = oiioModule(path);
+  const bool asFloat = isFloatFormat(path);
+  std::vector<const char*> names;
+  for (const std::string& name : image.channelNames()) names.push_back(name.c_str());
+  const std::vector<unsigned char> codes = asFloat ? std::vector<unsigned char>() : codes8(image);
+  const int status = oiio.write(tmp.c_str(), image.width(), image.height(), image.channels(), names.data(),
+                                image.data().data(), codes.data(), asFloat);
+  switch (status) {
+    case SHADELAB_OIIO_OK: break;
+    case SHADELAB_OIIO_NO_WRITER:
+      throw InputError(path, "",
+                       "no image writer for '" + ext + "'; use .png or .exr (" + oiio.lastError() + ")");
+    case SHADELAB_OIIO_OPEN_FAILED:
+      throw InputError(path, "", std::string("cannot open for writing: ") + oiio.lastError());
+    case SHADELAB_OIIO_OUT_OF_MEMORY: throw std::bad_alloc();
+    case SHADELAB_OIIO_WRITE_FAILED:
+      throw InputError(path, "", std::string("writing failed: ") + oiio.lastError());
+    default:
+      throw InputError(path, "", std::string("writing failed inside OpenImageIO: ") + oiio.lastError());
+  }
+}
+
+}  // namespace
+
 void writeImage(const std::string& path, const Image& image) {
   const std::string ext = lowerExtension(path);
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(path, "", "is a folder; give a file name inside it");
   if (ext.empty()) throw InputError(path, "", "the output file has no extension; use .png or .exr");
   writeFileAtomically(path, [&](const std::string& tmp) {
-    auto out = OIIO::ImageOutput::create(tmp);
-    if (!out)
-      throw InputError(path, "",
-                       "no image writer for '" + ext + "'; use .png or .exr (" + OIIO::geterror() + ")");
-    const bool asFloat = isFloatFormat(path);
-    OIIO::ImageSpec spec(image.width(), image.height(), image.channels(),
-                         asFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-    spec.channelnames = image.channelNames();
-    if (ext == ".exr") spec.attribute("compression", "zip");
-    if (!out->open(tmp, spec)) throw InputError(path, "", "cannot open for writing: " + out->geterror());
-    bool ok;
-    if (asFloat) {
-      ok = out->write_image(OIIO::TypeDesc::FLOAT, image.data().data());
-    } else {
-      std::vector<unsigned char> bytes(image.data().size());
-      std::transform(image.data().begin(), image.data().end(), bytes.begin(), quantize8);
-      ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-    }
-    if (!ok || !out->close()) throw InputError(path, "", "writing failed: " + out->geterror());
-    // Identical pixels must give identical bytes: no time of writing in the file.
-    if (ext == ".exr") removeExrCaptureDate(tmp, path);
+    if (ext == ".png")
+      writePng(tmp, path, image);
+    else if (ext == ".exr")
+      writeExr(tmp, path, image);
+    else
+      writeThroughModule(tmp, path, ext, image);
   });
 }
+
+namespace {
+
+// Closes an open module reader on every path out of readImage.
+struct ReaderCloser {
+  const ShadelabOiioModule& oiio;
+  ShadelabOiioReader* reader;
+  ~ReaderCloser() { oiio.close(reader); }
+};
+
+}  // namespace
 
 Image readImage(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "", "no such file");
   checkExrAttributeSizes(path);
   checkPngChunkSizes(path);
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw InputError(path, "", "cannot read the image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  std::vector<std::string> names = spec.channelnames;
-  names.resize(std::size_t(spec.nchannels));
-  for (int c = 0; c < spec.nchannels; ++c)
+  const ShadelabOiioModule& oiio = oiioModule(path);
+  ShadelabOiioReader* reader = nullptr;
+  int width = 0, height = 0, channels = 0;
+  const int opened = oiio.open(path.c_str(), &reader, &width, &height, &channels);
+  if (opened == SHADELAB_OIIO_OUT_OF_MEMORY) throw std::bad_alloc();
+  if (opened != SHADELAB_OIIO_OK)
+    throw InputError(path, "", std::string("cannot read the image: ") + oiio.lastError());
+  const ReaderCloser closer{oiio, reader};
+  if (width <= 0 || height <= 0 || channels <= 0) throw InputError(path, "", "the image has no pixels");
+  std::vector<std::string> names(static_cast<std::size_t>(channels));
+  for (int c = 0; c < channels; ++c) {
+    names[std::size_t(c)] = oiio.channelName(reader, c);
     if (names[std::size_t(c)].empty()) names[std::size_t(c)] = "channel" + std::to_string(c);
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw InputError(path, "", "the image has no pixels");
-  Image image(spec.width, spec.height, names);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data().data()))
-    throw InputError(path, "", "reading the pixels failed: " + in->geterror());
-  in->close();
+  }
+  Image image(width, height, names);
+  const int status = oiio.read(reader, image.data().data());
+  if (status == SHADELAB_OIIO_OUT_OF_MEMORY) throw std::bad_alloc();
+  if (status != SHADELAB_OIIO_OK)
+    throw InputError(path, "", std::string("reading the pixels failed: ") + oiio.lastError());
   return image;
 }
 

@@ -1,13 +1,19 @@
-// Image files through OpenImageIO.
+// Image files. PNG and OpenEXR are written by the core itself (libpng: png_writer.h; OpenEXR:
+// exr_writer.h); every read, and a write of any other format, goes through OpenImageIO, which
+// the core does not link: it is the module libshadelab_oiio.so, loaded on first use
+// (oiio_module_loader.h says where it is looked for, SHADELAB_OIIO_MODULE among them), because
+// linking OpenImageIO costs every process ~0.35 s at start-up. So a render that writes PNG or
+// OpenEXR never loads OpenImageIO.
 //
 //  * PNG (and other 8-bit formats): round(clamp(c, 0, 1) * 255) per channel, no gamma, no sRGB
-//    transfer: pixel values are the lighting model's output as GL writes them.
-//  * EXR: float32, channels as named in the Image.
+//    transfer: pixel values are the lighting model's output as GL writes them. The PNG bytes
+//    are those OpenImageIO 2.4 wrote (alpha unassociated as it did, png_writer.h).
+//  * EXR: float32, channels as named in the Image, ZIP compression.
 // Writes are atomic (util/atomic_file.h) and deterministic: identical pixels give identical
-// bytes (no DateTime / EXR capDate or other time of writing; OIIO adds no Software attribute).
+// bytes (no DateTime, tIME, capDate or other time of writing; no Software attribute).
 // Reads: every format as float through OIIO; a 16-bit PNG reads as value / 65535 (OIIO's
 // conversion, checked by tests/unit/image_io_test.cpp); no transfer function is applied.
-// Read errors throw InputError naming the file.
+// Read errors throw InputError naming the file, as does a module that cannot be loaded.
 #pragma once
 
 #include <string>
@@ -19,7 +25,7 @@ namespace shadelab {
 // The 8-bit code of a value: round(clamp(c, 0, 1) * 255). NaN maps to 0.
 unsigned char quantize8(float c);
 
-// Writes by extension: .png, .exr (and whatever else OIIO knows, as 8-bit unless .exr/.hdr/.tif
+// Writes by extension: .png, .exr (and whatever else OIIO knows, as 8-bit unless .hdr/.pfm/.tif
 // with float). Throws InputError on an unknown extension or a write failure.
 void writeImage(const std::string& path, const Image& image);
 Image readImage(const std::string& path);
