@@ -18,3 +18,9 @@ target_link_libraries(raster_bench PRIVATE shadelab::raster shadelab_warnings be
 # ---- verify_bench (verify): the verdict and the diagnosis against one render of the scene ----
 add_executable(verify_bench verify_bench.cpp)
 target_link_libraries(verify_bench PRIVATE shadelab::verify shadelab_warnings benchmark::benchmark)
+
+# ---- loader_bench (scene loading): loadScene against tinygltf alone on the same 1M-triangle
+# file (.glb, .gltf with a data URI, .gltf with a .bin), and the peak memory of one load ----
+add_executable(loader_bench loader_bench.cpp)
+target_link_libraries(loader_bench PRIVATE shadelab::core shadelab::generate TinyGLTF::TinyGLTF shadelab_warnings
+  benchmark::benchmark)

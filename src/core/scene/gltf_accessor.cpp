@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 
 #include "src/core/util/check.h"
 #include "src/core/util/error.h"
@@ -156,46 +157,58 @@ AccessorInfo parseAccessor(const JsonNode& a, const std::vector<BufferViewInfo>&
   return info;
 }
 
+// One component as glTF defines it: integers as their value, normalized integers mapped to
+// [0, 1] or [-1, 1] (the signed ones clamped at -1).
+template <typename T>
+double componentValue(const unsigned char* p, bool normalized) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  if (!normalized) return double(v);
+  if constexpr (std::is_same_v<T, std::int8_t>) return std::max(double(v) / 127.0, -1.0);
+  if constexpr (std::is_same_v<T, std::uint8_t>) return double(v) / 255.0;
+  if constexpr (std::is_same_v<T, std::int16_t>) return std::max(double(v) / 32767.0, -1.0);
+  if constexpr (std::is_same_v<T, std::uint16_t>) return double(v) / 65535.0;
+  return double(v);
+}
+
 double readComponent(const unsigned char* p, int type, bool normalized) {
   switch (type) {
-    case 5120: {
-      std::int8_t v;
-      std::memcpy(&v, p, 1);
-      return normalized ? std::max(double(v) / 127.0, -1.0) : double(v);
-    }
-    case 5121: {
-      std::uint8_t v;
-      std::memcpy(&v, p, 1);
-      return normalized ? double(v) / 255.0 : double(v);
-    }
-    case 5122: {
-      std::int16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? std::max(double(v) / 32767.0, -1.0) : double(v);
-    }
-    case 5123: {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? double(v) / 65535.0 : double(v);
-    }
-    case 5125: {
-      std::uint32_t v;
-      std::memcpy(&v, p, 4);
-      return double(v);
-    }
-    case 5126: {
-      float v;
-      std::memcpy(&v, p, 4);
-      return double(v);
-    }
+    case 5120: return componentValue<std::int8_t>(p, normalized);
+    case 5121: return componentValue<std::uint8_t>(p, normalized);
+    case 5122: return componentValue<std::int16_t>(p, normalized);
+    case 5123: return componentValue<std::uint16_t>(p, normalized);
+    case 5125: return componentValue<std::uint32_t>(p, false);
+    case 5126: return componentValue<float>(p, false);
   }
   SHADELAB_CHECK(false && "component type validated at parse time");
   return 0.0;
 }
 
+// count elements of nc components of type T, `stride` bytes apart, into out[i * nc + c]. One
+// loop per component type, so the conversion is not a switch per value.
+template <typename T>
+void convertElements(const unsigned char* base, std::size_t stride, std::size_t count, std::size_t nc,
+                     bool normalized, double* out) {
+  for (std::size_t i = 0; i < count; ++i, base += stride, out += nc)
+    for (std::size_t c = 0; c < nc; ++c) out[c] = componentValue<T>(base + c * sizeof(T), normalized);
+}
+
+void convertElements(int type, const unsigned char* base, std::size_t stride, std::size_t count,
+                     std::size_t nc, bool normalized, double* out) {
+  switch (type) {
+    case 5120: return convertElements<std::int8_t>(base, stride, count, nc, normalized, out);
+    case 5121: return convertElements<std::uint8_t>(base, stride, count, nc, normalized, out);
+    case 5122: return convertElements<std::int16_t>(base, stride, count, nc, normalized, out);
+    case 5123: return convertElements<std::uint16_t>(base, stride, count, nc, normalized, out);
+    case 5125: return convertElements<std::uint32_t>(base, stride, count, nc, false, out);
+    case 5126: return convertElements<float>(base, stride, count, nc, false, out);
+  }
+  SHADELAB_CHECK(false && "component type validated at parse time");
+}
+
 const unsigned char* viewStart(const BufferLayout& layout, const BufferBytes& bytes, int view) {
   const BufferViewInfo& v = layout.views[std::size_t(view)];
-  return bytes[v.buffer]->data() + v.byteOffset;
+  return bytes[v.buffer] + v.byteOffset;
 }
 
 }  // namespace
@@ -221,20 +234,19 @@ BufferLayout parseBufferLayout(const JsonNode& root) {
   return layout;
 }
 
-std::vector<double> decodeAccessor(const BufferLayout& layout, const BufferBytes& bytes, std::size_t index,
-                                   const std::string& file, const std::string& usePath) {
+void decodeAccessorInto(const BufferLayout& layout, const BufferBytes& bytes, std::size_t index, double* out,
+                        const std::string& file, const std::string& usePath) {
   SHADELAB_CHECK_LT(index, layout.accessors.size());
   const AccessorInfo& a = layout.accessors[index];
   const std::size_t nc = std::size_t(a.components);
   const std::size_t cs = std::size_t(componentSize(a.componentType));
-  std::vector<double> out(std::size_t(a.count) * nc, 0.0);
   if (a.bufferView >= 0) {
     const BufferViewInfo& view = layout.views[std::size_t(a.bufferView)];
     const std::size_t stride = view.byteStride ? std::size_t(view.byteStride) : cs * nc;
     const unsigned char* base = viewStart(layout, bytes, a.bufferView) + a.byteOffset;
-    for (std::size_t i = 0; i < a.count; ++i)
-      for (std::size_t c = 0; c < nc; ++c)
-        out[i * nc + c] = readComponent(base + i * stride + c * cs, a.componentType, a.normalized);
+    convertElements(a.componentType, base, stride, std::size_t(a.count), nc, a.normalized, out);
+  } else {
+    std::fill(out, out + std::size_t(a.count) * nc, 0.0);
   }
   if (a.sparse) {
     const unsigned char* idx = viewStart(layout, bytes, a.sparseIndexView) + a.sparseIndexOffset;
@@ -255,6 +267,46 @@ std::vector<double> decodeAccessor(const BufferLayout& layout, const BufferBytes
             readComponent(val + (k * nc + c) * cs, a.componentType, a.normalized);
     }
   }
+}
+
+std::vector<double> decodeAccessor(const BufferLayout& layout, const BufferBytes& bytes, std::size_t index,
+                                   const std::string& file, const std::string& usePath) {
+  SHADELAB_CHECK_LT(index, layout.accessors.size());
+  const AccessorInfo& a = layout.accessors[index];
+  std::vector<double> out(std::size_t(a.count) * std::size_t(a.components));
+  decodeAccessorInto(layout, bytes, index, out.data(), file, usePath);
+  return out;
+}
+
+std::vector<std::uint32_t> decodeUnsigned(const BufferLayout& layout, const BufferBytes& bytes,
+                                          std::size_t index, const std::string& file,
+                                          const std::string& usePath) {
+  SHADELAB_CHECK_LT(index, layout.accessors.size());
+  const AccessorInfo& a = layout.accessors[index];
+  SHADELAB_CHECK(a.components == 1 && a.isUnsignedInteger() && !a.normalized);
+  if (a.sparse || a.bufferView < 0) {  // rare: through the general path
+    const std::vector<double> d = decodeAccessor(layout, bytes, index, file, usePath);
+    return std::vector<std::uint32_t>(d.begin(), d.end());
+  }
+  std::vector<std::uint32_t> out(std::size_t(a.count));
+  const BufferViewInfo& view = layout.views[std::size_t(a.bufferView)];
+  const std::size_t cs = std::size_t(componentSize(a.componentType));
+  const std::size_t stride = view.byteStride ? std::size_t(view.byteStride) : cs;
+  const unsigned char* p = viewStart(layout, bytes, a.bufferView) + a.byteOffset;
+  const auto convert = [&](auto zero) {
+    using T = decltype(zero);
+    for (std::size_t i = 0; i < out.size(); ++i, p += stride) {
+      T v;
+      std::memcpy(&v, p, sizeof v);
+      out[i] = std::uint32_t(v);
+    }
+  };
+  if (a.componentType == 5121)
+    convert(std::uint8_t(0));
+  else if (a.componentType == 5123)
+    convert(std::uint16_t(0));
+  else
+    convert(std::uint32_t(0));
   return out;
 }
 

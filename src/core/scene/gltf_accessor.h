@@ -1,8 +1,8 @@
 // glTF buffers, buffer views and accessors: parsed and bounds-checked from the JSON first
-// (before any byte is read), then decoded into doubles from the bytes tinygltf loaded.
+// (before any byte is read), then decoded into doubles from the buffers' bytes.
 //
-// Bounds are proven once, at parse time, against each buffer's declared byteLength; the bytes
-// tinygltf delivers are then checked to be at least that long, so decoding never reads out of
+// Bounds are proven once, at parse time, against each buffer's declared byteLength; the loader
+// then checks each buffer's bytes are at least that long, so decoding never reads out of
 // range. Interleaved views (byteStride) and sparse accessors are handled here; what an
 // accessor may be used for (POSITION must be VEC3 float, ...) is the caller's rule.
 //
@@ -63,13 +63,20 @@ struct BufferLayout {
 // Parses and bounds-checks root.buffers, root.bufferViews and root.accessors.
 BufferLayout parseBufferLayout(const JsonNode& root);
 
-// The bytes of each buffer (from tinygltf), already checked to hold byteLength bytes.
-using BufferBytes = std::vector<const std::vector<unsigned char>*>;
+// The first byte of each buffer, already checked to hold byteLength bytes.
+using BufferBytes = std::vector<const unsigned char*>;
 
 // Decodes accessor `index` to count * components doubles (normalized integers mapped to
 // [0, 1] or [-1, 1] as glTF says), sparse substitution applied. Throws InputError at `usePath`
 // (the JSON path that referenced it) for sparse indices out of order or range.
 std::vector<double> decodeAccessor(const BufferLayout& layout, const BufferBytes& bytes, std::size_t index,
                                    const std::string& file, const std::string& usePath);
+// The same into `out`, which has room for count * components doubles (e.g. count glm::dvec3).
+void decodeAccessorInto(const BufferLayout& layout, const BufferBytes& bytes, std::size_t index, double* out,
+                        const std::string& file, const std::string& usePath);
+// A SCALAR accessor of unsigned integers (not normalized) as its values: indices, counts.
+std::vector<std::uint32_t> decodeUnsigned(const BufferLayout& layout, const BufferBytes& bytes,
+                                          std::size_t index, const std::string& file,
+                                          const std::string& usePath);
 
 }  // namespace shadelab::gltf

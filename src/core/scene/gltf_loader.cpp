@@ -1,8 +1,12 @@
 #include "src/core/scene/gltf_loader.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -27,21 +31,21 @@ namespace {
 // The positions and normals of a mesh in eye space, by its eyeFromModel and normalEyeFromModel
 // (set before), normals renormalised when the scene state's `normalize` says so (GL_NORMALIZE).
 // Shared by the glTF and the mesh-file paths; a position that overflows is an InputError.
-void placeInEyeSpace(Mesh& mesh, const std::vector<glm::dvec3>& positions,
-                     const std::vector<glm::dvec3>& normals, bool normalize, const std::string& file,
-                     const std::string& where, const std::string& overflow) {
-  mesh.positionsEye.reserve(positions.size());
-  for (const glm::dvec3& q : positions) {
-    const glm::dvec3 e = transformPoint(mesh.eyeFromModel, q);
-    if (!std::isfinite(e.x) || !std::isfinite(e.y) || !std::isfinite(e.z))
+// (Transformed in place: the caller hands its model-space arrays over.)
+void placeInEyeSpace(Mesh& mesh, std::vector<glm::dvec3> positions, std::vector<glm::dvec3> normals,
+                     bool normalize, const std::string& file, const std::string& where,
+                     const std::string& overflow) {
+  for (glm::dvec3& q : positions) {
+    q = transformPoint(mesh.eyeFromModel, q);
+    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
       throw InputError(file, where, overflow);
-    mesh.positionsEye.push_back(e);
   }
-  mesh.normalsEye.reserve(normals.size());
-  for (const glm::dvec3& n : normals) {
+  mesh.positionsEye = std::move(positions);
+  for (glm::dvec3& n : normals) {
     const glm::dvec3 ne = transformNormal(mesh.normalEyeFromModel, n);
-    mesh.normalsEye.push_back(normalize ? normalizeOrZero(ne) : ne);
+    n = normalize ? normalizeOrZero(ne) : ne;
   }
+  mesh.normalsEye = std::move(normals);
 }
 
 using gltf::Json;
@@ -58,58 +62,288 @@ std::string idx(const char* array, std::size_t i) {
 
 // ---- the file: bytes, GLB container, JSON ----
 
-std::vector<unsigned char> readWholeFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path, "", "is a directory; give a .gltf or .glb file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open the file: ") + std::strerror(errno));
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path, "", "cannot read the file");
-  return bytes;
-}
-
-std::uint32_t readU32(const std::vector<unsigned char>& b, std::size_t at) {
+std::uint32_t readU32(const unsigned char* b) {
   std::uint32_t v;
-  std::memcpy(&v, b.data() + at, 4);
+  std::memcpy(&v, b, 4);
   return v;
 }
 
-bool looksLikeGlb(const std::vector<unsigned char>& b) {
-  return b.size() >= 4 && std::memcmp(b.data(), "glTF", 4) == 0;
-}
+// An open file read in pieces, each straight into the container that keeps it.
+class InputFile {
+ public:
+  explicit InputFile(const std::string& path) : path_(path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+      throw InputError(path, "", "is a directory; give a .gltf or .glb file");
+    file_ = std::fopen(path.c_str(), "rb");
+    if (!file_) throw InputError(path, "", std::string("cannot open the file: ") + std::strerror(errno));
+    struct stat st {};
+    if (fstat(fileno(file_), &st) != 0 || !S_ISREG(st.st_mode)) {
+      // Not a plain file (a pipe, a device): its size is only known by reading it.
+      std::string all;
+      char chunk[1 << 16];
+      for (std::size_t n; (n = std::fread(chunk, 1, sizeof chunk, file_)) > 0;) all.append(chunk, n);
+      if (std::ferror(file_)) fail();
+      whole_ = std::move(all);
+      size_ = whole_->size();
+    } else {
+      size_ = std::uint64_t(st.st_size);
+    }
+  }
+  ~InputFile() {
+    if (file_) std::fclose(file_);
+  }
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
 
-// The JSON chunk of a GLB container, with every length checked against the file.
-std::string glbJsonChunk(const std::string& file, const std::vector<unsigned char>& b) {
-  if (b.size() < 20)
+  std::uint64_t size() const { return size_; }
+  // n bytes at `offset` into out (which has room for them).
+  void read(std::uint64_t offset, void* out, std::size_t n) {
+    if (n == 0) return;
+    if (whole_) {
+      SHADELAB_CHECK_LE(offset + n, whole_->size());
+      std::memcpy(out, whole_->data() + offset, n);
+      return;
+    }
+    if (fseeko(file_, off_t(offset), SEEK_SET) != 0 || std::fread(out, 1, n, file_) != n) fail();
+  }
+  std::string readString(std::uint64_t offset, std::size_t n) {
+    std::string s(n, '\0');
+    read(offset, s.data(), n);
+    return s;
+  }
+
+ private:
+  [[noreturn]] void fail() const { throw InputError(path_, "", "cannot read the file"); }
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  std::uint64_t size_ = 0;
+  std::optional<std::string> whole_;
+};
+
+// The file as the loader needs it: the JSON text, and for a GLB its BIN chunk apart.
+struct Document {
+  bool glb = false;
+  std::string json;  // the whole .gltf, or the GLB's JSON chunk
+  // The GLB's BIN chunk payload (read only when the buffers are wanted and tinygltf would
+  // accept the container as it is: see binUsable).
+  std::vector<unsigned char> bin;
+  bool hasBin = false;
+  // The container passes tinygltf's own GLB checks (which are partly stricter than ours: a BIN
+  // chunk of 4 to 2^32 bytes, a multiple of 4, typed "BIN\0"). When not, the buffers go
+  // through tinygltf on the original bytes, so its message is the one reported.
+  bool binUsable = true;
+};
+
+// The JSON chunk of a GLB container (and, when `withBin`, its BIN chunk), with every length
+// checked against the file.
+void readGlb(const std::string& file, InputFile& in, bool withBin, Document& doc) {
+  const std::uint64_t size = in.size();
+  if (size < 20)
     throw InputError(file, "GLB header",
-                     "the file is " + std::to_string(b.size()) +
+                     "the file is " + std::to_string(size) +
                          " bytes, too short for a GLB header and JSON chunk (truncated?)");
-  const std::uint32_t version = readU32(b, 4), length = readU32(b, 8);
+  unsigned char header[20];
+  in.read(0, header, 20);
+  const std::uint32_t version = readU32(header + 4), length = readU32(header + 8);
   if (version != 2)
     throw InputError(
         file, "GLB header",
         "container version " + std::to_string(version) + "; only glTF 2.0 (version 2) is supported");
-  if (length != b.size())
+  if (length != size)
     throw InputError(file, "GLB header",
                      "declares " + std::to_string(length) + " bytes but the file has " +
-                         std::to_string(b.size()) + (length > b.size() ? " (truncated)" : ""));
-  const std::uint32_t chunkLength = readU32(b, 12), chunkType = readU32(b, 16);
+                         std::to_string(size) + (length > size ? " (truncated)" : ""));
+  const std::uint32_t chunkLength = readU32(header + 12), chunkType = readU32(header + 16);
   if (chunkType != 0x4E4F534Au)
     throw InputError(file, "GLB JSON chunk", "the first chunk must be the JSON chunk");
-  if (std::uint64_t(chunkLength) + 20 > b.size())
+  if (std::uint64_t(chunkLength) + 20 > size)
     throw InputError(file, "GLB JSON chunk",
                      "declares " + std::to_string(chunkLength) + " bytes, past the end of the file");
-  const std::size_t end = 20 + std::size_t(chunkLength);
-  if (end < b.size()) {
-    if (end + 8 > b.size())
+  const std::uint64_t end = 20 + std::uint64_t(chunkLength);
+  std::uint32_t binLength = 0, binType = 0;
+  if (end < size) {
+    if (end + 8 > size)
       throw InputError(file, "GLB BIN chunk", "truncated chunk header after the JSON chunk");
-    const std::uint32_t binLength = readU32(b, end);
-    if (std::uint64_t(binLength) + end + 8 > b.size())
+    unsigned char chunk[8];
+    in.read(end, chunk, 8);
+    binLength = readU32(chunk);
+    binType = readU32(chunk + 4);
+    if (std::uint64_t(binLength) + end + 8 > size)
       throw InputError(file, "GLB BIN chunk",
                        "declares " + std::to_string(binLength) + " bytes, past the end of the file");
+    doc.hasBin = true;
+    // tinygltf's own conditions on the BIN chunk.
+    doc.binUsable = end + 12 <= size && binLength >= 4 && binLength % 4 == 0 && binType == 0x004E4942u;
   }
-  return std::string(reinterpret_cast<const char*>(b.data()) + 20, chunkLength);
+  doc.binUsable = doc.binUsable && chunkLength >= 1;
+  doc.json = in.readString(20, chunkLength);
+  if (withBin && doc.hasBin && doc.binUsable) {
+    doc.bin.resize(binLength);
+    in.read(end + 8, doc.bin.data(), binLength);
+  }
+}
+
+Document readDocumentFile(const std::string& file, bool withBin) {
+  InputFile in(file);
+  Document doc;
+  if (in.size() > 0xFFFFFFF0u)
+    throw InputError(file, "", "the file is larger than 4 GiB, which tinygltf cannot load");
+  char magic[4] = {0, 0, 0, 0};
+  if (in.size() >= 4) in.read(0, magic, 4);
+  doc.glb = in.size() >= 4 && std::memcmp(magic, "glTF", 4) == 0;
+  if (doc.glb)
+    readGlb(file, in, withBin, doc);
+  else
+    doc.json = in.readString(0, std::size_t(in.size()));
+  return doc;
+}
+
+// The whole file as tinygltf reads it, for the path where tinygltf sees the original bytes.
+std::vector<unsigned char> readWholeFile(const std::string& path) {
+  InputFile in(path);
+  std::vector<unsigned char> bytes(std::size_t(in.size()));
+  in.read(0, bytes.data(), bytes.size());
+  return bytes;
+}
+
+// A data URI as tinygltf decodes it (its media types, base64), when the loader's strict
+// decoding gives the same bytes: the whole payload base64 with at most its final padding.
+// False for anything else, which tinygltf then judges on the original file.
+bool decodeDataUri(const char* uri, std::size_t size, std::vector<unsigned char>& out) {
+  static const char* const kHeaders[] = {"data:application/octet-stream;base64,",
+                                         "data:image/jpeg;base64,",
+                                         "data:image/png;base64,",
+                                         "data:image/bmp;base64,",
+                                         "data:image/gif;base64,",
+                                         "data:text/plain;base64,",
+                                         "data:application/gltf-buffer;base64,"};
+  std::size_t start = 0;
+  for (const char* h : kHeaders)
+    if (size >= std::strlen(h) && std::memcmp(uri, h, std::strlen(h)) == 0) {
+      start = std::strlen(h);
+      break;
+    }
+  if (start == 0) return false;
+  static const auto kValues = [] {
+    std::array<signed char, 256> v{};
+    v.fill(-1);
+    const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for (int k = 0; k < 64; ++k) v[static_cast<unsigned char>(alphabet[k])] = static_cast<signed char>(k);
+    return v;
+  }();
+  std::size_t end = size;
+  if (end > start && uri[end - 1] == '=') --end;
+  if (end > start && uri[end - 1] == '=') --end;
+  const std::size_t n = end - start;
+  if (n % 4 == 1) return false;
+  if (size != end && (size - start) % 4 != 0) return false;  // padding only completes a group
+  out.resize(n / 4 * 3 + (n % 4 == 0 ? 0 : n % 4 - 1));
+  const unsigned char* in = reinterpret_cast<const unsigned char*>(uri) + start;
+  unsigned char* o = out.data();
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4, o += 3) {
+    const int a = kValues[in[i]], b = kValues[in[i + 1]], c = kValues[in[i + 2]], d = kValues[in[i + 3]];
+    if ((a | b | c | d) < 0) return false;
+    const std::uint32_t v =
+        std::uint32_t(a) << 18 | std::uint32_t(b) << 12 | std::uint32_t(c) << 6 | std::uint32_t(d);
+    o[0] = static_cast<unsigned char>(v >> 16);
+    o[1] = static_cast<unsigned char>(v >> 8);
+    o[2] = static_cast<unsigned char>(v);
+  }
+  if (i < n) {  // 2 or 3 characters: 1 or 2 bytes
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const int x = i + k < n ? kValues[in[i + k]] : 0;
+      if (x < 0) return false;
+      v = v << 6 | std::uint32_t(x);
+    }
+    o[0] = static_cast<unsigned char>(v >> 16);
+    if (n - i == 3) o[1] = static_cast<unsigned char>(v >> 8);
+  }
+  return !out.empty();
+}
+
+// ---- data URIs, cut out of the JSON text before it is parsed ----
+//
+// A base64 buffer can be nearly all of a .gltf file, and a general JSON parser reads a string
+// one character at a time (nlohmann's takes about a second for 32 MB). So before parsing, each
+// `"uri": "data:..."` string value that decodeDataUri accepts is decoded once, here, and its
+// text in the document is replaced by a short placeholder. The placeholder keeps the URI's header ("data:...;
+// base64,") so the checks on a buffer's uri read it as they read the original; the loader
+// then takes the decoded bytes for that buffer.
+//
+// This changes nothing the loader reports: the caller parses the original text again when the
+// edited one fails to parse (for the parser's own message, with its offsets) or when a
+// placeholder is anywhere but a buffer's uri (an image's data URI, a "uri" key in extras).
+
+constexpr const char* kPlaceholderMark = "#shadelab-extracted-";
+
+struct ExtractedUris {
+  std::vector<std::vector<unsigned char>> bytes;  // by placeholder number
+  // The placeholder's number, or -1 when `uri` is not one.
+  long find(const std::string& uri) const {
+    const std::size_t at = uri.find(kPlaceholderMark);
+    if (at == std::string::npos) return -1;
+    const std::string number = uri.substr(at + std::strlen(kPlaceholderMark));
+    if (number.empty() || number.size() > 9 || number.find_first_not_of("0123456789") != std::string::npos)
+      return -1;
+    const long k = std::stol(number);
+    return k < long(bytes.size()) ? k : -1;
+  }
+};
+
+// The end (closing quote) of the JSON string opening at text[open], or npos.
+std::size_t jsonStringEnd(const std::string& text, std::size_t open) {
+  for (std::size_t at = open + 1;;) {
+    const std::size_t q = text.find('"', at);
+    if (q == std::string::npos) return q;
+    std::size_t backslashes = 0;
+    while (q - backslashes > open + 1 && text[q - 1 - backslashes] == '\\') ++backslashes;
+    if (backslashes % 2 == 0) return q;
+    at = q + 1;
+  }
+}
+
+ExtractedUris extractDataUris(std::string& text) {
+  ExtractedUris out;
+  if (text.find(kPlaceholderMark) != std::string::npos) return out;  // never mistake the file's own text
+  const auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  std::string edited;      // built only once a URI is cut out
+  std::size_t copied = 0;  // text[0, copied) is in `edited`
+  for (std::size_t at = 0;;) {
+    const std::size_t open = text.find('"', at);
+    if (open == std::string::npos) break;
+    const std::size_t close = jsonStringEnd(text, open);
+    if (close == std::string::npos) break;
+    at = close + 1;
+    if (close - open != 4 || text.compare(open + 1, 3, "uri") != 0) continue;
+    std::size_t v = close + 1;
+    while (v < text.size() && isSpace(text[v])) ++v;
+    if (v >= text.size() || text[v] != ':') continue;  // a "uri" value, not a key
+    ++v;
+    while (v < text.size() && isSpace(text[v])) ++v;
+    if (v >= text.size() || text[v] != '"') continue;
+    const std::size_t valueEnd = jsonStringEnd(text, v);
+    if (valueEnd == std::string::npos) break;
+    at = valueEnd + 1;
+    const char* value = text.data() + v + 1;
+    const std::size_t size = valueEnd - v - 1;
+    if (size < 5 || std::memcmp(value, "data:", 5) != 0) continue;
+    std::vector<unsigned char> bytes;
+    if (!decodeDataUri(value, size, bytes)) continue;  // (a backslash, for one, is not base64)
+    const std::size_t header = std::string_view(value, size).find(";base64,") + 8;
+    if (edited.empty()) edited.reserve(text.size() / 16);
+    edited.append(text, copied, v + 1 + header - copied);
+    edited += kPlaceholderMark + std::to_string(out.bytes.size());
+    copied = valueEnd;  // from the closing quote on
+    out.bytes.push_back(std::move(bytes));
+  }
+  if (!out.bytes.empty()) {
+    edited.append(text, copied, std::string::npos);
+    text.swap(edited);
+  }
+  return out;
 }
 
 Json parseJson(const std::string& file, const std::string& text) {
@@ -232,8 +466,8 @@ class Loader {
   // The whole scene of a glTF file. With a state file (readStateFile done), the file keeps its
   // geometry and materials and takes the state file's camera, lights and scene state.
   Scene load(Loader* view = nullptr) {
-    const std::vector<unsigned char> bytes = readDocument();
-    const bool glb = looksLikeGlb(bytes);
+    Document document = readDocument(true);
+    const bool glb = document.glb;
 
     // 1. Everything the JSON alone can prove, each failure with its path: structure, types,
     //    index ranges, every byte range against the declared buffer lengths, all extensions.
@@ -250,8 +484,8 @@ class Loader {
     checkMeshes();
     const std::vector<std::size_t> roots = sceneRoots();
 
-    // 2. tinygltf resolves the buffers (data URIs, files, the GLB BIN chunk).
-    loadBuffers(glb, bytes);
+    // 2. The buffers' bytes (the GLB BIN chunk, data URIs, files), each decoded once.
+    loadBuffers(document);
 
     // 3. The data: decode and check it, then flatten into eye space.
     traverse(roots);
@@ -260,6 +494,9 @@ class Loader {
                        "the scene has no node with a mesh, so there is nothing to render; add a "
                        "mesh node to the scene's node tree");
     decodeAll();
+    // Every accessor is decoded: the buffers' bytes are no longer needed.
+    bufferBytes_.clear();
+    model_ = tinygltf::Model();
     if (view) {
       view->placeView(worldBounds());
       scene_.camera = view->scene_.camera;
@@ -282,7 +519,7 @@ class Loader {
   // A scene-state file (--scene-state), first step: its scene state, materials, cameras,
   // lights and node tree, checked as in load(). Its meshes are not read (nor its buffers).
   void readStateFile() {
-    readDocument();
+    readDocument(false);
     scene_.state = gltf::readSceneState((*root_)["extensions"][gltf::kExtension], scene_.warnings);
     readMaterials();
     readCameras();
@@ -307,19 +544,55 @@ class Loader {
  private:
   JsonNode root() const { return *root_; }
 
-  std::vector<unsigned char> readDocument() {
-    std::vector<unsigned char> bytes = readWholeFile(file_);
-    const bool glb = looksLikeGlb(bytes);
-    if (bytes.size() > 0xFFFFFFF0u)
-      throw InputError(file_, "", "the file is larger than 4 GiB, which tinygltf cannot load");
-    const std::string text = glb ? glbJsonChunk(file_, bytes) : std::string(bytes.begin(), bytes.end());
-    doc_ = parseJson(file_, text);
+  // The file, its JSON parsed (the text itself is dropped); with `withBin`, a GLB's BIN chunk.
+  Document readDocument(bool withBin) {
+    Document doc = readDocumentFile(file_, withBin);
+    extracted_ = extractDataUris(doc.json);
+    if (extracted_.bytes.empty()) {
+      doc_ = parseJson(file_, doc.json);
+    } else {
+      std::optional<Json> edited;
+      try {
+        edited = parseJson(file_, doc.json);
+      } catch (const InputError&) {
+      }
+      if (edited && placeholdersAreBufferUris(*edited)) {
+        doc_ = std::move(*edited);
+      } else {  // the original text, for the parser's own verdict and message
+        extracted_ = {};
+        doc_ = parseJson(file_, readDocumentFile(file_, false).json);
+      }
+    }
+    std::string().swap(doc.json);
     root_.emplace(&doc_, "", &file_);
     scene_.sourceFile = file_;
     checkAsset();
-    return bytes;
+    return doc;
   }
   void warn(const std::string& w) { scene_.warnings.push_back(w); }
+
+  // Every placeholder of extracted_ is the uri of one buffer, and no other string holds one.
+  bool placeholdersAreBufferUris(const Json& doc) const {
+    std::size_t found = 0;
+    const auto buffers = doc.is_object() ? doc.find("buffers") : doc.end();
+    if (buffers != doc.end() && buffers->is_array())
+      for (const Json& b : *buffers) {
+        const auto uri = b.is_object() ? b.find("uri") : b.end();
+        if (uri != b.end() && uri->is_string() && extracted_.find(uri->get_ref<const std::string&>()) >= 0)
+          ++found;
+      }
+    return found == extracted_.bytes.size() && countPlaceholders(doc) == found;
+  }
+  static std::size_t countPlaceholders(const Json& j) {
+    if (j.is_string()) return j.get_ref<const std::string&>().find(kPlaceholderMark) != std::string::npos;
+    std::size_t n = 0;
+    if (j.is_object())
+      for (auto it = j.begin(); it != j.end(); ++it)
+        n += (it.key().find(kPlaceholderMark) != std::string::npos) + countPlaceholders(*it);
+    else if (j.is_array())
+      for (const Json& e : j) n += countPlaceholders(e);
+    return n;
+  }
 
   void checkAsset() {
     if (!doc_.is_object())
@@ -375,36 +648,21 @@ class Loader {
     }
   }
 
-  void loadBuffers(bool glb, const std::vector<unsigned char>& bytes) {
-    tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(&skipImage, nullptr);
-    std::string err, twarn;
-    const std::string baseDir = std::filesystem::path(file_).parent_path().string();
-    bool ok = false;
-    try {
-      ok =
-          glb ? loader.LoadBinaryFromMemory(&model_, &err, &twarn, bytes.data(), unsigned(bytes.size()),
-                                            baseDir)
-              : loader.LoadASCIIFromString(&model_, &err, &twarn, reinterpret_cast<const char*>(bytes.data()),
-                                           unsigned(bytes.size()), baseDir);
-    } catch (const std::exception& e) {
-      ok = false;
-      err += e.what();
-    }
-    if (!ok) {
-      while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-      // tinygltf quotes whole data URIs; keep the message readable.
-      for (std::size_t at = err.find("data:"); at != std::string::npos; at = err.find("data:", at + 1)) {
-        std::size_t end = err.find_first_of(" \n", at);
-        end = end == std::string::npos ? err.size() : end;
-        const std::size_t comma = err.find(',', at);
-        if (comma != std::string::npos && comma < end && end - comma > 16)
-          err.replace(comma + 1, end - comma - 1, "...");
-      }
-      for (char& c : err)
-        if (c == '\n') c = ';';
-      const std::string where = err.find("uffer") != std::string::npos ? "buffers" : "(glTF)";
-      throw InputError(file_, where, "tinygltf cannot load the file: " + err);
+  // The buffers' bytes, decoded once. The loader reads the GLB BIN chunk and decodes base64
+  // data URIs itself; tinygltf then reads the document with those buffers' uris replaced by
+  // names its file callbacks serve from memory (so it copies and decodes nothing, and reads
+  // only external .bin files, as before), and it still judges everything else in the file as
+  // it always did. Whenever the loader's own decoding would not give exactly what tinygltf
+  // would (a BIN chunk or data URI tinygltf refuses, a size that differs from byteLength), or
+  // tinygltf refuses the document, tinygltf loads the original file instead, so its verdict
+  // and its message stay those of the file itself.
+  void loadBuffers(Document& document) {
+    std::string err;
+    if (!loadBuffersInMemory(document, err)) {
+      document.bin = {};
+      model_ = tinygltf::Model();
+      err.clear();
+      if (!loadOriginalThroughTinygltf(document.glb, err)) throwTinygltfError(err);
     }
     if (model_.buffers.size() != layout_.buffers.size())
       throw InputError(file_, "buffers",
@@ -416,8 +674,136 @@ class Loader {
                          "holds " + std::to_string(model_.buffers[i].data.size()) +
                              " bytes but byteLength is " + std::to_string(layout_.buffers[i].byteLength) +
                              "; fix byteLength or the data");
-      bufferBytes_.push_back(&model_.buffers[i].data);
+      bufferBytes_.push_back(model_.buffers[i].data.data());
     }
+  }
+
+  std::string tinygltfBaseDir() const { return std::filesystem::path(file_).parent_path().string(); }
+
+  // What tinygltf would do with the original file (and did, before the loader decoded buffers).
+  bool loadOriginalThroughTinygltf(bool glb, std::string& err) {
+    const std::vector<unsigned char> bytes = readWholeFile(file_);
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(&skipImage, nullptr);
+    std::string twarn;
+    const std::string baseDir = tinygltfBaseDir();
+    try {
+      return glb ? loader.LoadBinaryFromMemory(&model_, &err, &twarn, bytes.data(), unsigned(bytes.size()),
+                                               baseDir)
+                 : loader.LoadASCIIFromString(&model_, &err, &twarn,
+                                              reinterpret_cast<const char*>(bytes.data()),
+                                              unsigned(bytes.size()), baseDir);
+    } catch (const std::exception& e) {
+      err += e.what();
+      return false;
+    }
+  }
+
+  [[noreturn]] void throwTinygltfError(std::string err) const {
+    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+    // tinygltf quotes whole data URIs; keep the message readable.
+    for (std::size_t at = err.find("data:"); at != std::string::npos; at = err.find("data:", at + 1)) {
+      std::size_t end = err.find_first_of(" \n", at);
+      end = end == std::string::npos ? err.size() : end;
+      const std::size_t comma = err.find(',', at);
+      if (comma != std::string::npos && comma < end && end - comma > 16)
+        err.replace(comma + 1, end - comma - 1, "...");
+    }
+    for (char& c : err)
+      if (c == '\n') c = ';';
+    const std::string where = err.find("uffer") != std::string::npos ? "buffers" : "(glTF)";
+    throw InputError(file_, where, "tinygltf cannot load the file: " + err);
+  }
+
+  // The buffers tinygltf's file callbacks serve from memory, by the path it asks for.
+  struct MemoryFiles {
+    std::vector<std::pair<std::string, std::vector<unsigned char>>> files;
+    std::vector<unsigned char>* find(const std::string& path) {
+      for (auto& [name, bytes] : files)
+        if (name == path) return &bytes;
+      return nullptr;
+    }
+  };
+  static bool memoryFileExists(const std::string& path, void* user) {
+    return static_cast<MemoryFiles*>(user)->find(path) || tinygltf::FileExists(path, nullptr);
+  }
+  static std::string memoryExpandFilePath(const std::string& path, void*) {
+    return tinygltf::ExpandFilePath(path, nullptr);
+  }
+  static bool memoryReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                                  void* user) {
+    if (std::vector<unsigned char>* bytes = static_cast<MemoryFiles*>(user)->find(path)) {
+      out->swap(*bytes);  // handed over, not copied
+      return true;
+    }
+    return tinygltf::ReadWholeFile(out, err, path, nullptr);
+  }
+  static bool memoryWriteWholeFile(std::string* err, const std::string& path,
+                                   const std::vector<unsigned char>& contents, void*) {
+    return tinygltf::WriteWholeFile(err, path, contents, nullptr);
+  }
+
+  // The loader's own decoding of the BIN chunk and the data URIs, then tinygltf on the rest.
+  // False (with tinygltf's message in err when it refused) to fall back to the original file.
+  bool loadBuffersInMemory(Document& document, std::string& err) {
+    if (document.glb && !document.binUsable) return false;
+    const std::string baseDir = tinygltfBaseDir();
+    MemoryFiles memory;
+    for (std::size_t i = 0; i < layout_.buffers.size(); ++i) {
+      Json& buffer = doc_.at("buffers").at(i);
+      const std::uint64_t byteLength = layout_.buffers[i].byteLength;
+      std::vector<unsigned char> bytes;
+      auto uri = buffer.find("uri");
+      if (uri == buffer.end()) {
+        // checkBufferUris: only a GLB's buffers[0]. tinygltf copies byteLength bytes of a
+        // non-empty BIN chunk at least that long.
+        if (!document.hasBin || document.bin.size() < byteLength) return false;
+        bytes = std::move(document.bin);
+        bytes.resize(std::size_t(byteLength));
+      } else {
+        const std::string& text = uri->get_ref<const std::string&>();
+        if (text.rfind("data:", 0) != 0) continue;  // a file: tinygltf reads it
+        const long k = extracted_.find(text);
+        if (k >= 0)
+          bytes = std::move(extracted_.bytes[std::size_t(k)]);
+        else if (!decodeDataUri(text.data(), text.size(), bytes))
+          return false;
+        if (bytes.size() != byteLength) return false;
+      }
+      // A name no real file has, unchanged by tinygltf's URI decoding; the uri's own text (a
+      // data URI can be most of the file) is dropped here.
+      const std::string name = "shadelab-decoded-buffer-" + std::to_string(i);
+      buffer["uri"] = name;
+      memory.files.emplace_back(
+          baseDir.empty() ? name : (baseDir.back() == '/' ? baseDir : baseDir + "/") + name,
+          std::move(bytes));
+    }
+    document.bin = {};
+
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(&skipImage, nullptr);
+    loader.SetFsCallbacks(
+        {&memoryFileExists, &memoryExpandFilePath, &memoryReadWholeFile, &memoryWriteWholeFile, &memory});
+    std::string text = doc_.dump();
+    std::string twarn;
+    bool ok = false;
+    try {
+      if (document.glb) {
+        // The same container, its JSON chunk the edited document and no BIN chunk.
+        while (text.size() % 4 != 0) text += ' ';
+        std::vector<unsigned char> glb(20 + text.size());
+        const std::uint32_t header[5] = {0x46546C67u, 2u, std::uint32_t(glb.size()),
+                                         std::uint32_t(text.size()), 0x4E4F534Au};
+        std::memcpy(glb.data(), header, 20);
+        std::memcpy(glb.data() + 20, text.data(), text.size());
+        ok = loader.LoadBinaryFromMemory(&model_, &err, &twarn, glb.data(), unsigned(glb.size()), baseDir);
+      } else {
+        ok = loader.LoadASCIIFromString(&model_, &err, &twarn, text.data(), unsigned(text.size()), baseDir);
+      }
+    } catch (const std::exception&) {
+      ok = false;
+    }
+    return ok;
   }
 
   void readMaterials() {
@@ -718,12 +1104,28 @@ class Loader {
     return gltf::decodeAccessor(layout_, bufferBytes_, a, file_, ref.path());
   }
 
-  void requireFinite(const std::vector<double>& values, std::size_t components, const JsonNode& ref) {
-    for (std::size_t i = 0; i < values.size(); ++i)
+  // A VEC3 accessor (POSITION, NORMAL: checkMeshes proved the type), decoded straight into
+  // vectors, every number checked finite.
+  std::vector<glm::dvec3> decodeVec3(const JsonNode& ref) {
+    static_assert(sizeof(glm::dvec3) == 3 * sizeof(double), "glm::dvec3 is three packed doubles");
+    const std::size_t a = ref.index(layout_.accessors.size(), "accessors");
+    SHADELAB_CHECK_EQ(layout_.accessors[a].components, 3);
+    std::vector<glm::dvec3> out(std::size_t(layout_.accessors[a].count));
+    double* values = &out.data()->x;
+    gltf::decodeAccessorInto(layout_, bufferBytes_, a, values, file_, ref.path());
+    requireFinite(values, 3 * out.size(), 3, ref);
+    return out;
+  }
+
+  void requireFinite(const double* values, std::size_t n, std::size_t components, const JsonNode& ref) {
+    for (std::size_t i = 0; i < n; ++i)
       if (!std::isfinite(values[i]))
         ref.fail("element " + std::to_string(i / components) + " of " +
                  layout_.accessors[ref.index(layout_.accessors.size(), "accessors")].path +
                  " is not finite (NaN or infinity); every number must be finite");
+  }
+  void requireFinite(const std::vector<double>& values, std::size_t components, const JsonNode& ref) {
+    requireFinite(values.data(), values.size(), components, ref);
   }
 
   LocalPrimitive decodePrimitive(std::size_t m, std::size_t p) {
@@ -731,20 +1133,9 @@ class Loader {
     const JsonNode attrs = prim["attributes"];
     LocalPrimitive out;
 
-    const std::vector<double> pos = decode(attrs["POSITION"]);
-    requireFinite(pos, 3, attrs["POSITION"]);
-    const std::size_t vertexCount = pos.size() / 3;
-    out.positions.resize(vertexCount);
-    for (std::size_t i = 0; i < vertexCount; ++i)
-      out.positions[i] = {pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]};
-
-    if (attrs["NORMAL"].present()) {
-      const std::vector<double> nrm = decode(attrs["NORMAL"]);
-      requireFinite(nrm, 3, attrs["NORMAL"]);
-      out.normals.resize(vertexCount);
-      for (std::size_t i = 0; i < vertexCount; ++i)
-        out.normals[i] = {nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]};
-    }
+    out.positions = decodeVec3(attrs["POSITION"]);
+    const std::size_t vertexCount = out.positions.size();
+    if (attrs["NORMAL"].present()) out.normals = decodeVec3(attrs["NORMAL"]);
     if (attrs["COLOR_0"].present()) {
       const JsonNode ref = attrs["COLOR_0"];
       const std::vector<double> col = decode(ref);
@@ -765,14 +1156,12 @@ class Loader {
     const JsonNode ind = prim["indices"];
     const JsonNode countRef = ind.present() ? ind : attrs["POSITION"];
     if (ind.present()) {
-      const std::vector<double> raw = decode(ind);
-      seq.resize(raw.size());
-      for (std::size_t i = 0; i < raw.size(); ++i) {
-        if (!(raw[i] < double(vertexCount)))
-          ind.fail("index " + std::to_string(i) + " is " + std::to_string(std::uint64_t(raw[i])) +
-                   ", past the " + std::to_string(vertexCount) + " vertices of POSITION");
-        seq[i] = std::uint32_t(raw[i]);
-      }
+      seq = gltf::decodeUnsigned(layout_, bufferBytes_, ind.index(layout_.accessors.size(), "accessors"),
+                                 file_, ind.path());
+      for (std::size_t i = 0; i < seq.size(); ++i)
+        if (!(seq[i] < vertexCount))
+          ind.fail("index " + std::to_string(i) + " is " + std::to_string(seq[i]) + ", past the " +
+                   std::to_string(vertexCount) + " vertices of POSITION");
     } else {
       seq.resize(vertexCount);
       for (std::size_t i = 0; i < vertexCount; ++i) seq[i] = std::uint32_t(i);
@@ -796,6 +1185,7 @@ class Loader {
     // GL 2.1 table 2.12: the last vertex of each triangle (i + 2 of strips and fans), or with
     // provokingVertex "first": the first of an independent triangle, vertex i of a strip,
     // vertex i + 1 of a fan. `provoking` is the corner of v[] that holds it.
+    out.triangles.reserve(mode == 4 ? n / 3 : n - 2);
     if (mode == 4) {
       for (std::size_t i = 0; i + 2 < n; i += 3)
         out.triangles.push_back({{seq[i], seq[i + 1], seq[i + 2]}, first ? 0u : 2u});
@@ -962,16 +1352,25 @@ class Loader {
 
   void buildMeshes() {
     const JsonNode meshes = root()["meshes"];
+    // The last instance of a mesh takes its decoded arrays over instead of copying them.
+    std::vector<std::size_t> instancesLeft(local_.size(), 0);
+    for (const MeshInstance& inst : instances_) ++instancesLeft[inst.mesh];
     for (const MeshInstance& inst : instances_) {
+      const bool last = --instancesLeft[inst.mesh] == 0;
       const NodeInfo& node = nodes_[inst.node];
       const glm::dmat4 eyeFromModel = eyeFromWorld_ * inst.worldFromNode;
       const glm::dmat3 normalEyeFromModel = normalMatrix(eyeFromModel);
       // glTF: a node whose world transform mirrors (negative determinant) keeps its front
       // faces, so its triangles are rewound to stay counter-clockwise in front.
       const bool mirrored = glm::determinant(glm::dmat3(inst.worldFromNode)) < 0.0;
-      const auto& prims = local_[inst.mesh];
+      auto& prims = local_[inst.mesh];
       for (std::size_t p = 0; p < prims.size(); ++p) {
-        const LocalPrimitive& lp = prims[p];
+        LocalPrimitive& lp = prims[p];
+        const auto take = [last](auto& v) {
+          using V = std::decay_t<decltype(v)>;
+          if (last) return V(std::move(v));
+          return V(v);
+        };
         const JsonNode prim = meshes[inst.mesh]["primitives"][p];
         Mesh mesh;
         const std::string mname = meshName(inst.mesh);
@@ -984,14 +1383,14 @@ class Loader {
         mesh.primitiveIndex = int(p);
         mesh.eyeFromModel = eyeFromModel;
         mesh.normalEyeFromModel = normalEyeFromModel;
-        placeInEyeSpace(mesh, lp.positions, lp.normals, scene_.state.normalize, file_,
+        placeInEyeSpace(mesh, take(lp.positions), take(lp.normals), scene_.state.normalize, file_,
                         idx("nodes", inst.node),
                         "transforming its mesh's positions into eye space overflows to a non-finite number; "
                         "reduce the positions or the scales");
-        mesh.colors = lp.colors;
+        mesh.colors = take(lp.colors);
         if (!lp.polygons.empty()) {
-          mesh.polygons = lp.polygons;
-          mesh.polygonVertices = lp.polygonVertices;
+          mesh.polygons = take(lp.polygons);
+          mesh.polygonVertices = take(lp.polygonVertices);
           if (mirrored)
             for (Polygon& poly : mesh.polygons)
               std::reverse(mesh.polygonVertices.begin() + poly.first + 1,
@@ -1003,7 +1402,7 @@ class Loader {
               mesh.triangles.push_back({{v[0], v[i], v[i + 1]}, 0u});  // a polygon's first vertex
           }
         } else {
-          mesh.triangles = lp.triangles;
+          mesh.triangles = take(lp.triangles);
           if (mirrored)
             for (Triangle& t : mesh.triangles) {
               std::swap(t.v[1], t.v[2]);
@@ -1135,6 +1534,7 @@ class Loader {
   std::string file_;
   LoadOptions options_;
   Json doc_;
+  ExtractedUris extracted_;  // the data URIs cut out of the text before parsing
   std::optional<JsonNode> root_;
   Scene scene_;
   gltf::BufferLayout layout_;
@@ -1233,7 +1633,8 @@ Scene loadMeshScene(const std::string& path, const LoadOptions& options) {
     mesh.meshIndex = int(k);
     mesh.eyeFromModel = eyeFromWorld;  // the import applied the file's node transforms
     mesh.normalEyeFromModel = normalEyeFromWorld;
-    placeInEyeSpace(mesh, in.positions, in.normals, scene.state.normalize, path, in.name,
+    placeInEyeSpace(mesh, std::move(in.positions), std::move(in.normals), scene.state.normalize, path,
+                    in.name,
                     "transforming its positions into eye space overflows to a non-finite number; reduce the "
                     "positions");
     // As COLOR_0 of glTF: baseColorFactor * colour (a factor of 1 without a state material).

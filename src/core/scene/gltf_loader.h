@@ -9,8 +9,13 @@
 //   1. the JSON alone (gltf_json.h path-aware reads): structure, types, index ranges, every
 //      byte range against the declared buffer lengths (gltf_accessor.h), the extension objects
 //      with their defaults (gltf_fixed_function.h);
-//   2. tinygltf resolves the buffer bytes (data URIs, files, the GLB BIN chunk); images are
-//      not decoded;
+//   2. the buffer bytes, each decoded once: the loader reads the GLB BIN chunk and decodes
+//      base64 data URIs itself (a data URI is cut out of the JSON text before it is parsed, so
+//      the parser never reads it character by character), and tinygltf reads the document
+//      with those buffers handed to it in memory, reading external .bin files and judging the
+//      rest of the file as it always has; when the loader's decoding would differ from
+//      tinygltf's or tinygltf refuses, tinygltf loads the original file, for its own verdict
+//      and message. Images are not decoded;
 //   3. the data: accessors decoded and checked (finite, indices in range, polygons planar and
 //      convex: gltf_polygon.h), then everything flattened into eye space.
 //

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <unordered_set>
+#include <limits>
+#include <utility>
 
 namespace shadelab {
 
@@ -50,12 +52,53 @@ bool degenerate(const Mesh& m, const Triangle& t) {
   return glm::length(glm::cross(b - a, c - a)) <= 1e-7 * longest;
 }
 
-struct TripleHash {
-  std::size_t operator()(const std::array<std::uint32_t, 3>& k) const {
-    return (std::size_t(k[0]) * 73856093u) ^ (std::size_t(k[1]) * 19349663u) ^
-           (std::size_t(k[2]) * 83492791u);
-  }
+// The duplicates among a mesh's triangles `kept` (in increasing order): a triangle repeats an
+// earlier one when both have the same three vertices, in any order. Gives how many repeat and
+// the first that does (in mesh order). The triangles are bucketed by their smallest vertex
+// (a counting sort, stable, so each bucket keeps mesh order) and each bucket sorted by its
+// other two vertices: two arrays of 32-bit numbers, no allocation per triangle, and memory
+// read mostly in order, since neighbouring triangles share vertices.
+struct Duplicates {
+  std::size_t count = 0;
+  std::size_t first = std::numeric_limits<std::size_t>::max();
 };
+
+Duplicates findDuplicates(const Mesh& m, const std::vector<std::uint32_t>& kept) {
+  const auto sorted = [&m](std::uint32_t t) {
+    std::array<std::uint32_t, 3> k{m.triangles[t].v[0], m.triangles[t].v[1], m.triangles[t].v[2]};
+    if (k[0] > k[1]) std::swap(k[0], k[1]);
+    if (k[1] > k[2]) std::swap(k[1], k[2]);
+    if (k[0] > k[1]) std::swap(k[0], k[1]);
+    return k;
+  };
+  const std::size_t vertices = m.positionsEye.size();
+  std::vector<std::uint32_t> start(vertices + 1, 0);
+  for (std::uint32_t t : kept) ++start[sorted(t)[0] + 1];
+  for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> order(kept.size());
+  {
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for (std::uint32_t t : kept) order[next[sorted(t)[0]]++] = t;
+  }
+  Duplicates d;
+  for (std::size_t v = 0; v < vertices; ++v) {
+    const auto begin = order.begin() + std::ptrdiff_t(start[v]),
+               end = order.begin() + std::ptrdiff_t(start[v + 1]);
+    if (end - begin < 2) continue;
+    // By the other two vertices, then by mesh order: the first of each run is the original.
+    std::sort(begin, end, [&sorted](std::uint32_t a, std::uint32_t b) {
+      const auto ka = sorted(a), kb = sorted(b);
+      return ka[1] != kb[1] ? ka[1] < kb[1] : (ka[2] != kb[2] ? ka[2] < kb[2] : a < b);
+    });
+    for (auto it = begin + 1; it != end; ++it) {
+      const auto k = sorted(*it), previous = sorted(*(it - 1));
+      if (k[1] != previous[1] || k[2] != previous[2]) continue;
+      ++d.count;
+      d.first = std::min<std::size_t>(d.first, *it);
+    }
+  }
+  return d;
+}
 
 void lintLights(const Scene& scene, const std::string& file, std::vector<std::string>& out) {
   std::size_t total = scene.lights.size(), emulated = 0;
@@ -97,8 +140,8 @@ void lintMeshes(const Scene& scene, const std::string& file, std::vector<std::st
       if (zeroNormals++ == 0) zeroExample = attributePath(m, "NORMAL", std::uint32_t(v));
     }
     std::vector<bool> used(m.positionsEye.size(), false);
-    std::unordered_set<std::array<std::uint32_t, 3>, TripleHash> seen;
-    seen.reserve(m.triangles.size());
+    std::vector<std::uint32_t> kept;  // the triangles that are not degenerate
+    kept.reserve(m.triangles.size());
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       const Triangle& tri = m.triangles[t];
       for (std::uint32_t v : tri.v) used[v] = true;
@@ -106,10 +149,11 @@ void lintMeshes(const Scene& scene, const std::string& file, std::vector<std::st
         if (degenerateCount++ == 0) degenerateExample = triangleText(m, t);
         continue;
       }
-      std::array<std::uint32_t, 3> key{tri.v[0], tri.v[1], tri.v[2]};
-      std::sort(key.begin(), key.end());
-      if (!seen.insert(key).second && duplicates++ == 0) duplicateExample = triangleText(m, t);
+      kept.push_back(std::uint32_t(t));
     }
+    const Duplicates d = findDuplicates(m, kept);
+    if (d.count > 0 && duplicates == 0) duplicateExample = triangleText(m, d.first);
+    duplicates += d.count;
     for (std::size_t v = 0; v < used.size(); ++v)
       if (!used[v] && unreferenced++ == 0)
         unreferencedExample = attributePath(m, "POSITION", std::uint32_t(v));
