@@ -3,17 +3,19 @@
 // directional and a point light), written once to a temporary folder as a .glb, as a .gltf
 // with its buffer in a base64 data URI, and as a .gltf with an external .bin.
 //
-// BM_Load/<form> times loadScene (everything `shadelab inspect` does before printing: the
-// checks, the decoding, eye space, the lint) and, alternating with it, tinygltf's own
-// LoadBinaryFromFile / LoadASCIIFromFile on the same file (images not decoded). Counters:
-// loader_s and tinygltf_s (medians), ratio (the median of the per-pair ratios loader/tinygltf;
-// the goal for the .glb: at most 2).
+// BM_Load/<form> loads the file once in a fresh process (this binary, run again with --child),
+// as a command does, alternating loadScene (everything `shadelab inspect` does before printing:
+// the checks, the decoding, eye space, the lint) with tinygltf's own LoadBinaryFromFile /
+// LoadASCIIFromFile (images not decoded), each timed inside its process (start-up excluded).
+// Counters: loader_s and tinygltf_s (medians), ratio (the median of the per-pair ratios
+// loader / tinygltf); and the load's peak memory: how far it raised the process's peak resident
+// set (VmHWM, reset just before the load through /proc/self/clear_refs), peak_over_buffer that
+// growth over the decoded buffer bytes, transient_over_buffer the same without the bytes the
+// returned Scene keeps (its arrays, in doubles), tinygltf_peak_over_buffer the peer's growth.
 //
-// BM_PeakRss/<form> loads the file once in a fresh child process (this binary, run again
-// with --peak-rss) and reports how far the load raised the process's peak resident set
-// (VmHWM, reset just before the load through /proc/self/clear_refs): peak_over_buffer is that
-// growth over the decoded buffer bytes, transient_over_buffer the same without the bytes of
-// the Scene it returns (which the caller keeps), tinygltf_peak_over_buffer the peer's growth.
+// BM_LoadWarm/<form> is the same pair in this process, again and again: the allocator's pages
+// are mapped already then, which a command's single load never has (on a virtual machine a
+// first touch of a page can cost more than the work done on it).
 #include <benchmark/benchmark.h>
 #include <sys/wait.h>
 #include <tiny_gltf.h>
@@ -137,7 +139,9 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-void BM_Load(benchmark::State& state) {
+// In-process, the same process loading again and again: the allocator's memory is warm then
+// (pages already mapped), which a command's single load never sees.
+void BM_LoadWarm(benchmark::State& state) {
   const Form form = Form(state.range(0));
   const std::string& path = files().path[form];
   std::vector<double> loader, peer, ratio;
@@ -159,13 +163,13 @@ void BM_Load(benchmark::State& state) {
   state.counters["tinygltf_s"] = median(peer);
   state.counters["ratio"] = median(ratio);
 }
-BENCHMARK(BM_Load)
+BENCHMARK(BM_LoadWarm)
     ->Arg(kGlb)
     ->Arg(kDataUri)
     ->Arg(kExternalBin)
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime()
-    ->MinTime(1.0);
+    ->MinTime(0.5);
 
 // ---- peak resident set, in a fresh process ----
 
@@ -190,25 +194,29 @@ std::size_t sceneBytes(const Scene& s) {
   return b;
 }
 
-// The child: "--peak-rss loader|tinygltf FORM PATH". Prints "<peak growth KiB> <scene bytes>".
-int peakRssChild(const std::string& who, Form form, const std::string& path) {
+// The child: "--child loader|tinygltf FORM PATH": one load in a fresh process, as a command
+// does it. Prints "<seconds> <peak growth KiB> <bytes the Scene keeps>".
+int childLoad(const std::string& who, Form form, const std::string& path) {
   std::ofstream("/proc/self/clear_refs") << "5";  // resets VmHWM to the current VmRSS
   const long before = statusKiB("VmRSS");
-  std::size_t kept = 0;
+  const auto t0 = std::chrono::steady_clock::now();
   if (who == "loader") {
     const Scene scene = loadScene(path);
-    kept = sceneBytes(scene);
-    const long peak = statusKiB("VmHWM");
-    std::printf("%ld %zu\n", peak - before, kept);
+    const double s = seconds(t0, std::chrono::steady_clock::now());
+    std::printf("%.6f %ld %zu\n", s, statusKiB("VmHWM") - before, sceneBytes(scene));
     return 0;
   }
   if (!tinygltfLoad(path, form)) return 1;
-  std::printf("%ld 0\n", statusKiB("VmHWM") - before);
+  const double s = seconds(t0, std::chrono::steady_clock::now());
+  std::printf("%.6f %ld 0\n", s, statusKiB("VmHWM") - before);
   return 0;
 }
 
-bool runChild(const std::string& who, Form form, const std::string& path, double& growthBytes,
-              double& keptBytes) {
+struct ChildResult {
+  double seconds = 0, peakBytes = 0, keptBytes = 0;
+};
+
+bool runChild(const std::string& who, Form form, const std::string& path, ChildResult& r) {
   int fds[2];
   if (pipe(fds) != 0) return false;
   const pid_t pid = fork();
@@ -217,7 +225,7 @@ bool runChild(const std::string& who, Form form, const std::string& path, double
     close(fds[0]);
     close(fds[1]);
     const std::string formArg = std::to_string(int(form));
-    execl("/proc/self/exe", "loader_bench", "--peak-rss", who.c_str(), formArg.c_str(), path.c_str(),
+    execl("/proc/self/exe", "loader_bench", "--child", who.c_str(), formArg.c_str(), path.c_str(),
           static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -231,43 +239,60 @@ bool runChild(const std::string& who, Form form, const std::string& path, double
   long kib = 0;
   unsigned long long kept = 0;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
-      std::sscanf(out.c_str(), "%ld %llu", &kib, &kept) != 2)
+      std::sscanf(out.c_str(), "%lf %ld %llu", &r.seconds, &kib, &kept) != 3)
     return false;
-  growthBytes = double(kib) * 1024.0;
-  keptBytes = double(kept);
+  r.peakBytes = double(kib) * 1024.0;
+  r.keptBytes = double(kept);
   return true;
 }
 
-void BM_PeakRss(benchmark::State& state) {
+// One load in a fresh process each, loader and tinygltf in turn (A B A B ...): the time of
+// the load inside the process (its start-up excluded) and its peak memory.
+void BM_Load(benchmark::State& state) {
   const Form form = Form(state.range(0));
   const std::string& path = files().path[form];
-  double growth = 0, kept = 0, peerGrowth = 0, unused = 0;
+  std::vector<double> loader, peer, ratio, peak, peerPeak;
+  double kept = 0;
   for (auto _ : state) {
-    if (!runChild("loader", form, path, growth, kept) ||
-        !runChild("tinygltf", form, path, peerGrowth, unused))
+    ChildResult a, b;
+    if (!runChild("loader", form, path, a) || !runChild("tinygltf", form, path, b)) {
       state.SkipWithError("the child process failed");
+      break;
+    }
+    loader.push_back(a.seconds);
+    peer.push_back(b.seconds);
+    ratio.push_back(a.seconds / b.seconds);
+    peak.push_back(a.peakBytes);
+    peerPeak.push_back(b.peakBytes);
+    kept = a.keptBytes;
+    state.SetIterationTime(a.seconds);
   }
+  if (loader.empty()) return;
   const double buffer = double(files().bufferBytes);
   state.SetLabel(kFormNames[form]);
+  state.counters["loader_s"] = median(loader);
+  state.counters["tinygltf_s"] = median(peer);
+  state.counters["ratio"] = median(ratio);
   state.counters["buffer_MB"] = buffer / 1e6;
-  state.counters["peak_MB"] = growth / 1e6;
+  state.counters["peak_MB"] = median(peak) / 1e6;
   state.counters["scene_MB"] = kept / 1e6;
-  state.counters["peak_over_buffer"] = growth / buffer;
-  state.counters["transient_over_buffer"] = (growth - kept) / buffer;
-  state.counters["tinygltf_peak_over_buffer"] = peerGrowth / buffer;
+  state.counters["peak_over_buffer"] = median(peak) / buffer;
+  state.counters["transient_over_buffer"] = (median(peak) - kept) / buffer;
+  state.counters["tinygltf_peak_over_buffer"] = median(peerPeak) / buffer;
 }
-BENCHMARK(BM_PeakRss)
+BENCHMARK(BM_Load)
     ->Arg(kGlb)
     ->Arg(kDataUri)
     ->Arg(kExternalBin)
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+    ->UseManualTime()
+    ->Iterations(5);
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 5 && std::strcmp(argv[1], "--peak-rss") == 0)
-    return peakRssChild(argv[2], Form(std::atoi(argv[3])), argv[4]);
+  if (argc == 5 && std::strcmp(argv[1], "--child") == 0)
+    return childLoad(argv[2], Form(std::atoi(argv[3])), argv[4]);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -278,27 +278,29 @@ std::vector<double> decodeAccessor(const BufferLayout& layout, const BufferBytes
   return out;
 }
 
-std::vector<std::uint32_t> decodeUnsigned(const BufferLayout& layout, const BufferBytes& bytes,
-                                          std::size_t index, const std::string& file,
-                                          const std::string& usePath) {
+void decodeUnsignedInto(const BufferLayout& layout, const BufferBytes& bytes, std::size_t index,
+                        std::uint32_t* out, std::size_t group, std::size_t groupStride,
+                        const std::string& file, const std::string& usePath) {
   SHADELAB_CHECK_LT(index, layout.accessors.size());
   const AccessorInfo& a = layout.accessors[index];
-  SHADELAB_CHECK(a.components == 1 && a.isUnsignedInteger() && !a.normalized);
+  SHADELAB_CHECK(a.components == 1 && a.isUnsignedInteger() && !a.normalized && group >= 1);
+  const std::size_t count = std::size_t(a.count);
+  const auto at = [&](std::size_t i) -> std::uint32_t& { return out[i / group * groupStride + i % group]; };
   if (a.sparse || a.bufferView < 0) {  // rare: through the general path
     const std::vector<double> d = decodeAccessor(layout, bytes, index, file, usePath);
-    return std::vector<std::uint32_t>(d.begin(), d.end());
+    for (std::size_t i = 0; i < count; ++i) at(i) = std::uint32_t(d[i]);
+    return;
   }
-  std::vector<std::uint32_t> out(std::size_t(a.count));
   const BufferViewInfo& view = layout.views[std::size_t(a.bufferView)];
   const std::size_t cs = std::size_t(componentSize(a.componentType));
   const std::size_t stride = view.byteStride ? std::size_t(view.byteStride) : cs;
   const unsigned char* p = viewStart(layout, bytes, a.bufferView) + a.byteOffset;
   const auto convert = [&](auto zero) {
     using T = decltype(zero);
-    for (std::size_t i = 0; i < out.size(); ++i, p += stride) {
+    for (std::size_t i = 0; i < count; ++i, p += stride) {
       T v;
       std::memcpy(&v, p, sizeof v);
-      out[i] = std::uint32_t(v);
+      at(i) = std::uint32_t(v);
     }
   };
   if (a.componentType == 5121)
@@ -307,6 +309,14 @@ std::vector<std::uint32_t> decodeUnsigned(const BufferLayout& layout, const Buff
     convert(std::uint16_t(0));
   else
     convert(std::uint32_t(0));
+}
+
+std::vector<std::uint32_t> decodeUnsigned(const BufferLayout& layout, const BufferBytes& bytes,
+                                          std::size_t index, const std::string& file,
+                                          const std::string& usePath) {
+  SHADELAB_CHECK_LT(index, layout.accessors.size());
+  std::vector<std::uint32_t> out(std::size_t(layout.accessors[index].count));
+  decodeUnsignedInto(layout, bytes, index, out.data(), 1, 1, file, usePath);
   return out;
 }
 

@@ -78,5 +78,10 @@ void decodeAccessorInto(const BufferLayout& layout, const BufferBytes& bytes, st
 std::vector<std::uint32_t> decodeUnsigned(const BufferLayout& layout, const BufferBytes& bytes,
                                           std::size_t index, const std::string& file,
                                           const std::string& usePath);
+// The same into `out`, in groups: value i goes to out[(i / group) * groupStride + i % group]
+// (group 3, stride 4: the vertex triples of an array of 4-number records).
+void decodeUnsignedInto(const BufferLayout& layout, const BufferBytes& bytes, std::size_t index,
+                        std::uint32_t* out, std::size_t group, std::size_t groupStride,
+                        const std::string& file, const std::string& usePath);
 
 }  // namespace shadelab::gltf

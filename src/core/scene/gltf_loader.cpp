@@ -1155,6 +1155,30 @@ class Loader {
     std::vector<std::uint32_t> seq;
     const JsonNode ind = prim["indices"];
     const JsonNode countRef = ind.present() ? ind : attrs["POSITION"];
+    const int mode = prim["mode"].present() ? int(prim["mode"].unsignedInteger(1000)) : 4;
+    const bool first = scene_.state.provokingVertex == ProvokingVertex::First;
+    const JsonNode polys = prim["extensions"][gltf::kExtension]["polygons"];
+    if (ind.present() && mode == 4 && !polys.present()) {
+      // Independent triangles: the indices go straight into them (no sequence in between),
+      // checked in the same order, and the counts below fail as they would.
+      const std::size_t a = ind.index(layout_.accessors.size(), "accessors");
+      const std::size_t n = std::size_t(layout_.accessors[a].count);
+      if (n >= 3 && n % 3 == 0) {
+        static_assert(sizeof(Triangle) == 4 * sizeof(std::uint32_t), "a Triangle is four 32-bit numbers");
+        out.triangles.resize(n / 3);
+        gltf::decodeUnsignedInto(layout_, bufferBytes_, a, &out.triangles.data()->v[0], 3, 4, file_,
+                                 ind.path());
+        for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+          Triangle& tri = out.triangles[t];
+          for (std::size_t c = 0; c < 3; ++c)
+            if (!(tri.v[c] < vertexCount))
+              ind.fail("index " + std::to_string(3 * t + c) + " is " + std::to_string(tri.v[c]) +
+                       ", past the " + std::to_string(vertexCount) + " vertices of POSITION");
+          tri.provoking = first ? 0u : 2u;
+        }
+        return out;
+      }
+    }
     if (ind.present()) {
       seq = gltf::decodeUnsigned(layout_, bufferBytes_, ind.index(layout_.accessors.size(), "accessors"),
                                  file_, ind.path());
@@ -1167,15 +1191,12 @@ class Loader {
       for (std::size_t i = 0; i < vertexCount; ++i) seq[i] = std::uint32_t(i);
     }
 
-    const int mode = prim["mode"].present() ? int(prim["mode"].unsignedInteger(1000)) : 4;
-    const bool first = scene_.state.provokingVertex == ProvokingVertex::First;
     const std::size_t n = seq.size();
     const char* modeName = mode == 4 ? "TRIANGLES" : (mode == 5 ? "TRIANGLE_STRIP" : "TRIANGLE_FAN");
     if (n < 3) countRef.fail("has " + std::to_string(n) + " elements; " + modeName + " needs at least 3");
     if (mode == 4 && n % 3 != 0)
       countRef.fail("has " + std::to_string(n) + " elements; TRIANGLES needs a multiple of 3");
 
-    const JsonNode polys = prim["extensions"][gltf::kExtension]["polygons"];
     if (polys.present()) {
       decodePolygons(polys, seq, out);
       gltf::validatePolygons(out.positions, out.polygonVertices, out.polygons, polys);

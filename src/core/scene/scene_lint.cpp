@@ -52,7 +52,7 @@ bool degenerate(const Mesh& m, const Triangle& t) {
   return glm::length(glm::cross(b - a, c - a)) <= 1e-7 * longest;
 }
 
-// The duplicates among a mesh's triangles `kept` (in increasing order): a triangle repeats an
+// The duplicates among a mesh's triangles that are not degenerate: a triangle repeats an
 // earlier one when both have the same three vertices, in any order. Gives how many repeat and
 // the first that does (in mesh order). The triangles are bucketed by their smallest vertex
 // (a counting sort, stable, so each bucket keeps mesh order) and each bucket sorted by its
@@ -63,7 +63,7 @@ struct Duplicates {
   std::size_t first = std::numeric_limits<std::size_t>::max();
 };
 
-Duplicates findDuplicates(const Mesh& m, const std::vector<std::uint32_t>& kept) {
+Duplicates findDuplicates(const Mesh& m, const std::vector<bool>& degenerate) {
   const auto sorted = [&m](std::uint32_t t) {
     std::array<std::uint32_t, 3> k{m.triangles[t].v[0], m.triangles[t].v[1], m.triangles[t].v[2]};
     if (k[0] > k[1]) std::swap(k[0], k[1]);
@@ -72,18 +72,25 @@ Duplicates findDuplicates(const Mesh& m, const std::vector<std::uint32_t>& kept)
     return k;
   };
   const std::size_t vertices = m.positionsEye.size();
+  const std::uint32_t triangles = std::uint32_t(m.triangles.size());
+  // start[v + 1]: the kept triangles whose smallest vertex is v; then the end of v's bucket.
   std::vector<std::uint32_t> start(vertices + 1, 0);
-  for (std::uint32_t t : kept) ++start[sorted(t)[0] + 1];
+  std::size_t kept = 0;
+  for (std::uint32_t t = 0; t < triangles; ++t)
+    if (!degenerate[t]) {
+      ++start[sorted(t)[0] + 1];
+      ++kept;
+    }
   for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> order(kept.size());
-  {
-    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
-    for (std::uint32_t t : kept) order[next[sorted(t)[0]]++] = t;
-  }
+  // Filled from the back, so each bucket keeps mesh order; start[v + 1] ends as the first
+  // slot of v's bucket, which ends where v + 1's begins (the last one at `kept`).
+  std::vector<std::uint32_t> order(kept);
+  for (std::uint32_t t = triangles; t-- > 0;)
+    if (!degenerate[t]) order[--start[sorted(t)[0] + 1]] = t;
   Duplicates d;
   for (std::size_t v = 0; v < vertices; ++v) {
-    const auto begin = order.begin() + std::ptrdiff_t(start[v]),
-               end = order.begin() + std::ptrdiff_t(start[v + 1]);
+    const auto begin = order.begin() + std::ptrdiff_t(start[v + 1]);
+    const auto end = order.begin() + std::ptrdiff_t(v + 2 <= vertices ? start[v + 2] : kept);
     if (end - begin < 2) continue;
     // By the other two vertices, then by mesh order: the first of each run is the original.
     std::sort(begin, end, [&sorted](std::uint32_t a, std::uint32_t b) {
@@ -140,18 +147,16 @@ void lintMeshes(const Scene& scene, const std::string& file, std::vector<std::st
       if (zeroNormals++ == 0) zeroExample = attributePath(m, "NORMAL", std::uint32_t(v));
     }
     std::vector<bool> used(m.positionsEye.size(), false);
-    std::vector<std::uint32_t> kept;  // the triangles that are not degenerate
-    kept.reserve(m.triangles.size());
+    std::vector<bool> isDegenerate(m.triangles.size(), false);
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       const Triangle& tri = m.triangles[t];
       for (std::uint32_t v : tri.v) used[v] = true;
       if (degenerate(m, tri)) {
+        isDegenerate[t] = true;
         if (degenerateCount++ == 0) degenerateExample = triangleText(m, t);
-        continue;
       }
-      kept.push_back(std::uint32_t(t));
     }
-    const Duplicates d = findDuplicates(m, kept);
+    const Duplicates d = findDuplicates(m, isDegenerate);
     if (d.count > 0 && duplicates == 0) duplicateExample = triangleText(m, d.first);
     duplicates += d.count;
     for (std::size_t v = 0; v < used.size(); ++v)
