@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "src/core/shading/shading_context.h"
 #include "src/core/util/check.h"
+#include "tracer/shade_batch.h"
 
 namespace shadelab::tracer {
 
@@ -140,15 +142,103 @@ gl::LightTerms<double> toDouble(const gl::LightTerms<T>& t) {
 
 template <typename T>
 ShadingSetup<T> makeShadingSetup(const Scene& scene, const EmbreeScene& es, const TraceOptions& o) {
-  ShadingSetup<T> s{&scene,          &es,      SurfaceShader<T>(scene, /*includeAreaEmulation=*/false), {},
-                    o.areaTolerance, o.shadows};
+  ShadingSetup<T> s{
+      &scene, &es, SurfaceShader<T>(scene, /*includeAreaEmulation=*/false), {}, o.areaTolerance, o.shadows,
+      {},     {}};
   for (const AreaLight& a : scene.areaLights) s.areas.push_back(makeAreaLightSetup<T>(a));
+  const gl::LightingParams<T>& punctual = s.shader.lighting();
+  s.prepared = gl::prepareLighting(punctual, featuresOf(scene).bits, gl::PowerMode::IntegerSquaring);
+  s.materials.resize(es.geometryCount());
+  for (unsigned id = 0; id < es.geometryCount(); ++id) {
+    const Mesh& mesh = *es.geometry(id).materialMesh;
+    typename ShadingSetup<T>::GeomMaterials& gm = s.materials[id];
+    ColorMaterialMode mode;
+    gm.perVertex = colorMaterialApplies(scene.state, mesh, Face::Front, &mode) ||
+                   colorMaterialApplies(scene.state, mesh, Face::Back, &mode);
+    if (gm.perVertex) continue;
+    gl::prepareMaterial(s.prepared, punctual, resolveMaterial<T>(scene, mesh, Face::Front, glm::dvec4(1.0)),
+                        &gm.front);
+    gl::prepareMaterial(s.prepared, punctual, resolveMaterial<T>(scene, mesh, Face::Back, glm::dvec4(1.0)),
+                        &gm.back);
+  }
   return s;
 }
+
+namespace {
+
+// Whether light i of the scene is hidden from hit.pEye by a shadow ray (the general path's
+// test, shared so both give the same answer).
+bool punctualLightOccluded(const EmbreeScene& es, const Light& light, const SurfaceSample& hit,
+                           const glm::dvec3& nUsed, RayRecord& record, std::int64_t* rays) {
+  glm::dvec3 dir;
+  double tMax;
+  if (light.isPositional()) {
+    dir = glm::dvec3(light.positionEye) - hit.pEye;
+    tMax = 1.0 - 1e-7;
+  } else {
+    dir = normalizeOrZero(glm::dvec3(light.positionEye));
+    tMax = std::numeric_limits<double>::infinity();
+  }
+  if (!(glm::dot(dir, nUsed) > 0.0)) return false;  // unlit side: nothing to hide
+  ++*rays;
+  return occluded(es, record, hit.pEye, dir, shadowTMin(hit.pEye, dir), tMax);
+}
+
+// The sequence of shadeSurfacePoint (surface_shading.h) without area lights, on the prepared
+// model: lighting off -> face -> normal -> material -> prepared model (shadowed lights keep
+// their ambient term) -> clamp -> fog -> clamp. The same operations as the general path,
+// except exponents (prepared_lighting.h: integer ones by squaring).
+template <typename T>
+ShadeResult shadePrepared(const ShadingSetup<T>& setup, const SurfaceSample& hit,
+                          ShadingScratch<T>& scratch) {
+  const Scene& scene = *setup.scene;
+  const SurfaceShader<T>& shader = setup.shader;
+  const Mesh& mesh = *hit.geom->materialMesh;
+  const Vec3<T> pEye(hit.pEye);
+  ShadeResult result;
+  Vec3<T> beforeFog;
+  if (!shader.lightingEnabled()) {
+    result.normalUsed = glm::dvec3(Vec3<T>(hit.nEye));
+    beforeFog = clamp01(unlitColor<T>(scene, mesh, hit.vertexColor));
+  } else {
+    const Face face = lightingFace(scene.state, hit.front);
+    const Vec3<T> nEye(hit.nEye);
+    const Vec3<T> normalUsed = face == Face::Back ? -nEye : nEye;
+    result.normalUsed = glm::dvec3(normalUsed);
+    const typename ShadingSetup<T>::GeomMaterials& gm = setup.materials[hit.geomID];
+    const gl::PreparedMaterial<T>* m = face == Face::Back ? &gm.back : &gm.front;
+    if (gm.perVertex) {
+      gl::prepareMaterial(setup.prepared, shader.lighting(),
+                          resolveMaterial<T>(scene, mesh, face, hit.vertexColor), &scratch.material);
+      m = &scratch.material;
+    }
+    const std::uint8_t* visible = nullptr;
+    if (setup.shadows) {
+      const glm::dvec3 nUsed = face == Face::Back ? -hit.nEye : hit.nEye;
+      scratch.visible.assign(scene.lights.size(), 1);
+      for (std::size_t i = 0; i < scene.lights.size(); ++i)
+        if (punctualLightOccluded(*setup.embree, scene.lights[i], hit, nUsed, scratch.shadowRecord,
+                                  &scratch.shadowRays))
+          scratch.visible[i] = 0;
+      visible = scratch.visible.data();
+    }
+    beforeFog = clamp01(gl::evaluatePrepared(setup.prepared, *m, pEye, normalUsed, visible));
+  }
+  Vec3<T> color = beforeFog;
+  if (shader.fogEnabled()) {
+    const gl::FogParams<T>& f = shader.fog();
+    color = clamp01(gl::applyFog(f, beforeFog, gl::fogFactor(f, gl::fogDistance(f, pEye))));
+  }
+  result.color = glm::dvec3(color);
+  return result;
+}
+
+}  // namespace
 
 template <typename T>
 ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit, ShadingScratch<T>& scratch,
                         ShadeLog* log) {
+  if (setup.areas.empty() && !log) return shadePrepared(setup, hit, scratch);
   const Scene& scene = *setup.scene;
   const gl::LightingParams<T>& punctual = setup.shader.lighting();
   const bool general = !setup.areas.empty() || setup.shadows;
@@ -234,9 +324,67 @@ ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit, 
       log->fogDistance = double(gl::fogDistance(fog, p));
       log->fogFactor = double(gl::fogFactor(fog, T(log->fogDistance)));
     }
+    // The colour render() gives this sample (integer exponents by squaring); the terms above
+    // are the general model's, equal to within the bound of prepared_lighting.h.
+    if (setup.areas.empty()) result.color = shadePrepared(setup, hit, scratch).color;
     log->color = result.color;
   }
   return result;
+}
+
+template <typename T>
+void shadeSamples(const ShadingSetup<T>& setup, const SurfaceSample* hits, const std::uint8_t* isHit,
+                  std::size_t count, ShadingScratch<T>& scratch, ShadeResult* results) {
+  const Scene& scene = *setup.scene;
+  const bool batchable =
+      std::is_same_v<T, double> && setup.areas.empty() && !setup.shadows && setup.shader.lightingEnabled();
+  if constexpr (std::is_same_v<T, double>) {
+    if (batchable) {
+      for (std::vector<double>& b : scratch.batch) b.resize(count);
+      scratch.batchIndex.clear();
+      scratch.batchMaterial.clear();
+      for (std::size_t i = 0; i < count; ++i) {
+        if (!isHit[i]) continue;
+        const SurfaceSample& hit = hits[i];
+        const typename ShadingSetup<T>::GeomMaterials& gm = setup.materials[hit.geomID];
+        if (gm.perVertex) {
+          results[i] = shadeSample(setup, hit, scratch);
+          continue;
+        }
+        const Face face = lightingFace(scene.state, hit.front);
+        const glm::dvec3 n = face == Face::Back ? -hit.nEye : hit.nEye;
+        const std::size_t k = scratch.batchIndex.size();
+        for (int c = 0; c < 3; ++c) {
+          scratch.batch[c][k] = hit.pEye[c];
+          scratch.batch[3 + c][k] = n[c];
+        }
+        scratch.batchIndex.push_back(i);
+        scratch.batchMaterial.push_back(face == Face::Back ? &gm.back : &gm.front);
+        results[i].normalUsed = n;
+      }
+      // Runs of one material, in order.
+      const std::size_t batched = scratch.batchIndex.size();
+      for (std::size_t start = 0; start < batched;) {
+        std::size_t end = start + 1;
+        while (end < batched && scratch.batchMaterial[end] == scratch.batchMaterial[start]) ++end;
+        ShadeBatchInput in;
+        double* color[3];
+        for (int c = 0; c < 3; ++c) {
+          in.pEye[c] = scratch.batch[c].data() + start;
+          in.normalUsed[c] = scratch.batch[3 + c].data() + start;
+          color[c] = scratch.batch[6 + c].data() + start;
+        }
+        shadeBatch(setup.prepared, *scratch.batchMaterial[start], setup.shader.fog(), end - start, in, color);
+        start = end;
+      }
+      for (std::size_t k = 0; k < batched; ++k)
+        results[scratch.batchIndex[k]].color =
+            glm::dvec3(scratch.batch[6][k], scratch.batch[7][k], scratch.batch[8][k]);
+      return;
+    }
+  }
+  for (std::size_t i = 0; i < count; ++i)
+    if (isHit[i]) results[i] = shadeSample(setup, hits[i], scratch);
 }
 
 template ShadingSetup<double> makeShadingSetup<double>(const Scene&, const EmbreeScene&, const TraceOptions&);
@@ -245,5 +393,9 @@ template ShadeResult shadeSample<double>(const ShadingSetup<double>&, const Surf
                                          ShadingScratch<double>&, ShadeLog*);
 template ShadeResult shadeSample<float>(const ShadingSetup<float>&, const SurfaceSample&,
                                         ShadingScratch<float>&, ShadeLog*);
+template void shadeSamples<double>(const ShadingSetup<double>&, const SurfaceSample*, const std::uint8_t*,
+                                   std::size_t, ShadingScratch<double>&, ShadeResult*);
+template void shadeSamples<float>(const ShadingSetup<float>&, const SurfaceSample*, const std::uint8_t*,
+                                  std::size_t, ShadingScratch<float>&, ShadeResult*);
 
 }  // namespace shadelab::tracer

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "src/core/shading/prepared_lighting.h"
 #include "src/core/shading/surface_shading.h"
 #include "tracer/area_light.h"
 #include "tracer/embree_scene.h"
@@ -52,6 +53,15 @@ struct ShadingSetup {
   std::vector<AreaLightSetup<T>> areas;
   double areaTolerance = 1e-4;
   bool shadows = false;
+  // The punctual model prepared once (prepared_lighting.h, integer exponents by squaring) and
+  // each geometry's two faces under it, by geomID; perVertex: colour material applies, so the
+  // material is prepared per sample instead.
+  gl::PreparedLighting<T> prepared;
+  struct GeomMaterials {
+    bool perVertex = false;
+    gl::PreparedMaterial<T> front, back;
+  };
+  std::vector<GeomMaterials> materials;
 };
 
 template <typename T>
@@ -77,6 +87,13 @@ struct ShadingScratch {
   gl::LightingParams<T> params;  // punctual lights with shadowed ones darkened
   std::unique_ptr<AreaScratch, AreaScratchDeleter> area{newAreaScratch()};
   RayRecord shadowRecord;
+  gl::PreparedMaterial<T> material;   // colour material: the sample's own
+  std::vector<std::uint8_t> visible;  // with shadows: per punctual light
+  // shadeSamples' batch (shade_batch.h): points, normals and colours by component, and each
+  // batched hit's index and material.
+  std::vector<double> batch[9];
+  std::vector<std::size_t> batchIndex;
+  std::vector<const gl::PreparedMaterial<T>*> batchMaterial;
   std::int64_t shadowRays = 0;
   std::int64_t unconvergedAreaSamples = 0;
 };
@@ -89,6 +106,14 @@ struct ShadeResult {
 template <typename T>
 ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit, ShadingScratch<T>& scratch,
                         ShadeLog* log = nullptr);
+
+// shadeSample for every i < count with isHit[i] != 0, into results[i] (others untouched):
+// bit-identical to calling shadeSample per hit, but hits sharing a material are shaded as one
+// batch (shade_batch.h) where the scene allows (double precision, no shadows, no area lights,
+// lighting on, no colour material).
+template <typename T>
+void shadeSamples(const ShadingSetup<T>& setup, const SurfaceSample* hits, const std::uint8_t* isHit,
+                  std::size_t count, ShadingScratch<T>& scratch, ShadeResult* results);
 
 // A shadow ray from pEye along `direction` for t in [tMin, tMax]: true when blocked.
 bool occluded(const EmbreeScene& es, RayRecord& record, const glm::dvec3& pEye, const glm::dvec3& direction,

@@ -104,6 +104,9 @@ template <typename T>
 struct ThreadScratch {
   std::vector<RTCRayHit> rays;
   std::vector<RayRecord> records;
+  std::vector<SurfaceSample> hits;
+  std::vector<std::uint8_t> isHit;
+  std::vector<ShadeResult> shaded;
   ShadingScratch<T> shading;
 };
 
@@ -162,6 +165,9 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
       const unsigned m = unsigned(rowPixels * spp);
       scratch.rays.resize(m);
       scratch.records.resize(m);
+      scratch.hits.resize(m);
+      scratch.isHit.resize(m);
+      scratch.shaded.resize(m);
       for (int glRow = y0; glRow < y1; ++glRow) {
         for (int px = 0; px < rowPixels; ++px)
           for (int s = 0; s < spp; ++s) {
@@ -174,6 +180,13 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
         rtcIntersect1M(es.handle(), &ctx.rtc, scratch.rays.data(), m, sizeof(RTCRayHit));
         for (unsigned k = 0; k < m; ++k)
           retraces += finishClosestHit(es, scratch.rays[k], scratch.records[k], &ctx.rtc);
+        // The row's hits, then their colours (batched by material), then the pixels.
+        for (unsigned k = 0; k < m; ++k) {
+          scratch.hits[k] = SurfaceSample{};
+          scratch.isHit[k] = resolveHit(es, scratch.rays[k], scratch.records[k], &scratch.hits[k]) ? 1 : 0;
+        }
+        shadeSamples(setup, scratch.hits.data(), scratch.isHit.data(), m, scratch.shading,
+                     scratch.shaded.data());
 
         const int fileRow = fileRowFromGlRow(glRow, H);
         for (int px = 0; px < rowPixels; ++px) {
@@ -183,16 +196,16 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
           std::int64_t primid = -1;
           for (int s = 0; s < spp; ++s) {
             const unsigned id = unsigned(px * spp + s);
-            SurfaceSample hit;
-            if (!resolveHit(es, scratch.rays[id], scratch.records[id], &hit)) {
+            if (!scratch.isHit[id]) {
               colorSum += scene.state.background;
               windowDepthSum += 1.0;  // the cleared depth
               continue;
             }
-            const ShadeResult r = shadeSample(setup, hit, scratch.shading);
+            const SurfaceSample& hit = scratch.hits[id];
+            const ShadeResult& r = scratch.shaded[id];
             colorSum += r.color;
             normalSum += r.normalUsed;
-            depthSum += glm::length(hit.pEye);
+            if (ch.z >= 0) depthSum += glm::length(hit.pEye);
             if (ch.windowDepth >= 0) windowDepthSum += windowDepthOf(clipFromEye, vp, hit.pEye);
             if (hits == 0) primid = hit.sceneTriangle;
             ++hits;
