@@ -1,4 +1,5 @@
-# The tracer's tests: closed-form images, extremes, determinism, convergence, area lights,
+# The tracer's tests: closed-form images, extremes, determinism, convergence, area lights, the
+# prepared and batched lighting model,
 # exact-surface intersectors, bad input and inspect, Embree errors; and, apart because it runs
 # the command, the render command's tracer warnings.
 shadelab_add_gtest(tracer_tests LABEL unit SOURCES
@@ -11,5 +12,6 @@ shadelab_add_gtest(tracer_tests LABEL unit SOURCES
   embree_error_test.cpp
   subdivision_test.cpp
   shadows_test.cpp
+  prepared_lighting_test.cpp
   LIBS shadelab::tracer TBB::tbb)
 shadelab_add_gtest(tracer_cli_tests LABEL integration SOURCES render_cli_test.cpp)
