@@ -39,6 +39,7 @@ namespace shadelab::tracer {
 namespace {
 
 constexpr int kTileSize = 16;
+constexpr unsigned kBatchRays = 256;  // rays shaded per batch (at least one tile row)
 
 // One denormal policy for every worker; the caller's state is restored on exit.
 class ScopedFlushDenormals {
@@ -163,72 +164,85 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
       const int x1 = std::min(W, x0 + kTileSize), y1 = std::min(H, y0 + kTileSize);
       const int rowPixels = x1 - x0;
       const unsigned m = unsigned(rowPixels * spp);
-      scratch.rays.resize(m);
-      scratch.records.resize(m);
-      scratch.hits.resize(m);
-      scratch.isHit.resize(m);
-      scratch.shaded.resize(m);
-      for (int glRow = y0; glRow < y1; ++glRow) {
-        for (int px = 0; px < rowPixels; ++px)
-          for (int s = 0; s < spp; ++s) {
-            const unsigned id = unsigned(px * spp + s);
-            makePrimaryRay(scene.camera, eyeRay, x0 + px + pattern[s].x, glRow + pattern[s].y, id,
-                           &scratch.rays[id], &scratch.records[id]);
-          }
-        TraceContext ctx;
-        initTraceContext(&ctx, scratch.records.data(), true);
-        rtcIntersect1M(es.handle(), &ctx.rtc, scratch.rays.data(), m, sizeof(RTCRayHit));
-        for (unsigned k = 0; k < m; ++k)
-          retraces += finishClosestHit(es, scratch.rays[k], scratch.records[k], &ctx.rtc);
-        // The row's hits, then their colours (batched by material), then the pixels.
-        for (unsigned k = 0; k < m; ++k) {
+      // Rows are traced one Embree stream each and shaded kBatchRays at a time (several rows
+      // at low spp), so the shading batches stay long.
+      const int rowsPerBatch = std::max(1, int(kBatchRays / m));
+      const std::size_t batchRays = std::size_t(rowsPerBatch) * m;
+      scratch.rays.resize(batchRays);
+      scratch.records.resize(batchRays);
+      scratch.hits.resize(batchRays);
+      scratch.isHit.resize(batchRays);
+      scratch.shaded.resize(batchRays);
+      for (int batchRow = y0; batchRow < y1; batchRow += rowsPerBatch) {
+        const int rows = std::min(rowsPerBatch, y1 - batchRow);
+        for (int r = 0; r < rows; ++r) {
+          RTCRayHit* rays = scratch.rays.data() + std::size_t(r) * m;
+          RayRecord* records = scratch.records.data() + std::size_t(r) * m;
+          for (int px = 0; px < rowPixels; ++px)
+            for (int s = 0; s < spp; ++s) {
+              const unsigned id = unsigned(px * spp + s);
+              makePrimaryRay(scene.camera, eyeRay, x0 + px + pattern[s].x, batchRow + r + pattern[s].y, id,
+                             &rays[id], &records[id]);
+            }
+          TraceContext ctx;
+          initTraceContext(&ctx, records, true);
+          rtcIntersect1M(es.handle(), &ctx.rtc, rays, m, sizeof(RTCRayHit));
+          for (unsigned k = 0; k < m; ++k) retraces += finishClosestHit(es, rays[k], records[k], &ctx.rtc);
+        }
+        // The batch's hits, then their colours (batched by material), then the pixels.
+        const std::size_t n = std::size_t(rows) * m;
+        for (std::size_t k = 0; k < n; ++k) {
           scratch.hits[k] = SurfaceSample{};
           scratch.isHit[k] = resolveHit(es, scratch.rays[k], scratch.records[k], &scratch.hits[k]) ? 1 : 0;
         }
-        shadeSamples(setup, scratch.hits.data(), scratch.isHit.data(), m, scratch.shading,
+        shadeSamples(setup, scratch.hits.data(), scratch.isHit.data(), n, scratch.shading,
                      scratch.shaded.data());
 
-        const int fileRow = fileRowFromGlRow(glRow, H);
-        for (int px = 0; px < rowPixels; ++px) {
-          glm::dvec3 colorSum(0.0), normalSum(0.0);
-          double depthSum = 0.0, windowDepthSum = 0.0;
-          int hits = 0;
-          std::int64_t primid = -1;
-          for (int s = 0; s < spp; ++s) {
-            const unsigned id = unsigned(px * spp + s);
-            if (!scratch.isHit[id]) {
-              colorSum += scene.state.background;
-              windowDepthSum += 1.0;  // the cleared depth
-              continue;
+        for (int r = 0; r < rows; ++r) {
+          const int glRow = batchRow + r;
+          const std::size_t rowBase = std::size_t(r) * m;
+          const int fileRow = fileRowFromGlRow(glRow, H);
+          for (int px = 0; px < rowPixels; ++px) {
+            glm::dvec3 colorSum(0.0), normalSum(0.0);
+            double depthSum = 0.0, windowDepthSum = 0.0;
+            int hits = 0;
+            std::int64_t primid = -1;
+            for (int s = 0; s < spp; ++s) {
+              const std::size_t id = rowBase + std::size_t(px * spp + s);
+              if (!scratch.isHit[id]) {
+                colorSum += scene.state.background;
+                windowDepthSum += 1.0;  // the cleared depth
+                continue;
+              }
+              const SurfaceSample& hit = scratch.hits[id];
+              const ShadeResult& r = scratch.shaded[id];
+              colorSum += r.color;
+              normalSum += r.normalUsed;
+              if (ch.z >= 0) depthSum += glm::length(hit.pEye);
+              if (ch.windowDepth >= 0) windowDepthSum += windowDepthOf(clipFromEye, vp, hit.pEye);
+              if (hits == 0) primid = hit.sceneTriangle;
+              ++hits;
             }
-            const SurfaceSample& hit = scratch.hits[id];
-            const ShadeResult& r = scratch.shaded[id];
-            colorSum += r.color;
-            normalSum += r.normalUsed;
-            if (ch.z >= 0) depthSum += glm::length(hit.pEye);
-            if (ch.windowDepth >= 0) windowDepthSum += windowDepthOf(clipFromEye, vp, hit.pEye);
-            if (hits == 0) primid = hit.sceneTriangle;
-            ++hits;
-          }
-          const int x = x0 + px;
-          float* c = out.color.pixel(x, fileRow);
-          const glm::dvec3 mean = colorSum / double(spp);
-          c[0] = float(mean.x);
-          c[1] = float(mean.y);
-          c[2] = float(mean.z);
-          if (o.colorDouble) (*o.colorDouble)[std::size_t(fileRow) * W + x] = mean;
-          if (!out.aovs.empty()) {
-            float* a = out.aovs.pixel(x, fileRow);
-            if (ch.z >= 0) a[ch.z] = hits ? float(depthSum / hits) : std::numeric_limits<float>::infinity();
-            if (ch.nx >= 0) {
-              const glm::dvec3 n = normalizeOrZero(normalSum);
-              a[ch.nx] = float(n.x);
-              a[ch.nx + 1] = float(n.y);
-              a[ch.nx + 2] = float(n.z);
+            const int x = x0 + px;
+            float* c = out.color.pixel(x, fileRow);
+            const glm::dvec3 mean = colorSum / double(spp);
+            c[0] = float(mean.x);
+            c[1] = float(mean.y);
+            c[2] = float(mean.z);
+            if (o.colorDouble) (*o.colorDouble)[std::size_t(fileRow) * W + x] = mean;
+            if (!out.aovs.empty()) {
+              float* a = out.aovs.pixel(x, fileRow);
+              if (ch.z >= 0) a[ch.z] = hits ? float(depthSum / hits) : std::numeric_limits<float>::infinity();
+              if (ch.nx >= 0) {
+                const glm::dvec3 n = normalizeOrZero(normalSum);
+                a[ch.nx] = float(n.x);
+                a[ch.nx + 1] = float(n.y);
+                a[ch.nx + 2] = float(n.z);
+              }
+              if (ch.primid >= 0) a[ch.primid] = float(primid);
+              if (ch.coverage >= 0) a[ch.coverage] = float(double(hits) / double(spp));
+              if (ch.windowDepth >= 0) a[ch.windowDepth] = float(windowDepthSum / double(spp));
             }
-            if (ch.primid >= 0) a[ch.primid] = float(primid);
-            if (ch.coverage >= 0) a[ch.coverage] = float(double(hits) / double(spp));
-            if (ch.windowDepth >= 0) a[ch.windowDepth] = float(windowDepthSum / double(spp));
           }
         }
       }
