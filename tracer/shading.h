@@ -1,8 +1,12 @@
 // From an Embree hit to a colour: the hit re-solved in double, the normal, facing, material,
 // then the shared lighting model (shading/lighting_model.h via shading/shading_context.h) and
 // fog. No lighting formula lives here: per-light terms come from gl::evaluateLight, the
-// punctual sum from gl::evaluateUnclamped (or the scene's selectShade specialisation when
-// nothing is added to it), area lights from area_light.h.
+// punctual sum from gl::evaluateUnclamped, area lights from area_light.h; without area lights
+// the punctual sum is the prepared model (shading/prepared_lighting.h: the same sum with the
+// per-light and per-material constants computed once per render, and integer exponents in
+// [1, 128] by squaring, within 1.5e-14 relative of std::pow), evaluated per hit
+// (shadeSample) or per batch of hits sharing a material (shadeSamples -> shade_batch.h, the
+// same bits lane by lane).
 //
 // Order of operations at a visible hit (GL 2.1 §2.14.1 and §3.10): facing from the geometric
 // normal against the ray (front = CCW), then shadeSurfacePoint

@@ -1,5 +1,6 @@
 // The tile loop of the ground truth: primary rays per 16 x 16 tile, traced as Embree streams
-// (rtcIntersect1M, one call per tile row), shaded per sample, box-filtered per pixel.
+// (rtcIntersect1M, one call per tile row), resolved per sample, shaded in batches of up to 256
+// samples (shadeSamples: one tile row, or several at low spp), box-filtered per pixel.
 //
 // Determinism: every pixel is computed from its own samples only, in the fixed order of
 // samplePattern(), with no cross-pixel reduction, so the output is bit-identical for any

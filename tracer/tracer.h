@@ -2,13 +2,15 @@
 //
 // For every sample it intersects the scene (triangles, or the exact surfaces of
 // docs/SCENE_FORMAT.md §2.2), re-solves the hit in double precision, and evaluates the shared
-// lighting model (shading/lighting_model.h) with the true normal; area lights are integrated
-// adaptively to a tolerance. Samples are the camera.h pattern (pixel centre, or the stratified
-// k x k grid), box-filtered.
+// lighting model (shading/lighting_model.h, prepared once per render by
+// shading/prepared_lighting.h and evaluated over batches of hits) with the true normal; area
+// lights are integrated adaptively to a tolerance. Samples are the camera.h pattern (pixel
+// centre, or the stratified k x k grid), box-filtered.
 //
 // Files: embree_scene.h (device, geometry, double hit decisions), exact_surfaces.h (sphere,
-// cylinder, torus, bilinear patch in double), shading.h (hit -> colour), area_light.h
-// (adaptive integration), render_loop.h + tracer.cpp (tiles, threads, summary, inspect).
+// cylinder, torus, bilinear patch in double), shading.h (hit -> colour), shade_batch.h (a
+// batch of hits, vectorised), area_light.h (adaptive integration), render_loop.h + tracer.cpp
+// (tiles, threads, summary, inspect).
 //
 // Depth range: a sample sees a surface only at eye-plane depth t in [znear, zfar], decided in
 // double (GL's near and far clip planes for perspective). Precision::Float evaluates the

@@ -96,11 +96,15 @@ long maxRssKiB() {
   return u.ru_maxrss;
 }
 
-// The primary rays of the image, exactly as the tracer makes them, through `scene` with
+// The primary rays of the image, exactly as the tracer makes them (the same EyeRayGenerator,
+// the same bits), through `scene` with
 // `records` (nullptr: a plain scene without filters), shading = hit or miss.
 std::int64_t traceTrivially(RTCScene scene, const Camera& cam, int W, int H, int spp, bool withRecords) {
   const std::vector<glm::dvec2> pattern = samplePattern(spp);
   const Viewport vp{W, H};
+  // One generator for the image, as traceImage has (eyeRayThroughWindow builds one, with its
+  // tan, per call: that cost no traversal pays).
+  const EyeRayGenerator eyeRay(cam, vp);
   const int tiles = ((W + 15) / 16) * ((H + 15) / 16);
   std::atomic<std::int64_t> hits{0};
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles), [&](const tbb::blocked_range<int>& r) {
@@ -114,7 +118,7 @@ std::int64_t traceTrivially(RTCScene scene, const Camera& cam, int W, int H, int
         unsigned m = 0;
         for (int x = x0; x < x1; ++x)
           for (const glm::dvec2& off : pattern) {
-            const EyeRay e = eyeRayThroughWindow(cam, vp, x + off.x, y + off.y);
+            const EyeRay e = eyeRay(x + off.x, y + off.y);
             RTCRayHit& rh = rays[m];
             rh.ray.org_x = float(e.origin.x);
             rh.ray.org_y = float(e.origin.y);
