@@ -1,7 +1,8 @@
 // Every command that can be asked for more memory than the machine gives, under `ulimit -v`:
 // it must say "out of memory" and exit 2, not abort or die on a signal. The limit is 1 GiB of
 // address space, enough for the executable and its libraries to load (checked first, else the
-// test is skipped) and far too little for an 8192x8192 render.
+// test is skipped) and far too little for a 16384x16384 trace (3 GiB of colour alone; an
+// 8192x8192 one fits, now that OpenImageIO is not mapped at start-up).
 //
 // The sanitizer build cannot run under a virtual-memory limit (ASan reserves terabytes of
 // shadow address space at start), so the test is skipped there.
@@ -37,7 +38,7 @@ TEST(Memory, EveryCommandSaysOutOfMemoryAndExits2) {
             0);
 
   const std::vector<std::string> commands = {
-      "render " + scene + " --size 8192x8192 -o " + dir + "/trace.exr",
+      "render " + scene + " --size 16384x16384 -o " + dir + "/trace.exr",
       "render " + scene + " --size 8192x8192 --method gouraud -o " + dir + "/gouraud.png",
       "render " + scene + " --size 4096x4096 --method phong --spp 16 -o " + dir + "/phong.png",
       "diff " + shellQuote(big) + " " + shellQuote(big) + " --metric flip",
