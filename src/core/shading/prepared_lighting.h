@@ -25,9 +25,13 @@
 // the tracer's 1e-6 closed-form tolerance; in float (computed in double, rounded once) within
 // one float ulp of the exact power. Other exponents (fractional, or above 128) use std::pow.
 //
+// Both renderers evaluate the model through it with PowerMode::IntegerSquaring: the tracer
+// (tracer/shading.cpp, shade_batch.h) and, through SurfaceShader::shade (surface_shading.h),
+// the rasterizer's vertices and Phong fragments, so a power is evaluated the same way
+// everywhere.
+//
 // What this does not do: two-sided lighting, colour material, fog, area lights or shadows
-// (the caller passes a per-light visibility mask), nor anything the rasterizer uses: it keeps
-// gl::shade.
+// (the caller resolves the face and material, fogs, and passes a per-light visibility mask).
 #pragma once
 
 #include <cmath>

@@ -11,8 +11,10 @@
 //     normal as GL does, unnormalised when the scene says `normalize: false`);
 //   * material: resolveMaterial (colour material from the vertex colour), once per mesh and
 //     face unless colour material makes it vary per vertex;
-//   * shade: the scene's specialised gl::shade (selectShade of featuresOf(scene)), or the
-//     caller's own lit colour (the tracer adds shadows and integrated area lights), clamped;
+//   * shade: the scene's model prepared once per render (prepared_lighting.h: per-light
+//     constants hoisted, only the terms the scene has, integer exponents 1..128 by squaring,
+//     as the tracer evaluates them), or the caller's own lit colour (the tracer adds shadows
+//     and integrated area lights), clamped;
 //   * fog (GL 2.1 §3.10) at the point's own eye-space distance, when the caller fogs here:
 //     the rasterizer's vertex stage does not, since GL fogs fragments.
 //
@@ -26,6 +28,7 @@
 #include "src/core/scene/scene.h"
 #include "src/core/shading/features.h"
 #include "src/core/shading/lighting_model.h"
+#include "src/core/shading/prepared_lighting.h"
 #include "src/core/shading/shading_context.h"
 
 namespace shadelab {
@@ -59,6 +62,7 @@ class SurfaceShader {
       : scene_(&scene),
         lighting_(makeLightingParams<T>(scene, includeAreaEmulation)),
         shade_(gl::selectShade<T>(featuresOf(scene).bits)),
+        prepared_(gl::prepareLighting(lighting_, featuresOf(scene).bits, gl::PowerMode::IntegerSquaring)),
         fog_(makeFogParams<T>(scene.state.fog)) {
     for (const Mesh& mesh : scene.meshes) {
       MeshMaterials m;
@@ -67,6 +71,8 @@ class SurfaceShader {
                     colorMaterialApplies(scene.state, mesh, Face::Back, &mode);
       m.front = resolveMaterial<T>(scene, mesh, Face::Front, glm::dvec4(1.0));
       m.back = resolveMaterial<T>(scene, mesh, Face::Back, glm::dvec4(1.0));
+      gl::prepareMaterial(prepared_, lighting_, m.front, &m.preparedFront);
+      gl::prepareMaterial(prepared_, lighting_, m.back, &m.preparedBack);
       meshes_.push_back(m);
     }
   }
@@ -88,14 +94,32 @@ class SurfaceShader {
     return resolveMaterial<T>(*scene_, mesh, face, vertexColor);
   }
 
+  // The clamped lit colour of the scene's model at (pEye, nEye) with `material`, the material()
+  // of `face` of `mesh` at that point: from the materials prepared once per mesh and face, or,
+  // where colour material makes the material vary, prepared here (into per-thread storage).
+  Vec3<T> shade(const Mesh& mesh, Face face, const gl::MaterialParams<T>& material, const Vec3<T>& pEye,
+                const Vec3<T>& nEye) const {
+    const std::ptrdiff_t i = &mesh - scene_->meshes.data();
+    if (i >= 0 && std::size_t(i) < meshes_.size() && !meshes_[std::size_t(i)].perVertex) {
+      const MeshMaterials& m = meshes_[std::size_t(i)];
+      return clamp01(
+          gl::evaluatePrepared(prepared_, face == Face::Back ? m.preparedBack : m.preparedFront, pEye, nEye));
+    }
+    thread_local gl::PreparedMaterial<T> scratch;
+    gl::prepareMaterial(prepared_, lighting_, material, &scratch);
+    return clamp01(gl::evaluatePrepared(prepared_, scratch, pEye, nEye));
+  }
+
  private:
   struct MeshMaterials {
     bool perVertex = false;
     gl::MaterialParams<T> front, back;
+    gl::PreparedMaterial<T> preparedFront, preparedBack;
   };
   const Scene* scene_;
   gl::LightingParams<T> lighting_;
   gl::ShadeFunction<T> shade_;
+  gl::PreparedLighting<T> prepared_;
   gl::FogParams<T> fog_;
   std::vector<MeshMaterials> meshes_;
 };
@@ -127,13 +151,16 @@ ShadedPoint<T> shadeSurfacePoint(const SurfaceShader<T>& shader, const SurfacePo
   return out;
 }
 
-// The sequence with the scene's own model: the specialised shade over the shader's lights.
+// The sequence with the scene's own model over the shader's lights (SurfaceShader::shade).
 template <typename T>
 ShadedPoint<T> shadeSurfacePoint(const SurfaceShader<T>& shader, const SurfacePoint<T>& p, FogHere fog) {
-  return shadeSurfacePoint(shader, p, fog,
-                           [&shader](const gl::MaterialParams<T>& m, const Vec3<T>& pEye, const Vec3<T>& n) {
-                             return shader.shadeFunction()(shader.lighting(), m, pEye, n);
-                           });
+  const Face face =
+      shader.lightingEnabled() ? lightingFace(shader.scene().state, p.frontFacing) : Face::Front;
+  return shadeSurfacePoint(
+      shader, p, fog,
+      [&shader, &p, face](const gl::MaterialParams<T>& m, const Vec3<T>& pEye, const Vec3<T>& n) {
+        return shader.shade(*p.mesh, face, m, pEye, n);
+      });
 }
 
 }  // namespace shadelab
