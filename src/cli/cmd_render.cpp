@@ -32,8 +32,10 @@ struct RenderArgs {
 };
 
 bool sameBits(const Image& a, const Image& b) {
+  // (memcmp's pointers must not be null, even for no bytes: an empty image has none.)
   return a.data().size() == b.data().size() &&
-         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
+         (a.data().empty() ||
+          std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0);
 }
 
 }  // namespace
