@@ -253,19 +253,8 @@ ShadeResult shadeSample(const ShadingSetup<T>& setup, const SurfaceSample& hit, 
       scratch.params = punctual;
       if (log) log->lightVisible.assign(scene.lights.size(), true);
       for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const Light& light = scene.lights[i];
-        glm::dvec3 dir;
-        double tMax;
-        if (light.isPositional()) {
-          dir = glm::dvec3(light.positionEye) - hit.pEye;
-          tMax = 1.0 - 1e-7;
-        } else {
-          dir = normalizeOrZero(glm::dvec3(light.positionEye));
-          tMax = std::numeric_limits<double>::infinity();
-        }
-        if (!(glm::dot(dir, nUsed) > 0.0)) continue;  // unlit side: nothing to hide
-        ++scratch.shadowRays;
-        if (occluded(*setup.embree, scratch.shadowRecord, hit.pEye, dir, shadowTMin(hit.pEye, dir), tMax)) {
+        if (punctualLightOccluded(*setup.embree, scene.lights[i], hit, nUsed, scratch.shadowRecord,
+                                  &scratch.shadowRays)) {
           scratch.params.lights[i].diffuse = Vec3<T>(T(0));
           scratch.params.lights[i].specular = Vec3<T>(T(0));
           if (log) log->lightVisible[i] = false;
