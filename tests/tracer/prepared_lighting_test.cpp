@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "src/core/shading/lighting_model.h"
@@ -99,12 +100,14 @@ bool sameBits(const V3& a, const V3& b) {
 
 constexpr double kShininesses[] = {0.0, 1.0, 2.5, 30.0, 128.0, 300.0};
 
-TEST(PreparedLighting, ExactPowersGiveTheGeneralModelBitForBit) {
-  std::mt19937_64 rng(7);
+// The prepared model under `mode` against the general one on random lights (four
+// configurations), materials (every kShininesses) and points: check(got, expected, what).
+template <typename Check>
+void comparePreparedWithGeneral(unsigned seed, gl::PowerMode mode, Check check) {
+  std::mt19937_64 rng(seed);
   for (int config = 0; config < 4; ++config) {
     const gl::LightingParams<double> params = randomParams(rng, config & 1, config & 2);
-    const gl::PreparedLighting<double> prepared =
-        gl::prepareLighting(params, gl::kAllFeatures, gl::PowerMode::Exact);
+    const gl::PreparedLighting<double> prepared = gl::prepareLighting(params, gl::kAllFeatures, mode);
     for (double shininess : kShininesses) {
       const gl::MaterialParams<double> m = randomMaterial(rng, shininess);
       gl::PreparedMaterial<double> pm;
@@ -112,10 +115,18 @@ TEST(PreparedLighting, ExactPowersGiveTheGeneralModelBitForBit) {
       for (const Point& pt : randomPoints(rng, 200)) {
         const V3 expected = gl::evaluateUnclamped<gl::kAllFeatures>(params, m, pt.pEye, pt.nEye);
         const V3 got = gl::evaluatePrepared(prepared, pm, pt.pEye, pt.nEye);
-        ASSERT_TRUE(sameBits(got, expected)) << "config " << config << " shininess " << shininess;
+        check(got, expected, "config " + std::to_string(config) + " shininess " + std::to_string(shininess));
+        if (::testing::Test::HasFatalFailure()) return;
       }
     }
   }
+}
+
+TEST(PreparedLighting, ExactPowersGiveTheGeneralModelBitForBit) {
+  comparePreparedWithGeneral(7, gl::PowerMode::Exact,
+                             [](const V3& got, const V3& expected, const std::string& what) {
+                               ASSERT_TRUE(sameBits(got, expected)) << what;
+                             });
 }
 
 TEST(PreparedLighting, IntegerPowersStayWithinTheStatedBound) {
@@ -139,23 +150,11 @@ TEST(PreparedLighting, IntegerPowersStayWithinTheStatedBound) {
 }
 
 TEST(PreparedLighting, IntegerSquaringColoursAreWithinTheBoundOfTheGeneralModel) {
-  std::mt19937_64 rng(13);
-  for (int config = 0; config < 4; ++config) {
-    const gl::LightingParams<double> params = randomParams(rng, config & 1, config & 2);
-    const gl::PreparedLighting<double> prepared =
-        gl::prepareLighting(params, gl::kAllFeatures, gl::PowerMode::IntegerSquaring);
-    for (double shininess : kShininesses) {
-      const gl::MaterialParams<double> m = randomMaterial(rng, shininess);
-      gl::PreparedMaterial<double> pm;
-      gl::prepareMaterial(prepared, params, m, &pm);
-      for (const Point& pt : randomPoints(rng, 200)) {
-        const V3 expected = gl::evaluateUnclamped<gl::kAllFeatures>(params, m, pt.pEye, pt.nEye);
-        const V3 got = gl::evaluatePrepared(prepared, pm, pt.pEye, pt.nEye);
-        // Five lights, each within 1.5e-14 relative of terms <= a few units.
-        for (int c = 0; c < 3; ++c) ASSERT_NEAR(got[c], expected[c], 1e-13);
-      }
-    }
-  }
+  comparePreparedWithGeneral(13, gl::PowerMode::IntegerSquaring,
+                             [](const V3& got, const V3& expected, const std::string& what) {
+                               // Five lights, each within 1.5e-14 relative of terms <= a few units.
+                               for (int c = 0; c < 3; ++c) ASSERT_NEAR(got[c], expected[c], 1e-13) << what;
+                             });
 }
 
 TEST(ShadeBatch, EveryLaneHasTheScalarPathsBits) {
