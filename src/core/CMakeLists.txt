@@ -7,12 +7,12 @@
 find_package(assimp 5.2 REQUIRED)
 add_library(shadelab_core STATIC
   util/error.cpp util/atomic_file.cpp util/progress.cpp util/frame_times.cpp
-  camera/camera.cpp
+  camera/camera.cpp camera/float_pipeline.cpp
   image/image.cpp image/image_io.cpp image/aov.cpp image/png_writer.cpp image/exr_writer.cpp
   image/oiio_module_loader.cpp
   scene/scene.cpp scene/gltf_loader.cpp scene/gltf_json.cpp
   scene/gltf_accessor.cpp scene/gltf_fixed_function.cpp scene/gltf_polygon.cpp
-  scene/retessellate.cpp scene/scene_lint.cpp scene/mesh_import.cpp
+  scene/retessellate.cpp scene/scene_lint.cpp scene/float_precision.cpp scene/mesh_import.cpp
   shading/features.cpp)
 add_library(shadelab::core ALIAS shadelab_core)
 target_link_libraries(shadelab_core

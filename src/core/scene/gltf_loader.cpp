@@ -1723,7 +1723,7 @@ Scene readScene(const std::string& path, const LoadOptions& options) {
 
 Scene loadScene(const std::string& path, const LoadOptions& options) {
   Scene scene = readScene(path, options);
-  for (std::string& w : lintScene(scene, path)) scene.warnings.push_back(std::move(w));
+  for (std::string& w : lintScene(scene, path, options.viewport)) scene.warnings.push_back(std::move(w));
   return scene;
 }
 

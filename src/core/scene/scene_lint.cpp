@@ -1,5 +1,7 @@
 #include "src/core/scene/scene_lint.h"
 
+#include "src/core/scene/float_precision.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -210,6 +212,23 @@ void lintDepth(const Scene& scene, const std::string& file, std::vector<std::str
                 "; raise znear toward the nearest geometry");
 }
 
+void lintFloatPrecision(const Scene& scene, const std::string& file, const Viewport& viewport,
+                        std::vector<std::string>& out) {
+  const ScenePrecision p = floatPrecisionOf(scene, viewport, /*perVertex=*/false);
+  if (!(p.maxWindowPx > kFloatErrorWarningPx) || p.worstMesh < 0) return;
+  const Mesh& m = scene.meshes[std::size_t(p.worstMesh)];
+  const std::string where = m.nodeIndex >= 0 ? "nodes[" + std::to_string(m.nodeIndex) + "]" : m.name;
+  char line[512];
+  std::snprintf(
+      line, sizeof line,
+      "float32 vertex arithmetic may move vertices by up to %.3g pixels at %dx%d (GL's coarsest "
+      "snapping moves them by 0.044): the geometry is %.4g units from the world origin but %.4g from "
+      "the eye, and a float modelview errs by a part in 10^7 of the former; move the scene and its "
+      "camera towards the origin",
+      p.maxWindowPx, viewport.width, viewport.height, p.worstWorldDistance, p.worstEyeDistance);
+  out.push_back(file + ": " + where + ": " + line);
+}
+
 }  // namespace
 
 double depthBitsLost(const Camera& camera, double eyeDistance) {
@@ -219,11 +238,12 @@ double depthBitsLost(const Camera& camera, double eyeDistance) {
   return std::log2(eyeDistance / camera.znear);
 }
 
-std::vector<std::string> lintScene(const Scene& scene, const std::string& file) {
+std::vector<std::string> lintScene(const Scene& scene, const std::string& file, const Viewport& viewport) {
   std::vector<std::string> out;
   lintLights(scene, file, out);
   lintMeshes(scene, file, out);
   lintDepth(scene, file, out);
+  lintFloatPrecision(scene, file, viewport, out);
   return out;
 }
 

@@ -16,7 +16,11 @@
 //   - depth precision: with a perspective camera, the window depth of a point at eye distance z
 //     is about 1 - n/z, so a 24-bit depth buffer (the common case; GL requires none in
 //     particular) resolves depth near the farthest geometry d in steps of about d^2 / (n 2^24):
-//     log2(d / n) of its bits are spent before it. Reported when more than 10 bits are lost.
+//     log2(d / n) of its bits are spent before it. Reported when more than 10 bits are lost;
+//   - float32 vertex arithmetic: far from the origin, a float32 GL pipeline's modelview
+//     product errs by u times the operands' magnitudes (float_precision.h), which can move
+//     vertices by more than GL's coarsest snapping step (1/16 pixel) at the viewport's size.
+//     Reported with the largest bound and where it is.
 //
 // What it does not do: change the scene, check anything the loader already refuses, or guess
 // intent (a degenerate triangle in a strip is usually a deliberate restart; it is still
@@ -39,7 +43,9 @@ inline constexpr double kDepthBitsLostWarning = 10.0;
 double depthBitsLost(const Camera& camera, double eyeDistance);
 
 // The findings, one warning line each, in a fixed order (lights, normals, triangles, vertices,
-// depth). `file` prefixes every line.
-std::vector<std::string> lintScene(const Scene& scene, const std::string& file);
+// depth, float precision). `file` prefixes every line; `viewport` is the image size the
+// pixel figures are for.
+std::vector<std::string> lintScene(const Scene& scene, const std::string& file,
+                                   const Viewport& viewport = {});
 
 }  // namespace shadelab
