@@ -5,10 +5,9 @@ add_library(shadelab_raster STATIC
   clipper.cpp
   setup.cpp
   scanline.cpp
-  triangle.cpp
-  polygon.cpp
   shading.cpp
   framebuffer.cpp
-  pixel_probe.cpp)
+  pixel_probe.cpp
+  envelope.cpp)
 add_library(shadelab::raster ALIAS shadelab_raster)
 target_link_libraries(shadelab_raster PUBLIC shadelab::core PRIVATE shadelab_warnings TBB::tbb)

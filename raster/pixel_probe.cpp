@@ -1,17 +1,21 @@
-// The probe replays render()'s per-sample decisions (pixel_probe.h). The evaluation code below
-// mirrors triangle.cpp and polygon.cpp line for line where they compute a sample's quantities;
-// tests/raster/pixel_probe_test.cpp checks the result against render() on every pixel of
-// several scenes, so a change there that is not made here fails a test.
+// The probe: on the render's sample grid it is a sink of the scene's traversal
+// (scene_traversal.h), so the fragments it reports are the ones render() generates there, with
+// the quantities render() evaluates; off the grid (a fractional point, which render() never
+// draws) it asks each set-up primitive whether it covers the point with the same exact edge
+// tests (coversPoint) and evaluates the interpolation there directly. Either way the winner is
+// then described from its set-up primitive.
 #include "raster/pixel_probe.h"
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "raster/interpolation.h"
+#include "raster/polygon.h"
+#include "raster/scene_traversal.h"
 #include "raster/setup.h"
 #include "raster/shading.h"
-#include "raster/triangle.h"
 #include "raster/vertex_stage.h"
 #include "src/core/camera/camera.h"
 #include "src/core/util/error.h"
@@ -71,44 +75,6 @@ bool coversPoint(const FixedPoint* v, int n, Int128 px, Int128 py, int scaleBits
 
 namespace {
 
-// polygon.cpp's EdgeState, verbatim: one side of a native polygon's span.
-struct EdgeState {
-  int a = -1, b = -1;
-  double xDirect = 0;
-  double qDirect[kMaxQuantities];
-  float x = 0, dx = 0;
-  float q[kMaxQuantities], dq[kMaxQuantities];
-  double t = 0;  // (probe) the row's parameter along the edge
-
-  void update(int ea, int eb, const std::vector<RasterVertex>& v, const std::vector<double>& vq, int n,
-              double y, const SampleGrid& g, bool incremental) {
-    const RasterVertex& va = v[std::size_t(ea)];
-    const RasterVertex& vb = v[std::size_t(eb)];
-    const double* qa = &vq[std::size_t(ea) * kMaxQuantities];
-    const double* qb = &vq[std::size_t(eb) * kMaxQuantities];
-    const double dy = vb.y - va.y;
-    t = dy != 0.0 ? (y - va.y) / dy : 0.0;
-    if (incremental && ea == a && eb == b) {
-      x += dx;
-      for (int j = 0; j < n; ++j) q[j] += dq[j];
-      return;
-    }
-    xDirect = va.x + t * (vb.x - va.x);
-    for (int j = 0; j < n; ++j) qDirect[j] = qa[j] + t * (qb[j] - qa[j]);
-    if (incremental) {
-      const double perRow = dy != 0.0 ? 1.0 / (dy * g.k) : 0.0;
-      x = float(xDirect);
-      dx = float((vb.x - va.x) * perRow);
-      for (int j = 0; j < n; ++j) {
-        q[j] = float(qDirect[j]);
-        dq[j] = float((qb[j] - qa[j]) * perRow);
-      }
-    }
-    a = ea;
-    b = eb;
-  }
-};
-
 // Where the probe point is, in both of render()'s coordinate systems.
 struct Point {
   glm::dvec2 window;
@@ -131,44 +97,20 @@ std::vector<FixedPoint> fixedOf(const std::vector<RasterVertex>& v) {
   return f;
 }
 
-// triangle.cpp's drawTriangle at one point.
+// Off the grid: whether fan triangle (a, b, c) covers the point, and its quantities there.
 bool triangleAt(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c, const ScanContext& ctx,
                 const Point& pt, Hit* hit) {
   const FixedPoint fixed[3] = {a.fixed, b.fixed, c.fixed};
   if (twiceSignedArea(fixed, 3) <= 0) return false;
   PlaneEquations planes;
   if (!planes.build(a, b, c, ctx.attributeCount, ctx.perspective)) return false;
-  const SampleGrid& g = ctx.grid;
-  if (!pt.onGrid) {
-    if (!coversPoint(fixed, 3, pt.px, pt.py, kProbeScaleBits)) return false;
-    planes.at(pt.window.x, pt.window.y, hit->q);
-    return true;
-  }
-  SpanWalker walker(g, fixed, 3);
-  if (pt.row < walker.firstRow() || pt.row > walker.lastRow()) return false;
-  if (ctx.incremental) {
-    IncrementalPlanes dda;
-    dda.init(planes, g);
-    Span s;
-    for (int r = walker.firstRow(); r <= pt.row; ++r) {
-      s = walker.span(r);
-      dda.advance(planes, g, std::min(s.begin, g.columns()), r);
-    }
-    if (s.empty() || pt.column < s.begin || pt.column >= s.end) return false;
-    float q[kMaxQuantities];
-    std::copy(dda.row, dda.row + dda.n, q);
-    for (int col = s.begin; col < pt.column; ++col)
-      for (int j = 0; j < dda.n; ++j) q[j] += dda.ddx[j];
-    for (int j = 0; j < dda.n; ++j) hit->q[j] = double(q[j]);
-    return true;
-  }
-  const Span s = walker.span(pt.row);
-  if (s.empty() || pt.column < s.begin || pt.column >= s.end) return false;
-  planes.at(g.sampleCentre(pt.column), g.sampleCentre(pt.row), hit->q);
+  if (!coversPoint(fixed, 3, pt.px, pt.py, kProbeScaleBits)) return false;
+  planes.at(pt.window.x, pt.window.y, hit->q);
   return true;
 }
 
-// polygon.cpp's drawNativePolygon at one point.
+// Off the grid: whether native polygon p covers the point, and its quantities there (along the
+// edges the span walker would choose, evaluated directly).
 bool nativeAt(const Primitive& p, const ScanContext& ctx, const Point& pt, Hit* hit) {
   const std::vector<RasterVertex>& v = p.vertices;
   const int nv = int(v.size());
@@ -179,62 +121,71 @@ bool nativeAt(const Primitive& p, const ScanContext& ctx, const Point& pt, Hit* 
   for (int i = 0; i < nv; ++i)
     vertexQuantities(v[std::size_t(i)], ctx.attributeCount, ctx.perspective,
                      &vq[std::size_t(i) * kMaxQuantities]);
-  const SampleGrid& g = ctx.grid;
-  EdgeState left, right;
-  auto record = [&](int* le, int* re) {
-    std::copy(le, le + 2, hit->leftEdge);
-    std::copy(re, re + 2, hit->rightEdge);
-    hit->leftT = left.t;
-    hit->rightT = right.t;
-  };
-  if (!pt.onGrid) {
-    int le[2] = {-1, -1}, re[2] = {-1, -1};
-    if (!coversPoint(fixed.data(), nv, pt.px, pt.py, kProbeScaleBits, le, re)) return false;
-    left.update(le[0], le[1], v, vq, n, pt.window.y, g, false);
-    right.update(re[0], re[1], v, vq, n, pt.window.y, g, false);
-    const double width = right.xDirect - left.xDirect;
-    const double t = width > 0.0 ? (pt.window.x - left.xDirect) / width : 0.0;
-    for (int j = 0; j < n; ++j) hit->q[j] = left.qDirect[j] + t * (right.qDirect[j] - left.qDirect[j]);
-    record(le, re);
-    hit->spanT = t;
-    return true;
-  }
-  SpanWalker walker(g, fixed.data(), nv);
-  if (pt.row < walker.firstRow() || pt.row > walker.lastRow()) return false;
-  const int first = ctx.incremental ? walker.firstRow() : pt.row;
-  for (int r = first; r <= pt.row; ++r) {
-    int le[2] = {-1, -1}, re[2] = {-1, -1};
-    const Span s = walker.span(r, le, re);
-    if (le[0] < 0 || re[0] < 0) continue;
-    const double y = g.sampleCentre(r);
-    left.update(le[0], le[1], v, vq, n, y, g, ctx.incremental);
-    right.update(re[0], re[1], v, vq, n, y, g, ctx.incremental);
-    if (r < pt.row) continue;
-    if (s.empty() || pt.column < s.begin || pt.column >= s.end) return false;
-    record(le, re);
-    // The span parameter of the direct evaluation, for the printout.
-    const double widthDirect = right.xDirect - left.xDirect;
-    hit->spanT = widthDirect > 0.0 ? (g.sampleCentre(pt.column) - left.xDirect) / widthDirect : 0.0;
-    if (ctx.incremental) {
-      const float width = right.x - left.x;
-      float ddx[kMaxQuantities], q[kMaxQuantities];
-      const float perSample = width > 0.0f ? 1.0f / (width * float(g.k)) : 0.0f;
-      const float offset = (float(g.sampleCentre(s.begin)) - left.x) * float(g.k);
-      for (int j = 0; j < n; ++j) {
-        ddx[j] = (right.q[j] - left.q[j]) * perSample;
-        q[j] = left.q[j] + offset * ddx[j];
-      }
-      for (int col = s.begin; col < pt.column; ++col)
-        for (int j = 0; j < n; ++j) q[j] += ddx[j];
-      for (int j = 0; j < n; ++j) hit->q[j] = double(q[j]);
-    } else {
-      const double t = hit->spanT;
-      for (int j = 0; j < n; ++j) hit->q[j] = left.qDirect[j] + t * (right.qDirect[j] - left.qDirect[j]);
-    }
-    return true;
-  }
-  return false;
+  int le[2] = {-1, -1}, re[2] = {-1, -1};
+  if (!coversPoint(fixed.data(), nv, pt.px, pt.py, kProbeScaleBits, le, re)) return false;
+  PolygonEdge left, right;
+  detail::updatePolygonEdge(left, le[0], le[1], v, vq, n, pt.window.y, ctx.grid, false);
+  detail::updatePolygonEdge(right, re[0], re[1], v, vq, n, pt.window.y, ctx.grid, false);
+  const double width = right.xDirect - left.xDirect;
+  const double t = width > 0.0 ? (pt.window.x - left.xDirect) / width : 0.0;
+  for (int j = 0; j < n; ++j) hit->q[j] = left.qDirect[j] + t * (right.qDirect[j] - left.qDirect[j]);
+  std::copy(le, le + 2, hit->leftEdge);
+  std::copy(re, re + 2, hit->rightEdge);
+  hit->leftT = left.t;
+  hit->rightT = right.t;
+  hit->spanT = t;
+  return true;
 }
+
+// On the grid: the traversal's sink at one sample. It records every fragment generated at
+// (column, row), in drawing order, with its primitive, fan triangle, quantities and (native
+// polygons) the bounding edges of the row.
+struct ProbeRecord {
+  Primitive primitive;
+  Hit hit;
+};
+
+class ProbeSink {
+ public:
+  ProbeSink(const Point& pt, const SampleGrid& grid, int quantities, std::vector<ProbeRecord>* records)
+      : pt_(pt), grid_(grid), quantities_(quantities), records_(records) {}
+  bool beginTriangle(const Primitive&, const TriangleScan& t) {
+    fan_ = t.fan;
+    return true;
+  }
+  void polygonRow(const Primitive&, int row, const PolygonEdge& left, const PolygonEdge& right) {
+    if (row != pt_.row) return;
+    edges_[0] = left.a, edges_[1] = left.b, edges_[2] = right.a, edges_[3] = right.b;
+    leftT_ = left.t;
+    rightT_ = right.t;
+    const double width = right.xDirect - left.xDirect;
+    spanT_ = width > 0.0 ? (grid_.sampleCentre(pt_.column) - left.xDirect) / width : 0.0;
+  }
+  template <typename Q>
+  void sample(const Primitive& p, int column, int row, const Q* q) {
+    if (column != pt_.column || row != pt_.row) return;
+    ProbeRecord r{p, {}};
+    for (int j = 0; j < quantities_; ++j) r.hit.q[j] = double(q[j]);
+    r.hit.fan = p.native ? 0 : fan_;
+    if (p.native) {
+      std::copy(edges_, edges_ + 2, r.hit.leftEdge);
+      std::copy(edges_ + 2, edges_ + 4, r.hit.rightEdge);
+      r.hit.leftT = leftT_;
+      r.hit.rightT = rightT_;
+      r.hit.spanT = spanT_;
+    }
+    records_->push_back(std::move(r));
+  }
+
+ private:
+  Point pt_;
+  SampleGrid grid_;
+  int quantities_;
+  std::vector<ProbeRecord>* records_;
+  int fan_ = 0;
+  int edges_[4] = {-1, -1, -1, -1};
+  double leftT_ = 0, rightT_ = 0, spanT_ = 0;
+};
 
 glm::dvec3 get3(const double* attr, int at) {
   return at < 0 ? glm::dvec3(0.0) : glm::dvec3(attr[at], attr[at + 1], attr[at + 2]);
@@ -274,7 +225,6 @@ PixelProbe probeSample(const Scene& scene, const RasterOptions& options, const g
   const SampleGrid grid = sampleGridOf(options);
 
   const VertexStage stage(scene, options);
-  const PrimitiveSetup setup(stage, grid, vp, options.windowOffset);
   const FragmentShader shader(stage);
   ScanContext ctx;
   ctx.grid = grid;
@@ -303,71 +253,118 @@ PixelProbe probeSample(const Scene& scene, const RasterOptions& options, const g
   out.sampleColumn = pt.column;
   out.sampleRow = pt.row;
 
-  auto nativeFor = [&](const Mesh& m) {
-    return !m.polygons.empty() && options.polygons == PolygonMode::Native;
+  // Every fragment at the point, in drawing order: (mesh, primitive within the mesh) of each.
+  std::vector<ProbeRecord> records;
+  std::vector<std::pair<int, std::size_t>> where;
+  std::vector<std::uint32_t> meshBase(scene.meshes.size() + 1, 0);
+  for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi)
+    meshBase[mi + 1] = meshBase[mi] + std::uint32_t(scene.meshes[mi].triangles.size());
+  // Back faces of single-sided materials whose snapped polygon holds the point (culled there).
+  auto culledCovers = [&](const Primitive& p) {
+    std::vector<FixedPoint> fixed = fixedOf(p.vertices);
+    std::reverse(fixed.begin(), fixed.end());
+    const Int128 u = grid.halfSampleUnits();
+    return pt.onGrid ? coversPoint(fixed.data(), int(fixed.size()), (2 * Int128(pt.column) + 1) * u,
+                                   (2 * Int128(pt.row) + 1) * u, 0)
+                     : coversPoint(fixed.data(), int(fixed.size()), pt.px, pt.py, kProbeScaleBits);
   };
-  float best = std::numeric_limits<float>::infinity();  // the cleared depth (framebuffer.h)
-  Primitive winner;
-  Hit winnerHit;
-  std::uint32_t primBase = 0;
-  VertexCache cache;
-  std::vector<ClipVertex> work, scratch;
-  Primitive prim;
-  for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
-    const Mesh& mesh = scene.meshes[mi];
-    const bool native = nativeFor(mesh);
-    cache.build(stage, mi);
-    const std::size_t count = native ? mesh.polygons.size() : mesh.triangles.size();
-    for (std::size_t p = 0; p < count; ++p) {
-      prim.vertices.clear();
-      if (native)
-        setup.polygon(mi, p, primBase + mesh.polygons[p].firstTriangle, cache, prim, work, scratch);
-      else
-        setup.triangle(mi, p, primBase + std::uint32_t(p), cache, prim, work, scratch);
-      if (prim.vertices.size() < 3) continue;  // clipped away or not finite
-      std::vector<FixedPoint> fixed = fixedOf(prim.vertices);
-      const Int128 area = twiceSignedArea(fixed.data(), int(fixed.size()));
-      if (area == 0) continue;
-      if (area < 0) {  // a culled back face (a drawn one has been reversed to CCW)
-        std::reverse(fixed.begin(), fixed.end());
-        const Int128 u = grid.halfSampleUnits();
-        const bool covers =
-            pt.onGrid ? coversPoint(fixed.data(), int(fixed.size()), (2 * Int128(pt.column) + 1) * u,
-                                    (2 * Int128(pt.row) + 1) * u, 0)
-                      : coversPoint(fixed.data(), int(fixed.size()), pt.px, pt.py, kProbeScaleBits);
-        if (covers) ++out.culledCovering;
-        continue;
+  if (pt.onGrid) {
+    // render()'s own traversal, scanning only the band of the point's row.
+    RasterOptions quiet = options;
+    quiet.progress = false;
+    quiet.sampleHitCounts = nullptr;
+    struct Factory {
+      const Point& pt;
+      const SampleGrid& grid;
+      int quantities;
+      std::vector<ProbeRecord>* records;
+      int* culledCovering;
+      const std::function<bool(const Primitive&)>& culledCovers;
+      bool wantsBand(int band) const { return band == pt.row / bandSampleRows(grid); }
+      ProbeSink makeSink(int) { return ProbeSink(pt, grid, quantities, records); }
+      void setUp(const Primitive& p) {
+        if (p.culled && culledCovers(p)) ++*culledCovering;
       }
-      if (pt.onGrid && !prim.visible()) continue;  // render() never draws it
-      const int fans = prim.native ? 1 : int(prim.vertices.size()) - 2;
-      for (int f = 0; f < fans; ++f) {
-        Hit hit;
-        hit.fan = f;
-        const bool covers = prim.native ? nativeAt(prim, ctx, pt, &hit)
-                                        : triangleAt(prim.vertices[0], prim.vertices[std::size_t(f) + 1],
-                                                     prim.vertices[std::size_t(f) + 2], ctx, pt, &hit);
-        if (!covers) continue;
-        ProbeFragment frag;
-        frag.primid = prim.primid;
-        frag.mesh = int(mi);
-        frag.primitive = p;
-        frag.fanTriangle = f;
-        frag.depth = float(hit.q[0]);
-        frag.frontFacing = prim.frontFacing;
-        frag.passes = frag.depth < best;  // LESS, as Framebuffer::depthPasses
-        out.fragments.push_back(frag);
-        if (frag.passes) {
-          best = frag.depth;
-          winner = prim;
-          winnerHit = hit;
-          out.winner = frag;
-          out.covered = true;
+    };
+    const std::function<bool(const Primitive&)> covers = culledCovers;
+    Factory factory{pt, grid, quantityCount(ctx.attributeCount), &records, &out.culledCovering, covers};
+    traverseScene(scene, quiet, stage, factory);
+    for (const ProbeRecord& r : records) {
+      const std::size_t mi = std::size_t(r.primitive.mesh);
+      const Mesh& mesh = scene.meshes[mi];
+      std::size_t index = r.primitive.primid - meshBase[mi];
+      if (r.primitive.native) {
+        const auto it = std::lower_bound(mesh.polygons.begin(), mesh.polygons.end(), std::uint32_t(index),
+                                         [](const Polygon& poly, std::uint32_t firstTriangle) {
+                                           return poly.firstTriangle < firstTriangle;
+                                         });
+        index = std::size_t(it - mesh.polygons.begin());
+      }
+      where.push_back({int(mi), index});
+    }
+  } else {
+    // Off the grid: each primitive's own exact test at the point, in submission order.
+    const PrimitiveSetup setup(stage, grid, vp, options.windowOffset);
+    auto nativeFor = [&](const Mesh& m) {
+      return !m.polygons.empty() && options.polygons == PolygonMode::Native;
+    };
+    VertexCache cache;
+    std::vector<ClipVertex> work, scratch;
+    Primitive prim;
+    for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
+      const Mesh& mesh = scene.meshes[mi];
+      const bool native = nativeFor(mesh);
+      cache.build(stage, mi);
+      const std::size_t count = native ? mesh.polygons.size() : mesh.triangles.size();
+      for (std::size_t p = 0; p < count; ++p) {
+        prim.vertices.clear();
+        if (native)
+          setup.polygon(mi, p, meshBase[mi] + mesh.polygons[p].firstTriangle, cache, prim, work, scratch);
+        else
+          setup.triangle(mi, p, meshBase[mi] + std::uint32_t(p), cache, prim, work, scratch);
+        if (prim.culled) {
+          if (culledCovers(prim)) ++out.culledCovering;
+          continue;
+        }
+        if (prim.vertices.size() < 3) continue;  // clipped away or not finite
+        const int fans = prim.native ? 1 : int(prim.vertices.size()) - 2;
+        for (int f = 0; f < fans; ++f) {
+          Hit hit;
+          hit.fan = f;
+          const bool covers = prim.native ? nativeAt(prim, ctx, pt, &hit)
+                                          : triangleAt(prim.vertices[0], prim.vertices[std::size_t(f) + 1],
+                                                       prim.vertices[std::size_t(f) + 2], ctx, pt, &hit);
+          if (!covers) continue;
+          records.push_back({prim, hit});
+          where.push_back({int(mi), p});
         }
       }
     }
-    primBase += std::uint32_t(mesh.triangles.size());
+  }
+  // The depth test, as Framebuffer::depthPasses: LESS against a buffer cleared to +infinity.
+  float best = std::numeric_limits<float>::infinity();
+  const ProbeRecord* winnerRecord = nullptr;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const ProbeRecord& r = records[i];
+    ProbeFragment frag;
+    frag.primid = r.primitive.primid;
+    frag.mesh = where[i].first;
+    frag.primitive = where[i].second;
+    frag.fanTriangle = r.hit.fan;
+    frag.depth = float(r.hit.q[0]);
+    frag.frontFacing = r.primitive.frontFacing;
+    frag.passes = frag.depth < best;
+    out.fragments.push_back(frag);
+    if (frag.passes) {
+      best = frag.depth;
+      winnerRecord = &r;
+      out.winner = frag;
+      out.covered = true;
+    }
   }
   if (!out.covered) return out;
+  const Primitive& winner = winnerRecord->primitive;
+  const Hit& winnerHit = winnerRecord->hit;
 
   // The winner, described.
   const Mesh& mesh = scene.meshes[std::size_t(out.winner.mesh)];

@@ -132,6 +132,55 @@ Span SpanWalker::span(int row, int* leftEdge, int* rightEdge) {
   return {int(begin), int(end)};
 }
 
+ConservativeSpans::ConservativeSpans(const SampleGrid& grid, const glm::dvec2* v, int n, double radius)
+    : grid_(grid), radius_(radius) {
+  xMin_ = xMax_ = v[0].x;
+  yMin_ = yMax_ = v[0].y;
+  for (int i = 0; i < n; ++i) {
+    xMin_ = std::min(xMin_, v[i].x);
+    xMax_ = std::max(xMax_, v[i].x);
+    yMin_ = std::min(yMin_, v[i].y);
+    yMax_ = std::max(yMax_, v[i].y);
+  }
+  manyEdges_ = n > 16;
+  if (!manyEdges_)
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec2 d = v[(i + 1) % n] - v[i];
+      const double length = std::sqrt(d.x * d.x + d.y * d.y);
+      if (!(length > 0.0)) continue;  // a repeated vertex bounds nothing
+      edges_[edgeCount_++] = {v[i], d, radius * length};
+    }
+  // Rows whose centres (r + 0.5) / k lie in [yMin - radius, yMax + radius], one more each side.
+  const double k = grid.k;
+  const double lo = std::floor((yMin_ - radius) * k - 0.5), hi = std::ceil((yMax_ + radius) * k - 0.5);
+  firstRow_ = int(std::clamp(lo, 0.0, double(grid.rows())));
+  lastRow_ = int(std::clamp(hi, -1.0, double(grid.rows() - 1)));
+  if (!(yMax_ + radius >= 0.0) || !(yMin_ - radius <= grid.height)) lastRow_ = firstRow_ - 1;
+}
+
+Span ConservativeSpans::span(int row) const {
+  const double y = grid_.sampleCentre(row);
+  double lo = xMin_ - radius_, hi = xMax_ + radius_;
+  for (int i = 0; i < edgeCount_ && lo <= hi; ++i) {
+    // Inside (counter-clockwise: interior to the left of a -> a + d), moved out by the radius:
+    // cross(d, p - a) >= -radius |d|, i.e. -d.y (x - a.x) >= -outset - d.x (y - a.y).
+    const Edge& e = edges_[i];
+    const double rhs = -e.outset - e.d.x * (y - e.a.y);
+    if (e.d.y > 0.0)
+      hi = std::min(hi, e.a.x - rhs / e.d.y);
+    else if (e.d.y < 0.0)
+      lo = std::max(lo, e.a.x - rhs / e.d.y);
+    else if (!(0.0 >= rhs))
+      return {};  // a horizontal edge more than the radius beyond this row
+  }
+  if (!(lo <= hi)) return {};
+  const double k = grid_.k;
+  const double first = std::floor(lo * k - 0.5), last = std::ceil(hi * k - 0.5);
+  const int begin = int(std::clamp(first, 0.0, double(grid_.columns())));
+  const int end = int(std::clamp(last + 1.0, 0.0, double(grid_.columns())));
+  return {begin, end};
+}
+
 std::vector<int> coverageCounts(const std::vector<std::vector<glm::dvec2>>& windowPolygons, int width,
                                 int height, int subpixelBits, int spp, EdgeOwnership ownership) {
   SampleGrid grid;

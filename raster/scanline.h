@@ -219,6 +219,34 @@ class SpanWalker {
   int firstRow_ = 0, lastRow_ = -1;
 };
 
+// Conservative coverage, for sinks that need every sample near a primitive (sink.h): the
+// sample rows and, per row, the columns whose centres may lie within `radius` pixels of the
+// convex polygon v (window pixels, y up, counter-clockwise; a zero-area polygon is fine). Each
+// row's span is the intersection of the polygon's edges moved outward by `radius` (closed
+// half-planes) with its bounding box grown by `radius`, widened by one column on each side
+// against rounding: a superset of the samples within `radius`, never a subset. Which of them
+// really are within the radius is the sink's exact decision.
+class ConservativeSpans {
+ public:
+  ConservativeSpans(const SampleGrid& grid, const glm::dvec2* v, int n, double radius);
+  int firstRow() const { return firstRow_; }
+  int lastRow() const { return lastRow_; }
+  Span span(int row) const;
+
+ private:
+  struct Edge {
+    glm::dvec2 a, d;  // from a along d (the next vertex minus a)
+    double outset;    // radius |d|
+  };
+  SampleGrid grid_;
+  double radius_;
+  double xMin_, xMax_, yMin_, yMax_;
+  Edge edges_[16];
+  int edgeCount_ = 0;
+  bool manyEdges_ = false;  // more than 16 edges: the bounding box alone (still a superset)
+  int firstRow_ = 0, lastRow_ = -1;
+};
+
 // Test hook for the fill rule: draws window-space triangles (either orientation; pixels) with
 // additive counting and returns the number of times each sample was covered, row-major over
 // the (k W) x (k H) sample grid, GL rows (row 0 at the bottom). Uses the renderer's snapping and

@@ -9,8 +9,9 @@
 namespace shadelab::raster {
 
 PrimitiveSetup::PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid, const Viewport& viewport,
-                               glm::dvec2 windowOffset)
+                               glm::dvec2 windowOffset, const ConservativeSetup* conservative)
     : stage_(stage),
+      conservative_(conservative),
       grid_(grid),
       viewport_(viewport),
       windowOffset_(windowOffset),
@@ -21,6 +22,7 @@ void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t pri
                               std::vector<ClipVertex>& scratch) const {
   const Mesh& m = stage_.scene().meshes[mesh];
   const Triangle& tri = m.triangles[t];
+  if (conservative_) out.dilation = dilationOf(mesh, tri.v, 3);
   if (cache.hasWindow()) {
     // Per-vertex results mapped once: when the triangle's vertices lie inside every clip plane
     // (what clipPolygon would return is the triangle itself) it is set up from them directly.
@@ -63,6 +65,7 @@ void PrimitiveSetup::polygon(std::size_t mesh, std::size_t p, std::uint32_t prim
                              std::vector<ClipVertex>& scratch) const {
   const Mesh& m = stage_.scene().meshes[mesh];
   const Polygon& poly = m.polygons[p];
+  if (conservative_) out.dilation = dilationOf(mesh, &m.polygonVertices[poly.first], poly.count);
   work.clear();
   auto normalAt = [&](std::uint32_t v) {
     return m.hasVertexNormals() ? m.normalsEye[v] : m.facetNormalsEye[poly.firstTriangle];
@@ -164,6 +167,7 @@ void PrimitiveSetup::emit(int n, const WindowVertex* const* window, const double
                           const VertexColors& provoking, std::size_t mesh, Primitive& out) const {
   out.firstRow = 0;
   out.lastRow = -1;
+  out.culled = false;
   // Positions first: a primitive that is culled or covers no sample row or column (most of a
   // dense mesh's triangles) is done before any attribute is copied.
   std::int64_t xMin = window[0]->fixed.x, xMax = xMin, yMin = window[0]->fixed.y, yMax = yMin;
@@ -182,9 +186,33 @@ void PrimitiveSetup::emit(int n, const WindowVertex* const* window, const double
     yMax = std::max(yMax, r.fixed.y);
   }
   const Int128 area = twiceSignedAreaOf(n, [&out](int i) { return out.vertices[std::size_t(i)].fixed; });
-  if (area == 0) return;  // (firstRow > lastRow: invisible)
-  out.frontFacing = area > 0;
-  if (!out.frontFacing && !stage_.doubleSided(mesh)) return;  // culled
+  if (conservative_) {
+    // Moving every vertex by at most r changes twice the signed area by at most r times the
+    // perimeter plus 4 r^2 (the first-order terms are each vertex's move times the opposite
+    // edge, the second the product of two moves): within that, some conforming snapping may
+    // flatten the primitive or turn it over.
+    double perimeter = 0, twiceArea = 0;
+    for (int i = 0; i < n; ++i) {
+      const RasterVertex& a = out.vertices[std::size_t(i)];
+      const RasterVertex& b = out.vertices[std::size_t(i + 1 == n ? 0 : i + 1)];
+      perimeter += std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+      twiceArea += a.x * b.y - b.x * a.y;
+    }
+    const double r = out.dilation;
+    out.fragile = std::abs(twiceArea) <= r * perimeter + 4.0 * r * r;
+    const std::int64_t grow = std::int64_t(std::ceil(r * double(grid_.unitsPerPixel()))) + 1;
+    xMin -= grow;
+    xMax += grow;
+    yMin -= grow;
+    yMax += grow;
+  } else if (area == 0) {
+    return;  // (firstRow > lastRow: invisible)
+  }
+  out.frontFacing = area >= 0;
+  if (!out.frontFacing && !stage_.doubleSided(mesh) && !(conservative_ && out.fragile)) {
+    out.culled = true;
+    return;
+  }
   int firstColumn = 0, lastColumn = -1, firstRow = 0, lastRow = -1;
   sampleColumnRange(grid_, xMin, xMax, &firstColumn, &lastColumn);
   sampleRowRange(grid_, yMin, yMax, &firstRow, &lastRow);
@@ -197,10 +225,21 @@ void PrimitiveSetup::emit(int n, const WindowVertex* const* window, const double
 
   const Face face = lightingFace(stage_.scene().state, out.frontFacing);
   out.flatColor = face == Face::Back ? provoking.back : provoking.front;
+  if (conservative_) out.flatColorOtherFace = face == Face::Back ? provoking.front : provoking.back;
   const AttributeLayout& l = stage_.layout();
   out.colorAttribute = (face == Face::Back && l.colorBack >= 0) ? l.colorBack : l.colorFront;
   out.firstRow = firstRow;
   out.lastRow = lastRow;
+}
+
+double PrimitiveSetup::dilationOf(std::size_t mesh, const std::uint32_t* vertices, std::size_t n) const {
+  double extra = 0;
+  if (conservative_->vertexRadius && !conservative_->vertexRadius->empty()) {
+    const std::vector<float>& radius = (*conservative_->vertexRadius)[mesh];
+    if (!radius.empty())
+      for (std::size_t i = 0; i < n; ++i) extra = std::max(extra, double(radius[vertices[i]]));
+  }
+  return conservative_->radius + extra;
 }
 
 }  // namespace shadelab::raster

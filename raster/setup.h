@@ -44,7 +44,23 @@ struct Primitive {
   glm::dvec3 flatColor{0.0};       // flat shading: the provoking vertex's colour for this facing
   int colorAttribute = -1;         // Gouraud: the attribute offset of the colour this facing uses
   int firstRow = 0, lastRow = -1;  // sample rows its y-range touches
+  bool culled = false;             // a back face of a single-sided material, not drawn
   bool visible() const { return firstRow <= lastRow; }
+
+  // Conservative set-up only (ConservativeSetup, for the envelope of envelope_sink.h):
+  double dilation = 0;                 // how far (pixels) any of its vertices may move: the coverage radius
+  bool fragile = false;                // moving its vertices by `dilation` may flatten or turn it over
+  glm::dvec3 flatColorOtherFace{0.0};  // flat shading: the provoking colour of the other facing
+};
+
+// Set-up for conservative coverage (sink.h): every vertex may move by `radius` pixels plus
+// its own `vertexRadius` (per mesh, per vertex; empty: none), so a primitive's dilation is the
+// largest of its vertices'; a primitive that such moves may turn over (fragile) is kept
+// whatever its facing, and one of zero area too, since a conforming implementation may draw
+// either.
+struct ConservativeSetup {
+  double radius = 0;
+  const std::vector<std::vector<float>>* vertexRadius = nullptr;
 };
 
 class PrimitiveSetup {
@@ -52,7 +68,7 @@ class PrimitiveSetup {
   // windowOffset (pixels) is added to every window position before snapping
   // (RasterOptions::windowOffset).
   PrimitiveSetup(const VertexStage& stage, const SampleGrid& grid, const Viewport& viewport,
-                 glm::dvec2 windowOffset = {0.0, 0.0});
+                 glm::dvec2 windowOffset = {0.0, 0.0}, const ConservativeSetup* conservative = nullptr);
 
   // Triangle t of mesh `mesh` (as one of the fan triangles, not a native polygon). `cache`
   // holds the mesh's per-vertex results when its normals are per vertex (else empty).
@@ -81,7 +97,11 @@ class PrimitiveSetup {
   // return the polygon unchanged (the common case, taken without building ClipVertex copies).
   bool triviallyInside(int n, const double* const* clip) const;
 
+  // The dilation of a primitive with these mesh vertices (conservative set-up only).
+  double dilationOf(std::size_t mesh, const std::uint32_t* vertices, std::size_t n) const;
+
   const VertexStage& stage_;
+  const ConservativeSetup* conservative_ = nullptr;
   SampleGrid grid_;
   Viewport viewport_;
   glm::dvec2 windowOffset_;

@@ -117,6 +117,21 @@ RenderOutput render(const Scene& scene, const Request& request) {
   return tracer::render(scene, traceOptions(request));
 }
 
+raster::SampleEnvelope conformanceEnvelope(const Scene& scene, const Request& request,
+                                           const raster::EnvelopeFreedoms& freedoms) {
+  validate(request);
+  if (!isRasterMethod(request.method))
+    throw InputError("", "--method", "the envelope judges rasterized images: use flat, gouraud or phong");
+  if (request.raster.any())
+    throw InputError(
+        "", firstSetOption(request.raster),
+        "the envelope rasterizes the scene its own way (every conforming rasterization); drop it");
+  SHADELAB_CHECK(request.sampleHitCounts == nullptr);
+  raster::RasterOptions options = rasterOptions(request);
+  options.aovs = AovRequest{};
+  return raster::buildSampleEnvelope(scene, options, freedoms);
+}
+
 std::string inspectPixel(const Scene& scene, const Request& request, int x, int y) {
   validate(request);
   if (isRasterMethod(request.method))

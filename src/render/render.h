@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "raster/envelope.h"
 #include "raster/pixel_probe.h"
 #include "raster/rasterizer.h"
 #include "tracer/tracer.h"
@@ -40,6 +41,8 @@ using EdgeOwnership = raster::EdgeOwnership;
 using FogInterpolation = raster::FogInterpolation;
 using Geometry = tracer::Geometry;
 using Precision = tracer::Precision;
+using EnvelopeFreedoms = raster::EnvelopeFreedoms;
+using SampleEnvelope = raster::SampleEnvelope;
 
 // Options of --method trace. Unset: the tracer's default.
 struct TraceSettings {
@@ -102,6 +105,13 @@ raster::RasterOptions rasterOptions(const Request& request);
 
 // Validates the request, then renders `scene` with its method.
 RenderOutput render(const Scene& scene, const Request& request);
+
+// The conformance envelope of a raster request's images (raster/envelope.h): the colours a
+// conforming GL 2.1 implementation may write at every pixel for this scene. The request gives
+// the method (flat, gouraud or phong), viewport, samples, threads and progress; the envelope
+// chooses its own rasterization, so a request that sets a raster option is refused naming it.
+raster::SampleEnvelope conformanceEnvelope(const Scene& scene, const Request& request,
+                                           const raster::EnvelopeFreedoms& freedoms);
 
 // Every term of the lighting model at the centre sample of pixel (x, y), file rows from the
 // top (tracer::inspectPixel); the request's method must be trace.
