@@ -23,10 +23,12 @@ namespace shadelab::cli {
 namespace {
 
 struct VerifyArgs {
-  std::string scene, image, method, json, heatmap, camera, sceneState, channels = "all";
+  std::string scene, image, method, json, heatmap, camera, sceneState, channels = "all",
+                                                                       envelope = "traversal";
   int spp = 1, threads = 0, top = 5;
   double tolerate = 0.0;
-  bool flipY = false, inputSrgb = false, allowAffine = false, noDiagnosis = false, quiet = false;
+  bool flipY = false, inputSrgb = false, allowAffine = false, noDiagnosis = false, quiet = false,
+       noFloatError = false;
 };
 
 int run(const VerifyArgs& a) {
@@ -35,6 +37,8 @@ int run(const VerifyArgs& a) {
   options.envelope.spp = a.spp;
   options.envelope.threads = a.threads;
   options.envelope.allowAffine = a.allowAffine;
+  options.envelope.kind = verify::parseEnvelopeKind(a.envelope);
+  options.envelope.floatPipeline = !a.noFloatError;
   options.envelope.progress = !a.quiet;
   options.tolerancePercent = a.tolerate;
   options.diagnose = !a.noDiagnosis;
@@ -131,6 +135,14 @@ void addVerifyCommand(CLI::App& app, CommandResult& result) {
                   "Write a heatmap of the violations (8-bit steps outside the envelope)");
   cmd->add_flag("--allow-affine", a->allowAffine,
                 "Also accept screen-space colour interpolation (GL_PERSPECTIVE_CORRECTION_HINT GL_FASTEST)");
+  cmd->add_option("--envelope", a->envelope,
+                  "How the envelope is built: traversal (every primitive within the snapping radius of each "
+                  "sample, in one pass) or renders (the earlier four moved renders, for comparison)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"traversal", "renders"}));
+  cmd->add_flag("--no-float-error", a->noFloatError,
+                "Do not widen the envelope for float32 vertex arithmetic (for renderers that transform in "
+                "double precision)");
   cmd->add_flag("--no-diagnosis", a->noDiagnosis,
                 "Only the verdict: do not render the catalogue of mistakes");
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing; the exit code is the verdict");

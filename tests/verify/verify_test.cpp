@@ -257,7 +257,8 @@ TEST(VerifyVerdict, ToleranceAndExitCodes) {
   const nlohmann::json j = toJson(r, o, "s.gltf", "i.png");
   EXPECT_EQ(j["violating"], 1);
   EXPECT_EQ(j["result"], "not-conformant");
-  EXPECT_EQ(j["envelope"]["renders"], 4);
+  EXPECT_EQ(j["envelope"]["kind"], "traversal");
+  EXPECT_EQ(j["envelope"]["renders"], 0);
   EXPECT_FALSE(j.contains("diagnosis"));
 }
 

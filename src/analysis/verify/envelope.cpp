@@ -25,6 +25,16 @@ std::vector<glm::dvec2> envelopeOffsets(int minSubpixelBits) {
   return offsets;
 }
 
+const char* envelopeKindName(EnvelopeKind kind) {
+  return kind == EnvelopeKind::Traversal ? "traversal" : "renders";
+}
+
+EnvelopeKind parseEnvelopeKind(const std::string& name, const std::string& option) {
+  for (EnvelopeKind k : {EnvelopeKind::Traversal, EnvelopeKind::Renders})
+    if (name == envelopeKindName(k)) return k;
+  throw InputError("", option, "unknown envelope '" + name + "'; use traversal (the default) or renders");
+}
+
 void validateEnvelopeOptions(const EnvelopeOptions& o) {
   if (!render::isRasterMethod(o.method))
     throw InputError("", "--method", "verify judges rasterized images: use flat, gouraud or phong");
@@ -44,10 +54,48 @@ render::Request envelopeRequest(const EnvelopeOptions& o, glm::dvec2 offset) {
   return r;
 }
 
-Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
-  validateEnvelopeOptions(options);
+Image renderAsDrawn(const Scene& scene, const EnvelopeOptions& options) {
+  render::Request request = envelopeRequest(options, {0.0, 0.0});
+  request.progress = false;
+  return render::render(scene, request).color;
+}
+
+namespace {
+
+// The traversal envelope (raster/envelope.h) in 8-bit codes.
+Envelope fromTraversal(const Scene& scene, const EnvelopeOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  render::Request request;
+  request.method = options.method;
+  request.viewport = options.viewport;
+  request.spp = options.spp;
+  request.threads = options.threads;
+  request.progress = options.progress;
+  render::EnvelopeFreedoms freedoms;
+  freedoms.snappingRadius = snappingRadius();
+  freedoms.floatPipeline = options.floatPipeline;
+  freedoms.allowAffine = options.allowAffine;
+  render::SampleEnvelope s = render::conformanceEnvelope(scene, request, freedoms);
+  Envelope e;
+  e.kind = EnvelopeKind::Traversal;
+  e.width = s.width;
+  e.height = s.height;
+  e.renders = 0;
+  e.ambiguousPixels = s.ambiguousPixels;
+  e.maxRadiusPx = s.maxRadiusPx;
+  e.floatWindowPx = s.maxFloatWindowPx;
+  e.colorSlack = s.colorSlack;
+  e.candidates = s.candidates;
+  e.ranges = std::move(s);
+  e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return e;
+}
+
+Envelope fromRenders(const Scene& scene, const EnvelopeOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Envelope e;
+  e.kind = EnvelopeKind::Renders;
+  e.maxRadiusPx = snappingRadius();
   e.width = options.viewport.width;
   e.height = options.viewport.height;
   const std::size_t n = std::size_t(e.width) * std::size_t(e.height) * 3;
@@ -157,6 +205,14 @@ Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
   });
   e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return e;
+}
+
+}  // namespace
+
+Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options) {
+  validateEnvelopeOptions(options);
+  return options.kind == EnvelopeKind::Traversal ? fromTraversal(scene, options)
+                                                 : fromRenders(scene, options);
 }
 
 }  // namespace shadelab::verify

@@ -1,59 +1,56 @@
-// The conformance envelope: for every pixel, the range of colours a conforming OpenGL 2.1
+// The conformance envelope: for every pixel, the colours a conforming OpenGL 2.1
 // implementation may produce for this scene and method, built from the freedoms the
 // specification grants and nothing more. `verify` judges an image against it (verdict.h).
 //
-// The freedoms, and how each widens the envelope:
-//  * Vertex snapping (GL 2.1 §3.5.1 rasterizes window coordinates "of finite precision"; the
-//    implementation-dependent SUBPIXEL_BITS of §6.2's tables is at least 4). A vertex may sit
-//    anywhere within 2^-(B+1) of its exact window position on each axis, B >= kMinSubpixelBits,
-//    i.e. within eps = sqrt(2) 2^-5 pixel. The envelope renders the scene as drawn (8 subpixel
-//    bits, llvmpipe's rule) and three more times with the whole image moved by 2 eps in three
-//    directions 120 degrees apart (render::RasterSettings windowOffset). For any edge within eps of a pixel
-//    centre one of the three moves carries the edge across the centre each way, so both owners' values (or
-//    the background) are in the envelope: edge ownership near edges. Inside a primitive, a linear datum f
-//    moves by at most |grad f| eps under any snapping, and the three renders span at least f +- |grad f| eps.
-//    (Perspective-correct values are ratios of linear functions, whose level sets are lines, so
-//    their extremes over the triangle of the three moved centres, which holds the eps-disc, are
-//    at its corners too.) Where the renders disagree on the owner (primitive id or coverage),
-//    more than two primitives may own the centre (a vertex where several meet, primitives
-//    smaller than eps near a horizon) and an owner's value varies over the part of the disc it
-//    holds: there the envelope takes every value of the 3 x 3 neighbourhood in all four
-//    renders, "either neighbour's value, or the background", a conservative superset. So it
-//    does where a sample lies within eps of a projected vertex: the tip of a primitive narrower
-//    than 120 degrees may reach it under some snapping though no moved render shows it. Where
-//    all agree and no vertex is near, the centre lies inside that primitive for every snapping within eps
-//    (the moved centres surround it and a primitive is convex).
-//  * The interpolation rule (§3.5.1, eq. 3.8): colours and the fog coordinate are interpolated
-//    perspective-correctly, depth linearly in window space (eq. 3.9). The specification requires
-//    eq. 3.8; PERSPECTIVE_CORRECTION_HINT (§5.6) lets an implementation trade it for speed only
-//    when asked for GL_FASTEST. So affine interpolation is outside the envelope unless
-//    EnvelopeOptions::allowAffine, which adds the three moved renders with screen-space
-//    interpolation. A polygon with more than three edges may use any convex combination of its
-//    vertex values (§3.5.1): for scenes with polygons the envelope adds the three moved renders
-//    of the fan from each polygon's first vertex (Mesa's) to those of the scanline-interpolated
-//    polygon. (The fan from another vertex is conformant too, and in verify's catalogue.)
-//  * Fill rule (§3.5.1): a sample exactly on a shared edge belongs to exactly one of the two
-//    polygons; which one is the implementation's choice. Samples on edges are within eps of
-//    them, so both owners are already admitted by the snapping freedom.
-//  * Arithmetic (§2.1.1): per-vertex lighting in float rather than double, and float
-//    interpolation, move a colour by far less than half a step of an 8-bit colour buffer; the
-//    +-1 step below absorbs them.
-//  * Quantisation (§2.14.9, final colour processing): a colour is converted to the
-//    framebuffer's fixed point by rounding to nearest; a value within float error of a half
-//    step may round either way. The
-//    envelope is [round(lo) - 1, round(hi) + 1] in 8-bit steps of the rendered range [lo, hi].
+// Two constructions, EnvelopeOptions::kind (`verify --envelope`):
+//  * traversal (the default): one conservative traversal of the scene by the rasterizer, with
+//    the envelope sink (raster/envelope.h has the argument): at each sample, every primitive
+//    within the vertices' displacement radius of it, each with the range of values it can take
+//    there (its attribute planes over the radius), the depth test's freedom between candidates
+//    whose depths may tie, and the background only where no primitive, or pair of primitives
+//    sharing an edge, surely covers the sample. A pixel admits a short list of colour ranges,
+//    one per candidate; its colour must lie in one of them on all three channels at once.
+//    The displacement radius of a vertex is the snapping radius of SUBPIXEL_BITS >= 4 plus the
+//    float32 vertex pipeline's forward error bound for it (src/core/camera/float_pipeline.h),
+//    which far from the origin can exceed the snapping radius many times: Envelope::maxRadiusPx
+//    says how wide the envelope had to be.
+//  * renders (the earlier construction, kept for comparison): four renders, the scene as drawn
+//    and moved by 2 eps in three directions 120 degrees apart, each pixel admitting the range of
+//    the four values, and every value of its 3 x 3 neighbourhood where the renders disagree on
+//    the owner or a vertex is within eps. It knows no float32 error and no depth freedom.
 //
-// What it does not allow: depth-buffer precision ties between coincident surfaces (the
-// scenes' business), clipping against user planes, multisample resolve filters other than
-// the box over `spp` samples, dithering (§4.1.9 allows it; disable it when capturing), and any
-// per-fragment effect GL does not have.
+// The freedoms (GL 2.1 sections), for both:
+//  * Vertex snapping (§3.5.1 rasterizes window coordinates of finite precision; SUBPIXEL_BITS
+//    >= 4, §6.2): a vertex may sit anywhere within 2^-(B+1) of its exact window position on each
+//    axis, i.e. within eps = sqrt(2) 2^-5 pixel.
+//  * Edge ownership (§3.5.1): a sample on a shared edge belongs to exactly one of the two
+//    polygons, the implementation's choice; samples on edges are within eps of them.
+//  * Interpolation (§3.5.1, eq. 3.8): colours and the fog coordinate are perspective-correct,
+//    depth linear in window space (eq. 3.9). PERSPECTIVE_CORRECTION_HINT (§5.6) lets an
+//    implementation trade eq. 3.8 for speed only when asked for GL_FASTEST:
+//    EnvelopeOptions::allowAffine admits screen-space interpolation too.
+//  * Polygons of more than three edges (§3.5.1): "a convex combination of the values of the
+//    datum at the polygon's vertices" (traversal: the hull of the vertex values; renders: the
+//    scanline polygon and its fan from the first vertex).
+//  * Arithmetic (§2.1.1): float32 vertex transforms (traversal: bounded per vertex, above) and
+//    float lighting and interpolation (below half a step of an 8-bit buffer where positions are
+//    not extreme: the +-1 step below).
+//  * Quantisation (§2.14.9): a colour is converted to the framebuffer's fixed point by rounding
+//    to nearest; a value within float error of a half step may round either way. Each admitted
+//    range [lo, hi] becomes the codes [round(255 lo) - 1, round(255 hi) + 1].
+//
+// What it does not allow: depth buffers of fewer than 24 bits, clipping against user planes,
+// multisample resolve filters other than the box over `spp` samples, dithering (§4.1.9 allows
+// it; disable it when capturing), and any per-fragment effect GL does not have.
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "src/core/scene/float_precision.h"
 #include "src/core/scene/scene.h"
 #include "src/render/render.h"
 
@@ -73,6 +70,11 @@ inline int eightBitCode(float v) {
   return int(c * 255.0 + 0.5);
 }
 
+enum class EnvelopeKind { Traversal, Renders };
+const char* envelopeKindName(EnvelopeKind kind);  // "traversal", "renders"
+// The inverse; throws InputError naming `option` for anything else.
+EnvelopeKind parseEnvelopeKind(const std::string& name, const std::string& option = "--envelope");
+
 struct EnvelopeOptions {
   render::Method method = render::Method::Gouraud;  // flat, gouraud or phong
   Viewport viewport;
@@ -80,6 +82,8 @@ struct EnvelopeOptions {
   int threads = 0;
   bool progress = false;
   bool allowAffine = false;  // also admit screen-space interpolation (GL_FASTEST)
+  EnvelopeKind kind = EnvelopeKind::Traversal;
+  bool floatPipeline = true;  // traversal: widen by the float32 vertex pipeline's error bound
 };
 
 // Throws InputError for options buildEnvelope would refuse (method trace, sizes, samples).
@@ -87,23 +91,48 @@ void validateEnvelopeOptions(const EnvelopeOptions& options);
 
 struct Envelope {
   int width = 0, height = 0;
-  // The first render: the scene as drawn (no offset), the correct image verify's catalogue
-  // varies.
+  EnvelopeKind kind = EnvelopeKind::Traversal;
+  // renders: the first render, the scene as drawn (no offset), the correct image verify's
+  // catalogue varies. traversal: empty (renderAsDrawn makes it when a diagnosis needs it).
   Image asDrawn;
   int renders = 0;
-  long ambiguousPixels = 0;  // pixels whose owner differs between the moved renders
+  long ambiguousPixels = 0;  // pixels admitting more than one value (owner or depth undecided)
   double seconds = 0;        // rendering and combining
+  // traversal: the largest vertex displacement radius (pixels) and the float32 pipeline's part
+  // of it, the widening of colours for eye-position error, the candidates kept.
+  double maxRadiusPx = 0, floatWindowPx = 0, colorSlack = 0;
+  long candidates = 0;
+  // Float32 arithmetic alone may move some vertex by more than GL's coarsest snapping step
+  // (the lint's warning, src/core/scene/float_precision.h): the verdict says so.
+  bool wide() const { return floatWindowPx > kFloatErrorWarningPx; }
   std::size_t index(int x, int y, int c) const {
     return (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3 + std::size_t(c);
   }
-  // Per pixel and channel (R, G, B), file rows top first: the admitted 8-bit codes
-  // [round(255 lo) - 1, round(255 hi) + 1] of the rendered range [lo, hi].
+  // renders: per pixel and channel (R, G, B), file rows top first, the admitted 8-bit codes
+  // [round(255 lo) - 1, round(255 hi) + 1] of the rendered range [lo, hi]. Empty for traversal.
   std::vector<std::int16_t> lowCodes, highCodes;
   int lowCode(int x, int y, int c) const { return lowCodes[index(x, y, c)]; }
   int highCode(int x, int y, int c) const { return highCodes[index(x, y, c)]; }
+  // traversal: each pixel's admitted colour ranges (render::SampleEnvelope); a range [lo, hi]
+  // admits the codes [round(255 lo) - 1, round(255 hi) + 1] (rangeCodes). Empty for renders,
+  // whose pixels admit lowCodes..highCodes.
+  render::SampleEnvelope ranges;
+  bool hasRanges() const { return !ranges.rows.empty(); }
 };
 
+// The admitted 8-bit codes of one traversal range, R, G, B.
+inline void rangeCodes(const raster::ColorRange& r, int low[3], int high[3]) {
+  // round(255 u / 65535) = round(u / 257), in integers.
+  for (int c = 0; c < 3; ++c) {
+    low[c] = (2 * int(r.lo[c]) + 257) / 514 - 1;
+    high[c] = (2 * int(r.hi[c]) + 257) / 514 + 1;
+  }
+}
+
 Envelope buildEnvelope(const Scene& scene, const EnvelopeOptions& options);
+
+// The scene as drawn (envelopeRequest with no offset), the image the catalogue varies.
+Image renderAsDrawn(const Scene& scene, const EnvelopeOptions& options);
 
 // The request one envelope render makes (also the base the catalogue varies): the method,
 // direct (double) evaluation, perspective-correct interpolation, and `offset`.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include <tbb/parallel_for.h>
 
@@ -34,19 +35,54 @@ Verdict judge(const Envelope& e, const Image& image, double tolerancePercent) {
   // Values read from 8-bit files are k / 255 in float: allow their rounding error.
   constexpr double kSlack = 1e-3;
   std::vector<std::int8_t> channelOf(v.excess.size(), 0);
+  const bool ranges = e.hasRanges();
+  // How far outside one range's codes (low, high of R, G, B) the pixel is, worst channel.
+  auto outside = [](const double* steps, const int* low, const int* high, int* channel) {
+    double worst = 0;
+    *channel = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double out = std::max({double(low[c]) - steps[c], steps[c] - double(high[c]), 0.0});
+      if (out > kSlack && out > worst) worst = out, *channel = c;
+    }
+    return worst;
+  };
+  auto stepsOf = [&](int x, int y, double* steps) {
+    const float* p = image.pixel(x, y);
+    for (int c = 0; c < 3; ++c) steps[c] = std::isfinite(p[c]) ? double(p[c]) * 255.0 : 1e9;
+  };
+  // The range nearest to the pixel's colour (traversal): its excess, channel and codes.
+  auto nearest = [&](int x, int y, int* channel, int* low, int* high) {
+    double steps[3];
+    stepsOf(x, y, steps);
+    double worst = std::numeric_limits<double>::infinity();
+    for (const raster::ColorRange* r = e.ranges.begin(x, y); r != e.ranges.end(x, y); ++r) {
+      int lo[3], hi[3], c = 0;
+      rangeCodes(*r, lo, hi);
+      const double out = outside(steps, lo, hi, &c);
+      if (out < worst) {
+        worst = out, *channel = c;
+        std::copy(lo, lo + 3, low);
+        std::copy(hi, hi + 3, high);
+      }
+    }
+    return std::isfinite(worst) ? worst : 1e9;  // a pixel without ranges admits nothing
+  };
   tbb::parallel_for(0, e.height, [&](int y) {
     for (int x = 0; x < e.width; ++x) {
-      const float* p = image.pixel(x, y);
-      const std::size_t i = e.index(x, y, 0);
+      const std::size_t at = std::size_t(y) * std::size_t(e.width) + std::size_t(x);
       double worst = 0;
       int channel = 0;
-      for (int c = 0; c < 3; ++c) {
-        const double steps = std::isfinite(p[c]) ? double(p[c]) * 255.0 : 1e9;
-        const double out = std::max({double(e.lowCodes[i + std::size_t(c)]) - steps,
-                                     steps - double(e.highCodes[i + std::size_t(c)]), 0.0});
-        if (out > kSlack && out > worst) worst = out, channel = c;
+      if (ranges) {
+        // Admitted when inside any one range, on every channel at once.
+        int low[3], high[3];
+        worst = nearest(x, y, &channel, low, high);
+      } else {
+        double steps[3];
+        stepsOf(x, y, steps);
+        const int low[3] = {e.lowCode(x, y, 0), e.lowCode(x, y, 1), e.lowCode(x, y, 2)};
+        const int high[3] = {e.highCode(x, y, 0), e.highCode(x, y, 1), e.highCode(x, y, 2)};
+        worst = outside(steps, low, high, &channel);
       }
-      const std::size_t at = std::size_t(y) * std::size_t(e.width) + std::size_t(x);
       v.excess[at] = float(worst);
       channelOf[at] = std::int8_t(channel);
     }
@@ -72,8 +108,15 @@ Verdict judge(const Envelope& e, const Image& image, double tolerancePercent) {
     w.channel = channelOf[i];
     w.excess = v.excess[i];
     w.value = image.at(w.x, w.y, w.channel);
-    w.lowCode = e.lowCode(w.x, w.y, w.channel);
-    w.highCode = e.highCode(w.x, w.y, w.channel);
+    if (ranges) {
+      int channel = 0, low[3], high[3];
+      nearest(w.x, w.y, &channel, low, high);
+      w.lowCode = low[w.channel];
+      w.highCode = high[w.channel];
+    } else {
+      w.lowCode = e.lowCode(w.x, w.y, w.channel);
+      w.highCode = e.highCode(w.x, w.y, w.channel);
+    }
     v.worst.push_back(w);
   }
   v.violatingPercent = v.pixels ? 100.0 * double(v.violating) / double(v.pixels) : 0.0;

@@ -9,8 +9,11 @@ VerifyResult verifyImage(const Scene& scene, const SceneReloader& reload, const 
   VerifyResult r;
   r.envelope = buildEnvelope(scene, options.envelope);
   r.verdict = judge(r.envelope, image, options.tolerancePercent);
-  if (options.diagnose && r.verdict.violating > 0)
+  if (options.diagnose && r.verdict.violating > 0) {
+    // The traversal envelope renders nothing; the catalogue needs the scene as drawn.
+    if (r.envelope.asDrawn.empty()) r.envelope.asDrawn = renderAsDrawn(scene, options.envelope);
     r.diagnosis = diagnose(scene, reload, options.envelope, image, r.verdict, r.envelope.asDrawn);
+  }
   return r;
 }
 
@@ -57,13 +60,20 @@ nlohmann::json toJson(const VerifyResult& r, const VerifyOptions& o, const std::
   j["worst"] = worst;
   json offsets = json::array();
   for (const glm::dvec2& off : envelopeOffsets()) offsets.push_back({off.x, off.y});
-  j["envelope"] = {{"renders", r.envelope.renders},
+  j["envelope"] = {{"kind", envelopeKindName(r.envelope.kind)},
+                   {"renders", r.envelope.renders},
                    {"ambiguous_pixels", r.envelope.ambiguousPixels},
                    {"min_subpixel_bits", kMinSubpixelBits},
                    {"snapping_radius_px", snappingRadius()},
-                   {"offsets_px", offsets},
+                   {"max_radius_px", r.envelope.maxRadiusPx},
+                   {"float_pipeline", o.envelope.floatPipeline && r.envelope.kind == EnvelopeKind::Traversal},
+                   {"float_window_px", r.envelope.floatWindowPx},
+                   {"color_slack", r.envelope.colorSlack},
+                   {"wide", r.envelope.wide()},
+                   {"candidates", r.envelope.candidates},
                    {"allow_affine", o.envelope.allowAffine},
                    {"seconds", r.envelope.seconds}};
+  if (r.envelope.kind == EnvelopeKind::Renders) j["envelope"]["offsets_px"] = offsets;
   if (r.diagnosis) {
     json entries = json::array();
     for (const Explanation& e : r.diagnosis->ranked)
@@ -92,6 +102,13 @@ std::string describe(const VerifyResult& r, const VerifyOptions& o) {
     const Violation& w = v.worst[i];
     std::snprintf(line, sizeof line, "  pixel %d,%d %s: %.1f, admitted %d..%d (%.1f steps outside)\n", w.x,
                   w.y, channelName(w.channel), double(w.value) * 255.0, w.lowCode, w.highCode, w.excess);
+    s += line;
+  }
+  if (r.envelope.wide()) {
+    std::snprintf(line, sizeof line,
+                  "  the envelope is wide: float32 vertex arithmetic may move vertices by up to %.3g px here "
+                  "(GL's snapping alone: %.3g px); the scene is far from the origin for its size on screen\n",
+                  r.envelope.floatWindowPx, snappingRadius());
     s += line;
   }
   switch (v.outcome) {
