@@ -177,20 +177,23 @@ std::vector<Mistake> mistakes() {
          return renderWith(load("scaled-normalize", [](SceneState& s) { s.normalize = false; }),
                            Method::Gouraud);
        }},
-      {"other-triangulation", "orientation-quad-0", Method::Gouraud,
+      {"other-triangulation", "silhouette-sphere-12", Method::Gouraud,
        [] {
-         // The quad is a polygon (SHADELAB_fixed_function polygons): drawn as the fan from
-         // its second vertex, (v1, v2, v3), (v1, v3, v0), instead of the first's.
-         Scene s = load("orientation-quad-0");
+         // The sphere's quads between rings are triangle pairs (a, b, c), (a, c, d): drawn
+         // across the other diagonal, (b, c, d), (b, d, a) (the pole fans stay).
+         Scene s = load("silhouette-sphere-12");
+         std::size_t flipped = 0;
          for (Mesh& m : s.meshes)
-           for (const Polygon& p : m.polygons) {
-             EXPECT_EQ(p.count, 4u);
-             const std::uint32_t* v = &m.polygonVertices[p.first];
-             m.triangles[p.firstTriangle] = Triangle{{v[1], v[2], v[3]}, 2};
-             m.triangles[p.firstTriangle + 1] = Triangle{{v[1], v[3], v[0]}, 2};
+           for (std::size_t k = 0; k + 1 < m.triangles.size(); k += 2) {
+             const Triangle t0 = m.triangles[k], t1 = m.triangles[k + 1];
+             if (t0.v[0] != t1.v[0] || t0.v[2] != t1.v[1]) continue;
+             const std::uint32_t a = t0.v[0], b = t0.v[1], c = t0.v[2], d = t1.v[2];
+             m.triangles[k] = Triangle{{b, c, d}, 2};
+             m.triangles[k + 1] = Triangle{{b, d, a}, 2};
+             ++flipped;
            }
-         return renderWith(s, Method::Gouraud,
-                           [](render::Request& r) { r.raster.polygons = render::PolygonMode::Triangulate; });
+         EXPECT_GT(flipped, 40u);
+         return renderWith(s, Method::Gouraud);
        }},
   };
 }
@@ -236,6 +239,26 @@ TEST(VerifyCatalogue, EntriesThatCannotDifferAreNotRendered) {
       EXPECT_EQ(e.status, EntryStatus::NotApplicable) << "no reloader was given";
     }
   }
+}
+
+// GL 2.1 §3.5.1 requires of a polygon of more than three edges only that each fragment's value
+// be a convex combination of the vertex values: the fan from another vertex is conformant.
+TEST(VerifyEnvelopeRules, APolygonDrawnAsAnotherFanIsConformant) {
+  Scene s = load("orientation-quad-0");
+  for (Mesh& m : s.meshes)
+    for (const Polygon& p : m.polygons) {
+      ASSERT_EQ(p.count, 4u);
+      const std::uint32_t* v = &m.polygonVertices[p.first];
+      m.triangles[p.firstTriangle] = Triangle{{v[1], v[2], v[3]}, 2};
+      m.triangles[p.firstTriangle + 1] = Triangle{{v[1], v[3], v[0]}, 2};
+    }
+  const Image image = renderWith(s, render::Method::Gouraud, [](render::Request& r) {
+    r.raster.polygons = render::PolygonMode::Triangulate;
+  });
+  VerifyOptions o = optionsFor(render::Method::Gouraud);
+  o.diagnose = false;
+  const VerifyResult r = verifyImage(load("orientation-quad-0"), {}, o, image);
+  EXPECT_EQ(r.verdict.violating, 0) << describe(r, o);
 }
 
 TEST(VerifyVerdict, ToleranceAndExitCodes) {
