@@ -64,12 +64,14 @@ inline double length(double x, double y) {
   return std::sqrt(x * x + y * y);
 }
 
-// Colours in [0, 1] kept as 16-bit fixed point, rounded outward.
+// Colours in [0, 1] kept as 16-bit fixed point, rounded to nearest: 0.002 of an 8-bit step at
+// most, which moves an 8-bit code only for a value within that of a half step (rounding outward
+// instead would admit one more code there for every exact value on a half step, such as 0.5).
 std::uint16_t lowUnit(double v) {
-  return std::uint16_t(std::clamp(std::floor(v * 65535.0), 0.0, 65535.0));
+  return std::uint16_t(std::clamp(std::round(v * 65535.0), 0.0, 65535.0));
 }
 std::uint16_t highUnit(double v) {
-  return std::uint16_t(std::clamp(std::ceil(v * 65535.0), 0.0, 65535.0));
+  return lowUnit(v);
 }
 
 struct Record {
@@ -252,7 +254,8 @@ class EnvelopeSink {
       for (int i = 1; i < n_; ++i)
         hull_[a] = {std::min(hull_[a].lo, v(i).attr[a]), std::max(hull_[a].hi, v(i).attr[a])};
     }
-    // The per-triangle widths of attributeRange and of depth (screen-linear: |grad z| r).
+    // What attributeRange needs of the triangle, and the width of depth (screen-linear:
+    // |grad z| r).
     perspectiveBound_ = false;
     if (planes_) {
       const PlaneEquations& pl = *planes_;
@@ -262,8 +265,8 @@ class EnvelopeSink {
       for (int i = 1; i < n_; ++i) dMin = std::min(dMin, v(i).invW);
       if (dMin > 0.0) {
         perspectiveBound_ = true;
-        width2_ = r * length(pl.dfdx[1], pl.dfdy[1]) / dMin;
-        for (int a = 0; a < l.count; ++a) width1_[a] = r * length(pl.dfdx[2 + a], pl.dfdy[2 + a]) / dMin;
+        radius_ = r;
+        invMinD_ = 1.0 / dMin;
       }
       if (hasScreen_)
         for (int a = 0; a < l.count; ++a)
@@ -291,30 +294,36 @@ class EnvelopeSink {
     return false;
   }
 
-  // What every attribute's range at one sample shares: the sample, its quantities and 1 / D.
+  // What every attribute's range at one sample shares: the sample, its quantities, 1 / D and
+  // r D(p) / D_min (D_min the least vertex value of D on the triangle).
   struct AtSample {
     glm::dvec2 at;
     const double* q = nullptr;
-    double invD = 0;
+    double invD = 0, scale = 0;
   };
   AtSample atSample(const glm::dvec2& at, const double* q) const {
     AtSample a;
     a.at = at;
     a.q = q;
-    if (q) a.invD = 1.0 / q[1];
+    if (q) {
+      a.invD = 1.0 / q[1];
+      a.scale = perspectiveBound_ ? radius_ * q[1] * invMinD_ : 0.0;
+    }
     return a;
   }
 
   // The range of interpolated attribute a at the sample (its quantity 2 + a),
   // perspective-correct (and affine when admitted), within the hull of its vertex values. With
-  // f = N / D, N and D linear: f(q) - f(p) = (grad N - f(p) grad D) . (q - p) / D(q), and D(q)
-  // is at least D's least vertex value on the triangle, so |f(q) - f(p)| <= c1 + c2 |f(p)|
-  // with the per-triangle constants of prepare().
+  // f = N / D, N and D linear: f(q) - f(p) = grad f(p) . (q - p) D(p) / D(q) exactly, and D(q)
+  // is at least D's least vertex value on the triangle, so |f(q) - f(p)| <= |grad f(p)| r D(p)
+  // / D_min, with grad f = (grad N - f grad D) / D.
   Range attributeRange(int a, const AtSample& x) const {
     if (!x.q || !perspectiveBound_) return hull_[a];
+    const PlaneEquations& pl = *planes_;
     const int j = 2 + a;
     const double f = x.q[j] * x.invD;
-    const double h = width1_[a] + width2_ * std::abs(f);
+    const double gx = (pl.dfdx[j] - f * pl.dfdx[1]) * x.invD, gy = (pl.dfdy[j] - f * pl.dfdy[1]) * x.invD;
+    const double h = length(gx, gy) * x.scale;
     Range out{f - h, f + h};
     out.clampTo(hull_[a].lo, hull_[a].hi);
     if (hasScreen_) {
@@ -444,8 +453,8 @@ class EnvelopeSink {
   Range hullZ_;
   Range hull_[kMaxAttributes];
   bool perspectiveBound_ = false;
-  double zWidth_ = 0, width2_ = 0;
-  double width1_[kMaxAttributes] = {}, screenWidth_[kMaxAttributes] = {};
+  double zWidth_ = 0, radius_ = 0, invMinD_ = 0;
+  double screenWidth_[kMaxAttributes] = {};
   bool polygon_ = false;
   int faces_[2] = {0, 1};  // 0: the facing set-up chose, 1: the other
   int faceCount_ = 1;

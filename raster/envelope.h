@@ -75,8 +75,8 @@ struct EnvelopeFreedoms {
   int depthBits = 24;         // depth within two steps of a buffer this deep may tie
 };
 
-// One admitted colour range: lo <= colour <= hi on each of R, G, B, in units of 1/65535,
-// rounded outward (lo down, hi up).
+// One admitted colour range: lo <= colour <= hi on each of R, G, B, in units of 1/65535
+// (rounded to nearest: within 0.002 of an 8-bit step).
 struct ColorRange {
   std::uint16_t lo[3], hi[3];
 };

@@ -24,3 +24,13 @@ target_link_libraries(verify_bench PRIVATE shadelab::verify shadelab_warnings be
 add_executable(loader_bench loader_bench.cpp)
 target_link_libraries(loader_bench PRIVATE shadelab::core shadelab::generate TinyGLTF::TinyGLTF shadelab_warnings
   benchmark::benchmark)
+
+# ---- envelope_compare (verify): the traversal envelope against the four-render one, pixel by
+# pixel, on the gallery (looser / tighter, at edges and inside) ----
+add_executable(envelope_compare envelope_compare.cpp)
+target_link_libraries(envelope_compare PRIVATE shadelab::verify shadelab_warnings)
+target_compile_definitions(envelope_compare PRIVATE SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(SHADELAB_BUILD_ORACLE)  # and Mesa's images judged by both
+  target_link_libraries(envelope_compare PRIVATE shadelab_mesa_oracle)
+  target_compile_definitions(envelope_compare PRIVATE SHADELAB_ENVELOPE_COMPARE_MESA)
+endif()
