@@ -2,23 +2,22 @@
 // vertices in window space, the barycentrics, the interpolated quantities and the colour the
 // framebuffer receives. `shadelab inspect --method flat|gouraud|phong --pixel` prints it.
 //
-// The probe runs render()'s own pieces on every primitive of the scene, in render()'s
-// submission order (mesh by mesh, primitive by primitive, fan triangle by fan triangle): the
-// vertex stage with its vertex cache, PrimitiveSetup (clipping, snapping, facing, culling,
-// colour choice), and coverage in the same fixed point with the same fill rule. Of the
-// fragments at the point, the one that wins is the first with the smallest float depth (LESS
-// against a buffer cleared to +infinity, framebuffer.h), as render() decides.
+// On the render's sample grid (a sample centre: the pixel centre for spp 1) the probe is a sink
+// of render()'s own traversal (scene_traversal.h, sink.h): the same vertex stage with its
+// vertex cache, the same set-up (clipping, snapping, facing, culling, colour choice), the same
+// span walk, fill rule and evaluation (--eval incremental: the float DDA from the primitive's
+// first row along the same spans; direct: the planes in double; native polygons along the same
+// edges), scanning only the band of the point's row. It records every fragment generated at
+// the sample in drawing order; the one that wins is the first with the smallest float depth
+// (LESS against a buffer cleared to +infinity, framebuffer.h), as render() decides, and its
+// colour is the float the framebuffer stores, so for spp 1 it equals the rendered pixel bit
+// for bit.
 //
-//  * A point on the render's sample grid (a sample centre: the pixel centre for spp 1) is
-//    evaluated exactly as render() evaluates that sample: coverage by the SpanWalker's span of
-//    its row, quantities by the same evaluation (--eval incremental replays the float DDA from
-//    the primitive's first row along the same spans; direct evaluates the planes in double;
-//    native polygons interpolate along the same edges), then the fragment shader. The colour is
-//    the float the framebuffer stores, so for spp 1 it equals the rendered pixel bit for bit.
-//  * A point off the grid (a fractional position) is never drawn by render(); the probe tells
-//    what would be drawn there: coverage by the same edge tests evaluated at the point (the
-//    point quantised to 2^-kProbeScaleBits of a fixed-point unit, every comparison exact in 128
-//    bits) and the quantities evaluated directly in double, whatever --eval says.
+// A point off the grid (a fractional position) is never drawn by render(); the probe tells
+// what would be drawn there: each set-up primitive, in submission order, is asked whether it
+// covers the point by the same edge tests evaluated at the point (the point quantised to
+// 2^-kProbeScaleBits of a fixed-point unit, every comparison exact in 128 bits: coversPoint),
+// and the quantities are evaluated directly in double there, whatever --eval says.
 //
 // Barycentrics are given for the covering triangle (a fan triangle, or a native polygon that
 // has three vertices): screen-space from the snapped window positions, perspective-correct
