@@ -27,15 +27,20 @@ namespace {
 // pixel of the exact ones.
 constexpr int kEnvelopeSubpixelBits = 16;
 const double kOwnSnapping = std::sqrt(2.0) * std::ldexp(1.0, -(kEnvelopeSubpixelBits + 1));
-constexpr std::uint64_t kNoKey = ~std::uint64_t(0);
-constexpr std::uint64_t kAmbiguousKey = kNoKey - 1;
+constexpr std::uint32_t kNoKey = ~std::uint32_t(0);
+constexpr std::uint32_t kAmbiguousKey = kNoKey - 1;
 constexpr int kMaxNearEdges = 3;
+// An attribute range this narrow (0.05 of an 8-bit step) needs no exact width.
+constexpr double kNegligible = 2e-4;
 // More admitted ranges than this at one pixel are merged into their hull (a superset).
 constexpr std::size_t kMaxRangesPerPixel = 8;
 
-// A primitive's fan triangle, as resolve names it: its primid and fan index.
-std::uint64_t keyOf(std::uint32_t primid, int fan) {
-  return (std::uint64_t(primid) << 8) | std::uint64_t(fan & 0xff);
+// A primitive's fan triangle, as resolve names it: its primid and fan index (a clipped
+// triangle has at most 9 vertices, 7 fan triangles), with a bit to spare for Record's flag.
+constexpr std::uint32_t kOpenBit = 1u << 3;
+std::uint32_t keyOf(std::uint32_t primid, int fan) {
+  SHADELAB_CHECK_LT(primid, (1u << 28) - 1);
+  return (primid << 4) | std::uint32_t(fan & 7);
 }
 
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
@@ -68,26 +73,32 @@ inline double length(double x, double y) {
 // most, which moves an 8-bit code only for a value within that of a half step (rounding outward
 // instead would admit one more code there for every exact value on a half step, such as 0.5).
 std::uint16_t lowUnit(double v) {
-  return std::uint16_t(std::clamp(std::round(v * 65535.0), 0.0, 65535.0));
+  return std::uint16_t(std::clamp(v, 0.0, 1.0) * 65535.0 + 0.5);
 }
 std::uint16_t highUnit(double v) {
   return lowUnit(v);
 }
 
+// One candidate at one sample: 32 bytes, since there is one for nearly every covered sample.
 struct Record {
   float zLo = 0, zHi = 0;
-  std::uint16_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-  std::uint64_t key = 0;
+  // keyOf(primid, fan), with kOpenBit set when the candidate is near an edge that cannot be
+  // shared (a fragile primitive's, or more edges than kMaxNearEdges).
+  std::uint32_t key = 0;
   std::int32_t next = -1;
-  // The edges within r of the sample (most samples have none), in the band's NearEdges at
-  // nearAt: the hash of each one's reversed direction (what a neighbour sharing it has).
+  // The edges within r of the sample (most samples have none): an index into the band's
+  // NearEdges, or -1.
   std::int32_t nearAt = -1;
-  std::uint8_t nearEdges = 0;
-  bool open = false;  // near an edge that cannot be shared (fragile primitive, too many edges)
+  std::uint16_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  std::uint32_t primitive() const { return key & ~kOpenBit; }
+  bool open() const { return (key & kOpenBit) != 0; }
 };
+static_assert(sizeof(Record) == 32);
 
+// The hash of each near edge's reversed direction (what a neighbour sharing it has).
 struct NearEdges {
   std::uint64_t twinQuery[kMaxNearEdges];
+  int count = 0;
 };
 
 // One band's candidates.
@@ -102,6 +113,13 @@ struct Range {
   void clampTo(double a, double b) { lo = std::max(lo, a), hi = std::min(hi, b); }
 };
 
+// Per sample: its newest candidate (an index into its band's records, -1: none) and the
+// nearest far depth of a candidate that surely covers it (candidates behind it are not kept).
+struct SampleHead {
+  std::int32_t head = -1;
+  float surely = std::numeric_limits<float>::infinity();
+};
+
 // What every sink of one envelope shares.
 struct Shared {
   const VertexStage* stage = nullptr;
@@ -112,8 +130,7 @@ struct Shared {
   double colorSlack = 0;
   double fogSlack = 0;  // the fog coordinate's float error (an eye distance)
   std::vector<BandRecords>* bandRecords = nullptr;
-  std::vector<std::int32_t>* heads = nullptr;  // per sample (GL rows), into its band's records
-  std::vector<float>* certainDepth = nullptr;  // per sample: the nearest surely covering far depth
+  std::vector<SampleHead>* heads = nullptr;  // per sample (GL rows)
 };
 
 // The envelope sink: every candidate of its band's samples.
@@ -153,8 +170,7 @@ class EnvelopeSink {
     double deepest = std::numeric_limits<double>::infinity();  // least inside distance
     double nearest = std::numeric_limits<double>::infinity();  // distance to the boundary
     Record rec;
-    rec.key = keyOf(p.primid, fan_);
-    rec.open = p.fragile;
+    rec.key = keyOf(p.primid, fan_) | (p.fragile ? kOpenBit : 0u);
     NearEdges near;
     for (int i = 0; i < n_; ++i) {
       const Edge& e = edges_[std::size_t(i)];
@@ -170,10 +186,10 @@ class EnvelopeSink {
       const double dist = std::sqrt(off.x * off.x + off.y * off.y);
       nearest = std::min(nearest, dist);
       if (dist <= r) {
-        if (rec.nearEdges < kMaxNearEdges)
-          near.twinQuery[rec.nearEdges++] = e.twinQuery;
+        if (near.count < kMaxNearEdges)
+          near.twinQuery[near.count++] = e.twinQuery;
         else
-          rec.open = true;
+          rec.key |= kOpenBit;
       }
     }
     if (!inside && !(nearest <= r)) return;  // farther than r from the primitive
@@ -194,10 +210,11 @@ class EnvelopeSink {
     rec.zHi = float(z.hi);
 
     const std::size_t sample = std::size_t(row) * std::size_t(s_.grid.columns()) + std::size_t(column);
-    float& surely = (*s_.certainDepth)[sample];
+    SampleHead& slot = (*s_.heads)[sample];
+    float& surely = slot.surely;
     if (rec.zLo > surely) return;  // behind something that surely covers the sample
     if (certain) surely = std::min(surely, rec.zHi);
-    if (rec.nearEdges > 0) {
+    if (near.count > 0) {
       rec.nearAt = std::int32_t(band_->near.size());
       band_->near.push_back(near);
     }
@@ -211,7 +228,7 @@ class EnvelopeSink {
         rec.lo[k] = lowUnit(c[k].lo);
         rec.hi[k] = highUnit(c[k].hi);
       }
-      std::int32_t& head = (*s_.heads)[sample];
+      std::int32_t& head = slot.head;
       rec.next = head;
       head = std::int32_t(band_->records.size());
       band_->records.push_back(rec);
@@ -267,6 +284,13 @@ class EnvelopeSink {
         perspectiveBound_ = true;
         radius_ = r;
         invMinD_ = 1.0 / dMin;
+        width2_ = r * length(pl.dfdx[1], pl.dfdy[1]) * invMinD_;
+        for (int a = 0; a < l.count; ++a) {
+          width1_[a] = r * length(pl.dfdx[2 + a], pl.dfdy[2 + a]) * invMinD_;
+          // |f| within the hull, or a little past it where the sample is outside the triangle.
+          const double most = std::max(std::abs(hull_[a].lo), std::abs(hull_[a].hi)) + 1.0;
+          negligible_[a] = width1_[a] + width2_ * most <= kNegligible;
+        }
       }
       if (hasScreen_)
         for (int a = 0; a < l.count; ++a)
@@ -317,13 +341,21 @@ class EnvelopeSink {
   // f = N / D, N and D linear: f(q) - f(p) = grad f(p) . (q - p) D(p) / D(q) exactly, and D(q)
   // is at least D's least vertex value on the triangle, so |f(q) - f(p)| <= |grad f(p)| r D(p)
   // / D_min, with grad f = (grad N - f grad D) / D.
+  //
+  // Where a looser bound is already below kNegligible, it is used instead (no square root):
+  // |grad f| <= (|grad N| + |f| |grad D|) / D, so |f(q) - f(p)| <= c1 + c2 |f(p)|.
   Range attributeRange(int a, const AtSample& x) const {
     if (!x.q || !perspectiveBound_) return hull_[a];
     const PlaneEquations& pl = *planes_;
     const int j = 2 + a;
     const double f = x.q[j] * x.invD;
-    const double gx = (pl.dfdx[j] - f * pl.dfdx[1]) * x.invD, gy = (pl.dfdy[j] - f * pl.dfdy[1]) * x.invD;
-    const double h = length(gx, gy) * x.scale;
+    double h;
+    if (negligible_[a]) {
+      h = width1_[a] + width2_ * std::abs(f);
+    } else {
+      const double gx = (pl.dfdx[j] - f * pl.dfdx[1]) * x.invD, gy = (pl.dfdy[j] - f * pl.dfdy[1]) * x.invD;
+      h = length(gx, gy) * x.scale;
+    }
     Range out{f - h, f + h};
     out.clampTo(hull_[a].lo, hull_[a].hi);
     if (hasScreen_) {
@@ -453,8 +485,9 @@ class EnvelopeSink {
   Range hullZ_;
   Range hull_[kMaxAttributes];
   bool perspectiveBound_ = false;
-  double zWidth_ = 0, radius_ = 0, invMinD_ = 0;
-  double screenWidth_[kMaxAttributes] = {};
+  double zWidth_ = 0, radius_ = 0, invMinD_ = 0, width2_ = 0;
+  double width1_[kMaxAttributes] = {}, screenWidth_[kMaxAttributes] = {};
+  bool negligible_[kMaxAttributes] = {};
   bool polygon_ = false;
   int faces_[2] = {0, 1};  // 0: the facing set-up chose, 1: the other
   int faceCount_ = 1;
@@ -464,8 +497,8 @@ class EnvelopeSink {
 // an open-addressing table from the edge's hash (already uniformly distributed) to the key of
 // the primitive that has it.
 struct EdgeTable {
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> entries;  // (edge hash, primitive key)
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> slots;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;  // (edge hash, primitive key)
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> slots;
   std::uint64_t mask = 0;
 
   void add(const Primitive& p) {
@@ -478,7 +511,7 @@ struct EdgeTable {
       return;
     }
     for (std::size_t f = 0; f + 2 < n; ++f) {
-      const std::uint64_t key = keyOf(p.primid, int(f));
+      const std::uint32_t key = keyOf(p.primid, int(f));
       const FixedPoint a = v[0].fixed, b = v[f + 1].fixed, c = v[f + 2].fixed;
       entries.push_back({edgeHash(a, b), key});
       entries.push_back({edgeHash(b, c), key});
@@ -506,9 +539,9 @@ struct EdgeTable {
         }
       }
     }
-    std::vector<std::pair<std::uint64_t, std::uint64_t>>().swap(entries);
+    std::vector<std::pair<std::uint64_t, std::uint32_t>>().swap(entries);
   }
-  std::uint64_t find(std::uint64_t hash) const {
+  std::uint32_t find(std::uint64_t hash) const {
     const std::uint64_t h = hash ? hash : 1;
     for (std::uint64_t i = h & mask;; i = (i + 1) & mask) {
       if (slots[i].first == h) return slots[i].second;
@@ -553,23 +586,23 @@ void resolveSample(const BandRecords& band, std::int32_t head, const EdgeTable& 
   // Components: candidates joined across the edges they share near the sample.
   int parent[kInline];
   bool open[kInline];
-  for (std::size_t i = 0; i < n; ++i) parent[i] = int(i), open[i] = list[i]->open;
+  for (std::size_t i = 0; i < n; ++i) parent[i] = int(i), open[i] = list[i]->open();
   auto findRoot = [&](int i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
   // The common case: one candidate, surely covering (no edge near): itself alone.
-  if (n == 1 && list[0]->nearEdges == 0 && !list[0]->open) {
+  if (n == 1 && list[0]->nearAt < 0 && !list[0]->open()) {
     out.push_back(range(*list[0]));
     return;
   }
   for (std::size_t i = 0; i < n; ++i)
-    for (int e = 0; e < list[i]->nearEdges; ++e) {
-      const std::uint64_t twin = edges.find(band.near[std::size_t(list[i]->nearAt)].twinQuery[e]);
+    for (int e = 0; list[i]->nearAt >= 0 && e < band.near[std::size_t(list[i]->nearAt)].count; ++e) {
+      const std::uint32_t twin = edges.find(band.near[std::size_t(list[i]->nearAt)].twinQuery[e]);
       bool joined = false;
       if (twin != kNoKey && twin != kAmbiguousKey)
         for (std::size_t j = 0; j < n; ++j)
-          if (j != i && list[j]->key == twin) {
+          if (j != i && list[j]->primitive() == twin) {
             parent[findRoot(int(i))] = findRoot(int(j));
             joined = true;
           }
@@ -753,15 +786,13 @@ SampleEnvelope buildInArena(const Scene& scene, const RasterOptions& requested,
       bandRecords[b].near.reserve(perBand / 4);
     });
   }
-  std::vector<std::int32_t> heads(samples, -1);
-  std::vector<float> certainDepth(samples, std::numeric_limits<float>::infinity());
+  std::vector<SampleHead> heads(samples);
   shared.stage = &stage;
   shared.shader = &shader;
   shared.grid = grid;
   shared.allowAffine = freedoms.allowAffine;
   shared.bandRecords = &bandRecords;
   shared.heads = &heads;
-  shared.certainDepth = &certainDepth;
 
   EdgeTable edges;
   struct Factory {
@@ -791,7 +822,7 @@ SampleEnvelope buildInArena(const Scene& scene, const RasterOptions& requested,
       const std::size_t begin = ranges.size();
       if (k == 1) {
         const std::size_t sample = std::size_t(glRow) * std::size_t(grid.columns()) + std::size_t(x);
-        resolveSample(bandRecords[std::size_t(glRow / bandRows)], heads[sample], edges,
+        resolveSample(bandRecords[std::size_t(glRow / bandRows)], heads[sample].head, edges,
                       scene.state.background, ranges);
       } else {
         // Several samples: each one's hull, averaged over the pixel (rounded outward).
@@ -802,7 +833,7 @@ SampleEnvelope buildInArena(const Scene& scene, const RasterOptions& requested,
             const std::size_t sample =
                 std::size_t(sampleRow) * std::size_t(grid.columns()) + std::size_t(column);
             sampleRanges.clear();
-            resolveSample(bandRecords[std::size_t(sampleRow / bandRows)], heads[sample], edges,
+            resolveSample(bandRecords[std::size_t(sampleRow / bandRows)], heads[sample].head, edges,
                           scene.state.background, sampleRanges);
             for (int c = 0; c < 3; ++c) {
               std::uint16_t l = 65535, h = 0;
@@ -824,7 +855,13 @@ SampleEnvelope buildInArena(const Scene& scene, const RasterOptions& requested,
       row.first[std::size_t(x) + 1] = std::uint32_t(end);
     }
   };
+  std::vector<std::int32_t> touched(std::size_t(bandCount(grid)), 0);
   tbb::parallel_for(0, bandCount(grid), [&](int band) {
+    // The band's candidates were written chunk by chunk, long before: read them in order once
+    // (memory streams sequentially) so that the samples' jumps among them hit the cache.
+    std::int32_t sum = 0;
+    for (const Record& r : bandRecords[std::size_t(band)].records) sum += r.next;
+    touched[std::size_t(band)] = sum;
     std::vector<ColorRange> sampleRanges;
     // Band b holds GL pixel rows [b R, (b + 1) R): file rows H - 1 - glRow.
     for (int glRow = band * bandPixelRows; glRow < std::min(grid.height, (band + 1) * bandPixelRows); ++glRow)

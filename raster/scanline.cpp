@@ -150,9 +150,10 @@ ConservativeSpans::ConservativeSpans(const SampleGrid& grid, const glm::dvec2* v
       if (!(length > 0.0)) continue;  // a repeated vertex bounds nothing
       edges_[edgeCount_++] = {v[i], d, radius * length};
     }
-  // Rows whose centres (r + 0.5) / k lie in [yMin - radius, yMax + radius], one more each side.
+  // Rows whose centres (r + 0.5) / k lie in [yMin - radius, yMax + radius] (with a margin of
+  // 1e-6 sample against the rounding of these doubles, whose errors are ~1e-13 of a pixel).
   const double k = grid.k;
-  const double lo = std::floor((yMin_ - radius) * k - 0.5), hi = std::ceil((yMax_ + radius) * k - 0.5);
+  const double lo = std::ceil((yMin_ - radius) * k - 0.5 - 1e-6), hi = std::floor((yMax_ + radius) * k - 0.5 + 1e-6);
   firstRow_ = int(std::clamp(lo, 0.0, double(grid.rows())));
   lastRow_ = int(std::clamp(hi, -1.0, double(grid.rows() - 1)));
   if (!(yMax_ + radius >= 0.0) || !(yMin_ - radius <= grid.height)) lastRow_ = firstRow_ - 1;
@@ -175,7 +176,7 @@ Span ConservativeSpans::span(int row) const {
   }
   if (!(lo <= hi)) return {};
   const double k = grid_.k;
-  const double first = std::floor(lo * k - 0.5), last = std::ceil(hi * k - 0.5);
+  const double first = std::ceil(lo * k - 0.5 - 1e-6), last = std::floor(hi * k - 0.5 + 1e-6);
   const int begin = int(std::clamp(first, 0.0, double(grid_.columns())));
   const int end = int(std::clamp(last + 1.0, 0.0, double(grid_.columns())));
   return {begin, end};

@@ -223,8 +223,8 @@ class SpanWalker {
 // sample rows and, per row, the columns whose centres may lie within `radius` pixels of the
 // convex polygon v (window pixels, y up, counter-clockwise; a zero-area polygon is fine). Each
 // row's span is the intersection of the polygon's edges moved outward by `radius` (closed
-// half-planes) with its bounding box grown by `radius`, widened by one column on each side
-// against rounding: a superset of the samples within `radius`, never a subset. Which of them
+// half-planes) with its bounding box grown by `radius`, with a margin of 1e-6 sample against
+// rounding: a superset of the samples within `radius`, never a subset. Which of them
 // really are within the radius is the sink's exact decision.
 class ConservativeSpans {
  public:
