@@ -7,7 +7,8 @@
 #   oracle       the Mesa (OSMesa) oracle
 #   render       the rasterizer's golden-image suite (tests/regression)
 #   helper       the check of that suite's CMake helper (tests/regression)
-#   browser      the report in headless Chromium (tests/browser)
+#   browser      the report in headless Chromium (tests/browser); verify against SwiftShader's
+#                WebGL 2 in headless Chromium (tests/webgl)
 #   validator    generated scenes through the Khronos glTF validator (tests/generate)
 # (unit also labels the layer check's own tests, tests/layers: CMake scripts, no binary.)
 find_package(GTest REQUIRED)
@@ -55,6 +56,7 @@ add_subdirectory(artefacts)
 add_subdirectory(verify)
 add_subdirectory(report)
 add_subdirectory(browser)
+add_subdirectory(webgl)  # verify against SwiftShader through WebGL 2 (tests/webgl/README.md)
 add_subdirectory(regression)
 add_subdirectory(robustness)  # bad outputs, low memory, a new user's mistakes (tests/robustness)
 add_subdirectory(fuzz)  # the fuzz targets' replay of their corpus and crashes (tests/fuzz/README.md)
