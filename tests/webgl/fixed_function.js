@@ -222,6 +222,37 @@ void main() {
 }
 `;
 
+  // Diagnostics. 'primid': every fragment writes its triangle's index in the whole draw list
+  // (meshes in order, triangles in order, as shadelab's primid AOV), plus one, as 24-bit RGB; 0
+  // is the background; same transform, culling and depth test as the colour methods.
+  // 'coverage': no depth test, every fragment adds 1/255 to red (additive blending), so red
+  // counts the fragments each pixel received (GL 2.1 §3.5.1: a sample on an edge shared by two
+  // triangles belongs to exactly one of them).
+  const PRIMITIVE_VERTEX_GLSL = `#version 300 es
+precision highp float;
+precision highp int;
+layout(location = 0) in vec3 aPosition;
+layout(location = 3) in float aPrimitive;
+uniform mat4 uModelview, uProjection;
+flat out highp int vPrimitive;
+void main() {
+  gl_Position = uProjection * (uModelview * vec4(aPosition, 1.0));
+  vPrimitive = int(aPrimitive);
+}
+`;
+  const PRIMITIVE_FRAGMENT_GLSL = `#version 300 es
+precision highp float;
+precision highp int;
+flat in highp int vPrimitive;
+out vec4 fragColor;
+uniform bool uCount;
+void main() {
+  int id = vPrimitive + 1;
+  fragColor = uCount ? vec4(1.0 / 255.0, 0.0, 0.0, 0.0)
+                     : vec4(float(id & 255), float((id >> 8) & 255), float((id >> 16) & 255), 255.0) / 255.0;
+}
+`;
+
   const FOG_MODES = { none: 0, linear: 1, exp: 2, exp2: 3, depthcue: 4 };
   const COLOR_MATERIAL = { none: 0, ambient: 1, diffuse: 2, specular: 3, emission: 4, ambient_and_diffuse: 5 };
 
@@ -258,9 +289,11 @@ void main() {
   }
 
   function program(gl, list, method) {
-    const h = header(list, method);
-    const vs = compile(gl, gl.VERTEX_SHADER, h + LIGHTING_GLSL + FOG_GLSL + VERTEX_GLSL);
-    const fs = compile(gl, gl.FRAGMENT_SHADER, h + LIGHTING_GLSL + FOG_GLSL + FRAGMENT_GLSL);
+    const ids = method === 'primid' || method === 'coverage';
+    const h = ids ? '' : header(list, method);
+    const vs = compile(gl, gl.VERTEX_SHADER, ids ? PRIMITIVE_VERTEX_GLSL : h + LIGHTING_GLSL + FOG_GLSL + VERTEX_GLSL);
+    const fs = compile(gl, gl.FRAGMENT_SHADER,
+                       ids ? PRIMITIVE_FRAGMENT_GLSL : h + LIGHTING_GLSL + FOG_GLSL + FRAGMENT_GLSL);
     const p = gl.createProgram();
     gl.attachShader(p, vs);
     gl.attachShader(p, fs);
@@ -371,12 +404,15 @@ void main() {
     return b;
   }
 
-  // Draws `list` with method 'flat', 'gouraud' or 'phong'; returns {width, height, pixels}:
-  // RGBA bytes from readPixels, GL's bottom row first, as base64.
+  // Draws `list` with method 'flat', 'gouraud' or 'phong' (or 'primid', 'coverage', the
+  // diagnostics above);
+  // returns {width, height, depthBits, pixels}: RGBA bytes from readPixels, GL's bottom row
+  // first, as base64.
   function draw(list, method) {
     if (list.format !== FORMAT || list.version !== VERSION)
       throw new Error(`not a ${FORMAT} version ${VERSION} draw list`);
-    if (!['flat', 'gouraud', 'phong'].includes(method)) throw new Error(`unknown method '${method}'`);
+    if (!['flat', 'gouraud', 'phong', 'primid', 'coverage'].includes(method))
+      throw new Error(`unknown method '${method}'`);
     const g = context();
     const W = list.width, H = list.height, st = list.state;
     const made = { buffers: [], vaos: [] };
@@ -417,6 +453,14 @@ void main() {
     const p = program(g, list, method);
     g.useProgram(p);
     const u = (name) => g.getUniformLocation(p, name);
+    if (method === 'coverage') {
+      g.disable(g.DEPTH_TEST);
+      g.enable(g.BLEND);
+      g.blendFunc(g.ONE, g.ONE);
+      g.clearColor(0, 0, 0, 0);
+      g.clear(g.COLOR_BUFFER_BIT);
+      g.uniform1i(u('uCount'), 1);
+    }
     g.uniformMatrix4fv(u('uProjection'), false, list.clipFromEye);
     g.uniform3fv(u('uLightModelAmbient'), st.lightModelAmbient.slice(0, 3));
     if (st.lighting) setLightUniforms(g, p, list);
@@ -430,6 +474,7 @@ void main() {
     g.uniform1f(u('uFogNearScale'), fog.nearScale);
     g.uniform1f(u('uFogFarScale'), fog.farScale);
 
+    let firstTriangle = 0;
     for (const mesh of list.meshes) {
       if (mesh.doubleSided) g.disable(g.CULL_FACE);
       else g.enable(g.CULL_FACE);
@@ -448,6 +493,22 @@ void main() {
         g.enableVertexAttribArray(location);
         g.vertexAttribPointer(location, size, g.FLOAT, false, 0, 0);
       };
+      if (method === 'primid' || method === 'coverage') {
+        // De-indexed, each corner carrying its triangle's index.
+        const p = floats(mesh.positions), idx = mesh.indices ? uints(mesh.indices) : null;
+        const n = 3 * mesh.triangleCount, corners = new Float32Array(3 * n), ids = new Float32Array(n);
+        for (let k = 0; k < n; ++k) {
+          const v = idx ? idx[k] : k;
+          corners.set(p.subarray(3 * v, 3 * v + 3), 3 * k);
+          ids[k] = firstTriangle + Math.floor(k / 3);
+        }
+        attribute(0, 3, corners);
+        attribute(3, 1, ids);
+        g.drawArrays(g.TRIANGLES, 0, n);
+        g.bindVertexArray(null);
+        firstTriangle += mesh.triangleCount;
+        continue;
+      }
       attribute(0, 3, floats(mesh.positions));
       attribute(1, 3, floats(mesh.normals));
       if (mesh.colors) {

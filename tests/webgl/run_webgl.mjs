@@ -4,7 +4,8 @@
 //   node run_webgl.mjs CASES.json NODE_TOOLS_DIR CHROMIUM
 //
 // CASES.json: {"cases": [{"id": "...", "drawList": "x.json", "method": "flat|gouraud|phong",
-// "output": "x.png"}, ...]}. Chromium is started with ANGLE on SwiftShader (--use-angle=swiftshader
+// "output": "x.png"}, ...]} (method "primid" draws each triangle's index + 1 as 24-bit RGB, for
+// diagnostics). Chromium is started with ANGLE on SwiftShader (--use-angle=swiftshader
 // --use-gl=angle --enable-unsafe-swiftshader); the unmasked GL_RENDERER string must name
 // SwiftShader, or nothing is drawn. The PNGs are written top row first (readPixels' rows
 // flipped), so they need no --flip-y.

@@ -5,7 +5,8 @@
 # Usage: run_webgl_test.sh SHADELAB DRAWLIST NODE NODE_DIR CHROMIUM OUT_DIR SCENES_DIR WITH_ORACLE
 # Everything it makes stays in OUT_DIR: scenes/ (the oracle scenes as files), lists/ (draw
 # lists), images/ (SwiftShader's PNGs), verify/ (verify's JSON), heatmaps/ (failing images),
-# diagnostics/ (shadelab's own renders of failing cases), cases.json, verdicts.txt.
+# diagnostics/ (shadelab's own renders of failing cases), cases.json, verdicts.txt,
+# probe_rules.txt (how SwiftShader rasterizes: probe_rules.mjs).
 set -uo pipefail
 shadelab="$1"; drawlist="$2"; node="$3"; node_dir="$4"; chromium="$5"; out="$6"; scenes="$7"; with_oracle="$8"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -93,6 +94,11 @@ echo "verify: $(wc -l < "$out/verify_jobs.tsv") images in $(elapsed "$t_verify")
 t_report=$(date +%s.%N)
 "$node" "$here/report_webgl.mjs" "$out" "$shadelab" "$node_dir" | tee "$out/verdicts.txt"
 rc=${PIPESTATUS[0]}
-echo "report and diagnostics in $(elapsed "$t_report") s; total $(elapsed "$t_start") s"
+echo "report and diagnostics in $(elapsed "$t_report") s"
+
+# How SwiftShader snaps, owns edges, shares edges and clips (diagnostics, not the verdict).
+t_probe=$(date +%s.%N)
+"$node" "$here/probe_rules.mjs" "$node_dir" "$chromium" | tee "$out/probe_rules.txt"
+echo "probe_rules: exit ${PIPESTATUS[0]} (1: SwiftShader broke a GL rule, see above) in $(elapsed "$t_probe") s; total $(elapsed "$t_start") s"
 [ "$rc" -eq 0 ] || fail "verify refused SwiftShader images (see $out/verdicts.txt, $out/verify, $out/heatmaps)"
 echo "verify_webgl_swiftshader: every SwiftShader image is conformant"
