@@ -64,6 +64,16 @@ for k in "${!names[@]}"; do
     cases+="\"drawList\":\"$list\",\"output\":\"$out/images/$id.png\"}"
   done
 done
+# The fill-rule scene is also drawn at 256x256, the one size at which its squares' edges run
+# exactly through pixel centres (tests/oracle/oracle_scenes.cpp), with every method.
+if [ "$with_oracle" = 1 ]; then
+  for m in 0 1 2; do
+    n=fill_rule_pixel_centre_edges; size=256x256; id="oracle-$n-$size-${methods[$m]}"
+    jobs+=("--oracle $n --write-scene $out/scenes/$n-$size.gltf --size $size -o $out/lists/oracle-$n-$size.json")
+    cases+=",{\"id\":\"$id\",\"scene\":\"$out/scenes/$n-$size.gltf\",\"name\":\"oracle-$n\",\"size\":\"$size\","
+    cases+="\"method\":\"${methods[$m]}\",\"drawList\":\"$out/lists/oracle-$n-$size.json\",\"output\":\"$out/images/$id.png\"}"
+  done
+fi
 cases+="]"
 echo "{\"cases\": $cases}" > "$out/cases.json"
 printf '%s\n' "${jobs[@]}" | sort -u > "$out/drawlist_jobs.txt"
