@@ -25,6 +25,7 @@ namespace {
 struct VerifyArgs {
   std::string scene, image, method, json, heatmap, camera, sceneState, channels = "all";
   int spp = 1, threads = 0, top = 5;
+  long minSupport = verify::kDefaultMinSupport;
   double tolerate = 0.0;
   bool flipY = false, inputSrgb = false, allowAffine = false, noDiagnosis = false, quiet = false;
 };
@@ -38,6 +39,8 @@ int run(const VerifyArgs& a) {
   options.envelope.progress = !a.quiet;
   options.tolerancePercent = a.tolerate;
   options.diagnose = !a.noDiagnosis;
+  options.diagnosis.minSupport = a.minSupport;
+  verify::validateDiagnosisRule(options.diagnosis);
   if (!(a.tolerate >= 0.0 && a.tolerate <= 100.0))
     throw InputError("", "--tolerate", "must be a percentage from 0 to 100");
   if (a.channels != "all" && a.channels != "RGB")
@@ -133,6 +136,12 @@ void addVerifyCommand(CLI::App& app, CommandResult& result) {
                 "Also accept screen-space colour interpolation (GL_PERSPECTIVE_CORRECTION_HINT GL_FASTEST)");
   cmd->add_flag("--no-diagnosis", a->noDiagnosis,
                 "Only the verdict: do not render the catalogue of mistakes");
+  cmd->add_option(
+         "--min-support", a->minSupport,
+         "Fewest violating pixels a diagnosis may rest on: with fewer, or when no catalogue entry "
+         "explains that many (and agrees with the image at three quarters of the pixels it changes), the "
+         "diagnosis says there is not enough evidence")
+      ->capture_default_str();
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing; the exit code is the verdict");
   auto* in = cmd->add_option_group("input", "Images from GPUs and browsers (as diff)");
   in->add_flag("--flip-y", a->flipY, "IMAGE's rows are bottom-first (glReadPixels order): flip it first");

@@ -1,4 +1,7 @@
-# shadelab verify: the envelope, the verdict and the catalogue on the rasterizer's own images
+# shadelab verify: the envelope and the verdict (verify_tests), the catalogue's diagnosis
+# (diagnosis_tests) on the rasterizer's own images
 # (Mesa's are judged in tests/oracle), and the command line.
 shadelab_add_gtest(verify_tests LABEL integration SOURCES verify_test.cpp LIBS shadelab::verify)
+shadelab_add_gtest(diagnosis_tests LABEL integration SOURCES diagnosis_test.cpp LIBS shadelab::verify)
 shadelab_add_gtest(verify_cli_tests LABEL integration SOURCES verify_cli_test.cpp)
+shadelab_add_gtest(diagnosis_cli_tests LABEL integration SOURCES diagnosis_cli_test.cpp)

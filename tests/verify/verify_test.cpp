@@ -1,8 +1,7 @@
 // shadelab verify against the rasterizer's own images: a correct image (any evaluation, any
-// thread count) verifies with zero violating pixels, and each mistake of the catalogue, made
-// here independently (a rasterizer switch, a scene-state change, a reloaded file, an image
-// operation), is refused and diagnosed as itself. Mesa's images are in tests/oracle
-// (verify_mesa_test.cpp). Scenes: the gallery (scenes/), small sizes.
+// thread count) verifies with zero violating pixels. The catalogue's mistakes are in
+// diagnosis_test.cpp, Mesa's images in tests/oracle (verify_mesa_test.cpp). Scenes: the
+// gallery (scenes/), small sizes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,13 +22,6 @@ constexpr int kSize = 128;
 std::string galleryScene(const std::string& name) {
   if (!name.empty() && name[0] == '/') return name;
   return std::string(SHADELAB_SOURCE_DIR) + "/scenes/" + name + ".gltf";
-}
-
-// The gallery's fog scenes are tessellated finely enough that interpolating the factor stays
-// within a step: a coarse floor in dense exp2 fog shows the mistake (tests/data/verify/
-// fog-coarse.gltf: `shadelab scene receding --cells 2x4 --fog exp2:0.15 --fog-color 0.5,0.5,0.5`).
-std::string coarseFogScene() {
-  return std::string(SHADELAB_TEST_DATA) + "/verify/fog-coarse.gltf";
 }
 
 Scene load(const std::string& name, const std::function<void(SceneState&)>& adjust = {}) {
@@ -109,133 +101,6 @@ TEST(VerifyOwnImages, TheVerdictIsTheSameOnAnyThreadCount) {
   ASSERT_TRUE(a.diagnosis && b.diagnosis);
   for (std::size_t i = 0; i < a.diagnosis->ranked.size(); ++i)
     EXPECT_EQ(a.diagnosis->ranked[i].explained, b.diagnosis->ranked[i].explained);
-}
-
-struct Mistake {
-  std::string expected;  // catalogue id
-  std::string scene;
-  render::Method method;  // the method the image claims
-  std::function<Image()> image;
-};
-
-std::vector<Mistake> mistakes() {
-  using render::Method;
-  auto stateChanged = [](const std::string& name, Method m, std::function<void(SceneState&)> f) {
-    return [=] {
-      Scene s = load(name);
-      f(s.state);
-      return renderWith(s, m);
-    };
-  };
-  return {
-      {"screen-space-interpolation", "perspective-receding", Method::Gouraud,
-       [] {
-         return renderWith(load("perspective-receding"), Method::Gouraud, [](render::Request& r) {
-           r.raster.interpolation = render::Interpolation::Screen;
-         });
-       }},
-      {"flat-vs-smooth", "term-diffuse", Method::Gouraud,
-       [] { return renderWith(load("term-diffuse"), Method::Flat); }},
-      {"per-fragment-lighting", "term-specular-low", Method::Gouraud,
-       [] { return renderWith(load("term-specular-low"), Method::Phong); }},
-      {"viewer", "viewer-local", Method::Gouraud,
-       stateChanged("viewer-local", Method::Gouraud, [](SceneState& s) { s.localViewer = false; })},
-      {"two-sided", "two-side-on", Method::Gouraud,
-       stateChanged("two-side-on", Method::Gouraud, [](SceneState& s) { s.twoSide = false; })},
-      {"specular-model", "term-specular-low", Method::Gouraud,
-       stateChanged("term-specular-low", Method::Gouraud,
-                    [](SceneState& s) { s.specular = SpecularModel::Phong; })},
-      {"fog-factor", coarseFogScene(), Method::Gouraud,
-       [] {
-         return renderWith(load(coarseFogScene()), Method::Gouraud, [](render::Request& r) {
-           r.raster.fogInterpolation = render::FogInterpolation::Factor;
-         });
-       }},
-      {"fog-distance", coarseFogScene(), Method::Gouraud,
-       stateChanged(coarseFogScene(), Method::Gouraud,
-                    [](SceneState& s) { s.fog.distance = FogDistance::Radial; })},
-      {"flipped-rows", "light-point", Method::Gouraud,
-       [] {
-         Image i = renderWith(load("light-point"), Method::Gouraud);
-         compare::flipRows(i);
-         return i;
-       }},
-      {"srgb-encoded", "term-diffuse", Method::Gouraud,
-       [] {
-         Image i = renderWith(load("term-diffuse"), Method::Gouraud);
-         compare::encodeSrgb(i);
-         return i;
-       }},
-      {"provoking-vertex", "light-point", Method::Flat,
-       [] {
-         return renderWith(
-             load("light-point", [](SceneState& s) { s.provokingVertex = ProvokingVertex::First; }),
-             Method::Flat);
-       }},
-      {"normalize", "scaled-normalize", Method::Gouraud,
-       [] {
-         return renderWith(load("scaled-normalize", [](SceneState& s) { s.normalize = false; }),
-                           Method::Gouraud);
-       }},
-      {"other-triangulation", "orientation-quad-0", Method::Gouraud,
-       [] {
-         // The quad is a polygon (SHADELAB_fixed_function polygons): drawn as the fan from
-         // its second vertex, (v1, v2, v3), (v1, v3, v0), instead of the first's.
-         Scene s = load("orientation-quad-0");
-         for (Mesh& m : s.meshes)
-           for (const Polygon& p : m.polygons) {
-             EXPECT_EQ(p.count, 4u);
-             const std::uint32_t* v = &m.polygonVertices[p.first];
-             m.triangles[p.firstTriangle] = Triangle{{v[1], v[2], v[3]}, 2};
-             m.triangles[p.firstTriangle + 1] = Triangle{{v[1], v[3], v[0]}, 2};
-           }
-         return renderWith(s, Method::Gouraud,
-                           [](render::Request& r) { r.raster.polygons = render::PolygonMode::Triangulate; });
-       }},
-  };
-}
-
-TEST(VerifyCatalogue, EveryMistakeIsRefusedAndDiagnosedAsItself) {
-  std::set<std::string> covered;
-  for (const Mistake& m : mistakes()) {
-    const Scene scene = load(m.scene);
-    const VerifyOptions options = optionsFor(m.method);
-    const VerifyResult r = verifyImage(scene, reloaderFor(m.scene), options, m.image());
-    SCOPED_TRACE(m.expected + " on " + m.scene + "\n" + describe(r, options));
-    EXPECT_EQ(r.verdict.outcome, Outcome::NotConformant);
-    ASSERT_TRUE(r.diagnosis.has_value());
-    const std::vector<Explanation>& ranked = r.diagnosis->ranked;
-    ASSERT_FALSE(ranked.empty());
-    EXPECT_EQ(ranked.front().status, EntryStatus::Ranked);
-    // The expected entry explains the most violating pixels (ties allowed), and most of them.
-    const auto it = std::find_if(ranked.begin(), ranked.end(),
-                                 [&](const Explanation& e) { return e.entry.id == m.expected; });
-    ASSERT_NE(it, ranked.end());
-    EXPECT_EQ(it->fraction, ranked.front().fraction);
-    EXPECT_GE(it->fraction, 0.8);
-    covered.insert(m.expected);
-  }
-  // Every catalogue entry but the conformant fill rule has its mistake here.
-  for (const std::string& id : catalogueIds())
-    if (id != "edge-ownership") {
-      EXPECT_TRUE(covered.count(id)) << id;
-    }
-}
-
-TEST(VerifyCatalogue, EntriesThatCannotDifferAreNotRendered) {
-  const Scene scene = load("light-point");  // no fog, Gouraud
-  const VerifyOptions options = optionsFor(render::Method::Gouraud);
-  Image wrong = renderWith(scene, render::Method::Flat);
-  const VerifyResult r = verifyImage(scene, {}, options, wrong);
-  ASSERT_TRUE(r.diagnosis.has_value());
-  for (const Explanation& e : r.diagnosis->ranked) {
-    if (e.entry.id == "fog-factor" || e.entry.id == "fog-distance" || e.entry.id == "provoking-vertex") {
-      EXPECT_EQ(e.status, EntryStatus::NotApplicable) << e.entry.id;
-    }
-    if (e.entry.id == "normalize") {
-      EXPECT_EQ(e.status, EntryStatus::NotApplicable) << "no reloader was given";
-    }
-  }
 }
 
 TEST(VerifyVerdict, ToleranceAndExitCodes) {

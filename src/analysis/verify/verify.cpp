@@ -10,7 +10,8 @@ VerifyResult verifyImage(const Scene& scene, const SceneReloader& reload, const 
   r.envelope = buildEnvelope(scene, options.envelope);
   r.verdict = judge(r.envelope, image, options.tolerancePercent);
   if (options.diagnose && r.verdict.violating > 0)
-    r.diagnosis = diagnose(scene, reload, options.envelope, image, r.verdict, r.envelope.asDrawn);
+    r.diagnosis =
+        diagnose(scene, reload, options.envelope, image, r.verdict, r.envelope.asDrawn, options.diagnosis);
   return r;
 }
 
@@ -65,17 +66,27 @@ nlohmann::json toJson(const VerifyResult& r, const VerifyOptions& o, const std::
                    {"allow_affine", o.envelope.allowAffine},
                    {"seconds", r.envelope.seconds}};
   if (r.diagnosis) {
+    const Diagnosis& d = *r.diagnosis;
     json entries = json::array();
-    for (const Explanation& e : r.diagnosis->ranked)
+    for (const Explanation& e : d.ranked)
       entries.push_back({{"id", e.entry.id},
                          {"description", e.entry.description},
                          {"status", statusName(e.status)},
                          {"explained_pixels", e.explained},
                          {"explained_fraction", e.fraction},
                          {"differing_pixels", e.differing},
+                         {"agreeing_pixels", e.agreeing},
+                         {"consistency", e.consistency},
+                         {"supported", e.supported},
                          {"note", e.note}});
+    const bool diagnosed = d.status == DiagnosisStatus::Diagnosed;
     j["diagnosis"] = {
-        {"renders", r.diagnosis->renders}, {"seconds", r.diagnosis->seconds}, {"entries", entries}};
+        {"renders", d.renders},
+        {"seconds", d.seconds},
+        {"status", diagnosisStatusName(d.status)},
+        {"diagnosed", diagnosed ? json(d.ranked.front().entry.id) : json(nullptr)},
+        {"rule", {{"min_support_pixels", d.rule.minSupport}, {"min_consistency", d.rule.minConsistency}}},
+        {"entries", entries}};
   }
   return j;
 }

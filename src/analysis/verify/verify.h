@@ -8,8 +8,15 @@
 // "not-conformant"), exit_code, worst[{x, y, channel, value_code, admitted[lo, hi],
 // excess_steps}], envelope{renders, min_subpixel_bits, snapping_radius_px, offsets_px[[x, y]],
 // allow_affine, ambiguous_pixels, seconds}, diagnosis (absent when conformant or not asked){renders, seconds,
-// entries[{id, description, status ("ranked" | "not-applicable" | "indistinguishable"),
-// explained_pixels, explained_fraction, differing_pixels, note}]}.
+// status ("diagnosed" | "not-enough-evidence" | "unexplained", catalogue.h), diagnosed (the
+// id of the diagnosis when the status is "diagnosed", else null), rule{min_support_pixels,
+// min_consistency} (an entry is supported when explained_pixels >= min_support_pixels and
+// consistency >= min_consistency; the diagnosis needs at least min_support_pixels violating
+// pixels and one supported entry), entries[{id, description, status ("ranked" |
+// "not-applicable" | "indistinguishable"), explained_pixels, explained_fraction,
+// differing_pixels (the pixels the entry changes), agreeing_pixels (of those, where the image
+// agrees with the entry), consistency (agreeing_pixels / differing_pixels), supported, note}]},
+// ranked entries first (supported first, then by explained_fraction).
 #pragma once
 
 #include <optional>
@@ -26,7 +33,8 @@ namespace shadelab::verify {
 struct VerifyOptions {
   EnvelopeOptions envelope;
   double tolerancePercent = 0.0;
-  bool diagnose = true;  // run the catalogue when the image is not conformant
+  bool diagnose = true;     // run the catalogue when the image is not conformant
+  DiagnosisRule diagnosis;  // when a catalogue match is a diagnosis (catalogue.h)
 };
 
 struct VerifyResult {
