@@ -3,8 +3,11 @@
 // real GL implementation's picture to hand to `shadelab verify` or `shadelab diff`.
 //
 //   shadelab-mesa SCENE -o OUT.png [--method flat|gouraud] [--size WxH] [--camera NAME]
-//                 [--flip-y] [--srgb] [--repeat N]
+//                 [--transforms eye|application] [--flip-y] [--srgb] [--repeat N]
 //
+// --transforms application draws as an application does (model-space meshes under the view
+// and model matrices, lights specified under the view matrix: mesa_renderer.h); the default,
+// eye, draws the eye-space scene under the identity modelview.
 // GALLIUM_DRIVER=softpipe in the environment selects softpipe instead of llvmpipe.
 // --repeat N draws N frames in one context from vertex buffer objects (renderFramesWithMesa)
 // and prints their times as `shadelab render --repeat` does, for `make bench`.
@@ -29,7 +32,7 @@ int usage(const char* why) {
   std::fprintf(
       stderr,
       "shadelab-mesa: %s\nusage: shadelab-mesa SCENE -o OUT.png [--method flat|gouraud] [--size WxH] "
-      "[--camera NAME] [--flip-y] [--srgb] [--repeat N]\n",
+      "[--camera NAME] [--transforms eye|application] [--flip-y] [--srgb] [--repeat N]\n",
       why);
   return 2;
 }
@@ -38,7 +41,7 @@ int usage(const char* why) {
 
 int main(int argc, char** argv) {
   using namespace shadelab;
-  std::string scenePath, output, method = "gouraud", camera;
+  std::string scenePath, output, method = "gouraud", camera, transforms = "eye";
   int width = 512, height = 512;
   bool flipY = false, srgb = false;
   int repeat = 0;
@@ -58,6 +61,8 @@ int main(int argc, char** argv) {
       output = next("a file name");
     } else if (a == "--method") {
       method = next("flat or gouraud");
+    } else if (a == "--transforms") {
+      transforms = next("eye or application");
     } else if (a == "--camera") {
       camera = next("a camera node name");
     } else if (a == "--size") {
@@ -84,6 +89,10 @@ int main(int argc, char** argv) {
     }
   }
   if (scenePath.empty() || output.empty()) return usage("SCENE and -o OUT are required");
+  if (transforms != "eye" && transforms != "application")
+    return usage(("--transforms " + transforms + ": use eye or application").c_str());
+  if (repeat > 0 && transforms != "eye")
+    return usage("--repeat draws eye-space buffers only: drop --transforms");
   if (method != "flat" && method != "gouraud")
     return usage(("--method " + method + ": GL draws flat or gouraud (Phong is not fixed-function)").c_str());
   try {
@@ -98,7 +107,11 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "shadelab-mesa: %s\n", describeFrameTimes(frames.frameSeconds).c_str());
       image = std::move(frames.image);
     } else {
-      image = oracle::renderWithMesa(scene, load.viewport, method == "flat");
+      oracle::MesaDrawOptions options;
+      options.flat = method == "flat";
+      options.transforms = transforms == "application" ? oracle::MesaTransforms::Application
+                                                       : oracle::MesaTransforms::EyeSpace;
+      image = oracle::renderWithMesa(scene, load.viewport, options);
     }
     if (flipY) compare::flipRows(image);
     if (srgb) compare::encodeSrgb(image);

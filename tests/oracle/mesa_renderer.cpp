@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "src/core/math/vecmath.h"
 #include "src/core/shading/shading_context.h"
 
 namespace shadelab::oracle {
@@ -92,28 +93,42 @@ void requireRange(double value, double lo, double hi, const std::string& what) {
                                 "]");
 }
 
-void setLight(GLenum id, const Light& light) {
+// A light's parameters with the mistakes applied; `positionGl` and `directionGl` are in the
+// frame of the modelview current at the call (GL 2.1 §2.14.1 carries them to eye space with it).
+void setLight(GLenum id, const Light& light, const glm::dvec4& positionGl, const glm::dvec3& directionGl,
+              const MesaMistakes& mistakes) {
   glEnable(id);
   color4(id, GL_AMBIENT, light.ambient);
   color4(id, GL_DIFFUSE, light.diffuse);
-  color4(id, GL_SPECULAR, light.specular);
-  const GLfloat pos[4] = {GLfloat(light.positionEye.x), GLfloat(light.positionEye.y),
-                          GLfloat(light.positionEye.z), GLfloat(light.positionEye.w)};
-  glLightfv(id, GL_POSITION, pos);  // modelview is the identity: eye space as given
-  const GLfloat dir[3] = {GLfloat(light.spotDirectionEye.x), GLfloat(light.spotDirectionEye.y),
-                          GLfloat(light.spotDirectionEye.z)};
+  color4(id, GL_SPECULAR, mistakes.noSpecular ? glm::dvec4(0.0, 0.0, 0.0, 1.0) : light.specular);
+  const GLfloat pos[4] = {GLfloat(positionGl.x), GLfloat(positionGl.y), GLfloat(positionGl.z),
+                          GLfloat(positionGl.w)};
+  glLightfv(id, GL_POSITION, pos);
+  const GLfloat dir[3] = {GLfloat(directionGl.x), GLfloat(directionGl.y), GLfloat(directionGl.z)};
   glLightfv(id, GL_SPOT_DIRECTION, dir);
   requireRange(light.spotExponent, 0.0, 128.0, "spot exponent of light '" + light.name + "'");
-  glLightf(id, GL_SPOT_EXPONENT, GLfloat(light.spotExponent));
+  glLightf(id, GL_SPOT_EXPONENT, mistakes.noSpotExponent ? 0.0f : GLfloat(light.spotExponent));
   if (light.spotCutoffDegrees != 180.0)
     requireRange(light.spotCutoffDegrees, 0.0, 90.0, "spot cutoff of light '" + light.name + "'");
   glLightf(id, GL_SPOT_CUTOFF, GLfloat(light.spotCutoffDegrees));
-  glLightf(id, GL_CONSTANT_ATTENUATION, GLfloat(light.attenuation.x));
-  glLightf(id, GL_LINEAR_ATTENUATION, GLfloat(light.attenuation.y));
-  glLightf(id, GL_QUADRATIC_ATTENUATION, GLfloat(light.attenuation.z));
+  const glm::dvec3 att = mistakes.noAttenuation ? glm::dvec3(1.0, 0.0, 0.0) : light.attenuation;
+  glLightf(id, GL_CONSTANT_ATTENUATION, GLfloat(att.x));
+  glLightf(id, GL_LINEAR_ATTENUATION, GLfloat(att.y));
+  glLightf(id, GL_QUADRATIC_ATTENUATION, GLfloat(att.z));
 }
 
-void setMaterialFace(GLenum face, const MaterialFace& m, const std::string& name) {
+// A double matrix as GL's column-major floats, rounded as an application holding floats has them.
+void loadMatrixAsFloats(const glm::dmat4& m, bool multiply) {
+  GLfloat f[16];
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) f[c * 4 + r] = GLfloat(m[c][r]);
+  if (multiply)
+    glMultMatrixf(f);
+  else
+    glLoadMatrixf(f);
+}
+
+void setMaterialFace(GLenum face, const MaterialFace& m, const std::string& name, bool noEmission) {
   auto put = [face](GLenum pname, const glm::dvec4& c) {
     const GLfloat v[4] = {GLfloat(c.x), GLfloat(c.y), GLfloat(c.z), GLfloat(c.w)};
     glMaterialfv(face, pname, v);
@@ -121,7 +136,7 @@ void setMaterialFace(GLenum face, const MaterialFace& m, const std::string& name
   put(GL_AMBIENT, m.ambient);
   put(GL_DIFFUSE, m.diffuse);
   put(GL_SPECULAR, m.specular);
-  put(GL_EMISSION, m.emission);
+  put(GL_EMISSION, noEmission ? glm::dvec4(0.0, 0.0, 0.0, 1.0) : m.emission);
   requireRange(m.shininess, 0.0, 128.0, "shininess of material '" + name + "'");
   glMaterialf(face, GL_SHININESS, GLfloat(m.shininess));
 }
@@ -137,7 +152,12 @@ GLenum glColorMaterialMode(ColorMaterialMode m) {
   return GL_AMBIENT_AND_DIFFUSE;
 }
 
-void setupGlobalState(const Scene& scene, const Viewport& vp, bool flat) {
+void setupGlobalState(const Scene& scene, const Viewport& vp, const MesaDrawOptions& options) {
+  const bool flat = options.flat;
+  const MesaMistakes& mistakes = options.mistakes;
+  const bool application = options.transforms == MesaTransforms::Application;
+  const glm::dmat4& worldFromEye = scene.camera.worldFromEye;
+  const glm::dmat4 eyeFromWorld = glm::inverse(worldFromEye);
   const SceneState& st = scene.state;
   glViewport(0, 0, vp.width, vp.height);
   glDisable(GL_DITHER);  // on by default in GL; the comparison wants plain rounding
@@ -151,7 +171,13 @@ void setupGlobalState(const Scene& scene, const Viewport& vp, bool flat) {
   glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
 
   glMatrixMode(GL_PROJECTION);
-  const glm::dmat4 clipFromEye = scene.camera.clipFromEye(vp);
+  glm::dmat4 clipFromEye = scene.camera.clipFromEye(vp);
+  if (options.rotated180) {
+    // Clip x and y negated: window positions turned about the viewport's centre, winding kept.
+    clipFromEye = glm::dmat4(glm::dvec4(-1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0),
+                             glm::dvec4(0, 0, 0, 1)) *
+                  scene.camera.clipFromEye(vp);
+  }
   GLdouble m[16];
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) m[c * 4 + r] = clipFromEye[c][r];  // column-major, as GL
@@ -168,8 +194,10 @@ void setupGlobalState(const Scene& scene, const Viewport& vp, bool flat) {
     if (st.specular != SpecularModel::Blinn)
       throw std::invalid_argument("Mesa oracle: the Phong specular model is not in GL");
     glEnable(GL_LIGHTING);
-    const GLfloat ambient[4] = {GLfloat(st.lightModelAmbient.x), GLfloat(st.lightModelAmbient.y),
-                                GLfloat(st.lightModelAmbient.z), GLfloat(st.lightModelAmbient.w)};
+    const glm::dvec4 globalAmbient =
+        mistakes.noGlobalAmbient ? glm::dvec4(0.0, 0.0, 0.0, 1.0) : st.lightModelAmbient;
+    const GLfloat ambient[4] = {GLfloat(globalAmbient.x), GLfloat(globalAmbient.y), GLfloat(globalAmbient.z),
+                                GLfloat(globalAmbient.w)};
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, st.localViewer ? GL_TRUE : GL_FALSE);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, st.twoSide ? GL_TRUE : GL_FALSE);
@@ -182,11 +210,33 @@ void setupGlobalState(const Scene& scene, const Viewport& vp, bool flat) {
     if (lights.size() > std::size_t(maxLights))
       throw std::invalid_argument("Mesa oracle: " + std::to_string(lights.size()) +
                                   " lights (area emulation included), GL has " + std::to_string(maxLights));
-    for (std::size_t i = 0; i < lights.size(); ++i) setLight(GLenum(GL_LIGHT0 + i), lights[i]);
-    for (GLint i = GLint(lights.size()); i < maxLights; ++i) glDisable(GLenum(GL_LIGHT0 + i));
+    // The frame the lights are given in: eye space under the identity (the oracle's own draws),
+    // world space under the view matrix (an application), or world space under the identity
+    // (the mistake).
+    const bool worldCoordinates = application || mistakes.lightsInWorldSpace;
+    if (application && !mistakes.lightsInWorldSpace)
+      loadMatrixAsFloats(eyeFromWorld, false);
+    else
+      glLoadIdentity();
+    const std::size_t enabled = mistakes.firstLights >= 0
+                                    ? std::min(lights.size(), std::size_t(mistakes.firstLights))
+                                    : lights.size();
+    for (std::size_t i = 0; i < enabled; ++i) {
+      const Light& l = lights[i];
+      const glm::dvec4 position = worldCoordinates ? worldFromEye * l.positionEye : l.positionEye;
+      const glm::dvec3 direction =
+          worldCoordinates ? glm::dmat3(worldFromEye) * l.spotDirectionEye : l.spotDirectionEye;
+      setLight(GLenum(GL_LIGHT0 + i), l, position, direction, mistakes);
+    }
+    for (GLint i = GLint(enabled); i < maxLights; ++i) glDisable(GLenum(GL_LIGHT0 + i));
   } else {
     glDisable(GL_LIGHTING);
   }
+  // The modelview the meshes are drawn under (each multiplies its worldFromModel onto it).
+  if (application)
+    loadMatrixAsFloats(eyeFromWorld, false);
+  else
+    glLoadIdentity();
 
   const Fog& fog = st.fog;
   if (fog.mode == FogMode::None) {
@@ -260,19 +310,25 @@ GLuint upload(GLenum target, const void* data, std::size_t bytes) {
 // normals negated when `negateNormals` (the back-face pass below). Indexed (one entry per
 // vertex, the triangles as index triples) when `indexed` and the mesh has vertex normals, so
 // GL transforms and lights each vertex once as an application would; de-indexed otherwise (the
-// oracle's own draws, and meshes whose corners have different facet normals).
+// oracle's own draws, and meshes whose corners have different facet normals). In `modelSpace`
+// (MesaTransforms::Application) positions and normals are the model's: each carried back through
+// the inverse of the transform that brought it to eye space, in double, then rounded to float.
 struct MeshArrays {
   std::vector<GLfloat> positions, normals, colors;
   std::vector<GLuint> indices;
 };
 
-MeshArrays meshArrays(const Scene& scene, const Mesh& mesh, bool colorArray, bool negateNormals,
-                      bool indexed) {
+MeshArrays meshArrays(const Scene& scene, const Mesh& mesh, bool colorArray, bool negateNormals, bool indexed,
+                      bool modelSpace) {
   const SceneState& st = scene.state;
   MeshArrays a;
   const double sign = negateNormals ? -1.0 : 1.0;
-  auto vertex = [&](std::uint32_t v, const glm::dvec3& nrm) {
-    const glm::dvec3& p = mesh.positionsEye[v];
+  const glm::dmat4 modelFromEye = modelSpace ? glm::inverse(mesh.eyeFromModel) : glm::dmat4(1.0);
+  const glm::dmat3 modelFromNormalEye = modelSpace ? glm::inverse(mesh.normalEyeFromModel) : glm::dmat3(1.0);
+  auto vertex = [&](std::uint32_t v, const glm::dvec3& nrmEye) {
+    const glm::dvec3 p =
+        modelSpace ? transformPoint(modelFromEye, mesh.positionsEye[v]) : mesh.positionsEye[v];
+    const glm::dvec3 nrm = modelSpace ? modelFromNormalEye * nrmEye : nrmEye;
     a.positions.insert(a.positions.end(), {GLfloat(p.x), GLfloat(p.y), GLfloat(p.z)});
     a.normals.insert(a.normals.end(), {GLfloat(sign * nrm.x), GLfloat(sign * nrm.y), GLfloat(sign * nrm.z)});
     if (!colorArray) return;
@@ -301,12 +357,23 @@ MeshArrays meshArrays(const Scene& scene, const Mesh& mesh, bool colorArray, boo
   return a;
 }
 
+// What one draw of a mesh needs besides the mesh: the buffers of warm frames (or none), and
+// whether the arrays are the model's (MesaTransforms::Application).
+struct DrawContext {
+  BufferCache* cache = nullptr;
+  bool modelSpace = false;
+  bool workAroundMesaBugs = true;
+  bool noEmission = false;
+};
+
 void drawTriangles(const Scene& scene, const Mesh& mesh, bool colorArray, bool negateNormals,
-                   BufferCache* cache) {
+                   const DrawContext& ctx) {
+  BufferCache* cache = ctx.cache;
+  if (cache && ctx.modelSpace) throw std::logic_error("Mesa oracle: buffers hold eye-space arrays only");
   MeshArrays arrays;
   BufferCache::Buffers* buffers = cache ? cache->find(&mesh, colorArray, negateNormals) : nullptr;
   if (!buffers) {
-    arrays = meshArrays(scene, mesh, colorArray, negateNormals, /*indexed=*/cache != nullptr);
+    arrays = meshArrays(scene, mesh, colorArray, negateNormals, /*indexed=*/cache != nullptr, ctx.modelSpace);
     if (cache) {
       BufferCache::Buffers& b = cache->add(&mesh, colorArray, negateNormals);
       b.position =
@@ -365,7 +432,7 @@ void setColorMaterial(bool on, GLenum faces, ColorMaterialMode mode) {
   glEnable(GL_COLOR_MATERIAL);
 }
 
-void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs, BufferCache* cache) {
+void drawMeshHere(const Scene& scene, const Mesh& mesh, const DrawContext& ctx) {
   const SceneState& st = scene.state;
   const Material& mat = materialOf(scene, mesh);
   glDisable(GL_COLOR_MATERIAL);
@@ -377,11 +444,11 @@ void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs, Buf
     glEnable(GL_CULL_FACE);
 
   if (!st.lighting) {
-    drawTriangles(scene, mesh, /*colorArray=*/true, false, cache);
+    drawTriangles(scene, mesh, /*colorArray=*/true, false, ctx);
     return;
   }
-  setMaterialFace(GL_FRONT, mat.front, mat.name);
-  setMaterialFace(GL_BACK, mat.back, mat.name);
+  setMaterialFace(GL_FRONT, mat.front, mat.name, ctx.noEmission);
+  setMaterialFace(GL_BACK, mat.back, mat.name, ctx.noEmission);
   ColorMaterialMode frontMode{}, backMode{};
   const bool frontTracks = colorMaterialApplies(st, mesh, Face::Front, &frontMode);
   const bool backTracks = colorMaterialApplies(st, mesh, Face::Back, &backMode);
@@ -395,16 +462,16 @@ void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs, Buf
   // two-sided lighting.
   const bool backFacesVisible = mat.doubleSided && st.twoSide;
   const bool bugBites = backTracks && backMode != ColorMaterialMode::Emission;
-  if (workAroundMesaBugs && backFacesVisible && bugBites) {
+  if (ctx.workAroundMesaBugs && backFacesVisible && bugBites) {
     glEnable(GL_CULL_FACE);
     setColorMaterial(frontTracks, GL_FRONT, frontMode);
-    drawTriangles(scene, mesh, frontTracks, false, cache);  // front-facing triangles only
+    drawTriangles(scene, mesh, frontTracks, false, ctx);  // front-facing triangles only
 
     glDisable(GL_COLOR_MATERIAL);
-    setMaterialFace(GL_FRONT, mat.back, mat.name);
+    setMaterialFace(GL_FRONT, mat.back, mat.name, ctx.noEmission);
     glFrontFace(GL_CW);  // the back-facing triangles are now the front ones
     setColorMaterial(true, GL_FRONT, backMode);
-    drawTriangles(scene, mesh, true, /*negateNormals=*/true, cache);
+    drawTriangles(scene, mesh, true, /*negateNormals=*/true, ctx);
     glFrontFace(GL_CCW);
     throwOnGlError("back-face pass of " + mesh.name);
     return;
@@ -415,7 +482,20 @@ void drawMesh(const Scene& scene, const Mesh& mesh, bool workAroundMesaBugs, Buf
   // Both faces track with one glColorMaterial call, so their modes are the scene's one mode.
   setColorMaterial(frontTracks || backTracks, faces, frontTracks ? frontMode : backMode);
   throwOnGlError("material of " + mesh.name);
-  drawTriangles(scene, mesh, frontTracks || backTracks, false, cache);
+  drawTriangles(scene, mesh, frontTracks || backTracks, false, ctx);
+}
+
+// In application mode the mesh's own transform goes on the view matrix for its draw.
+void drawMesh(const Scene& scene, const Mesh& mesh, const DrawContext& ctx) {
+  if (!ctx.modelSpace) {
+    drawMeshHere(scene, mesh, ctx);
+    return;
+  }
+  glPushMatrix();
+  loadMatrixAsFloats(scene.camera.worldFromEye * mesh.eyeFromModel, /*multiply=*/true);  // worldFromModel
+  drawMeshHere(scene, mesh, ctx);
+  glPopMatrix();
+  throwOnGlError("the modelview of " + mesh.name);
 }
 
 // The context's colour buffer as an RGB float image (file rows top first, values k/255).
@@ -433,14 +513,27 @@ Image imageOf(const MesaContext& context, const Viewport& vp) {
 
 }  // namespace
 
-Image renderWithMesa(const Scene& scene, const Viewport& vp, bool flat, MesaTiming* timing,
-                     bool workAroundMesaBugs) {
+// The image turned by 180 degrees (rotated180 draws turned, so this turns it back).
+Image turned(const Image& in) {
+  Image out = Image::rgb(in.width(), in.height());
+  for (int y = 0; y < in.height(); ++y)
+    for (int x = 0; x < in.width(); ++x)
+      for (int c = 0; c < 3; ++c) out.at(x, y, c) = in.at(in.width() - 1 - x, in.height() - 1 - y, c);
+  return out;
+}
+
+Image renderWithMesa(const Scene& scene, const Viewport& vp, const MesaDrawOptions& options,
+                     MesaTiming* timing) {
   const Clock::time_point t0 = Clock::now();
   MesaContext context(vp.width, vp.height);
-  setupGlobalState(scene, vp, flat);
+  setupGlobalState(scene, vp, options);
   const Clock::time_point t1 = Clock::now();
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  for (const Mesh& mesh : scene.meshes) drawMesh(scene, mesh, workAroundMesaBugs, nullptr);
+  DrawContext ctx;
+  ctx.modelSpace = options.transforms == MesaTransforms::Application;
+  ctx.workAroundMesaBugs = options.workAroundMesaBugs;
+  ctx.noEmission = options.mistakes.noEmission;
+  for (const Mesh& mesh : scene.meshes) drawMesh(scene, mesh, ctx);
   glFinish();
   throwOnGlError("glFinish");
   const Clock::time_point t2 = Clock::now();
@@ -448,21 +541,33 @@ Image renderWithMesa(const Scene& scene, const Viewport& vp, bool flat, MesaTimi
     timing->setupSeconds = std::chrono::duration<double>(t1 - t0).count();
     timing->drawSeconds = std::chrono::duration<double>(t2 - t1).count();
   }
+  const Image image = imageOf(context, vp);
+  return options.rotated180 ? turned(image) : image;
+}
 
-  return imageOf(context, vp);
+Image renderWithMesa(const Scene& scene, const Viewport& vp, bool flat, MesaTiming* timing,
+                     bool workAroundMesaBugs) {
+  MesaDrawOptions options;
+  options.flat = flat;
+  options.workAroundMesaBugs = workAroundMesaBugs;
+  return renderWithMesa(scene, vp, options, timing);
 }
 
 MesaFrames renderFramesWithMesa(const Scene& scene, const Viewport& vp, bool flat, int frames) {
   MesaFrames out;
   const Clock::time_point t0 = Clock::now();
   MesaContext context(vp.width, vp.height);
-  setupGlobalState(scene, vp, flat);
+  MesaDrawOptions options;
+  options.flat = flat;
+  setupGlobalState(scene, vp, options);
   out.setupSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
   BufferCache cache;
   for (int f = 0; f < std::max(frames, 1); ++f) {
     const Clock::time_point start = Clock::now();
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    for (const Mesh& mesh : scene.meshes) drawMesh(scene, mesh, /*workAroundMesaBugs=*/true, &cache);
+    DrawContext ctx;
+    ctx.cache = &cache;
+    for (const Mesh& mesh : scene.meshes) drawMesh(scene, mesh, ctx);
     glFinish();
     throwOnGlError("glFinish");
     out.frameSeconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
