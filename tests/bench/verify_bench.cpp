@@ -1,7 +1,8 @@
 // verify's cost against its peer, one rasterizer render of the same scene, in the same run: a
 // ~100k-triangle sphere at 1024x1024, Gouraud. BM_Render is the peer; BM_Verdict builds the
 // envelope and judges a correct image (the goal: at most 3x the peer); BM_Diagnosis renders
-// the catalogue for an image with a mistake (screen-space interpolation); its counter
+// the catalogue for an image with a mistake (flat shading where Gouraud is claimed: on this
+// finely tessellated sphere affine interpolation stays inside the envelope); its counter
 // seconds_per_render is the cost of one catalogue entry (the goal: at most one render each).
 #include <benchmark/benchmark.h>
 
@@ -63,18 +64,24 @@ void BM_Verdict(benchmark::State& state) {
 }
 
 void BM_Diagnosis(benchmark::State& state) {
-  const Image image = render::render(benchScene(), request(render::Interpolation::Screen)).color;
+  render::Request flat = request();
+  flat.method = render::Method::Flat;
+  const Image image = render::render(benchScene(), flat).color;
   const verify::VerifyOptions o = options();
   const verify::Envelope envelope = verify::buildEnvelope(benchScene(), o.envelope);
   const verify::Verdict verdict = verify::judge(envelope, image);
+  // Every violating pixel counts: the catalogue is rendered whatever their number.
+  verify::DiagnosisRule rule;
+  rule.minSupport = 1;
   int renders = 0;
   double seconds = 0;
   for (auto _ : state) {
     const verify::Diagnosis d =
-        verify::diagnose(benchScene(), {}, o.envelope, image, verdict, envelope.asDrawn);
+        verify::diagnose(benchScene(), {}, o.envelope, image, verdict, envelope.asDrawn, rule);
     renders = d.renders;
     seconds = d.seconds;
   }
+  state.counters["violating"] = double(verdict.violating);
   state.counters["renders"] = renders;
   state.counters["seconds_per_render"] = seconds / renders;
 }

@@ -94,7 +94,7 @@ void requireRange(double value, double lo, double hi, const std::string& what) {
 }
 
 // A light's parameters with the mistakes applied; `positionGl` and `directionGl` are in the
-// frame of the modelview current at the call (GL 2.1 §2.14.1 carries them to eye space with it).
+// frame of the modelview current at the call (GL 2.1 §2.14.2 carries them to eye space with it).
 void setLight(GLenum id, const Light& light, const glm::dvec4& positionGl, const glm::dvec3& directionGl,
               const MesaMistakes& mistakes) {
   glEnable(id);

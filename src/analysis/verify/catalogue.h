@@ -22,7 +22,7 @@
 //   edge-ownership              the other fill rule on shared edges (conformant by §3.5.1)
 //   light-world-space           light positions and spot directions given in world coordinates
 //                               but taken as eye coordinates (glLightfv issued before the view
-//                               transform was loaded: GL 2.1 §2.14.1 transforms a light's position
+//                               transform was loaded: GL 2.1 §2.14.2 transforms a light's position
 //                               by the modelview current when it is specified)
 //   normals-inverted            every normal negated (vertex and facet normals)
 //   normal-matrix-modelview     normals carried by the modelview's upper 3x3 itself instead of
@@ -50,8 +50,10 @@
 // "changes" them), the image agrees with the entry (within one step) at a fraction of at
 // least `minConsistency`. A renderer that really made mistake X agrees with X's render
 // wherever X changes anything; a chance match (a stray pixel that happens to equal X's value
-// at one sliver) agrees with X almost nowhere else. Entries are ranked supported first, then
-// by the fraction of violating pixels each explains.
+// at one sliver) agrees with X almost nowhere else. The same figure keeps an entry that only
+// draws part of the image alike (another mistake overlapping the image's own) from being named
+// when the image's mistake is not in the catalogue. Entries are ranked supported first, then by
+// the fraction of violating pixels each explains.
 //
 // What this does not do: combinations of two mistakes, or behaviours outside this list.
 #pragma once
@@ -70,15 +72,15 @@ namespace shadelab::verify {
 using SceneReloader = std::function<Scene(const std::function<void(SceneState&)>& adjust)>;
 
 // The default evidence rule: a diagnosis rests on at least 10 violating pixels, and the image
-// agrees with the entry at at least three quarters of the pixels the entry changes. The figures
-// behind it (tests/verify/diagnosis_test.cpp, tests/oracle/verify_mesa_test.cpp, 128 x 128 and
-// 96 x 96 images): every real mistake of the catalogue, drawn by the rasterizer, explains 480 to
-// 10,000 pixels and agrees at 1.000 (0.88 or more when drawn with GL's coarsest 4 subpixel
-// bits), and drawn by Mesa (llvmpipe, softpipe) at 0.98 or more; a correct image with 1 to 10
-// pixels perturbed (at edges, inside, or set to a mistake's own value) gives its best match at
-// most 10 pixels and an agreement of at most 0.004; and on a real mistake, every other entry
-// (one that draws part of the image alike) agrees at 0.68 at most, so that with the mistake's own
-// entry missing the diagnosis would be "unexplained", not a wrong name.
+// agrees with the entry at three quarters or more of the pixels the entry changes. The figures
+// behind it (tests/verify/diagnosis_test.cpp at 128 x 128, tests/oracle/verify_mesa_test.cpp at
+// 96 x 96): every real mistake of the catalogue explains 128 to 10,118 violating pixels, and
+// its entry agrees at 1.000 when the rasterizer draws it (0.88 or more with GL's coarsest 4
+// subpixel bits) and at 0.98 or more when Mesa does (llvmpipe, softpipe); a correct image with
+// 1 to 10 pixels perturbed (at edges, inside, or set to a mistake's own value) gives its best
+// match at most 10 pixels and an agreement of 0.004 at most; and on a real mistake every other
+// entry (one that draws part of the image alike) agrees at 0.68 at most, so that without the
+// mistake's own entry the diagnosis would be "unexplained" rather than a wrong name.
 inline constexpr long kDefaultMinSupport = 10;
 inline constexpr double kDefaultMinConsistency = 0.75;
 
