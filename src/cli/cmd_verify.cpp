@@ -138,9 +138,9 @@ void addVerifyCommand(CLI::App& app, CommandResult& result) {
                 "Only the verdict: do not render the catalogue of mistakes");
   cmd->add_option(
          "--min-support", a->minSupport,
-         "Fewest violating pixels a diagnosis may rest on: with fewer, or when no catalogue entry "
-         "explains that many (and agrees with the image at three quarters of the pixels it changes), the "
-         "diagnosis says there is not enough evidence")
+         "Fewest violating pixels a diagnosis may rest on: with fewer, or when no catalogue entry explains "
+         "that many, the diagnosis says there is not enough evidence (an entry is named only when the image "
+         "also agrees with it at three quarters of the pixels it changes)")
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing; the exit code is the verdict");
   auto* in = cmd->add_option_group("input", "Images from GPUs and browsers (as diff)");

@@ -136,8 +136,9 @@ bool anyMaterialHas(const Scene& scene, const std::function<bool(const MaterialF
   return false;
 }
 
-// Every GL light of the scene in GL's order (punctual lights, then each area light's emulation),
-// and through `change` a copy with each one changed.
+// The scene's lights as GL counts them: the punctual lights, then each area light's m x n
+// emulation. anyLight tests them, withLights changes every one (an area light's emulation
+// lights share its point light's parameters).
 int glLightCount(const Scene& scene) {
   int n = int(scene.lights.size());
   for (const AreaLight& a : scene.areaLights) n += a.emulationM * a.emulationN;
@@ -146,7 +147,7 @@ int glLightCount(const Scene& scene) {
 bool anyLight(const Scene& scene, const std::function<bool(const Light&)>& test) {
   if (std::any_of(scene.lights.begin(), scene.lights.end(), test)) return true;
   for (const AreaLight& a : scene.areaLights)
-    if (test(a.pointLight)) return true;  // its emulation's lights share these parameters
+    if (test(a.pointLight)) return true;
   return false;
 }
 Scene withLights(const Scene& scene, const std::function<void(Light&)>& change) {
