@@ -24,7 +24,7 @@ target_link_libraries(shadelab-mesa PRIVATE shadelab_mesa_oracle shadelab::compa
 
 # verify against Mesa's own images: zero false alarms on llvmpipe and softpipe, and the
 # mistakes GL state can express diagnosed as themselves.
-shadelab_add_gtest(oracle_verify_tests LABEL oracle SOURCES verify_mesa_test.cpp
+shadelab_add_gtest(oracle_verify_tests LABEL oracle SOURCES verify_mesa_test.cpp verify_extremes_test.cpp
   LIBS shadelab::verify shadelab_mesa_oracle ${OSMESA_LIB})
 add_test(NAME oracle_verify_tests_softpipe COMMAND oracle_verify_tests --gtest_color=no)
 set_tests_properties(oracle_verify_tests_softpipe PROPERTIES LABELS oracle ENVIRONMENT GALLIUM_DRIVER=softpipe)
