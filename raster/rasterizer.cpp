@@ -44,6 +44,8 @@ void validateOptions(const RasterOptions& o) {
   // The sample buffers take 16 bytes per sample (more with AOVs): refuse what cannot fit
   // rather than fail in the allocator.
   const double samples = double(o.viewport.width) * double(o.viewport.height) * double(o.spp);
+  if (!o.onlyRows.empty() && o.onlyRows.size() != std::size_t(o.viewport.height))
+    throw InputError("", "rows", "one entry per pixel row of the image is needed");
   if (samples > double(kMaxSamples))
     throw InputError("", "--spp",
                      std::to_string(o.viewport.width) + "x" + std::to_string(o.viewport.height) +
@@ -72,19 +74,29 @@ RenderOutput renderInArena(const Scene& scene, const RasterOptions& options) {
   const FragmentShader shader(stage);
   if (options.sampleHitCounts)
     options.sampleHitCounts->assign(std::size_t(grid.columns()) * std::size_t(grid.rows()), 0);
+  // The bands holding a wanted row (all of them without RasterOptions::onlyRows).
+  std::vector<char> bands(std::size_t(bandCount(grid)), options.onlyRows.empty() ? 1 : 0);
+  for (std::size_t fileRow = 0; fileRow < options.onlyRows.size(); ++fileRow)
+    if (options.onlyRows[fileRow]) bands[std::size_t((grid.height - 1 - int(fileRow)) / kBandPixelRows)] = 1;
   struct Factory {
     Framebuffer& framebuffer;
     const FragmentShader& shader;
     const VertexStage& stage;
     bool perspective;
     std::vector<int>* hitCounts;
+    const std::vector<char>& bands;
+    bool wantsBand(int band) const { return bands[std::size_t(band)] != 0; }
     FramebufferSink makeSink(int) {
       FramebufferSink sink(framebuffer, shader, stage.layout().count, perspective);
       sink.countHits(hitCounts);
       return sink;
     }
-  } factory{framebuffer, shader, stage, options.interpolation == Interpolation::Perspective,
-            options.sampleHitCounts};
+  } factory{framebuffer,
+            shader,
+            stage,
+            options.interpolation == Interpolation::Perspective,
+            options.sampleHitCounts,
+            bands};
   traverseScene(scene, options, stage, factory);
 
   RenderOutput out;

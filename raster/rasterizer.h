@@ -55,6 +55,11 @@ struct RasterOptions {
   FogInterpolation fogInterpolation = FogInterpolation::Coordinate;
   glm::dvec2 windowOffset{0.0, 0.0};
   int threads = 0;  // 0: TBB's current limit (the caller may set it); > 0: that many
+  // Empty: every row. Else one entry per pixel row, in file order (top first): the bands of
+  // rows (8 pixel rows each) holding no 1 are not scanned and keep the background, so a caller
+  // that needs only some rows (verify's diagnosis) pays set-up and the vertex stage, but not
+  // scan conversion, elsewhere.
+  std::vector<char> onlyRows;
   AovRequest aovs;
   bool progress = true;
   // Test hook (fill rule through the whole pipeline): when set, receives the number of

@@ -68,6 +68,7 @@ void validate(const Request& r) {
     raster::validateOptions(rasterOptions(r));
   } else {
     SHADELAB_CHECK(r.sampleHitCounts == nullptr);  // the tracer generates no fragments
+    SHADELAB_CHECK(r.onlyRows.empty());
     if (r.raster.any())
       throw InputError("", firstSetOption(r.raster),
                        "applies to --method flat, gouraud and phong only, not to trace; drop it");
@@ -108,6 +109,7 @@ raster::RasterOptions rasterOptions(const Request& r) {
   o.fogInterpolation = r.raster.fogInterpolation.value_or(o.fogInterpolation);
   o.windowOffset = r.raster.windowOffset.value_or(o.windowOffset);
   o.sampleHitCounts = r.sampleHitCounts;
+  o.onlyRows = r.onlyRows;
   return o;
 }
 

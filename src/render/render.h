@@ -87,6 +87,10 @@ struct Request {
   // fragments generated at each sample before the depth test, row-major over the sample grid
   // in GL rows. Not an option of the command line; setting it on a trace request is a bug.
   std::vector<int>* sampleHitCounts = nullptr;
+  // Raster methods only (raster::RasterOptions::onlyRows): empty, or one entry per file row, 1
+  // where the image is needed (the rest may keep the background). Not an option of the
+  // command line: verify's diagnosis draws its catalogue entries only where it examines them.
+  std::vector<char> onlyRows;
 };
 
 // "trace", "flat", "gouraud", "phong".

@@ -1,9 +1,11 @@
 // verify's cost against its peer, one rasterizer render of the same scene, in the same run: a
 // ~100k-triangle sphere at 1024x1024, Gouraud. BM_Render is the peer; BM_Verdict builds the
-// envelope and judges a correct image (the goal: at most 3x the peer); BM_Diagnosis renders
+// envelope and judges a correct image (the goal: at most 2x the peer); BM_Diagnosis renders
 // the catalogue for an image with a mistake (flat shading where Gouraud is claimed: on this
 // finely tessellated sphere affine interpolation stays inside the envelope); its counter
-// seconds_per_render is the cost of one catalogue entry (the goal: at most one render each).
+// seconds_per_render is the cost of one catalogue entry (the goal: at most half a render each).
+#include <malloc.h>
+
 #include <benchmark/benchmark.h>
 
 #include "src/analysis/verify/verify.h"
@@ -70,14 +72,14 @@ void BM_Diagnosis(benchmark::State& state) {
   const verify::VerifyOptions o = options();
   const verify::Envelope envelope = verify::buildEnvelope(benchScene(), o.envelope);
   const verify::Verdict verdict = verify::judge(envelope, image);
+  const Image correct = verify::renderAsDrawn(benchScene(), o.envelope);
   // Every violating pixel counts: the catalogue is rendered whatever their number.
   verify::DiagnosisRule rule;
   rule.minSupport = 1;
   int renders = 0;
   double seconds = 0;
   for (auto _ : state) {
-    const verify::Diagnosis d =
-        verify::diagnose(benchScene(), {}, o.envelope, image, verdict, envelope.asDrawn, rule);
+    const verify::Diagnosis d = verify::diagnose(benchScene(), {}, o.envelope, image, verdict, correct, rule);
     renders = d.renders;
     seconds = d.seconds;
   }
@@ -105,4 +107,15 @@ BENCHMARK(BM_Diagnosis)->Unit(benchmark::kMillisecond)->UseRealTime()->Iteration
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// The shadelab executable's malloc policy (src/cli/shadelab.cpp): freed blocks up to 32 MiB are
+// reused rather than returned, so a verdict's or an entry's buffers cost what they cost in the
+// command, not a fresh set of page faults per iteration.
+int main(int argc, char** argv) {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -527,8 +527,10 @@ TEST(Diagnosis, EntriesThatCannotDifferAreNotRendered) {
     const Scene s = load(name);
     const VerifyOptions o = optionsFor(render::Method::Gouraud);
     Image wrong = renderWith(s, render::Method::Gouraud);
-    for (int y = 0; y < 8; ++y)
-      for (int x = 0; x < 8; ++x) wrong.at(x, y, 0) = wrong.at(x, y, 2) = 1.0f;  // a magenta corner
+    // A magenta column down the left side: violating pixels in every band of rows, so the
+    // entries are drawn and scored over the whole height (catalogue.h, Diagnosis::examinedRows).
+    for (int y = 0; y < wrong.height(); ++y)
+      for (int x = 0; x < 4; ++x) wrong.at(x, y, 0) = wrong.at(x, y, 2) = 1.0f;
     const VerifyResult v = verifyImage(s, {}, o, wrong);
     EXPECT_TRUE(v.diagnosis.has_value()) << name;
     const Explanation* e = v.diagnosis ? entry(*v.diagnosis, id) : nullptr;

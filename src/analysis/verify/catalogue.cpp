@@ -13,6 +13,7 @@
 
 #include "src/analysis/compare/image_inputs.h"
 #include "src/core/math/vecmath.h"
+#include "src/core/util/check.h"
 #include "src/core/shading/features.h"
 #include "src/core/shading/shading_context.h"
 #include "src/core/util/error.h"
@@ -57,10 +58,12 @@ Image renderScene(const Scene& scene, const EnvelopeOptions& o, const RequestSwi
   return render::render(scene, r).color;
 }
 
-// The 8-bit codes of an image's R, G, B, pixel by pixel.
-std::vector<std::uint8_t> codesOf(const Image& img) {
+// The 8-bit codes of an image's R, G, B, pixel by pixel, on the rows set in `rows` (the
+// others 0).
+std::vector<std::uint8_t> codesOf(const Image& img, const std::vector<char>& rows) {
   std::vector<std::uint8_t> codes(std::size_t(img.width()) * std::size_t(img.height()) * 3);
   tbb::parallel_for(0, img.height(), [&](int y) {
+    if (!rows[std::size_t(y)]) return;
     for (int x = 0; x < img.width(); ++x) {
       const float* p = img.pixel(x, y);
       for (int c = 0; c < 3; ++c)
@@ -80,20 +83,25 @@ struct Counts {
   long explained = 0, differing = 0, agreeing = 0;
 };
 
-// One entry's figures against the image (integer sums: the same on any thread count).
+// One entry's figures against the image, on the examined rows (integer sums: the same on any
+// thread count).
 Counts score(const std::vector<std::uint8_t>& variant, const std::vector<std::uint8_t>& correct,
-             const std::vector<std::uint8_t>& image, const std::vector<float>& excess) {
+             const std::vector<std::uint8_t>& image, const std::vector<float>& excess, int width,
+             const std::vector<char>& rows) {
   return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, excess.size(), 4096), Counts{},
+      tbb::blocked_range<std::size_t>(0, rows.size(), 8), Counts{},
       [&](const tbb::blocked_range<std::size_t>& range, Counts c) {
-        for (std::size_t i = range.begin(); i != range.end(); ++i) {
-          const std::uint8_t* v = &variant[3 * i];
-          const bool agrees = within1(v, &image[3 * i]);
-          if (!within1(v, &correct[3 * i])) {
-            ++c.differing;
-            if (agrees) ++c.agreeing;
+        for (std::size_t y = range.begin(); y != range.end(); ++y) {
+          if (!rows[y]) continue;
+          for (std::size_t i = y * std::size_t(width); i < (y + 1) * std::size_t(width); ++i) {
+            const std::uint8_t* v = &variant[3 * i];
+            const bool agrees = within1(v, &image[3 * i]);
+            if (!within1(v, &correct[3 * i])) {
+              ++c.differing;
+              if (agrees) ++c.agreeing;
+            }
+            if (excess[i] > 0.0f && agrees) ++c.explained;
           }
-          if (excess[i] > 0.0f && agrees) ++c.explained;
         }
         return c;
       },
@@ -569,9 +577,43 @@ Diagnosis diagnose(const Scene& scene, const SceneReloader& reload, const Envelo
     d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return d;
   }
+  SHADELAB_CHECK_EQ(correct.width(), image.width());
+  SHADELAB_CHECK_EQ(correct.height(), image.height());
   EnvelopeOptions quiet = options;
   quiet.progress = false;
-  const std::vector<std::uint8_t> correctCodes = codesOf(correct), imageCodes = codesOf(image);
+  // The rows to draw and score the entries on: the bands (8 rows, the rasterizer's) holding
+  // violating pixels; past a quarter of the image's bands (at least 8), an evenly spaced choice
+  // of them, so an entry costs its vertex stage and set-up but only part of its scan
+  // conversion when the whole image is wrong.
+  const int width = image.width(), height = image.height();
+  constexpr int kBandRows = 8;
+  const int bands = (height + kBandRows - 1) / kBandRows;
+  std::vector<long> violatingInBand(std::size_t(bands), 0);
+  for (std::size_t i = 0; i < verdict.excess.size(); ++i)
+    if (verdict.excess[i] > 0.0f) {
+      const int glRow = height - 1 - int(i / std::size_t(width));
+      ++violatingInBand[std::size_t(glRow / kBandRows)];
+    }
+  std::vector<int> withViolations;
+  for (int b = 0; b < bands; ++b)
+    if (violatingInBand[std::size_t(b)] > 0) withViolations.push_back(b);
+  const std::size_t maxBands = std::size_t(std::max(8, (bands + 3) / 4));
+  std::vector<int> chosen = withViolations;
+  if (chosen.size() > maxBands) {
+    chosen.clear();
+    for (std::size_t k = 0; k < maxBands; ++k)
+      chosen.push_back(withViolations[k * withViolations.size() / maxBands]);
+  }
+  std::vector<char> rows(std::size_t(height), 0);
+  for (int b : chosen) {
+    d.examinedViolating += violatingInBand[std::size_t(b)];
+    for (int glRow = b * kBandRows; glRow < std::min(height, (b + 1) * kBandRows); ++glRow)
+      rows[std::size_t(height - 1 - glRow)] = 1;
+  }
+  d.rows = height;
+  d.examinedRows = int(std::count(rows.begin(), rows.end(), char(1)));
+  if (d.examinedRows < height) quiet.onlyRows = rows;
+  const std::vector<std::uint8_t> correctCodes = codesOf(correct, rows), imageCodes = codesOf(image, rows);
   std::vector<Candidate> list = candidates(scene, reload, quiet, correct);
 
   // The request switches first, in one call; then every other entry as it comes.
@@ -593,23 +635,24 @@ Diagnosis diagnose(const Scene& scene, const SceneReloader& reload, const Envelo
     }
     std::vector<std::uint8_t> variant;
     if (c.requestSwitch) {
-      variant = codesOf(switched[nextSwitched]);
+      variant = codesOf(switched[nextSwitched], rows);
       switched[nextSwitched++] = Image();
     } else {
-      variant = codesOf(c.image());
+      variant = codesOf(c.image(), rows);
     }
     ++d.renders;
-    const Counts counts = score(variant, correctCodes, imageCodes, verdict.excess);
+    const Counts counts = score(variant, correctCodes, imageCodes, verdict.excess, width, rows);
     e.explained = counts.explained;
     e.differing = counts.differing;
     e.agreeing = counts.agreeing;
     if (e.differing == 0) {
       e.status = EntryStatus::Indistinguishable;
-      e.note = "changes no pixel of this scene";
+      e.note = d.examinedRows < d.rows ? "changes no pixel of the rows examined"
+                                       : "changes no pixel of this scene";
       others.push_back(e);
       continue;
     }
-    e.fraction = d.violating ? double(e.explained) / double(d.violating) : 0.0;
+    e.fraction = d.examinedViolating ? double(e.explained) / double(d.examinedViolating) : 0.0;
     e.consistency = double(e.agreeing) / double(e.differing);
     e.supported = e.explained >= rule.minSupport && e.consistency >= rule.minConsistency;
     ranked.push_back(e);
@@ -698,6 +741,13 @@ std::string describe(const Diagnosis& d, int top) {
       s += "  unexplained: no catalogue entry explains the " +
            plural(d.violating, "violating pixel", "violating pixels") + " with " + ruleText + "\n";
       break;
+  }
+  if (d.examinedRows > 0 && d.examinedRows < d.rows) {
+    std::snprintf(line, sizeof line,
+                  "  (the catalogue drawn and scored on %d of the %d rows, bands of 8 spread over the image: "
+                  "%ld of the %ld violating pixels)\n",
+                  d.examinedRows, d.rows, d.examinedViolating, d.violating);
+    s += line;
   }
   int shown = 0;
   bool belowShown = false;

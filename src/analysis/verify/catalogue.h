@@ -118,6 +118,11 @@ const char* diagnosisStatusName(DiagnosisStatus status);  // "diagnosed", "not-e
 struct Diagnosis {
   std::vector<Explanation> ranked;  // Ranked entries (supported first, best first), then the others
   long violating = 0;
+  // The rows the entries were drawn and scored on: every band of 8 rows holding a violating
+  // pixel, or an evenly spaced choice of at most a quarter of the image's bands (at least 8)
+  // among them; the violating pixels there. Every count of an Explanation is over these rows.
+  int examinedRows = 0, rows = 0;
+  long examinedViolating = 0;
   DiagnosisRule rule;
   DiagnosisStatus status = DiagnosisStatus::Unexplained;
   int renders = 0;  // the catalogue's renders

@@ -50,6 +50,7 @@ render::Request envelopeRequest(const EnvelopeOptions& o, glm::dvec2 offset) {
   r.progress = o.progress;
   r.raster.evaluation = render::Evaluation::Direct;
   r.raster.interpolation = render::Interpolation::Perspective;
+  r.onlyRows = o.onlyRows;
   if (offset != glm::dvec2(0.0)) r.raster.windowOffset = offset;
   return r;
 }

@@ -84,6 +84,9 @@ struct EnvelopeOptions {
   bool allowAffine = false;  // also admit screen-space interpolation (GL_FASTEST)
   EnvelopeKind kind = EnvelopeKind::Traversal;
   bool floatPipeline = true;  // traversal: widen by the float32 vertex pipeline's error bound
+  // The catalogue's renders (envelopeRequest): empty, or one entry per file row, 1 where the
+  // diagnosis examines the image (render::Request::onlyRows).
+  std::vector<char> onlyRows;
 };
 
 // Throws InputError for options buildEnvelope would refuse (method trace, sizes, samples).

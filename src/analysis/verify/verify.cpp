@@ -98,6 +98,9 @@ nlohmann::json toJson(const VerifyResult& r, const VerifyOptions& o, const std::
         {"status", diagnosisStatusName(d.status)},
         {"diagnosed", diagnosed ? json(d.ranked.front().entry.id) : json(nullptr)},
         {"rule", {{"min_support_pixels", d.rule.minSupport}, {"min_consistency", d.rule.minConsistency}}},
+        {"examined_rows", d.examinedRows},
+        {"rows", d.rows},
+        {"examined_violating", d.examinedViolating},
         {"entries", entries}};
   }
   return j;

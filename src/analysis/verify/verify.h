@@ -5,18 +5,25 @@
 //
 // JSON: scene, image, method, spp, width, height, pixels, violating, violating_percent,
 // max_excess_steps, tolerate_percent, result ("conformant" | "within-tolerance" |
-// "not-conformant"), exit_code, worst[{x, y, channel, value_code, admitted[lo, hi],
-// excess_steps}], envelope{renders, min_subpixel_bits, snapping_radius_px, offsets_px[[x, y]],
-// allow_affine, ambiguous_pixels, seconds}, diagnosis (absent when conformant or not asked){renders, seconds,
+// "not-conformant"), exit_code, worst[{x, y, channel, value_code, admitted[lo, hi] (of the
+// admitted range nearest the pixel's colour), excess_steps}], envelope{kind ("traversal" |
+// "renders"), renders (0 for traversal), min_subpixel_bits, snapping_radius_px, max_radius_px
+// (the largest vertex displacement radius used), float_pipeline (whether the float32 bound was
+// added), float_window_px (its largest part of a radius), color_slack (colours widened for
+// eye-position error), wide (float_window_px above 1/16 pixel), candidates (traversal: records
+// kept), offsets_px[[x, y]] (renders only), allow_affine, ambiguous_pixels, seconds},
+// diagnosis (absent when conformant or not asked){renders, seconds,
 // status ("diagnosed" | "not-enough-evidence" | "unexplained", catalogue.h), diagnosed (the
 // id of the diagnosis when the status is "diagnosed", else null), rule{min_support_pixels,
 // min_consistency} (an entry is supported when explained_pixels >= min_support_pixels and
 // consistency >= min_consistency; the diagnosis needs at least min_support_pixels violating
-// pixels and one supported entry), entries[{id, description, status ("ranked" |
-// "not-applicable" | "indistinguishable"), explained_pixels, explained_fraction,
-// differing_pixels (the pixels the entry changes), agreeing_pixels (of those, where the image
-// agrees with the entry), consistency (agreeing_pixels / differing_pixels), supported, note}]},
-// ranked entries first (supported first, then by explained_fraction).
+// pixels and one supported entry), examined_rows, rows, examined_violating (the rows the
+// entries were drawn and scored on, catalogue.h Diagnosis, and the violating pixels there),
+// entries[{id, description, status ("ranked" | "not-applicable" | "indistinguishable"),
+// explained_pixels, explained_fraction (of examined_violating), differing_pixels (the pixels the
+// entry changes), agreeing_pixels (of those, where the image agrees with the entry),
+// consistency (agreeing_pixels / differing_pixels), supported, note}]}, ranked entries first
+// (supported first, then by explained_fraction).
 #pragma once
 
 #include <optional>
