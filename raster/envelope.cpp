@@ -17,6 +17,7 @@
 #include "raster/scene_traversal.h"
 #include "raster/shading.h"
 #include "src/core/scene/float_precision.h"
+#include "src/core/util/large_allocator.h"
 #include "src/core/util/check.h"
 
 namespace shadelab::raster {
@@ -101,10 +102,21 @@ struct NearEdges {
   int count = 0;
 };
 
-// One band's candidates.
+// One band's candidates: a slice of the envelope's arena, then, past it, its own vector.
 struct BandRecords {
-  std::vector<Record> records;
+  Record* slice = nullptr;
+  std::size_t capacity = 0, count = 0;
+  std::vector<Record> overflow;
   std::vector<NearEdges> near;
+
+  const Record& operator[](std::size_t i) const { return i < capacity ? slice[i] : overflow[i - capacity]; }
+  std::int32_t push(const Record& r) {
+    if (count < capacity)
+      slice[count] = r;
+    else
+      overflow.push_back(r);
+    return std::int32_t(count++);
+  }
 };
 
 struct Range {
@@ -130,7 +142,7 @@ struct Shared {
   double colorSlack = 0;
   double fogSlack = 0;  // the fog coordinate's float error (an eye distance)
   std::vector<BandRecords>* bandRecords = nullptr;
-  std::vector<SampleHead>* heads = nullptr;  // per sample (GL rows)
+  std::vector<SampleHead, LargeAllocator<SampleHead>>* heads = nullptr;  // per sample (GL rows)
 };
 
 // The envelope sink: every candidate of its band's samples.
@@ -230,8 +242,7 @@ class EnvelopeSink {
       }
       std::int32_t& head = slot.head;
       rec.next = head;
-      head = std::int32_t(band_->records.size());
-      band_->records.push_back(rec);
+      head = band_->push(rec);
     }
   }
 
@@ -554,7 +565,7 @@ struct EdgeTable {
 // Appends them to `out`.
 void resolveSample(const BandRecords& band, std::int32_t head, const EdgeTable& edges,
                    const glm::dvec3& background, std::vector<ColorRange>& out) {
-  const std::vector<Record>& records = band.records;
+  const BandRecords& records = band;
   constexpr std::size_t kInline = 32;
   const Record* list[kInline];
   std::size_t n = 0;
@@ -777,16 +788,17 @@ SampleEnvelope buildInArena(const Scene& scene, const RasterOptions& requested,
   out.colorSlack = shared.colorSlack;
 
   const std::size_t samples = std::size_t(grid.columns()) * std::size_t(grid.rows());
+  // Each band's candidates in a slice of one arena, room for 1.25 a sample (more go to the
+  // band's own vector): huge pages, and no copying as the bands fill.
   std::vector<BandRecords> bandRecords(std::size_t(bandCount(grid)));
-  {
-    // Room for about 1.25 candidates per sample, so the bands seldom grow their arrays.
-    const std::size_t perBand = std::size_t(bandSampleRows(grid)) * std::size_t(grid.columns());
-    tbb::parallel_for(std::size_t(0), bandRecords.size(), [&](std::size_t b) {
-      bandRecords[b].records.reserve(perBand + perBand / 4);
-      bandRecords[b].near.reserve(perBand / 4);
-    });
+  const std::size_t perBand = std::size_t(bandSampleRows(grid)) * std::size_t(grid.columns());
+  const std::size_t slice = perBand + perBand / 4;
+  LargeBlock<Record> arena(slice * bandRecords.size());
+  for (std::size_t b = 0; b < bandRecords.size(); ++b) {
+    bandRecords[b].slice = arena.data() + b * slice;
+    bandRecords[b].capacity = slice;
   }
-  std::vector<SampleHead> heads(samples);
+  std::vector<SampleHead, LargeAllocator<SampleHead>> heads(samples);
   shared.stage = &stage;
   shared.shader = &shader;
   shared.grid = grid;
@@ -806,18 +818,17 @@ SampleEnvelope buildInArena(const Scene& scene, const RasterOptions& requested,
 
   // Resolve, pixel row by pixel row (file rows), each row's ranges gathered on its own.
   const int k = grid.k;
-  out.rows.resize(std::size_t(grid.height));
+  out.allocate(grid.width, grid.height, std::size_t(grid.width) + std::size_t(grid.width) / 2 + 8);
   std::vector<long> rowAmbiguous(std::size_t(grid.height), 0);
   const int bandRows = bandSampleRows(grid);
   // By bands of pixel rows: a band's candidates (a few hundred kilobytes) stay in the cache
   // while its samples, which reach them in no particular order, are resolved.
   const int bandPixelRows = bandRows / k;
-  auto resolveRow = [&](int y, std::vector<ColorRange>& sampleRanges) {
+  auto resolveRow = [&](int y, std::vector<ColorRange>& ranges, std::vector<ColorRange>& sampleRanges) {
     const int glRow = grid.height - 1 - y;
-    SampleEnvelope::Row& row = out.rows[std::size_t(y)];
-    row.first.assign(std::size_t(grid.width) + 1, 0);
-    std::vector<ColorRange>& ranges = row.ranges;
-    ranges.reserve(std::size_t(grid.width) + std::size_t(grid.width) / 8);
+    std::uint32_t* first = out.rowFirst(y);
+    first[0] = 0;
+    ranges.clear();
     for (int x = 0; x < grid.width; ++x) {
       const std::size_t begin = ranges.size();
       if (k == 1) {
@@ -852,27 +863,42 @@ SampleEnvelope buildInArena(const Scene& scene, const RasterOptions& requested,
       }
       const std::size_t end = tidy(ranges, begin);
       if (end - begin > 1) ++rowAmbiguous[std::size_t(y)];
-      row.first[std::size_t(x) + 1] = std::uint32_t(end);
+      first[x + 1] = std::uint32_t(end);
     }
+    // Into the row's slice of the arena, or its own vector when it does not fit.
+    if (ranges.size() <= out.rowCapacity())
+      std::copy(ranges.begin(), ranges.end(), out.rowSlice(y));
+    else
+      out.spill(y) = ranges;
   };
   std::vector<std::int32_t> touched(std::size_t(bandCount(grid)), 0);
   tbb::parallel_for(0, bandCount(grid), [&](int band) {
     // The band's candidates were written chunk by chunk, long before: read them in order once
     // (memory streams sequentially) so that the samples' jumps among them hit the cache.
     std::int32_t sum = 0;
-    for (const Record& r : bandRecords[std::size_t(band)].records) sum += r.next;
+    const BandRecords& records = bandRecords[std::size_t(band)];
+    for (std::size_t i = 0; i < records.count; ++i) sum += records[i].next;
     touched[std::size_t(band)] = sum;
-    std::vector<ColorRange> sampleRanges;
+    std::vector<ColorRange> ranges, sampleRanges;
     // Band b holds GL pixel rows [b R, (b + 1) R): file rows H - 1 - glRow.
     for (int glRow = band * bandPixelRows; glRow < std::min(grid.height, (band + 1) * bandPixelRows); ++glRow)
-      resolveRow(grid.height - 1 - glRow, sampleRanges);
+      resolveRow(grid.height - 1 - glRow, ranges, sampleRanges);
   });
   for (long a : rowAmbiguous) out.ambiguousPixels += a;
-  for (const auto& band : bandRecords) out.candidates += long(band.records.size());
+  for (const auto& band : bandRecords) out.candidates += long(band.count);
   return out;
 }
 
 }  // namespace
+
+void SampleEnvelope::allocate(int w, int h, std::size_t rowCapacity) {
+  width = w;
+  height = h;
+  rowCapacity_ = rowCapacity;
+  first_ = LargeBlock<std::uint32_t>(std::size_t(h) * (std::size_t(w) + 1));
+  arena_ = LargeBlock<ColorRange>(std::size_t(h) * rowCapacity);
+  spill_.assign(std::size_t(h), {});
+}
 
 SampleEnvelope buildSampleEnvelope(const Scene& scene, const RasterOptions& options,
                                    const EnvelopeFreedoms& freedoms) {

@@ -65,6 +65,7 @@
 #include <vector>
 
 #include "raster/rasterizer.h"
+#include "src/core/util/large_allocator.h"
 
 namespace shadelab::raster {
 
@@ -84,26 +85,35 @@ inline constexpr double kColorRangeUnit = 1.0 / 65535.0;
 
 struct SampleEnvelope {
   int width = 0, height = 0;
-  // File row y (top first): pixel x admits rows[y].ranges[first[x] .. first[x + 1]).
-  struct Row {
-    std::vector<std::uint32_t> first;  // width + 1 entries
-    std::vector<ColorRange> ranges;
-  };
-  std::vector<Row> rows;
   long ambiguousPixels = 0;     // pixels admitting more than one range
   double maxRadiusPx = 0;       // the largest vertex radius used
   double maxFloatWindowPx = 0;  // the float32 pipeline's part of it
   double colorSlack = 0;        // the widening of every colour for eye-position error
   long candidates = 0;          // candidate records kept
 
-  const ColorRange* begin(int x, int y) const {
-    const Row& r = rows[std::size_t(y)];
-    return r.ranges.data() + r.first[std::size_t(x)];
+  // Pixel (x, y) (file rows, top first) admits the ranges [begin, end).
+  const ColorRange* begin(int x, int y) const { return rowData(y) + first_[index(x, y)]; }
+  const ColorRange* end(int x, int y) const { return rowData(y) + first_[index(x, y) + 1]; }
+  std::size_t count(int x, int y) const { return std::size_t(end(x, y) - begin(x, y)); }
+
+  // Storage, filled by buildSampleEnvelope: each row's ranges in its slice of one arena (room
+  // for rowCapacity ranges, huge pages where offered), or, past that, in its own vector.
+  void allocate(int w, int h, std::size_t rowCapacity);
+  ColorRange* rowSlice(int y) const { return arena_.data() + std::size_t(y) * rowCapacity_; }
+  std::size_t rowCapacity() const { return rowCapacity_; }
+  std::vector<ColorRange>& spill(int y) { return spill_[std::size_t(y)]; }
+  std::uint32_t* rowFirst(int y) const { return first_.data() + index(0, y); }
+
+ private:
+  std::size_t index(int x, int y) const { return std::size_t(y) * (std::size_t(width) + 1) + std::size_t(x); }
+  const ColorRange* rowData(int y) const {
+    const std::vector<ColorRange>& s = spill_[std::size_t(y)];
+    return s.empty() ? rowSlice(y) : s.data();
   }
-  const ColorRange* end(int x, int y) const {
-    const Row& r = rows[std::size_t(y)];
-    return r.ranges.data() + r.first[std::size_t(x) + 1];
-  }
+  LargeBlock<std::uint32_t> first_;  // (width + 1) per row, offsets into the row's ranges
+  LargeBlock<ColorRange> arena_;
+  std::size_t rowCapacity_ = 0;
+  std::vector<std::vector<ColorRange>> spill_;
 };
 
 // `options`: the viewport, spp, shading (flat, Gouraud, Phong), threads and progress of the

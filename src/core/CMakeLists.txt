@@ -6,7 +6,7 @@
 # Import Library, Debian 12's libassimp-dev (5.2).
 find_package(assimp 5.2 REQUIRED)
 add_library(shadelab_core STATIC
-  util/error.cpp util/atomic_file.cpp util/progress.cpp util/frame_times.cpp
+  util/error.cpp util/atomic_file.cpp util/large_allocator.cpp util/progress.cpp util/frame_times.cpp
   camera/camera.cpp camera/float_pipeline.cpp
   image/image.cpp image/image_io.cpp image/aov.cpp image/png_writer.cpp image/exr_writer.cpp
   image/oiio_module_loader.cpp

@@ -197,16 +197,15 @@ TEST(TraversalEnvelope, IdenticalForAnyThreadCount) {
   one.threads = 1;
   two.threads = 2;
   const Envelope a = buildEnvelope(s, one), b = buildEnvelope(s, two);
-  ASSERT_EQ(a.ranges.rows.size(), b.ranges.rows.size());
-  for (std::size_t y = 0; y < a.ranges.rows.size(); ++y) {
-    EXPECT_EQ(a.ranges.rows[y].first, b.ranges.rows[y].first);
-    ASSERT_EQ(a.ranges.rows[y].ranges.size(), b.ranges.rows[y].ranges.size());
-    for (std::size_t i = 0; i < a.ranges.rows[y].ranges.size(); ++i)
-      for (int c = 0; c < 3; ++c) {
-        EXPECT_EQ(a.ranges.rows[y].ranges[i].lo[c], b.ranges.rows[y].ranges[i].lo[c]);
-        EXPECT_EQ(a.ranges.rows[y].ranges[i].hi[c], b.ranges.rows[y].ranges[i].hi[c]);
-      }
-  }
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 80; ++x) {
+      ASSERT_EQ(a.ranges.count(x, y), b.ranges.count(x, y));
+      for (std::size_t i = 0; i < a.ranges.count(x, y); ++i)
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_EQ(a.ranges.begin(x, y)[i].lo[c], b.ranges.begin(x, y)[i].lo[c]);
+          EXPECT_EQ(a.ranges.begin(x, y)[i].hi[c], b.ranges.begin(x, y)[i].hi[c]);
+        }
+    }
   EXPECT_EQ(a.ambiguousPixels, b.ambiguousPixels);
 }
 

@@ -120,7 +120,7 @@ struct Envelope {
   // admits the codes [round(255 lo) - 1, round(255 hi) + 1] (rangeCodes). Empty for renders,
   // whose pixels admit lowCodes..highCodes.
   render::SampleEnvelope ranges;
-  bool hasRanges() const { return !ranges.rows.empty(); }
+  bool hasRanges() const { return ranges.width > 0; }
 };
 
 // The admitted 8-bit codes of one traversal range, R, G, B.
