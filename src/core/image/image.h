@@ -1,4 +1,6 @@
-// A float image with named channels, rows stored top row first (as files store them).
+// A float image with named channels, rows stored top row first (as files store them). Its
+// samples live in a LargeAllocator buffer (src/core/util/large_allocator.h): a frame-sized image
+// is its own huge-page mapping, reused from one frame to the next.
 //
 // Renderers write GL row j (counted from the bottom) to image row fileRowFromGlRow(j, H)
 // (camera.h); everything downstream (I/O, comparison, heatmaps) works in file rows.
@@ -8,10 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "src/core/util/large_allocator.h"
+
 namespace shadelab {
 
 class Image {
  public:
+  using Buffer = std::vector<float, LargeAllocator<float>>;
   Image() = default;
   Image(int width, int height, std::vector<std::string> channelNames, float fill = 0.0f);
   static Image rgb(int width, int height, float fill = 0.0f) {
@@ -30,8 +35,8 @@ class Image {
   float at(int x, int y, int c) const { return data_[index(x, y, c)]; }
   float* pixel(int x, int y) { return &data_[index(x, y, 0)]; }
   const float* pixel(int x, int y) const { return &data_[index(x, y, 0)]; }
-  std::vector<float>& data() { return data_; }
-  const std::vector<float>& data() const { return data_; }
+  Buffer& data() { return data_; }
+  const Buffer& data() const { return data_; }
 
  private:
   std::size_t index(int x, int y, int c) const {
@@ -39,7 +44,7 @@ class Image {
   }
   int width_ = 0, height_ = 0;
   std::vector<std::string> names_;
-  std::vector<float> data_;
+  Buffer data_;
 };
 
 // What a renderer produces: the colour image, and the AOVs it was asked for, each a

@@ -2,7 +2,9 @@
 
 #include <sys/mman.h>
 
+#include <array>
 #include <cstdint>
+#include <mutex>
 
 namespace shadelab {
 
@@ -14,12 +16,42 @@ std::size_t mappedLength(std::size_t bytes) {
   return (bytes + kHugePage - 1) / kHugePage * kHugePage;
 }
 
+// A few freed mappings kept for the next allocation of the same length (a renderer's frame
+// after frame, the catalogue's entry after entry), so that they keep their pages instead of
+// faulting fresh ones in: at most kCachedMappings of them and kCachedBytes in all.
+constexpr std::size_t kCachedMappings = 8;
+constexpr std::size_t kCachedBytes = std::size_t(512) << 20;
+struct Cache {
+  std::mutex mutex;
+  std::array<std::pair<void*, std::size_t>, kCachedMappings> entries{};
+  std::size_t bytes = 0;
+  ~Cache() {
+    for (auto& [p, length] : entries)
+      if (p) munmap(p, length);
+  }
+};
+Cache& cache() {
+  static Cache c;
+  return c;
+}
+
 }  // namespace
 
 void* allocateLarge(std::size_t bytes) {
   if (bytes < kLargeAllocation) return ::operator new(bytes);
   const std::size_t length = mappedLength(bytes);
   if (length < bytes || length + kHugePage < length) throw std::bad_alloc();
+  {
+    Cache& c = cache();
+    std::lock_guard<std::mutex> lock(c.mutex);
+    for (auto& entry : c.entries)
+      if (entry.first && entry.second == length) {
+        void* p = entry.first;
+        entry = {nullptr, 0};
+        c.bytes -= length;
+        return p;
+      }
+  }
   // Map one huge page more than needed, then unmap the unaligned head and the tail, leaving
   // `length` bytes aligned to 2 MiB.
   void* raw = mmap(nullptr, length + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
@@ -40,7 +72,19 @@ void freeLarge(void* p, std::size_t bytes) noexcept {
     ::operator delete(p);
     return;
   }
-  munmap(p, mappedLength(bytes));
+  const std::size_t length = mappedLength(bytes);
+  {
+    Cache& c = cache();
+    std::lock_guard<std::mutex> lock(c.mutex);
+    if (c.bytes + length <= kCachedBytes)
+      for (auto& entry : c.entries)
+        if (!entry.first) {
+          entry = {p, length};
+          c.bytes += length;
+          return;
+        }
+  }
+  munmap(p, length);
 }
 
 }  // namespace shadelab

@@ -8,15 +8,19 @@
 // Where transparent huge pages are off ("never"), the advice is ignored and this is an
 // ordinary mapping.
 //
-// allocateLarge(bytes): at least kLargeAllocation bytes come from their own mapping (zero
-// filled, 2 MiB aligned, its length rounded up to 2 MiB); smaller ones from operator new.
+// allocateLarge(bytes): at least kLargeAllocation bytes come from their own mapping (2 MiB
+// aligned, its length rounded up to 2 MiB); smaller ones from operator new.
 // freeLarge(p, bytes) with the same size returns either. LargeAllocator<T> does the same for
 // std::vector; LargeBlock<T> is a fixed array of an implicit-lifetime type (trivially copyable,
 // trivially destructible) left uninitialised, for arrays whose every element used is written
 // before it is read. Throws std::bad_alloc when the system has no memory to give.
 //
-// What this does not do: pool or reuse mappings (each large allocation is its own mapping,
-// unmapped when freed), or promise huge pages (the kernel decides).
+// A freed mapping is kept for the next allocation of the same length (a few, up to 512 MB in
+// all), so that frame after frame reuses its pages, as the heap would. Such memory holds what
+// it last held (LargeAllocator's users initialise what they use; LargeBlock says so).
+//
+// What this does not do: promise huge pages (the kernel decides), or return kept mappings
+// before the process ends.
 #pragma once
 
 #include <algorithm>
