@@ -9,6 +9,7 @@ add_library(shadelab_core STATIC
   util/error.cpp util/atomic_file.cpp util/progress.cpp util/frame_times.cpp
   camera/camera.cpp
   image/image.cpp image/image_io.cpp image/aov.cpp image/png_writer.cpp image/exr_writer.cpp
+  image/png_reader.cpp image/exr_reader.cpp
   image/oiio_module_loader.cpp
   scene/scene.cpp scene/gltf_loader.cpp scene/gltf_json.cpp
   scene/gltf_accessor.cpp scene/gltf_fixed_function.cpp scene/gltf_polygon.cpp
@@ -19,12 +20,13 @@ target_link_libraries(shadelab_core
   PUBLIC shadelab_root shadelab_fp glm::glm TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE shadelab_warnings TinyGLTF::TinyGLTF assimp::assimp PNG::PNG OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
 
-# Image files: the core writes PNG (libpng) and OpenEXR (OpenEXR) itself, image/png_writer.h and
-# image/exr_writer.h. OpenImageIO, for every read and any other format, is not linked into the
-# core: linking it costs every process ~0.35 s of dynamic loading and static initialisers
-# (image/oiio_module_abi.h). It is the module libshadelab_oiio.so, loaded with dlopen on first
-# use and found at $SHADELAB_OIIO_MODULE, beside the executable, or at its build-tree path
-# (image/oiio_module_loader.h). Whatever links the core builds the module too.
+# Image files: the core writes and reads PNG (libpng) and OpenEXR (OpenEXR) itself,
+# image/png_writer.h, image/png_reader.h, image/exr_writer.h and image/exr_reader.h. OpenImageIO,
+# for any other format, is not linked into the core: linking it costs every process ~0.35 s of
+# dynamic loading and static initialisers (image/oiio_module_abi.h). It is the module
+# libshadelab_oiio.so, loaded with dlopen on first use and found at $SHADELAB_OIIO_MODULE, beside
+# the executable, or at its build-tree path (image/oiio_module_loader.h). Whatever links the core
+# builds the module too.
 add_library(shadelab_oiio MODULE image/oiio_module.cpp)
 target_link_libraries(shadelab_oiio PRIVATE shadelab_root shadelab_fp shadelab_warnings PkgConfig::OIIO)
 set_target_properties(shadelab_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

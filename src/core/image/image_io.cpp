@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -14,8 +15,10 @@
 #include <new>
 #include <vector>
 
+#include "src/core/image/exr_reader.h"
 #include "src/core/image/exr_writer.h"
 #include "src/core/image/oiio_module_loader.h"
+#include "src/core/image/png_reader.h"
 #include "src/core/image/png_writer.h"
 #include "src/core/util/atomic_file.h"
 #include "src/core/util/error.h"
@@ -38,68 +41,6 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-std::uint64_t readLe(const std::string& b, std::size_t at, int bytes) {
-  std::uint64_t v = 0;
-  for (int i = bytes - 1; i >= 0; --i) v = (v << 8) | std::uint8_t(b[at + std::size_t(i)]);
-  return v;
-}
-
-// OpenEXR allocates what a header attribute's size field says before reading it, so a
-// 400-byte file can ask for gigabytes (found by tests/fuzz, crashes/image/exr-attribute-size).
-// Every attribute of the first header must fit in the file; the walk stops at the header's
-// end or after the first 4 MiB (headers are far smaller).
-void checkExrAttributeSizes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string b(std::size_t(4) << 20, '\0');
-  in.read(b.data(), std::streamsize(b.size()));
-  b.resize(std::size_t(in.gcount()));
-  std::error_code ec;
-  const std::uintmax_t fileSize = fs::file_size(path, ec);
-  if (ec || b.size() < 8 || readLe(b, 0, 4) != 20000630u) return;
-  std::size_t pos = 8;
-  while (pos < b.size() && b[pos] != '\0') {
-    const std::size_t nameEnd = b.find('\0', pos);
-    const std::size_t typeEnd = nameEnd == std::string::npos ? nameEnd : b.find('\0', nameEnd + 1);
-    if (typeEnd == std::string::npos || typeEnd + 5 > b.size()) return;
-    const std::uint64_t size = readLe(b, typeEnd + 1, 4);
-    if (size > fileSize - (typeEnd + 5))
-      throw InputError(path, "",
-                       "cannot read the image: the OpenEXR header attribute '" +
-                           b.substr(pos, nameEnd - pos) + "' declares " + std::to_string(size) +
-                           " bytes, more than the file holds");
-    pos = typeEnd + 5 + std::size_t(size);
-  }
-}
-
-// libpng allocates what a chunk's length field says before reading it, so a 316-byte PNG can
-// ask for 1.9 GB (found by tests/fuzz, crashes/image/oom-e4c8116768f71ac452759782a91f1c2aefbc2be9).
-// Every chunk must fit in the file (length, type, data, CRC); the walk ends at IEND or at the
-// file's end.
-void checkPngChunkSizes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char signature[8] = {};
-  in.read(reinterpret_cast<char*>(signature), 8);
-  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  std::error_code ec;
-  const std::uintmax_t fileSize = fs::file_size(path, ec);
-  if (ec || !in || std::memcmp(signature, kPng, 8) != 0) return;
-  std::uintmax_t pos = 8;
-  while (pos + 8 <= fileSize) {
-    unsigned char head[8] = {};
-    in.seekg(std::streamoff(pos));
-    in.read(reinterpret_cast<char*>(head), 8);
-    if (!in) return;
-    const std::uint64_t length = (std::uint64_t(head[0]) << 24) | (head[1] << 16) | (head[2] << 8) | head[3];
-    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
-    if (length > fileSize - pos - 8 || fileSize - pos - 8 - length < 4)
-      throw InputError(path, "",
-                       "cannot read the image: the PNG chunk '" + type + "' at byte " + std::to_string(pos) +
-                           " declares " + std::to_string(length) +
-                           " bytes, more than the file holds (truncated or corrupt)");
-    if (type == "IEND") return;
-    pos += 12 + length;
-  }
-}
 }  // namespace
 
 bool isFloatFormat(const std::string& path) {
@@ -201,11 +142,13 @@ struct ReaderCloser {
 
 }  // namespace
 
-Image readImage(const std::string& path) {
+Image readImageThroughModule(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "", "no such file");
-  checkExrAttributeSizes(path);
-  checkPngChunkSizes(path);
+  // The allocations OpenImageIO would make for a lying header, refused first (png_reader.h,
+  // exr_reader.h).
+  for (const std::string& error : {exrHeaderError(path), pngChunkLayoutError(path)})
+    if (!error.empty()) throw InputError(path, "", "cannot read the image: " + error);
   const ShadelabOiioModule& oiio = oiioModule(path);
   ShadelabOiioReader* reader = nullptr;
   int width = 0, height = 0, channels = 0;
@@ -226,6 +169,29 @@ Image readImage(const std::string& path) {
   if (status != SHADELAB_OIIO_OK)
     throw InputError(path, "", std::string("reading the pixels failed: ") + oiio.lastError());
   return image;
+}
+
+Image readImage(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path, "", "no such file");
+  if (fs::is_directory(path, ec)) throw InputError(path, "", "is a folder, not an image file");
+  // The format is the file's content, not its name, as OpenImageIO found it (it tried every
+  // reader on a file its extension's reader refused): a PNG named .exr reads as PNG.
+  unsigned char magic[4] = {};
+  std::size_t got = 0;
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    got = std::fread(magic, 1, sizeof magic, f);
+    std::fclose(f);
+  } else {
+    throw InputError(path, "", std::string("cannot open it: ") + std::strerror(errno));
+  }
+  if (looksLikePng(magic, got) || looksLikeExr(magic, got)) {
+    Image image;
+    const std::string error = looksLikePng(magic, got) ? readPng(path, image) : readExr(path, image);
+    if (!error.empty()) throw InputError(path, "", "cannot read the image: " + error);
+    return image;
+  }
+  return readImageThroughModule(path);
 }
 
 std::string writeRenderOutput(const std::string& path, const RenderOutput& output) {

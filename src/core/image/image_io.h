@@ -1,9 +1,10 @@
-// Image files. PNG and OpenEXR are written by the core itself (libpng: png_writer.h; OpenEXR:
-// exr_writer.h); every read, and a write of any other format, goes through OpenImageIO, which
-// the core does not link: it is the module libshadelab_oiio.so, loaded on first use
-// (oiio_module_loader.h says where it is looked for, SHADELAB_OIIO_MODULE among them), because
-// linking OpenImageIO costs every process ~0.35 s at start-up. So a render that writes PNG or
-// OpenEXR never loads OpenImageIO.
+// Image files. PNG and OpenEXR are written and read by the core itself (libpng: png_writer.h,
+// png_reader.h; OpenEXR: exr_writer.h, exr_reader.h); a read of any other format, and a write of
+// any other format, goes through OpenImageIO, which the core does not link: it is the module
+// libshadelab_oiio.so, loaded on first use (oiio_module_loader.h says where it is looked for,
+// SHADELAB_OIIO_MODULE among them), because linking OpenImageIO costs every process ~0.35 s at
+// start-up. So a render that writes PNG or OpenEXR, and a `verify` or `diff` of PNG or OpenEXR
+// files, never loads OpenImageIO.
 //
 //  * PNG (and other 8-bit formats): round(clamp(c, 0, 1) * 255) per channel, no gamma, no sRGB
 //    transfer: pixel values are the lighting model's output as GL writes them. The PNG bytes
@@ -11,9 +12,12 @@
 //  * EXR: float32, channels as named in the Image, ZIP compression.
 // Writes are atomic (util/atomic_file.h) and deterministic: identical pixels give identical
 // bytes (no DateTime, tIME, capDate or other time of writing; no Software attribute).
-// Reads: every format as float through OIIO; a 16-bit PNG reads as value / 65535 (OIIO's
-// conversion, checked by tests/unit/image_io_test.cpp); no transfer function is applied.
-// Read errors throw InputError naming the file, as does a module that cannot be loaded.
+// Reads: every format as float, no transfer function applied; PNG and OpenEXR give the very
+// floats, channel names and order OpenImageIO 2.4 gave (a 16-bit PNG code k as
+// float(k) * (1.0f / 65535); png_reader.h and exr_reader.h say what else that means), checked
+// bit for bit against the module by tests/unit/image_readers_test.cpp. The format is found from
+// the file's first bytes, not its name. Read errors throw InputError naming the file and what is
+// wrong with it, as does a module that cannot be loaded.
 #pragma once
 
 #include <string>
@@ -29,6 +33,10 @@ unsigned char quantize8(float c);
 // with float). Throws InputError on an unknown extension or a write failure.
 void writeImage(const std::string& path, const Image& image);
 Image readImage(const std::string& path);
+// Reads any format through the OpenImageIO module, PNG and OpenEXR included: what readImage did
+// for every format before the core read PNG and OpenEXR itself, kept so that the tests can
+// compare the two bit for bit.
+Image readImageThroughModule(const std::string& path);
 
 // Whether the extension names a float format (exr, hdr, pfm, tif/tiff written as float).
 bool isFloatFormat(const std::string& path);

@@ -1,11 +1,11 @@
 // The interface between shadelab::core and its OpenImageIO module (libshadelab_oiio.so,
 // oiio_module.cpp), which image_io.cpp loads with dlopen the first time an image is read or
-// written in a format the core does not write itself (image_io.h).
+// written in a format the core does not read or write itself, PNG and OpenEXR (image_io.h).
 //
 // Why a module: linking OpenImageIO pulls in ~260 shared libraries whose relocation and static
 // initialisers cost ~0.35 s and ~130 MB at the start of every process, a `--help` included.
-// Behind dlopen, only the processes that read images (or write a format other than PNG and
-// OpenEXR) pay for it.
+// Behind dlopen, only the processes that read or write a format other than PNG and OpenEXR pay
+// for it.
 //
 // The interface is C: one exported function returns a table of function pointers. Nothing
 // crosses it but plain values, and no C++ exception: every entry catches everything and

@@ -73,8 +73,8 @@ Loaded load() {
   for (const std::string& path : candidates())
     if ((loaded.module = tryLoad(path, why))) return loaded;
   loaded.error =
-      "cannot load shadelab's OpenImageIO module, which reads every image format and writes those "
-      "other than PNG and OpenEXR (tried " +
+      "cannot load shadelab's OpenImageIO module, which reads and writes the image formats other "
+      "than PNG and OpenEXR (tried " +
       why + "). Build it (cmake --build <build folder> --target shadelab_oiio), keep " + kModuleFile +
       " beside the shadelab executable, or set " + kEnvironment + " to its path";
   return loaded;
