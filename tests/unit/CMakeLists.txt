@@ -2,7 +2,10 @@ shadelab_add_gtest(unit_tests LABEL unit SOURCES
   lighting_model_test.cpp
   camera_test.cpp
   image_io_test.cpp
-  LIBS PkgConfig::OIIO)  # the tests write and inspect files with OpenImageIO itself
+  image_readers_test.cpp ../support/image_corpus.cpp
+  # The tests write and inspect files with OpenImageIO itself, and write the readers' corpus
+  # with libpng and OpenEXR (tests/support/image_corpus.h).
+  LIBS PkgConfig::OIIO PNG::PNG ZLIB::ZLIB OpenEXR::OpenEXR)
 shadelab_add_gtest(report_unit_tests LABEL unit SOURCES svg_plot_test.cpp pareto_test.cpp LIBS shadelab::report)
 shadelab_add_gtest(artefact_measures_tests LABEL unit SOURCES artefact_measures_test.cpp LIBS shadelab::artefacts)
 # Which processes load OpenImageIO (src/core/image/oiio_module_abi.h): links the core only.
