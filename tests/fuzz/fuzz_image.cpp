@@ -1,13 +1,15 @@
-// Fuzz target: image files as `shadelab diff` and `verify` read them: readImage (OpenImageIO,
-// src/core/image/image_io.h), then the conversions of compare/image_inputs.h (--flip-y,
-// --channels RGB, --input-srgb) and a mask made from the image (--mask FILE). The file's
-// extension follows its magic bytes (PNG, OpenEXR, PPM/PGM, TIFF, HDR), else .png, so
-// OpenImageIO picks the reader a user's file of that kind would get. Every input must read or
-// throw InputError.
+// Fuzz target: image files as `shadelab diff` and `verify` read them: readImage
+// (src/core/image/image_io.h: the core's own PNG and OpenEXR readers, png_reader.h and
+// exr_reader.h, for files that begin as PNG or OpenEXR files do; OpenImageIO's module for the
+// rest), then the conversions of compare/image_inputs.h (--flip-y, --channels RGB,
+// --input-srgb) and a mask made from the image (--mask FILE). The file's extension follows its
+// magic bytes (PNG, OpenEXR, PPM/PGM, TIFF, HDR), else .png, so OpenImageIO picks the reader a
+// user's file of that kind would get. Every input must read or throw InputError.
 //
 // The leak inside OpenImageIO's error strings (ImageInput::geterror) is its own, once per
-// thread, and is suppressed (lsan.supp). OpenImageIO itself is not instrumented (a system library): the
-// coverage is shadelab's, and a memory error inside OIIO shows only where it reaches an intercepted call.
+// thread, and is suppressed (lsan.supp). libpng, OpenEXR and OpenImageIO are not instrumented
+// (system libraries): the coverage is shadelab's, and a memory error inside them shows only
+// where it reaches an intercepted call.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>

@@ -75,6 +75,34 @@ TEST(ImageReaders, CorpusReadsBitForBitAsOpenImageIoDid) {
   EXPECT_EQ(refused, 2);
 }
 
+// The fuzz seeds of tests/fuzz/corpus/image, OpenImageIO's oiiotool wrote some of them (its own
+// attributes, a MIP map with a moved window, a two-part file): read as the module reads them,
+// or refused by both.
+TEST(ImageReaders, FuzzSeedsReadAsOpenImageIoDid) {
+  int compared = 0;
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(SHADELAB_SOURCE_DIR) / "tests/fuzz/corpus/image")) {
+    const std::string path = entry.path().string();
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".png" && ext != ".exr") continue;
+    SCOPED_TRACE(path);
+    bool moduleRead = false;
+    Image viaModule;
+    try {
+      viaModule = readImageThroughModule(path);
+      moduleRead = true;
+    } catch (const InputError&) {
+    }
+    if (!moduleRead) {
+      EXPECT_THROW(readImage(path), InputError);
+      continue;
+    }
+    EXPECT_EQ(difference(readImage(path), viaModule), "");
+    ++compared;
+  }
+  EXPECT_GE(compared, 20);
+}
+
 // The format is the file's content, as OpenImageIO found it: a PNG named .exr or .tif, an
 // OpenEXR named .png.
 TEST(ImageReaders, TheContentNotTheNameChoosesTheReader) {
