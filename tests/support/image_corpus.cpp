@@ -3,6 +3,7 @@
 #include <ImfChannelList.h>
 #include <ImfDeepFrameBuffer.h>
 #include <ImfDeepScanLineOutputFile.h>
+#include <ImfDeepScanLineOutputPart.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfMultiPartOutputFile.h>
@@ -322,6 +323,40 @@ void writeMultiPartExr(const fs::path& path, std::uint32_t seed) {
   partB.writePixels(second.height);
 }
 
+// A flat part 0 and a deep part 1: OpenImageIO read part 0, as it reads any multi-part file.
+void writeFlatThenDeepExr(const fs::path& path, std::uint32_t seed) {
+  ExrSpec flat;
+  Imf::Header a = exrHeader(flat);
+  a.setName("flat");
+  a.setType(Imf::SCANLINEIMAGE);
+  // Parts share their display window.
+  Imf::Header b(Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(63, 63)),
+                Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(3, 2)));
+  b.compression() = Imf::ZIPS_COMPRESSION;
+  b.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+  b.setName("deep");
+  b.setType(Imf::DEEPSCANLINE);
+  const std::vector<Imf::Header> headers = {a, b};
+  Imf::MultiPartOutputFile out(path.c_str(), headers.data(), int(headers.size()));
+  const auto data = exrSamples(flat, seed);
+  ExrBuffers buffers(flat, data, flat.width, flat.height);
+  Imf::OutputPart partA(out, 0);
+  partA.setFrameBuffer(buffers.frame);
+  partA.writePixels(flat.height);
+  std::vector<unsigned> counts(12, 1);
+  std::vector<float> values(12, 2.5f);
+  std::vector<float*> pointers(12);
+  for (std::size_t i = 0; i < pointers.size(); ++i) pointers[i] = &values[i];
+  Imf::DeepFrameBuffer frame;
+  frame.insertSampleCountSlice(
+      Imf::Slice(Imf::UINT, reinterpret_cast<char*>(counts.data()), sizeof(unsigned), sizeof(unsigned) * 4));
+  frame.insert("Z", Imf::DeepSlice(Imf::FLOAT, reinterpret_cast<char*>(pointers.data()), sizeof(float*),
+                                   sizeof(float*) * 4, sizeof(float)));
+  Imf::DeepScanLineOutputPart partB(out, 1);
+  partB.setFrameBuffer(frame);
+  partB.writePixels(3);
+}
+
 // Deep scanline data, one or two samples per pixel: OpenImageIO's whole-image read refused it.
 void writeDeepExr(const fs::path& path) {
   const int width = 4, height = 3;
@@ -588,9 +623,11 @@ std::vector<CorpusFile> writeImageCorpus(const fs::path& dir) {
     exr(std::string(t.name) + "-mixed-piz", spec);
   }
   {
-    const fs::path path = dir / "multipart.exr";
+    const fs::path path = dir / "multipart.exr", flatThenDeep = dir / "multipart-flat-then-deep.exr";
     writeMultiPartExr(path, seed++);
+    writeFlatThenDeepExr(flatThenDeep, seed++);
     files.push_back({path.string(), true});
+    files.push_back({flatThenDeep.string(), true});
   }
   {
     const fs::path deep = dir / "deep.exr", subsampled = dir / "subsampled.exr";

@@ -4,7 +4,8 @@
 // gAMA and sRGB chunks with alpha, interlacing; OpenEXR scanline and tiled (one level, MIP and
 // RIP maps), every compression, half, float and uint samples (every half bit pattern, float
 // infinities, NaNs and denormals, uint extremes), mixed types, the channel names OpenImageIO
-// reorders, data windows away from the origin, decreasing line order, and multi-part files; and
+// reorders, data windows away from the origin, decreasing line order, and multi-part files (one
+// with a deep part after the flat one); and
 // the variants OpenImageIO refused (deep data, subsampled channels).
 //
 // What this does not do: read anything, or decide what a reader should return (the tests

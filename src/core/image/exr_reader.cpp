@@ -199,7 +199,8 @@ std::string implausibleSizes(const ExrHeaders& headers, std::uint64_t fileSize) 
     const std::string declares = "its header declares " + std::to_string(width) + " x " +
                                  std::to_string(height) + " pixels" +
                                  (headers.parts.size() > 1 ? " in part " + std::to_string(i) : std::string());
-    if (i != 0 || isDeepType(part.type) || headers.deep) continue;  // only part 0 is decoded
+    if (i != 0 || isDeepType(part.type) || (headers.deep && !headers.multipart))
+      continue;  // only part 0 is decoded, and never deep data
     const U128 decoded = U128(width) * height * part.bytesPerPixel;
     if (decoded > U128(compression.ratio) * fileSize)
       return declares + " of " + std::to_string(part.bytesPerPixel) + " bytes, more than a file of " +
@@ -320,8 +321,9 @@ std::string readExr(const std::string& path, Image& image) {
   if (ec) return "cannot read it: " + ec.message();
   const std::string sizes = implausibleSizes(headers, fileSize);
   if (!sizes.empty()) return sizes;
-  // Deep data (several samples per pixel): OpenImageIO's whole-image read refused it.
-  if (headers.complete && (headers.deep || isDeepType(headers.parts.front().type)))
+  // Deep data (several samples per pixel): OpenImageIO's whole-image read refused it. In a
+  // multi-part file the version's flag says that some part is deep; only part 0 is read.
+  if (headers.complete && ((headers.deep && !headers.multipart) || isDeepType(headers.parts.front().type)))
     return "it holds deep data (a list of samples per pixel), which shadelab does not read; flatten it to "
            "one "
            "sample per pixel first";
