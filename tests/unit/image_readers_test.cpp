@@ -281,7 +281,8 @@ std::vector<Broken> brokenFiles() {
     const std::size_t headerEnd =
         exr.find(std::string("\0\0", 2), exrAttribute(exr, "screenWindowWidth")) + 1;
     broken.push_back(
-        {"exr-cut-in-header.exr", exr.substr(0, window + 3), "the OpenEXR header attribute 'dataWindow'"});
+        {"exr-cut-in-header.exr", exr.substr(0, window + 3),
+         "the file ends at byte " + std::to_string(window + 3) + ", inside its header (truncated?)"});
     broken.push_back({"exr-cut-in-offsets.exr", exr.substr(0, headerEnd + 9),
                       "whose offset table alone takes more than the", false});
     broken.push_back({"exr-cut-in-pixels.exr", exr.substr(0, exr.size() - 40), "OpenEXR cannot read it: "});
@@ -304,9 +305,9 @@ std::vector<Broken> brokenFiles() {
     putLe32(b, tiles + 4, 1 << 15);
     broken.push_back({"exr-bomb-tile.exr", b, "in tiles of 32768 x 32768 pixels, whose buffer", false});
     b = exr;
-    putLe32(b, exrAttribute(exr, "channels") - 4, 0x7fff0000);  // the channel list's size
-    broken.push_back(
-        {"exr-attribute-size.exr", b, "the OpenEXR header attribute 'channels' declares", false});
+    b.insert(8, std::string("comment\0string\0\0\0\xff\x7f", 19));  // 2 GiB of string to allocate
+    broken.push_back({"exr-attribute-size.exr", b,
+                      "the OpenEXR header attribute 'comment' declares 2147418112 bytes", false});
     broken.push_back({"exr-deep.exr", readFile(corpusFile("deep.exr").path), "it holds deep data"});
     broken.push_back({"exr-subsampled.exr", readFile(corpusFile("subsampled.exr").path),
                       "its channel 'BY' is subsampled (one sample every 2 columns and 2 rows)"});
@@ -342,6 +343,16 @@ TEST(ImageReaders, FilesEndingAfterTheImageDataReadAsTheModuleReadsThem) {
   const std::string noEnd = writeFile(dir / "no-iend.png", png.substr(0, pngChunk(png, "IEND")));
   EXPECT_EQ(difference(readImage(noEnd), readImageThroughModule(noEnd)), "");
   EXPECT_EQ(difference(readImage(noEnd), readImage(corpusFile("rgb8-large.png").path)), "");
+}
+
+// OpenEXR reads a value of a fixed-size type at its own size whatever the size field says, and
+// the header walk must read as it reads (tests/fuzz, crashes/image/exr-float-attribute-size.exr):
+// a float whose field says 260 bytes is read, as the module reads it.
+TEST(ImageReaders, AFixedSizeAttributeReadsAtItsOwnSize) {
+  std::string b = readFile(corpusFile("rgba-half-zip.exr").path);
+  putLe32(b, exrAttribute(b, "pixelAspectRatio") - 4, 260);
+  const std::string path = writeFile(tempDir("image-readers") / "float-size-field.exr", b);
+  EXPECT_EQ(difference(readImage(path), readImageThroughModule(path)), "");
 }
 
 TEST(ImageReaders, MissingFileAndFolderAreInputErrors) {

@@ -99,47 +99,122 @@ void noteAttribute(ExrPart& part, const std::string& name, const std::string& ty
   }
 }
 
+// The longest attribute, type or channel name OpenEXR reads (Name::MAX_LENGTH).
+constexpr std::size_t kMaxName = 255;
+
+// The bytes of a value of a type OpenEXR reads at its own size, whatever the attribute's size
+// field says; 0 for the others.
+std::uint64_t fixedSize(const std::string& type) {
+  static const std::pair<const char*, std::uint64_t> kSizes[] = {{"box2i", 16},
+                                                                 {"box2f", 16},
+                                                                 {"chromaticities", 32},
+                                                                 {"compression", 1},
+                                                                 {"deepImageState", 1},
+                                                                 {"double", 8},
+                                                                 {"envmap", 1},
+                                                                 {"float", 4},
+                                                                 {"int", 4},
+                                                                 {"keycode", 28},
+                                                                 {"lineOrder", 1},
+                                                                 {"m33d", 72},
+                                                                 {"m33f", 36},
+                                                                 {"m44d", 128},
+                                                                 {"m44f", 64},
+                                                                 {"rational", 8},
+                                                                 {"tiledesc", 9},
+                                                                 {"timecode", 8},
+                                                                 {"v2d", 16},
+                                                                 {"v2f", 8},
+                                                                 {"v2i", 8},
+                                                                 {"v3d", 24},
+                                                                 {"v3f", 12},
+                                                                 {"v3i", 12}};
+  for (const auto& [name, size] : kSizes)
+    if (type == name) return size;
+  return 0;
+}
+
+// The bytes of the channel list at `at`, read as OpenEXR reads it (to the empty name that ends
+// it, whatever the size field says); 0 when it runs past the window, kNameTooLong when OpenEXR
+// would refuse a name.
+constexpr std::uint64_t kNameTooLong = ~std::uint64_t(0);
+std::uint64_t channelListLength(const std::string& b, std::size_t at) {
+  std::size_t pos = at;
+  while (pos < b.size() && b[pos] != '\0') {
+    const std::size_t nameEnd = b.find('\0', pos);
+    if (nameEnd == std::string::npos) return 0;
+    if (nameEnd - pos > kMaxName) return kNameTooLong;
+    pos = nameEnd + 17;
+  }
+  return pos < b.size() ? pos + 1 - at : 0;
+}
+
 // OpenEXR allocates what a header attribute's size field says before reading it, so a
 // 400-byte file can ask for gigabytes (found by tests/fuzz, crashes/image/exr-attribute-size).
-// Every attribute must fit in the file. The walk reads every header (all of a multi-part
-// file's) within the first 4 MiB.
+// Every attribute OpenEXR reads at its declared size must fit in the file. The walk reads the
+// headers as OpenEXR reads them (a fixed-size type and a channel list take the bytes they take,
+// whatever their size fields say: a walk that trusted the field would lose step with it, found
+// by tests/fuzz, crashes/image/exr-float-attribute-size.exr), every header of a multi-part file,
+// within the first 4 MiB; where OpenEXR would refuse a name, the walk stops.
 ExrHeaders walkHeaders(const std::string& path) {
   ExrHeaders headers;
-  std::ifstream in(path, std::ios::binary);
-  std::string b(kHeaderWindow, '\0');
-  in.read(b.data(), std::streamsize(b.size()));
-  b.resize(std::size_t(in.gcount()));
   std::error_code ec;
   const std::uintmax_t fileSize = fs::file_size(path, ec);
-  if (ec || b.size() < 8 || readLe(b, 0, 4) != 20000630u) return headers;
+  if (ec || fileSize < 8) return headers;
+  std::ifstream in(path, std::ios::binary);
+  std::string b(std::size_t(std::min<std::uintmax_t>(fileSize, kHeaderWindow)), '\0');
+  in.read(b.data(), std::streamsize(b.size()));
+  b.resize(std::size_t(in.gcount()));
+  if (b.size() < 8 || readLe(b, 0, 4) != 20000630u) return headers;
   const std::uint64_t flags = readLe(b, 4, 4);
   headers.tiled = (flags & 0x200) != 0;
   headers.deep = (flags & 0x800) != 0;
   headers.multipart = (flags & 0x1000) != 0;
+  // Where the whole file is in the window and a header runs past its end, OpenEXR fails too;
+  // the walk says where.
+  const auto truncated = [&]() {
+    if (b.size() == fileSize)
+      headers.error =
+          "the file ends at byte " + std::to_string(fileSize) + ", inside its header (truncated?)";
+    return headers;
+  };
   std::size_t pos = 8;
   for (;;) {
     ExrPart part;
     while (pos < b.size() && b[pos] != '\0') {
       const std::size_t nameEnd = b.find('\0', pos);
-      const std::size_t typeEnd = nameEnd == std::string::npos ? nameEnd : b.find('\0', nameEnd + 1);
-      if (typeEnd == std::string::npos || typeEnd + 5 > b.size()) return headers;
-      const std::uint64_t size = readLe(b, typeEnd + 1, 4);
+      if (nameEnd == std::string::npos) return truncated();
+      if (nameEnd - pos > kMaxName) return headers;
+      const std::size_t typeEnd = b.find('\0', nameEnd + 1);
+      if (typeEnd == std::string::npos || typeEnd + 5 > b.size()) return truncated();
+      if (typeEnd - nameEnd - 1 > kMaxName) return headers;
       const std::string name = b.substr(pos, nameEnd - pos);
-      if (size > fileSize - (typeEnd + 5)) {
-        headers.error = "the OpenEXR header attribute '" + name + "' declares " + std::to_string(size) +
-                        " bytes, more than the file holds";
-        return headers;
-      }
+      const std::string type = b.substr(nameEnd + 1, typeEnd - nameEnd - 1);
+      const std::uint64_t size = readLe(b, typeEnd + 1, 4);
       const std::size_t at = typeEnd + 5;
-      if (at + size <= b.size())
-        noteAttribute(part, name, b.substr(nameEnd + 1, typeEnd - nameEnd - 1), b, at, std::size_t(size));
-      pos = at + std::size_t(size);
+      std::uint64_t length = fixedSize(type);
+      if (type == "chlist") {
+        length = channelListLength(b, at);
+        if (length == kNameTooLong) return headers;
+        if (length == 0) return truncated();
+      } else if (length == 0) {
+        if (size > 0x7fffffffu) return headers;  // a negative int: OpenEXR refuses it
+        if (size > fileSize - at) {
+          headers.error = "the OpenEXR header attribute '" + name + "' declares " + std::to_string(size) +
+                          " bytes, more than the file holds";
+          return headers;
+        }
+        // An ID manifest reads an 8-byte size, then its declared size less 4.
+        length = size + (type == "idmanifest" ? 4 : 0);
+      }
+      if (at + length <= b.size()) noteAttribute(part, name, type, b, at, std::size_t(length));
+      pos = at + std::size_t(length);
     }
-    if (pos >= b.size()) return headers;  // past the window, or the file ends inside a header
-    ++pos;                                // the \0 that ends this header
+    if (pos >= b.size()) return truncated();  // or past the window
+    ++pos;                                    // the \0 that ends this header
     headers.parts.push_back(part);
     if (!headers.multipart) break;
-    if (pos >= b.size()) return headers;
+    if (pos >= b.size()) return truncated();
     if (b[pos] == '\0') {  // an empty header ends the list
       ++pos;
       break;
