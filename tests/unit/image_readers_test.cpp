@@ -3,7 +3,13 @@
 // (tests/support/image_corpus.h) the same size, channel names, channel order and floats, bit
 // for bit; the same refusals; and for broken files, an InputError that names the file and what
 // is wrong with it, with the lying headers refused before anything is allocated for them.
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
 #include <gtest/gtest.h>
+#include <half.h>
+#include <png.h>
 #include <zlib.h>
 
 #include <cmath>
@@ -12,6 +18,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "src/core/image/image_io.h"
@@ -353,6 +360,87 @@ TEST(ImageReaders, AFixedSizeAttributeReadsAtItsOwnSize) {
   putLe32(b, exrAttribute(b, "pixelAspectRatio") - 4, 260);
   const std::string path = writeFile(tempDir("image-readers") / "float-size-field.exr", b);
   EXPECT_EQ(difference(readImage(path), readImageThroughModule(path)), "");
+}
+
+// Images of more than 256 MiB of floats are decoded once before their memory is taken
+// (png_reader.h, exr_reader.h); the second decode must give what one decode gives: a 1-bit
+// PNG of 8192 x 8200 pixels (256.3 MiB as floats) and a half RGBA OpenEXR of 4096 x 4352
+// (272 MiB), patterned so that a row out of place shows.
+TEST(ImageReaders, LargeImagesReadAsTheModuleReadsThem) {
+  const fs::path dir = tempDir("image-readers") / "large";
+  fs::create_directories(dir);
+  const std::string png = (dir / "large.png").string(), exr = (dir / "large.exr").string();
+  {
+    const png_uint_32 width = 8192, height = 8200;
+    std::FILE* f = std::fopen(png.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    png_structp write = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png_create_info_struct(write);
+    if (setjmp(png_jmpbuf(write))) {
+      png_destroy_write_struct(&write, &info);
+      std::fclose(f);
+      FAIL() << "libpng failed writing " << png;
+    }
+    png_init_io(write, f);
+    png_set_IHDR(write, info, width, height, 1, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(write, info);
+    std::vector<png_byte> row(width / 8);
+    for (png_uint_32 y = 0; y < height; ++y) {
+      for (std::size_t i = 0; i < row.size(); ++i) row[i] = png_byte((i * 37 + y * 11) % 256);
+      png_write_row(write, row.data());
+    }
+    png_write_end(write, info);
+    png_destroy_write_struct(&write, &info);
+    std::fclose(f);
+  }
+  {
+    const int width = 4096, height = 4352;
+    std::vector<half> pixels(std::size_t(width) * std::size_t(height) * 4);
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+      pixels[i] = half(float((i * 7 + i / 16384 * 13) % 509) / 64.0f);
+    Imf::Header header(width, height);
+    Imf::FrameBuffer frame;
+    const char* names[4] = {"R", "G", "B", "A"};
+    for (int c = 0; c < 4; ++c) {
+      header.channels().insert(names[c], Imf::Channel(Imf::HALF));
+      frame.insert(names[c], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(pixels.data() + c),
+                                        4 * sizeof(half), 4 * sizeof(half) * width));
+    }
+    Imf::OutputFile out(exr.c_str(), header);
+    out.setFrameBuffer(frame);
+    out.writePixels(height);
+  }
+  for (const std::string& path : {png, exr}) {
+    const Image direct = readImage(path);
+    EXPECT_GT(direct.data().size() * sizeof(float), std::size_t(256) << 20) << path;
+    EXPECT_EQ(difference(direct, readImageThroughModule(path)), "") << path;
+  }
+}
+
+// The module's path refuses what OpenImageIO's PNM reader would read from no data
+// (src/core/image/image_io.cpp; tests/fuzz, crashes/image/ppm-height-lies.ppm), and still reads
+// a sound PNM file.
+TEST(ImageReaders, PnmHeadersThatLieAreRefusedBeforeOpenImageIoAllocates) {
+  const fs::path dir = tempDir("image-readers") / "pnm";
+  fs::create_directories(dir);
+  const std::string sound = writeFile(dir / "sound.ppm", "P3\n# a comment\n2 1\n255\n0 128 255 255 128 0\n");
+  const Image image = readImage(sound);
+  ASSERT_EQ(image.width(), 2);
+  EXPECT_EQ(image.at(1, 0, 0), 1.0f);
+  for (const auto& [name, bytes, says] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"maxval0.ppm", "P3 2 2 0\n",
+            "its PNM header declares a maximum value of 0; it must be 1 to 65535"},
+           {"huge.pgm", "P5 100000 100000 255\n\x01\x02", "its PNM header declares 100000 x 100000 pixels"},
+           {"huge.pbm", "P4 70000 70000\n\x01", "its PNM header declares 70000 x 70000 pixels"}}) {
+    const std::string path = writeFile(dir / name, bytes);
+    try {
+      (void)readImage(path);
+      ADD_FAILURE() << name << " was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(ImageReaders, MissingFileAndFolderAreInputErrors) {

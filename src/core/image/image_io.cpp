@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cmath>
@@ -133,12 +134,84 @@ void writeImage(const std::string& path, const Image& image) {
 
 namespace {
 
-// Closes an open module reader on every path out of readImage.
+// Closes an open module reader on every path out of readImageThroughModule.
 struct ReaderCloser {
   const ShadelabOiioModule& oiio;
   ShadelabOiioReader* reader;
   ~ReaderCloser() { oiio.close(reader); }
 };
+
+// OpenImageIO 2.4's PNM reader takes a maximum value of 0 as "every sample is white" and reads
+// any number of rows from no data, so a 117-byte PPM can declare 566 GB of floats (found by
+// tests/fuzz: crashes/image/ppm-height-lies.ppm). A PNM file holds at least one bit per sample
+// (P1, P4) or one byte (the rest), and its maximum value is 1 to 65535. "" when the file is no
+// PNM file or its header is sound; OpenImageIO judges the rest.
+std::string pnmHeaderError(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string b(4096, '\0');
+  in.read(b.data(), std::streamsize(b.size()));
+  b.resize(std::size_t(in.gcount()));
+  if (b.size() < 2 || b[0] != 'P' || !std::strchr("123456fF", b[1])) return "";
+  const char kind = b[1];
+  std::size_t pos = 2;
+  // The next number, saturated at 2^62; false when the header ends first.
+  const auto next = [&](std::uint64_t& value) {
+    for (;;) {
+      while (pos < b.size() && std::isspace(static_cast<unsigned char>(b[pos]))) ++pos;
+      if (pos < b.size() && b[pos] == '#') {
+        while (pos < b.size() && b[pos] != '\n') ++pos;
+        continue;
+      }
+      break;
+    }
+    if (pos >= b.size() || !std::isdigit(static_cast<unsigned char>(b[pos]))) return false;
+    value = 0;
+    for (; pos < b.size() && std::isdigit(static_cast<unsigned char>(b[pos])); ++pos)
+      value = std::min<std::uint64_t>(std::uint64_t(1) << 62, value * 10 + std::uint64_t(b[pos] - '0'));
+    return true;
+  };
+  std::uint64_t width = 0, height = 0, maxValue = 1;
+  if (!next(width) || !next(height)) return "";
+  if (kind != '1' && kind != '4' && kind != 'f' && kind != 'F') {
+    if (!next(maxValue)) return "";
+    if (maxValue == 0 || maxValue > 65535)
+      return "its PNM header declares a maximum value of " + std::to_string(maxValue) +
+             "; it must be 1 to 65535";
+  }
+  const std::uint64_t channels = (kind == '3' || kind == '6' || kind == 'F') ? 3 : 1;
+  const std::uint64_t bitsPerSample = (kind == '1' || kind == '4') ? 1 : 8;
+  std::error_code ec;
+  const std::uintmax_t fileSize = fs::file_size(path, ec);
+  const long double bits = (long double)width * (long double)height * channels * bitsPerSample;
+  if (ec || bits <= (long double)fileSize * 8) return "";
+  return "its PNM header declares " + std::to_string(width) + " x " + std::to_string(height) +
+         " pixels, more than a file of " + std::to_string(fileSize) + " bytes holds (truncated or corrupt)";
+}
+
+// Above this many bytes of floats, an image read through the module is read once in bands of
+// rows before its memory is taken: a header can declare any size, and a small file that lies
+// must not take a large allocation its data does not back.
+constexpr std::uint64_t kProveDataAboveBytes = std::uint64_t(256) << 20;
+
+struct OpenedImage {
+  ShadelabOiioReader* reader = nullptr;
+  int width = 0, height = 0, channels = 0;
+};
+
+OpenedImage openThroughModule(const ShadelabOiioModule& oiio, const std::string& path) {
+  OpenedImage opened;
+  const int status = oiio.open(path.c_str(), &opened.reader, &opened.width, &opened.height, &opened.channels);
+  if (status == SHADELAB_OIIO_OUT_OF_MEMORY) throw std::bad_alloc();
+  if (status != SHADELAB_OIIO_OK)
+    throw InputError(path, "", std::string("cannot read the image: ") + oiio.lastError());
+  return opened;
+}
+
+void throwIfReadFailed(const ShadelabOiioModule& oiio, const std::string& path, int status) {
+  if (status == SHADELAB_OIIO_OUT_OF_MEMORY) throw std::bad_alloc();
+  if (status != SHADELAB_OIIO_OK)
+    throw InputError(path, "", std::string("reading the pixels failed: ") + oiio.lastError());
+}
 
 }  // namespace
 
@@ -147,27 +220,35 @@ Image readImageThroughModule(const std::string& path) {
   if (!fs::exists(path, ec)) throw InputError(path, "", "no such file");
   // The allocations OpenImageIO would make for a lying header, refused first (png_reader.h,
   // exr_reader.h).
-  for (const std::string& error : {exrHeaderError(path), pngChunkLayoutError(path)})
+  for (const std::string& error : {exrHeaderError(path), pngChunkLayoutError(path), pnmHeaderError(path)})
     if (!error.empty()) throw InputError(path, "", "cannot read the image: " + error);
   const ShadelabOiioModule& oiio = oiioModule(path);
-  ShadelabOiioReader* reader = nullptr;
-  int width = 0, height = 0, channels = 0;
-  const int opened = oiio.open(path.c_str(), &reader, &width, &height, &channels);
-  if (opened == SHADELAB_OIIO_OUT_OF_MEMORY) throw std::bad_alloc();
-  if (opened != SHADELAB_OIIO_OK)
-    throw InputError(path, "", std::string("cannot read the image: ") + oiio.lastError());
-  const ReaderCloser closer{oiio, reader};
-  if (width <= 0 || height <= 0 || channels <= 0) throw InputError(path, "", "the image has no pixels");
-  std::vector<std::string> names(static_cast<std::size_t>(channels));
-  for (int c = 0; c < channels; ++c) {
-    names[std::size_t(c)] = oiio.channelName(reader, c);
+  OpenedImage opened = openThroughModule(oiio, path);
+  ReaderCloser closer{oiio, opened.reader};
+  if (opened.width <= 0 || opened.height <= 0 || opened.channels <= 0)
+    throw InputError(path, "", "the image has no pixels");
+  const std::size_t rowFloats = std::size_t(opened.width) * std::size_t(opened.channels);
+  if (double(rowFloats) * double(opened.height) * sizeof(float) > double(kProveDataAboveBytes)) {
+    const int bandRows = int(std::max<std::size_t>(1, (std::size_t(64) << 20) / (rowFloats * sizeof(float))));
+    std::vector<float> band(rowFloats * std::size_t(std::min(bandRows, opened.height)));
+    for (int y = 0; y < opened.height; y += bandRows)
+      throwIfReadFailed(oiio, path,
+                        oiio.readRows(opened.reader, y, std::min(opened.height, y + bandRows), band.data()));
+    // Opened anew for the whole read: some readers read their rows only once, in order.
+    oiio.close(closer.reader);
+    closer.reader = nullptr;
+    const OpenedImage again = openThroughModule(oiio, path);
+    closer.reader = again.reader;
+    if (again.width != opened.width || again.height != opened.height || again.channels != opened.channels)
+      throw InputError(path, "", "the image changed while it was read");
+  }
+  std::vector<std::string> names(static_cast<std::size_t>(opened.channels));
+  for (int c = 0; c < opened.channels; ++c) {
+    names[std::size_t(c)] = oiio.channelName(closer.reader, c);
     if (names[std::size_t(c)].empty()) names[std::size_t(c)] = "channel" + std::to_string(c);
   }
-  Image image(width, height, names);
-  const int status = oiio.read(reader, image.data().data());
-  if (status == SHADELAB_OIIO_OUT_OF_MEMORY) throw std::bad_alloc();
-  if (status != SHADELAB_OIIO_OK)
-    throw InputError(path, "", std::string("reading the pixels failed: ") + oiio.lastError());
+  Image image(opened.width, opened.height, names);
+  throwIfReadFailed(oiio, path, oiio.read(closer.reader, image.data().data()));
   return image;
 }
 

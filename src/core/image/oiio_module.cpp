@@ -90,6 +90,16 @@ int read(ShadelabOiioReader* reader, float* pixels) {
   });
 }
 
+int readRows(ShadelabOiioReader* reader, int yBegin, int yEnd, float* pixels) {
+  return guarded([&] {
+    const OIIO::ImageSpec& spec = reader->in->spec();
+    if (!reader->in->read_scanlines(0, 0, spec.y + yBegin, spec.y + yEnd, 0, 0, spec.nchannels,
+                                    OIIO::TypeDesc::FLOAT, pixels))
+      return fail(SHADELAB_OIIO_READ_FAILED, reader->in->geterror());
+    return int(SHADELAB_OIIO_OK);
+  });
+}
+
 void close(ShadelabOiioReader* reader) {
   if (!reader) return;
   try {
@@ -100,7 +110,7 @@ void close(ShadelabOiioReader* reader) {
 }
 
 const ShadelabOiioModule kModule = {
-    SHADELAB_OIIO_MODULE_ABI, lastError, write, open, channelName, read, close};
+    SHADELAB_OIIO_MODULE_ABI, lastError, write, open, channelName, read, close, readRows};
 
 }  // namespace
 

@@ -20,7 +20,7 @@ extern "C" {
 #endif
 
 // Bumped on any change of the table below; the core refuses a module of another version.
-#define SHADELAB_OIIO_MODULE_ABI 1
+#define SHADELAB_OIIO_MODULE_ABI 2
 // The one symbol the module exports.
 #define SHADELAB_OIIO_MODULE_ENTRY "shadelab_oiio_module"
 
@@ -55,6 +55,9 @@ typedef struct ShadelabOiioModule {
   // Reads every pixel as float into width * height * channels floats.
   int (*read)(ShadelabOiioReader* reader, float* pixels);
   void (*close)(ShadelabOiioReader* reader);
+  // Reads rows yBegin..yEnd-1 (counted from the image's first row) as float into
+  // (yEnd - yBegin) * width * channels floats; rows are read in increasing order (interface 2).
+  int (*readRows)(ShadelabOiioReader* reader, int yBegin, int yEnd, float* pixels);
 } ShadelabOiioModule;
 
 typedef const ShadelabOiioModule* (*ShadelabOiioModuleEntry)(void);

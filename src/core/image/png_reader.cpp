@@ -331,8 +331,15 @@ std::string readPng(const std::string& path, Image& image) {
   if (floatBytes > kProveDataAboveBytes) {
     // A large image: decode it once into one scratch row, and take its memory only if every row
     // is there.
-    std::vector<unsigned char> scratch(png_get_rowbytes(png, info));
-    std::vector<png_bytep> rows(layout.height, scratch.data());
+    std::vector<unsigned char> scratch;
+    std::vector<png_bytep> rows;
+    try {
+      scratch.resize(png_get_rowbytes(png, info));
+      rows.assign(layout.height, scratch.data());
+    } catch (...) {
+      png_destroy_read_struct(&png, &info, nullptr);
+      throw;
+    }
     if (pngReadRows(png, info, &layout, rows.data()) != 0) {
       if (source.outOfMemory) throw std::bad_alloc();
       return source.error;
