@@ -28,6 +28,8 @@ using U128 = unsigned __int128;
 // Above this many bytes of floats, the file is decoded once in bands before the image's memory
 // is taken (exr_reader.h).
 constexpr std::uint64_t kProveDataAboveBytes = std::uint64_t(256) << 20;
+// The band it is decoded in; a large image whose rows are wider than this is refused.
+constexpr std::size_t kProveBandBytes = std::size_t(64) << 20;
 // What OpenEXR may allocate for one chunk's buffers whatever the file's size: tiles larger than
 // a small image are common.
 constexpr std::uint64_t kChunkBufferAllowance = std::uint64_t(64) << 20;
@@ -435,8 +437,11 @@ std::string readExr(const std::string& path, Image& image) {
     if (floatBytes > kProveDataAboveBytes) {
       // A large image: decode it band by band into one scratch band, and take its memory only if
       // every row is there.
-      const std::int64_t bandRows =
-          std::max<std::int64_t>(1, std::int64_t((std::uint64_t(64) << 20) / (rowFloats * sizeof(float))));
+      if (rowFloats * sizeof(float) > kProveBandBytes)
+        return "its header declares rows of " + std::to_string(width) + " pixels of " +
+               std::to_string(channels.size()) + " channels, wider than shadelab reads in a large image (" +
+               std::to_string(kProveBandBytes / sizeof(float)) + " samples a row)";
+      const std::int64_t bandRows = std::int64_t(kProveBandBytes / (rowFloats * sizeof(float)));
       std::vector<float> band(rowFloats * std::size_t(std::min(bandRows, height)));
       for (std::int64_t y = window.min.y; y <= window.max.y; y += bandRows) {
         const std::int64_t last = std::min<std::int64_t>(window.max.y, y + bandRows - 1);

@@ -16,8 +16,9 @@
 // Before the library sees the file, every header is walked: an attribute longer than the file,
 // a chunk offset table longer than the file, or a data window of more pixels than the file could
 // hold at its compression's largest ratio, is refused before anything is allocated for it; an
-// image whose floats would take more than 256 MiB is decoded once in bands before its memory is
-// taken. Does not: look at the file name, or read any other format.
+// image whose floats would take more than 256 MiB is decoded once in bands of 64 MiB before its
+// memory is taken (so such an image with rows of more than 16M samples is refused). Does not:
+// look at the file name, or read any other format.
 #pragma once
 
 #include <cstddef>

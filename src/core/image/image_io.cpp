@@ -164,6 +164,13 @@ std::string pnmHeaderError(const std::string& path) {
       }
       break;
     }
+    if (pos < b.size() && (b[pos] == '+' || b[pos] == '-')) {
+      if (b[pos] == '-') {  // OpenImageIO's parser takes a sign; no size or maximum is negative
+        value = 0;
+        return true;
+      }
+      ++pos;
+    }
     if (pos >= b.size() || !std::isdigit(static_cast<unsigned char>(b[pos]))) return false;
     value = 0;
     for (; pos < b.size() && std::isdigit(static_cast<unsigned char>(b[pos])); ++pos)
@@ -192,6 +199,8 @@ std::string pnmHeaderError(const std::string& path) {
 // rows before its memory is taken: a header can declare any size, and a small file that lies
 // must not take a large allocation its data does not back.
 constexpr std::uint64_t kProveDataAboveBytes = std::uint64_t(256) << 20;
+// The band it is read in; a large image whose rows are wider than this is refused.
+constexpr std::size_t kProveBandBytes = std::size_t(64) << 20;
 
 struct OpenedImage {
   ShadelabOiioReader* reader = nullptr;
@@ -229,7 +238,13 @@ Image readImageThroughModule(const std::string& path) {
     throw InputError(path, "", "the image has no pixels");
   const std::size_t rowFloats = std::size_t(opened.width) * std::size_t(opened.channels);
   if (double(rowFloats) * double(opened.height) * sizeof(float) > double(kProveDataAboveBytes)) {
-    const int bandRows = int(std::max<std::size_t>(1, (std::size_t(64) << 20) / (rowFloats * sizeof(float))));
+    if (rowFloats * sizeof(float) > kProveBandBytes)
+      throw InputError(path, "",
+                       "cannot read the image: its header declares rows of " + std::to_string(opened.width) +
+                           " pixels of " + std::to_string(opened.channels) +
+                           " channels, wider than shadelab reads in a large image (" +
+                           std::to_string(kProveBandBytes / sizeof(float)) + " samples a row)");
+    const int bandRows = int(kProveBandBytes / (rowFloats * sizeof(float)));
     std::vector<float> band(rowFloats * std::size_t(std::min(bandRows, opened.height)));
     for (int y = 0; y < opened.height; y += bandRows)
       throwIfReadFailed(oiio, path,
