@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -14,8 +16,10 @@
 #include <new>
 #include <vector>
 
+#include "src/core/image/exr_reader.h"
 #include "src/core/image/exr_writer.h"
 #include "src/core/image/oiio_module_loader.h"
+#include "src/core/image/png_reader.h"
 #include "src/core/image/png_writer.h"
 #include "src/core/util/atomic_file.h"
 #include "src/core/util/error.h"
@@ -38,68 +42,6 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-std::uint64_t readLe(const std::string& b, std::size_t at, int bytes) {
-  std::uint64_t v = 0;
-  for (int i = bytes - 1; i >= 0; --i) v = (v << 8) | std::uint8_t(b[at + std::size_t(i)]);
-  return v;
-}
-
-// OpenEXR allocates what a header attribute's size field says before reading it, so a
-// 400-byte file can ask for gigabytes (found by tests/fuzz, crashes/image/exr-attribute-size).
-// Every attribute of the first header must fit in the file; the walk stops at the header's
-// end or after the first 4 MiB (headers are far smaller).
-void checkExrAttributeSizes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string b(std::size_t(4) << 20, '\0');
-  in.read(b.data(), std::streamsize(b.size()));
-  b.resize(std::size_t(in.gcount()));
-  std::error_code ec;
-  const std::uintmax_t fileSize = fs::file_size(path, ec);
-  if (ec || b.size() < 8 || readLe(b, 0, 4) != 20000630u) return;
-  std::size_t pos = 8;
-  while (pos < b.size() && b[pos] != '\0') {
-    const std::size_t nameEnd = b.find('\0', pos);
-    const std::size_t typeEnd = nameEnd == std::string::npos ? nameEnd : b.find('\0', nameEnd + 1);
-    if (typeEnd == std::string::npos || typeEnd + 5 > b.size()) return;
-    const std::uint64_t size = readLe(b, typeEnd + 1, 4);
-    if (size > fileSize - (typeEnd + 5))
-      throw InputError(path, "",
-                       "cannot read the image: the OpenEXR header attribute '" +
-                           b.substr(pos, nameEnd - pos) + "' declares " + std::to_string(size) +
-                           " bytes, more than the file holds");
-    pos = typeEnd + 5 + std::size_t(size);
-  }
-}
-
-// libpng allocates what a chunk's length field says before reading it, so a 316-byte PNG can
-// ask for 1.9 GB (found by tests/fuzz, crashes/image/oom-e4c8116768f71ac452759782a91f1c2aefbc2be9).
-// Every chunk must fit in the file (length, type, data, CRC); the walk ends at IEND or at the
-// file's end.
-void checkPngChunkSizes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char signature[8] = {};
-  in.read(reinterpret_cast<char*>(signature), 8);
-  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  std::error_code ec;
-  const std::uintmax_t fileSize = fs::file_size(path, ec);
-  if (ec || !in || std::memcmp(signature, kPng, 8) != 0) return;
-  std::uintmax_t pos = 8;
-  while (pos + 8 <= fileSize) {
-    unsigned char head[8] = {};
-    in.seekg(std::streamoff(pos));
-    in.read(reinterpret_cast<char*>(head), 8);
-    if (!in) return;
-    const std::uint64_t length = (std::uint64_t(head[0]) << 24) | (head[1] << 16) | (head[2] << 8) | head[3];
-    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
-    if (length > fileSize - pos - 8 || fileSize - pos - 8 - length < 4)
-      throw InputError(path, "",
-                       "cannot read the image: the PNG chunk '" + type + "' at byte " + std::to_string(pos) +
-                           " declares " + std::to_string(length) +
-                           " bytes, more than the file holds (truncated or corrupt)");
-    if (type == "IEND") return;
-    pos += 12 + length;
-  }
-}
 }  // namespace
 
 bool isFloatFormat(const std::string& path) {
@@ -192,40 +134,160 @@ void writeImage(const std::string& path, const Image& image) {
 
 namespace {
 
-// Closes an open module reader on every path out of readImage.
+// Closes an open module reader on every path out of readImageThroughModule.
 struct ReaderCloser {
   const ShadelabOiioModule& oiio;
   ShadelabOiioReader* reader;
   ~ReaderCloser() { oiio.close(reader); }
 };
 
+// OpenImageIO 2.4's PNM reader takes a maximum value of 0 as "every sample is white" and reads
+// any number of rows from no data, so a 117-byte PPM can declare 566 GB of floats (found by
+// tests/fuzz: crashes/image/ppm-height-lies.ppm). A PNM file holds at least one bit per sample
+// (P1, P4) or one byte (the rest), and its maximum value is 1 to 65535. "" when the file is no
+// PNM file or its header is sound; OpenImageIO judges the rest.
+std::string pnmHeaderError(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string b(4096, '\0');
+  in.read(b.data(), std::streamsize(b.size()));
+  b.resize(std::size_t(in.gcount()));
+  if (b.size() < 2 || b[0] != 'P' || !std::strchr("123456fF", b[1])) return "";
+  const char kind = b[1];
+  std::size_t pos = 2;
+  // The next number, saturated at 2^62; false when the header ends first.
+  const auto next = [&](std::uint64_t& value) {
+    for (;;) {
+      while (pos < b.size() && std::isspace(static_cast<unsigned char>(b[pos]))) ++pos;
+      if (pos < b.size() && b[pos] == '#') {
+        while (pos < b.size() && b[pos] != '\n') ++pos;
+        continue;
+      }
+      break;
+    }
+    if (pos < b.size() && (b[pos] == '+' || b[pos] == '-')) {
+      if (b[pos] == '-') {  // OpenImageIO's parser takes a sign; no size or maximum is negative
+        value = 0;
+        return true;
+      }
+      ++pos;
+    }
+    if (pos >= b.size() || !std::isdigit(static_cast<unsigned char>(b[pos]))) return false;
+    value = 0;
+    for (; pos < b.size() && std::isdigit(static_cast<unsigned char>(b[pos])); ++pos)
+      value = std::min<std::uint64_t>(std::uint64_t(1) << 62, value * 10 + std::uint64_t(b[pos] - '0'));
+    return true;
+  };
+  std::uint64_t width = 0, height = 0, maxValue = 1;
+  if (!next(width) || !next(height)) return "";
+  if (kind != '1' && kind != '4' && kind != 'f' && kind != 'F') {
+    if (!next(maxValue)) return "";
+    if (maxValue == 0 || maxValue > 65535)
+      return "its PNM header declares a maximum value of " + std::to_string(maxValue) +
+             "; it must be 1 to 65535";
+  }
+  const std::uint64_t channels = (kind == '3' || kind == '6' || kind == 'F') ? 3 : 1;
+  const std::uint64_t bitsPerSample = (kind == '1' || kind == '4') ? 1 : 8;
+  std::error_code ec;
+  const std::uintmax_t fileSize = fs::file_size(path, ec);
+  const long double bits = (long double)width * (long double)height * channels * bitsPerSample;
+  if (ec || bits <= (long double)fileSize * 8) return "";
+  return "its PNM header declares " + std::to_string(width) + " x " + std::to_string(height) +
+         " pixels, more than a file of " + std::to_string(fileSize) + " bytes holds (truncated or corrupt)";
+}
+
+// Above this many bytes of floats, an image read through the module is read once in bands of
+// rows before its memory is taken: a header can declare any size, and a small file that lies
+// must not take a large allocation its data does not back.
+constexpr std::uint64_t kProveDataAboveBytes = std::uint64_t(256) << 20;
+// The band it is read in; a large image whose rows are wider than this is refused.
+constexpr std::size_t kProveBandBytes = std::size_t(64) << 20;
+
+struct OpenedImage {
+  ShadelabOiioReader* reader = nullptr;
+  int width = 0, height = 0, channels = 0;
+};
+
+OpenedImage openThroughModule(const ShadelabOiioModule& oiio, const std::string& path) {
+  OpenedImage opened;
+  const int status = oiio.open(path.c_str(), &opened.reader, &opened.width, &opened.height, &opened.channels);
+  if (status == SHADELAB_OIIO_OUT_OF_MEMORY) throw std::bad_alloc();
+  if (status != SHADELAB_OIIO_OK)
+    throw InputError(path, "", std::string("cannot read the image: ") + oiio.lastError());
+  return opened;
+}
+
+void throwIfReadFailed(const ShadelabOiioModule& oiio, const std::string& path, int status) {
+  if (status == SHADELAB_OIIO_OUT_OF_MEMORY) throw std::bad_alloc();
+  if (status != SHADELAB_OIIO_OK)
+    throw InputError(path, "", std::string("reading the pixels failed: ") + oiio.lastError());
+}
+
 }  // namespace
+
+Image readImageThroughModule(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path, "", "no such file");
+  // The allocations OpenImageIO would make for a lying header, refused first (png_reader.h,
+  // exr_reader.h).
+  for (const std::string& error : {exrHeaderError(path), pngChunkLayoutError(path), pnmHeaderError(path)})
+    if (!error.empty()) throw InputError(path, "", "cannot read the image: " + error);
+  const ShadelabOiioModule& oiio = oiioModule(path);
+  OpenedImage opened = openThroughModule(oiio, path);
+  ReaderCloser closer{oiio, opened.reader};
+  if (opened.width <= 0 || opened.height <= 0 || opened.channels <= 0)
+    throw InputError(path, "", "the image has no pixels");
+  const std::size_t rowFloats = std::size_t(opened.width) * std::size_t(opened.channels);
+  if (double(rowFloats) * double(opened.height) * sizeof(float) > double(kProveDataAboveBytes)) {
+    if (rowFloats * sizeof(float) > kProveBandBytes)
+      throw InputError(path, "",
+                       "cannot read the image: its header declares rows of " + std::to_string(opened.width) +
+                           " pixels of " + std::to_string(opened.channels) +
+                           " channels, wider than shadelab reads in a large image (" +
+                           std::to_string(kProveBandBytes / sizeof(float)) + " samples a row)");
+    const int bandRows = int(kProveBandBytes / (rowFloats * sizeof(float)));
+    std::vector<float> band(rowFloats * std::size_t(std::min(bandRows, opened.height)));
+    for (int y = 0; y < opened.height; y += bandRows)
+      throwIfReadFailed(oiio, path,
+                        oiio.readRows(opened.reader, y, std::min(opened.height, y + bandRows), band.data()));
+    // Opened anew for the whole read: some readers read their rows only once, in order.
+    oiio.close(closer.reader);
+    closer.reader = nullptr;
+    const OpenedImage again = openThroughModule(oiio, path);
+    closer.reader = again.reader;
+    if (again.width != opened.width || again.height != opened.height || again.channels != opened.channels)
+      throw InputError(path, "", "the image changed while it was read");
+  }
+  std::vector<std::string> names(static_cast<std::size_t>(opened.channels));
+  for (int c = 0; c < opened.channels; ++c) {
+    names[std::size_t(c)] = oiio.channelName(closer.reader, c);
+    if (names[std::size_t(c)].empty()) names[std::size_t(c)] = "channel" + std::to_string(c);
+  }
+  Image image(opened.width, opened.height, names);
+  throwIfReadFailed(oiio, path, oiio.read(closer.reader, image.data().data()));
+  return image;
+}
 
 Image readImage(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "", "no such file");
-  checkExrAttributeSizes(path);
-  checkPngChunkSizes(path);
-  const ShadelabOiioModule& oiio = oiioModule(path);
-  ShadelabOiioReader* reader = nullptr;
-  int width = 0, height = 0, channels = 0;
-  const int opened = oiio.open(path.c_str(), &reader, &width, &height, &channels);
-  if (opened == SHADELAB_OIIO_OUT_OF_MEMORY) throw std::bad_alloc();
-  if (opened != SHADELAB_OIIO_OK)
-    throw InputError(path, "", std::string("cannot read the image: ") + oiio.lastError());
-  const ReaderCloser closer{oiio, reader};
-  if (width <= 0 || height <= 0 || channels <= 0) throw InputError(path, "", "the image has no pixels");
-  std::vector<std::string> names(static_cast<std::size_t>(channels));
-  for (int c = 0; c < channels; ++c) {
-    names[std::size_t(c)] = oiio.channelName(reader, c);
-    if (names[std::size_t(c)].empty()) names[std::size_t(c)] = "channel" + std::to_string(c);
+  if (fs::is_directory(path, ec)) throw InputError(path, "", "is a folder, not an image file");
+  // The format is the file's content, not its name, as OpenImageIO found it (it tried every
+  // reader on a file its extension's reader refused): a PNG named .exr reads as PNG.
+  unsigned char magic[4] = {};
+  std::size_t got = 0;
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    got = std::fread(magic, 1, sizeof magic, f);
+    std::fclose(f);
+  } else {
+    throw InputError(path, "", std::string("cannot open it: ") + std::strerror(errno));
   }
-  Image image(width, height, names);
-  const int status = oiio.read(reader, image.data().data());
-  if (status == SHADELAB_OIIO_OUT_OF_MEMORY) throw std::bad_alloc();
-  if (status != SHADELAB_OIIO_OK)
-    throw InputError(path, "", std::string("reading the pixels failed: ") + oiio.lastError());
-  return image;
+  if (looksLikePng(magic, got) || looksLikeExr(magic, got)) {
+    Image image;
+    const std::string error = looksLikePng(magic, got) ? readPng(path, image) : readExr(path, image);
+    if (!error.empty()) throw InputError(path, "", "cannot read the image: " + error);
+    return image;
+  }
+  return readImageThroughModule(path);
 }
 
 std::string writeRenderOutput(const std::string& path, const RenderOutput& output) {
