@@ -148,12 +148,13 @@ ConservativeSpans::ConservativeSpans(const SampleGrid& grid, const glm::dvec2* v
       const glm::dvec2 d = v[(i + 1) % n] - v[i];
       const double length = std::sqrt(d.x * d.x + d.y * d.y);
       if (!(length > 0.0)) continue;  // a repeated vertex bounds nothing
-      edges_[edgeCount_++] = {v[i], d, radius * length};
+      edges_[edgeCount_++] = {v[i], d, radius * length, d.y != 0.0 ? 1.0 / d.y : 0.0};
     }
   // Rows whose centres (r + 0.5) / k lie in [yMin - radius, yMax + radius] (with a margin of
   // 1e-6 sample against the rounding of these doubles, whose errors are ~1e-13 of a pixel).
   const double k = grid.k;
-  const double lo = std::ceil((yMin_ - radius) * k - 0.5 - 1e-6), hi = std::floor((yMax_ + radius) * k - 0.5 + 1e-6);
+  const double lo = std::ceil((yMin_ - radius) * k - 0.5 - 1e-6),
+               hi = std::floor((yMax_ + radius) * k - 0.5 + 1e-6);
   firstRow_ = int(std::clamp(lo, 0.0, double(grid.rows())));
   lastRow_ = int(std::clamp(hi, -1.0, double(grid.rows() - 1)));
   if (!(yMax_ + radius >= 0.0) || !(yMin_ - radius <= grid.height)) lastRow_ = firstRow_ - 1;
@@ -168,9 +169,9 @@ Span ConservativeSpans::span(int row) const {
     const Edge& e = edges_[i];
     const double rhs = -e.outset - e.d.x * (y - e.a.y);
     if (e.d.y > 0.0)
-      hi = std::min(hi, e.a.x - rhs / e.d.y);
+      hi = std::min(hi, e.a.x - rhs * e.invDy);
     else if (e.d.y < 0.0)
-      lo = std::max(lo, e.a.x - rhs / e.d.y);
+      lo = std::max(lo, e.a.x - rhs * e.invDy);
     else if (!(0.0 >= rhs))
       return {};  // a horizontal edge more than the radius beyond this row
   }

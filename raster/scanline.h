@@ -237,6 +237,7 @@ class ConservativeSpans {
   struct Edge {
     glm::dvec2 a, d;  // from a along d (the next vertex minus a)
     double outset;    // radius |d|
+    double invDy;     // 1 / d.y (0 for a horizontal edge)
   };
   SampleGrid grid_;
   double radius_;

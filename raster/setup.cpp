@@ -191,15 +191,28 @@ void PrimitiveSetup::emit(int n, const WindowVertex* const* window, const double
     // perimeter plus 4 r^2 (the first-order terms are each vertex's move times the opposite
     // edge, the second the product of two moves): within that, some conforming snapping may
     // flatten the primitive or turn it over.
-    double perimeter = 0, twiceArea = 0;
+    double twiceArea = 0, xLo = out.vertices[0].x, xHi = xLo, yLo = out.vertices[0].y, yHi = yLo;
     for (int i = 0; i < n; ++i) {
       const RasterVertex& a = out.vertices[std::size_t(i)];
       const RasterVertex& b = out.vertices[std::size_t(i + 1 == n ? 0 : i + 1)];
-      perimeter += std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
       twiceArea += a.x * b.y - b.x * a.y;
+      xLo = std::min(xLo, a.x), xHi = std::max(xHi, a.x), yLo = std::min(yLo, a.y), yHi = std::max(yHi, a.y);
     }
     const double r = out.dilation;
-    out.fragile = std::abs(twiceArea) <= r * perimeter + 4.0 * r * r;
+    // A convex polygon's perimeter is at most its bounding box's: most primitives are decided
+    // without the square roots.
+    const double slack = 4.0 * r * r;
+    if (std::abs(twiceArea) > r * 2.0 * ((xHi - xLo) + (yHi - yLo)) + slack) {
+      out.fragile = false;
+    } else {
+      double perimeter = 0;
+      for (int i = 0; i < n; ++i) {
+        const RasterVertex& a = out.vertices[std::size_t(i)];
+        const RasterVertex& b = out.vertices[std::size_t(i + 1 == n ? 0 : i + 1)];
+        perimeter += std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+      }
+      out.fragile = std::abs(twiceArea) <= r * perimeter + slack;
+    }
     const std::int64_t grow = std::int64_t(std::ceil(r * double(grid_.unitsPerPixel()))) + 1;
     xMin -= grow;
     xMax += grow;
