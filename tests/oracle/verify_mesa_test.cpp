@@ -344,7 +344,7 @@ TEST(VerifyMesa, MistakesDrawnByMesaAreConfidentlyDiagnosed) {
       ++edgeOwnershipIndistinguishable;
       EXPECT_EQ(own->differing, 0);
       EXPECT_EQ(own->explained, 0);
-      EXPECT_EQ(own->note, "changes no pixel of this scene");
+      EXPECT_EQ(own->note.rfind("changes no pixel of", 0), 0u) << own->note;
     } else {
       ++edgeOwnershipRanked;
       EXPECT_GT(own->differing, 0);

@@ -594,16 +594,24 @@ Diagnosis diagnose(const Scene& scene, const SceneReloader& reload, const Envelo
       const int glRow = height - 1 - int(i / std::size_t(width));
       ++violatingInBand[std::size_t(glRow / kBandRows)];
     }
-  std::vector<int> withViolations;
+  std::vector<int> withViolations, without;
   for (int b = 0; b < bands; ++b)
-    if (violatingInBand[std::size_t(b)] > 0) withViolations.push_back(b);
+    (violatingInBand[std::size_t(b)] > 0 ? withViolations : without).push_back(b);
+  // Evenly spaced picks of at most n of `from`.
+  auto spread = [](const std::vector<int>& from, std::size_t n, std::vector<int>& to) {
+    if (from.size() <= n) {
+      to.insert(to.end(), from.begin(), from.end());
+      return;
+    }
+    for (std::size_t k = 0; k < n; ++k) to.push_back(from[k * from.size() / n]);
+  };
+  // The violating bands, at most a quarter of the image's (at least 8); and, for each entry's
+  // consistency (an entry that changes the image elsewhere and agrees with it only where it is
+  // wrong is a chance match), half as many of the other bands.
   const std::size_t maxBands = std::size_t(std::max(8, (bands + 3) / 4));
-  std::vector<int> chosen = withViolations;
-  if (chosen.size() > maxBands) {
-    chosen.clear();
-    for (std::size_t k = 0; k < maxBands; ++k)
-      chosen.push_back(withViolations[k * withViolations.size() / maxBands]);
-  }
+  std::vector<int> chosen;
+  spread(withViolations, maxBands, chosen);
+  spread(without, std::max<std::size_t>(2, maxBands / 2), chosen);
   std::vector<char> rows(std::size_t(height), 0);
   for (int b : chosen) {
     d.examinedViolating += violatingInBand[std::size_t(b)];
@@ -744,8 +752,8 @@ std::string describe(const Diagnosis& d, int top) {
   }
   if (d.examinedRows > 0 && d.examinedRows < d.rows) {
     std::snprintf(line, sizeof line,
-                  "  (the catalogue drawn and scored on %d of the %d rows, bands of 8 spread over the image: "
-                  "%ld of the %ld violating pixels)\n",
+                  "  (the catalogue drawn and scored on %d of the %d rows, bands of 8 spread over the image "
+                  "holding %ld of the %ld violating pixels)\n",
                   d.examinedRows, d.rows, d.examinedViolating, d.violating);
     s += line;
   }

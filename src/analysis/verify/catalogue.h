@@ -120,7 +120,8 @@ struct Diagnosis {
   long violating = 0;
   // The rows the entries were drawn and scored on: every band of 8 rows holding a violating
   // pixel, or an evenly spaced choice of at most a quarter of the image's bands (at least 8)
-  // among them; the violating pixels there. Every count of an Explanation is over these rows.
+  // among them, and an evenly spaced choice of half as many of the other bands (at least 2);
+  // the violating pixels there. Every count of an Explanation is over these rows.
   int examinedRows = 0, rows = 0;
   long examinedViolating = 0;
   DiagnosisRule rule;
