@@ -114,8 +114,9 @@ TEST(VerifyEnvelopeRules, APolygonDrawnAsAnotherFanIsConformant) {
       m.triangles[p.firstTriangle] = Triangle{{v[1], v[2], v[3]}, 2};
       m.triangles[p.firstTriangle + 1] = Triangle{{v[1], v[3], v[0]}, 2};
     }
-  const Image image = renderWith(s, render::Method::Gouraud,
-                                 [](render::Request& r) { r.raster.polygons = render::PolygonMode::Triangulate; });
+  const Image image = renderWith(s, render::Method::Gouraud, [](render::Request& r) {
+    r.raster.polygons = render::PolygonMode::Triangulate;
+  });
   VerifyOptions o = optionsFor(render::Method::Gouraud);
   o.diagnose = false;
   const VerifyResult r = verifyImage(load("orientation-quad-0"), {}, o, image);
