@@ -25,46 +25,12 @@
 #include "src/analysis/verify/verify.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/error.h"
+#include "tests/verify/verify_fixtures.h"
 
 namespace shadelab::verify {
 namespace {
 
-constexpr int kSize = 128;
-
-// A gallery scene by name, or a file of tests/data/verify by "data:NAME".
-std::string sceneFile(const std::string& name) {
-  if (name.rfind("data:", 0) == 0)
-    return std::string(SHADELAB_TEST_DATA) + "/verify/" + name.substr(5) + ".gltf";
-  return std::string(SHADELAB_SOURCE_DIR) + "/scenes/" + name + ".gltf";
-}
-
-Scene load(const std::string& name, const std::function<void(SceneState&)>& adjust = {}) {
-  LoadOptions o;
-  o.viewport = {kSize, kSize};
-  o.adjustState = adjust;
-  return loadScene(sceneFile(name), o);
-}
-
-SceneReloader reloaderFor(const std::string& name) {
-  return [name](const std::function<void(SceneState&)>& adjust) { return load(name, adjust); };
-}
-
-VerifyOptions optionsFor(render::Method method) {
-  VerifyOptions o;
-  o.envelope.method = method;
-  o.envelope.viewport = {kSize, kSize};
-  return o;
-}
-
-Image renderWith(const Scene& scene, render::Method method,
-                 const std::function<void(render::Request&)>& change = {}) {
-  render::Request r;
-  r.method = method;
-  r.viewport = {kSize, kSize};
-  r.progress = false;
-  if (change) change(r);
-  return render::render(scene, r).color;
-}
+using namespace testing;
 
 const Explanation* entry(const Diagnosis& d, const std::string& id) {
   for (const Explanation& e : d.ranked)

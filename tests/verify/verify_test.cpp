@@ -6,51 +6,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <string>
 
-#include "src/analysis/compare/image_inputs.h"
 #include "src/analysis/verify/verify.h"
 #include "src/core/scene/gltf_loader.h"
+#include "tests/verify/verify_fixtures.h"
 
 namespace shadelab::verify {
 namespace {
 
-constexpr int kSize = 128;
-
-// A gallery scene by name, or a file by its absolute path.
-std::string galleryScene(const std::string& name) {
-  if (!name.empty() && name[0] == '/') return name;
-  return std::string(SHADELAB_SOURCE_DIR) + "/scenes/" + name + ".gltf";
-}
-
-Scene load(const std::string& name, const std::function<void(SceneState&)>& adjust = {}) {
-  LoadOptions o;
-  o.viewport = {kSize, kSize};
-  o.adjustState = adjust;
-  return loadScene(galleryScene(name), o);
-}
-
-SceneReloader reloaderFor(const std::string& name) {
-  return [name](const std::function<void(SceneState&)>& adjust) { return load(name, adjust); };
-}
-
-VerifyOptions optionsFor(render::Method method) {
-  VerifyOptions o;
-  o.envelope.method = method;
-  o.envelope.viewport = {kSize, kSize};
-  return o;
-}
-
-Image renderWith(const Scene& scene, render::Method method,
-                 const std::function<void(render::Request&)>& change = {}) {
-  render::Request r;
-  r.method = method;
-  r.viewport = {kSize, kSize};
-  r.progress = false;
-  if (change) change(r);
-  return render::render(scene, r).color;
-}
+using namespace testing;
 
 TEST(VerifyOwnImages, TheRasterizersDefaultImagesAreConformant) {
   const std::vector<std::string> scenes{"light-point",          "light-spot",           "term-specular-low",
