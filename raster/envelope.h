@@ -35,6 +35,10 @@
 //    hull of the four corners. Phong lights per fragment: its colour is evaluated at p and at
 //    the four points r away along the axes, and widened by the linear and quadratic terms those
 //    values give.
+//  * Clipping. An implementation may clip against the view volume's sides too (§2.12; shadelab
+//    clips only near and far and keeps a guard band): the new vertices lie on the primitive's
+//    edges and are snapped like any other, so the clipped polygon's vertices are within r of
+//    points of T, and the coverage and value arguments above hold for it unchanged.
 //  * Depth. The window depth of each candidate ranges likewise (linear in window space,
 //    eq. 3.9), widened by two steps of a 24-bit depth buffer and the float32 bound. A candidate
 //    is hidden only when a component that surely covers p is surely nearer (its farthest depth
