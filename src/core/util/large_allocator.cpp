@@ -18,16 +18,36 @@ std::size_t mappedLength(std::size_t bytes) {
 
 // A few freed mappings kept for the next allocation of the same length (a renderer's frame
 // after frame, the catalogue's entry after entry), so that they keep their pages instead of
-// faulting fresh ones in: at most kCachedMappings of them and kCachedBytes in all.
-constexpr std::size_t kCachedMappings = 8;
+// faulting fresh ones in: at most kCachedMappings of them and kCachedBytes in all. When a
+// freed mapping does not fit, the least recently kept ones make room for it: what was freed
+// last is what the next frame asks for (an envelope's arrays, freed before the catalogue's
+// renders, must not hold every slot while each render's image faults in fresh pages).
+constexpr std::size_t kCachedMappings = 16;
 constexpr std::size_t kCachedBytes = std::size_t(512) << 20;
+struct Kept {
+  void* p = nullptr;
+  std::size_t length = 0;
+  std::uint64_t age = 0;  // when it was kept (a counter)
+};
 struct Cache {
   std::mutex mutex;
-  std::array<std::pair<void*, std::size_t>, kCachedMappings> entries{};
+  std::array<Kept, kCachedMappings> entries{};
   std::size_t bytes = 0;
+  std::uint64_t clock = 0;
   ~Cache() {
-    for (auto& [p, length] : entries)
-      if (p) munmap(p, length);
+    for (Kept& k : entries)
+      if (k.p) munmap(k.p, k.length);
+  }
+  // Unmaps the oldest kept mapping; false when none is kept.
+  bool evictOldest() {
+    Kept* oldest = nullptr;
+    for (Kept& k : entries)
+      if (k.p && (!oldest || k.age < oldest->age)) oldest = &k;
+    if (!oldest) return false;
+    munmap(oldest->p, oldest->length);
+    bytes -= oldest->length;
+    *oldest = Kept{};
+    return true;
   }
 };
 Cache& cache() {
@@ -44,13 +64,15 @@ void* allocateLarge(std::size_t bytes) {
   {
     Cache& c = cache();
     std::lock_guard<std::mutex> lock(c.mutex);
-    for (auto& entry : c.entries)
-      if (entry.first && entry.second == length) {
-        void* p = entry.first;
-        entry = {nullptr, 0};
-        c.bytes -= length;
-        return p;
-      }
+    Kept* newest = nullptr;  // the most recently kept of this length (its pages are warmest)
+    for (Kept& k : c.entries)
+      if (k.p && k.length == length && (!newest || k.age > newest->age)) newest = &k;
+    if (newest) {
+      void* p = newest->p;
+      *newest = Kept{};
+      c.bytes -= length;
+      return p;
+    }
   }
   // Map one huge page more than needed, then unmap the unaligned head and the tail, leaving
   // `length` bytes aligned to 2 MiB.
@@ -76,13 +98,20 @@ void freeLarge(void* p, std::size_t bytes) noexcept {
   {
     Cache& c = cache();
     std::lock_guard<std::mutex> lock(c.mutex);
-    if (c.bytes + length <= kCachedBytes)
-      for (auto& entry : c.entries)
-        if (!entry.first) {
-          entry = {p, length};
-          c.bytes += length;
-          return;
-        }
+    if (length <= kCachedBytes) {
+      auto freeSlot = [&]() -> Kept* {
+        for (Kept& k : c.entries)
+          if (!k.p) return &k;
+        return nullptr;
+      };
+      while ((c.bytes + length > kCachedBytes || !freeSlot()) && c.evictOldest()) {
+      }
+      if (Kept* slot = freeSlot(); slot && c.bytes + length <= kCachedBytes) {
+        *slot = {p, length, ++c.clock};
+        c.bytes += length;
+        return;
+      }
+    }
   }
   munmap(p, length);
 }

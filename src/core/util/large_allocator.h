@@ -15,8 +15,9 @@
 // trivially destructible) left uninitialised, for arrays whose every element used is written
 // before it is read. Throws std::bad_alloc when the system has no memory to give.
 //
-// A freed mapping is kept for the next allocation of the same length (a few, up to 512 MB in
-// all), so that frame after frame reuses its pages, as the heap would. Such memory holds what
+// A freed mapping is kept for the next allocation of the same length (up to 16 of them and
+// 512 MB in all; the least recently kept make room for a newer one), so that frame after
+// frame reuses its pages, as the heap would. Such memory holds what
 // it last held (LargeAllocator's users initialise what they use; LargeBlock says so).
 //
 // What this does not do: promise huge pages (the kernel decides), or return kept mappings
