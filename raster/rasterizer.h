@@ -57,8 +57,9 @@ struct RasterOptions {
   int threads = 0;  // 0: TBB's current limit (the caller may set it); > 0: that many
   // Empty: every row. Else one entry per pixel row, in file order (top first): the bands of
   // rows (8 pixel rows each) holding no 1 are not scanned and keep the background, so a caller
-  // that needs only some rows (verify's diagnosis) pays set-up and the vertex stage, but not
-  // scan conversion, elsewhere.
+  // that needs only some rows (verify's diagnosis) pays for little elsewhere: only the
+  // positions of the vertices there are computed (mapped to window space to find which
+  // triangles touch a scanned band), not their lighting or their primitives' set-up.
   std::vector<char> onlyRows;
   AovRequest aovs;
   bool progress = true;

@@ -68,7 +68,8 @@ template <typename Factory>
 void traverseScene(const Scene& scene, const RasterOptions& options, const VertexStage& stage,
                    Factory& factory, const ConservativeSetup* conservative = nullptr) {
   const SampleGrid grid = sampleGridOf(options);
-  const PrimitiveSetup setup(stage, grid, options.viewport, options.windowOffset, conservative);
+  PrimitiveSetup setUpWith(stage, grid, options.viewport, options.windowOffset, conservative);
+  const PrimitiveSetup& setup = setUpWith;
   ScanContext ctx;
   ctx.grid = grid;
   ctx.perspective = options.interpolation == Interpolation::Perspective;
@@ -83,6 +84,13 @@ void traverseScene(const Scene& scene, const RasterOptions& options, const Verte
   std::vector<char> scanned(std::size_t(bands), 1);
   if constexpr (kFactoryFiltersBands<Factory>)
     for (int b = 0; b < bands; ++b) scanned[std::size_t(b)] = factory.wantsBand(b) ? 1 : 0;
+  // With bands left out and nobody watching set-up, the primitives (and the vertices) that
+  // only the left-out bands would draw are not set up (or lit) at all.
+  bool skipUnscanned = false;
+  if constexpr (kFactoryFiltersBands<Factory> && !kFactoryWatchesSetUp<Factory>)
+    skipUnscanned = std::find(scanned.begin(), scanned.end(), char(0)) != scanned.end();
+  if (skipUnscanned) setUpWith.onlyBands(&scanned, bandRows);
+  std::vector<unsigned char> needed;
 
   auto nativeFor = [&](const Mesh& m) {
     return !m.polygons.empty() && options.polygons == PolygonMode::Native;
@@ -103,8 +111,17 @@ void traverseScene(const Scene& scene, const RasterOptions& options, const Verte
   for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
     const Mesh& mesh = scene.meshes[mi];
     const bool native = nativeFor(mesh);
-    cache.build(stage, mi);
-    setup.mapToWindow(cache);
+    if (skipUnscanned && !native) {
+      cache.buildPositions(stage, mi);
+      setup.mapToWindow(cache);
+      if (!cache.empty()) {
+        setup.neededVertices(mi, cache, needed);
+        cache.shade(stage, mi, &needed);
+      }
+    } else {
+      cache.build(stage, mi);
+      setup.mapToWindow(cache);
+    }
     const std::size_t count = native ? mesh.polygons.size() : mesh.triangles.size();
     for (std::size_t first = 0; first < count; first += kChunkPrimitives) {
       const std::size_t n = std::min(kChunkPrimitives, count - first);

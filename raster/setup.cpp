@@ -1,10 +1,13 @@
 #include "raster/setup.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include "src/core/util/check.h"
 
 namespace shadelab::raster {
 
@@ -163,6 +166,32 @@ void PrimitiveSetup::mapToWindow(VertexCache& cache) const {
                     });
 }
 
+void PrimitiveSetup::neededVertices(std::size_t mesh, const VertexCache& cache,
+                                    std::vector<unsigned char>& needed) const {
+  const Mesh& m = stage_.scene().meshes[mesh];
+  SHADELAB_CHECK(cache.hasWindow());
+  needed.assign(cache.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m.triangles.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t t = r.begin(); t != r.end(); ++t) {
+                        const Triangle& tri = m.triangles[t];
+                        const WindowVertex& a = cache.window(tri.v[0]);
+                        const WindowVertex& b = cache.window(tri.v[1]);
+                        const WindowVertex& c = cache.window(tri.v[2]);
+                        bool wanted = !(a.inside && b.inside && c.inside);  // clipped: its own way
+                        if (!wanted) {
+                          int first = 0, last = -1;
+                          sampleRowRange(grid_, std::min({a.fixed.y, b.fixed.y, c.fixed.y}),
+                                         std::max({a.fixed.y, b.fixed.y, c.fixed.y}), &first, &last);
+                          wanted = first <= last && touchesScannedBand(first, last);
+                        }
+                        if (wanted)
+                          for (std::uint32_t v : tri.v)
+                            std::atomic_ref<unsigned char>(needed[v]).store(1, std::memory_order_relaxed);
+                      }
+                    });
+}
+
 void PrimitiveSetup::emit(int n, const WindowVertex* const* window, const double* const* attr,
                           const VertexColors& provoking, std::size_t mesh, Primitive& out) const {
   out.firstRow = 0;
@@ -230,6 +259,7 @@ void PrimitiveSetup::emit(int n, const WindowVertex* const* window, const double
   sampleColumnRange(grid_, xMin, xMax, &firstColumn, &lastColumn);
   sampleRowRange(grid_, yMin, yMax, &firstRow, &lastRow);
   if (firstColumn > lastColumn || firstRow > lastRow) return;
+  if (!touchesScannedBand(firstRow, lastRow)) return;  // (invisible: no scanned band)
 
   const int attributeCount = stage_.layout().count;
   for (int vi = 0; vi < n; ++vi)

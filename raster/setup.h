@@ -86,6 +86,20 @@ class PrimitiveSetup {
   // the same either way.
   void mapToWindow(VertexCache& cache) const;
 
+  // For a traversal that scans only some bands of sample rows and watches no set-up
+  // (RasterOptions::onlyRows): band b holds rows [b bandRows, (b + 1) bandRows) and is scanned
+  // when scanned[b] != 0. A primitive touching no scanned band then comes out invisible, before
+  // any of its attributes is read. Null (the default): every band.
+  void onlyBands(const std::vector<char>* scanned, int bandRows) {
+    scanned_ = scanned;
+    bandRows_ = bandRows;
+  }
+  // Mesh `mesh`'s vertices whose attributes set-up may read (needed[v] = 1, else 0): those of
+  // every triangle that needs clipping or whose sample rows touch a scanned band. `cache`
+  // holds the mesh's positions mapped to window space (VertexCache::buildPositions, then
+  // mapToWindow); the mesh is drawn as triangles.
+  void neededVertices(std::size_t mesh, const VertexCache& cache, std::vector<unsigned char>& needed) const;
+
  private:
   // One vertex's window mapping from its clip coordinates (x, y, z, w).
   WindowVertex toWindow(const double* clip) const;
@@ -100,8 +114,18 @@ class PrimitiveSetup {
   // The dilation of a primitive with these mesh vertices (conservative set-up only).
   double dilationOf(std::size_t mesh, const std::uint32_t* vertices, std::size_t n) const;
 
+  // Whether sample rows [firstRow, lastRow] touch a scanned band (onlyBands).
+  bool touchesScannedBand(int firstRow, int lastRow) const {
+    if (!scanned_) return true;
+    for (int b = firstRow / bandRows_; b <= lastRow / bandRows_; ++b)
+      if ((*scanned_)[std::size_t(b)]) return true;
+    return false;
+  }
+
   const VertexStage& stage_;
   const ConservativeSetup* conservative_ = nullptr;
+  const std::vector<char>* scanned_ = nullptr;
+  int bandRows_ = 1;
   SampleGrid grid_;
   Viewport viewport_;
   glm::dvec2 windowOffset_;

@@ -49,7 +49,7 @@ VertexColors VertexStage::colors(std::size_t mesh, const glm::dvec3& pEye, const
 ClipVertex VertexStage::vertex(std::size_t mesh, const glm::dvec3& pEye, const glm::dvec3& nEye,
                                const glm::dvec4& vertexColor) const {
   ClipVertex v;
-  v.clip = clipFromEye_ * glm::dvec4(pEye, 1.0);
+  v.clip = clip(pEye);
   const AttributeLayout& l = layout_;
   auto put3 = [&v](int at, const glm::dvec3& x) {
     v.attr[at] = x.x;
@@ -73,6 +73,11 @@ ClipVertex VertexStage::vertex(std::size_t mesh, const glm::dvec3& pEye, const g
 }
 
 void VertexCache::build(const VertexStage& stage, std::size_t mesh) {
+  buildPositions(stage, mesh);
+  shade(stage, mesh, nullptr);
+}
+
+void VertexCache::buildPositions(const VertexStage& stage, std::size_t mesh) {
   const Mesh& m = stage.scene().meshes[mesh];
   stride_ = 0;
   size_ = 0;
@@ -86,18 +91,33 @@ void VertexCache::build(const VertexStage& stage, std::size_t mesh) {
     data_.reset(new double[n * stride_]);
     capacity_ = n * stride_;
   }
-  const bool flat = stage.shading() == Shading::Flat;
-  if (flat) colors_.resize(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024),
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t v = r.begin(); v != r.end(); ++v) {
+                        const glm::dvec4 c = stage.clip(m.positionsEye[v]);
+                        double* d = &data_[v * stride_];
+                        d[0] = c.x;
+                        d[1] = c.y;
+                        d[2] = c.z;
+                        d[3] = c.w;
+                      }
+                    });
+}
+
+void VertexCache::shade(const VertexStage& stage, std::size_t mesh,
+                        const std::vector<unsigned char>* needed) {
+  if (empty()) return;
+  const Mesh& m = stage.scene().meshes[mesh];
+  SHADELAB_CHECK(!needed || needed->size() == size_);
+  const bool flat = stage.shading() == Shading::Flat;
+  if (flat) colors_.resize(size_);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, size_, 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t v = r.begin(); v != r.end(); ++v) {
+                        if (needed && !(*needed)[v]) continue;
                         const glm::dvec4 color = vertexColorOf(m, std::uint32_t(v));
                         const ClipVertex c = stage.vertex(mesh, m.positionsEye[v], m.normalsEye[v], color);
                         double* d = &data_[v * stride_];
-                        d[0] = c.clip.x;
-                        d[1] = c.clip.y;
-                        d[2] = c.clip.z;
-                        d[3] = c.clip.w;
                         for (std::size_t i = 4; i < stride_; ++i) d[i] = c.attr[i - 4];
                         if (flat) colors_[v] = stage.colors(mesh, m.positionsEye[v], m.normalsEye[v], color);
                       }

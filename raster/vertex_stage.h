@@ -78,6 +78,8 @@ class VertexStage {
   VertexColors colors(std::size_t mesh, const glm::dvec3& pEye, const glm::dvec3& nEye,
                       const glm::dvec4& vertexColor) const;
 
+  // The clip-space position of an eye-space point (what vertex() computes first).
+  glm::dvec4 clip(const glm::dvec3& pEye) const { return clipFromEye_ * glm::dvec4(pEye, 1.0); }
   // The clip-space vertex with every attribute of the layout.
   ClipVertex vertex(std::size_t mesh, const glm::dvec3& pEye, const glm::dvec3& nEye,
                     const glm::dvec4& vertexColor) const;
@@ -109,6 +111,12 @@ class VertexCache {
   // Fills the cache for mesh `mesh` (in parallel), or leaves it empty when its normals are per
   // facet (the corners of a vertex then differ).
   void build(const VertexStage& stage, std::size_t mesh);
+  // The same in two steps, for a traversal that needs the attributes of only some vertices
+  // (the ones drawn into the bands it scans): every vertex's clip position, then, once the
+  // caller has chosen (after PrimitiveSetup::mapToWindow), the attributes of the vertices with
+  // needed[v] != 0 (all when null). The others' attributes are left unset and must not be read.
+  void buildPositions(const VertexStage& stage, std::size_t mesh);
+  void shade(const VertexStage& stage, std::size_t mesh, const std::vector<unsigned char>* needed);
   bool empty() const { return stride_ == 0; }
   ClipVertex vertex(std::uint32_t v) const {
     ClipVertex out;

@@ -8,4 +8,5 @@ shadelab_add_gtest(raster_tests LABEL unit SOURCES
   extremes_test.cpp
   pixel_probe_test.cpp
   variant_switch_test.cpp
+  only_rows_test.cpp
   LIBS shadelab::raster)
