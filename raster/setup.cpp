@@ -32,11 +32,15 @@ void PrimitiveSetup::triangle(std::size_t mesh, std::size_t t, std::uint32_t pri
     const WindowVertex* window[3] = {&cache.window(tri.v[0]), &cache.window(tri.v[1]),
                                      &cache.window(tri.v[2])};
     if (window[0]->inside && window[1]->inside && window[2]->inside) {
-      const double* attrs[3] = {cache.row(tri.v[0]) + 4, cache.row(tri.v[1]) + 4, cache.row(tri.v[2]) + 4};
-      static const VertexColors kNone;
       out.native = false;
       out.mesh = int(mesh);
       out.primid = primid;
+      if (scanned_ && !touchesScannedBand(window)) {
+        out.firstRow = 0, out.lastRow = -1, out.culled = false;  // invisible: no scanned band
+        return;
+      }
+      const double* attrs[3] = {cache.row(tri.v[0]) + 4, cache.row(tri.v[1]) + 4, cache.row(tri.v[2]) + 4};
+      static const VertexColors kNone;
       emit(3, window, attrs, stage_.shading() == Shading::Flat ? cache.colors(tri.v[tri.provoking]) : kNone,
            mesh, out);
       return;
@@ -166,6 +170,13 @@ void PrimitiveSetup::mapToWindow(VertexCache& cache) const {
                     });
 }
 
+bool PrimitiveSetup::touchesScannedBand(const WindowVertex* const* window) const {
+  int first = 0, last = -1;
+  sampleRowRange(grid_, std::min({window[0]->fixed.y, window[1]->fixed.y, window[2]->fixed.y}),
+                 std::max({window[0]->fixed.y, window[1]->fixed.y, window[2]->fixed.y}), &first, &last);
+  return first <= last && touchesScannedBand(first, last);
+}
+
 void PrimitiveSetup::neededVertices(std::size_t mesh, const VertexCache& cache,
                                     std::vector<unsigned char>& needed) const {
   const Mesh& m = stage_.scene().meshes[mesh];
@@ -178,13 +189,9 @@ void PrimitiveSetup::neededVertices(std::size_t mesh, const VertexCache& cache,
                         const WindowVertex& a = cache.window(tri.v[0]);
                         const WindowVertex& b = cache.window(tri.v[1]);
                         const WindowVertex& c = cache.window(tri.v[2]);
-                        bool wanted = !(a.inside && b.inside && c.inside);  // clipped: its own way
-                        if (!wanted) {
-                          int first = 0, last = -1;
-                          sampleRowRange(grid_, std::min({a.fixed.y, b.fixed.y, c.fixed.y}),
-                                         std::max({a.fixed.y, b.fixed.y, c.fixed.y}), &first, &last);
-                          wanted = first <= last && touchesScannedBand(first, last);
-                        }
+                        const WindowVertex* window[3] = {&a, &b, &c};
+                        // (One that needs clipping is set up its own way: all of it.)
+                        const bool wanted = !(a.inside && b.inside && c.inside) || touchesScannedBand(window);
                         if (wanted)
                           for (std::uint32_t v : tri.v)
                             std::atomic_ref<unsigned char>(needed[v]).store(1, std::memory_order_relaxed);

@@ -121,6 +121,8 @@ class PrimitiveSetup {
       if ((*scanned_)[std::size_t(b)]) return true;
     return false;
   }
+  // The same for a triangle of window vertices that needs no clipping.
+  bool touchesScannedBand(const WindowVertex* const* window) const;
 
   const VertexStage& stage_;
   const ConservativeSetup* conservative_ = nullptr;
