@@ -84,11 +84,17 @@ void traverseScene(const Scene& scene, const RasterOptions& options, const Verte
   std::vector<char> scanned(std::size_t(bands), 1);
   if constexpr (kFactoryFiltersBands<Factory>)
     for (int b = 0; b < bands; ++b) scanned[std::size_t(b)] = factory.wantsBand(b) ? 1 : 0;
-  // With bands left out and nobody watching set-up, the primitives (and the vertices) that
-  // only the left-out bands would draw are not set up (or lit) at all.
-  bool skipUnscanned = false;
-  if constexpr (kFactoryFiltersBands<Factory> && !kFactoryWatchesSetUp<Factory>)
-    skipUnscanned = std::find(scanned.begin(), scanned.end(), char(0)) != scanned.end();
+  // With bands left out and nobody watching set-up, the primitives that only the left-out
+  // bands would draw are not set up; and when at most a quarter of the bands are scanned, the
+  // vertices only they use are not lit either (choosing them costs a pass over the mesh's
+  // triangles: measured on a 99k-triangle sphere at 1024x1024, a fifth of the render saved
+  // with 12 bands of 128 scanned, nothing gained with 48).
+  bool skipUnscanned = false, lightOnlyNeeded = false;
+  if constexpr (kFactoryFiltersBands<Factory> && !kFactoryWatchesSetUp<Factory>) {
+    const long scannedBands = long(std::count(scanned.begin(), scanned.end(), char(1)));
+    skipUnscanned = scannedBands < bands;
+    lightOnlyNeeded = 4 * scannedBands <= bands;
+  }
   if (skipUnscanned) setUpWith.onlyBands(&scanned, bandRows);
   std::vector<unsigned char> needed;
 
@@ -111,7 +117,7 @@ void traverseScene(const Scene& scene, const RasterOptions& options, const Verte
   for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
     const Mesh& mesh = scene.meshes[mi];
     const bool native = nativeFor(mesh);
-    if (skipUnscanned && !native) {
+    if (lightOnlyNeeded && !native) {
       cache.buildPositions(stage, mi);
       setup.mapToWindow(cache);
       if (!cache.empty()) {

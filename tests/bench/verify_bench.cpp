@@ -88,6 +88,19 @@ void BM_Diagnosis(benchmark::State& state) {
   state.counters["seconds_per_render"] = seconds / renders;
 }
 
+// One render of the rows a diagnosis examines on a wholly wrong image: 48 of the 128 bands of 8
+// rows, evenly spaced (catalogue.h's choice), the way each catalogue entry is drawn.
+void BM_RenderExaminedRows(benchmark::State& state) {
+  render::Request r = request();
+  r.raster.evaluation = render::Evaluation::Direct;
+  r.onlyRows.assign(kSide, 0);
+  constexpr int kBands = kSide / 8, kExamined = 48;
+  for (int k = 0; k < kExamined; ++k)
+    for (int row = 0; row < 8; ++row) r.onlyRows[std::size_t(k * kBands / kExamined * 8 + row)] = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(render::render(benchScene(), r).color.data().data());
+}
+BENCHMARK(BM_RenderExaminedRows)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_RenderVariant(benchmark::State& state) {
   render::Request r = request();
   if (state.range(0)) r.raster.evaluation = render::Evaluation::Direct;

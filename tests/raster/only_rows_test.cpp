@@ -73,38 +73,42 @@ bool sameRow(const Image& a, const Image& b, int fileRow) {
 
 TEST(OnlyRows, WantedRowsAreTheFullRendersBitForBit) {
   const Scene s = mixedScene();
-  constexpr int kW = 97, kH = 83;  // odd: a partial last band
-  for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
-    for (int spp : {1, 4}) {
-      RasterOptions o = options(kW, kH, shading);
-      o.spp = spp;
-      const Image full = render(s, o).color;
-      // Two wanted rows far apart, one in the partial band at the bottom (file row kH - 1).
-      o.onlyRows.assign(kH, 0);
-      for (int row : {5, 40, kH - 1}) o.onlyRows[std::size_t(row)] = 1;
-      const Image some = render(s, o).color;
-      int drawn = 0, background = 0;
-      for (int y = 0; y < kH; ++y) {
-        const int band = (kH - 1 - y) / 8;
-        bool scanned = false;
-        for (int row : {5, 40, kH - 1}) scanned = scanned || (kH - 1 - row) / 8 == band;
-        if (scanned) {
-          EXPECT_TRUE(sameRow(some, full, y))
-              << "row " << y << ", shading " << int(shading) << ", spp " << spp;
-          ++drawn;
-        } else {
-          for (int x = 0; x < kW; ++x)
-            for (int c = 0; c < 3; ++c)
-              ASSERT_EQ(some.at(x, y, c), float(s.state.background[c])) << x << ", " << y;
-          ++background;
+  constexpr int kW = 97, kH = 83;  // 11 bands of 8 rows; the last (file rows 0 to 2) partial
+  // Few bands (at most a quarter: the vertices only other bands use are not lit either) and
+  // more (only set-up skips), each with the partial band.
+  const std::vector<std::vector<int>> rowSets = {{1, 60}, {1, 20, 40, 60, kH - 1}};
+  for (const std::vector<int>& wanted : rowSets)
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+      for (int spp : {1, 4}) {
+        RasterOptions o = options(kW, kH, shading);
+        o.spp = spp;
+        const Image full = render(s, o).color;
+        o.onlyRows.assign(kH, 0);
+        for (int row : wanted) o.onlyRows[std::size_t(row)] = 1;
+        const Image some = render(s, o).color;
+        int drawn = 0, background = 0;
+        for (int y = 0; y < kH; ++y) {
+          const int band = (kH - 1 - y) / 8;
+          bool scanned = false;
+          for (int row : wanted) scanned = scanned || (kH - 1 - row) / 8 == band;
+          if (scanned) {
+            EXPECT_TRUE(sameRow(some, full, y))
+                << "row " << y << ", shading " << int(shading) << ", spp " << spp;
+            ++drawn;
+          } else {
+            for (int x = 0; x < kW; ++x)
+              for (int c = 0; c < 3; ++c)
+                ASSERT_EQ(some.at(x, y, c), float(s.state.background[c])) << x << ", " << y;
+            ++background;
+          }
         }
+        EXPECT_EQ(drawn, 3 + 8 * int(wanted.size() - 1));
+        EXPECT_GT(background, 0);
       }
-      EXPECT_EQ(drawn, 24);
-      EXPECT_GT(background, 0);
-      // The full render draws something in those rows other than the background (the test
-      // cannot pass on an empty image).
-      EXPECT_FALSE(sameRow(full, render(emptyScene(), options(kW, kH, shading)).color, 40));
-    }
+  // The rows compared hold more than the background (the test cannot pass on an empty image).
+  const Image full = render(s, options(kW, kH)).color;
+  const Image empty = render(emptyScene(), options(kW, kH)).color;
+  for (int row : {20, 40, 60}) EXPECT_FALSE(sameRow(full, empty, row)) << row;
 }
 
 }  // namespace
