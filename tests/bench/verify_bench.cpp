@@ -1,9 +1,11 @@
 // verify's cost against its peer, one rasterizer render of the same scene, in the same run: a
 // ~100k-triangle sphere at 1024x1024, Gouraud. BM_Render is the peer; BM_Verdict builds the
-// envelope and judges a correct image (the goal: at most 2x the peer); BM_Diagnosis renders
-// the catalogue for an image with a mistake (flat shading where Gouraud is claimed: on this
-// finely tessellated sphere affine interpolation stays inside the envelope); its counter
-// seconds_per_render is the cost of one catalogue entry (the goal: at most half a render each).
+// envelope and judges a correct image (the goal: at most 2x the peer), and BM_Envelope and
+// BM_Judge are its two parts; BM_Diagnosis renders the catalogue for an image with a mistake
+// (flat shading where Gouraud is claimed: on this finely tessellated sphere affine
+// interpolation stays inside the envelope); its counter seconds_per_render is the cost of one
+// catalogue entry (the goal: at most half a render each), BM_RenderExaminedRows the render
+// part of one.
 #include <malloc.h>
 
 #include <benchmark/benchmark.h>
@@ -65,6 +67,22 @@ void BM_Verdict(benchmark::State& state) {
   state.counters["violating"] = double(violating);
 }
 
+// The verdict's two parts: the envelope (image-independent) and the judging pass.
+void BM_Envelope(benchmark::State& state) {
+  const verify::VerifyOptions o = options();
+  long ranges = 0;
+  for (auto _ : state) ranges = verify::buildEnvelope(benchScene(), o.envelope).ranges.candidates;
+  state.counters["candidates"] = double(ranges);
+}
+
+void BM_Judge(benchmark::State& state) {
+  const Image image = render::render(benchScene(), request()).color;
+  const verify::Envelope envelope = verify::buildEnvelope(benchScene(), options().envelope);
+  long violating = 0;
+  for (auto _ : state) violating = verify::judge(envelope, image).violating;
+  state.counters["violating"] = double(violating);
+}
+
 void BM_Diagnosis(benchmark::State& state) {
   render::Request flat = request();
   flat.method = render::Method::Flat;
@@ -116,6 +134,8 @@ BENCHMARK(BM_RenderVariant)
     ->UseRealTime();
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Verdict)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Envelope)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Judge)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Diagnosis)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 }  // namespace
