@@ -19,24 +19,6 @@ std::string fmt(const glm::dvec3& v) {
 std::string fmt(const glm::dvec4& v) {
   return "(" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + ", " + fmt(v.w) + ")";
 }
-const char* lightTypeName(LightType t) {
-  switch (t) {
-    case LightType::Directional: return "directional";
-    case LightType::Point: return "point";
-    case LightType::Spot: return "spot";
-  }
-  return "?";
-}
-const char* fogName(FogMode m) {
-  switch (m) {
-    case FogMode::None: return "none";
-    case FogMode::Linear: return "linear";
-    case FogMode::Exp: return "exp";
-    case FogMode::Exp2: return "exp2";
-    case FogMode::DepthCue: return "depthcue";
-  }
-  return "?";
-}
 const char* surfaceName(Surface::Type t) {
   switch (t) {
     case Surface::Type::Sphere: return "sphere";
@@ -112,8 +94,8 @@ std::string describeScene(const Scene& scene, const Viewport& vp) {
     << (st.twoSide ? "yes" : "no") << ", specular "
     << (st.specular == SpecularModel::Blinn ? "blinn" : "phong") << ", normalize "
     << (st.normalize ? "yes" : "no") << ", provoking vertex "
-    << (st.provokingVertex == ProvokingVertex::Last ? "last" : "first") << ", fog " << fogName(st.fog.mode)
-    << ", background " << fmt(st.background) << "\n";
+    << (st.provokingVertex == ProvokingVertex::Last ? "last" : "first") << ", fog "
+    << fogModeName(st.fog.mode) << ", background " << fmt(st.background) << "\n";
   s << "features: " << featuresOf(scene).describe() << "\n";
   s << "warnings: " << scene.warnings.size() << "\n";
   for (const std::string& w : scene.warnings) s << "  " << w << "\n";

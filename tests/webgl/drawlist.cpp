@@ -79,26 +79,7 @@ json faceJson(const MaterialFace& f) {
 
 const char* colorMaterialName(const SceneState& state, const Mesh& mesh, Face face) {
   ColorMaterialMode mode{};
-  if (!colorMaterialApplies(state, mesh, face, &mode)) return "none";
-  switch (mode) {
-    case ColorMaterialMode::Ambient: return "ambient";
-    case ColorMaterialMode::Diffuse: return "diffuse";
-    case ColorMaterialMode::Specular: return "specular";
-    case ColorMaterialMode::Emission: return "emission";
-    case ColorMaterialMode::AmbientAndDiffuse: return "ambient_and_diffuse";
-  }
-  return "none";
-}
-
-const char* fogModeName(FogMode m) {
-  switch (m) {
-    case FogMode::None: return "none";
-    case FogMode::Linear: return "linear";
-    case FogMode::Exp: return "exp";
-    case FogMode::Exp2: return "exp2";
-    case FogMode::DepthCue: return "depthcue";
-  }
-  return "none";
+  return colorMaterialApplies(state, mesh, face, &mode) ? colorMaterialModeName(mode) : "none";
 }
 
 json stateJson(const SceneState& st) {

@@ -42,30 +42,6 @@ bool plainExpressible(const Material& m) {
          f.specular == glm::dvec4(0.0, 0.0, 0.0, 1.0) && f.shininess == 0.0 && f.emission.w == 1.0;
 }
 
-const char* faceName(Face f) {
-  return f == Face::Front ? "front" : f == Face::Back ? "back" : "front_and_back";
-}
-const char* modeName(ColorMaterialMode m) {
-  switch (m) {
-    case ColorMaterialMode::Ambient: return "ambient";
-    case ColorMaterialMode::Diffuse: return "diffuse";
-    case ColorMaterialMode::Specular: return "specular";
-    case ColorMaterialMode::Emission: return "emission";
-    case ColorMaterialMode::AmbientAndDiffuse: return "ambient_and_diffuse";
-  }
-  return "ambient_and_diffuse";
-}
-const char* fogName(FogMode m) {
-  switch (m) {
-    case FogMode::Linear: return "linear";
-    case FogMode::Exp: return "exp";
-    case FogMode::Exp2: return "exp2";
-    case FogMode::DepthCue: return "depthcue";
-    case FogMode::None: break;
-  }
-  return "exp";
-}
-
 json quatJson(const glm::dquat& q) {
   return {q.x, q.y, q.z, q.w};
 }
@@ -203,19 +179,23 @@ json sceneAsGltf(const Scene& scene, const std::string& generator) {
   root["specular"] = st.specular == SpecularModel::Phong ? "phong" : "blinn";
   if (st.colorMaterial.enabled)
     root["colorMaterial"] = {{"face", faceName(st.colorMaterial.face)},
-                             {"mode", modeName(st.colorMaterial.mode)}};
+                             {"mode", colorMaterialModeName(st.colorMaterial.mode)}};
   else if (ruleAsState)
     root["colorMaterial"] = {{"face", "front_and_back"}, {"mode", "ambient_and_diffuse"}};
   root["normalize"] = st.normalize;
   // provokingVertex stays "last": the triangles above already carry the scene's choice.
   const Fog& f = st.fog;
   if (f.mode != FogMode::None)
-    root["fog"] = {
-        {"mode", fogName(f.mode)}, {"color", jsonArray(f.color)},
-        {"start", f.start},        {"end", f.end},
-        {"density", f.density},    {"near", f.nearDistance},
-        {"far", f.farDistance},    {"nearScale", f.nearScale},
-        {"farScale", f.farScale},  {"distance", f.distance == FogDistance::Radial ? "radial" : "eye_plane"}};
+    root["fog"] = {{"mode", fogModeName(f.mode)},
+                   {"color", jsonArray(f.color)},
+                   {"start", f.start},
+                   {"end", f.end},
+                   {"density", f.density},
+                   {"near", f.nearDistance},
+                   {"far", f.farDistance},
+                   {"nearScale", f.nearScale},
+                   {"farScale", f.farScale},
+                   {"distance", f.distance == FogDistance::Radial ? "radial" : "eye_plane"}};
   root["background"] = jsonArray(st.background);
   return writer.finish();
 }

@@ -197,26 +197,6 @@ json materialJson(const MaterialSpec& m, bool hasVertexColors) {
   return material;
 }
 
-const char* faceName(Face f) {
-  switch (f) {
-    case Face::Front: return "front";
-    case Face::Back: return "back";
-    case Face::FrontAndBack: return "front_and_back";
-  }
-  return "front_and_back";
-}
-
-const char* colorMaterialModeName(ColorMaterialMode m) {
-  switch (m) {
-    case ColorMaterialMode::Ambient: return "ambient";
-    case ColorMaterialMode::Diffuse: return "diffuse";
-    case ColorMaterialMode::Specular: return "specular";
-    case ColorMaterialMode::Emission: return "emission";
-    case ColorMaterialMode::AmbientAndDiffuse: return "ambient_and_diffuse";
-  }
-  return "ambient_and_diffuse";
-}
-
 void validateFog(const Fog& fog) {
   switch (fog.mode) {
     case FogMode::None: break;

@@ -57,4 +57,44 @@ const Material& materialOf(const Scene& scene, const Mesh& mesh) {
   return scene.materials[std::size_t(mesh.material)];
 }
 
+const char* faceName(Face f) {
+  switch (f) {
+    case Face::Front: return "front";
+    case Face::Back: return "back";
+    case Face::FrontAndBack: return "front_and_back";
+  }
+  return "front_and_back";
+}
+
+const char* colorMaterialModeName(ColorMaterialMode m) {
+  switch (m) {
+    case ColorMaterialMode::Ambient: return "ambient";
+    case ColorMaterialMode::Diffuse: return "diffuse";
+    case ColorMaterialMode::Specular: return "specular";
+    case ColorMaterialMode::Emission: return "emission";
+    case ColorMaterialMode::AmbientAndDiffuse: return "ambient_and_diffuse";
+  }
+  return "ambient_and_diffuse";
+}
+
+const char* fogModeName(FogMode m) {
+  switch (m) {
+    case FogMode::None: return "none";
+    case FogMode::Linear: return "linear";
+    case FogMode::Exp: return "exp";
+    case FogMode::Exp2: return "exp2";
+    case FogMode::DepthCue: return "depthcue";
+  }
+  return "none";
+}
+
+const char* lightTypeName(LightType t) {
+  switch (t) {
+    case LightType::Directional: return "directional";
+    case LightType::Point: return "point";
+    case LightType::Spot: return "spot";
+  }
+  return "point";
+}
+
 }  // namespace shadelab

@@ -209,4 +209,11 @@ struct Scene {
 // The material a primitive uses, or the GL default material.
 const Material& materialOf(const Scene& scene, const Mesh& mesh);
 
+// The scene format's names of these values (docs/SCENE_FORMAT.md), as the loader reads them
+// and the writers, summaries and draw lists spell them; FogMode::None is "none".
+const char* faceName(Face f);                            // "front", "back", "front_and_back"
+const char* colorMaterialModeName(ColorMaterialMode m);  // "ambient", ..., "ambient_and_diffuse"
+const char* fogModeName(FogMode m);                      // "linear", "exp", "exp2", "depthcue"
+const char* lightTypeName(LightType t);                  // "directional", "point", "spot"
+
 }  // namespace shadelab
