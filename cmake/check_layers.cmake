@@ -23,6 +23,8 @@ set(SHADELAB_LAYER_RULES
   "src/analysis/artefacts|src/core,src/render,src/analysis/compare,src/analysis/generate,src/analysis/artefacts"
   "src/analysis/verify|src/core,src/render,src/analysis/compare,src/analysis/verify"
   "src/analysis/report|src/core,src/render,src/analysis/compare,src/analysis/generate,src/analysis/artefacts,src/analysis/report"
+  "src/analysis/suite|src/core,src/render,src/analysis/compare,src/analysis/generate,src/analysis/verify,src/analysis/suite"
+  "src/gl|src/core,src/gl"
   "src/cli|src/core,src/render,src/analysis,src/cli")
 
 if(NOT ROOT OR NOT IS_ABSOLUTE "${ROOT}" OR NOT IS_DIRECTORY "${ROOT}/src")

@@ -6,6 +6,7 @@
 #   artefacts  the classic artefacts: scenes, renders, measurements               -> render, compare, generate
 #   verify     conformance envelope, verdict and diagnosis of other renderers' images -> render, compare
 #   report     the trade-off sweep, the HTML/Markdown report, SVG plots           -> artefacts
+#   suite      conformance suites: the generated corpus, runs, baselines, results -> verify, generate
 
 add_library(shadelab_compare STATIC
   compare/idiff.cpp compare/masks.cpp compare/ciede2000.cpp compare/ssim.cpp compare/flip.cpp

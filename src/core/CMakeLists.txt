@@ -14,6 +14,7 @@ add_library(shadelab_core STATIC
   scene/scene.cpp scene/gltf_loader.cpp scene/gltf_json.cpp
   scene/gltf_accessor.cpp scene/gltf_fixed_function.cpp scene/gltf_polygon.cpp
   scene/retessellate.cpp scene/scene_lint.cpp scene/float_precision.cpp scene/mesh_import.cpp
+  scene/caselist.cpp
   shading/features.cpp)
 add_library(shadelab::core ALIAS shadelab_core)
 target_link_libraries(shadelab_core

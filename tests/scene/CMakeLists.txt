@@ -1,4 +1,5 @@
 shadelab_add_gtest(scene_tests LABEL unit SOURCES
+  caselist_test.cpp
   loader_geometry_test.cpp
   loader_camera_test.cpp
   loader_lights_test.cpp
