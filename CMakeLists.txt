@@ -14,7 +14,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(SHADELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHADELAB_BUILD_TESTS "Build the tests" ON)
 option(SHADELAB_BUILD_BENCHMARKS "Build the benchmarks" ON)
-option(SHADELAB_BUILD_ORACLE "Build the Mesa (OSMesa) oracle tests" ON)
+option(SHADELAB_BUILD_GL "Build shadelab-gl, the OpenGL driver harness (EGL)" ON)
+option(SHADELAB_BUILD_ORACLE "Build the Mesa (OSMesa) oracle tests (needs SHADELAB_BUILD_GL)" ON)
 # The libFuzzer tree of `make fuzz` (clang only): every library instrumented for coverage with
 # AddressSanitizer and UndefinedBehaviorSanitizer, and only the fuzz targets (tests/fuzz) as
 # tests; `make fuzz` builds just the targets and what they link.
@@ -75,6 +76,9 @@ add_subdirectory(tracer)        # shadelab::tracer    the Embree ground truth   
 add_subdirectory(src/render)    # shadelab::render    the front door to both renderers -> raster, tracer
 add_subdirectory(src/analysis)  # shadelab::compare, ::generate, ::artefacts, ::report
 add_subdirectory(src/cli)       # the shadelab executable (thin: parses and prints)
+if(SHADELAB_BUILD_GL)
+  add_subdirectory(src/gl)      # shadelab-gl and the scene -> GL calls the Mesa oracle shares -> core
+endif()
 shadelab_check_layers()
 if(SHADELAB_FUZZ)
   # -Werror is kept clean for gcc, the compiler of every other tree. clang also warns of

@@ -49,8 +49,9 @@ add_subdirectory(tracer)
 add_subdirectory(raster)
 add_subdirectory(render)
 add_subdirectory(compare)
-if(SHADELAB_BUILD_ORACLE)  # Mesa is not built with the sanitizers; its own leaks would drown ours
+if(SHADELAB_BUILD_ORACLE AND SHADELAB_BUILD_GL)  # Mesa is not built with the sanitizers; its own leaks would drown ours
   add_subdirectory(oracle)
+  add_subdirectory(gl)  # shadelab-gl through EGL, against verify and the OSMesa oracle
 endif()
 add_subdirectory(artefacts)
 add_subdirectory(verify)

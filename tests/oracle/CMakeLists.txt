@@ -10,7 +10,7 @@ endif()
 
 add_library(shadelab_mesa_oracle STATIC mesa_renderer.cpp oracle_scenes.cpp probe_scenes.cpp)
 target_include_directories(shadelab_mesa_oracle PUBLIC ${OSMESA_INCLUDE_DIR})
-target_link_libraries(shadelab_mesa_oracle PUBLIC shadelab::core ${OSMESA_LIB} PRIVATE shadelab_warnings)
+target_link_libraries(shadelab_mesa_oracle PUBLIC shadelab::core shadelab_gl_draw ${OSMESA_LIB} PRIVATE shadelab_warnings)
 
 shadelab_add_gtest(oracle_tests LABEL oracle SOURCES
   mesa_model_test.cpp

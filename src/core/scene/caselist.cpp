@@ -66,8 +66,8 @@ Caselist parseCaselist(const std::string& text, const std::string& path) {
           throw InputError(path, where, "a second corpus version line; a caselist states its version once");
         const std::string v = trim(body.substr(std::string(kVersionKey).size()));
         if (v.empty() || v.find_first_of(" \t") != std::string::npos)
-          throw InputError(path, where, "the corpus version line needs one word after '" +
-                                            std::string(kVersionKey) + "'");
+          throw InputError(path, where,
+                           "the corpus version line needs one word after '" + std::string(kVersionKey) + "'");
         list.corpusVersion = v;
         sawVersion = true;
       }
@@ -77,8 +77,9 @@ Caselist parseCaselist(const std::string& text, const std::string& path) {
     std::vector<std::string> f;
     for (std::string w; fields >> w;) f.push_back(w);
     if (f.size() != 4)
-      throw InputError(path, where,
-                       "expected 4 fields 'NAME SCENE WIDTHxHEIGHT METHOD', found " + std::to_string(f.size()));
+      throw InputError(
+          path, where,
+          "expected 4 fields 'NAME SCENE WIDTHxHEIGHT METHOD', found " + std::to_string(f.size()));
     SuiteCase c;
     c.name = f[0];
     c.scene = f[1];

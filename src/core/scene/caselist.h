@@ -30,8 +30,8 @@ struct SuiteCase {
   std::string scene;      // as written in the list
   std::string scenePath;  // resolved against the list's folder
   int width = 0, height = 0;
-  std::string method;     // "flat" | "gouraud"
-  int line = 0;           // 1-based line in the list, for messages
+  std::string method;  // "flat" | "gouraud"
+  int line = 0;        // 1-based line in the list, for messages
 };
 
 struct Caselist {
