@@ -40,15 +40,19 @@ done
 # build tree.
 tmp="$(mktemp -d "${TMPDIR:-/tmp}/shadelab-slurm.XXXXXX")" || fail "could not make a temporary folder"
 chmod 0711 "$tmp"
+# Every process of this run inherits this, the daemons and, through sbatch, the jobs' processes:
+# the clean-up finds what is left of them by it.
+export SHADELAB_SLURM_TEST_RUN="$tmp"
 mkdir -p "$tmp/munge" "$tmp/run" "$tmp/log" "$tmp/state" "$tmp/spool" "$tmp/work"
 chmod 0700 "$tmp/munge"
 chmod 0755 "$tmp/run"
 conf="$tmp/slurm.conf"
 socket="$tmp/run/munge.sock"
+# Nothing of the caller's Slurm may leak in: not a site's defaults for sbatch or squeue, and
+# not, when this test itself runs as a Slurm job, the array variables the local run would
+# take for a shard of its own. Nor the scripts' SUITE_* settings.
+while read -r v; do unset "$v"; done < <(compgen -e | grep -E '^(SLURM|SBATCH|SQUEUE|SINFO|SCONTROL|SCANCEL|SUITE)_')
 export SLURM_CONF="$conf"
-# Nothing of a site's own Slurm set-up may leak into this cluster's commands.
-unset SLURM_JOB_ID SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_COUNT SLURM_ARRAY_TASK_MIN SBATCH_EXPORT \
-  SBATCH_PARTITION SBATCH_ACCOUNT SBATCH_TIMELIMIT SQUEUE_FORMAT SINFO_FORMAT
 
 munged_pid=""; slurmctld_pid=""; slurmd_pid=""; passed=0
 
@@ -84,11 +88,12 @@ cleanup() {
   stop_pid "$slurmd_pid"
   stop_pid "$slurmctld_pid"
   stop_pid "$munged_pid"
-  # A step left behind is found by this cluster's slurm.conf path in its environment, never by name.
+  # A step or job process left behind is found by this run's mark in its environment, never by
+  # name (SLURM_CONF would also catch a shell someone pointed at this cluster to look at it).
   for env in /proc/[0-9]*/environ; do
     local pid="${env#/proc/}"; pid="${pid%/environ}"
     [ "$pid" = "$$" ] || [ "$pid" = "$BASHPID" ] && continue
-    { tr '\0' '\n' < "$env"; } 2>/dev/null | grep -qxF "SLURM_CONF=$conf" && kill -KILL "$pid" 2>/dev/null
+    grep -qzxF "SHADELAB_SLURM_TEST_RUN=$tmp" "$env" 2>/dev/null && kill -KILL "$pid" 2>/dev/null
   done
   if [ "$passed" = 1 ] && [ "$rc" = 0 ]; then
     if [ -n "${SHADELAB_SLURM_KEEP:-}" ]; then echo "suite_slurm: kept $tmp"; else rm -rf "$tmp"; fi
