@@ -36,7 +36,7 @@ fail() { echo "suite-shard: $*" >&2; exit 2; }
 [ -n "${SLURM_ARRAY_TASK_ID:-}" ] && [ -n "${SLURM_ARRAY_TASK_COUNT:-}" ] ||
   fail "not an array task (SLURM_ARRAY_TASK_ID is not set): submit with sbatch --array=0-N"
 # A gap or a step would make the ids no longer number the shards 1..COUNT.
-span=$((SLURM_ARRAY_TASK_MAX - SLURM_ARRAY_TASK_MIN + 1))
+span=$((${SLURM_ARRAY_TASK_MAX:-0} - ${SLURM_ARRAY_TASK_MIN:-0} + 1))
 [ "${SLURM_ARRAY_TASK_STEP:-1}" -eq 1 ] && [ "$span" -eq "$SLURM_ARRAY_TASK_COUNT" ] ||
   fail "the array ${SLURM_ARRAY_TASK_MIN}-${SLURM_ARRAY_TASK_MAX} (step ${SLURM_ARRAY_TASK_STEP:-1}) has $SLURM_ARRAY_TASK_COUNT tasks; it must be one range with step 1"
 [ -f "$caselist" ] || fail "the caselist $caselist does not exist (on $(hostname))"
