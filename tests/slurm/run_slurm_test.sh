@@ -117,11 +117,12 @@ wait_for() {
 }
 
 # Two TCP ports no socket on this machine uses (listening or not), drawn at random so two
-# copies of this test do not pick the same ones.
+# copies of this test do not pick the same ones; should another process take one between the
+# draw and the daemon's bind, the bring-up below draws again.
 used_ports() {
-  local _sl local _rest
-  cat /proc/net/tcp /proc/net/tcp6 2>/dev/null | while read -r _sl local _rest; do
-    [[ "$local" == *:* ]] && echo $((16#${local##*:}))
+  local _sl addr _rest
+  cat /proc/net/tcp /proc/net/tcp6 2>/dev/null | while read -r _sl addr _rest; do
+    [[ "$addr" == *:* ]] && echo $((16#${addr##*:}))
   done
 }
 pick_port() {
@@ -133,11 +134,10 @@ pick_port() {
   done
   return 1
 }
-ctld_port="$(pick_port)" && slurmd_port="$(pick_port "$ctld_port")" || fail "found no free TCP port"
-
 cpus="$(nproc)"
 : > "$tmp/plugstack.conf"
-cat > "$conf" <<EOF
+write_conf() {
+  cat > "$conf" <<EOF
 # One-node cluster of the suite_slurm test (tests/slurm/run_slurm_test.sh); temporary.
 ClusterName=shadelabtest
 SlurmctldHost=localhost
@@ -176,6 +176,7 @@ MailProg=/bin/true
 NodeName=localhost NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=256 State=UNKNOWN
 PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 EOF
+}
 
 # --- bring-up -------------------------------------------------------------------------------
 bringup_start=$SECONDS
@@ -187,18 +188,40 @@ munged_pid=$!
 munge_works() { kill -0 "$munged_pid" 2>/dev/null || fail "munged exited"; munge -n -S "$socket" 2>/dev/null | unmunge -S "$socket" >/dev/null 2>&1; }
 wait_for "munged to answer on $socket" munge_works
 
-slurmctld -D -f "$conf" >"$tmp/log/slurmctld.out" 2>&1 &
-slurmctld_pid=$!
-ctld_up() { kill -0 "$slurmctld_pid" 2>/dev/null || fail "slurmctld exited"; scontrol ping 2>/dev/null | grep -q "is UP"; }
-wait_for "slurmctld to answer on port $ctld_port" ctld_up
-
-slurmd -D -f "$conf" -N localhost >"$tmp/log/slurmd.out" 2>&1 &
-slurmd_pid=$!
+# A daemon that could not bind its port: another process took it after pick_port.
+port_taken() { grep -qs "Address already in use" "$tmp/log/$1.out" "$tmp/log/$1.log"; }
+ctld_up() {
+  if ! kill -0 "$slurmctld_pid" 2>/dev/null; then
+    port_taken slurmctld && { clash=1; return 0; }
+    fail "slurmctld exited"
+  fi
+  scontrol ping 2>/dev/null | grep -q "is UP"
+}
 node_idle() {
-  kill -0 "$slurmd_pid" 2>/dev/null || fail "slurmd exited"
+  if ! kill -0 "$slurmd_pid" 2>/dev/null; then
+    port_taken slurmd && { clash=1; return 0; }
+    fail "slurmd exited"
+  fi
   [ "$(sinfo -h -n localhost -o %T 2>/dev/null)" = idle ]
 }
-wait_for "the node to be idle" node_idle
+for attempt in 1 2 3; do
+  ctld_port="$(pick_port)" && slurmd_port="$(pick_port "$ctld_port")" || fail "found no free TCP port"
+  write_conf
+  clash=0
+  slurmctld -D -f "$conf" >"$tmp/log/slurmctld.out" 2>&1 &
+  slurmctld_pid=$!
+  wait_for "slurmctld to answer on port $ctld_port" ctld_up
+  if [ "$clash" = 0 ]; then
+    slurmd -D -f "$conf" -N localhost >"$tmp/log/slurmd.out" 2>&1 &
+    slurmd_pid=$!
+    wait_for "the node to be idle" node_idle
+  fi
+  [ "$clash" = 0 ] && break
+  [ "$attempt" -lt 3 ] || fail "a port was taken under the daemons three times (see the logs)"
+  note "port $ctld_port or $slurmd_port was taken before the daemons bound it; drawing again"
+  stop_pid "$slurmd_pid"; stop_pid "$slurmctld_pid"
+  rm -rf "$tmp/state"/* "$tmp/spool"/* "$tmp"/log/slurm*
+done
 bringup=$((SECONDS - bringup_start))
 note "cluster up in ${bringup} s (slurmctld port $ctld_port, slurmd port $slurmd_port, $cpus CPUs)"
 
