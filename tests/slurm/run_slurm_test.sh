@@ -168,6 +168,9 @@ MpiDefault=none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 SchedulerType=sched/backfill
+# Schedule on every event: by default each wave of array tasks started about 3 s after the last
+# one ended; with this, 6 tasks of 0.2 s on 2 CPUs take 3.5 s from sbatch to an empty queue.
+SchedulerParameters=batch_sched_delay=0,sched_min_interval=0
 ReturnToService=2
 # Finished jobs stay visible to scontrol for the whole test (there is no slurmdbd for sacct).
 MinJobAge=3600
