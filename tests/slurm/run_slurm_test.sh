@@ -32,6 +32,8 @@ for tool in munged munge unmunge slurmctld slurmd sbatch squeue scontrol sinfo s
   command -v "$tool" >/dev/null 2>&1 ||
     fail "$tool was not found: Slurm and munge are missing; run .ci/install-deps (it installs Debian's slurm-wlm and munge)"
 done
+# slurmd starts each job as its user, so it runs as root; this cluster's daemons all do.
+[ "$(id -u)" -eq 0 ] || fail "this test runs slurmd, which must run as root (it is $(id -un))"
 [ -x "$shadelab" ] || fail "the shadelab executable $shadelab does not exist"
 [ -d "$scenes" ] || fail "the scenes folder $scenes does not exist"
 
@@ -106,7 +108,8 @@ cleanup() {
 trap cleanup EXIT
 trap 'echo "suite_slurm: interrupted" >&2; exit 1' INT TERM
 
-remaining() { echo $((deadline - SECONDS)); }
+# Seconds left for a command run under timeout(1), at least 1 (timeout 0 would mean none).
+remaining() { local left=$((deadline - SECONDS)); echo $((left > 0 ? left : 1)); }
 # wait_for WHAT COMMAND...: re-runs COMMAND until it succeeds, failing at the deadline.
 wait_for() {
   local what="$1"; shift
@@ -235,6 +238,7 @@ timeout "$(remaining)" "$shadelab" suite generate -o "$work/corpus" > "$work/gen
 caselist="$work/corpus/caselist.txt"
 [ -f "$caselist" ] || fail "shadelab suite generate wrote no $caselist"
 # Two gallery scenes by absolute path: a hand-written case beside the generated ones.
+[ -z "$(tail -c 1 "$caselist")" ] || echo >> "$caselist"
 for s in term-diffuse:gouraud fog-linear:flat; do
   [ -f "$scenes/${s%%:*}.gltf" ] || fail "the gallery scene $scenes/${s%%:*}.gltf is missing"
   echo "gallery.${s%%:*} $scenes/${s%%:*}.gltf 32x32 ${s#*:}" >> "$caselist"
@@ -295,8 +299,10 @@ for j in "$shards0" "$shards1"; do
   tasks="$(scontrol show job -o "$j" | grep -c 'ArrayTaskId=')"
   [ "$tasks" -eq 4 ] || fail "array $j has $tasks tasks, not 4"
   while read -r code; do
-    run_ok "${code%%:*}" && [ "${code#*:}" = 0 ] ||
-      fail "a task of array $j ended with exit code $code (signal after the colon); see its log below"
+    run_ok "${code%%:*}" && [ "${code#*:}" = 0 ] || {
+      tail -n 20 "$work"/slurm*/logs/shard-*.out >&2
+      fail "a task of array $j ended with exit code $code (the signal after the colon)"
+    }
   done < <(scontrol show job -o "$j" | sed 's/.*ExitCode=\([0-9:]*\).*/\1/')
 done
 for j in "$merge0" "$merge1"; do
