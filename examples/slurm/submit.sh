@@ -37,19 +37,19 @@ if [ -d "$root" ] && [ -n "$(ls -A -- "$root")" ]; then
 fi
 mkdir -p -- "$root/logs"
 
-# The jobs get the executable and their task's CPU count through the environment, and
-# everything else as arguments: sbatch --export=ALL is the default, but a site may set
-# SBATCH_EXPORT, so pass what the scripts read explicitly.
+# The jobs get the executable (and SUITE_JOBS) through the environment, everything else as
+# arguments. --export=ALL is sbatch's default, but a site may set SBATCH_EXPORT=NONE, so it is
+# said here; naming variables in it instead (--export=ALL,SHADELAB=...) would make slurmd run
+# a login shell to load the user's environment before each task (1.2 s a task, measured).
 export SHADELAB="$shadelab"
+[ -z "${SUITE_JOBS:-}" ] || export SUITE_JOBS
 cpus="${SUITE_CPUS_PER_TASK:-1}"
-export_list="ALL,SHADELAB=$shadelab"
-[ -z "${SUITE_JOBS:-}" ] || export_list+=",SUITE_JOBS=$SUITE_JOBS"
 
-shard_job="$(sbatch --parsable --export="$export_list" --array="0-$((shards - 1))" \
+shard_job="$(sbatch --parsable --export=ALL --array="0-$((shards - 1))" \
   --cpus-per-task="$cpus" --output="$root/logs/shard-%a.out" \
   "$here/suite-shard.sbatch" "$caselist" "$root" "$renderer")"
 shard_job="${shard_job%%;*}"  # --parsable prints JOBID or JOBID;CLUSTER
-merge_job="$(sbatch --parsable --export="$export_list" --dependency="afterany:$shard_job" \
+merge_job="$(sbatch --parsable --export=ALL --dependency="afterany:$shard_job" \
   --kill-on-invalid-dep=yes --output="$root/logs/merge.out" \
   "$here/suite-merge.sbatch" "$root" "$shards")"
 merge_job="${merge_job%%;*}"
