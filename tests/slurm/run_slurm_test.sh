@@ -59,7 +59,8 @@ export SLURM_CONF="$conf"
 munged_pid=""; slurmctld_pid=""; slurmd_pid=""; passed=0
 
 show_logs() {
-  for f in "$tmp"/log/*.log "$tmp"/munge/munged.log; do
+  # munged -F logs to its stderr (log/munged.out), the Slurm daemons to their log files.
+  for f in "$tmp"/log/*.log "$tmp"/log/munged.out; do
     [ -f "$f" ] || continue
     echo "----- ${f#"$tmp"/} (last 40 lines)" >&2
     tail -n 40 "$f" >&2
