@@ -13,14 +13,14 @@
 # Usage: run_slurm_test.sh SHADELAB SCENES_DIR
 #   SCENES_DIR: the gallery scenes (scenes/); two are added to the corpus by absolute path, as
 #               a user's own cases would be.
-# Environment: SHADELAB_SLURM_RENDERER (default raster), SHADELAB_SLURM_TIMEOUT (seconds for the
+# Environment: SHADELAB_SLURM_RENDERER (default shadelab:gouraud), SHADELAB_SLURM_TIMEOUT (seconds for the
 #   whole test, default 840; CTest's TIMEOUT is set above it so the clean-up always runs),
 #   SHADELAB_SLURM_KEEP=1 keeps the temporary folder when the test passes too.
 set -uo pipefail
 shadelab="$1"; scenes="$2"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 examples="$(cd "$here/../../examples/slurm" && pwd)"
-renderer="${SHADELAB_SLURM_RENDERER:-raster}"
+renderer="${SHADELAB_SLURM_RENDERER:-shadelab:gouraud}"
 started=$SECONDS
 deadline=$((SECONDS + ${SHADELAB_SLURM_TIMEOUT:-840}))
 
