@@ -47,10 +47,10 @@ for method in gouraud flat; do
       { cat "$out/$method/$n.verify"; fail "$method: shadelab-gl's image of $n is not conformant"; }
     "$mesa" "$f" -o "$out/$method/$n.mesa.png" --size "$s" --method "$method" 2> /dev/null ||
       fail "$method: shadelab-mesa could not draw $n"
-    # The same calls give the same image, except that Mesa draws a window-system buffer
-    # (OSMesa's) upside down, y = 0 at the top, and a framebuffer object not: a colour
-    # interpolated at the mirrored position can round the other way, and a sample exactly on a
-    # shared edge can go to the other triangle (both images are conformant: verified above). So:
+    # The same calls into another kind of framebuffer: OSMesa's window-system buffer, which
+    # Mesa keeps y-flipped (the likely cause; not proven here), against a framebuffer object. A
+    # few colours round the other way, by one step, and a few samples exactly on a shared edge
+    # go to the other triangle (both images are conformant: verified above). So:
     # at least half the images byte-identical (another mapping of the state would differ almost
     # everywhere), and the others differing at no more than 0.1% of the pixels (9 of 96x96).
     if cmp -s "$png" "$out/$method/$n.mesa.png"; then
