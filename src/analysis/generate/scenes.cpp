@@ -45,6 +45,7 @@ struct MeshData {
   std::vector<glm::dvec4> colorsRgba;          // COLOR_0 VEC4 (makeMeshScene), empty = none
   std::vector<std::uint32_t> indices;          // empty: the vertices in order (makeMeshScene)
   std::vector<std::uint32_t> polygonCounts;    // the polygons extension, empty = none
+  int mode = 4;                                // TRIANGLES; 5, 6 strip and fan (makeMeshScene)
 };
 
 // What the camera and the default lights are fitted to, in the frame the kind gives them
@@ -406,7 +407,8 @@ json buildScene(const std::string& kind, const MeshData& mesh, const json& surfa
   SHADELAB_CHECK(mesh.normals.empty() || mesh.normals.size() == mesh.positions.size());
   SHADELAB_CHECK(mesh.colors.empty() || mesh.colors.size() == mesh.positions.size());
   SHADELAB_CHECK(mesh.colorsRgba.empty() || mesh.colorsRgba.size() == mesh.positions.size());
-  SHADELAB_CHECK_EQ(mesh.indices.size() % 3, std::size_t(0));
+  SHADELAB_CHECK(mesh.mode == 4 || mesh.mode == 5 || mesh.mode == 6);
+  SHADELAB_CHECK(mesh.mode != 4 || mesh.indices.size() % 3 == 0);
   validateMaterial(common.material);
   validateFog(common.state.fog);
   validateTransform(common.transform);
@@ -425,7 +427,7 @@ json buildScene(const std::string& kind, const MeshData& mesh, const json& surfa
   if (!mesh.colorsRgba.empty()) attributes["COLOR_0"] = writer.addColors(mesh.colorsRgba);
   json primitive = {{"attributes", attributes},
                     {"material", writer.addMaterial(materialJson(common.material, hasColors))},
-                    {"mode", 4}};
+                    {"mode", mesh.mode}};
   if (!mesh.indices.empty()) primitive["indices"] = writer.addIndices(mesh.indices);
   if (!mesh.polygonCounts.empty())
     primitive["extensions"] = {
@@ -886,10 +888,29 @@ json makeMeshScene(const MeshGeometry& g, const CommonOptions& common) {
     for (std::size_t i = 0; i < n; ++i)
       if (!finite(g.colors[i])) fail("colors[" + std::to_string(i) + "]", "is not finite");
   }
+  if (g.mode != 4 && g.mode != 5 && g.mode != 6)
+    fail("mode", std::to_string(g.mode) +
+                     " is not a triangle mode; use 4 (TRIANGLES), 5 (TRIANGLE_STRIP) or "
+                     "6 (TRIANGLE_FAN)");
   const std::size_t elements = g.indices.empty() ? n : g.indices.size();
-  if (elements < 3 || elements % 3 != 0)
+  if (elements < 3 || (g.mode == 4 && elements % 3 != 0))
     fail(g.indices.empty() ? "positions" : "indices",
-         "has " + std::to_string(elements) + " elements; triangles need a multiple of 3 (at least 3)");
+         "has " + std::to_string(elements) + " elements; " +
+             (g.mode == 4 ? "triangles need a multiple of 3 (at least 3)"
+                          : "a strip or fan needs at least 3"));
+  if (!g.polygonCounts.empty()) {
+    if (g.mode != 4)
+      fail("polygonCounts", "polygons are stored as fan triangles: they need mode 4 (TRIANGLES)");
+    std::size_t fanElements = 0;
+    for (std::size_t k = 0; k < g.polygonCounts.size(); ++k) {
+      if (g.polygonCounts[k] < 3)
+        fail("polygonCounts[" + std::to_string(k) + "]", "a polygon needs at least 3 vertices");
+      fanElements += 3 * (std::size_t(g.polygonCounts[k]) - 2);
+    }
+    if (fanElements != elements)
+      fail("polygonCounts", "the polygons' fans have " + std::to_string(fanElements) +
+                                " elements, the mesh " + std::to_string(elements));
+  }
   for (std::size_t i = 0; i < g.indices.size(); ++i)
     if (g.indices[i] >= n)
       fail("indices[" + std::to_string(i) + "]",
@@ -900,6 +921,8 @@ json makeMeshScene(const MeshGeometry& g, const CommonOptions& common) {
   m.normals = g.normals;
   m.colorsRgba = g.colors;
   m.indices = g.indices;
+  m.mode = g.mode;
+  m.polygonCounts = g.polygonCounts;
   const std::string name = g.name.empty() ? "mesh" : g.name;
   return buildScene(name, m, json(), framingOf(m.positions), common, "shadelab scene wrap");
 }

@@ -195,14 +195,21 @@ struct SubdivisionOptions {
   double size = 2.0;
 };
 
-// A user's triangle mesh, for makeMeshScene: positions in the object node's local frame;
-// normals and colours (RGBA) empty, or one per position; indices empty (the vertices in order,
-// three per triangle) or three per triangle, counter-clockwise for a front face.
+// A user's mesh, for makeMeshScene: positions in the object node's local frame; normals and
+// colours (RGBA) empty, or one per position; indices empty (the vertices in order) or the
+// elements of the primitive, counter-clockwise for a front face.
 struct MeshGeometry {
   std::vector<glm::dvec3> positions, normals;
   std::vector<glm::dvec4> colors;
   std::vector<std::uint32_t> indices;
   std::string name;  // the object node's and mesh's name; empty: "mesh"
+  // The glTF primitive mode, GL's glBegin mode (GL §2.6.1): 4 TRIANGLES (three elements per
+  // triangle), 5 TRIANGLE_STRIP or 6 TRIANGLE_FAN (at least three elements).
+  int mode = 4;
+  // Empty, or the vertex count of each convex planar polygon (the polygons extension,
+  // docs/SCENE_FORMAT.md §2.1; mode 4 only): the elements are then the polygons' fan triangles,
+  // polygon after polygon.
+  std::vector<std::uint32_t> polygonCounts;
 };
 
 nlohmann::json makeSphereScene(const SphereOptions& options, const CommonOptions& common);
