@@ -33,7 +33,7 @@ add_library(shadelab_verify STATIC
 add_library(shadelab::verify ALIAS shadelab_verify)
 target_link_libraries(shadelab_verify PUBLIC shadelab::render shadelab::compare PRIVATE shadelab_warnings TBB::tbb)
 
-add_library(shadelab_suite STATIC suite/pairwise.cpp)
+add_library(shadelab_suite STATIC suite/pairwise.cpp suite/corpus.cpp)
 add_library(shadelab::suite ALIAS shadelab_suite)
 target_link_libraries(shadelab_suite PUBLIC shadelab::verify shadelab::generate PRIVATE shadelab_warnings)
 
