@@ -35,6 +35,10 @@ void addArtefactsCommand(CLI::App& app, CommandResult& result);
 void addReportCommand(CLI::App& app, CommandResult& result);
 void addTradeoffCommand(CLI::App& app, CommandResult& result);
 void addVerifyCommand(CLI::App& app, CommandResult& result);
+// `suite`: the parent of the conformance-suite commands (cmd_suite.cpp).
+void addSuiteCommand(CLI::App& app, CommandResult& result);
+// `suite generate -o DIR`: writes the corpus (cmd_suite_generate.cpp).
+void addSuiteGenerateCommand(CLI::App* suite, CommandResult& result);
 
 // Options every rendering command shares. The scene help text of every command that loads one.
 inline constexpr const char* kSceneFileHelp =
