@@ -455,6 +455,25 @@ TEST(GenerateMeshScene, UnindexedTriangles) {
   EXPECT_EQ(s.meshes[0].triangles.size(), 1u);
 }
 
+TEST(GenerateMeshScene, StripFanAndPolygons) {
+  // The square as a strip (0, 1, 3, 2: two counter-clockwise triangles), as a fan, and as one
+  // polygon of the polygons extension.
+  generate::MeshGeometry strip = twoTriangles();
+  strip.indices = {0, 1, 3, 2};
+  strip.mode = 5;
+  const nlohmann::json stripGltf = generate::makeMeshScene(strip, {});
+  EXPECT_EQ(stripGltf["meshes"][0]["primitives"][0]["mode"], 5);
+  EXPECT_EQ(load(stripGltf, "mesh_strip").meshes[0].triangles.size(), 2u);
+  generate::MeshGeometry fan = twoTriangles();
+  fan.indices = {0, 1, 2, 3};
+  fan.mode = 6;
+  EXPECT_EQ(load(generate::makeMeshScene(fan, {}), "mesh_fan").meshes[0].triangles.size(), 2u);
+  generate::MeshGeometry polygon = twoTriangles();
+  polygon.polygonCounts = {4};
+  const Scene p = load(generate::makeMeshScene(polygon, {}), "mesh_polygon");
+  EXPECT_EQ(p.meshes[0].polygons.size(), 1u);
+}
+
 TEST(GenerateMeshScene, MalformedGeometryIsAnInputError) {
   const auto where = [](const generate::MeshGeometry& g) {
     try {
@@ -478,6 +497,14 @@ TEST(GenerateMeshScene, MalformedGeometryIsAnInputError) {
   g = twoTriangles();
   g.positions[2].y = std::nan("");
   EXPECT_EQ(where(g), "positions[2]");
+  g = twoTriangles();
+  g.mode = 1;
+  EXPECT_EQ(where(g), "mode");
+  g = twoTriangles();
+  g.polygonCounts = {3};
+  EXPECT_EQ(where(g), "polygonCounts");
+  g.mode = 5;
+  EXPECT_EQ(where(g), "polygonCounts");
   EXPECT_EQ(where(generate::MeshGeometry{}), "positions");
 }
 
