@@ -250,12 +250,14 @@ CorpusCase coreCase(const DesignRow& row) {
 
 // ---- the groups ----
 
-CorpusCase makeCase(const std::string& name, const std::string& method, json gltf, int size = 64) {
+CorpusCase makeCase(const std::string& name, const std::string& method, json gltf, int width = 64,
+                    int height = 64) {
   CorpusCase k;
   k.name = name;
   k.group = name.substr(0, name.find('.'));
   k.method = method;
-  k.width = k.height = size;
+  k.width = width;
+  k.height = height;
   k.gltf = std::move(gltf);
   return k;
 }
@@ -342,7 +344,7 @@ void fogGroup(std::vector<CorpusCase>& out) {
           out.push_back(makeCase(std::string("fog.") + fogName + "." +
                                      (distance == FogDistance::Radial ? "radial" : "eye-plane") + "." +
                                      (ortho ? "ortho" : "persp") + "." + method,
-                                 method, generate::makeRecedingScene(r, c)));
+                                 method, generate::makeRecedingScene(r, c), 96, 64));
         }
 }
 
@@ -419,8 +421,8 @@ void normalsGroup(std::vector<CorpusCase>& out) {
 
 // The cases that break implementations, one each (in both shade models where the two differ).
 void extremeGroup(std::vector<CorpusCase>& out) {
-  const auto both = [&out](const std::string& name, const std::function<json()>& make, int size = 64) {
-    for (const char* method : kMethods) out.push_back(makeCase(name + "." + method, method, make(), size));
+  const auto both = [&out](const std::string& name, const std::function<json()>& make) {
+    for (const char* method : kMethods) out.push_back(makeCase(name + "." + method, method, make()));
   };
   // Light at 1.1 degrees above the plane: n . l near 0, the specular half vector near the plane.
   both("extreme.grazing.directional", [] {
