@@ -1,7 +1,6 @@
 #include "src/analysis/suite/corpus.h"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <set>
@@ -21,7 +20,6 @@ using generate::LightSpec;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr const char* kCaselistFile = "caselist.txt";
 constexpr const char* kCasesFolder = "cases";
 
