@@ -5,9 +5,12 @@
 // the message gives the case, the violating pixels and the worst pixel so it can be replayed
 // with `shadelab render` and `shadelab verify`.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -132,6 +135,74 @@ TEST(CorpusConformance, ABrightenedImageIsNot) {
     Image image = renderAsPng(scene, s, method);
     for (float& v : image.data()) v = std::min(1.0f, v + 3.0f / 255.0f);
     EXPECT_EQ(judge(s, scene, method, image).verdict.outcome, verify::Outcome::NotConformant) << s.name;
+  }
+}
+
+// The cases catch what their names say: drawn with one GL state wrong (the scene reloaded with
+// it changed), the cases whose names have every part of `in` and none of `out` are judged not
+// conformant. Every group case is; of the core's, a few are allowed to miss, because a
+// covering design puts each pair in some case but cannot keep a third value from hiding it
+// (a narrow spot falling between a strip's vertices, a highlight away from every vertex),
+// where the mistake moves no pixel more than the one 8-bit step verify always admits. Those
+// are printed.
+TEST(CorpusConformance, CasesCatchTheMistakeTheirNameSays) {
+  struct Mistake {
+    const char* what;
+    std::vector<std::string> in, out;
+    std::function<void(SceneState&)> adjust;
+  };
+  const std::vector<Mistake> mistakes = {
+      {"the provoking vertex ignored",
+       {"prim.", ".pv-first.", ".flat"},
+       {".polygons.", ".hexagon."},
+       [](SceneState& s) { s.provokingVertex = ProvokingVertex::Last; }},
+      {"the provoking vertex ignored",
+       {"core.", ".pv-first.", ".flat."},
+       {".polygons."},
+       [](SceneState& s) { s.provokingVertex = ProvokingVertex::Last; }},
+      {"GL_NORMALIZE always on", {"normals.", ".raw."}, {}, [](SceneState& s) { s.normalize = true; }},
+      {"GL_NORMALIZE always on", {"core.", ".scaled-raw."}, {}, [](SceneState& s) { s.normalize = true; }},
+      {"two-sided lighting ignored", {".back-twoside."}, {}, [](SceneState& s) { s.twoSide = false; }},
+      {"two-sided lighting always on", {".back-oneside."}, {}, [](SceneState& s) { s.twoSide = true; }},
+      {"colour material ignored",
+       {"colormaterial.", ".face-front-and-back."},
+       {},
+       [](SceneState& s) { s.colorMaterial.enabled = false; }},
+      {"colour material ignored",
+       {"core."},
+       {".cm-off."},
+       [](SceneState& s) { s.colorMaterial.enabled = false; }},
+      {"fog ignored", {"fog."}, {}, [](SceneState& s) { s.fog.mode = FogMode::None; }},
+      {"fog ignored", {"core."}, {".fog-none."}, [](SceneState& s) { s.fog.mode = FogMode::None; }},
+      {"the local viewer ignored", {".viewer-local."}, {}, [](SceneState& s) { s.localViewer = false; }},
+      {"lighting off", {"atten."}, {}, [](SceneState& s) { s.lighting = false; }},
+  };
+  const auto matches = [](const std::string& name, const Mistake& m) {
+    for (const std::string& p : m.in)
+      if (name.find(p) == std::string::npos) return false;
+    for (const std::string& p : m.out)
+      if (name.find(p) != std::string::npos) return false;
+    return true;
+  };
+  for (const Mistake& m : mistakes) {
+    int applied = 0, missed = 0;
+    for (const SuiteCase& s : writtenCorpus().cases) {
+      if (!matches(s.name, m)) continue;
+      ++applied;
+      LoadOptions wrong = loadOptionsFor(s);
+      wrong.adjustState = m.adjust;
+      const render::Method method = render::parseMethod(s.method);
+      const Image image = renderAsPng(loadScene(s.scenePath, wrong), s, method);
+      const Scene scene = loadScene(s.scenePath, loadOptionsFor(s));
+      if (judge(s, scene, method, image).verdict.outcome == verify::Outcome::NotConformant) continue;
+      ++missed;
+      if (s.name.rfind("core.", 0) == 0)
+        std::printf("not caught: %s drawn with %s\n", s.name.c_str(), m.what);
+      else
+        ADD_FAILURE() << s.name << " drawn with " << m.what << " is judged conformant";
+    }
+    EXPECT_GT(applied, 0) << m.what << ": no case";
+    EXPECT_LE(5 * missed, applied) << m.what << ": " << missed << " of " << applied << " cases miss it";
   }
 }
 

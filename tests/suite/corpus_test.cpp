@@ -79,9 +79,10 @@ TEST(Corpus, IsAFewHundredCasesOfEveryGroup) {
   for (const CorpusCase& c : corpus()) ++groups[c.group];
   EXPECT_GE(corpus().size(), 150u);
   EXPECT_LE(corpus().size(), 500u);
-  for (const char* g : {"core", "spot", "atten", "fog", "colormaterial", "prim", "normals", "extreme"})
+  for (const char* g :
+       {"core", "spot", "atten", "fog", "sides", "colormaterial", "prim", "normals", "extreme"})
     EXPECT_GT(groups[g], 0) << g;
-  EXPECT_EQ(groups.size(), 8u);
+  EXPECT_EQ(groups.size(), 9u);
   for (const CorpusCase& c : corpus()) {
     EXPECT_TRUE(c.method == "flat" || c.method == "gouraud") << c.name;
     EXPECT_GE(c.width, 64) << c.name;

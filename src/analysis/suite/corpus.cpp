@@ -34,7 +34,7 @@ CommonOptions baseOptions() {
   c.lights.diffuse = {0.65, 0.6, 0.55, 1.0};
   c.lights.specular = {0.6, 0.6, 0.6, 1.0};
   c.material.front = MaterialFace{
-      {0.25, 0.2, 0.2, 1.0}, {0.7, 0.55, 0.4, 1.0}, {0.5, 0.5, 0.5, 1.0}, {0.0, 0.0, 0.0, 1.0}, 24.0};
+      {0.25, 0.2, 0.2, 1.0}, {0.7, 0.55, 0.4, 1.0}, {0.5, 0.5, 0.5, 1.0}, {0.0, 0.0, 0.0, 1.0}, 10.0};
   c.material.backDiffuse = glm::dvec4(0.25, 0.45, 0.75, 1.0);
   c.state.lightModelAmbient = {0.12, 0.12, 0.12, 1.0};
   c.state.specular = SpecularModel::Blinn;
@@ -119,7 +119,7 @@ generate::MeshGeometry archMesh(Primitive primitive) {
   if (primitive == Primitive::Strip) {
     // One strip along x: top, bottom, top, bottom, ... (GL §2.6.1), every triangle
     // counter-clockwise as the strip's alternation prescribes.
-    const int columns = 8;
+    const int columns = 16;
     for (int i = 0; i <= columns; ++i) {
       const double x = -1.0 + 2.0 * i / columns;
       add(x, kArchHalfY);
@@ -182,7 +182,7 @@ const std::vector<CorpusAxis>& coreAxesTable() {
        {"directional", "point", "spot-exp0-cutoff90", "spot-exp20-cutoff25", "spot-exp128-cutoff60"}},
       {"attenuation", {"atten-const", "atten-linear", "atten-quadratic"}},
       {"viewer", {"viewer-infinite", "viewer-local"}},
-      {"sides", {"front", "back-culled", "back-oneside", "back-twoside"}},
+      {"sides", {"front", "back-twoside"}},
       {"colormaterial", {"cm-off", "cm-ambient", "cm-diffuse", "cm-specular", "cm-emission", "cm-ambdiff"}},
       {"normals", {"unit-normals", "scaled-normalize", "scaled-raw"}},
       {"fog", {"fog-none", "fog-linear", "fog-exp", "fog-exp2"}},
@@ -218,9 +218,11 @@ CorpusCase coreCase(const DesignRow& row) {
   }
   c.lights.attenuation = attenuationOf(row[kAtten]);
   c.state.localViewer = row[kViewer] == 1;
-  if (row[kSides] != 0) c.transform.rotationDegrees.y = kBackTurnDegrees;
-  c.material.doubleSided = row[kSides] >= 2;
-  c.state.twoSide = row[kSides] == 3;
+  if (row[kSides] == 1) {
+    c.transform.rotationDegrees.y = kBackTurnDegrees;
+    c.material.doubleSided = true;
+    c.state.twoSide = true;
+  }
   if (row[kColor] > 0)
     c.state.colorMaterial = ColorMaterial{true, Face::FrontAndBack, kColorModes[row[kColor] - 1]};
   // GL_NORMALIZE on a non-uniform scale; off on a uniform one, so the normals come out
@@ -397,6 +399,35 @@ void primitiveGroup(std::vector<CorpusCase>& out) {
                                      "." + (lit ? "lit" : "unlit") + "." + method,
                                  method, std::move(gltf)));
         }
+}
+
+// Facing x light type x shade model (GL §2.14.1 two-sided lighting, §3.5.1 culling): the arch
+// seen from the back, one-sided (its back faces culled), double-sided with one-sided lighting
+// (back faces lit as front faces, with the front normal), and two-sided lighting (the back
+// material, the normal reversed); and seen from the front with two-sided lighting on. A key
+// light on the camera's side and a second light on the far side make every one of them differ:
+// the far light reaches the back faces only through the unreversed normal. (Kept out of the
+// core: culled and one-side-lit back faces would hide most of what the core's other axes set.)
+void sidesGroup(std::vector<CorpusCase>& out) {
+  const char* const sides[] = {"back-culled", "back-oneside", "back-twoside", "front-twoside"};
+  for (int side = 0; side < 4; ++side)
+    for (const char* type : {"directional", "point", "spot"})
+      for (const char* method : kMethods) {
+        CommonOptions c = baseOptions();
+        archCamera(c, false);
+        const std::string t = type;
+        // The far light stands behind the turned arch's front side.
+        const glm::dvec3 farPosition(1.8, 0.6, -1.2);
+        c.lights.lights = {t == "directional" ? directional(kKeyTravel)
+                           : t == "point"     ? point(kKeyPosition)
+                                              : spot(kSpotPosition, kArchCentre, 4.0, 50.0),
+                           point(farPosition)};
+        if (side < 3) c.transform.rotationDegrees.y = kBackTurnDegrees;
+        c.material.doubleSided = side > 0;
+        c.state.twoSide = side >= 2;
+        out.push_back(makeCase(std::string("sides.") + sides[side] + "." + type + "." + method, method,
+                               generate::makeMeshScene(archMesh(Primitive::Triangles), c)));
+      }
 }
 
 // Scale x GL_NORMALIZE (GL §2.11.3) on a sphere: without it a scaled model's normals keep the
@@ -619,6 +650,7 @@ std::vector<CorpusCase> generateCorpus(const CorpusOptions& options) {
   spotGroup(cases);
   attenuationGroup(cases);
   fogGroup(cases);
+  sidesGroup(cases);
   colorMaterialGroup(cases);
   primitiveGroup(cases);
   normalsGroup(cases);

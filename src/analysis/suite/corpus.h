@@ -6,8 +6,8 @@
 // The corpus has a core and groups. The core is a pairwise covering design (pairwise.h) over
 // the axes coreAxes() lists: every two values of every two axes meet in some case. The groups
 // each take a few axes in full (spot exponent x cutoff, light x attenuation x viewer, fog mode x
-// distance x projection, colour material mode x face, primitive x provoking vertex, scale x
-// normalize) and the extremes are one case each (grazing light, shininess 0 and 128, tiny and
+// distance x projection, facing x light, colour material mode x face, primitive x provoking
+// vertex, scale x normalize) and the extremes are one case each (grazing light, shininess 0 and 128, tiny and
 // sliver triangles, far from the origin, a near plane close to the eye, 8 lights, area-light
 // emulation, a light inside the surface). Every scene is built by the generator
 // (src/analysis/generate/scenes.h) and stays within what GL 2.1 fixed function can draw: at
