@@ -164,8 +164,8 @@ void archCamera(CommonOptions& c, bool ortho) {
 }
 
 // Seen from the back: the arch turned 120 degrees about Y, so the camera sees its back faces
-// and, near one edge where the arch is steep, front faces. The lights stand up and to the left, where
-// both the front and this back side face them.
+// and, near one edge where the arch is steep, front faces. The lights stand up and to the
+// left, where both the front and this back side face them.
 constexpr double kBackTurnDegrees = 120.0;
 const glm::dvec3 kKeyTravel{0.35, -0.45, -1.0};
 const glm::dvec3 kKeyPosition{-0.9, 1.0, 1.4};
