@@ -56,6 +56,7 @@ if(SHADELAB_BUILD_ORACLE AND SHADELAB_BUILD_GL)  # Mesa is not built with the sa
 endif()
 add_subdirectory(artefacts)
 add_subdirectory(verify)
+add_subdirectory(suite)
 add_subdirectory(report)
 add_subdirectory(browser)
 add_subdirectory(webgl)  # verify against SwiftShader through WebGL 2 (tests/webgl/README.md)
