@@ -44,11 +44,16 @@ std::string eglErrorName(EGLint e) {
 }  // namespace
 
 bool parseEglPlatform(const std::string& text, EglPlatform* out) {
-  if (text == "auto") *out = EglPlatform::Auto;
-  else if (text == "surfaceless") *out = EglPlatform::Surfaceless;
-  else if (text == "device") *out = EglPlatform::Device;
-  else if (text == "default") *out = EglPlatform::Default;
-  else return false;
+  if (text == "auto")
+    *out = EglPlatform::Auto;
+  else if (text == "surfaceless")
+    *out = EglPlatform::Surfaceless;
+  else if (text == "device")
+    *out = EglPlatform::Device;
+  else if (text == "default")
+    *out = EglPlatform::Default;
+  else
+    return false;
   return true;
 }
 
@@ -98,7 +103,8 @@ struct EglContext::Impl {
   template <class F>
   void symbol(F& f, const char* name) {
     f = reinterpret_cast<F>(dlsym(library, name));
-    if (!f) throw EglUnavailable(std::string("the EGL library has no ") + name + " (is it EGL 1.4 or newer?)");
+    if (!f)
+      throw EglUnavailable(std::string("the EGL library has no ") + name + " (is it EGL 1.4 or newer?)");
   }
 
   void load() {
@@ -154,7 +160,8 @@ struct EglContext::Impl {
         return "";
       case EglPlatform::Device: {
         if (!getPlatformDisplay || !queryDevices || !hasWord(client.c_str(), "EGL_EXT_platform_device"))
-          return "the EGL library has no device platform (EGL_EXT_device_enumeration, EGL_EXT_platform_device)";
+          return "the EGL library has no device platform (EGL_EXT_device_enumeration, "
+                 "EGL_EXT_platform_device)";
         EGLint count = 0;
         if (!queryDevices(0, nullptr, &count) || count <= 0) return "EGL lists no device";
         std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
@@ -205,9 +212,10 @@ struct EglContext::Impl {
     if (context == EGL_NO_CONTEXT)
       throw EglUnavailable("no EGL: no desktop-OpenGL context (" + eglErrorName(getError()) + ")");
     if (!makeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
-      throw EglUnavailable("no EGL: the context cannot be made current without a surface "
-                           "(EGL_KHR_surfaceless_context: " +
-                           eglErrorName(getError()) + ")");
+      throw EglUnavailable(
+          "no EGL: the context cannot be made current without a surface "
+          "(EGL_KHR_surfaceless_context: " +
+          eglErrorName(getError()) + ")");
   }
 
   template <class F>
@@ -225,15 +233,16 @@ struct EglContext::Impl {
     if (!core && !arb && !ext)
       throw EglUnavailable(std::string("no framebuffer objects: GL ") + (version ? version : "?") +
                            " has neither GL 3.0, GL_ARB_framebuffer_object nor GL_EXT_framebuffer_object");
-    const bool ok = glProc(genFramebuffers, "glGenFramebuffers", "glGenFramebuffersEXT") &&
-                    glProc(bindFramebuffer, "glBindFramebuffer", "glBindFramebufferEXT") &&
-                    glProc(deleteFramebuffers, "glDeleteFramebuffers", "glDeleteFramebuffersEXT") &&
-                    glProc(genRenderbuffers, "glGenRenderbuffers", "glGenRenderbuffersEXT") &&
-                    glProc(bindRenderbuffer, "glBindRenderbuffer", "glBindRenderbufferEXT") &&
-                    glProc(deleteRenderbuffers, "glDeleteRenderbuffers", "glDeleteRenderbuffersEXT") &&
-                    glProc(renderbufferStorage, "glRenderbufferStorage", "glRenderbufferStorageEXT") &&
-                    glProc(framebufferRenderbuffer, "glFramebufferRenderbuffer", "glFramebufferRenderbufferEXT") &&
-                    glProc(checkFramebufferStatus, "glCheckFramebufferStatus", "glCheckFramebufferStatusEXT");
+    const bool ok =
+        glProc(genFramebuffers, "glGenFramebuffers", "glGenFramebuffersEXT") &&
+        glProc(bindFramebuffer, "glBindFramebuffer", "glBindFramebufferEXT") &&
+        glProc(deleteFramebuffers, "glDeleteFramebuffers", "glDeleteFramebuffersEXT") &&
+        glProc(genRenderbuffers, "glGenRenderbuffers", "glGenRenderbuffersEXT") &&
+        glProc(bindRenderbuffer, "glBindRenderbuffer", "glBindRenderbufferEXT") &&
+        glProc(deleteRenderbuffers, "glDeleteRenderbuffers", "glDeleteRenderbuffersEXT") &&
+        glProc(renderbufferStorage, "glRenderbufferStorage", "glRenderbufferStorageEXT") &&
+        glProc(framebufferRenderbuffer, "glFramebufferRenderbuffer", "glFramebufferRenderbufferEXT") &&
+        glProc(checkFramebufferStatus, "glCheckFramebufferStatus", "glCheckFramebufferStatusEXT");
     if (!ok) throw EglUnavailable("no framebuffer objects: the driver does not give their entry points");
     genFramebuffers(1, &framebuffer);
     genRenderbuffers(1, &colorBuffer);
@@ -246,13 +255,11 @@ struct EglContext::Impl {
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     const GLenum status = checkFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
-      throw EglUnavailable("the RGBA8 + DEPTH24 framebuffer object is incomplete (status 0x" +
-                           [status] {
-                             char b[16];
-                             std::snprintf(b, sizeof b, "%x", unsigned(status));
-                             return std::string(b);
-                           }() +
-                           ")");
+      throw EglUnavailable("the RGBA8 + DEPTH24 framebuffer object is incomplete (status 0x" + [status] {
+        char b[16];
+        std::snprintf(b, sizeof b, "%x", unsigned(status));
+        return std::string(b);
+      }() + ")");
     throwOnGlError("creating the framebuffer object");
   }
 
@@ -285,7 +292,8 @@ EglContext::EglContext(EglPlatform platform, Viewport size) : impl_(std::make_un
   impl_->load();
   const std::string why = impl_->open(platform, &platformDescription_);
   if (!why.empty())
-    throw EglUnavailable(std::string("no EGL display on the ") + eglPlatformName(platform) + " platform: " + why);
+    throw EglUnavailable(std::string("no EGL display on the ") + eglPlatformName(platform) +
+                         " platform: " + why);
   impl_->createGlContext();
   impl_->createFramebuffer(size);
   glViewport(0, 0, size.width, size.height);

@@ -56,9 +56,8 @@ void color4(GLenum light, GLenum pname, const glm::dvec4& c) {
 
 void requireRange(double value, double lo, double hi, const std::string& what) {
   if (!(value >= lo && value <= hi))
-    throw UndrawableScene(what + " = " + std::to_string(value) +
-                                " is outside GL's range [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                                "]");
+    throw UndrawableScene(what + " = " + std::to_string(value) + " is outside GL's range [" +
+                          std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
 // A light's parameters with the mistakes applied; `positionGl` and `directionGl` are in the
@@ -159,8 +158,7 @@ void setUpGlobalState(const Scene& scene, const Viewport& vp, const DrawOptions&
     glDisable(GL_NORMALIZE);
 
   if (st.lighting) {
-    if (st.specular != SpecularModel::Blinn)
-      throw UndrawableScene("the Phong specular model is not in GL");
+    if (st.specular != SpecularModel::Blinn) throw UndrawableScene("the Phong specular model is not in GL");
     glEnable(GL_LIGHTING);
     const glm::dvec4 globalAmbient =
         mistakes.noGlobalAmbient ? glm::dvec4(0.0, 0.0, 0.0, 1.0) : st.lightModelAmbient;
@@ -176,8 +174,8 @@ void setUpGlobalState(const Scene& scene, const Viewport& vp, const DrawOptions&
     GLint maxLights = 0;
     glGetIntegerv(GL_MAX_LIGHTS, &maxLights);
     if (lights.size() > std::size_t(maxLights))
-      throw UndrawableScene(std::to_string(lights.size()) +
-                                  " lights (area emulation included), GL has " + std::to_string(maxLights));
+      throw UndrawableScene(std::to_string(lights.size()) + " lights (area emulation included), GL has " +
+                            std::to_string(maxLights));
     // The frame the lights are given in: eye space under the identity (the oracle's own draws),
     // world space under the view matrix (an application), or world space under the identity
     // (the mistake).
@@ -294,7 +292,8 @@ MeshArrays meshArrays(const Scene& scene, const Mesh& mesh, bool colorArray, boo
   // The triangles a polygon draws are not drawn again as triangles.
   std::vector<bool> inPolygon(drawPolygons ? mesh.triangles.size() : 0, false);
   for (const Polygon& poly : drawPolygons ? mesh.polygons : std::vector<Polygon>{})
-    for (std::uint32_t t = poly.firstTriangle; t < poly.firstTriangle + poly.count - 2; ++t) inPolygon[t] = true;
+    for (std::uint32_t t = poly.firstTriangle; t < poly.firstTriangle + poly.count - 2; ++t)
+      inPolygon[t] = true;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     if (drawPolygons && inPolygon[t]) continue;
     const Triangle& tri = mesh.triangles[t];

@@ -109,8 +109,8 @@ class BufferCache {
  public:
   struct Buffers {
     unsigned position = 0, normal = 0, color = 0, index = 0;
-    int count = 0;                    // triangle vertices (de-indexed) or indices
-    std::vector<int> polygonFirsts;   // GL_POLYGON runs after the triangles
+    int count = 0;                   // triangle vertices (de-indexed) or indices
+    std::vector<int> polygonFirsts;  // GL_POLYGON runs after the triangles
     std::vector<int> polygonCounts;
   };
   BufferCache() = default;

@@ -42,8 +42,8 @@ struct Options {
 Viewport parseSize(const std::string& s) {
   int w = 0, h = 0;
   char x = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 || h < 1 || w > 16384 ||
-      h > 16384)
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 || h < 1 ||
+      w > 16384 || h > 16384)
     throw InputError("", "--size", "'" + s + "' is not WIDTHxHEIGHT with sides from 1 to 16384");
   return {w, h};
 }
@@ -90,15 +90,17 @@ void drawOne(gl::EglContext& context, const std::string& scenePath, const std::s
 
 int run(const Options& o) {
   if (o.method != "flat" && o.method != "gouraud")
-    throw InputError("", "--method", "'" + o.method + "': GL draws flat or gouraud (Phong is not fixed-function)");
+    throw InputError("", "--method",
+                     "'" + o.method + "': GL draws flat or gouraud (Phong is not fixed-function)");
   gl::EglPlatform platform{};
   if (!gl::parseEglPlatform(o.egl, &platform))
     throw InputError("", "--egl", "'" + o.egl + "': choose auto, surfaceless, device or default");
   if (o.repeat > 0 && o.transforms != "eye")
     throw InputError("", "--repeat", "frames are drawn from eye-space buffers only: drop --transforms");
   if (o.caselist.empty() == o.scene.empty())
-    throw InputError("", "SCENE", o.scene.empty() ? "give a SCENE file or --caselist FILE"
-                                                  : "give a SCENE file or --caselist FILE, not both");
+    throw InputError("", "SCENE",
+                     o.scene.empty() ? "give a SCENE file or --caselist FILE"
+                                     : "give a SCENE file or --caselist FILE, not both");
   const Viewport size = parseSize(o.size);
   Caselist list;
   if (!o.caselist.empty()) {
@@ -110,7 +112,8 @@ int run(const Options& o) {
   }
 
   // Before any context: a machine without EGL says so in one line (exit 2, caught in main).
-  gl::EglContext context(platform, list.cases.empty() ? size : Viewport{list.cases[0].width, list.cases[0].height});
+  gl::EglContext context(platform,
+                         list.cases.empty() ? size : Viewport{list.cases[0].width, list.cases[0].height});
   const gl::DriverStrings driver = gl::driverStrings();
   std::printf("GL_VENDOR: %s\nGL_RENDERER: %s\nGL_VERSION: %s\nEGL platform: %s\n", driver.vendor.c_str(),
               driver.renderer.c_str(), driver.version.c_str(), context.platformDescription().c_str());
@@ -131,13 +134,12 @@ int run(const Options& o) {
       throw;
     } catch (const std::exception& e) {
       ++failed;
-      std::fprintf(stderr, "shadelab-gl: %s: case %s (line %d): %s\n", list.path.c_str(), c.name.c_str(), c.line,
-                   errorLine(e).c_str());
+      std::fprintf(stderr, "shadelab-gl: %s: case %s (line %d): %s\n", list.path.c_str(), c.name.c_str(),
+                   c.line, errorLine(e).c_str());
     }
     std::fflush(stdout);
   }
-  if (failed)
-    std::fprintf(stderr, "shadelab-gl: %d of %zu cases not drawn\n", failed, list.cases.size());
+  if (failed) std::fprintf(stderr, "shadelab-gl: %d of %zu cases not drawn\n", failed, list.cases.size());
   return failed ? 1 : 0;
 }
 
@@ -157,9 +159,10 @@ int main(int argc, char** argv) {
                  "--scene-state (docs/MESH_INPUT.md)");
   app.add_option("-o,--output", o.output, "The PNG to write; with --caselist, the folder of NAME.png files")
       ->required();
-  app.add_option("--caselist", o.caselist,
-                 "Draw every case of this caselist (docs/SUITE.md) in one process and one context, each at its "
-                 "size and method");
+  app.add_option(
+      "--caselist", o.caselist,
+      "Draw every case of this caselist (docs/SUITE.md) in one process and one context, each at its "
+      "size and method");
   app.add_option("--size", o.size, "Image size WIDTHxHEIGHT (single scene)")->capture_default_str();
   app.add_option("--method", o.method, "flat (GL_FLAT) or gouraud (GL_SMOOTH) (single scene)")
       ->capture_default_str();
@@ -171,20 +174,24 @@ int main(int argc, char** argv) {
                  "EGL platform: auto (surfaceless, then device, then default), surfaceless (Mesa), device "
                  "(NVIDIA and other vendors), default (eglGetDisplay)")
       ->capture_default_str();
-  app.add_option("--transforms", o.transforms,
-                 "eye: eye-space geometry under the identity modelview; application: model-space meshes under "
-                 "the view and model matrices, as an application draws")
+  app.add_option(
+         "--transforms", o.transforms,
+         "eye: eye-space geometry under the identity modelview; application: model-space meshes under "
+         "the view and model matrices, as an application draws")
       ->capture_default_str();
-  app.add_option("--polygons", o.polygons, "polygon: the polygons extension's polygons as GL_POLYGON; triangles: "
-                                           "their fan triangles")
+  app.add_option("--polygons", o.polygons,
+                 "polygon: the polygons extension's polygons as GL_POLYGON; triangles: "
+                 "their fan triangles")
       ->check(CLI::IsMember({"polygon", "triangles"}))
       ->capture_default_str();
-  app.add_option("--repeat", o.repeat,
-                 "Draw N frames in one context from vertex buffer objects and print their times (single scene)")
+  app.add_option(
+         "--repeat", o.repeat,
+         "Draw N frames in one context from vertex buffer objects and print their times (single scene)")
       ->check(CLI::Range(1, 100000));
   app.add_flag("-q,--quiet", o.quiet, "Print only the driver's strings and errors");
   app.footer(
-      "Exit codes: 0 every image written; 1 some cases of a caselist not drawn (named on stderr); 2 bad input, "
+      "Exit codes: 0 every image written; 1 some cases of a caselist not drawn (named on stderr); 2 bad "
+      "input, "
       "a scene GL cannot draw, or no EGL on this machine.");
   try {
     app.parse(argc, argv);
