@@ -37,6 +37,7 @@ struct Options {
   std::string egl = "auto", transforms = "eye", polygons = "polygon";
   int repeat = 0;
   bool quiet = false;
+  bool workAroundMesaBugs = false;
 };
 
 Viewport parseSize(const std::string& s) {
@@ -71,6 +72,7 @@ void drawOne(gl::EglContext& context, const std::string& scenePath, const std::s
   draw.flat = flat;
   draw.transforms = o.transforms == "application" ? gl::Transforms::Application : gl::Transforms::EyeSpace;
   draw.polygonsAsTriangles = o.polygons == "triangles";
+  draw.workAroundMesaBugs = o.workAroundMesaBugs;
   gl::setUpState(scene, size, draw);
   if (repeat > 0) {
     gl::BufferCache cache;
@@ -188,6 +190,11 @@ int main(int argc, char** argv) {
          "--repeat", o.repeat,
          "Draw N frames in one context from vertex buffer objects and print their times (single scene)")
       ->check(CLI::Range(1, 100000));
+  app.add_flag(
+      "--work-around-mesa-bugs", o.workAroundMesaBugs,
+      "Draw around the Mesa 22.3 defects the oracle knows (back faces whose material tracks the colour: a "
+      "separate pass, src/gl/scene_draw.h). Off by default: a harness that validates a driver draws the "
+      "calls an application makes");
   app.add_flag("-q,--quiet", o.quiet, "Print only the driver's strings and errors");
   app.footer(
       "Exit codes: 0 every image written; 1 some cases of a caselist not drawn (named on stderr); 2 bad "

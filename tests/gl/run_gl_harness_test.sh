@@ -6,6 +6,7 @@
 #  * each image equals, byte for byte, the OSMesa oracle's (shadelab-mesa) on the same driver:
 #    one drawing code, two context back-ends;
 #  * the single-scene form gives the batch's bytes; a .glb and a mesh with --scene-state draw;
+#  * Mesa's back-face colour-material defect shows, and --work-around-mesa-bugs draws around it;
 #  * without libEGL it says so in one line and exits 2; bad input exits 2 naming the problem.
 # Usage: run_gl_harness_test.sh SHADELAB SHADELAB_GL SHADELAB_MESA SCENES_DIR OUT_DIR
 set -uo pipefail
@@ -89,6 +90,22 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n' > "$out/tri.obj
   fail "a mesh with --scene-state did not draw"
 "$shadelab" verify "$out/tri.obj" "$out/tri.png" --scene-state "$scenes/light-point.gltf" --method gouraud \
   --no-diagnosis > /dev/null || fail "the mesh's image is not conformant"
+
+# A genuine Mesa 22.3 defect the corpus finds (docs/SUITE.md, baselines/): a back face whose
+# diffuse tracks the vertex colour gets only its red channel right. The harness draws the plain
+# calls, so verify refuses the image; --work-around-mesa-bugs draws the oracle's separate back-face
+# pass and the image is conformant. (A driver without the defect passes both ways.)
+"$shadelab" suite generate -o "$out/corpus" > /dev/null || fail "suite generate failed"
+bug=colormaterial.diffuse.face-back.twoside.seen-back.gouraud
+line=$(grep "^$bug " "$out/corpus/caselist.txt") || fail "the corpus has no case $bug"
+read -r _ bugscene bugsize _ <<< "$line"
+"$glh" "$out/corpus/$bugscene" -o "$out/bug.png" --size "$bugsize" -q > /dev/null || fail "$bug did not draw"
+"$shadelab" verify "$out/corpus/$bugscene" "$out/bug.png" --method gouraud --no-diagnosis -q
+[ $? -eq 2 ] || fail "$bug: Mesa's back-face colour material defect was not found"
+"$glh" "$out/corpus/$bugscene" -o "$out/bug-around.png" --size "$bugsize" --work-around-mesa-bugs -q > /dev/null ||
+  fail "$bug did not draw with --work-around-mesa-bugs"
+"$shadelab" verify "$out/corpus/$bugscene" "$out/bug-around.png" --method gouraud --no-diagnosis -q ||
+  fail "$bug: drawn around Mesa's defect, the image is still not conformant"
 
 # No EGL: one line, exit 2, nothing written.
 SHADELAB_EGL_LIBRARY=/nonexistent/libEGL.so.1 "$glh" "$scenes/light-spot.gltf" -o "$out/none.png" > "$out/none.stdout" 2> "$out/none.stderr"
