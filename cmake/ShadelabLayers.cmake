@@ -15,7 +15,7 @@ function(shadelab_check_layers)
     VERBATIM)
   add_custom_target(shadelab_layer_check ALL DEPENDS "${stamp}")
   foreach(lib shadelab_core shadelab_raster shadelab_tracer shadelab_render shadelab_compare shadelab_generate
-              shadelab_artefacts shadelab_report shadelab_cli shadelab)
+              shadelab_artefacts shadelab_report shadelab_suite shadelab_cli shadelab)
     add_dependencies(${lib} shadelab_layer_check)
   endforeach()
 endfunction()

@@ -41,6 +41,12 @@ add_library(shadelab_report STATIC
 add_library(shadelab::report ALIAS shadelab_report)
 target_link_libraries(shadelab_report PUBLIC shadelab::artefacts PRIVATE shadelab_warnings)
 
+add_library(shadelab_suite STATIC
+  suite/renderer_command.cpp suite/baseline.cpp suite/results.cpp suite/junit.cpp suite/suite_html.cpp
+  suite/runner.cpp)
+add_library(shadelab::suite ALIAS shadelab_suite)
+target_link_libraries(shadelab_suite PUBLIC shadelab::verify PRIVATE shadelab_warnings)
+
 # The report pages' style and script are files (report/assets/), embedded into the library at
 # build time as string constants (report_assets.h), so every page stays self-contained.
 set(report_css ${CMAKE_CURRENT_SOURCE_DIR}/report/assets/report.css)

@@ -14,9 +14,11 @@ add_library(shadelab_cli STATIC
   cmd_report.cpp
   cmd_tradeoff.cpp
   cmd_verify.cpp
+  cmd_suite.cpp
+  cmd_suite_run.cpp
   raster_flags.cpp)
 add_library(shadelab::cli ALIAS shadelab_cli)
-target_link_libraries(shadelab_cli PUBLIC shadelab::report shadelab::verify CLI11::CLI11 PRIVATE shadelab_warnings)
+target_link_libraries(shadelab_cli PUBLIC shadelab::report shadelab::verify shadelab::suite CLI11::CLI11 PRIVATE shadelab_warnings)
 
 add_executable(shadelab shadelab.cpp)
 target_link_libraries(shadelab PRIVATE shadelab::cli shadelab_warnings)

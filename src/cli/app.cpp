@@ -130,6 +130,7 @@ int run(const std::vector<std::string>& argsIn, RunMode mode) {
   addReportCommand(app, result);
   addTradeoffCommand(app, result);
   addVerifyCommand(app, result);
+  addSuiteCommand(app, result);
 
   // idiff's single-dash spellings, which CLI11 cannot declare, become diff's own names.
   std::vector<std::string> args = argsIn.empty() ? std::vector<std::string>{"shadelab"} : argsIn;

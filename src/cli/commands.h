@@ -35,6 +35,9 @@ void addArtefactsCommand(CLI::App& app, CommandResult& result);
 void addReportCommand(CLI::App& app, CommandResult& result);
 void addTradeoffCommand(CLI::App& app, CommandResult& result);
 void addVerifyCommand(CLI::App& app, CommandResult& result);
+// `suite`: conformance suites (cmd_suite.cpp); its `run` and `merge` (cmd_suite_run.cpp).
+void addSuiteCommand(CLI::App& app, CommandResult& result);
+void addSuiteRunCommands(CLI::App* suite, CommandResult& result);
 
 // Options every rendering command shares. The scene help text of every command that loads one.
 inline constexpr const char* kSceneFileHelp =

@@ -36,6 +36,11 @@ void ProgressBar::done() {
   if (drawn_) draw(total_, true);
 }
 
+void ProgressBar::setNote(std::string note) {
+  std::lock_guard lock(noteMutex_);
+  note_ = std::move(note);
+}
+
 void ProgressBar::draw(std::int64_t value, bool final) {
   constexpr int kWidth = 40;
   const double f = value >= total_ ? 1.0 : double(value) / double(total_);
@@ -43,8 +48,20 @@ void ProgressBar::draw(std::int64_t value, bool final) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::string bar(filled, '#');
   bar.resize(kWidth, '.');
-  std::fprintf(stderr, "\r%s [%s] %3d%% %.1fs%s", label_.c_str(), bar.c_str(), int(f * 100 + 0.5), seconds,
-               final ? "\n" : "");
+  std::string eta;
+  if (!final && value > 0 && value < total_) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, ", ETA %.0fs", seconds * double(total_ - value) / double(value));
+    eta = buffer;
+  }
+  std::string note;
+  {
+    std::lock_guard lock(noteMutex_);
+    if (!note_.empty()) note = " " + note_;
+  }
+  // \033[K clears what a longer line drew before.
+  std::fprintf(stderr, "\r%s [%s] %3d%% %.1fs%s%s\033[K%s", label_.c_str(), bar.c_str(), int(f * 100 + 0.5),
+               seconds, eta.c_str(), note.c_str(), final ? "\n" : "");
   std::fflush(stderr);
   drawn_ = true;
 }

@@ -1,6 +1,8 @@
-// A progress bar on stderr for long work. It draws only when stderr is a terminal and the work
-// has already taken about a second, so short runs and logs stay quiet. Thread-safe: workers
-// call advance() from any thread.
+// A progress bar on stderr for long work: the fraction done, the time so far and, once a unit
+// is done, the estimated time left; an optional note after it (a suite run's failures so far).
+// It draws only when stderr is a terminal and the work has already taken about a second, so
+// short runs and logs stay quiet. Thread-safe: workers call advance() and setNote() from any
+// thread.
 #pragma once
 
 #include <atomic>
@@ -17,6 +19,8 @@ class ProgressBar {
   ~ProgressBar();  // finishes the line if anything was drawn
   void advance(std::int64_t n = 1);
   void done();
+  // Text drawn after the bar from the next draw on ("3 failures").
+  void setNote(std::string note);
   // The units advanced so far (for callers that check their own accounting).
   std::int64_t value() const { return value_.load(std::memory_order_relaxed); }
 
@@ -28,6 +32,8 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point lastDraw_;
   std::mutex mutex_;
+  std::mutex noteMutex_;
+  std::string note_;
   bool enabled_;
   bool drawn_ = false;
   bool finished_ = false;
