@@ -54,6 +54,7 @@ if(SHADELAB_BUILD_ORACLE)  # Mesa is not built with the sanitizers; its own leak
 endif()
 add_subdirectory(artefacts)
 add_subdirectory(verify)
+add_subdirectory(suite)  # shadelab suite run and merge
 add_subdirectory(report)
 add_subdirectory(browser)
 add_subdirectory(webgl)  # verify against SwiftShader through WebGL 2 (tests/webgl/README.md)

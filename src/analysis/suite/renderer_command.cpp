@@ -122,7 +122,7 @@ std::string findProgram(const std::string& name, const std::string& given, const
   for (const std::string& rel : near) {
     const fs::path p = (selfDir / rel / name).lexically_normal();
     if (executable(p)) return p.string();
-    looked += p.string() + ", ";
+    if (looked.find(p.string() + ", ") == std::string::npos) looked += p.string() + ", ";
   }
   if (std::string p = onPath(name); !p.empty()) return p;
   throw InputError("", "--renderer",
@@ -184,9 +184,10 @@ std::string ChildResult::describe() const {
   switch (end) {
     case ChildEnd::Exited: return "exited with status " + std::to_string(code);
     case ChildEnd::Signalled:
-      return "killed by signal " + std::to_string(code) + " (" + ::strsignal(code) + ")";
+      return "was killed by signal " + std::to_string(code) + " (" + ::strsignal(code) + ")";
     case ChildEnd::TimedOut:
-      return "timed out after " + std::to_string(int(seconds + 0.5)) + " s and was killed";
+      return "was still running after " + std::to_string(int(seconds + 0.5)) +
+             " s (--timeout) and was killed";
     case ChildEnd::NotStarted: return std::string("could not be started: ") + std::strerror(code);
   }
   return "";

@@ -64,7 +64,8 @@ struct ChildResult {
   ChildEnd end = ChildEnd::NotStarted;
   int code = 0;  // exit status (Exited), signal number (Signalled, TimedOut: SIGKILL), errno (NotStarted)
   double seconds = 0;
-  std::string describe() const;  // "exited with status 3", "killed by signal 11 (Segmentation fault)", ...
+  std::string describe()
+      const;  // "exited with status 3", "was killed by signal 11 (Segmentation fault)", ...
 };
 
 // Runs argv[0] (looked up on PATH when it has no '/') with stdout and stderr written to the

@@ -210,14 +210,21 @@ Attempt classifyExit(const ChildResult& child, const std::string& stderrPath) {
   a.status = child.end == ChildEnd::TimedOut ? Status::Timeout : Status::Crash;
   a.message = "the renderer " + child.describe();
   a.details = tail(stderrPath);
+  // Its last words, when it said anything, are usually the reason.
+  const std::size_t last = a.details.rfind('\n');
+  const std::string said = last == std::string::npos ? a.details : a.details.substr(last + 1);
+  if (!said.empty()) a.message += ": " + said.substr(0, 300);
   return a;
 }
 
 // One renderer process for one case, then its image judged.
+// A retry draws into images/retryK/NAME.png: the renderer still sees the case's own file name.
 Attempt runOne(const Context& ctx, const SuiteCase& c, const std::string& suffix, bool evidence) {
-  const fs::path out = ctx.dir / imageRel(c.name, suffix);
+  const fs::path out =
+      suffix.empty() ? ctx.dir / imageRel(c.name, "") : ctx.dir / "images" / suffix / (c.name + ".png");
+  if (!suffix.empty()) fs::create_directories(out.parent_path());
   removeFile(out);
-  const std::string logs = (ctx.dir / "logs" / (c.name + suffix)).string();
+  const std::string logs = (ctx.dir / "logs" / (c.name + (suffix.empty() ? "" : "." + suffix))).string();
   std::vector<std::string> argv;
   argv = expandTemplate(ctx.renderer.single, c, out.string());
   const ChildResult child = runChild(argv, logs + ".stdout", logs + ".stderr", ctx.options.timeoutSeconds);
@@ -238,13 +245,14 @@ CaseRecord finish(const Context& ctx, const SuiteCase& c, int index, Attempt fir
   r.height = c.height;
   r.first = first.status;
   r.attempts = attempts;
+  const auto retriesStart = std::chrono::steady_clock::now();
   if (shouldRetry(ctx.expectations, c.name, first.status)) {
     for (int k = 1; k <= ctx.options.retries && !r.retryPassed; ++k) {
-      const std::string suffix = ".retry" + std::to_string(k);
+      const std::string suffix = "retry" + std::to_string(k);
       const Attempt again = runOne(ctx, c, suffix, false);
       ++r.attempts;
       r.retryPassed = again.status == Status::Pass;
-      removeFile(ctx.dir / imageRel(c.name, suffix));
+      removeFile(ctx.dir / "images" / suffix / (c.name + ".png"));
     }
   }
   r.status = finalStatus(ctx.expectations, c.name, first.status, r.retryPassed);
@@ -267,7 +275,8 @@ CaseRecord finish(const Context& ctx, const SuiteCase& c, int index, Attempt fir
     if (first.heatmap) r.heatmap = imageRel(c.name, ".heatmap");
     if (first.truth) r.truth = imageRel(c.name, ".truth");
   }
-  r.seconds = seconds;
+  r.seconds =
+      seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - retriesStart).count();
   return r;
 }
 
@@ -372,13 +381,14 @@ RunSummary runSuite(const RunOptions& options) {
   }
 
   const Context ctx{options, renderer, expectations, dir, threadsPerCase};
-  // Work items: single cases, or for gl batches of consecutive pending cases (a batch is one
-  // process, so it should be large, but small enough that every job gets several).
+  // Work items: single cases, or for gl batches of consecutive pending cases: a batch is one
+  // process (one GL context), so as large as the jobs allow, but at most 32 cases, so that a
+  // long list still spreads over the jobs and a crash re-runs few cases one by one.
   std::vector<std::vector<int>> items;
   if (renderer.batch.empty()) {
     for (int i : pending) items.push_back({i});
   } else {
-    const std::size_t size = std::clamp<std::size_t>((pending.size() + 4 * jobs - 1) / (4 * jobs), 1, 64);
+    const std::size_t size = std::clamp<std::size_t>((pending.size() + jobs - 1) / jobs, 1, 32);
     for (std::size_t at = 0; at < pending.size(); at += size)
       items.emplace_back(pending.begin() + long(at),
                          pending.begin() + long(std::min(pending.size(), at + size)));
