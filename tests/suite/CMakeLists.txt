@@ -12,3 +12,12 @@ if(TARGET shadelab-mesa)
   add_dependencies(suite_cli_tests shadelab-mesa)
 endif()
 set_tests_properties(suite_cli_tests PROPERTIES TIMEOUT 600)
+
+# The results page in headless Chromium (as tests/browser checks the report).
+find_program(SHADELAB_NODE NAMES node nodejs)
+find_program(SHADELAB_CHROMIUM NAMES chromium chromium-browser)
+add_test(NAME suite_browser
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_suite_browser_test.sh
+    $<TARGET_FILE:shadelab> "${SHADELAB_NODE}" ${PROJECT_SOURCE_DIR}/tests/node "${SHADELAB_CHROMIUM}"
+    ${CMAKE_CURRENT_BINARY_DIR}/browser-out ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(suite_browser PROPERTIES LABELS "browser" TIMEOUT 300)
