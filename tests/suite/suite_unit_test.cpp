@@ -152,8 +152,18 @@ TEST(Shards, SlurmArraysFromZeroOrOne) {
   ::setenv("SLURM_ARRAY_TASK_MIN", "1", 1);
   EXPECT_EQ(shardFromEnvironment().index, 4);
   EXPECT_EQ(shardFromEnvironment().count, 4);
+  ::setenv("SLURM_ARRAY_TASK_MAX", "4", 1);
+  EXPECT_EQ(shardFromEnvironment().index, 4);
   ::setenv("SLURM_ARRAY_TASK_ID", "5", 1);
   EXPECT_THROW(shardFromEnvironment(), InputError);
+  // --array=0-6:2: four tasks, but not consecutive.
+  ::setenv("SLURM_ARRAY_TASK_ID", "2", 1);
+  ::setenv("SLURM_ARRAY_TASK_MIN", "0", 1);
+  ::setenv("SLURM_ARRAY_TASK_MAX", "6", 1);
+  ::setenv("SLURM_ARRAY_TASK_STEP", "2", 1);
+  EXPECT_THROW(shardFromEnvironment(), InputError);
+  ::unsetenv("SLURM_ARRAY_TASK_MAX");
+  ::unsetenv("SLURM_ARRAY_TASK_STEP");
   ::unsetenv("SLURM_ARRAY_TASK_COUNT");
   ::unsetenv("SLURM_ARRAY_TASK_ID");
   ::unsetenv("SLURM_ARRAY_TASK_MIN");

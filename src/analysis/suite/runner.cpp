@@ -49,10 +49,18 @@ Shard shardFromEnvironment() {
   const bool iOk = id && *end == 0;
   const long m = min && *min ? std::strtol(min, &end, 10) : 0;
   const bool mOk = !(min && *min) || *end == 0;
-  if (!nOk || !iOk || !mOk || i - m < 0 || i - m >= n)
+  // A step or gaps (--array=0-6:2, --array=1,3) would make K - 1 = ID - MIN skip shards and
+  // repeat others: only COUNT consecutive IDs are accepted.
+  const char* step = std::getenv("SLURM_ARRAY_TASK_STEP");
+  const char* max = std::getenv("SLURM_ARRAY_TASK_MAX");
+  const bool stepOk = !(step && *step) || std::string(step) == "1";
+  const bool maxOk = !(max && *max) || std::strtol(max, nullptr, 10) - m + 1 == n;
+  if (!nOk || !iOk || !mOk || !stepOk || !maxOk || i - m < 0 || i - m >= n)
     throw InputError("", "SLURM_ARRAY_TASK_ID",
                      std::string("SLURM_ARRAY_TASK_ID=") + (id ? id : "(unset)") + ", SLURM_ARRAY_TASK_MIN=" +
-                         (min ? min : "(unset)") + ", SLURM_ARRAY_TASK_COUNT=" + count +
+                         (min ? min : "(unset)") + ", SLURM_ARRAY_TASK_MAX=" + (max ? max : "(unset)") +
+                         ", SLURM_ARRAY_TASK_STEP=" + (step ? step : "(unset)") +
+                         ", SLURM_ARRAY_TASK_COUNT=" + count +
                          " do not name one of COUNT consecutive tasks (use --array=0-N1 or --array=1-N with "
                          "no step), or give --shard K/N");
   return {int(i - m) + 1, int(n)};

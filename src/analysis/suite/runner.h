@@ -36,7 +36,8 @@ Shard parseShard(const std::string& text);
 // The shard of a SLURM job array: K = SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN + 1 (MIN 0 when
 // unset), N = SLURM_ARRAY_TASK_COUNT, so --array=0-3 and --array=1-4 both give shards 1..4 of 4.
 // Returns 1/1 when SLURM_ARRAY_TASK_COUNT is unset; throws InputError when the variables are
-// inconsistent.
+// inconsistent or the array is not COUNT consecutive IDs (a step other than 1, MAX - MIN + 1
+// not COUNT).
 Shard shardFromEnvironment();
 // The positions of the caselist's cases in shard `s` of `total`.
 std::vector<int> shardCases(int total, const Shard& s);
