@@ -1,6 +1,8 @@
 #include "src/analysis/suite/renderer_command.h"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <sys/syscall.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -235,9 +237,11 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::string& st
     result.code = rc;
     return result;
   }
-  // Polling waitpid: each worker thread waits for its own child, with no SIGCHLD handler the
-  // rest of the process would have to share.
+  // Each worker thread waits for its own child, with no SIGCHLD handler the rest of the
+  // process would have to share: poll() on a pidfd wakes the moment the child ends (or at the
+  // timeout); without pidfds (kernels before 5.3), waitpid is polled with short sleeps.
   int status = 0;
+  const int pidfd = int(::syscall(SYS_pidfd_open, pid, 0));
   auto pause = std::chrono::milliseconds(1);
   for (;;) {
     const pid_t got = ::waitpid(pid, &status, WNOHANG);
@@ -247,11 +251,13 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::string& st
       break;
     }
     if (got < 0 && errno != EINTR) {
+      if (pidfd >= 0) ::close(pidfd);
       result.end = ChildEnd::NotStarted;
       result.code = errno;
       return result;
     }
     if (timeoutSeconds > 0 && seconds > timeoutSeconds) {
+      if (pidfd >= 0) ::close(pidfd);
       ::kill(-pid, SIGKILL);
       ::waitpid(pid, &status, 0);
       result.end = ChildEnd::TimedOut;
@@ -259,9 +265,16 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::string& st
       result.seconds = seconds;
       return result;
     }
-    std::this_thread::sleep_for(pause);
-    pause = std::min(pause * 2, std::chrono::milliseconds(20));
+    if (pidfd >= 0) {
+      pollfd p{pidfd, POLLIN, 0};
+      const int ms = timeoutSeconds > 0 ? int((timeoutSeconds - seconds) * 1000.0) + 1 : -1;
+      ::poll(&p, 1, ms);
+    } else {
+      std::this_thread::sleep_for(pause);
+      pause = std::min(pause * 2, std::chrono::milliseconds(20));
+    }
   }
+  if (pidfd >= 0) ::close(pidfd);
   // Whatever the renderer left running in its group goes with it.
   ::kill(-pid, SIGKILL);
   if (WIFEXITED(status)) {
