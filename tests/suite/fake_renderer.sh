@@ -11,7 +11,7 @@
 #   flake     fails the first time it is called for OUT's name, passes afterwards
 #   crash     writes to stderr and kills itself with SIGSEGV (in a batch too)
 #   exit      writes to stderr and exits 3
-#   hang      never ends
+#   hang      never ends (its shell's pid in FAKE_STATE/NAME.pid)
 #   small     draws the image at half the size asked for
 #   garbage   writes bytes that are no image
 #   noimage   exits 0 without writing anything
@@ -38,7 +38,7 @@ draw() {  # draw NAME SCENE OUT W H METHOD MODE
       fi ;;
     crash) echo "fake renderer: crashing on $name on purpose" >&2; kill -SEGV $$ ;;
     exit) echo "fake renderer: giving up on $name" >&2; exit 3 ;;
-    hang) sleep 300 ;;
+    hang) echo $$ > "$state/$name.pid"; sleep 300 ;;
     small) exec_render "$scene" "$out" "$((w / 2))x$((h / 2))" "$method" ;;
     garbage) printf 'this is not a PNG file\n' > "$out" ;;
     noimage) ;;

@@ -194,8 +194,11 @@ TEST(SuiteRun, BadInputSaysWhatAndExits2) {
       {shellQuote(list) + " -o " + shellQuote((dir / "r").string()) + " --renderer shadelab:flat --shard 0/2",
        "1-based"},
       {shellQuote(list) + " -o " + shellQuote((dir / "r").string()) +
-           " --renderer 'my-gl {scene} {out} {size}'",
+           " --renderer 'true {scene} {out} {size}'",
        "unknown placeholder"},
+      {shellQuote(list) + " -o " + shellQuote((dir / "r").string()) +
+           " --renderer 'no-such-gl {scene} {out}'",
+       "'no-such-gl' is not a program on PATH"},
       {shellQuote(list) + " -o " + shellQuote((dir / "r").string()) +
            " --renderer shadelab:flat --baseline " +
            shellQuote(writeFile(dir / "b.csv", "a,Fail\na;Crash\n")),
@@ -260,6 +263,24 @@ TEST(SuiteRun, ResumeAfterTheRunnerIsKilled) {
     EXPECT_EQ(calls.find(name + " ", first + 1), std::string::npos) << name << " was drawn again:\n" << calls;
   }
   EXPECT_EQ(statuses(results).size(), 10u);
+}
+
+TEST(SuiteRun, AStoppedRunnerStopsItsRenderers) {
+  const fs::path dir = tempDir("suite-stop", TempDirState::Emptied);
+  const std::string list = writeList(dir, "list.txt", {"hang.a light-point.gltf 32x32 gouraud"});
+  const Fake fake(dir / "state");
+  const fs::path pidFile = fake.state / "hang.a.pid";
+  const std::string run = fake.env() + shellQuote(SHADELAB_BINARY) + " suite run " + shellQuote(list) +
+                          " -o " + shellQuote((dir / "r").string()) + " " + kFakeTemplate +
+                          " --timeout 600 -q";
+  // SIGTERM once the renderer runs; then its shell must be gone well before the timeout.
+  const CommandResult r =
+      runCommand(run + " & pid=$!; while [ ! -s " + shellQuote(pidFile.string()) +
+                 " ]; do sleep 0.05; done; kill -TERM $pid; wait $pid; echo status $?; "
+                 "for i in $(seq 100); do kill -0 $(cat " +
+                 shellQuote(pidFile.string()) + ") 2>/dev/null || { echo gone; break; }; sleep 0.05; done");
+  EXPECT_NE(r.out.find("status 143"), std::string::npos) << r.out << r.err;
+  EXPECT_NE(r.out.find("gone"), std::string::npos) << "the renderer outlived the runner:\n" << r.out;
 }
 
 TEST(SuiteMerge, ThreeShardsMergedAreOneRun) {

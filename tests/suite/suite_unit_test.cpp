@@ -57,8 +57,11 @@ TEST(Renderer, NamedRenderersAndTemplates) {
   EXPECT_EQ(s.single.front(), "/x/shadelab");
   EXPECT_EQ(Words(s.single.end() - 2, s.single.end()), (Words{"--interp", "screen"}));
   EXPECT_THROW(parseRenderer("shadelab:phong", paths, 1), InputError);
-  EXPECT_THROW(parseRenderer("my-renderer {scene}", paths, 1), InputError);  // no {out}
-  EXPECT_THROW(parseRenderer("r {scene} {out} {colour}", paths, 1), InputError);
+  EXPECT_THROW(parseRenderer("sh {scene}", paths, 1), InputError);  // no {out}
+  EXPECT_THROW(parseRenderer("sh {scene} {out} {colour}", paths, 1), InputError);
+  EXPECT_THROW(parseRenderer("/nonexistent/gl {scene} {out}", paths, 1), InputError);
+  EXPECT_EQ(parseRenderer("sh -c 'draw {scene} > {out}'", paths, 1).single,
+            (Words{"sh", "-c", "draw {scene} > {out}"}));
   paths.gl = "/nonexistent/shadelab-gl";
   EXPECT_THROW(parseRenderer("gl", paths, 1), InputError);
 }

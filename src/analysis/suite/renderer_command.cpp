@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -167,6 +168,14 @@ Renderer parseRenderer(const std::string& spec, const RendererPaths& paths, int 
                 std::to_string(threadsPerCase > 0 ? threadsPerCase : 1)};
     r.single.insert(r.single.end(), words.begin() + 1, words.end());
   } else {
+    const bool found =
+        words[0].find('/') != std::string::npos ? executable(words[0]) : !onPath(words[0]).empty();
+    if (!found)
+      throw InputError("", "--renderer",
+                       "'" + words[0] + "' " +
+                           (words[0].find('/') != std::string::npos ? "is not an executable file"
+                                                                    : "is not a program on PATH") +
+                           "; give the renderer's path (or gl, mesa, shadelab:METHOD)");
     bool hasOut = false;
     for (const std::string& w : words) hasOut = hasOut || w.find("{out}") != std::string::npos;
     if (!hasOut)
@@ -193,6 +202,32 @@ std::string ChildResult::describe() const {
     case ChildEnd::NotStarted: return std::string("could not be started: ") + std::strerror(code);
   }
   return "";
+}
+
+namespace {
+
+// The process groups of the children running now, so that a runner stopped by a signal takes
+// them with it (killRunningChildren). Slots are claimed and cleared with atomics only.
+constexpr int kSlots = 1024;
+std::atomic<pid_t> running[kSlots];
+
+int claimSlot(pid_t pid) {
+  for (int i = 0; i < kSlots; ++i) {
+    pid_t none = 0;
+    if (running[i].compare_exchange_strong(none, pid)) return i;
+  }
+  return -1;
+}
+
+void releaseSlot(int slot) {
+  if (slot >= 0) running[slot].store(0);
+}
+
+}  // namespace
+
+void killRunningChildren() {
+  for (int i = 0; i < kSlots; ++i)
+    if (const pid_t pid = running[i].load(); pid > 0) ::kill(-pid, SIGKILL);
 }
 
 ChildResult runChild(const std::vector<std::string>& argv, const std::string& stdoutPath,
@@ -237,6 +272,7 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::string& st
     result.code = rc;
     return result;
   }
+  const int slot = claimSlot(pid);
   // Each worker thread waits for its own child, with no SIGCHLD handler the rest of the
   // process would have to share: poll() on a pidfd wakes the moment the child ends (or at the
   // timeout); without pidfds (kernels before 5.3), waitpid is polled with short sleeps.
@@ -252,6 +288,7 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::string& st
     }
     if (got < 0 && errno != EINTR) {
       if (pidfd >= 0) ::close(pidfd);
+      releaseSlot(slot);
       result.end = ChildEnd::NotStarted;
       result.code = errno;
       return result;
@@ -260,6 +297,7 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::string& st
       if (pidfd >= 0) ::close(pidfd);
       ::kill(-pid, SIGKILL);
       ::waitpid(pid, &status, 0);
+      releaseSlot(slot);
       result.end = ChildEnd::TimedOut;
       result.code = SIGKILL;
       result.seconds = seconds;
@@ -277,6 +315,7 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::string& st
   if (pidfd >= 0) ::close(pidfd);
   // Whatever the renderer left running in its group goes with it.
   ::kill(-pid, SIGKILL);
+  releaseSlot(slot);
   if (WIFEXITED(status)) {
     result.end = ChildEnd::Exited;
     result.code = WEXITSTATUS(status);

@@ -19,7 +19,8 @@
 // children die with it.
 //
 // What this does not do: judge images (runner.h), or look for programs beyond the places
-// named in RendererPaths.
+// named in RendererPaths. A template's program must exist when the run starts (a path, or a
+// name on PATH).
 #pragma once
 
 #include <optional>
@@ -72,5 +73,9 @@ struct ChildResult {
 // two files; kills its process group after timeoutSeconds (<= 0: no limit).
 ChildResult runChild(const std::vector<std::string>& argv, const std::string& stdoutPath,
                      const std::string& stderrPath, double timeoutSeconds);
+
+// SIGKILLs the process groups of every child runChild is waiting for now. Async-signal-safe:
+// the runner calls it from its SIGINT/SIGTERM/SIGHUP handler.
+void killRunningChildren();
 
 }  // namespace shadelab::suite

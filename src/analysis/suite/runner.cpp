@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -294,6 +295,33 @@ double since(std::chrono::steady_clock::time_point t) {
 
 }  // namespace
 
+namespace {
+
+// A runner stopped by SIGINT, SIGTERM or SIGHUP stops its renderers too (they are in process
+// groups of their own, so a terminal's Ctrl-C does not reach them), then dies of the signal as
+// it would have. The records written so far stay: --resume continues from them.
+void stopChildrenAndDie(int signal) {
+  killRunningChildren();
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+struct SignalGuard {
+  using Handler = void (*)(int);
+  Handler interrupt, terminate, hangup;
+  SignalGuard()
+      : interrupt(std::signal(SIGINT, stopChildrenAndDie)),
+        terminate(std::signal(SIGTERM, stopChildrenAndDie)),
+        hangup(std::signal(SIGHUP, stopChildrenAndDie)) {}
+  ~SignalGuard() {
+    std::signal(SIGINT, interrupt);
+    std::signal(SIGTERM, terminate);
+    std::signal(SIGHUP, hangup);
+  }
+};
+
+}  // namespace
+
 RunSummary runSuite(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   // Everything the run needs is read and checked before the first case.
@@ -365,7 +393,9 @@ RunSummary runSuite(const RunOptions& options) {
   for (int i : selected) {
     const SuiteCase& c = list.cases[std::size_t(i)];
     const auto it = done.find(c.name);
-    if (it != done.end() && it->second.index == i) {
+    // A case skipped before and not now runs; every other record is kept.
+    const bool wasSkipped = it != done.end() && it->second.first == Status::Skip;
+    if (it != done.end() && it->second.index == i && !(wasSkipped && !expectations.skipped(c.name))) {
       CaseRecord r = it->second;
       // The statuses follow this run's baseline, skips and flakes.
       r.status = finalStatus(expectations, r.name, r.first, r.retryPassed);
@@ -402,6 +432,7 @@ RunSummary runSuite(const RunOptions& options) {
                          pending.begin() + long(std::min(pending.size(), at + size)));
   }
 
+  const SignalGuard signals;
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
   std::atomic<int> failed{0}, finished{0};

@@ -15,8 +15,10 @@
 // depends only on its own images, so the results are the same for any jobs count. A shard is
 // every N-th case of the list from the K-th (1-based), as deqp-runner's --fraction.
 //
+// A runner stopped by SIGINT, SIGTERM or SIGHUP kills its renderers' process groups first.
+//
 // What this does not do: generate cases, compare runs with each other (beyond the baseline),
-// or stop the children of a runner that is itself killed (they end at their timeout).
+// or stop the renderers of a runner killed by SIGKILL (they end on their own).
 #pragma once
 
 #include <string>
