@@ -10,6 +10,7 @@
 //   - the counts table gives each status's count;
 //   - every image decodes at its file's size, and each failing verdict shows the renderer's
 //     image, the heatmap and the ground truth;
+//   - each case that did not pass links to its section;
 // and RESULTS/junit.xml must parse as XML with one testcase per case and one failure per
 // regression. Prints one line per check; exits 1 when any check failed, 2 on a set-up error.
 import { createRequire } from 'node:module';
@@ -92,6 +93,10 @@ const verdicts = csv.filter((r) => r.status === 'Fail');
 const shown = await page.$$eval('section', (ss) => ss.map((s) => ({ id: s.id, images: s.querySelectorAll('img').length, text: s.textContent })));
 const incomplete = verdicts.filter((r) => { const s = shown.find((x) => x.id === `case-${r.name}`); return !s || s.images !== 3 || (r.diagnosis && !s.text.includes(r.diagnosis.replace(/-/g, ' '))); });
 check(incomplete.length === 0, `each of the ${verdicts.length} failed verdicts shows its image, heatmap, ground truth and diagnosis${incomplete.length ? ': not ' + incomplete.map((r) => r.name).join(', ') : ''}`);
+const anchors = await page.$$eval('a[href^="#"]', (as) => as.map((a) => ({ href: a.getAttribute('href'), ok: !!document.getElementById(a.getAttribute('href').slice(1)) })));
+const dangling = anchors.filter((a) => !a.ok).map((a) => a.href);
+check(anchors.length === csv.filter((r) => r.status !== 'Pass' && r.status !== 'Skip').length && dangling.length === 0,
+      `each case that did not pass links to its section (${anchors.length} links${dangling.length ? '; dangling: ' + dangling.join(', ') : ''})`);
 check(problems.length === 0, `no errors or failed requests${problems.length ? ': ' + problems.join('; ') : ''}`);
 
 const junit = readFileSync(join(resultsDir, 'junit.xml'), 'utf8');

@@ -76,10 +76,11 @@ std::string suiteHtml(const std::vector<CaseRecord>& recordsIn) {
        "pixels</th><th>diagnosis</th>"
        "<th>result</th></tr></thead><tbody>\n";
   for (const CaseRecord& r : records) {
-    const bool shown = !r.image.empty() || !r.heatmap.empty() || !r.truth.empty() || !r.details.empty();
+    // Every case but a pass or a skip has its section below.
     const std::string name = xmlEscape(r.name);
-    const std::string nameCell =
-        shown && r.status != Status::Pass ? "<a href=\"#case-" + name + "\">" + name + "</a>" : name;
+    const std::string nameCell = r.status != Status::Pass && r.status != Status::Skip
+                                     ? "<a href=\"#case-" + name + "\">" + name + "</a>"
+                                     : name;
     char share[32] = "";
     if (!r.diagnosis.empty()) std::snprintf(share, sizeof share, " (%.0f%%)", 100.0 * r.diagnosisShare);
     h += "<tr class=\"" + rowClass(r.status) + "\" data-status=\"" + statusName(r.status) + "\"><td>" +
