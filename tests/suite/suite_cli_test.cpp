@@ -162,6 +162,24 @@ TEST(SuiteRun, BaselineSkipsFlakesAndExitCodes) {
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;  // fail.b skipped, flake.c passes by now
 }
 
+TEST(SuiteRun, ABrokenCaseFailsAloneAndTheRunGoesOn) {
+  const fs::path dir = tempDir("suite-broken-case", TempDirState::Emptied);
+  const std::string broken =
+      writeFile(dir / "broken.gltf", "{ \"asset\": { \"version\": \"2.0\" }, \"nodes\": [ 3 ] }");
+  const std::string list = writeFile(
+      dir / "list.txt", "gone " + (dir / "gone.gltf").string() + " 32x32 gouraud\n" + "broken " + broken +
+                            " 32x32 gouraud\nfine " + kScenes + "/light-point.gltf 32x32 gouraud\n");
+  const Fake fake(dir / "state");
+  const CommandResult r = suiteRun(fake.env(), list, dir / "r", "--renderer shadelab:gouraud");
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_EQ(statuses(dir / "r"),
+            (std::map<std::string, std::string>{{"gone", "Fail"}, {"broken", "Crash"}, {"fine", "Pass"}}));
+  EXPECT_NE(r.out.find("gone: the case's scene " + (dir / "gone.gltf").string() +
+                       " does not exist (caselist line 1)"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(SuiteRun, VerdictsDoNotDependOnJobs) {
   const fs::path dir = tempDir("suite-jobs", TempDirState::Emptied);
   const std::string list =

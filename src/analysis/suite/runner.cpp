@@ -233,6 +233,15 @@ Attempt runOne(const Context& ctx, const SuiteCase& c, const std::string& suffix
       suffix.empty() ? ctx.dir / imageRel(c.name, "") : ctx.dir / "images" / suffix / (c.name + ".png");
   if (!suffix.empty()) fs::create_directories(out.parent_path());
   removeFile(out);
+  // A scene that is not there is the caselist's fault, not the renderer's: no renderer runs.
+  std::error_code ec;
+  if (!fs::is_regular_file(c.scenePath, ec)) {
+    Attempt a;
+    a.status = Status::Fail;
+    a.message =
+        "the case's scene " + c.scenePath + " does not exist (caselist line " + std::to_string(c.line) + ")";
+    return a;
+  }
   const std::string logs = (ctx.dir / "logs" / (c.name + (suffix.empty() ? "" : "." + suffix))).string();
   std::vector<std::string> argv;
   argv = expandTemplate(ctx.renderer.single, c, out.string());
