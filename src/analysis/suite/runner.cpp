@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
+#include <new>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -208,6 +210,11 @@ Attempt judgeImage(const Context& ctx, const SuiteCase& c, const fs::path& out, 
     // The case's scene is broken: that case fails, the run goes on.
     a.status = Status::Fail;
     a.message = "the case's scene cannot be judged: " + std::string(e.what());
+  } catch (const std::bad_alloc&) {
+    throw;  // the runner's own trouble, not the case's
+  } catch (const std::exception& e) {
+    a.status = Status::Fail;
+    a.message = "verify could not judge the image: " + std::string(e.what());
   }
   return a;
 }
@@ -456,7 +463,7 @@ RunSummary runSuite(const RunOptions& options) {
     records.push_back(std::move(r));
     ++summary.ran;
   };
-  const auto work = [&] {
+  const auto workItems = [&] {
     for (std::size_t k; (k = next++) < items.size();) {
       const std::vector<int>& item = items[k];
       if (item.size() == 1 && renderer.batch.empty()) {
@@ -495,14 +502,29 @@ RunSummary runSuite(const RunOptions& options) {
         const bool drawn = fs::exists(dir / imageRel(c.name, ""), ec);
         Attempt a = batchOk || drawn ? judgeImage(ctx, c, dir / imageRel(c.name, ""), true)
                                      : runOne(ctx, c, "", true);
+        // After a failed batch, an image that is not whole may be the one it was writing.
+        if (!batchOk && drawn && a.status == Status::Missing) a = runOne(ctx, c, "", true);
         record(finish(ctx, c, i, std::move(a), 1, share + since(tc)));
       }
+    }
+  };
+  // The first exception a worker meets (a full disk, out of memory) stops the others and is
+  // rethrown once they are joined; the records written so far stay for --resume.
+  std::exception_ptr error;
+  const auto work = [&] {
+    try {
+      workItems();
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      if (!error) error = std::current_exception();
+      next = items.size();
     }
   };
   std::vector<std::thread> workers;
   for (int j = 0; j < std::min<int>(jobs, int(items.size())); ++j) workers.emplace_back(work);
   for (std::thread& w : workers) w.join();
   bar.done();
+  if (error) std::rethrow_exception(error);
 
   std::sort(records.begin(), records.end(),
             [](const CaseRecord& a, const CaseRecord& b) { return a.index < b.index; });
