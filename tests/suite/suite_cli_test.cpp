@@ -301,6 +301,26 @@ TEST(SuiteRun, AStoppedRunnerStopsItsRenderers) {
   EXPECT_NE(r.out.find("gone"), std::string::npos) << "the renderer outlived the runner:\n" << r.out;
 }
 
+// The bar draws only on a terminal: util-linux's script(1) gives the run one.
+TEST(SuiteRun, TheProgressBarCountsCasesRegressionsAndTimeLeft) {
+  if (runCommand("command -v script").exitCode != 0) GTEST_SKIP() << "script (util-linux) is not installed";
+  const fs::path dir = tempDir("suite-progress", TempDirState::Emptied);
+  std::vector<std::string> lines;
+  for (int i = 0; i < 4; ++i)
+    lines.push_back("slow." + std::to_string(i) + " light-point.gltf 32x32 gouraud");
+  lines.push_back("crash.x light-point.gltf 32x32 gouraud");
+  const std::string list = writeList(dir, "list.txt", lines);
+  const Fake fake(dir / "state");
+  const std::string run = shellQuote(SHADELAB_BINARY) + " suite run " + shellQuote(list) + " -o " +
+                          shellQuote((dir / "r").string()) + " -j 1 " + kFakeTemplate;
+  const CommandResult r = runCommand(fake.env() + "script -qec " + shellQuote(run) + " /dev/null");
+  EXPECT_TRUE(std::regex_search(
+      r.out, std::regex("suite \\[#*\\.*\\] +[0-9]+% [0-9.]+s, ETA [0-9]+s, [1-4]/5 cases, 0 regression")))
+      << r.out;
+  EXPECT_NE(r.out.find("100% "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("5/5 cases, 1 regression(s)"), std::string::npos) << r.out;
+}
+
 TEST(SuiteMerge, ThreeShardsMergedAreOneRun) {
   const fs::path dir = tempDir("suite-shards", TempDirState::Emptied);
   const std::string list =

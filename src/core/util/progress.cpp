@@ -57,7 +57,7 @@ void ProgressBar::draw(std::int64_t value, bool final) {
   std::string note;
   {
     std::lock_guard lock(noteMutex_);
-    if (!note_.empty()) note = " " + note_;
+    if (!note_.empty()) note = ", " + note_;
   }
   // \033[K clears what a longer line drew before.
   std::fprintf(stderr, "\r%s [%s] %3d%% %.1fs%s%s\033[K%s", label_.c_str(), bar.c_str(), int(f * 100 + 0.5),
