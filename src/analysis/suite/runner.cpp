@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -452,13 +453,17 @@ RunSummary runSuite(const RunOptions& options) {
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
   std::atomic<int> failed{0}, finished{0};
-  ProgressBar bar("suite", std::int64_t(pending.size()));
+  std::optional<ProgressBar> bar;
+  if (options.progress) bar.emplace("suite", std::int64_t(pending.size()));
   const auto record = [&](CaseRecord r) {
     writeCaseRecord(options.resultsDir, r);
     if (isRegression(r.status)) ++failed;
-    bar.setNote(std::to_string(++finished) + "/" + std::to_string(pending.size()) + " cases, " +
-                std::to_string(failed.load()) + " regression(s)");
-    bar.advance();
+    const int nowFinished = ++finished;
+    if (bar) {
+      bar->setNote(std::to_string(nowFinished) + "/" + std::to_string(pending.size()) + " cases, " +
+                   std::to_string(failed.load()) + " regression(s)");
+      bar->advance();
+    }
     std::lock_guard lock(mutex);
     records.push_back(std::move(r));
     ++summary.ran;
@@ -523,7 +528,7 @@ RunSummary runSuite(const RunOptions& options) {
   std::vector<std::thread> workers;
   for (int j = 0; j < std::min<int>(jobs, int(items.size())); ++j) workers.emplace_back(work);
   for (std::thread& w : workers) w.join();
-  bar.done();
+  if (bar) bar->done();
   if (error) std::rethrow_exception(error);
 
   std::sort(records.begin(), records.end(),
