@@ -365,6 +365,11 @@ TEST(SuiteMerge, ThreeShardsMergedAreOneRun) {
                   shellQuote((dir / "m3").string()));
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("given twice"), std::string::npos) << r.err;
+  // A shard that lost a case (killed, not resumed): refused until it is complete.
+  fs::remove(dir / "s2" / "cases" / "fail.b.json");
+  r = runShadelab("suite merge " + shards + " -o " + shellQuote((dir / "m5").string()));
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("shard 2/3 has 1 of its 2 cases"), std::string::npos) << r.err;
   const std::string other = writeList(dir, "other.txt", {"pass.a light-point.gltf 48x48 gouraud"});
   ASSERT_EQ(suiteRun(fake.env(), other, dir / "o", kFakeTemplate + " --shard 1/3").exitCode, 0);
   r = runShadelab("suite merge " + shellQuote((dir / "o").string()) + " " +

@@ -254,6 +254,18 @@ std::vector<CaseRecord> mergeResults(const std::vector<std::string>& dirs, const
   fs::create_directories(fs::path(outDir) / "cases");
   std::vector<CaseRecord> all;
   std::set<std::string> names;
+  // Every shard must be complete: a shard killed half-way is resumed before it is merged.
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const RunInfo& r = infos[i];
+    const int k = r.shardIndex - 1, n = r.shardCount;
+    const std::size_t want = k < r.totalCases ? std::size_t((r.totalCases - k + n - 1) / n) : 0;
+    const std::size_t have = readCaseRecords(dirs[i]).size();
+    if (have != want)
+      throw InputError(dirs[i], "cases",
+                       "shard " + std::to_string(r.shardIndex) + "/" + std::to_string(n) + " has " +
+                           std::to_string(have) + " of its " + std::to_string(want) +
+                           " cases' results; finish it with suite run --resume first");
+  }
   for (const std::string& d : dirs) {
     for (CaseRecord& r : readCaseRecords(d)) {
       if (!names.insert(r.name).second)

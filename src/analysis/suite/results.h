@@ -82,7 +82,8 @@ int exitCodeOf(const std::vector<CaseRecord>& records);
 // Merges the folders of the shards of one run into `outDir`: the records, their images, and
 // the summaries, as one run of all the cases would have written them. Throws InputError when
 // a folder has no run.json, when they differ in caselist, renderer, shard count or tolerance,
-// when a shard is given twice, or when one is missing (the message names it).
+// when a shard is given twice, when one is missing (the message names it), or when a shard's
+// folder lacks some of its cases (a run killed and not resumed).
 std::vector<CaseRecord> mergeResults(const std::vector<std::string>& dirs, const std::string& outDir);
 
 }  // namespace shadelab::suite
