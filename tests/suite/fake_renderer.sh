@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A renderer that misbehaves on purpose, for the suite runner's tests (suite_cli_test.cpp).
+# A renderer that misbehaves on purpose, for the suite runner's tests (runner_cli_test.cpp).
 #
 #   fake_renderer.sh SCENE OUT WIDTH HEIGHT METHOD                    (a command template)
 #   fake_renderer.sh SCENE -o OUT --size WxH --method METHOD          (shadelab-gl, one case)
