@@ -10,6 +10,7 @@
 #   browser      the report in headless Chromium (tests/browser); verify against SwiftShader's
 #                WebGL 2 in headless Chromium (tests/webgl)
 #   validator    generated scenes through the Khronos glTF validator (tests/generate)
+#   slurm        the conformance suite sharded on a real one-node Slurm cluster (tests/slurm)
 # (unit also labels the layer check's own tests, tests/layers: CMake scripts, no binary.)
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -49,16 +50,18 @@ add_subdirectory(tracer)
 add_subdirectory(raster)
 add_subdirectory(render)
 add_subdirectory(compare)
-if(SHADELAB_BUILD_ORACLE)  # Mesa is not built with the sanitizers; its own leaks would drown ours
+if(SHADELAB_BUILD_ORACLE AND SHADELAB_BUILD_GL)  # Mesa is not built with the sanitizers; its own leaks would drown ours
   add_subdirectory(oracle)
+  add_subdirectory(gl)  # shadelab-gl through EGL, against verify and the OSMesa oracle
 endif()
 add_subdirectory(artefacts)
 add_subdirectory(verify)
-add_subdirectory(suite)  # shadelab suite run and merge
+add_subdirectory(suite)  # the corpus (suite generate), suite run and merge
 add_subdirectory(report)
 add_subdirectory(browser)
 add_subdirectory(webgl)  # verify against SwiftShader through WebGL 2 (tests/webgl/README.md)
 add_subdirectory(regression)
+add_subdirectory(slurm)  # the suite as a Slurm job array and its merge (examples/slurm)
 add_subdirectory(robustness)  # bad outputs, low memory, a new user's mistakes (tests/robustness)
 add_subdirectory(fuzz)  # the fuzz targets' replay of their corpus and crashes (tests/fuzz/README.md)
 if(SHADELAB_BUILD_BENCHMARKS)

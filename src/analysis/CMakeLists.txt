@@ -33,6 +33,13 @@ add_library(shadelab_verify STATIC
 add_library(shadelab::verify ALIAS shadelab_verify)
 target_link_libraries(shadelab_verify PUBLIC shadelab::render shadelab::compare PRIVATE shadelab_warnings TBB::tbb)
 
+add_library(shadelab_suite STATIC
+  suite/pairwise.cpp suite/corpus.cpp
+  suite/renderer_command.cpp suite/baseline.cpp suite/results.cpp suite/junit.cpp suite/suite_html.cpp
+  suite/runner.cpp)
+add_library(shadelab::suite ALIAS shadelab_suite)
+target_link_libraries(shadelab_suite PUBLIC shadelab::verify shadelab::generate PRIVATE shadelab_warnings)
+
 add_library(shadelab_report STATIC
   report/svg_plot.cpp report/pareto.cpp report/requests.cpp report/tradeoff.cpp
   report/scene_figures.cpp report/report_summary.cpp report/report_text.cpp report/report_html.cpp
@@ -40,12 +47,6 @@ add_library(shadelab_report STATIC
   report/artefact_plots.cpp)
 add_library(shadelab::report ALIAS shadelab_report)
 target_link_libraries(shadelab_report PUBLIC shadelab::artefacts PRIVATE shadelab_warnings)
-
-add_library(shadelab_suite STATIC
-  suite/renderer_command.cpp suite/baseline.cpp suite/results.cpp suite/junit.cpp suite/suite_html.cpp
-  suite/runner.cpp)
-add_library(shadelab::suite ALIAS shadelab_suite)
-target_link_libraries(shadelab_suite PUBLIC shadelab::verify PRIVATE shadelab_warnings)
 
 # The report pages' style and script are files (report/assets/), embedded into the library at
 # build time as string constants (report_assets.h), so every page stays self-contained.

@@ -15,6 +15,7 @@ add_library(shadelab_cli STATIC
   cmd_tradeoff.cpp
   cmd_verify.cpp
   cmd_suite.cpp
+  cmd_suite_generate.cpp
   cmd_suite_run.cpp
   raster_flags.cpp)
 add_library(shadelab::cli ALIAS shadelab_cli)
