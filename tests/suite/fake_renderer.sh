@@ -56,6 +56,8 @@ if [ "${1:-}" = "--caselist" ]; then
   list="$2" dir="$4"
   while read -r name scene size method; do
     case "$name" in ''|'#'*) continue ;; esac
+    # As the caselist format says: a relative SCENE is relative to the list's folder.
+    case "$scene" in /*) ;; *) scene="$(dirname "$list")/$scene" ;; esac
     draw "$name" "$scene" "$dir/$name.png" "${size%x*}" "${size#*x}" "$method" batch || exit $?
   done < "$list"
 elif [ "${2:-}" = "-o" ]; then

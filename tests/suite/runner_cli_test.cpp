@@ -441,5 +441,21 @@ TEST(SuiteRun, AGlBatchThatCrashesIsPinnedOnOneCase) {
   EXPECT_EQ(fake.calls(), "pass.a batch\npass.b batch\ncrash.c batch\ncrash.c single\npass.d single\n");
 }
 
+// A caselist given by a relative path, with scene paths relative to it: the batch's sublist
+// (in RESULTS/logs) must still find the scenes.
+TEST(SuiteRun, AGlBatchFindsScenesOfARelativeCaselist) {
+  const fs::path dir = tempDir("suite-gl-relative", TempDirState::Emptied);
+  fs::create_directories(dir / "corpus" / "cases");
+  fs::copy_file(kScenes + "/light-point.gltf", dir / "corpus" / "cases" / "a.gltf");
+  writeFile(dir / "corpus" / "list.txt",
+            "pass.a cases/a.gltf 32x32 gouraud\npass.b cases/a.gltf 32x32 flat\n");
+  const Fake fake(dir / "state");
+  const CommandResult r = runCommand(
+      "cd " + shellQuote(dir.string()) + " && " + fake.env() + shellQuote(SHADELAB_BINARY) +
+      " suite run corpus/list.txt -o results -j 1 --renderer gl --gl " + shellQuote(SHADELAB_FAKE_RENDERER));
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_EQ(fake.calls(), "pass.a batch\npass.b batch\n");
+}
+
 }  // namespace
 }  // namespace shadelab::test

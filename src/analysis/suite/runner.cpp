@@ -482,8 +482,9 @@ RunSummary runSuite(const RunOptions& options) {
       // one per process, so that a crash is pinned on one case.
       std::vector<SuiteCase> cases;
       for (int i : item) {
+        // The sublist lives in RESULTS/logs: its scene paths must not depend on its folder.
         SuiteCase c = list.cases[std::size_t(i)];
-        c.scene = c.scenePath;
+        c.scene = fs::absolute(c.scenePath).lexically_normal().string();
         cases.push_back(c);
         removeFile(dir / imageRel(c.name, ""));
       }
