@@ -16,6 +16,7 @@ add_library(shadelab_cli STATIC
   cmd_verify.cpp
   cmd_suite.cpp
   cmd_suite_generate.cpp
+  cmd_suite_run.cpp
   raster_flags.cpp)
 add_library(shadelab::cli ALIAS shadelab_cli)
 target_link_libraries(shadelab_cli PUBLIC shadelab::report shadelab::verify shadelab::suite CLI11::CLI11 PRIVATE shadelab_warnings)

@@ -8,10 +8,13 @@ namespace shadelab::cli {
 
 void addSuiteCommand(CLI::App& app, CommandResult& result) {
   CLI::App* suite = app.add_subcommand(
-      "suite", "A conformance suite of GL 2.1 fixed-function cases: generate the corpus (docs/SUITE.md)");
+      "suite",
+      "A conformance suite of GL 2.1 fixed-function cases: generate the corpus, run a caselist through a "
+      "renderer, merge shards (docs/SUITE.md)");
   suite->require_subcommand(1);
   suite->footer("Run `shadelab suite COMMAND --help` for a command's options.");
   addSuiteGenerateCommand(suite, result);
+  addSuiteRunCommands(suite, result);
 }
 
 }  // namespace shadelab::cli

@@ -39,6 +39,8 @@ void addVerifyCommand(CLI::App& app, CommandResult& result);
 void addSuiteCommand(CLI::App& app, CommandResult& result);
 // `suite generate -o DIR`: writes the corpus (cmd_suite_generate.cpp).
 void addSuiteGenerateCommand(CLI::App* suite, CommandResult& result);
+// `suite run CASELIST -o RESULTS` and `suite merge DIR... -o ALL` (cmd_suite_run.cpp).
+void addSuiteRunCommands(CLI::App* suite, CommandResult& result);
 
 // Options every rendering command shares. The scene help text of every command that loads one.
 inline constexpr const char* kSceneFileHelp =
