@@ -38,3 +38,9 @@ add_test(NAME suite_browser
     $<TARGET_FILE:shadelab> "${SHADELAB_NODE}" ${PROJECT_SOURCE_DIR}/tests/node "${SHADELAB_CHROMIUM}"
     ${CMAKE_CURRENT_BINARY_DIR}/browser-out ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(suite_browser PROPERTIES LABELS "browser" TIMEOUT 300)
+
+# The corpus through shadelab's rasterizer, clean and with each mistake its switches draw.
+add_test(NAME suite_mistakes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_mistakes_test.sh $<TARGET_FILE:shadelab>
+    ${CMAKE_CURRENT_BINARY_DIR}/mistakes-out)
+set_tests_properties(suite_mistakes PROPERTIES LABELS "integration" TIMEOUT 900)

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "src/analysis/suite/baseline.h"
 #include "src/analysis/suite/junit.h"
 #include "src/analysis/suite/renderer_command.h"
@@ -95,6 +98,28 @@ TEST(Baseline, ReadsFailuresCsvAndRefusesABadLine) {
   }
   EXPECT_THROW(parseBaseline("a,Pass\n", "f.csv"), InputError);
   EXPECT_THROW(parseBaseline("a,Broken\n", "f.csv"), InputError);
+  // The header may follow the comments that give a shipped baseline's reasons (baselines/),
+  // but not an entry.
+  const Baseline shipped = parseBaseline("# why\n# more\n\ncase,status\nx,Fail\n", "f.csv");
+  EXPECT_EQ(shipped.expected.size(), 1u);
+  EXPECT_THROW(parseBaseline("x,Fail\ncase,status\n", "f.csv"), InputError);
+}
+
+// Every shipped baseline reads, and lists only corpus cases.
+TEST(Baseline, ShippedBaselinesRead) {
+  for (const char* driver : {"llvmpipe", "softpipe"}) {
+    const std::string path = std::string(SHADELAB_SOURCE_DIR) + "/baselines/" + driver + ".csv";
+    std::ifstream in(path);
+    ASSERT_TRUE(in) << path;
+    std::stringstream text;
+    text << in.rdbuf();
+    const Baseline b = parseBaseline(text.str(), path);
+    EXPECT_EQ(b.expected.size(), 4u) << path;
+    for (const auto& [name, status] : b.expected) {
+      EXPECT_EQ(name.rfind("colormaterial.", 0), 0u) << name;
+      EXPECT_EQ(status, Status::Fail) << name;
+    }
+  }
 }
 
 TEST(Patterns, MatchWholeNamesAndReportABadExpressionsLine) {

@@ -50,9 +50,13 @@ Baseline parseBaseline(const std::string& text, const std::string& path) {
   Baseline b;
   std::istringstream in(text);
   std::string line;
+  bool first = true;  // the header may follow the comments that explain the baseline
   for (int n = 1; std::getline(in, line); ++n) {
     line = trim(line);
-    if (line.empty() || line[0] == '#' || (n == 1 && line == "case,status")) continue;
+    if (line.empty() || line[0] == '#') continue;
+    const bool header = first && line == "case,status";
+    first = false;
+    if (header) continue;
     const std::size_t comma = line.find(',');
     const std::string where = "line " + std::to_string(n);
     if (comma == std::string::npos)

@@ -2,7 +2,8 @@
 // statuses, the baseline (a failures.csv of an earlier run), the skip and known-flake lists,
 // and the run's exit code.
 //
-//  * failures.csv: `case,status` lines (a header line `case,status` and # comments allowed),
+//  * failures.csv: `case,status` lines (# comments, and a header line `case,status` before the
+//    first entry, allowed),
 //    status one of Fail, Crash, Timeout, Missing, Flake. A case listed with Flake is a known
 //    flake; any other status says the case is expected to fail (with any failing status).
 //  * skips and flakes files: one ECMAScript regular expression per line, matched against the
