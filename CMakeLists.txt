@@ -51,6 +51,10 @@ target_compile_options(shadelab_fp INTERFACE -ffp-contract=off)
 target_link_libraries(shadelab_fp INTERFACE glm::glm)
 target_compile_definitions(shadelab_fp INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 if(SHADELAB_SANITIZE)
+  # GCC 12 at -O1 with the sanitizers reports libstdc++'s own <regex> automaton states as
+  # maybe-uninitialized in every file that builds a std::regex: a false positive inside the
+  # library. The -O2 build (make build, make test) keeps the warning.
+  target_compile_options(shadelab_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_compile_options(shadelab_fp INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(shadelab_fp INTERFACE -fsanitize=address,undefined)
 endif()

@@ -39,12 +39,6 @@ add_library(shadelab_suite STATIC
   suite/runner.cpp)
 add_library(shadelab::suite ALIAS shadelab_suite)
 target_link_libraries(shadelab_suite PUBLIC shadelab::verify shadelab::generate PRIVATE shadelab_warnings)
-if(SHADELAB_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # GCC 12 at -O1 with the sanitizers reports libstdc++'s own <regex> automaton states as
-  # maybe-uninitialized, a false positive inside the library (the -O2 build is clean); only this
-  # file builds regular expressions (the skip and flake patterns).
-  set_source_files_properties(suite/baseline.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-endif()
 
 add_library(shadelab_report STATIC
   report/svg_plot.cpp report/pareto.cpp report/requests.cpp report/tradeoff.cpp
