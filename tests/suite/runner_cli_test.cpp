@@ -303,7 +303,8 @@ TEST(SuiteRun, AStoppedRunnerStopsItsRenderers) {
 
 // The bar draws only on a terminal: util-linux's script(1) gives the run one.
 TEST(SuiteRun, TheProgressBarCountsCasesRegressionsAndTimeLeft) {
-  if (runCommand("command -v script").exitCode != 0) GTEST_SKIP() << "script (util-linux) is not installed";
+  ASSERT_EQ(runCommand("command -v script").exitCode, 0)
+      << "script (Debian's bsdutils) is missing: run .ci/install-deps";
   const fs::path dir = tempDir("suite-progress", TempDirState::Emptied);
   std::vector<std::string> lines;
   for (int i = 0; i < 4; ++i)
