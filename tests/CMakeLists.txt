@@ -15,6 +15,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The main() of every GoogleTest binary: a skip exits 77 (CTest's "Skipped"), and fails under
+# SHADELAB_REQUIRE_EVERY_TEST=1, as .ci/run sets (tests/support/gtest_main.cpp says why).
+add_library(shadelab_gtest_main STATIC support/gtest_main.cpp)
+target_link_libraries(shadelab_gtest_main PUBLIC GTest::gtest)
+# ...and the check of those exit codes, on a probe whose cases skip or fail on request.
+add_executable(gtest_main_probe support/gtest_main_probe.cpp)
+target_link_libraries(gtest_main_probe PRIVATE shadelab_gtest_main)
+add_test(NAME gtest_main_exit_codes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/support/check_gtest_main.sh
+                                            $<TARGET_FILE:gtest_main_probe>)
+set_tests_properties(gtest_main_exit_codes PROPERTIES LABELS unit)
+
 # shadelab_add_gtest(NAME LABEL unit|integration|oracle SOURCES... [LIBS libs...]): one
 # GoogleTest binary registered as one CTest (a binary that reads images loads OpenImageIO's ~260
 # shared libraries, so one process per test case would spend most of the suite in the dynamic
@@ -30,7 +41,7 @@ function(shadelab_add_gtest name)
                         "(got '${ARG_LABEL}'; see the label list at the top of tests/CMakeLists.txt)")
   endif()
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE shadelab::core ${ARG_LIBS} shadelab_warnings GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE shadelab::core ${ARG_LIBS} shadelab_warnings GTest::gtest shadelab_gtest_main)
   target_compile_definitions(${name} PRIVATE
     SHADELAB_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -39,7 +50,7 @@ function(shadelab_add_gtest name)
     add_dependencies(${name} shadelab)
   endif()
   add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
-  set_tests_properties(${name} PROPERTIES LABELS ${ARG_LABEL})
+  set_tests_properties(${name} PROPERTIES LABELS ${ARG_LABEL} SKIP_RETURN_CODE 77)
 endfunction()
 
 add_subdirectory(unit)
