@@ -166,7 +166,7 @@ TEST(GalleryScenes, EveryCommittedSceneLoads) {
 namespace shadelab::report {
 namespace {
 TEST(ReportPageScript, ReadoutShowsThePixelValuesOfEveryImage) {
-  if (runCommand("node --version").exitCode != 0) GTEST_SKIP() << "node is not installed";
+  ASSERT_EQ(runCommand("node --version").exitCode, 0) << "node is missing: run .ci/install-deps";
   const fs::path dir = tempDir("report-page-script", TempDirState::Absent);
   ReportOptions o;
   o.viewport = {40, 30};

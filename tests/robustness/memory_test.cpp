@@ -1,14 +1,15 @@
 // Every command that can be asked for more memory than the machine gives, under `ulimit -v`:
 // it must say "out of memory" and exit 2, not abort or die on a signal. The limit is 1 GiB of
-// address space, enough for the executable and its libraries to load (checked first, else the
-// test is skipped) and far too little for a 16384x16384 trace (3 GiB of colour alone; an
-// 8192x8192 one fits, now that OpenImageIO is not mapped at start-up).
+// address space, enough for the executable and its libraries to load (checked first: a
+// shadelab that no longer starts under it has grown its start-up memory, a failure) and far too little for a
+// 16384x16384 trace (3 GiB of colour alone; an 8192x8192 one fits, now that OpenImageIO is not mapped at
+// start-up).
 //
 // An image whose header declares more pixels than its file can hold is refused before they are
 // allocated: exit 4, not 2.
 //
 // The sanitizer build cannot run under a virtual-memory limit (ASan reserves terabytes of
-// shadow address space at start), so the test is skipped there.
+// shadow address space at start), so this file is not built there (tests/robustness/CMakeLists.txt).
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -29,13 +30,17 @@ CommandResult underLimit(const std::string& args) {
   return runCommand(std::string("ulimit -v ") + kLimitKiB + "; " + shellQuote(SHADELAB_BINARY) + " " + args);
 }
 
-TEST(Memory, EveryCommandSaysOutOfMemoryAndExits2) {
-#ifdef SHADELAB_SANITIZED_BUILD
-  GTEST_SKIP() << "AddressSanitizer's shadow memory cannot be mapped under ulimit -v";
-#endif
+// shadelab must start under the limit: if it no longer does, its start-up memory has grown
+// (a library mapped eagerly, a static table), which is the regression this limit watches.
+void expectStartsUnderTheLimit() {
   const CommandResult start = underLimit("--version");
-  if (start.exitCode != 0)
-    GTEST_SKIP() << "shadelab does not even start under ulimit -v " << kLimitKiB << ": " << start.err;
+  ASSERT_EQ(start.exitCode, 0) << "shadelab does not even start under ulimit -v " << kLimitKiB
+                               << " KiB: its start-up memory grew\n"
+                               << start.err;
+}
+
+TEST(Memory, EveryCommandSaysOutOfMemoryAndExits2) {
+  ASSERT_NO_FATAL_FAILURE(expectStartsUnderTheLimit());
 
   const std::string scene = shellQuote(smallScene());
   const std::string dir = tempDir("robust-memory", TempDirState::Emptied).string();
@@ -156,12 +161,7 @@ std::string lyingExr() {
 // before they are allocated (src/core/image/png_reader.h, exr_reader.h), so `diff` and `verify`
 // exit 4 (an image they cannot read), not 2 (out of memory), under the same 1 GiB limit.
 TEST(Memory, ImagesWhoseHeadersPromiseMoreThanTheyHoldAreRefusedNotAllocated) {
-#ifdef SHADELAB_SANITIZED_BUILD
-  GTEST_SKIP() << "AddressSanitizer's shadow memory cannot be mapped under ulimit -v";
-#endif
-  const CommandResult start = underLimit("--version");
-  if (start.exitCode != 0)
-    GTEST_SKIP() << "shadelab does not even start under ulimit -v " << kLimitKiB << ": " << start.err;
+  ASSERT_NO_FATAL_FAILURE(expectStartsUnderTheLimit());
   const std::string dir = tempDir("robust-memory-bombs", TempDirState::Emptied).string();
   const std::string png = writeFile(dir + "/lying.png", lyingPng());
   const std::string exr = writeFile(dir + "/lying.exr", lyingExr());

@@ -1,6 +1,6 @@
 // Every command that writes, against destinations it cannot write: a full device (/dev/full,
 // through a symlink with the extension the command wants), a folder that refuses new files
-// (/sys, which even root cannot write; and a chmod 0555 folder where the user is not root), a
+// (/sys, which even root cannot write; and a chmod 0555 folder, root's override dropped), a
 // folder given as the file, and a path under a file (/dev/null/x). Each must exit 2 with the
 // path and the operating system's reason, and leave nothing behind: neither in the folder it
 // was to write into nor in its temporary folder (TMPDIR, private to each run).
@@ -59,13 +59,14 @@ struct Outcome {
   std::set<std::string> tmpLeft;  // what the run left in its private TMPDIR
 };
 
-Outcome runWith(const Writer& w, const std::string& out) {
+// prefix: what runs the command (a privilege drop), "" for the command itself.
+Outcome runWith(const Writer& w, const std::string& out, const std::string& prefix = "") {
   const fs::path tmp = tempDir("robust-tmp", TempDirState::Emptied);
   std::string args = w.command;
   args.replace(args.find("{OUT}"), 5, shellQuote(out));
   Outcome o;
-  o.result =
-      runCommand("TMPDIR=" + shellQuote(tmp.string()) + " " + shellQuote(SHADELAB_BINARY) + " " + args);
+  o.result = runCommand("TMPDIR=" + shellQuote(tmp.string()) + " " + prefix + shellQuote(SHADELAB_BINARY) +
+                        " " + args);
   o.tmpLeft = listing(tmp);
   return o;
 }
@@ -73,8 +74,9 @@ Outcome runWith(const Writer& w, const std::string& out) {
 // reasons: the message must hold one of them (files and folders fail at different calls:
 // open gives EACCES where mkdir gives EPERM).
 void expectRefused(const Writer& w, const std::string& out, const std::vector<std::string>& reasons,
-                   const fs::path& watched, const std::set<std::string>& before) {
-  const Outcome o = runWith(w, out);
+                   const fs::path& watched, const std::set<std::string>& before,
+                   const std::string& prefix = "") {
+  const Outcome o = runWith(w, out, prefix);
   EXPECT_EQ(o.result.exitCode, 2) << w.name << " -> " << out << "\n" << o.result.err;
   EXPECT_NE(o.result.err.find(out), std::string::npos) << w.name << ": the path is not named\n"
                                                        << o.result.err;
@@ -109,18 +111,23 @@ TEST(Outputs, AFolderThatRefusesFilesSaysPermissionDenied) {
                   "/sys", before);
 }
 
+// A chmod 0555 folder. Root may write into it anyway (CAP_DAC_OVERRIDE), so as root the
+// command runs through util-linux's setpriv with that capability (and DAC_READ_SEARCH) taken
+// out of its bounding set: still root, now bound by the folder's mode like any user.
 TEST(Outputs, AReadOnlyFolderSaysPermissionDenied) {
   const fs::path dir = tempDir("robust-readonly", TempDirState::Emptied);
   ASSERT_EQ(::chmod(dir.c_str(), 0555), 0);
-  const bool writable = ::access(dir.c_str(), W_OK) == 0;
-  if (writable) {
-    ::chmod(dir.c_str(), 0755);
-    GTEST_SKIP() << "this user (root?) may write into a chmod 0555 folder; /sys stands in for it in "
-                    "AFolderThatRefusesFilesSaysPermissionDenied";
+  std::string prefix;
+  if (::access(dir.c_str(), W_OK) == 0) {
+    ASSERT_EQ(runCommand("command -v setpriv").exitCode, 0)
+        << "setpriv (util-linux) is missing: run .ci/install-deps";
+    prefix = "setpriv --bounding-set=-dac_override,-dac_read_search ";
+    ASSERT_NE(runCommand(prefix + "touch " + shellQuote((dir / "probe").string())).exitCode, 0)
+        << "setpriv did not take the override away: the folder is still writable";
   }
   for (const Writer& w : writers())
     expectRefused(w, (dir / ("out" + w.extension)).string(), {"Permission denied", "Operation not permitted"},
-                  dir, {});
+                  dir, {}, prefix);
   ::chmod(dir.c_str(), 0755);
 }
 
