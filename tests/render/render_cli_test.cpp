@@ -59,35 +59,51 @@ TEST(render_repeat, PrintsFrameTimesAndWritesTheSameImage) {
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.png"));
 }
 
-// The rasterizer's progress bar on a terminal: a render of a small scene at 1024 samples per
-// pixel is one chunk of primitives, yet the bar must move band by band while it runs (the
-// renderer advances it after each band) rather than appear only at the end. The terminal is
-// script(1)'s pseudo-terminal; the bar draws once the work has taken a second, so the render is
-// sized to take several on any machine (it only needs to take more than one).
-TEST(render_progress, BarMovesDuringALongRasterRender) {
-  if (test::runCommand("command -v script").exitCode != 0) GTEST_SKIP() << "script(1) is not installed";
+// The rasterizer's progress bar, paced by work units (SHADELAB_PROGRESS=always draws each move
+// of the percentage, src/core/util/progress.h): a small scene at 64 samples per pixel is one
+// chunk of primitives, yet the bar must move band by band while it runs (the renderer advances
+// it after each band) rather than jump from the set-up's share to the end. No clock is
+// involved: the count of redraws depends only on the bands.
+TEST(render_progress, BarMovesBandByBandDuringARasterRender) {
   const std::string scene = std::string(SHADELAB_SOURCE_DIR) + "/scenes/term-specular-high.gltf";
   const std::filesystem::path dir = test::tempDir("render-progress");
-  const std::string render = test::shellQuote(SHADELAB_BINARY) + " render " + scene +
-                             " --method phong --spp 1024 --size 160x160 --threads 1 -o " +
-                             (dir / "long.png").string();
-  const test::CommandResult r = test::runCommand("script -qec " + test::shellQuote(render) + " /dev/null");
-  ASSERT_EQ(r.exitCode, 0) << r.out;
-  // Every redraw starts with a carriage return: collect the percentages drawn.
+  const test::CommandResult r =
+      test::runCommand("SHADELAB_PROGRESS=always " + test::shellQuote(SHADELAB_BINARY) + " render " + scene +
+                       " --method phong --spp 64 --size 96x96 --threads 1 -o " + (dir / "long.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
   std::vector<int> percents;
-  for (std::size_t at = r.out.find("raster ["); at != std::string::npos;
-       at = r.out.find("raster [", at + 1)) {
-    const std::size_t close = r.out.find("] ", at);
+  for (std::size_t at = r.err.find("raster ["); at != std::string::npos;
+       at = r.err.find("raster [", at + 1)) {
+    const std::size_t close = r.err.find("] ", at);
     if (close == std::string::npos) break;
-    percents.push_back(std::atoi(r.out.c_str() + close + 2));
+    percents.push_back(std::atoi(r.err.c_str() + close + 2));
   }
-  ASSERT_FALSE(percents.empty()) << "no progress bar on a terminal:\n" << r.out;
-  EXPECT_EQ(percents.back(), 100) << r.out;
-  int distinctBelow100 = 0;
-  for (std::size_t i = 0; i < percents.size(); ++i)
-    if (percents[i] < 100 && (i == 0 || percents[i] != percents[i - 1])) ++distinctBelow100;
-  EXPECT_GE(distinctBelow100, 2) << "the bar should track the bands as they finish:\n" << r.out;
-  for (std::size_t i = 1; i < percents.size(); ++i) EXPECT_GE(percents[i], percents[i - 1]) << r.out;
+  ASSERT_FALSE(percents.empty()) << "no progress bar under SHADELAB_PROGRESS=always:\n" << r.err;
+  EXPECT_EQ(percents.back(), 100) << r.err;
+  int below100 = 0;
+  for (int p : percents) below100 += p < 100;
+  // The set-up's tenth, then one redraw per band whose share moves the percentage.
+  EXPECT_GE(below100, 4) << "the bar should track the bands as they finish:\n" << r.err;
+  for (std::size_t i = 1; i < percents.size(); ++i) EXPECT_GT(percents[i], percents[i - 1]) << r.err;
+  // And by default, off a terminal, nothing.
+  const test::CommandResult quiet = test::runCommand(test::shellQuote(SHADELAB_BINARY) + " render " + scene +
+                                                     " --method phong --spp 64 --size 96x96 --threads 1 -o " +
+                                                     (dir / "quiet.png").string());
+  ASSERT_EQ(quiet.exitCode, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("raster ["), std::string::npos) << quiet.err;
+  EXPECT_EQ(test::readFile(dir / "long.png"), test::readFile(dir / "quiet.png"));
+}
+
+TEST(render_progress, AnUnknownPacingIsRefusedNamingTheVariable) {
+  const std::string scene = std::string(SHADELAB_SOURCE_DIR) + "/scenes/term-specular-high.gltf";
+  const std::filesystem::path dir = test::tempDir("render-progress-bad");
+  const test::CommandResult r =
+      test::runCommand("SHADELAB_PROGRESS=loud " + test::shellQuote(SHADELAB_BINARY) + " render " + scene +
+                       " --method gouraud --size 16x16 -o " + (dir / "x.png").string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("SHADELAB_PROGRESS"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("use auto, always or never"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
 
 }  // namespace

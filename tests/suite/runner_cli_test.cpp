@@ -301,25 +301,29 @@ TEST(SuiteRun, AStoppedRunnerStopsItsRenderers) {
   EXPECT_NE(r.out.find("gone"), std::string::npos) << "the renderer outlived the runner:\n" << r.out;
 }
 
-// The bar draws only on a terminal: util-linux's script(1) gives the run one.
+// The bar, paced by work units (SHADELAB_PROGRESS=always: a line per case finished), so the
+// test needs neither a terminal nor slow cases.
 TEST(SuiteRun, TheProgressBarCountsCasesRegressionsAndTimeLeft) {
-  ASSERT_EQ(runCommand("command -v script").exitCode, 0)
-      << "script (Debian's bsdutils) is missing: run .ci/install-deps";
   const fs::path dir = tempDir("suite-progress", TempDirState::Emptied);
   std::vector<std::string> lines;
   for (int i = 0; i < 4; ++i)
-    lines.push_back("slow." + std::to_string(i) + " light-point.gltf 32x32 gouraud");
+    lines.push_back("pass." + std::to_string(i) + " light-point.gltf 32x32 gouraud");
   lines.push_back("crash.x light-point.gltf 32x32 gouraud");
   const std::string list = writeList(dir, "list.txt", lines);
   const Fake fake(dir / "state");
   const std::string run = shellQuote(SHADELAB_BINARY) + " suite run " + shellQuote(list) + " -o " +
                           shellQuote((dir / "r").string()) + " -j 1 " + kFakeTemplate;
-  const CommandResult r = runCommand(fake.env() + "script -qec " + shellQuote(run) + " /dev/null");
+  const CommandResult r = runCommand(fake.env() + "SHADELAB_PROGRESS=always " + run);
   EXPECT_TRUE(std::regex_search(
-      r.out, std::regex("suite \\[#*\\.*\\] +[0-9]+% [0-9.]+s, ETA [0-9]+s, [1-4]/5 cases, 0 regression")))
-      << r.out;
-  EXPECT_NE(r.out.find("100% "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("5/5 cases, 1 regression(s)"), std::string::npos) << r.out;
+      r.err, std::regex("suite \\[#*\\.*\\] +[0-9]+% [0-9.]+s, ETA [0-9]+s, [1-4]/5 cases, 0 regression")))
+      << r.err;
+  // One line per case: five cases, five percentages, the last 100%.
+  std::size_t drawn = 0;
+  for (std::size_t at = r.err.find("suite ["); at != std::string::npos; at = r.err.find("suite [", at + 1))
+    ++drawn;
+  EXPECT_EQ(drawn, 5u) << r.err;
+  EXPECT_NE(r.err.find("100% "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("5/5 cases, 1 regression(s)"), std::string::npos) << r.err;
 }
 
 TEST(SuiteMerge, ThreeShardsMergedAreOneRun) {

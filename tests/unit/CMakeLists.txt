@@ -4,6 +4,7 @@ shadelab_add_gtest(unit_tests LABEL unit SOURCES
   image_io_test.cpp
   image_readers_test.cpp ../support/image_corpus.cpp
   large_allocator_test.cpp
+  progress_test.cpp
   # The tests write and inspect files with OpenImageIO itself, and write the readers' corpus
   # with libpng and OpenEXR (tests/support/image_corpus.h).
   LIBS PkgConfig::OIIO PNG::PNG ZLIB::ZLIB OpenEXR::OpenEXR)
