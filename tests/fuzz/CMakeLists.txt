@@ -12,7 +12,14 @@ function(shadelab_add_fuzz_target name source)
   set(target fuzz_${name})
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} shadelab_root shadelab_warnings)
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_SOURCE_DIR}/crashes/${name})
+  # The corpus is tracked and never made here: a missing or empty one fails the configure (and
+  # the replay), rather than a replay of nothing passing. The crashes folder may be empty.
+  file(GLOB corpus_inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/[!.]*)
+  if(NOT corpus_inputs)
+    message(FATAL_ERROR "tests/fuzz/corpus/${name} holds no input: restore it from git or seed it "
+                        "(tests/fuzz/README.md)")
+  endif()
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/crashes/${name})
   if(SHADELAB_FUZZ)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
     set_property(GLOBAL APPEND PROPERTY SHADELAB_FUZZ_TARGETS ${name})
@@ -32,6 +39,15 @@ shadelab_add_fuzz_target(gltf fuzz_gltf.cpp LIBS shadelab::core)
 shadelab_add_fuzz_target(image fuzz_image.cpp LIBS shadelab::compare PkgConfig::OIIO)  # OIIO::attribute
 shadelab_add_fuzz_target(cli fuzz_cli.cpp LIBS shadelab::cli)
 shadelab_add_fuzz_target(mesh fuzz_mesh.cpp LIBS shadelab::core)
+
+# The replay (one driver for every target) refuses a corpus with no input: exit 2, naming it,
+# so a lost corpus fails rather than a replay of nothing passing.
+if(NOT SHADELAB_FUZZ)
+  add_test(NAME fuzz_replay_refuses_an_empty_corpus
+           COMMAND sh -c "d=$(mktemp -d) && touch \"$d/.gitkeep\" && out=$(\"$0\" \"$d\" 2>&1); rc=$?; rm -r \"$d\"; echo \"$out\"; [ $rc -eq 2 ] && echo \"$out\" | grep -q 'holds no input'"
+                   $<TARGET_FILE:fuzz_gltf>)
+  set_tests_properties(fuzz_replay_refuses_an_empty_corpus PROPERTIES LABELS unit)
+endif()
 
 # The names `make fuzz` runs, one per line, for its loop.
 get_property(fuzz_targets GLOBAL PROPERTY SHADELAB_FUZZ_TARGETS)
