@@ -103,37 +103,59 @@ StagedFolder::~StagedFolder() {
   for (const std::string& p : createdParents_) fs::remove(p, ec);  // deepest first; only if empty
 }
 
+namespace detail {
+namespace {
+int systemExchange(const char* from, const char* to) {
+#ifdef RENAME_EXCHANGE
+  return ::renameat2(AT_FDCWD, from, AT_FDCWD, to, RENAME_EXCHANGE);
+#else
+  (void)from, (void)to;
+  errno = ENOSYS;
+  return -1;
+#endif
+}
+int systemMove(const char* from, const char* to) {
+  return std::rename(from, to);
+}
+}  // namespace
+
+FolderRenames& folderRenames() {
+  static FolderRenames renames{systemExchange, systemMove};
+  return renames;
+}
+}  // namespace detail
+
 void StagedFolder::commit() {
   const fs::path dest(destination_), stage(stage_);
+  const detail::FolderRenames& renames = detail::folderRenames();
+  const auto failure = [] { return std::string(std::strerror(errno)); };
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(dest, ec))) {
-    fs::rename(stage, dest, ec);
-    if (ec) throw InputError(destination_, "-o", "cannot move the report into place: " + ec.message());
+    if (renames.move(stage.c_str(), dest.c_str()) != 0)
+      throw InputError(destination_, "-o", "cannot move the report into place: " + failure());
     committed_ = true;
     return;
   }
   // Something is there: it may have changed while the report ran.
   checkReportDestination(destination_);
-#ifdef RENAME_EXCHANGE
   // One step: the destination never goes missing, and the stage then holds the old report.
-  if (::renameat2(AT_FDCWD, stage.c_str(), AT_FDCWD, dest.c_str(), RENAME_EXCHANGE) == 0) {
+  if (renames.exchange(stage.c_str(), dest.c_str()) == 0) {
     committed_ = true;
     fs::remove_all(stage, ec);
     return;
   }
   if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
-    throw InputError(destination_, "-o",
-                     std::string("cannot move the report into place: ") + std::strerror(errno));
-#endif
-  // A file system without the exchange: the old report aside, the new one in, the old one gone.
+    throw InputError(destination_, "-o", "cannot move the report into place: " + failure());
+  // A file system without the exchange: the old report aside, the new one in, the old one gone;
+  // if the new one cannot go in, the old one goes back.
   const fs::path old = dest.parent_path() / uniqueName(dest, "old");
-  fs::rename(dest, old, ec);
-  if (ec) throw InputError(destination_, "-o", "cannot move the previous report aside: " + ec.message());
-  fs::rename(stage, dest, ec);
-  if (ec) {
-    std::error_code back;
-    fs::rename(old, dest, back);
-    throw InputError(destination_, "-o", "cannot move the report into place: " + ec.message());
+  if (renames.move(dest.c_str(), old.c_str()) != 0)
+    throw InputError(destination_, "-o", "cannot move the previous report aside: " + failure());
+  if (renames.move(stage.c_str(), dest.c_str()) != 0) {
+    std::string why = failure();
+    if (renames.move(old.c_str(), dest.c_str()) != 0)
+      why += "; the previous report could not be moved back and is at " + old.string();
+    throw InputError(destination_, "-o", "cannot move the report into place: " + why);
   }
   committed_ = true;
   fs::remove_all(old, ec);

@@ -43,4 +43,17 @@ class StagedFolder {
   bool committed_ = false;
 };
 
+namespace detail {
+// The renames commit() makes, replaceable by tests to take the paths a Linux file system rarely
+// takes: no RENAME_EXCHANGE (EINVAL on file systems without it), and a rename that fails after
+// the previous report was moved aside. Each returns 0, or -1 with errno set, as the system
+// calls do.
+struct FolderRenames {
+  int (*exchange)(const char* from, const char* to);  // renameat2(RENAME_EXCHANGE)
+  int (*move)(const char* from, const char* to);      // rename(2)
+};
+// The process's renames (the system calls unless a test replaced them; not thread-safe).
+FolderRenames& folderRenames();
+}  // namespace detail
+
 }  // namespace shadelab::report
