@@ -2,7 +2,12 @@
 // loadScene's mesh path with --scene-state (docs/MESH_INPUT.md), on the hand-written files of
 // tests/data/meshes and on files the tests write.
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -139,6 +144,116 @@ TEST(mesh_import, OffLoads) {
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(m[0].positions.size(), 4u);
   EXPECT_EQ(m[0].indices.size(), 6u);
+}
+
+// ---- vertex positions by value, in every byte layout ----
+
+// Four corners chosen to be exact in float32 and distinct in every coordinate, so a swapped
+// axis, a dropped sign, a byte order read wrong or a vertex out of order shows.
+const std::vector<glm::dvec3> kCorners = {
+    {-1.5, 0.25, 2.0}, {3.75, -0.125, -4.5}, {0.5, 6.25, 1.0 / 1024.0}, {-7.0, -2.5, 0.375}};
+
+std::string floatBytes(float v, bool bigEndian) {
+  std::uint32_t u;
+  std::memcpy(&u, &v, 4);
+  std::string b(4, '\0');
+  for (int i = 0; i < 4; ++i) b[std::size_t(bigEndian ? 3 - i : i)] = char((u >> (8 * i)) & 0xff);
+  return b;
+}
+
+std::string intBytes(std::uint32_t u, int size, bool bigEndian) {
+  std::string b(std::size_t(size), '\0');
+  for (int i = 0; i < size; ++i) b[std::size_t(bigEndian ? size - 1 - i : i)] = char((u >> (8 * i)) & 0xff);
+  return b;
+}
+
+// A binary PLY of kCorners and two triangles (0 1 2) (0 2 3), in either byte order.
+std::string binaryPly(bool bigEndian) {
+  std::string f = std::string("ply\nformat ") + (bigEndian ? "binary_big_endian" : "binary_little_endian") +
+                  " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                  "element face 2\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const glm::dvec3& c : kCorners)
+    for (int a = 0; a < 3; ++a) f += floatBytes(float(c[a]), bigEndian);
+  for (const std::uint32_t tri : {0x020100u, 0x030200u}) {  // the indices, a byte each
+    f += intBytes(3, 1, bigEndian);
+    for (int k = 0; k < 3; ++k) f += intBytes((tri >> (8 * k)) & 0xff, 4, bigEndian);
+  }
+  return f;
+}
+
+void expectExactly(const std::vector<glm::dvec3>& got, const std::vector<glm::dvec3>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], want[i]) << "vertex " << i;
+}
+
+TEST(mesh_import, BinaryPlyPositionsByValueInBothByteOrders) {
+  for (const bool bigEndian : {false, true}) {
+    SCOPED_TRACE(bigEndian ? "binary_big_endian" : "binary_little_endian");
+    const std::string path = writeMesh(bigEndian ? "be.ply" : "le.ply", binaryPly(bigEndian));
+    const std::vector<ImportedMesh> m = importMeshFile(path);
+    ASSERT_EQ(m.size(), 1u);
+    expectExactly(m[0].positions, kCorners);
+    EXPECT_EQ(m[0].indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+    // Through the loader too: the mesh path keeps the file's vertices (object space = the file's).
+    EXPECT_EQ(loadScene(path).triangleCount(), 2u);
+  }
+}
+
+TEST(mesh_import, AsciiPlyAndOffPositionsByValue) {
+  std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string off = "OFF\n4 2 0\n";
+  for (const glm::dvec3& c : kCorners) {
+    char line[96];
+    std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", c.x, c.y, c.z);
+    ply += line;
+    off += line;
+  }
+  ply += "3 0 1 2\n3 0 2 3\n";
+  off += "3 0 1 2\n3 0 2 3\n";
+  for (const auto& [name, text] : {std::pair{"corners.ply", ply}, std::pair{"corners.off", off}}) {
+    SCOPED_TRACE(name);
+    const std::vector<ImportedMesh> m = importMeshFile(writeMesh(name, text));
+    ASSERT_EQ(m.size(), 1u);
+    expectExactly(m[0].positions, kCorners);
+    EXPECT_EQ(m[0].indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+  }
+}
+
+TEST(mesh_import, StlPositionsByValueAsciiAndBinary) {
+  // The two triangles as an STL soup: corners 0 1 2, then 0 2 3, facet normals left zero.
+  const std::vector<int> order = {0, 1, 2, 0, 2, 3};
+  std::string ascii = "solid corners\n";
+  std::string binary(80, ' ');
+  binary += intBytes(2, 4, false);
+  for (int t = 0; t < 2; ++t) {
+    ascii += " facet normal 0 0 0\n  outer loop\n";
+    for (int a = 0; a < 3; ++a) binary += floatBytes(0.0f, false);
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3& c = kCorners[std::size_t(order[std::size_t(3 * t + k)])];
+      char line[96];
+      std::snprintf(line, sizeof line, "   vertex %.9g %.9g %.9g\n", c.x, c.y, c.z);
+      ascii += line;
+      for (int a = 0; a < 3; ++a) binary += floatBytes(float(c[a]), false);
+    }
+    ascii += "  endloop\n endfacet\n";
+    binary += intBytes(0, 2, false);  // the attribute byte count
+  }
+  ascii += "endsolid corners\n";
+  std::vector<glm::dvec3> soup;
+  for (int i : order) soup.push_back(kCorners[std::size_t(i)]);
+  for (const auto& [name, text] :
+       {std::pair{"corners_ascii.stl", ascii}, std::pair{"corners_binary.stl", binary}}) {
+    SCOPED_TRACE(name);
+    const std::vector<ImportedMesh> m = importMeshFile(writeMesh(name, text));
+    ASSERT_EQ(m.size(), 1u);
+    // An STL is a soup: a vertex per corner, in file order, each index its own.
+    ASSERT_EQ(m[0].indices.size(), 6u);
+    std::vector<glm::dvec3> corners;
+    for (std::uint32_t i : m[0].indices) corners.push_back(m[0].positions[i]);
+    expectExactly(corners, soup);
+  }
 }
 
 TEST(mesh_import, ExtensionsAreCaseInsensitive) {
