@@ -56,7 +56,8 @@ std::string subcommandList(const CLI::App& command) {
 // When the deepest selected command wants a subcommand and got none, the message names the word
 // that was given in its place (the first one after the command that is not an option) and lists
 // the choices. Returns "" when the error is of another kind.
-std::string missingSubcommandMessage(const CLI::App& app, const std::vector<std::string>& args) {
+std::string missingSubcommandMessage(const CLI::App& app, const std::vector<std::string>& args,
+                                     bool onlyUnknown = false) {
   const std::vector<const CLI::App*> chain = selectedChain(app);
   const CLI::App& deepest = chain.empty() ? app : *chain.back();
   const auto named = [](const CLI::App* s) { return !s->get_name().empty(); };
@@ -76,7 +77,9 @@ std::string missingSubcommandMessage(const CLI::App& app, const std::vector<std:
   const bool top = chain.empty();
   const std::string what = top ? "command" : "kind of '" + commandName(chain) + "'";
   const std::string help = "shadelab " + (top ? std::string() : commandName(chain) + " ") + "--help";
-  if (given.empty()) return "give a " + what + ": one of " + subcommandList(deepest) + " (see " + help + ")";
+  if (given.empty())
+    return onlyUnknown ? ""
+                       : "give a " + what + ": one of " + subcommandList(deepest) + " (see " + help + ")";
   return "'" + given + "' is not a " + what + "; choose one of " + subcommandList(deepest) + " (see " + help +
          ")";
 }
@@ -151,6 +154,14 @@ int run(const std::vector<std::string>& argsIn, RunMode mode) {
       for (std::string& arg : args) rewritten.push_back(arg.data());
       app.parse(int(rewritten.size()), rewritten.data());
     } catch (const CLI::CallForHelp& e) {
+      // `shadelab bogus --help` is CLI11's request for the top help, with the word left over:
+      // answered with that help and exit 0, a script probing for a command would believe it
+      // exists. A word that names no command is the error it is without --help.
+      const std::string unknown = missingSubcommandMessage(app, args, true);
+      if (!unknown.empty()) {
+        printError(commandName(selectedChain(app)), unknown);
+        return int(ExitCode::Failure);
+      }
       return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
       return app.exit(e);

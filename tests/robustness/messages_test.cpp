@@ -23,6 +23,10 @@ TEST(Messages, CommonMistakesSayWhatToFix) {
       {"scene", {"give a kind of 'scene'", "sphere"}},
       {"bogus", {"'bogus' is not a command", "render", "diff", "shadelab --help"}},
       {"", {"give a command", "render"}},
+      // With --help too: a script probing `shadelab NAME --help` must not see a command that is not.
+      {"bogus --help", {"'bogus' is not a command", "render", "shadelab --help"}},
+      {"suite bogus --help", {"'bogus' is not a kind of 'suite'", "generate", "shadelab suite --help"}},
+      {"scene bogus -h", {"'bogus' is not a kind of 'scene'", "sphere"}},
       {"render " + scene, {"shadelab render: error:", "--output is required"}},
       {"render " + scene + " -o " + out + " --size", {"--size needs a value"}},
       {"render " + scene + " -o " + out + " --bogus", {"unknown option --bogus", "shadelab render --help"}},
@@ -40,6 +44,16 @@ TEST(Messages, CommonMistakesSayWhatToFix) {
     for (const std::string& s : m.says)
       EXPECT_NE(r.err.find(s), std::string::npos) << m.args << ": no '" << s << "' in\n" << r.err;
     EXPECT_EQ(r.err.find(" : error"), std::string::npos) << m.args << ": a blank command name\n" << r.err;
+  }
+}
+
+// The help of what exists still answers, exit 0.
+TEST(Messages, HelpOfARealCommandOrKindExitsZero) {
+  for (const std::string args : {"--help", "-h", "render --help", "suite --help", "suite run --help",
+                                 "scene --help", "scene sphere --help", "artefacts --help"}) {
+    const CommandResult r = runShadelab(args);
+    EXPECT_EQ(r.exitCode, 0) << args << "\n" << r.err;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << "\n" << r.out;
   }
 }
 
