@@ -11,6 +11,9 @@
 #                WebGL 2 in headless Chromium (tests/webgl)
 #   validator    generated scenes through the Khronos glTF validator (tests/generate)
 #   slurm        the conformance suite sharded on a real one-node Slurm cluster (tests/slurm)
+#   gl           shadelab-gl through headless EGL on llvmpipe and softpipe (tests/gl)
+#   corpus       the whole generated corpus through shadelab's rasterizer and its mistakes
+#                (tests/suite/run_mistakes_test.sh)
 # (unit also labels the layer check's own tests, tests/layers: CMake scripts, no binary.)
 find_package(GTest REQUIRED)
 include(GoogleTest)

@@ -40,7 +40,9 @@ add_test(NAME suite_browser
 set_tests_properties(suite_browser PROPERTIES LABELS "browser" TIMEOUT 300)
 
 # The corpus through shadelab's rasterizer, clean and with each mistake its switches draw.
+# Label corpus: six runs of the whole corpus, minutes under ASan for code runner_cli_tests
+# already runs there, so `make sanitize` leaves it to `make test`.
 add_test(NAME suite_mistakes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_mistakes_test.sh $<TARGET_FILE:shadelab>
     ${CMAKE_CURRENT_BINARY_DIR}/mistakes-out)
-set_tests_properties(suite_mistakes PROPERTIES LABELS "integration" TIMEOUT 900)
+set_tests_properties(suite_mistakes PROPERTIES LABELS "corpus" TIMEOUT 900)
