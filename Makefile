@@ -21,7 +21,12 @@ $(BUILD)/CMakeCache.txt: | deps
 build: deps $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+# The demo builds only what it runs (the shadelab executable, its OpenImageIO module and the
+# Mesa harness), so a new machine shows its first image without building every test; `make
+# test` still builds everything.
+DEMO_TARGETS = shadelab shadelab_oiio shadelab-mesa
+demo: deps $(BUILD)/CMakeCache.txt
+	@cmake --build $(BUILD) -j $(JOBS) --target $(DEMO_TARGETS)
 	@bash .ci/demo $(SHADELAB) $(DEMO)
 
 test: build
