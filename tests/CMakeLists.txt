@@ -15,6 +15,9 @@
 #   corpus       the whole generated corpus through shadelab's rasterizer and its mistakes
 #                (tests/suite/run_mistakes_test.sh)
 # (unit also labels the layer check's own tests, tests/layers: CMake scripts, no binary.)
+# CTest starts the longest tests first once it has timed them (Testing/Temporary/
+# CTestCostData.txt); a fresh clone has no such record, so the long ones declare a COST (their
+# seconds on 2 cores) and start first rather than last, where they would set the wall time.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

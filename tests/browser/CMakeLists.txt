@@ -6,4 +6,4 @@ add_test(NAME report_browser
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_browser_test.sh
     $<TARGET_FILE:shadelab> "${SHADELAB_NODE}" ${PROJECT_SOURCE_DIR}/tests/node "${SHADELAB_CHROMIUM}"
     ${CMAKE_CURRENT_BINARY_DIR}/out ${PROJECT_SOURCE_DIR}/scenes)
-set_tests_properties(report_browser PROPERTIES LABELS "browser" TIMEOUT 300)
+set_tests_properties(report_browser PROPERTIES LABELS "browser" TIMEOUT 300 COST 33)

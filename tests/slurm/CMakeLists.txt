@@ -4,4 +4,4 @@
 # CTest, ends the run and its daemons are always stopped.
 add_test(NAME suite_slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_slurm_test.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}/scenes)
-set_tests_properties(suite_slurm PROPERTIES LABELS "slurm" TIMEOUT 900)
+set_tests_properties(suite_slurm PROPERTIES LABELS "slurm" TIMEOUT 900 COST 35)

@@ -29,7 +29,7 @@ if(TARGET shadelab-mesa)
   target_compile_definitions(runner_cli_tests PRIVATE SHADELAB_MESA="$<TARGET_FILE:shadelab-mesa>")
   add_dependencies(runner_cli_tests shadelab-mesa)
 endif()
-set_tests_properties(runner_cli_tests PROPERTIES TIMEOUT 600)
+set_tests_properties(runner_cli_tests PROPERTIES TIMEOUT 600 COST 20)
 
 # The results page in headless Chromium (as tests/browser checks the report).
 find_program(SHADELAB_CHROMIUM NAMES chromium chromium-browser)
@@ -45,4 +45,4 @@ set_tests_properties(suite_browser PROPERTIES LABELS "browser" TIMEOUT 300)
 add_test(NAME suite_mistakes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_mistakes_test.sh $<TARGET_FILE:shadelab>
     ${CMAKE_CURRENT_BINARY_DIR}/mistakes-out)
-set_tests_properties(suite_mistakes PROPERTIES LABELS "corpus" TIMEOUT 900)
+set_tests_properties(suite_mistakes PROPERTIES LABELS "corpus" TIMEOUT 900 COST 80)

@@ -22,4 +22,4 @@ add_test(NAME verify_webgl_swiftshader
     $<TARGET_FILE:shadelab> $<TARGET_FILE:shadelab-webgl-drawlist> "${SHADELAB_NODE}"
     ${PROJECT_SOURCE_DIR}/tests/node "${SHADELAB_CHROMIUM}" ${CMAKE_CURRENT_BINARY_DIR}/out
     ${PROJECT_SOURCE_DIR}/scenes $<BOOL:${SHADELAB_BUILD_ORACLE}>)
-set_tests_properties(verify_webgl_swiftshader PROPERTIES LABELS "browser" TIMEOUT 900)
+set_tests_properties(verify_webgl_swiftshader PROPERTIES LABELS "browser" TIMEOUT 900 COST 85)
