@@ -116,7 +116,7 @@ std::vector<SphereCase> sphereCases() {
     for (FogDistance dist : {FogDistance::EyePlane, FogDistance::Radial})
       cases.push_back(
           {std::string("fog_") + modeName + (dist == FogDistance::Radial ? "_radial" : "_eyeplane"),
-           [mode, dist](Scene& s) {
+           [mode = mode, dist](Scene& s) {  // clang 14 cannot capture a structured binding
              s.lights.push_back(point({2, 2, -1}, {0.5, 0.2, 0.05}));
              Fog& f = s.state.fog;
              f.mode = mode;
