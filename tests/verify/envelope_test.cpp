@@ -2,7 +2,9 @@
 // pinned down on scenes whose answer is known by hand, and that it admits every image a
 // conforming rasterization draws (shadelab's own at every subpixel precision GL allows and at
 // window offsets within the snapping radius), far from the origin too, but not images one or
-// two steps off where nothing else is possible.
+// two steps off where nothing else is possible; and the earlier renders envelope's rules (the +-1
+// step, the 3 x 3 neighbourhood of ambiguous pixels, the samples near a vertex), each pinned on
+// a scene whose answer is counted by hand.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -321,6 +323,181 @@ TEST(TraversalEnvelope, FarFromTheOriginTheEnvelopeWidensByTheFloatBound) {
       EXPECT_GT(p.maxWindowPx, kFloatErrorWarningPx) << "10^4 units out, 0.3 from the eye";
     }
   }
+}
+
+// ---- the renders envelope (EnvelopeKind::Renders, envelope.cpp fromRenders) ----
+//
+// Its rules, each pinned on a scene whose answer is known by hand: a pixel admits the range of
+// its four renders (the scene as drawn and moved by 2 eps at 90, 210 and 330 degrees: x
+// offsets 0 and +-2 eps cos 30 = +-0.0765 pixel, y offsets +2 eps and -eps) widened by one
+// 8-bit step each way; where the renders disagree on the owner, or a vertex lies within eps of
+// the centre, it admits every value of its 3 x 3 neighbourhood.
+
+EnvelopeOptions rendersFor(Method method, int w, int h) {
+  EnvelopeOptions o = envelopeFor(method, w, h);
+  o.kind = EnvelopeKind::Renders;
+  return o;
+}
+
+// The admitted codes of pixel (x, file row y) of a renders envelope: low R, G, B, high R, G, B.
+std::array<int, 6> codesAt(const Envelope& e, int x, int y) {
+  return {e.lowCode(x, y, 0),  e.lowCode(x, y, 1),  e.lowCode(x, y, 2),
+          e.highCode(x, y, 0), e.highCode(x, y, 1), e.highCode(x, y, 2)};
+}
+
+std::array<int, 6> codesFrom(const glm::dvec4& low, const glm::dvec4& high) {
+  return {code(low.x) - 1,  code(low.y) - 1,  code(low.z) - 1,
+          code(high.x) + 1, code(high.y) + 1, code(high.z) + 1};
+}
+
+// A colour of exact 8-bit codes (no channel near a half step, where float rounding decides).
+glm::dvec4 ofCodes(int r, int g, int b) {
+  return {r / 255.0, g / 255.0, b / 255.0, 1.0};
+}
+
+// One unlit triangle of window positions at eye depth z (nearer for z closer to 0).
+Mesh windowTriangle(int w, int h, const std::vector<glm::dvec2>& window, const glm::dvec4& color, double z) {
+  std::vector<glm::dvec3> p;
+  for (const glm::dvec2& v : window) p.push_back({v.x - w / 2.0, v.y - h / 2.0, z});
+  return test::makeMesh(p, {0, 1, 2}, {}, std::vector<glm::dvec4>(3, color));
+}
+
+TEST(RendersEnvelope, ATriangleAdmitsExactlyTheCodesCountedByHand) {
+  // The triangle (1, 1), (7, 1), (1, 7) of the traversal test above. Its hypotenuse x + y = 8
+  // runs through the centres of pixels i + j = 7: the renders moved across it (offsets with a
+  // component along its normal (1, 1) / sqrt 2 of +0.0625 and -0.085) disagree on the owner
+  // there, so those six pixels take their 3 x 3 neighbourhood, the triangle's colour and the
+  // background: [-1, c + 1] on each channel. The other edges run half a pixel from every centre
+  // and every vertex is 0.71 pixel from one: every other pixel is one colour, [c - 1, c + 1].
+  const glm::dvec4 color{0.6, 0.4, 0.2, 1.0}, black{0.0, 0.0, 0.0, 1.0};
+  const Scene s = windowScene(8, 8, {{{1, 1}, {7, 1}, {1, 7}}}, color);
+  const Envelope e = buildEnvelope(s, rendersFor(Method::Gouraud, 8, 8));
+  ASSERT_EQ(e.kind, EnvelopeKind::Renders);
+  EXPECT_EQ(e.renders, 4);
+  EXPECT_EQ(e.ambiguousPixels, 6);
+  long admittedCodes = 0;
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 8; ++i) {
+      const int y = 7 - j;
+      const bool inside = i >= 1 && j >= 1 && i + j < 7, onEdge = i >= 1 && j >= 1 && i + j == 7;
+      const std::array<int, 6> expected = inside   ? codesFrom(color, color)
+                                          : onEdge ? codesFrom(black, color)
+                                                   : codesFrom(black, black);
+      EXPECT_EQ(codesAt(e, i, y), expected) << "pixel " << i << ", GL row " << j;
+      for (int c = 0; c < 3; ++c) admittedCodes += e.highCode(i, y, c) - e.lowCode(i, y, c) + 1;
+    }
+  // 15 pixels inside and 43 outside admit 3 codes a channel; the 6 on the hypotenuse 0 - 1 ..
+  // c + 1: 156 + 105 + 54 codes (c = 153, 102, 51).
+  EXPECT_EQ(admittedCodes, 15 * 9 + 43 * 9 + 6 * (156 + 105 + 54));
+  // The JSON says the same count.
+  VerifyOptions o;
+  o.envelope = rendersFor(Method::Gouraud, 8, 8);
+  o.diagnose = false;
+  const VerifyResult r = verifyImage(s, {}, o, renderOf(s, Method::Gouraud, 8, 8));
+  EXPECT_EQ(r.verdict.violating, 0);
+  EXPECT_EQ(toJson(r, o, "s.gltf", "i.png")["envelope"]["ambiguous_pixels"], 6);
+}
+
+TEST(RendersEnvelope, AnAmbiguousPixelTakesItsThreeByThreeNeighbourhoodAndNoMore) {
+  // Two unlit regions over the whole height of an 8 x 4 image: colour a from x = 2.5 (through
+  // column 2's centres) and, nearer, colour b from x = 4 (half a pixel from columns 3 and 4),
+  // each one triangle whose other edges and vertices lie far outside the image. Column 2 alone
+  // is ambiguous: its 3 x 3 neighbourhood (columns 1 to 3) holds the background and a, never b,
+  // which a 5 x 5 one (columns 0 to 4) would bring in.
+  const int w = 8, h = 4;
+  const glm::dvec4 a = ofCodes(51, 77, 102), b = ofCodes(204, 179, 153), black{0.0, 0.0, 0.0, 1.0};
+  Scene s = windowScene(w, h, {});
+  s.meshes.push_back(windowTriangle(w, h, {{2.5, -20}, {60, 5}, {2.5, 30}}, a, -1.0));
+  s.meshes.push_back(windowTriangle(w, h, {{4.0, -20}, {60, 5}, {4.0, 30}}, b, -0.5));
+  const Envelope e = buildEnvelope(s, rendersFor(Method::Gouraud, w, h));
+  EXPECT_EQ(e.ambiguousPixels, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::array<int, 6> expected = x < 2    ? codesFrom(black, black)
+                                          : x == 2 ? codesFrom(black, a)
+                                          : x == 3 ? codesFrom(a, a)
+                                                   : codesFrom(b, b);
+      EXPECT_EQ(codesAt(e, x, y), expected) << "pixel " << x << ", " << y;
+    }
+}
+
+TEST(RendersEnvelope, ASampleWithinEpsOfAVertexIsAmbiguousThoughNoMovedRenderCoversIt) {
+  // A wedge of half-angle 5.4 degrees pointing at the centre of pixel (3, GL row 3) from 0.03
+  // pixel beside it: under snapping its tip may move onto the centre, but the moved renders
+  // carry the tip behind the centre (90, 330 degrees) or beside it (210 degrees: the centre 43
+  // degrees off the wedge's axis), so none covers it. Only the rule for samples within eps of
+  // a vertex lets the wedge's colour in there.
+  const int w = 8, h = 8;
+  const glm::dvec4 color = ofCodes(230, 128, 26);
+  const Scene s = windowScene(w, h, {{{3.53, 3.5}, {12.0, 2.7}, {12.0, 4.3}}}, color);
+  const int y = 7 - 3;  // file row of GL row 3
+  const Envelope e = buildEnvelope(s, rendersFor(Method::Gouraud, w, h));
+  EXPECT_EQ(e.ambiguousPixels, 1);
+  EXPECT_EQ(codesAt(e, 3, y), codesFrom({0, 0, 0, 1}, color));
+  EXPECT_EQ(codesAt(e, 4, y), codesFrom(color, color));
+  EXPECT_EQ(codesAt(e, 2, y), codesFrom({0, 0, 0, 1}, {0, 0, 0, 1}));
+  // A conforming rasterization: the tip moved 0.04 pixel left (within eps = 0.0442, 16 subpixel
+  // bits) covers the centre, and the envelope admits it.
+  const Image moved = renderOf(s, Method::Gouraud, w, h, [](render::Request& r) {
+    r.raster.subpixelBits = 16;
+    r.raster.evaluation = render::Evaluation::Direct;
+    r.raster.windowOffset = glm::dvec2(-0.04, 0.0);
+  });
+  ASSERT_EQ(eightBitCode(moved.at(3, y, 0)), code(color.x)) << "the moved tip covers the centre";
+  EXPECT_EQ(judge(e, moved).violating, 0);
+  EXPECT_EQ(judge(buildEnvelope(s, envelopeFor(Method::Gouraud, w, h)), moved).violating, 0);
+}
+
+TEST(RendersEnvelope, AnEdgeIsAmbiguousExactlyWhereTheMovedRendersCarryItAcrossACentre) {
+  // A vertical edge 0.07 pixel right of column 2's centres is carried across them by the render
+  // moved 0.0765 left; one 0.085 right of them by none. Each edge is one triangle's, its other
+  // edges far outside the 8 x 4 image.
+  const int w = 8, h = 4;
+  for (const double offset : {0.07, 0.085}) {
+    const double x0 = 2.5 + offset;
+    const Scene s = windowScene(w, h, {{{x0, -20}, {60, 5}, {x0, 30}}});
+    const Envelope e = buildEnvelope(s, rendersFor(Method::Flat, w, h));
+    const bool across = offset < 2.0 * snappingRadius() * std::cos(3.14159265358979323846 / 6.0);
+    EXPECT_EQ(e.ambiguousPixels, across ? h : 0) << "edge " << offset << " right of the centres";
+    for (int y = 0; y < h; ++y) {
+      EXPECT_EQ(e.highCode(2, y, 0), across ? code(0.6) + 1 : 1) << y;
+      EXPECT_EQ(e.lowCode(3, y, 0), code(0.6) - 1) << y;
+    }
+  }
+}
+
+TEST(RendersEnvelope, OneStepInsideIsAdmittedTwoStepsRefused) {
+  const Scene s = litSphere();
+  const int w = 96, h = 96;
+  const Image correct = renderOf(
+      s, Method::Gouraud, w, h, [](render::Request& r) { r.raster.evaluation = render::Evaluation::Direct; });
+  const Envelope e = buildEnvelope(s, rendersFor(Method::Gouraud, w, h));
+  ASSERT_EQ(judge(e, correct).violating, 0);
+  // Pixels whose four renders agree on one code per channel: the image's code c admits c - 1 ..
+  // c + 1 and nothing else.
+  int tight = 0;
+  for (int y = 0; y < h && tight < 40; ++y)
+    for (int x = 0; x < w && tight < 40; ++x) {
+      const std::array<int, 6> r = codesAt(e, x, y);
+      if (r[3] - r[0] != 2 || r[4] - r[1] != 2 || r[5] - r[2] != 2 || r[0] < 2 || r[3] > 253) continue;
+      ++tight;
+      for (int delta : {-2, -1, 1, 2}) {
+        Image moved = correct;
+        for (int c = 0; c < 3; ++c) moved.at(x, y, c) = float((r[c] + 1 + delta) / 255.0);
+        EXPECT_EQ(judge(e, moved).violating, std::abs(delta) == 2 ? 1 : 0)
+            << "pixel " << x << ", " << y << " moved " << delta;
+      }
+    }
+  EXPECT_EQ(tight, 40);
+}
+
+TEST(RendersEnvelope, AOnePercentDimmerSphereIsRefused) {
+  const Scene s = litSphere();
+  const int w = 128, h = 128;
+  Image dim = renderOf(s, Method::Gouraud, w, h);
+  for (float& v : dim.data()) v *= 0.99f;
+  const Verdict v = judge(buildEnvelope(s, rendersFor(Method::Gouraud, w, h)), dim);
+  EXPECT_GT(v.violating, 500);
 }
 
 }  // namespace
