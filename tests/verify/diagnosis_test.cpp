@@ -1,10 +1,14 @@
 // verify's diagnosis (src/analysis/verify/catalogue.h) on the rasterizer's own images: every
-// mistake of the catalogue, made here independently (a rasterizer switch, a scene-state change,
-// a reloaded file, an image operation, or the scene transformed in this file with its own
-// arithmetic), is refused and confidently diagnosed as itself; a correct image with a handful of
-// pixels perturbed (1, 3, 10, at edges and inside) never is; entries that cannot differ are not
-// rendered; the JSON and the text say the rule, the figures and the status. Mesa's images are in
-// tests/oracle (verify_mesa_test.cpp).
+// mistake of the catalogue, made here without the catalogue's switches and image helpers (a
+// scene-state change, a reloaded file, or the scene or image transformed with the test's own
+// arithmetic, independent_mistakes.h: affine interpolation as a scene on one depth, flat shading
+// as the provoking vertex's values at every corner, per-fragment lighting as a mesh finer than a
+// pixel, the interpolated fog factor as a render of the factors, rows reversed by index, the
+// closed-form sRGB encode), drawn by the rasterizer's default request, is refused and
+// confidently diagnosed as itself, the conformant edge-ownership entry never; a correct image with a handful
+// of pixels perturbed (1, 3, 10, at edges and inside) never is; entries that cannot differ are not rendered;
+// the JSON and the text say the rule, the figures and the status. Mesa's images are in tests/oracle
+// (verify_mesa_test.cpp).
 //
 // Scenes: the gallery (scenes/) and tests/data/verify/, written by `shadelab scene`:
 //   fog-coarse.gltf        receding --cells 2x4 --fog exp2:0.15 --fog-color 0.5,0.5,0.5
@@ -25,6 +29,7 @@
 #include "src/analysis/verify/verify.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/error.h"
+#include "tests/verify/independent_mistakes.h"
 #include "tests/verify/verify_fixtures.h"
 
 namespace shadelab::verify {
@@ -79,6 +84,10 @@ Scene sphereNormalsByModelview(Scene s) {
   return s;
 }
 
+// The cuts of each edge that bring term-specular-low's triangles (about 5 pixels across at
+// 128 x 128) below a pixel.
+constexpr int kCuts = 8;
+
 // `subpixelBits` 0 draws every mistake as the rasterizer does by default; 4 as a renderer with
 // GL's coarsest snapping (SUBPIXEL_BITS 4) would.
 std::vector<Mistake> mistakes(int subpixelBits = 0) {
@@ -105,15 +114,22 @@ std::vector<Mistake> mistakes(int subpixelBits = 0) {
     };
   };
   return {
+      // The scene's vertices on one plane of constant depth: perspective-correct is affine.
       {"screen-space-interpolation", "perspective-receding", Method::Gouraud,
        [=] {
-         return draw(load("perspective-receding"), Method::Gouraud,
-                     [](render::Request& r) { r.raster.interpolation = render::Interpolation::Screen; });
+         return draw(independent::flattenedOntoOneDepth(load("perspective-receding")), Method::Gouraud);
        }},
+      // Every corner with its triangle's provoking vertex's normal and colour, drawn smooth.
       {"flat-vs-smooth", "term-diffuse", Method::Gouraud,
-       [=] { return draw(load("term-diffuse"), Method::Flat); }},
+       [=] {
+         return draw(independent::provokingValuesAtEveryCorner(load("term-diffuse")), Method::Gouraud);
+       }},
+      // Per-vertex lighting of a mesh cut into triangles smaller than a pixel.
       {"per-fragment-lighting", "term-specular-low", Method::Gouraud,
-       [=] { return draw(load("term-specular-low"), Method::Phong); }},
+       [=] {
+         return draw(independent::subdividedForPerFragmentLighting(load("term-specular-low"), kCuts),
+                     Method::Gouraud);
+       }},
       {"viewer", "viewer-local", Method::Gouraud,
        stateChanged("viewer-local", Method::Gouraud, [](SceneState& s) { s.localViewer = false; })},
       {"two-sided", "two-side-on", Method::Gouraud,
@@ -121,27 +137,21 @@ std::vector<Mistake> mistakes(int subpixelBits = 0) {
       {"specular-model", "term-specular-low", Method::Gouraud,
        stateChanged("term-specular-low", Method::Gouraud,
                     [](SceneState& s) { s.specular = SpecularModel::Phong; })},
+      // The unfogged render blended with the fog colour by a render of the vertices' factors.
       {"fog-factor", "data:fog-coarse", Method::Gouraud,
        [=] {
-         return draw(load("data:fog-coarse"), Method::Gouraud, [](render::Request& r) {
-           r.raster.fogInterpolation = render::FogInterpolation::Factor;
-         });
+         const Scene s = load("data:fog-coarse");
+         return independent::foggedByInterpolatedFactor(
+             draw(independent::withoutFog(s), Method::Gouraud),
+             draw(independent::fogFactorAsColour(s), Method::Gouraud), s.state.fog.color);
        }},
       {"fog-distance", "data:fog-coarse", Method::Gouraud,
        stateChanged("data:fog-coarse", Method::Gouraud,
                     [](SceneState& s) { s.fog.distance = FogDistance::Radial; })},
       {"flipped-rows", "light-point", Method::Gouraud,
-       [=] {
-         Image i = draw(load("light-point"), Method::Gouraud);
-         compare::flipRows(i);
-         return i;
-       }},
+       [=] { return independent::rowsReversedByIndex(draw(load("light-point"), Method::Gouraud)); }},
       {"srgb-encoded", "term-diffuse", Method::Gouraud,
-       [=] {
-         Image i = draw(load("term-diffuse"), Method::Gouraud);
-         compare::encodeSrgb(i);
-         return i;
-       }},
+       [=] { return independent::srgbEncodedByClosedForm(draw(load("term-diffuse"), Method::Gouraud)); }},
       {"provoking-vertex", "light-point", Method::Flat,
        [=] {
          return draw(load("light-point", [](SceneState& s) { s.provokingVertex = ProvokingVertex::First; }),
@@ -242,6 +252,7 @@ std::vector<Mistake> mistakes(int subpixelBits = 0) {
 void expectEveryMistakeDiagnosed(int subpixelBits) {
   std::set<std::string> covered;
   double weakest = 1.0, strongestOther = 0.0;
+  long edgeOwnershipRanked = 0, edgeOwnershipIndistinguishable = 0;
   for (const Mistake& m : mistakes(subpixelBits)) {
     const Scene scene = load(m.scene);
     const VerifyOptions options = optionsFor(m.method);
@@ -279,8 +290,42 @@ void expectEveryMistakeDiagnosed(int subpixelBits) {
     if (other) {
       EXPECT_FALSE(other->supported) << other->entry.id << " would be the diagnosis without " << m.expected;
     }
+    // The conformant entry (the other fill rule, GL 2.1 §3.5.1) is drawn on every scene and never
+    // a diagnosis: it changes a few pixels on shared edges through centres (ranked, below the
+    // rule) or none ("indistinguishable": nothing changed, after every ranked entry).
+    const Explanation* own = entry(d, "edge-ownership");
+    ASSERT_NE(own, nullptr);
+    EXPECT_FALSE(own->supported);
+    EXPECT_NE(top.entry.id, "edge-ownership");
+    if (own->status == EntryStatus::Indistinguishable) {
+      ++edgeOwnershipIndistinguishable;
+      // (It may explain a violating pixel here: these images are float, and a value 0.4 step past
+      // the admitted code still has a code within one step of the correct image's. Mesa's 8-bit
+      // images cannot: verify_mesa_test.cpp asserts it explains none.)
+      EXPECT_EQ(own->differing, 0);
+      EXPECT_EQ(own->note.rfind("changes no pixel of", 0), 0u) << own->note;
+    } else {
+      EXPECT_EQ(own->status, EntryStatus::Ranked);
+      ++edgeOwnershipRanked;
+      EXPECT_GT(own->differing, 0);
+    }
+    bool othersBegun = false;
+    for (const Explanation& e : d.ranked) {
+      othersBegun = othersBegun || e.status != EntryStatus::Ranked;
+      if (othersBegun) {
+        EXPECT_NE(e.status, EntryStatus::Ranked) << e.entry.id << " is ranked after an entry that is not";
+      }
+      if (e.status == EntryStatus::Indistinguishable) {
+        EXPECT_EQ(e.differing, 0) << e.entry.id;
+        EXPECT_FALSE(e.supported) << e.entry.id;
+      }
+    }
     covered.insert(m.expected);
   }
+  // Both of edge-ownership's behaviours occurred: the spheres have no shared edge through a
+  // centre, light-point's diagonal runs through centres.
+  EXPECT_GT(edgeOwnershipRanked, 0);
+  EXPECT_GT(edgeOwnershipIndistinguishable, 0);
   std::printf("[ diagnosis ] bits %d: the named entries agree at %.3f or more; another entry at most %.3f\n",
               subpixelBits ? subpixelBits : 8, weakest, strongestOther);
   // Every catalogue entry but the conformant fill rule has its mistake here; the light-count
@@ -297,6 +342,34 @@ TEST(Diagnosis, EveryMistakeIsRefusedAndConfidentlyDiagnosedAsItself) {
 
 TEST(Diagnosis, EveryMistakeIsDiagnosedWhenDrawnWithCoarserSnapping) {
   expectEveryMistakeDiagnosed(4);
+}
+
+// The sRGB-encoded mistake is made with the closed form of IEC 61966-2-1 written in
+// independent_mistakes.h; the catalogue's entry with compare::encodeSrgb. They must be the same
+// function (and the decode its inverse, as verify --input-srgb uses it): checked at every 8-bit
+// code and at the breakpoint.
+TEST(Diagnosis, TheSrgbEncodeIsTheClosedFormOfIec61966) {
+  Image ramp(258, 1, {"R", "G", "B"});
+  for (int k = 0; k < 256; ++k)
+    for (int c = 0; c < 3; ++c) ramp.at(k, 0, c) = float(k / 255.0);
+  for (int c = 0; c < 3; ++c) {
+    ramp.at(256, 0, c) = 0.0031308f;
+    ramp.at(257, 0, c) = 0.0031307f;
+  }
+  Image encoded = ramp;
+  compare::encodeSrgb(encoded);
+  for (int k = 0; k < ramp.width(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      const double linear = ramp.at(k, 0, c);
+      EXPECT_NEAR(encoded.at(k, 0, c), independent::srgbEncodeClosedForm(linear), 1e-6) << k;
+    }
+  // Two fixed points of the closed form by hand: 12.92 x 0.001 and 1.055 x 0.5^(1/2.4) - 0.055.
+  EXPECT_NEAR(independent::srgbEncodeClosedForm(0.001), 0.01292, 1e-12);
+  EXPECT_NEAR(independent::srgbEncodeClosedForm(0.5), 0.7353569830, 1e-9);
+  Image decoded = encoded;
+  compare::decodeSrgb(decoded);
+  for (int k = 0; k < ramp.width(); ++k)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(decoded.at(k, 0, c), ramp.at(k, 0, c), 2e-6) << k;
 }
 
 // ---- perturbed correct images ----
