@@ -4,9 +4,10 @@
 // draws (model-space meshes under the view and model matrices, lights under the view matrix),
 // must verify with zero violating pixels: verify may never call a correct implementation
 // wrong. And the catalogue's mistakes, drawn by Mesa with the GL state changed where GL can
-// express them (else with the scene transformed here), must be refused and confidently
-// diagnosed as themselves; the conformant entry (edge-ownership) must be what Mesa draws with
-// the fill rule turned around, and never a diagnosis.
+// express them (else with the scene transformed here or in tests/verify/independent_mistakes.h,
+// or Mesa's image transformed there, never with verify's own helpers), must be refused and
+// confidently diagnosed as themselves; the conformant entry (edge-ownership) must be what Mesa
+// draws with the fill rule turned around, and never a diagnosis.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,11 +17,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "src/analysis/compare/image_inputs.h"
 #include "src/analysis/verify/verify.h"
 #include "src/core/scene/gltf_loader.h"
 #include "tests/oracle/mesa_renderer.h"
 #include "tests/oracle/oracle_scenes.h"
+#include "tests/verify/independent_mistakes.h"
 
 namespace shadelab::verify {
 namespace {
@@ -85,14 +86,39 @@ TEST(VerifyMesa, OracleScenesAreConformant) {
               falseAlarms);
 }
 
+// Why GL 2.1 fixed function cannot draw a scene, from the scene alone (empty: it can): the
+// Phong specular model and depth-cue fog are not GL's, GL guarantees 8 lights (Mesa has 8), and
+// shininess and spot exponents end at 128, spot cutoffs at 90 degrees (or 180).
+std::string notFixedFunction(const Scene& s) {
+  if (s.state.fog.mode == FogMode::DepthCue) return "depth-cue fog";
+  if (!s.state.lighting) return "";
+  if (s.state.specular != SpecularModel::Blinn) return "Phong specular";
+  std::size_t lights = s.lights.size();
+  for (const AreaLight& a : s.areaLights) lights += std::size_t(a.emulationM * a.emulationN);
+  if (lights > 8) return std::to_string(lights) + " lights";
+  std::vector<Light> all = s.lights;
+  for (const AreaLight& a : s.areaLights) all.push_back(a.pointLight);
+  for (const Light& l : all) {
+    if (l.spotExponent > 128.0) return "spot exponent above 128";
+    if (l.spotCutoffDegrees != 180.0 && l.spotCutoffDegrees > 90.0) return "spot cutoff above 90";
+  }
+  for (const Material& m : s.materials)
+    if (m.front.shininess > 128.0 || m.back.shininess > 128.0) return "shininess above 128";
+  return "";
+}
+
 // Every gallery scene twice: eye-space geometry under the identity modelview, and as an
-// application draws it.
+// application draws it. A scene GL refuses must be one it cannot draw, and every one it can
+// draw is judged: the images counted are exactly those.
 TEST(VerifyMesa, GalleryScenesAreConformantInEyeSpaceAndAsAnApplicationDrawsThem) {
-  long images = 0, skipped = 0, falseAlarms = 0, applicationImages = 0;
+  long images = 0, skipped = 0, falseAlarms = 0, applicationImages = 0, drawable = 0, scenes = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(SHADELAB_SOURCE_DIR) + "/scenes")) {
     if (entry.path().extension() != ".gltf") continue;
     const Scene scene = loadGallery(entry.path());
+    const std::string why = notFixedFunction(scene);
+    ++scenes;
+    if (why.empty()) ++drawable;
     for (bool flat : {false, true})
       for (oracle::MesaTransforms t :
            {oracle::MesaTransforms::EyeSpace, oracle::MesaTransforms::Application}) {
@@ -100,10 +126,13 @@ TEST(VerifyMesa, GalleryScenesAreConformantInEyeSpaceAndAsAnApplicationDrawsThem
         Image mesa;
         try {
           mesa = oracle::renderWithMesa(scene, {kSize, kSize}, drawing(flat, t));
-        } catch (const std::invalid_argument&) {
-          ++skipped;  // Phong specular, depth cue, area lights: not fixed-function GL
+        } catch (const std::invalid_argument& e) {
+          EXPECT_FALSE(why.empty()) << entry.path().filename()
+                                    << ": GL refused a scene it can draw: " << e.what();
+          ++skipped;
           continue;
         }
+        EXPECT_TRUE(why.empty()) << entry.path().filename() << " was drawn despite its " << why;
         const VerifyOptions o = optionsFor(flat, {kSize, kSize});
         const VerifyResult r = verifyImage(scene, {}, o, mesa);
         ++images;
@@ -115,6 +144,8 @@ TEST(VerifyMesa, GalleryScenesAreConformantInEyeSpaceAndAsAnApplicationDrawsThem
             << describe(r, o);
       }
   }
+  EXPECT_EQ(images, 4 * drawable);
+  EXPECT_EQ(skipped, 4 * (scenes - drawable));
   EXPECT_GE(images, 120);
   EXPECT_EQ(applicationImages * 2, images);
   std::printf(
@@ -183,22 +214,53 @@ std::vector<MesaMistake> mesaMistakes() {
        false,
        withState(false, [](SceneState& s) { s.fog.distance = FogDistance::Radial; }),
        {}},
+      // Image operations written in the test (independent_mistakes.h), not verify's helpers.
       {"flipped-rows",
        "light-point",
        false,
        [](const Scene& s) {
-         Image i = oracle::renderWithMesa(s, {kSize, kSize}, false);
-         compare::flipRows(i);
-         return i;
+         return independent::rowsReversedByIndex(oracle::renderWithMesa(s, {kSize, kSize}, false));
        },
        {}},
       {"srgb-encoded",
        "term-diffuse",
        false,
        [](const Scene& s) {
-         Image i = oracle::renderWithMesa(s, {kSize, kSize}, false);
-         compare::encodeSrgb(i);
-         return i;
+         return independent::srgbEncodedByClosedForm(oracle::renderWithMesa(s, {kSize, kSize}, false));
+       },
+       {}},
+      // What GL could express only by GL_PERSPECTIVE_CORRECTION_HINT GL_FASTEST, which llvmpipe
+      // and softpipe both ignore (a receding triangle draws the same under GL_NICEST and
+      // GL_FASTEST on either): the scene on one plane of constant depth, which a correct driver
+      // interpolates affinely.
+      {"screen-space-interpolation",
+       "perspective-receding",
+       false,
+       [](const Scene& s) {
+         return oracle::renderWithMesa(independent::flattenedOntoOneDepth(s), {kSize, kSize}, false);
+       },
+       {}},
+      // The fog factor interpolated: Mesa's unfogged image blended with the fog colour by Mesa's
+      // image of the vertices' factors (GL has no state for it: it fogs per fragment).
+      {"fog-factor",
+       "data:fog-coarse",
+       false,
+       [](const Scene& s) {
+         return independent::foggedByInterpolatedFactor(
+             oracle::renderWithMesa(independent::withoutFog(s), {kSize, kSize}, false),
+             oracle::renderWithMesa(independent::fogFactorAsColour(s), {kSize, kSize}, false),
+             s.state.fog.color);
+       },
+       {}},
+      // Per-fragment lighting, which fixed-function GL does not have: Mesa lights per vertex a
+      // mesh cut finer than a pixel (term-specular-low's triangles are about 4 pixels across at
+      // 96 x 96, cut 4 times).
+      {"per-fragment-lighting",
+       "term-specular-low",
+       false,
+       [](const Scene& s) {
+         return oracle::renderWithMesa(independent::subdividedForPerFragmentLighting(s, 4), {kSize, kSize},
+                                       false);
        },
        {}},
       {"provoking-vertex", "light-point", true, mesa(true),
