@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "src/analysis/verify/verify.h"
@@ -110,6 +111,29 @@ TEST(VerifyVerdict, ToleranceAndExitCodes) {
   EXPECT_EQ(j["envelope"]["kind"], "traversal");
   EXPECT_EQ(j["envelope"]["renders"], 0);
   EXPECT_FALSE(j.contains("diagnosis"));
+}
+
+// A NaN or an infinity is no colour GL writes: each such pixel violates, on both envelopes,
+// whichever channel holds it, and reads as far outside (the largest excess).
+TEST(VerifyVerdict, NanAndInfinitePixelsViolate) {
+  const Scene scene = load("term-diffuse");
+  Image image = renderWith(scene, render::Method::Gouraud);
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  image.at(64, 64, 0) = nan;  // inside the sphere
+  image.at(2, 3, 1) = inf;    // the background
+  image.at(70, 60, 2) = -inf;
+  image.at(71, 60, 0) = image.at(71, 60, 1) = image.at(71, 60, 2) = nan;
+  for (EnvelopeKind kind : {EnvelopeKind::Traversal, EnvelopeKind::Renders}) {
+    VerifyOptions o = optionsFor(render::Method::Gouraud);
+    o.envelope.kind = kind;
+    o.diagnose = false;
+    const VerifyResult r = verifyImage(scene, {}, o, image);
+    SCOPED_TRACE(envelopeKindName(kind));
+    EXPECT_EQ(r.verdict.violating, 4);
+    for (const auto& [x, y] : std::vector<std::pair<int, int>>{{64, 64}, {2, 3}, {70, 60}, {71, 60}})
+      EXPECT_GT(r.verdict.excess[std::size_t(y) * kSize + std::size_t(x)], 255.0f) << x << ", " << y;
+    EXPECT_EQ(r.verdict.outcome, Outcome::NotConformant);
+  }
 }
 
 TEST(VerifyEnvelope, OffsetsSurroundTheSnappingDisc) {
