@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -183,14 +184,47 @@ TEST(TraversalEnvelope, OneStepInsideIsAdmittedTwoStepsRefused) {
   EXPECT_GE(tight, 40);
 }
 
-TEST(TraversalEnvelope, AOnePercentDimmerSphereIsRefused) {
+// The lit sphere with every colour scaled by 0.99, judged where the envelope admits one code c
+// per channel (codes c - 1 .. c + 1; `tight` gives them, or nothing). The exact value x there
+// has 255 x within half a step of c, so the dimmed 0.99 * 255 x is below c - 1 whenever some
+// channel has c >= 150 (0.99 (c + 0.5) < c - 1): those pixels must all be refused. Where every
+// channel has c <= 50 it stays above c - 1 (0.99 (c - 0.5) >= c - 1): those must all be
+// admitted. A widening to +-2 steps admits most of the first.
+void expectOnePercentDimmerRefusedWhereItMustBe(
+    const Envelope& e, const std::function<std::optional<std::array<int, 6>>(int, int)>& tight) {
   const Scene s = litSphere();
-  const int w = 128, h = 128;
-  Image dim = renderOf(s, Method::Gouraud, w, h);
+  Image dim = renderOf(s, Method::Gouraud, e.width, e.height,
+                       [](render::Request& r) { r.raster.evaluation = render::Evaluation::Direct; });
   for (float& v : dim.data()) v *= 0.99f;
-  const Verdict v = judge(buildEnvelope(s, envelopeFor(Method::Gouraud, w, h)), dim);
-  // 1% of a colour above 0.6 is more than 1.5 steps: most of the lit half moves out.
-  EXPECT_GT(v.violating, 500);
+  const Verdict v = judge(e, dim);
+  long bright = 0, dark = 0;
+  for (int y = 0; y < e.height; ++y)
+    for (int x = 0; x < e.width; ++x) {
+      const std::optional<std::array<int, 6>> r = tight(x, y);
+      if (!r) continue;
+      const int top = std::max({(*r)[0], (*r)[1], (*r)[2]}) + 1;
+      const bool refused = v.excess[std::size_t(y) * std::size_t(e.width) + std::size_t(x)] > 0.0f;
+      if (top >= 150) {
+        ++bright;
+        EXPECT_TRUE(refused) << "pixel " << x << ", " << y << " code " << top;
+      } else if (top <= 50) {
+        ++dark;
+        EXPECT_FALSE(refused) << "pixel " << x << ", " << y << " code " << top;
+      }
+    }
+  EXPECT_GT(bright, 500);
+  EXPECT_GT(dark, 500);
+}
+
+TEST(TraversalEnvelope, AOnePercentDimmerSphereIsRefused) {
+  const Envelope e = buildEnvelope(litSphere(), envelopeFor(Method::Gouraud, 128, 128));
+  expectOnePercentDimmerRefusedWhereItMustBe(e, [&](int x, int y) -> std::optional<std::array<int, 6>> {
+    const auto ranges = admitted(e, x, y);
+    if (ranges.size() != 1) return std::nullopt;
+    const auto& r = ranges[0];
+    if (r[3] - r[0] != 2 || r[4] - r[1] != 2 || r[5] - r[2] != 2) return std::nullopt;
+    return r;
+  });
 }
 
 TEST(TraversalEnvelope, IdenticalForAnyThreadCount) {
@@ -492,12 +526,12 @@ TEST(RendersEnvelope, OneStepInsideIsAdmittedTwoStepsRefused) {
 }
 
 TEST(RendersEnvelope, AOnePercentDimmerSphereIsRefused) {
-  const Scene s = litSphere();
-  const int w = 128, h = 128;
-  Image dim = renderOf(s, Method::Gouraud, w, h);
-  for (float& v : dim.data()) v *= 0.99f;
-  const Verdict v = judge(buildEnvelope(s, rendersFor(Method::Gouraud, w, h)), dim);
-  EXPECT_GT(v.violating, 500);
+  const Envelope e = buildEnvelope(litSphere(), rendersFor(Method::Gouraud, 128, 128));
+  expectOnePercentDimmerRefusedWhereItMustBe(e, [&](int x, int y) -> std::optional<std::array<int, 6>> {
+    const std::array<int, 6> r = codesAt(e, x, y);
+    if (r[3] - r[0] != 2 || r[4] - r[1] != 2 || r[5] - r[2] != 2) return std::nullopt;
+    return r;
+  });
 }
 
 }  // namespace
