@@ -61,9 +61,28 @@ TEST(VerifyOwnImages, TheVerdictIsTheSameOnAnyThreadCount) {
   two.envelope.threads = 2;
   const VerifyResult a = verifyImage(scene, {}, one, wrong), b = verifyImage(scene, {}, two, wrong);
   EXPECT_GT(a.verdict.violating, 0);
-  EXPECT_EQ(a.envelope.lowCodes, b.envelope.lowCodes);
-  EXPECT_EQ(a.envelope.highCodes, b.envelope.highCodes);
+  // The traversal envelope's admitted ranges, pixel by pixel.
+  ASSERT_TRUE(a.envelope.hasRanges() && b.envelope.hasRanges());
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      ASSERT_EQ(a.envelope.ranges.count(x, y), b.envelope.ranges.count(x, y));
+      for (std::size_t i = 0; i < a.envelope.ranges.count(x, y); ++i)
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_EQ(a.envelope.ranges.begin(x, y)[i].lo[c], b.envelope.ranges.begin(x, y)[i].lo[c]);
+          EXPECT_EQ(a.envelope.ranges.begin(x, y)[i].hi[c], b.envelope.ranges.begin(x, y)[i].hi[c]);
+        }
+    }
   EXPECT_EQ(a.verdict.excess, b.verdict.excess);
+  // The renders envelope's codes (the traversal has none: comparing them would compare nothing).
+  VerifyOptions rendersOne = one, rendersTwo = two;
+  rendersOne.envelope.kind = rendersTwo.envelope.kind = EnvelopeKind::Renders;
+  rendersOne.diagnose = rendersTwo.diagnose = false;
+  const VerifyResult ra = verifyImage(scene, {}, rendersOne, wrong),
+                     rb = verifyImage(scene, {}, rendersTwo, wrong);
+  ASSERT_EQ(ra.envelope.lowCodes.size(), std::size_t(kSize) * kSize * 3);
+  EXPECT_EQ(ra.envelope.lowCodes, rb.envelope.lowCodes);
+  EXPECT_EQ(ra.envelope.highCodes, rb.envelope.highCodes);
+  EXPECT_EQ(ra.verdict.excess, rb.verdict.excess);
   ASSERT_TRUE(a.diagnosis && b.diagnosis);
   for (std::size_t i = 0; i < a.diagnosis->ranked.size(); ++i)
     EXPECT_EQ(a.diagnosis->ranked[i].explained, b.diagnosis->ranked[i].explained);
