@@ -324,6 +324,16 @@ std::vector<MesaMistake> mesaMistakes() {
        true,
        mesaWith(true, [](MesaDrawOptions& o) { o.mistakes.firstLights = 2; }),
        {}},
+      // Mesa draws the quads of the sphere across their other diagonals.
+      {"other-triangulation",
+       "silhouette-sphere-12",
+       false,
+       [](const Scene& s) {
+         Scene turned = s;
+         EXPECT_GT(independent::otherDiagonalOfEachTrianglePair(turned), 40u);
+         return oracle::renderWithMesa(turned, {kSize, kSize}, false);
+       },
+       {}},
       // What GL state cannot express: the scene's normals changed before GL sees them.
       {"normals-inverted",
        "term-diffuse",

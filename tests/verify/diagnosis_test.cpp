@@ -163,21 +163,8 @@ std::vector<Mistake> mistakes(int subpixelBits = 0) {
        }},
       {"other-triangulation", "silhouette-sphere-12", Method::Gouraud,
        [=] {
-         // The sphere's quads between rings are triangle pairs (a, b, c), (a, c, d): drawn
-         // across the other diagonal, (b, c, d), (b, d, a) (the pole fans stay). (A polygon
-         // drawn as another fan is conformant: GL 2.1 §3.5.1.)
          Scene s = load("silhouette-sphere-12");
-         std::size_t flipped = 0;
-         for (Mesh& m : s.meshes)
-           for (std::size_t k = 0; k + 1 < m.triangles.size(); k += 2) {
-             const Triangle t0 = m.triangles[k], t1 = m.triangles[k + 1];
-             if (t0.v[0] != t1.v[0] || t0.v[2] != t1.v[1]) continue;
-             const std::uint32_t a = t0.v[0], b = t0.v[1], c = t0.v[2], d = t1.v[2];
-             m.triangles[k] = Triangle{{b, c, d}, 2};
-             m.triangles[k + 1] = Triangle{{b, d, a}, 2};
-             ++flipped;
-           }
-         EXPECT_GT(flipped, 40u);
+         EXPECT_GT(independent::otherDiagonalOfEachTrianglePair(s), 40u);
          return draw(s, Method::Gouraud);
        }},
       // glLightfv before the view matrix: the world-space values of the generating command.

@@ -127,6 +127,24 @@ inline Scene subdividedForPerFragmentLighting(Scene s, int n) {
   return s;
 }
 
+// The other triangulation of a quad mesh: each quad between a sphere's rings is a triangle
+// pair (a, b, c), (a, c, d), drawn across its other diagonal as (b, c, d), (b, d, a); the pole
+// fans stay. Returns the pairs turned. (A polygon drawn as another fan is conformant: GL 2.1
+// §3.5.1.)
+inline std::size_t otherDiagonalOfEachTrianglePair(Scene& s) {
+  std::size_t turned = 0;
+  for (Mesh& m : s.meshes)
+    for (std::size_t k = 0; k + 1 < m.triangles.size(); k += 2) {
+      const Triangle t0 = m.triangles[k], t1 = m.triangles[k + 1];
+      if (t0.v[0] != t1.v[0] || t0.v[2] != t1.v[1]) continue;
+      const std::uint32_t a = t0.v[0], b = t0.v[1], c = t0.v[2], d = t1.v[2];
+      m.triangles[k] = Triangle{{b, c, d}, 2};
+      m.triangles[k + 1] = Triangle{{b, d, a}, 2};
+      ++turned;
+    }
+  return turned;
+}
+
 // GL 2.1 §3.10's fog factor of a fog coordinate c (eq. 3.24 to 3.26), clamped to [0, 1].
 inline double fogFactorClosedForm(const Fog& fog, double c) {
   double f = 1.0;
