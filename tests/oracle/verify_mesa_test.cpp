@@ -241,7 +241,9 @@ std::vector<MesaMistake> mesaMistakes() {
        },
        {}},
       // The fog factor interpolated: Mesa's unfogged image blended with the fog colour by Mesa's
-      // image of the vertices' factors (GL has no state for it: it fogs per fragment).
+      // image of the vertices' factors. (GL_FOG_HINT GL_FASTEST would let a driver fog per
+      // vertex, but llvmpipe and softpipe both ignore it: a receding fogged triangle draws the
+      // same under GL_NICEST and GL_FASTEST on either.)
       {"fog-factor",
        "data:fog-coarse",
        false,
