@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "src/analysis/verify/verify.h"
@@ -60,9 +61,28 @@ TEST(VerifyOwnImages, TheVerdictIsTheSameOnAnyThreadCount) {
   two.envelope.threads = 2;
   const VerifyResult a = verifyImage(scene, {}, one, wrong), b = verifyImage(scene, {}, two, wrong);
   EXPECT_GT(a.verdict.violating, 0);
-  EXPECT_EQ(a.envelope.lowCodes, b.envelope.lowCodes);
-  EXPECT_EQ(a.envelope.highCodes, b.envelope.highCodes);
+  // The traversal envelope's admitted ranges, pixel by pixel.
+  ASSERT_TRUE(a.envelope.hasRanges() && b.envelope.hasRanges());
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      ASSERT_EQ(a.envelope.ranges.count(x, y), b.envelope.ranges.count(x, y));
+      for (std::size_t i = 0; i < a.envelope.ranges.count(x, y); ++i)
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_EQ(a.envelope.ranges.begin(x, y)[i].lo[c], b.envelope.ranges.begin(x, y)[i].lo[c]);
+          EXPECT_EQ(a.envelope.ranges.begin(x, y)[i].hi[c], b.envelope.ranges.begin(x, y)[i].hi[c]);
+        }
+    }
   EXPECT_EQ(a.verdict.excess, b.verdict.excess);
+  // The renders envelope's codes (the traversal has none: comparing them would compare nothing).
+  VerifyOptions rendersOne = one, rendersTwo = two;
+  rendersOne.envelope.kind = rendersTwo.envelope.kind = EnvelopeKind::Renders;
+  rendersOne.diagnose = rendersTwo.diagnose = false;
+  const VerifyResult ra = verifyImage(scene, {}, rendersOne, wrong),
+                     rb = verifyImage(scene, {}, rendersTwo, wrong);
+  ASSERT_EQ(ra.envelope.lowCodes.size(), std::size_t(kSize) * kSize * 3);
+  EXPECT_EQ(ra.envelope.lowCodes, rb.envelope.lowCodes);
+  EXPECT_EQ(ra.envelope.highCodes, rb.envelope.highCodes);
+  EXPECT_EQ(ra.verdict.excess, rb.verdict.excess);
   ASSERT_TRUE(a.diagnosis && b.diagnosis);
   for (std::size_t i = 0; i < a.diagnosis->ranked.size(); ++i)
     EXPECT_EQ(a.diagnosis->ranked[i].explained, b.diagnosis->ranked[i].explained);
@@ -110,6 +130,29 @@ TEST(VerifyVerdict, ToleranceAndExitCodes) {
   EXPECT_EQ(j["envelope"]["kind"], "traversal");
   EXPECT_EQ(j["envelope"]["renders"], 0);
   EXPECT_FALSE(j.contains("diagnosis"));
+}
+
+// A NaN or an infinity is no colour GL writes: each such pixel violates, on both envelopes,
+// whichever channel holds it, and reads as far outside (the largest excess).
+TEST(VerifyVerdict, NanAndInfinitePixelsViolate) {
+  const Scene scene = load("term-diffuse");
+  Image image = renderWith(scene, render::Method::Gouraud);
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  image.at(64, 64, 0) = nan;  // inside the sphere
+  image.at(2, 3, 1) = inf;    // the background
+  image.at(70, 60, 2) = -inf;
+  image.at(71, 60, 0) = image.at(71, 60, 1) = image.at(71, 60, 2) = nan;
+  for (EnvelopeKind kind : {EnvelopeKind::Traversal, EnvelopeKind::Renders}) {
+    VerifyOptions o = optionsFor(render::Method::Gouraud);
+    o.envelope.kind = kind;
+    o.diagnose = false;
+    const VerifyResult r = verifyImage(scene, {}, o, image);
+    SCOPED_TRACE(envelopeKindName(kind));
+    EXPECT_EQ(r.verdict.violating, 4);
+    for (const auto& [x, y] : std::vector<std::pair<int, int>>{{64, 64}, {2, 3}, {70, 60}, {71, 60}})
+      EXPECT_GT(r.verdict.excess[std::size_t(y) * kSize + std::size_t(x)], 255.0f) << x << ", " << y;
+    EXPECT_EQ(r.verdict.outcome, Outcome::NotConformant);
+  }
 }
 
 TEST(VerifyEnvelope, OffsetsSurroundTheSnappingDisc) {
