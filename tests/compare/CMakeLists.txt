@@ -7,6 +7,12 @@ shadelab_add_gtest(compare_tests LABEL unit SOURCES
   ssim_test.cpp
   flip_test.cpp
   LIBS shadelab::compare)
+# ssim_test.cpp checks SSIM against scikit-image (tests/compare/ssim_reference.py), with the
+# interpreter Debian's python3-skimage is installed for: a python3 found first on PATH (pyenv,
+# a virtualenv) need not see it. Missing, the test fails and says to run .ci/install-deps.
+find_program(SHADELAB_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(SHADELAB_PYTHON3 NAMES python3)
+target_compile_definitions(compare_tests PRIVATE SHADELAB_PYTHON3="${SHADELAB_PYTHON3}")
 
 find_program(SHADELAB_IDIFF_EXECUTABLE idiff)
 shadelab_add_gtest(compare_cli_tests LABEL integration SOURCES
