@@ -1,9 +1,20 @@
 // shadelab's scanline rasterizer against Mesa's fixed-function GL on the oracle scenes.
 //
 // For each scene and for flat and Gouraud shading (perspective-correct interpolation, one
-// sample per pixel), both images are quantised to 8 bits and must agree within 1/255 on every
-// channel for at least 99.5% of the pixels (edges and depth ties may differ by a pixel's
-// coverage; shading may not). On failure the worst pixels are printed and the two images and a
+// sample per pixel), both images are quantised to 8 bits and judged pixel by pixel by where the
+// pixel lies relative to the scene's edges, projected to window coordinates as the rasterizer's
+// set-up does (clipped, snapped; classifyPixels):
+//  * a pixel whose centre is farther than one pixel from every projected edge must agree within
+//    one step on every channel: only shading decides it (background pixels included);
+//  * a pixel within one pixel of an edge may belong to another primitive (snapping and float
+//    vertex arithmetic differ between implementations): those that differ by more than one step
+//    are counted, printed and bounded, at most kNearEdgeShare of the pixels that either image
+//    covers (pixels neither covers do not count toward the share);
+//  * a pixel whose centre lies exactly on an edge goes to whichever polygon the fill rule picks
+//    (GL 2.1 section 3.5.1 leaves the choice to the implementation): counted and printed; that
+//    the rasterizer picks llvmpipe's is FillRuleOwnsTheSameEdgePixelsAsLlvmpipe.
+// The bound holds on llvmpipe and softpipe (GALLIUM_DRIVER=softpipe; its fill rule differs, so
+// its on-edge pixels do). On failure the worst pixels are printed and the two images and a
 // difference image are written side by side to oracle_evidence/ in the test's build folder.
 //
 // Also here: Mesa-only checks on the same scenes (they draw, they are not empty, the strips and
@@ -15,8 +26,8 @@
 #include <GL/gl.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -29,6 +40,8 @@
 #include "tests/support/scene_builders.h"
 #include "tests/oracle/probe_scenes.h"
 #include "raster/rasterizer.h"
+#include "raster/scene_traversal.h"
+#include "raster/vertex_stage.h"
 
 namespace shadelab::oracle {
 
@@ -36,6 +49,8 @@ using namespace test;  // tests/support/scene_builders.h
 
 namespace {
 
+// Kept for the one figure that is printed, not judged (native polygons, Gouraud) and for the
+// probe scenes.
 constexpr double kRequiredAgreement = 0.995;
 
 struct Agreement {
@@ -60,6 +75,160 @@ Agreement compare(const Image& a, const Image& b) {
       if (d <= 1) ++r.agreeing;
       if (d == 0) ++r.exact;
       r.maxDiff = std::max(r.maxDiff, d);
+    }
+  return r;
+}
+
+// ---- where a pixel lies: on a projected edge, within a pixel of one, or inside ----
+
+enum class Where : std::uint8_t { Inside, NearEdge, OnEdge };
+
+// Every edge of every primitive the rasterizer sets up for `options`, as set-up leaves it:
+// clipped, mapped to window coordinates and snapped (raster/setup.h), collected by the scene
+// traversal's set-up hook (raster/scene_traversal.h) with no band scanned. Kept: the primitives
+// it draws, and those it does not draw (culled back faces, zero area, no sample covered) that
+// are thin enough, inradius below a pixel, that another implementation's arithmetic may draw
+// them: every pixel such a primitive covers is within a pixel of its edges. (A slot of set-up
+// reused after a primitive was clipped away keeps an earlier primitive of the same scene, whose
+// edges are real ones.)
+struct EdgeSegment {
+  raster::RasterVertex a, b;
+};
+
+struct NoSink {
+  template <typename Q>
+  void sample(const raster::Primitive&, int, int, const Q*) {}
+};
+
+struct EdgeCollector {
+  std::vector<EdgeSegment>* edges;
+  bool wantsBand(int) const { return false; }
+  NoSink makeSink(int) { return {}; }
+  void setUp(const raster::Primitive& p) {
+    const std::size_t n = p.vertices.size();
+    if (n < 2) return;
+    if (!p.visible()) {
+      double twiceArea = 0, perimeter = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const raster::RasterVertex &a = p.vertices[i], &b = p.vertices[(i + 1) % n];
+        twiceArea += a.x * b.y - b.x * a.y;
+        perimeter += std::hypot(b.x - a.x, b.y - a.y);
+      }
+      if (!(std::abs(twiceArea) < perimeter)) return;  // inradius 2A / perimeter >= 1 pixel
+    }
+    for (std::size_t i = 0; i < n; ++i) edges->push_back({p.vertices[i], p.vertices[(i + 1) % n]});
+  }
+};
+
+// Per pixel (file rows): OnEdge where its centre lies exactly on a snapped edge (the fill rule
+// decides the owner, GL 2.1 section 3.5.1 leaves it to the implementation), NearEdge where the
+// centre is within one pixel of an edge (an implementation's own snapping and float vertex
+// arithmetic may move the edge across it), Inside elsewhere.
+std::vector<Where> classifyPixels(const Scene& scene, const raster::RasterOptions& drawn) {
+  raster::RasterOptions options = drawn;
+  options.spp = 1;
+  options.progress = false;
+  // Mesa draws polygons as their fans: their diagonals are edges for it.
+  options.polygons = raster::PolygonMode::Triangulate;
+  const raster::SampleGrid grid = raster::sampleGridOf(options);
+  std::vector<EdgeSegment> edges;
+  EdgeCollector collector{&edges};
+  const raster::VertexStage stage(scene, options);
+  raster::traverseScene(scene, options, stage, collector);
+
+  const int w = options.viewport.width, h = options.viewport.height;
+  std::vector<Where> where(std::size_t(w) * std::size_t(h), Where::Inside);
+  const std::int64_t half = grid.halfSampleUnits();  // a pixel centre is (2 i + 1) half units
+  for (const EdgeSegment& e : edges) {
+    const double dx = e.b.x - e.a.x, dy = e.b.y - e.a.y, length2 = dx * dx + dy * dy;
+    const int i0 = std::max(0, int(std::floor(std::min(e.a.x, e.b.x) - 1.5)));
+    const int i1 = std::min(w - 1, int(std::ceil(std::max(e.a.x, e.b.x) + 0.5)));
+    const int j0 = std::max(0, int(std::floor(std::min(e.a.y, e.b.y) - 1.5)));
+    const int j1 = std::min(h - 1, int(std::ceil(std::max(e.a.y, e.b.y) + 0.5)));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const double px = i + 0.5 - e.a.x, py = j + 0.5 - e.a.y;
+        const double t = length2 > 0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
+        const double ex = px - t * dx, ey = py - t * dy;
+        if (ex * ex + ey * ey > 1.0) continue;
+        Where& cell = where[std::size_t(fileRowFromGlRow(j, h)) * std::size_t(w) + std::size_t(i)];
+        // Exactly on the snapped edge (its ends included): the edge function at the centre is 0
+        // and the centre lies between the ends, in integers.
+        const raster::Int128 cx = (2 * raster::Int128(i) + 1) * half - e.a.fixed.x,
+                             cy = (2 * raster::Int128(j) + 1) * half - e.a.fixed.y;
+        const raster::Int128 ux = e.b.fixed.x - e.a.fixed.x, uy = e.b.fixed.y - e.a.fixed.y;
+        const raster::Int128 along = ux * cx + uy * cy;
+        if (ux * cy - uy * cx == 0 && along >= 0 && along <= ux * ux + uy * uy)
+          cell = Where::OnEdge;
+        else if (cell == Where::Inside)
+          cell = Where::NearEdge;
+      }
+  }
+  return where;
+}
+
+// Pixels Mesa covers: its image with the scene's background and with the complementary one
+// agree exactly where geometry is drawn and differ where the clear colour shows.
+std::vector<char> mesaCoverage(const Scene& scene, const Viewport& vp, bool flat, const Image& mesa) {
+  Scene other = scene;
+  other.state.background = glm::dvec3(1.0) - scene.state.background;
+  const Image cleared = renderWithMesa(other, vp, flat);
+  std::vector<char> covered(std::size_t(vp.width) * std::size_t(vp.height));
+  for (int y = 0; y < vp.height; ++y)
+    for (int x = 0; x < vp.width; ++x)
+      covered[std::size_t(y) * std::size_t(vp.width) + std::size_t(x)] =
+          channelDiff(mesa, cleared, x, y) == 0;
+  return covered;
+}
+
+// The rule, per pixel of the two 8-bit images:
+//  * every pixel farther than one pixel from every projected edge agrees within one step on
+//    every channel (8-bit rounding of the same colour; GL 2.1 section 2.14.9 rounds to nearest),
+//    background included: nothing but shading decides those pixels;
+//  * the pixels within a pixel of an edge may differ (whose fragment it is: snapping and float
+//    vertex arithmetic, section 2.1.1 and 3.5.1), but those that do are counted, printed and
+//    bounded: at most kNearEdgeShare of the covered pixels (background, covered in neither
+//    image, does not count);
+//  * the pixels whose centre lies exactly on an edge belong to whichever polygon the
+//    implementation's fill rule picks (section 3.5.1): counted and printed, not bounded.
+// Measured on Mesa 22.3 (every oracle and probe scene, flat and Gouraud): no inside pixel
+// beyond one step on either driver; near-edge pixels beyond one step: none on llvmpipe (same
+// fill rule and 8 subpixel bits as the rasterizer), at most 0.03% of the covered pixels on
+// softpipe (11 of 36972). The bound leaves a factor of three over softpipe.
+constexpr double kNearEdgeShare = 0.001;
+
+struct EdgeRule {
+  long pixels = 0, covered = 0, near = 0, on = 0;
+  long insideOff = 0, nearOff = 0, onOff = 0;  // more than one step apart
+  int insideMax = 0, nearMax = 0;
+  double nearShare() const { return covered ? double(nearOff) / double(covered) : 0.0; }
+  bool passes() const { return insideOff == 0 && nearShare() <= kNearEdgeShare; }
+};
+
+EdgeRule judge(const Image& ours, const Image& mesa, const std::vector<Where>& where,
+               const std::vector<char>& coveredOurs, const std::vector<char>& coveredMesa) {
+  EdgeRule r;
+  for (int y = 0; y < ours.height(); ++y)
+    for (int x = 0; x < ours.width(); ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(ours.width()) + std::size_t(x);
+      const int d = channelDiff(ours, mesa, x, y);
+      ++r.pixels;
+      r.covered += coveredOurs[i] || coveredMesa[i];
+      switch (where[i]) {
+        case Where::Inside:
+          r.insideOff += d > 1;
+          r.insideMax = std::max(r.insideMax, d);
+          break;
+        case Where::NearEdge:
+          ++r.near;
+          r.nearOff += d > 1;
+          r.nearMax = std::max(r.nearMax, d);
+          break;
+        case Where::OnEdge:
+          ++r.on;
+          r.onOff += d > 1;
+          break;
+      }
     }
   return r;
 }
@@ -89,14 +258,17 @@ void writeEvidence(const std::string& stem, const Image& ours, const Image& mesa
               std::filesystem::current_path().c_str(), stem.c_str());
 }
 
-void printWorstPixels(const Image& ours, const Image& mesa, int count) {
+// The worst differing pixels, of those `where` selects (all when null).
+void printWorstPixels(const Image& ours, const Image& mesa, int count,
+                      const std::vector<Where>* where = nullptr, Where only = Where::Inside) {
   struct P {
     int d, x, y;
   };
   std::vector<P> all;
   for (int y = 0; y < ours.height(); ++y)
     for (int x = 0; x < ours.width(); ++x)
-      if (int d = channelDiff(ours, mesa, x, y); d > 1) all.push_back({d, x, y});
+      if (!where || (*where)[std::size_t(y) * std::size_t(ours.width()) + std::size_t(x)] == only)
+        if (int d = channelDiff(ours, mesa, x, y); d > 1) all.push_back({d, x, y});
   std::stable_sort(all.begin(), all.end(), [](const P& a, const P& b) { return a.d > b.d; });
   for (std::size_t i = 0; i < std::min<std::size_t>(all.size(), std::size_t(count)); ++i) {
     const P& p = all[i];
@@ -118,9 +290,36 @@ Agreement reportAgreement(const std::string& label, const Image& ours, const Ima
   return a;
 }
 
+// The scene drawn by the rasterizer with `options` and by Mesa, judged by the edge rule; prints
+// the figures, and on failure the worst pixels and the evidence.
+EdgeRule judgeAgainstMesa(const std::string& label, const Scene& scene, raster::RasterOptions options,
+                          bool flat, const raster::RasterOptions* edgesFrom = nullptr) {
+  options.aovs.coverage = true;
+  const RenderOutput out = raster::render(scene, options);
+  const Image mesa = renderWithMesa(scene, options.viewport, flat);
+  const int w = options.viewport.width, h = options.viewport.height;
+  std::vector<char> ours(std::size_t(w) * std::size_t(h));
+  const int cov = out.aovs.channelIndex("coverage");
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      ours[std::size_t(y) * std::size_t(w) + std::size_t(x)] = out.aovs.at(x, y, cov) > 0;
+  const std::vector<Where> where = classifyPixels(scene, edgesFrom ? *edgesFrom : options);
+  const EdgeRule r = judge(out.color, mesa, where, ours, mesaCoverage(scene, options.viewport, flat, mesa));
+  std::printf(
+      "[%s] %ld covered of %ld; inside edges: %ld off by >1/255 (max %d); within a pixel of an edge: %ld "
+      "pixels, %ld off (%.3f%% of covered, max %d); on an edge: %ld pixels, %ld off\n",
+      label.c_str(), r.covered, r.pixels, r.insideOff, r.insideMax, r.near, r.nearOff, 100.0 * r.nearShare(),
+      r.nearMax, r.on, r.onOff);
+  if (!r.passes()) {
+    printWorstPixels(out.color, mesa, 12, &where, r.insideOff ? Where::Inside : Where::NearEdge);
+    writeEvidence(label, out.color, mesa);
+  }
+  return r;
+}
+
 class oracle_raster_vs_mesa : public testing::TestWithParam<std::tuple<std::string, bool>> {};
 
-TEST_P(oracle_raster_vs_mesa, AgreesWithin1On995PercentOfPixels) {
+TEST_P(oracle_raster_vs_mesa, AgreesInsideEdgesAndBoundsEdgePixels) {
   const auto& [name, flat] = GetParam();
   const std::vector<OracleScene> scenes = oracleScenes();
   const auto it =
@@ -135,12 +334,11 @@ TEST_P(oracle_raster_vs_mesa, AgreesWithin1On995PercentOfPixels) {
   // Mesa draws a polygon as its fan triangles (as it draws GL_POLYGON); so does the oracle, from
   // Mesh::triangles. The rasterizer's native polygons: oracle_raster_vs_mesa_known below.
   options.polygons = raster::PolygonMode::Triangulate;
-  const Image ours = raster::render(it->scene, options).color;
-  const Image mesa = renderWithMesa(it->scene, it->viewport, flat);
-  ASSERT_EQ(ours.width(), mesa.width());
-  ASSERT_EQ(ours.height(), mesa.height());
-  const Agreement a = reportAgreement(name + (flat ? "_flat" : "_gouraud"), ours, mesa);
-  EXPECT_GE(a.fraction(), kRequiredAgreement) << name << (flat ? " flat" : " gouraud");
+  const EdgeRule r = judgeAgainstMesa(name + (flat ? "_flat" : "_gouraud"), it->scene, options, flat);
+  EXPECT_EQ(r.insideOff, 0) << name << (flat ? " flat" : " gouraud")
+                            << ": pixels away from every edge differ";
+  EXPECT_LE(r.nearShare(), kNearEdgeShare) << name << (flat ? " flat" : " gouraud");
+  EXPECT_GT(r.covered, r.pixels / 20) << name << ": the scene covers a good part of the image";
 }
 
 std::vector<std::string> sceneNames() {
@@ -186,13 +384,15 @@ TEST(oracle_raster_vs_mesa_known, NativePolygonsAgreeFlatAndDifferGouraud) {
     options.shading = flat ? raster::Shading::Flat : raster::Shading::Gouraud;
     options.polygons = raster::PolygonMode::Native;
     options.progress = false;
-    const Image ours = raster::render(o.scene, options).color;
-    const Image mesa = renderWithMesa(o.scene, o.viewport, flat);
-    const Agreement a = compare(ours, mesa);
-    std::printf("[native polygons vs Mesa's fan, %s] %.4f%% of pixels within 1/255, max diff %d/255\n",
-                flat ? "flat" : "gouraud", 100.0 * a.fraction(), a.maxDiff);
     if (flat) {
-      EXPECT_GE(a.fraction(), kRequiredAgreement);
+      const EdgeRule r = judgeAgainstMesa("native_polygons_flat", o.scene, options, true);
+      EXPECT_EQ(r.insideOff, 0);
+      EXPECT_LE(r.nearShare(), kNearEdgeShare);
+    } else {
+      const Agreement a =
+          compare(raster::render(o.scene, options).color, renderWithMesa(o.scene, o.viewport, false));
+      std::printf("[native polygons vs Mesa's fan, gouraud] %.4f%% of pixels within 1/255, max diff %d/255\n",
+                  100.0 * a.fraction(), a.maxDiff);
     }
   }
 }
@@ -200,7 +400,7 @@ TEST(oracle_raster_vs_mesa_known, NativePolygonsAgreeFlatAndDifferGouraud) {
 // The random probe scenes of mesa_model_test.cpp (every light type, attenuation, spots, local
 // viewer, two-sided lighting with back faces, colour material in every mode and face, the glTF
 // rule, unlit, normalize off, the three fogs), drawn whole by the rasterizer and by Mesa.
-TEST(oracle_raster_vs_mesa_probes, RandomFixedFunctionStatesAgreeWithin1On995Percent) {
+TEST(oracle_raster_vs_mesa_probes, RandomFixedFunctionStatesAgreeInsideEdges) {
   struct Named {
     const char* name;
     ProbeConfig config;
@@ -285,26 +485,45 @@ TEST(oracle_raster_vs_mesa_probes, RandomFixedFunctionStatesAgreeWithin1On995Per
         options.interpolation = raster::Interpolation::Perspective;
         options.spp = 1;
         options.progress = false;
-        const Image ours = raster::render(s, options).color;
-        const Image mesa = renderWithMesa(s, options.viewport, flat);
         const std::string label =
             std::string("probes_") + n.name + "_" + std::to_string(k) + (flat ? "_flat" : "_gouraud");
-        EXPECT_GE(reportAgreement(label, ours, mesa).fraction(), kRequiredAgreement) << label;
+        const EdgeRule rule = judgeAgainstMesa(label, s, options, flat);
+        EXPECT_EQ(rule.insideOff, 0) << label << ": pixels away from every edge differ";
+        EXPECT_LE(rule.nearShare(), kNearEdgeShare) << label;
       }
     }
 }
 
-// The comparison can fail, and then leaves its evidence: flat against Gouraud shading of the
-// same scene must not pass the 99.5% criterion.
+// The rule can fail, and then leaves its evidence: the rasterizer's flat shading against Mesa's
+// Gouraud shading of the same scene differs inside triangles.
 TEST(oracle_scenes, ComparisonFailsAndLeavesEvidenceOnDifferentImages) {
   const OracleScene s = oracleScenes()[0];
-  const Image flat = renderWithMesa(s.scene, s.viewport, true);
-  const Image smooth = renderWithMesa(s.scene, s.viewport, false);
-  const Agreement a = reportAgreement("selftest_flat_vs_gouraud", flat, smooth);
-  EXPECT_LT(a.fraction(), kRequiredAgreement);
+  raster::RasterOptions options;
+  options.viewport = s.viewport;
+  options.shading = raster::Shading::Flat;
+  options.polygons = raster::PolygonMode::Triangulate;
+  options.progress = false;
+  const EdgeRule r = judgeAgainstMesa("selftest_flat_vs_gouraud", s.scene, options, /*flat=*/false);
+  EXPECT_FALSE(r.passes());
+  EXPECT_GT(r.insideOff, 100);
   EXPECT_TRUE(std::filesystem::exists("oracle_evidence/selftest_flat_vs_gouraud_raster_mesa_diff.png"));
-  const Agreement same = compare(flat, flat);
-  EXPECT_EQ(same.exact, same.pixels);
+}
+
+// The rule sees a shading shortcut that changes no edge: fog factors computed per vertex and
+// interpolated (FogInterpolation::Factor) instead of GL 2.1 section 3.10's per-fragment factor of
+// the interpolated fog coordinate, on the large fogged triangles made to show it.
+TEST(oracle_scenes, ComparisonCatchesPerVertexFogFactors) {
+  for (const OracleScene& s : oracleScenes()) {
+    if (s.name != "fog_exp2_large_triangles" && s.name != "fog_linear_clamped_large_triangles") continue;
+    raster::RasterOptions options;
+    options.viewport = s.viewport;
+    options.shading = raster::Shading::Gouraud;
+    options.polygons = raster::PolygonMode::Triangulate;
+    options.fogInterpolation = raster::FogInterpolation::Factor;
+    options.progress = false;
+    const EdgeRule r = judgeAgainstMesa("selftest_per_vertex_fog_" + s.name, s.scene, options, false);
+    EXPECT_GT(r.insideOff, 100) << s.name;
+  }
 }
 
 // Every oracle scene draws in Mesa without a GL error and shows more than the background.
