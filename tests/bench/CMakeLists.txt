@@ -34,3 +34,11 @@ if(SHADELAB_BUILD_ORACLE)  # and Mesa's images judged by both
   target_link_libraries(envelope_compare PRIVATE shadelab_mesa_oracle)
   target_compile_definitions(envelope_compare PRIVATE SHADELAB_ENVELOPE_COMPARE_MESA)
 endif()
+
+# ---- mesa_bench (oracle): Mesa's frame on the ~100k-triangle Gouraud scene at 1024 x 1024,
+# with the rasterizer's frame of the same scene as its peer ----
+if(SHADELAB_BUILD_ORACLE)
+  add_executable(mesa_bench mesa_bench.cpp)
+  target_link_libraries(mesa_bench PRIVATE shadelab_mesa_oracle shadelab::raster shadelab_warnings
+    benchmark::benchmark)
+endif()

@@ -18,8 +18,8 @@
 // difference image are written side by side to oracle_evidence/ in the test's build folder.
 //
 // Also here: Mesa-only checks on the same scenes (they draw, they are not empty, the strips and
-// fans expanded to triangles draw exactly as GL's own strips and fans), and the llvmpipe frame
-// time of a ~100k-triangle Gouraud scene at 1024 x 1024 (printed, never asserted).
+// fans expanded to triangles draw exactly as GL's own strips and fans). Mesa's frame time is a
+// benchmark, tests/bench/mesa_bench.cpp.
 #include <gtest/gtest.h>
 
 #include <GL/osmesa.h>
@@ -27,7 +27,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -664,39 +663,6 @@ TEST(oracle_scenes, ExpandedStripsAndFansMatchGlsOwn) {
     }
   EXPECT_EQ(differing, 0);
   EXPECT_GT(covered, 1000);
-}
-
-// Not a test of speed (none asserted): the figure the report quotes for Mesa llvmpipe.
-TEST(oracle_mesa_timing, GouraudHundredThousandTrianglesAt1024) {
-  const Scene s = timingScene(100000);
-  const Viewport vp{1024, 1024};
-  MesaTiming best;
-  best.drawSeconds = 1e30;
-  for (int run = 0; run < 5; ++run) {
-    MesaTiming t;
-    renderWithMesa(s, vp, false, &t);
-    if (t.drawSeconds < best.drawSeconds) best = t;
-  }
-  std::printf(
-      "Mesa (%s): %zu triangles, 1024x1024 Gouraud: draw %.1f ms (best of 5), "
-      "context+state %.1f ms; llvmpipe threads: LP_NUM_THREADS=%s\n",
-      mesaDescription().c_str(), s.triangleCount(), 1e3 * best.drawSeconds, 1e3 * best.setupSeconds,
-      std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default: one per CPU)");
-  EXPECT_GT(s.triangleCount(), 90000u);
-
-  // shadelab's rasterizer on the same scene, for scale (its own benchmarks are the reference).
-  raster::RasterOptions options;
-  options.viewport = vp;
-  options.shading = raster::Shading::Gouraud;
-  options.progress = false;
-  double bestRaster = 1e30;
-  for (int run = 0; run < 3; ++run) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const RenderOutput out = raster::render(s, options);
-    bestRaster =
-        std::min(bestRaster, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::printf("shadelab raster, same scene: %.1f ms (best of 3, default threads)\n", 1e3 * bestRaster);
 }
 
 }  // namespace
