@@ -237,7 +237,10 @@ TEST(oracle_mesa_conventions, FogIsPerFragmentAtTheFragmentsDepthEvenWhenFlat) {
     s.state.fog.mode = mode;
     s.state.fog.color = {0.2, 0.9, 0.6};
     s.state.fog.start = 1.0;
-    s.state.fog.end = 16.0;
+    // The far vertex (|z| = 14) beyond the end: linear fog's factor clamps there, so it is not
+    // linear in the fog coordinate across the triangle and interpolated per-vertex factors differ
+    // from the per-fragment ones (unclamped, linear fog could not tell them apart).
+    s.state.fog.end = 10.0;
     s.state.fog.density = mode == FogMode::Exp ? 0.18 : 0.12;
     const Viewport vp{160, 120};
     Mesh t;
@@ -301,6 +304,8 @@ TEST(oracle_mesa_conventions, FogIsPerFragmentAtTheFragmentsDepthEvenWhenFlat) {
           name, flat ? "flat" : "smooth", inside, fragmentOff, worst, vertexOff);
       EXPECT_GT(inside, 1000);
       EXPECT_EQ(fragmentOff, 0) << name;
+      // The test can tell the two apart: per-vertex factors would fail it.
+      EXPECT_GT(vertexOff, inside / 10) << name;
     }
   }
 }

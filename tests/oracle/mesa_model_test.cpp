@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -135,8 +136,10 @@ struct ProbeStats {
 // 1/255 steps) on every channel. Prints the agreement figures and the worst probes.
 using Expectation = glm::dvec3 (*)(const Scene&, const Probe&);
 
+// `judged` selects the channels compared (R, G, B).
 ProbeStats runProbes(const std::string& label, const ProbeConfig& cfg, int scenes, std::uint32_t seed,
-                     int tolerance = 1, Expectation expected = &expectedColor) {
+                     int tolerance = 1, Expectation expected = &expectedColor,
+                     std::array<bool, 3> judged = {true, true, true}) {
   Random r(seed);
   ProbeStats stats;
   std::vector<std::pair<int, std::string>> worst;
@@ -153,7 +156,7 @@ ProbeStats runProbes(const std::string& label, const ProbeConfig& cfg, int scene
       for (int c = 0; c < 3; ++c) {
         w[c] = quantize(want[c]);
         g[c] = quantize(got[c]);
-        diff = std::max(diff, std::abs(w[c] - g[c]));
+        if (judged[std::size_t(c)]) diff = std::max(diff, std::abs(w[c] - g[c]));
       }
       ++stats.probes;
       if (diff == 0) ++stats.exact;
@@ -174,6 +177,25 @@ ProbeStats runProbes(const std::string& label, const ProbeConfig& cfg, int scene
   for (std::size_t i = 0; i < std::min<std::size_t>(worst.size(), 8); ++i)
     std::printf("  diff %d: %s\n", worst[i].first, worst[i].second.c_str());
   return stats;
+}
+
+// How many probes of `scenes` scenes of `cfg` (the same scenes runProbes draws for `seed`) reach
+// the case `rule` names: where its colour and the shared model's are more than one step apart.
+// Computed without drawing: it shows the scenes exercise the case, whatever Mesa does.
+int probesReachingCase(const ProbeConfig& cfg, int scenes, std::uint32_t seed, Expectation rule) {
+  Random r(seed);
+  int reached = 0;
+  for (int k = 0; k < scenes; ++k) {
+    std::vector<Probe> probes;
+    const Scene s = probeScene(r, cfg, &probes);
+    for (const Probe& p : probes) {
+      const glm::dvec3 a = rule(s, p), b = expectedColor(s, p);
+      int diff = 0;
+      for (int c = 0; c < 3; ++c) diff = std::max(diff, std::abs(quantize(a[c]) - quantize(b[c])));
+      reached += diff > 1;
+    }
+  }
+  return reached;
 }
 
 TEST(oracle_mesa, DescribesContext) {
@@ -369,7 +391,9 @@ TEST(oracle_mesa_vs_model, EverythingAtOnce) {
 
 // Colour material on the BACK face only: ffvertex_prog.c multiplies the light colour by the
 // per-vertex back material with writemask X, so only red is right. The oracle draws around it
-// (mesa_renderer.cpp); the plain GL path shows the defect.
+// (src/gl/scene_draw.cpp); the plain GL path shows the defect: red agrees with the model on
+// every probe, green or blue does not on many. If a Mesa release fixes it, the first
+// expectation below fails and says so: the workaround may then go.
 TEST(oracle_mesa_bugs, BackFaceColorMaterialOnlyRedIsRight) {
   ProbeConfig c;
   c.directional = 1;
@@ -381,8 +405,14 @@ TEST(oracle_mesa_bugs, BackFaceColorMaterialOnlyRedIsRight) {
   c.backFacing = true;
   c.workAroundMesaBugs = false;
   const ProbeStats plain = runProbes("back colour material, plain GL calls (Mesa defect)", c, 4, 1300);
-  std::printf("  -> Mesa defect %s: %d of %d probes wrong without the workaround\n",
-              plain.failures ? "present" : "ABSENT (the workaround may go)", plain.failures, plain.probes);
+  EXPECT_GT(plain.failures, plain.probes / 8) << "Mesa's back-face colour material defect is absent: the "
+                                                 "workaround (DrawOptions::workAroundMesaBugs) "
+                                                 "may go";
+  EXPECT_EQ(runProbes("back colour material, plain GL calls, red only", c, 4, 1300, 1, &expectedColor,
+                      {true, false, false})
+                .failures,
+            0)
+      << "the defect is not the known one (only red right)";
   c.workAroundMesaBugs = true;
   EXPECT_EQ(runProbes("back colour material, back-face pass", c, 4, 1300).failures, 0);
 }
@@ -405,31 +435,44 @@ TEST(oracle_mesa_bugs, ShininessZeroWithAttenuationIsNdotLPowNdotLInMesa) {
   c.spot = 2;
   c.attenuation = true;
   c.shininessZero = true;
-  const ProbeStats model = runProbes("shininess 0, attenuated: vs the model", c, 6, 1500, 255);
-  std::printf("  -> %d of %d probes differ from the model, max %d/255\n", model.probes - model.exact,
-              model.probes, model.maxDiff);
+  // The probes reach the case: the rule and the model part on many of them, and Mesa departs
+  // from the model there.
+  const int reached = probesReachingCase(c, 6, 1500, &mesaShininessZeroColor<SpecularRule::NdotLPowNdotL>);
+  std::printf("  -> %d probes where (n.VP)^(n.VP) and the model are more than 1/255 apart\n", reached);
+  EXPECT_GE(reached, 50);
+  EXPECT_GE(runProbes("shininess 0, attenuated: vs the model", c, 6, 1500).failures, reached / 2);
   EXPECT_EQ(runProbes("shininess 0, attenuated: vs Mesa's (n.VP)^(n.VP)", c, 6, 1500, 1,
                       &mesaShininessZeroColor<SpecularRule::NdotLPowNdotL>)
                 .failures,
             0);
 }
 
-// Shininess 0 on one face while the other face's is not (two-sided lighting): Mesa's LIT takes
-// 0^0 = 0, so where n.h <= 0 < n.VP the specular term vanishes; the model keeps 1.
-TEST(oracle_mesa_bugs, ShininessZeroOnOneFaceIsZeroPowZeroEqualsZeroInMesa) {
+// Shininess 0 on one face while the other face's is not (two-sided lighting): llvmpipe's LIT
+// takes 0^0 = 0, so where n.h <= 0 < n.VP the specular term vanishes; the model keeps 1, and so
+// does softpipe, whose LIT follows GL (measured on Mesa 22.3). Each driver is held to what it
+// computes: llvmpipe to LIT's 0^0 = 0 (and must differ from the model where the probes reach the
+// case), any other driver to the model.
+TEST(oracle_mesa_bugs, ShininessZeroOnOneFaceIsZeroPowZeroEqualsZeroInLlvmpipe) {
   ProbeConfig c;
   c.directional = 2;
   c.point = 1;
   c.twoSide = true;
   c.backFacing = true;
   c.frontShininessZero = true;
-  const ProbeStats model = runProbes("front shininess 0, two-side: vs the model", c, 6, 1600, 255);
-  std::printf("  -> %d of %d probes differ from the model, max %d/255\n", model.probes - model.exact,
-              model.probes, model.maxDiff);
-  EXPECT_EQ(runProbes("front shininess 0, two-side: vs Mesa's LIT 0^0 = 0", c, 6, 1600, 1,
-                      &mesaShininessZeroColor<SpecularRule::LitZeroPowZero>)
-                .failures,
-            0);
+  const int reached = probesReachingCase(c, 6, 1600, &mesaShininessZeroColor<SpecularRule::LitZeroPowZero>);
+  std::printf("  -> %d probes where LIT's 0^0 = 0 and the model are more than 1/255 apart\n", reached);
+  EXPECT_GE(reached, 5);
+  const bool llvmpipe = mesaDescription().find("llvmpipe") != std::string::npos;
+  const ProbeStats model = runProbes("front shininess 0, two-side: vs the model", c, 6, 1600);
+  if (llvmpipe) {
+    EXPECT_GE(model.failures, reached / 2);
+    EXPECT_EQ(runProbes("front shininess 0, two-side: vs llvmpipe's LIT 0^0 = 0", c, 6, 1600, 1,
+                        &mesaShininessZeroColor<SpecularRule::LitZeroPowZero>)
+                  .failures,
+              0);
+  } else {
+    EXPECT_EQ(model.failures, 0) << mesaDescription();
+  }
 }
 
 }  // namespace
