@@ -1,13 +1,18 @@
 // The exact surfaces a kind declares, rendered by the tracer's exact-geometry mode, against the
 // same scene's fine tessellation drawn by the rasterizer (Phong): where both cover a pixel the
-// colours agree closely, and the two silhouettes agree but for a rim of edge pixels. With an
-// object transform this shows the tracer intersects the surface where the node puts it.
+// colours agree within the tessellation's error (bounds below), and the two silhouettes cover
+// the same pixels. With an object transform this shows the tracer intersects the surface where
+// the node puts it and carries its normals by the normal matrix: the negative controls trace
+// the surface 1% too large, or with the model matrix as normal matrix, and must fail.
 #include <cmath>
 #include <cstdio>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <gtest/gtest.h>
 
 #include "src/analysis/generate/scenes.h"
+#include "src/core/math/vecmath.h"
 #include "src/core/scene/gltf_loader.h"
 #include "src/core/util/atomic_file.h"
 #include "src/render/render.h"
@@ -72,20 +77,38 @@ generate::CommonOptions moved() {
   return c;
 }
 
+// What the comparison needs: the fine tessellation's Phong image differs from the exact
+// surface's by the tessellation's own error, a sagitta of about r (pi / N)^2 / 2 (below a
+// hundredth of a pixel here) and the normal interpolated across each facet (exact at its
+// vertices). Measured: colour difference mean 1e-5 (cylinder) and 2e-4 (torus), max 1e-4 and
+// 5e-3 (the torus's grazing inner rim), no pixel covered in one image only. The bounds leave a
+// margin of about five on the mean and two on the maximum, and none for coverage beyond one
+// pixel in a thousand: a 1% scale of the surface or a wrong normal matrix (the negative controls
+// below) breaks them.
+constexpr double kMaxMeanDifference = 0.001, kMaxDifference = 0.01, kMaxOnlyOneShare = 0.001;
+
+bool agrees(const Agreement& g) {
+  return g.onlyOne <= kMaxOnlyOneShare * g.covered && g.meanDifference < kMaxMeanDifference &&
+         g.maxDifference < kMaxDifference;
+}
+
+void print(const std::string& name, const Agreement& g) {
+  std::printf("%s: %d pixels covered in both, %d of %d in one only, colour difference mean %.5f max %.5f\n",
+              name.c_str(), g.both, g.onlyOne, g.covered, g.meanDifference, g.maxDifference);
+}
+
 void expectAgreement(const nlohmann::json& gltf, const std::string& name) {
   const Scene scene = load(gltf, name);
   ASSERT_TRUE(scene.meshes[0].surface.has_value());
   const RenderOutput exact = renderWith(scene, render::Method::Trace);
   const RenderOutput mesh = renderWith(scene, render::Method::Phong);
   const Agreement g = compare(exact, mesh);
-  std::printf("%s: %d pixels covered in both, %d of %d in one only, colour difference mean %.5f max %.5f\n",
-              name.c_str(), g.both, g.onlyOne, g.covered, g.meanDifference, g.maxDifference);
+  print(name, g);
   EXPECT_GT(g.both, kSize * kSize / 8) << name << ": the object covers a good part of the image";
-  // Silhouettes: a fine tessellation differs from the exact outline by a fraction of a pixel,
-  // so only edge pixels may be covered in one image and not the other.
-  EXPECT_LT(g.onlyOne, g.covered / 10) << name;
-  EXPECT_LT(g.meanDifference, 0.01) << name;
-  EXPECT_LT(g.maxDifference, 0.08) << name;
+  // Silhouettes: a fine tessellation differs from the exact outline by far less than a pixel.
+  EXPECT_LE(g.onlyOne, kMaxOnlyOneShare * g.covered) << name;
+  EXPECT_LT(g.meanDifference, kMaxMeanDifference) << name;
+  EXPECT_LT(g.maxDifference, kMaxDifference) << name;
 }
 
 TEST(GenerateExactRender, CylinderTracerMatchesRasterizerAfterTheTransform) {
@@ -121,6 +144,46 @@ TEST(GenerateExactRender, AMisplacedSurfaceDisagrees) {
       compare(renderWith(still, render::Method::Trace), renderWith(movedScene, render::Method::Phong));
   std::printf("misplaced: %d of %d covered pixels in one image only\n", g.onlyOne, g.covered);
   EXPECT_GT(g.onlyOne, g.covered / 10);
+  EXPECT_FALSE(agrees(g));
+}
+
+// Subtle negatives: the exact surface traced with a small mistake in its transform against the
+// correct mesh must fail the criterion of expectAgreement. Each mistake is made in the loaded
+// scene the tracer reads (Mesh::eyeFromModel, Mesh::normalEyeFromModel), as a tracer bug would.
+void expectMistakeCaught(const nlohmann::json& gltf, const std::string& name) {
+  const Scene scene = load(gltf, name);
+  const RenderOutput mesh = renderWith(scene, render::Method::Phong);
+
+  // The surface 1% larger about its own origin.
+  Scene scaled = scene;
+  scaled.meshes[0].eyeFromModel =
+      scaled.meshes[0].eyeFromModel * glm::scale(glm::dmat4(1.0), glm::dvec3(1.01));
+  scaled.meshes[0].normalEyeFromModel = normalMatrix(scaled.meshes[0].eyeFromModel);
+  const Agreement a = compare(renderWith(scaled, render::Method::Trace), mesh);
+  print(name + " traced 1% larger", a);
+  EXPECT_FALSE(agrees(a)) << name << ": a 1% scale of the exact surface passes";
+
+  // Normals carried by the model matrix itself instead of its inverse transpose (GL 2.1 section
+  // 2.11.3): wrong under the non-uniform scale of moved().
+  Scene wrongNormals = scene;
+  wrongNormals.meshes[0].normalEyeFromModel = glm::dmat3(wrongNormals.meshes[0].eyeFromModel);
+  const Agreement b = compare(renderWith(wrongNormals, render::Method::Trace), mesh);
+  print(name + " traced with the model matrix as normal matrix", b);
+  EXPECT_FALSE(agrees(b)) << name << ": a wrong normal matrix passes";
+}
+
+TEST(GenerateExactRender, ASlightlyScaledSurfaceOrAWrongNormalMatrixDisagrees) {
+  generate::CylinderOptions cy;
+  cy.segments = 256;
+  cy.rings = 16;
+  generate::CommonOptions c = moved();
+  c.material.doubleSided = true;
+  c.state.twoSide = true;
+  expectMistakeCaught(generate::makeCylinderScene(cy, c), "cylinder_mistakes");
+  generate::TorusOptions to;
+  to.segments = 256;
+  to.rings = 128;
+  expectMistakeCaught(generate::makeTorusScene(to, moved()), "torus_mistakes");
 }
 
 }  // namespace
