@@ -1,5 +1,9 @@
-// LDR-FLIP properties: 0 for identical images, in [0, 1], grows with the distortion.
+// LDR-FLIP: its properties (0 for identical images, in [0, 1], grows with the distortion) and its
+// values against the authors' reference implementation on three pairs.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
 
 #include "src/analysis/compare/flip.h"
 #include "tests/compare/test_util.h"
@@ -45,13 +49,36 @@ TEST(Flip, ColourShiftIsSeen) {
   EXPECT_GT(computeFlip(g, t).mean, 0.05);
 }
 
+// Reference values: the authors' reference implementation of LDR-FLIP (NVlabs' FLIP.h, by
+// Andersson et al., who wrote the 2020 paper; independent of shadelab's code), run by a small
+// separate program on the same pairs: the images built with these formulas and the same
+// std::mt19937 / uniform_real_distribution<float> noise (libstdc++), each value clamped to
+// [0, 1] and decoded with FLIP.h's own sRGBToLinearRGB (the decoding computeFlip applies),
+// FLIP::evaluate with useHDR false and Parameters::PPD set to 67 (its default is 67.02, from a
+// 0.7 m wide 3840-pixel monitor at 0.7 m), then the mean and the max of the map. FLIP.h computes
+// in float, computeFlip in double: they agree within 5e-5. The first pair's figures came with
+// this test when FLIP was added; FLIP.h run so reproduces them to the last digit shown. The other
+// two pairs were computed the same way.
 TEST(Flip, MatchesTheReferenceImplementation) {
-  // Oracle: NVlabs/flip's FLIP.h (LDR, 67 ppd) on this exact pair, its input sRGB-decoded as
-  // computeFlip does, gave mean 0.073770 and max 0.223533 (float arithmetic; ours is double).
   const Image g = gradientImage(64, 32);
   const FlipResult f = computeFlip(g, withNoise(g, 0.05f));
   EXPECT_NEAR(f.mean, 0.073770, 1e-4);
   EXPECT_NEAR(f.max, 0.223533, 1e-4);
+
+  const Image g2 = gradientImage(64, 64);
+  const FlipResult strong = computeFlip(g2, withNoise(g2, 0.2f));
+  EXPECT_NEAR(strong.mean, 0.210563, 1e-4);
+  EXPECT_NEAR(strong.max, 0.589936, 1e-4);
+
+  const Image g3 = gradientImage(40, 40);
+  Image redder = g3;
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) redder.at(x, y, 0) = std::min(1.0f, redder.at(x, y, 0) + 0.2f);
+  const FlipResult shift = computeFlip(g3, redder);
+  EXPECT_NEAR(shift.mean, 0.375274, 1e-4);
+  EXPECT_NEAR(shift.max, 0.582314, 1e-4);
+  std::printf("FLIP mean/max: noise 0.05 %.6f %.6f, noise 0.2 %.6f %.6f, red +0.2 %.6f %.6f\n", f.mean, f.max,
+              strong.mean, strong.max, shift.mean, shift.max);
 }
 
 TEST(Flip, WeightedPercentile) {
