@@ -89,19 +89,25 @@ TEST(oracle_mesa_conventions, FillRuleForEdgesThroughPixelCentres) {
       "top %s; %d pixels\n",
       left ? "drawn" : "not drawn", right ? "drawn" : "not drawn", bottom ? "drawn" : "not drawn",
       top ? "drawn" : "not drawn", count);
-  // Each pixel centre on a shared boundary belongs to exactly one side: 10 x 10 pixels.
+  // Each pixel centre on a shared boundary belongs to exactly one side: 10 x 10 pixels, one of
+  // the left and right edges and one of the bottom and top edges drawn.
   EXPECT_EQ(count, 100);
+  EXPECT_NE(left, right);
+  EXPECT_NE(bottom, top);
   // Mesa 22.3 llvmpipe through OSMesa draws the left and the BOTTOM edge (GL's y up): that is
   // D3D's "top-left" rule in file rows (y down), not top-left in GL window coordinates. A
-  // rasterizer that is to match Mesa on edges through pixel centres needs this one.
-  EXPECT_TRUE(left && !right) << "left/right ownership changed";
-  EXPECT_TRUE(bottom && !top) << "bottom/top ownership changed";
+  // rasterizer that is to match llvmpipe on edges through pixel centres needs this one (softpipe
+  // draws the right and top edges instead: raster's right-top ownership).
+  if (mesaDescription().find("llvmpipe") != std::string::npos) {
+    EXPECT_TRUE(left && !right) << "llvmpipe's left/right ownership changed";
+    EXPECT_TRUE(bottom && !top) << "llvmpipe's bottom/top ownership changed";
+  }
 }
 
 // The same rectangle drawn into a framebuffer object instead of OSMesa's buffer. Gallium picks
 // the vertical half of its fill rule from the framebuffer's orientation (bottom_edge_rule), so
-// this checks that in GL window coordinates the rule is the same for both kinds of buffer:
-// left and bottom edges drawn.
+// this checks that on llvmpipe the rule in GL window coordinates is the same for both kinds of
+// buffer, left and bottom edges drawn; on any driver, that each edge's samples go to one side.
 TEST(oracle_mesa_conventions, FillRuleInAFramebufferObject) {
   const int size = 32;
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
@@ -162,8 +168,14 @@ TEST(oracle_mesa_conventions, FillRuleInAFramebufferObject) {
       minX == 10 ? "drawn" : "not drawn", maxX == 20 ? "drawn" : "not drawn",
       minY == 10 ? "drawn" : "not drawn", maxY == 20 ? "drawn" : "not drawn", count);
   EXPECT_EQ(count, 100);
-  EXPECT_TRUE(minX == 10 && maxX == 19);
-  EXPECT_TRUE(minY == 10 && maxY == 19);
+  EXPECT_TRUE((minX == 10 && maxX == 19) || (minX == 11 && maxX == 20));  // one of left and right
+  EXPECT_TRUE((minY == 10 && maxY == 19) || (minY == 11 && maxY == 20));  // one of bottom and top
+  // llvmpipe: the same rule as in OSMesa's buffer. (softpipe's vertical half follows the buffer's
+  // orientation: bottom here, top in OSMesa's buffer.)
+  if (mesaDescription().find("llvmpipe") != std::string::npos) {
+    EXPECT_TRUE(minX == 10 && maxX == 19);
+    EXPECT_TRUE(minY == 10 && maxY == 19);
+  }
 }
 
 // Gouraud colours: Mesa's pixels equal the perspective-correct interpolation of the vertex

@@ -12,7 +12,8 @@
 //    covers (pixels neither covers do not count toward the share);
 //  * a pixel whose centre lies exactly on an edge goes to whichever polygon the fill rule picks
 //    (GL 2.1 section 3.5.1 leaves the choice to the implementation): counted and printed; that
-//    the rasterizer picks llvmpipe's is FillRuleOwnsTheSameEdgePixelsAsLlvmpipe.
+//    that the rasterizer can pick the driver's, and by default llvmpipe's, is
+//    FillRuleOwnsTheSameEdgePixelsAsMesa.
 // The bound holds on llvmpipe and softpipe (GALLIUM_DRIVER=softpipe; its fill rule differs, so
 // its on-edge pixels do). On failure the worst pixels are printed and the two images and a
 // difference image are written side by side to oracle_evidence/ in the test's build folder.
@@ -47,10 +48,6 @@ namespace shadelab::oracle {
 using namespace test;  // tests/support/scene_builders.h
 
 namespace {
-
-// Kept for the one figure that is printed, not judged (native polygons, Gouraud) and for the
-// probe scenes.
-constexpr double kRequiredAgreement = 0.995;
 
 struct Agreement {
   long pixels = 0, agreeing = 0, exact = 0;
@@ -277,18 +274,6 @@ void printWorstPixels(const Image& ours, const Image& mesa, int count,
   }
 }
 
-// Compares, prints the figures, and on failure prints the worst pixels and writes the evidence.
-Agreement reportAgreement(const std::string& label, const Image& ours, const Image& mesa) {
-  const Agreement a = compare(ours, mesa);
-  std::printf("[%s] %.4f%% of %ld pixels within 1/255 (%.4f%% exact), max diff %d/255\n", label.c_str(),
-              100.0 * a.fraction(), a.pixels, 100.0 * double(a.exact) / double(a.pixels), a.maxDiff);
-  if (a.fraction() < kRequiredAgreement) {
-    printWorstPixels(ours, mesa, 12);
-    writeEvidence(label, ours, mesa);
-  }
-  return a;
-}
-
 // The scene drawn by the rasterizer with `options` and by Mesa, judged by the edge rule; prints
 // the figures, and on failure the worst pixels and the evidence.
 EdgeRule judgeAgainstMesa(const std::string& label, const Scene& scene, raster::RasterOptions options,
@@ -354,19 +339,36 @@ INSTANTIATE_TEST_SUITE_P(oracle, oracle_raster_vs_mesa,
                          testing::Combine(testing::ValuesIn(sceneNames()), testing::Bool()), paramName);
 
 // Edges exactly through pixel centres: a quarter of the scene's pixels are decided by the fill
-// rule alone, so it must be llvmpipe's, pixel for pixel (raster/scanline.h states the rule).
-TEST(oracle_raster_vs_mesa, FillRuleOwnsTheSameEdgePixelsAsLlvmpipe) {
+// rule alone (GL 2.1 section 3.5.1 leaves the owner of a shared edge's samples to the
+// implementation). The driver's rule must be one of the rasterizer's two ownerships
+// (raster/scanline.h), pixel for pixel, and on llvmpipe the default one: llvmpipe gives the
+// samples to left and bottom edges, softpipe (into OSMesa's buffer) to right and top ones.
+TEST(oracle_raster_vs_mesa, FillRuleOwnsTheSameEdgePixelsAsMesa) {
   OracleScene o;
   for (const OracleScene& s : oracleScenes())
     if (s.name == "fill_rule_pixel_centre_edges") o = s;
   ASSERT_FALSE(o.scene.meshes.empty());
-  raster::RasterOptions options;
-  options.viewport = o.viewport;
-  options.shading = raster::Shading::Flat;
-  options.progress = false;
-  const Image ours = raster::render(o.scene, options).color;
-  const Agreement a = reportAgreement("fill_rule_as_drawn", ours, renderWithMesa(o.scene, o.viewport, true));
-  EXPECT_EQ(a.agreeing, a.pixels);  // every pixel within 1/255 (8-bit rounding of the colours)
+  const Image mesa = renderWithMesa(o.scene, o.viewport, true);
+  std::vector<raster::EdgeOwnership> matching;
+  for (raster::EdgeOwnership ownership :
+       {raster::EdgeOwnership::LeftBottom, raster::EdgeOwnership::RightTop}) {
+    raster::RasterOptions options;
+    options.viewport = o.viewport;
+    options.shading = raster::Shading::Flat;
+    options.ownership = ownership;
+    options.progress = false;
+    const bool leftBottom = ownership == raster::EdgeOwnership::LeftBottom;
+    const Image ours = raster::render(o.scene, options).color;
+    const Agreement a = compare(ours, mesa);
+    std::printf("[fill rule %s vs %s] %ld of %ld pixels within 1/255\n",
+                leftBottom ? "left-bottom" : "right-top", mesaDescription().c_str(), a.agreeing, a.pixels);
+    if (a.agreeing == a.pixels) matching.push_back(ownership);  // within 1/255: 8-bit rounding
+    if (leftBottom && a.agreeing != a.pixels) writeEvidence("fill_rule_left_bottom", ours, mesa);
+  }
+  ASSERT_EQ(matching.size(), 1u) << "the driver's fill rule is neither of the rasterizer's ownerships";
+  if (mesaDescription().find("llvmpipe") != std::string::npos) {
+    EXPECT_EQ(matching[0], raster::RasterOptions{}.ownership) << "the default ownership must be llvmpipe's";
+  }
 }
 
 // Native polygons (the rasterizer's default) against Mesa's fan: flat shading takes the first
