@@ -24,3 +24,4 @@ shadelab_add_gtest(compare_cli_tests LABEL integration SOURCES
   real_input_test.cpp
   LIBS shadelab::compare TBB::tbb PkgConfig::OIIO)  # real_input_test.cpp writes a 16-bit PNG with OIIO
 target_compile_definitions(compare_cli_tests PRIVATE SHADELAB_IDIFF="${SHADELAB_IDIFF_EXECUTABLE}")
+set_tests_properties(compare_cli_tests PROPERTIES COST 28)

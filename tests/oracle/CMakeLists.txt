@@ -27,4 +27,4 @@ target_link_libraries(shadelab-mesa PRIVATE shadelab_mesa_oracle shadelab::compa
 shadelab_add_gtest(oracle_verify_tests LABEL oracle SOURCES verify_mesa_test.cpp verify_extremes_test.cpp
   LIBS shadelab::verify shadelab_mesa_oracle ${OSMESA_LIB})
 add_test(NAME oracle_verify_tests_softpipe COMMAND oracle_verify_tests --gtest_color=no)
-set_tests_properties(oracle_verify_tests_softpipe PROPERTIES LABELS oracle ENVIRONMENT GALLIUM_DRIVER=softpipe)
+set_tests_properties(oracle_verify_tests_softpipe PROPERTIES LABELS oracle SKIP_RETURN_CODE 77 ENVIRONMENT GALLIUM_DRIVER=softpipe)
