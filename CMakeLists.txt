@@ -16,12 +16,17 @@ option(SHADELAB_BUILD_TESTS "Build the tests" ON)
 option(SHADELAB_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(SHADELAB_BUILD_GL "Build shadelab-gl, the OpenGL driver harness (EGL)" ON)
 option(SHADELAB_BUILD_ORACLE "Build the Mesa (OSMesa) oracle tests (needs SHADELAB_BUILD_GL)" ON)
-# The libFuzzer tree of `make fuzz` (clang only): every library instrumented for coverage with
-# AddressSanitizer and UndefinedBehaviorSanitizer, and only the fuzz targets (tests/fuzz) as
-# tests; `make fuzz` builds just the targets and what they link.
+# The libFuzzer tree (clang only): every library instrumented for coverage, with
+# AddressSanitizer and UndefinedBehaviorSanitizer (SHADELAB_FUZZ implies SHADELAB_SANITIZE), and
+# the fuzz targets of tests/fuzz linked with libFuzzer. `make sanitize` and `make fuzz` share
+# one such tree: the sanitized tests and the fuzz targets are built from the same objects
+# (`make fuzz` alone builds just the targets and what they link).
 option(SHADELAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
 if(SHADELAB_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SHADELAB_FUZZ needs clang (libFuzzer): configure with CC=clang-14 CXX=clang++-14")
+endif()
+if(SHADELAB_FUZZ)
+  set(SHADELAB_SANITIZE ON CACHE BOOL "Build with AddressSanitizer and UndefinedBehaviorSanitizer" FORCE)
 endif()
 
 # ---- dependencies: all from Debian 12 packages (see .ci/install-deps) ----
@@ -59,10 +64,9 @@ if(SHADELAB_SANITIZE)
   target_link_options(shadelab_fp INTERFACE -fsanitize=address,undefined)
 endif()
 if(SHADELAB_FUZZ)
-  # -g for the stacks of crash reports; a fuzz run wants speed over -O0's exactness.
-  target_compile_options(shadelab_fp INTERFACE -fsanitize=fuzzer-no-link,address,undefined
-    -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
-  target_link_options(shadelab_fp INTERFACE -fsanitize=address,undefined)
+  # Coverage for libFuzzer; binaries that do not link libFuzzer (the tests) get the sanitizer
+  # runtime's no-op coverage hooks.
+  target_compile_options(shadelab_fp INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # One include root, the top of the tree: every project include names its file's path from
@@ -92,9 +96,9 @@ if(SHADELAB_FUZZ)
     PROPERTIES COMPILE_OPTIONS -Wno-unused-lambda-capture)
 endif()
 
-if(SHADELAB_FUZZ)
-  add_subdirectory(tests/fuzz)
-elseif(SHADELAB_BUILD_TESTS)
+if(SHADELAB_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
+  add_subdirectory(tests)  # with SHADELAB_FUZZ, tests/fuzz holds the libFuzzer targets
+elseif(SHADELAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

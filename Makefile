@@ -8,7 +8,7 @@ DEMO = $(BUILD)/demo
 
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps build demo test sanitize fuzz bench report scenes goldens format format-check clean
+.PHONY: all deps build demo test sanitize-configure sanitize fuzz bench report scenes goldens format format-check clean
 
 all: build
 
@@ -32,22 +32,26 @@ demo: deps $(BUILD)/CMakeCache.txt
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# Every GoogleTest binary but the Mesa oracle's (labels unit and integration; Mesa's own leaks
-# would drown ours, so the oracle, label oracle, is not even built) under AddressSanitizer +
-# UndefinedBehaviorSanitizer. The render, helper, browser and validator tests are not run here.
-# -O1 -g1: line-level stacks, and a lighter build than RelWithDebInfo's -O2 -g.
-sanitize: deps
-	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DSHADELAB_SANITIZE=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
-	@cmake --build $(BUILD)-asan -j $(JOBS)
-	@cd $(BUILD)-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L '^(unit|integration)$$'
+# One clang tree, $(BUILD)-asan, serves `make sanitize` and `make fuzz`: every library and test
+# built with AddressSanitizer + UndefinedBehaviorSanitizer and libFuzzer's coverage, and the
+# fuzz targets of tests/fuzz linked with libFuzzer. -O1 -g1: line-level stacks, most of -O2's
+# speed (as libFuzzer's documentation suggests), a lighter build than RelWithDebInfo's -O2 -g.
+SANITIZE_BUILD = $(BUILD)-asan
+sanitize-configure: deps
+	@CC=clang-14 CXX=clang++-14 cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DSHADELAB_FUZZ=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
 
-# The libFuzzer targets of tests/fuzz (README there): a clang tree of its own, $(BUILD)-fuzz,
-# building only the targets and the libraries they link, each run for FUZZ_SECONDS (.ci/fuzz).
-# -O1, as libFuzzer's documentation suggests: most of -O2's speed, a faster build.
-fuzz: deps
-	@CC=clang-14 CXX=clang++-14 cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DSHADELAB_FUZZ=ON -DSHADELAB_BUILD_BENCHMARKS=OFF -DSHADELAB_BUILD_ORACLE=OFF >/dev/null
-	@cmake --build $(BUILD)-fuzz -j $(JOBS) --target $$(sed 's/^/fuzz_/' $(BUILD)-fuzz/fuzz_targets.txt)
-	@FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_RUNS=$(FUZZ_RUNS) bash .ci/fuzz $(BUILD)-fuzz
+# Every GoogleTest binary but the Mesa oracle's (labels unit and integration; Mesa's own leaks
+# would drown ours, so the oracle, label oracle, is not even built) under the sanitizers. The
+# render, helper, browser, validator, gl, slurm and corpus tests are not run here.
+sanitize: sanitize-configure
+	@cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	@cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L '^(unit|integration)$$'
+
+# The libFuzzer targets of tests/fuzz (README there), each run for FUZZ_SECONDS (.ci/fuzz); only
+# the targets and the libraries they link are built (nothing more after `make sanitize`).
+fuzz: sanitize-configure
+	@cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target $$(sed 's/^/fuzz_/' $(SANITIZE_BUILD)/fuzz_targets.txt)
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_RUNS=$(FUZZ_RUNS) bash .ci/fuzz $(SANITIZE_BUILD)
 
 # Regenerates the published gallery report in reports/ (.ci/gallery-report says what it holds).
 report: build
@@ -75,4 +79,4 @@ format-check: deps
 	@clang-format-14 --dry-run --Werror $(FORMAT_FILES) && echo "format-check: $(words $(FORMAT_FILES)) files as .clang-format lays them out"
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-fuzz
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-fuzz  # -fuzz: the libFuzzer tree of older checkouts

@@ -23,7 +23,7 @@ const char* geomKindName(GeomKind kind) {
   return "?";
 }
 
-const char* embreeErrorName(RTCError code) {
+const char* embreeErrorName(int code) {
   switch (code) {
     case RTC_ERROR_NONE: return "RTC_ERROR_NONE";
     case RTC_ERROR_UNKNOWN: return "RTC_ERROR_UNKNOWN";
@@ -259,7 +259,7 @@ void EmbreeScene::errorCallback(void* self, RTCError code, const char* message) 
   auto* es = static_cast<EmbreeScene*>(self);
   std::lock_guard lock(es->errorMutex_);
   if (es->firstError_.empty())
-    es->firstError_ = std::string("Embree error ") + embreeErrorName(code) + " (" +
+    es->firstError_ = std::string("Embree error ") + embreeErrorName(int(code)) + " (" +
                       std::to_string(int(code)) + "): " + (message ? message : "(no message)");
 }
 

@@ -40,7 +40,9 @@ enum class GeomKind { Triangles, Sphere, Cylinder, Torus, Bilinear, Subdivision 
 const char* geomKindName(GeomKind kind);
 
 // The name of an Embree error code as rtcore_device.h spells it ("RTC_ERROR_INVALID_ARGUMENT").
-const char* embreeErrorName(RTCError code);
+// The code is taken as the integer it is: a code a later Embree adds lies outside RTCError's
+// range as C++ sees it (0 to 7), and holding it in the enum would be undefined behaviour.
+const char* embreeErrorName(int code);
 
 // The double solution of a ray against one triangle (solveTriangle below).
 struct TriangleSolve {

@@ -218,7 +218,7 @@ TEST(TVertexRun, DefectCountMatchesTheSnappedSliverGeometry) {
     LoadOptions lo;
     lo.viewport = c.viewport;
     const Scene scene = loadScene(c.outDir + "/tvertex.gltf", lo);
-    auto snapped = [&](int v) {
+    auto snapped = [&, bits = bits](int v) {  // clang 14 cannot capture a structured binding
       const glm::dvec3 w =
           windowFromEye(scene.camera, c.viewport, scene.meshes[0].positionsEye[std::size_t(v)]);
       const double s = std::ldexp(1.0, bits);

@@ -54,7 +54,7 @@ std::string runtimeErrorOf(F&& f) {
 TEST(EmbreeError, NamesOfTheErrorCodes) {
   EXPECT_STREQ(embreeErrorName(RTC_ERROR_INVALID_OPERATION), "RTC_ERROR_INVALID_OPERATION");
   EXPECT_STREQ(embreeErrorName(RTC_ERROR_OUT_OF_MEMORY), "RTC_ERROR_OUT_OF_MEMORY");
-  EXPECT_STREQ(embreeErrorName(RTCError(99)), "an unknown RTCError");
+  EXPECT_STREQ(embreeErrorName(99), "an unknown RTCError");
 }
 
 TEST(EmbreeError, AnErrorTheDeviceReportedFailsTraceAndInspectWithItsCodeAndMessage) {
