@@ -3,7 +3,7 @@
 # same code as the executable.
 add_library(shadelab_cli STATIC
   app.cpp
-  main.cpp
+  commands.cpp
   cmd_scene.cpp
   cmd_scene_wrap.cpp
   scene_options.cpp
@@ -21,5 +21,5 @@ add_library(shadelab_cli STATIC
 add_library(shadelab::cli ALIAS shadelab_cli)
 target_link_libraries(shadelab_cli PUBLIC shadelab::report shadelab::verify shadelab::suite CLI11::CLI11 PRIVATE shadelab_warnings)
 
-add_executable(shadelab shadelab.cpp)
+add_executable(shadelab main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab::cli shadelab_warnings)

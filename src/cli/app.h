@@ -1,4 +1,4 @@
-// The shadelab command line as a function, so the executable (shadelab.cpp) and the fuzz target
+// The shadelab command line as a function, so the executable (main.cpp) and the fuzz target
 // of the option parser (tests/fuzz/fuzz_cli.cpp) drive the same code: the app with every
 // subcommand registered, the parse, and the mapping of exceptions to messages and exit codes
 // (commands.h lists them).

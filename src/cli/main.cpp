@@ -1,71 +1,18 @@
-// The helpers the commands share (commands.h). The executable is shadelab.cpp; app.cpp builds
-// the command line and maps exceptions to exit codes.
-#include <cmath>
-#include <cstdio>
+// shadelab: the command line. Everything it does lives in the libraries; app.h runs it.
+#include <malloc.h>
 
-#include <CLI/CLI.hpp>
-#include <oneapi/tbb/global_control.h>
+#include <string>
+#include <vector>
 
-#include "src/cli/commands.h"
-#include "src/analysis/generate/options.h"
-#include "src/core/scene/gltf_loader.h"
-#include "src/core/util/error.h"
+#include "src/cli/app.h"
 
-namespace shadelab::cli {
-
-void addViewOptions(CLI::App* command, ViewOptions& view) {
-  command->add_option("--size", view.size, "Image size WxH in pixels")->capture_default_str();
-  command->add_option("--camera", view.camera,
-                      "Name of the camera node to use (default: the first camera depth-first; with "
-                      "--scene-state, a camera of that file)");
-  command->add_option("--scene-state", view.sceneState, kSceneStateHelp);
-  command
-      ->add_option("--threads", view.threads,
-                   "Worker threads (0: all cores); output is identical for any count")
-      ->capture_default_str();
+int main(int argc, char** argv) {
+  // A batch process that renders frame after frame (--repeat, report, tradeoff): blocks of up
+  // to 32 MiB (glibc's largest mmap threshold: a 1M-triangle mesh's vertex results, a 1024x1024
+  // colour buffer) come from the heap, and freed memory stays with the process instead of
+  // going back to the kernel, so the next frame reuses it without page faults. Memory is
+  // returned at exit; the peak is unchanged.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  return shadelab::cli::run(std::vector<std::string>(argv, argv + argc));
 }
-
-Viewport parseSize(const std::string& text, const std::string& option) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-    throw InputError("", option, "'" + text + "' is not a size; write WxH, for example 512x512");
-  try {
-    validateViewport({w, h});
-  } catch (const InputError&) {
-    throw InputError(
-        "", option,
-        "'" + text + "': width and height must be 1 to " + std::to_string(kMaxViewportSide) + " pixels");
-  }
-  return {w, h};
-}
-
-std::vector<int> parseWholeNumberList(const std::string& text, const std::string& option, int minimum) {
-  std::vector<int> out;
-  for (double v : generate::parseNumberList(text, option)) {
-    // The range test comes first: converting a value outside int's range is undefined.
-    if (v < minimum || v > 1e9 || v != std::floor(v))
-      throw InputError(
-          "", option,
-          "'" + text + "' must list whole numbers >= " + std::to_string(minimum) + ", e.g. 8,16,32");
-    out.push_back(int(v));
-  }
-  return out;
-}
-
-Scene loadSceneForCommand(const std::string& path, const ViewOptions& view) {
-  LoadOptions options;
-  options.cameraName = view.camera;
-  options.viewport = parseSize(view.size);
-  options.sceneStatePath = view.sceneState;
-  Scene scene = loadScene(path, options);
-  for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
-  return scene;
-}
-
-std::shared_ptr<void> limitThreads(int n) {
-  if (n <= 0) return nullptr;
-  return std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism, std::size_t(n));
-}
-
-}  // namespace shadelab::cli
