@@ -10,7 +10,7 @@
 
 add_library(shadelab_compare STATIC
   compare/idiff.cpp compare/masks.cpp compare/ciede2000.cpp compare/ssim.cpp compare/flip.cpp
-  compare/heatmap.cpp compare/metrics.cpp compare/image_inputs.cpp)
+  compare/heatmap.cpp compare/metrics.cpp compare/image_inputs.cpp compare/diff.cpp)
 add_library(shadelab::compare ALIAS shadelab_compare)
 target_link_libraries(shadelab_compare PUBLIC shadelab::core PRIVATE shadelab_warnings)
 

@@ -1,37 +1,16 @@
 // shadelab diff REF TEST: idiff-compatible numeric comparison plus perceptual metrics, masks,
-// a heatmap and a JSON record. Everything is computed by src/analysis/compare/; this file parses
-// (idiff's single-dash spellings included, see idiffSpellings), converts the inputs (--flip-y,
-// --channels, --input-srgb), prints and sets the exit code (idiff's: 0 pass, 1 warning,
-// 2 failure, 3 size or channel mismatch, 4 file error; see compare/idiff.h for where and why
-// it differs from idiff).
-//
-// --json writes: reference, test, width, height, channels, npixels, mask, mean_error,
-// rms_error, psnr, max_error, max_x, max_y, max_channel (a name), nwarn, nfail, warn_percent,
-// fail_percent (0-100), nonfinite, thresholds{...}, result ("pass" | "warning" | "failure"),
-// exit_code, and metrics{<name>: {<value>: number}} with one object per --metric (values as
-// compare/metrics.h lists them). JSON has no infinity: inf and NaN are written as the strings
-// "inf", "-inf", "nan" (psnr is "inf" for identical images).
-//
-// Bad input: a missing or unreadable REF, TEST, mask file or AOV side file exits 4; images
-// of different size or channel count exit 3; a bad option, a mask of the wrong size or an
-// AOV file without coverage/primid, or a mask that selects no pixel, exits 2 with a message
-// saying how to fix it.
-#include <algorithm>
-#include <cmath>
+// a heatmap and a JSON record. Everything is computed by src/analysis/compare/ (diff.h: the
+// steps, the JSON record and the bad-input rules); this file parses (idiff's single-dash
+// spellings included, see idiffSpellings), calls those steps, prints, writes the files and sets
+// the exit code (idiff's: 0 pass, 1 warning, 2 failure, 3 size or channel mismatch, 4 file
+// error; see compare/idiff.h for where and why it differs from idiff).
 #include <cstdio>
-#include <cstring>
-#include <future>
 #include <memory>
 #include <optional>
+#include <utility>
 
-#include <nlohmann/json.hpp>
-
+#include "src/analysis/compare/diff.h"
 #include "src/cli/commands.h"
-#include "src/analysis/compare/heatmap.h"
-#include "src/analysis/compare/idiff.h"
-#include "src/analysis/compare/image_inputs.h"
-#include "src/analysis/compare/masks.h"
-#include "src/analysis/compare/metrics.h"
 #include "src/core/image/image_io.h"
 #include "src/core/util/atomic_file.h"
 #include "src/core/util/error.h"
@@ -56,219 +35,57 @@ struct DiffArgs {
   float diffScale = 1.0f;
 };
 
-// JSON has no infinity or NaN: such values are written as the strings "inf", "-inf", "nan".
-nlohmann::json number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return v;
-}
-
-int fileError(const std::exception& e) {
-  std::fprintf(stderr, "shadelab diff: error: %s\n", e.what());
-  return int(compare::DiffExit::FileError);
-}
-
 int runDiff(const DiffArgs& a) {
-  using namespace compare;
-  for (const std::string& m : a.metrics)
-    if (!isMetricName(m))
-      throw InputError("", "--metric",
-                       "unknown metric '" + m + "'; use abs, rms, psnr, deltae2000, ssim or flip");
-  const std::string heatmapMetric =
-      !a.heatmapMetric.empty() ? a.heatmapMetric : (a.metrics.empty() ? "abs" : a.metrics.front());
-  if (!isMetricName(heatmapMetric))
-    throw InputError("", "--heatmap-metric", "unknown metric '" + heatmapMetric + "'");
-  const std::optional<Colormap> colormap = parseColormap(a.colormap);
-  if (!colormap)
-    throw InputError("", "--colormap", "'" + a.colormap + "': use magma, viridis, inferno or gray");
-  if (a.channels != "all" && a.channels != "RGB")
-    throw InputError("", "--channels", "'" + a.channels + "': use all (every channel, as idiff) or RGB");
-  if (a.perceptual)
-    std::fprintf(stderr,
-                 "shadelab diff: warning: -p (idiff's Yee perceptual test) is not implemented; the verdict "
-                 "uses the numeric thresholds only (add --metric flip for a perceptual figure)\n");
-  double scaleMax = 0;
-  if (a.scale != "auto") {
-    char* end = nullptr;
-    scaleMax = std::strtod(a.scale.c_str(), &end);
-    if (end == a.scale.c_str() || *end != '\0' || !(scaleMax > 0) || !std::isfinite(scaleMax))
-      throw InputError("", "--scale", "'" + a.scale + "': use auto or a positive number");
-  }
+  compare::DiffOptions o;
+  o.thresholds = a.t;
+  o.metrics = a.metrics;
+  o.mask = a.mask;
+  o.heatmapMetric = a.heatmapMetric;
+  o.colormap = a.colormap;
+  o.scale = a.scale;
+  o.flipY = a.flipY;
+  o.channels = a.channels;
+  o.inputSrgb = a.inputSrgb;
+  o.differenceOnlyIfDiffers = a.diffOnlyIfDiffers;
+  o.differenceAbs = a.diffAbs;
+  o.differenceScale = a.diffScale;
+  o.perceptual = a.perceptual;
+  const compare::DiffPlan plan = compare::planDiff(
+      o, [](const std::string& w) { std::fprintf(stderr, "shadelab diff: warning: %s\n", w.c_str()); });
 
   stopAfterValidation();
   if (!a.quiet) std::printf("Comparing \"%s\" and \"%s\"\n", a.ref.c_str(), a.test.c_str());
   std::fflush(stdout);
-  // The two files are decoded at the same time: on large EXRs reading dominates the run.
-  // The reference's error is reported first when both fail.
-  Image ref, test;
-  {
-    std::future<Image> testFuture = std::async(std::launch::async, [&] { return readImage(a.test); });
-    std::optional<InputError> refError, testError;
-    try {
-      ref = readImage(a.ref);
-    } catch (const InputError& e) {
-      refError = e;
-    }
-    try {
-      test = testFuture.get();
-    } catch (const InputError& e) {
-      testError = e;
-    }
-    if (refError) return fileError(*refError);
-    if (testError) return fileError(*testError);
-  }
-  if (a.flipY) compare::flipRows(test);
-  if (a.channels == "RGB") {
-    ref = compare::colourChannels(ref, a.ref);
-    test = compare::colourChannels(test, a.test);
-  }
-  if (a.inputSrgb) {
-    compare::decodeSrgb(ref);
-    compare::decodeSrgb(test);
-  }
-  if (auto why = incompatibility(ref, test)) {
-    std::fprintf(stderr, "shadelab diff: error: %s and %s: %s; compare images rendered at the same --size\n",
-                 a.ref.c_str(), a.test.c_str(), why->c_str());
-    return int(DiffExit::SizeMismatch);
-  }
-  if (ref.channelNames() != test.channelNames())
-    std::fprintf(stderr, "shadelab diff: warning: channel names differ; channels are compared by position\n");
-
-  PixelMask mask;
-  if (!a.mask.empty()) {
-    if (auto kind = parseMaskKind(a.mask)) {
-      const std::string refAov = aovSidePath(a.ref), testAov = aovSidePath(a.test);
-      Image ra, ta;
-      try {
-        ra = readImage(refAov);
-        ta = readImage(testAov);
-      } catch (const InputError& e) {
-        std::fprintf(stderr,
-                     "shadelab diff: error: %s (--mask %s needs the AOV side files; render with --aov "
-                     "coverage,primid)\n",
-                     e.what(), a.mask.c_str());
-        return int(DiffExit::FileError);
-      }
-      if (ra.width() != ref.width() || ra.height() != ref.height())
-        throw InputError(refAov, "--mask", "the AOV file's size differs from " + a.ref + "'s");
-      mask = maskFromAovs(*kind, ra, refAov, ta, testAov);
-    } else {
-      Image m;
-      try {
-        m = readImage(a.mask);
-      } catch (const InputError& e) {
-        return fileError(e);
-      }
-      mask = maskFromImage(m, ref.width(), ref.height(), a.mask);
-    }
-    // A mask that selects nothing would compare nothing and pass: that is never what was meant.
-    if (mask.count() == 0) {
-      if (parseMaskKind(a.mask))
-        throw InputError(
-            "", "--mask",
-            "the " + a.mask + " mask is empty: it selects no pixel of " + a.ref + " and " + a.test +
-                (a.mask == "interior"
-                     ? " (every covered pixel is within one pixel of a triangle edge, as on a "
-                       "dense mesh); render at a larger --size, or use --mask edges or silhouette"
-                     : "; check that the AOV side files belong to these renders, or use another --mask"));
-      throw InputError(a.mask, "--mask",
-                       "the mask is empty: its first channel is > 0.5 at no pixel; mark the pixels to "
-                       "compare with 1 (white) in the first channel");
-    }
+  compare::ImagePair pair;
+  compare::PixelMask mask;
+  try {
+    pair = compare::readImagePair(plan, a.ref, a.test);
+    if (pair.channelNamesDiffer)
+      std::fprintf(stderr,
+                   "shadelab diff: warning: channel names differ; channels are compared by position\n");
+    mask = compare::diffMask(plan, pair);
+  } catch (const compare::DiffInputFailure& e) {
+    std::fprintf(stderr, "shadelab diff: error: %s\n", e.what());
+    return int(e.exit);
   }
 
-  const DiffStats stats = compareImages(ref, test, a.t, mask);
-  const DiffExit verdict = judge(stats, a.t);
-
-  std::vector<MetricResult> results;
-  for (const std::string& m : a.metrics) results.push_back(computeMetric(m, ref, test, mask, stats));
-
-  if (!a.quiet) {
-    std::fputs(formatIdiffReport(stats, a.t, ref, test).c_str(), stdout);
-    if (!mask.empty())
-      std::printf("  Mask %s: %lld of %lld pixels\n", a.mask.c_str(), (long long)stats.npixels,
-                  (long long)ref.width() * ref.height());
-    if (stats.nonfinite)
-      std::printf("  %lld values are NaN or infinite in one image only (counted as failing)\n",
-                  (long long)stats.nonfinite);
-    for (const MetricResult& r : results) {
-      std::printf("  %s:", r.name.c_str());
-      for (std::size_t i = 0; i < r.values.size(); ++i)
-        std::printf("%s %s = %s", i ? "," : "", r.values[i].first.c_str(),
-                    formatG(r.values[i].second).c_str());
-      std::printf("\n");
-    }
-  }
-
+  const compare::DiffResult result = compare::compareImagePair(plan, pair, std::move(mask));
+  if (!a.quiet) std::fputs(compare::describe(result, plan, pair).c_str(), stdout);
   if (!a.heatmap.empty()) {
-    const MetricResult* source = nullptr;
-    for (const MetricResult& r : results)
-      if (r.name == heatmapMetric) source = &r;
-    MetricResult own;
-    if (!source) {
-      own = computeMetric(heatmapMetric, ref, test, mask, stats);
-      source = &own;
-    }
-    HeatmapLayout layout;
-    const Image picture =
-        renderHeatmap(source->errorMap, {*colormap, scaleMax, source->mapTitle}, mask, &layout);
-    writeImage(a.heatmap, picture);
+    const compare::DiffHeatmap heatmap = compare::diffHeatmap(result, plan, pair);
+    writeImage(a.heatmap, heatmap.picture);
     if (!a.quiet)
-      std::printf("  Heatmap %s: %s, scale 0..%s\n", a.heatmap.c_str(), source->mapTitle.c_str(),
-                  tickLabel(layout.scaleMax).c_str());
+      std::printf("  Heatmap %s: %s, scale 0..%s\n", a.heatmap.c_str(), heatmap.title.c_str(),
+                  compare::tickLabel(heatmap.scaleMax).c_str());
   }
+  if (!a.diffImage.empty())
+    if (const std::optional<Image> d = compare::differenceImage(result, plan, pair))
+      writeImage(a.diffImage, *d);
+  if (!a.json.empty()) writeTextFileAtomically(a.json, compare::toJson(result, plan, pair).dump(2) + "\n");
 
-  if (!a.diffImage.empty() && (!a.diffOnlyIfDiffers || stats.maxError > 0)) {
-    // idiff -o: REF - TEST per value (|REF - TEST| with -abs), times -scale.
-    Image d = ref;
-    for (std::size_t i = 0; i < d.data().size(); ++i) {
-      const float v = ref.data()[i] - test.data()[i];
-      d.data()[i] = (a.diffAbs ? std::fabs(v) : v) * a.diffScale;
-    }
-    writeImage(a.diffImage, d);
-  }
-
-  if (!a.json.empty()) {
-    nlohmann::json j;
-    j["reference"] = a.ref;
-    j["test"] = a.test;
-    j["width"] = ref.width();
-    j["height"] = ref.height();
-    j["channels"] = ref.channelNames();
-    j["npixels"] = stats.npixels;
-    j["mask"] = a.mask.empty() ? nlohmann::json() : nlohmann::json(a.mask);
-    j["mean_error"] = number(stats.meanError);
-    j["rms_error"] = number(stats.rmsError);
-    j["psnr"] = number(stats.psnr);
-    j["max_error"] = number(stats.maxError);
-    j["max_x"] = stats.maxX;
-    j["max_y"] = stats.maxY;
-    j["max_channel"] = ref.channelNames()[std::size_t(stats.maxChannel)];
-    j["nwarn"] = stats.nwarn;
-    j["nfail"] = stats.nfail;
-    j["warn_percent"] = stats.warnPercent();
-    j["fail_percent"] = stats.failPercent();
-    j["nonfinite"] = stats.nonfinite;
-    j["thresholds"] = {{"fail", number(a.t.fail)},          {"failpercent", number(a.t.failPercent)},
-                       {"hardfail", number(a.t.hardFail)},  {"failrelative", number(a.t.failRelative)},
-                       {"warn", number(a.t.warn)},          {"warnpercent", number(a.t.warnPercent)},
-                       {"hardwarn", number(a.t.hardWarn)},  {"warnrelative", number(a.t.warnRelative)},
-                       {"allowfailures", a.t.allowFailures}};
-    j["result"] = verdict == DiffExit::Pass ? "pass" : verdict == DiffExit::Warning ? "warning" : "failure";
-    j["exit_code"] = int(verdict);
-    nlohmann::json metrics = nlohmann::json::object();
-    for (const MetricResult& r : results) {
-      nlohmann::json m = nlohmann::json::object();
-      for (const auto& [k, v] : r.values) m[k] = number(v);
-      metrics[r.name] = m;
-    }
-    j["metrics"] = metrics;
-    writeTextFileAtomically(a.json, j.dump(2) + "\n");
-  }
-
-  if (!a.quiet || verdict == DiffExit::Failure)
-    std::fprintf(a.quiet ? stderr : stdout, "%s\n", verdictWord(verdict));
-  return int(verdict);
+  if (!a.quiet || result.verdict == compare::DiffExit::Failure)
+    std::fprintf(a.quiet ? stderr : stdout, "%s\n", compare::verdictWord(result.verdict));
+  return compare::exitCode(result);
 }
 
 }  // namespace
