@@ -20,7 +20,7 @@ add_library(shadelab::generate ALIAS shadelab_generate)
 target_link_libraries(shadelab_generate PUBLIC shadelab::core PRIVATE shadelab_warnings)
 
 add_library(shadelab_artefacts STATIC
-  artefacts/measures.cpp artefacts/artefact_runs.cpp artefacts/run_support.cpp
+  artefacts/measures.cpp artefacts/run_context.cpp artefacts/registry.cpp artefacts/run_support.cpp
   artefacts/perspective.cpp artefacts/orientation.cpp artefacts/silhouette.cpp
   artefacts/tvertex.cpp artefacts/highlight.cpp artefacts/machband.cpp artefacts/normals.cpp
   artefacts/fog.cpp artefacts/attenuation.cpp)

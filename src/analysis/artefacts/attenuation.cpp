@@ -1,5 +1,5 @@
-// The attenuation artefact (artefact_runs.h): a point light close to a plane, per-vertex vs per-pixel.
-#include "src/analysis/artefacts/artefact_runs.h"
+// The attenuation artefact (attenuation.h): a point light close to a plane, per-vertex vs per-pixel.
+#include "src/analysis/artefacts/attenuation.h"
 
 #include <cstdio>
 #include <sstream>

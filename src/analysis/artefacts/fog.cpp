@@ -1,6 +1,6 @@
-// The fog artefact (artefact_runs.h): per-vertex vs per-pixel, eye-plane vs radial distance as the camera
+// The fog artefact (fog.h): per-vertex vs per-pixel, eye-plane vs radial distance as the camera
 // turns.
-#include "src/analysis/artefacts/artefact_runs.h"
+#include "src/analysis/artefacts/fog.h"
 
 #include <cmath>
 #include <cstdio>

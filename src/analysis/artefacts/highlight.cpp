@@ -1,6 +1,6 @@
-// The highlight artefact (artefact_runs.h): how much of the specular peak interpolated shading keeps, and
+// The highlight artefact (highlight.h): how much of the specular peak interpolated shading keeps, and
 // where.
-#include "src/analysis/artefacts/artefact_runs.h"
+#include "src/analysis/artefacts/highlight.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
-// The machband artefact (artefact_runs.h): the kink of Gouraud's piecewise-linear shading at triangle edges.
-#include "src/analysis/artefacts/artefact_runs.h"
+// The machband artefact (machband.h): the kink of Gouraud's piecewise-linear shading at triangle edges.
+#include "src/analysis/artefacts/machband.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
-// The normals artefact (artefact_runs.h): a corrugated strip whose vertex normals all agree.
-#include "src/analysis/artefacts/artefact_runs.h"
+// The normals artefact (normals.h): a corrugated strip whose vertex normals all agree.
+#include "src/analysis/artefacts/normals.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,6 +1,6 @@
-// The orientation artefact (artefact_runs.h): a quad's interpolation depends on its rotation about the view
+// The orientation artefact (orientation.h): a quad's interpolation depends on its rotation about the view
 // axis.
-#include "src/analysis/artefacts/artefact_runs.h"
+#include "src/analysis/artefacts/orientation.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-// The perspective artefact (artefact_runs.h): screen-space vs perspective-correct interpolation on a receding
+// The perspective artefact (perspective.h): screen-space vs perspective-correct interpolation on a receding
 // floor.
-#include "src/analysis/artefacts/artefact_runs.h"
+#include "src/analysis/artefacts/perspective.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-// The steps every artefact run shares (internal to src/analysis/artefacts; callers include
-// artefact_runs.h): write a generated scene into the output folder and load it back, render the
-// ground truth and the rasterized variants, masks and differences of grey images, the images
+// The steps every artefact run shares (internal to src/analysis/artefacts; callers include a
+// kind's header, artefact_runs.h or registry.h): write a generated scene into the output folder and load it
+// back, render the ground truth and the rasterized variants, masks and differences of grey images, the images
 // beside the JSON, and the number formatting of file names.
 //
-// Conventions as artefact_runs.h: channel 0 is the value measured; pixel positions are file
+// Conventions as run_context.h: channel 0 is the value measured; pixel positions are file
 // pixels (x from the left, y from the top).
 #pragma once
 
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "src/analysis/artefacts/artefact_runs.h"
+#include "src/analysis/artefacts/run_context.h"
 #include "src/analysis/generate/scenes.h"
 #include "src/core/image/image.h"
 #include "src/core/scene/scene.h"

@@ -1,5 +1,5 @@
-// The silhouette artefact (artefact_runs.h): a tessellated sphere's outline against the exact sphere's.
-#include "src/analysis/artefacts/artefact_runs.h"
+// The silhouette artefact (silhouette.h): a tessellated sphere's outline against the exact sphere's.
+#include "src/analysis/artefacts/silhouette.h"
 
 #include <algorithm>
 #include <cmath>

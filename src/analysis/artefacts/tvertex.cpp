@@ -1,5 +1,5 @@
-// The tvertex artefact (artefact_runs.h): the shading jump and the coverage defects of a T-junction.
-#include "src/analysis/artefacts/artefact_runs.h"
+// The tvertex artefact (tvertex.h): the shading jump and the coverage defects of a T-junction.
+#include "src/analysis/artefacts/tvertex.h"
 
 #include <algorithm>
 #include <cmath>
@@ -106,7 +106,7 @@ bool lineAt(const std::vector<double>& x, const std::vector<double>& y, double x
 }
 
 // The jump across the seam, the long edge 3-5 (the world line y = 0 across the patch), sampled
-// along it in window space whatever its direction in the image (artefact_runs.h).
+// along it in window space whatever its direction in the image (tvertex.h).
 void measureSeam(const Scene& scene, const RunContext& c, const RenderOutput& truth,
                  const RenderOutput& gouraud, TVertexResult* r) {
   const Mesh& mesh = scene.meshes.at(0);
