@@ -7,7 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "src/core/camera/camera.h"
-#include "src/core/math/vecmath.h"
+#include "src/core/image/aov_resolve.h"
 
 namespace shadelab::raster {
 
@@ -50,6 +50,7 @@ void Framebuffer::resolve(Image* color, Image* aovImage) {
   *aovImage = names.empty() ? Image() : Image(w, h, names);
   const float* colorData = color_.data().data();
   const double inv = 1.0 / double(k * k);
+  const AovLayout layout(aovs_);
   for (int j = 0; j < h; ++j) {
     const int fileRow = fileRowFromGlRow(j, h);
     for (int i = 0; i < w; ++i) {
@@ -72,18 +73,14 @@ void Framebuffer::resolve(Image* color, Image* aovImage) {
       float* out = color->pixel(i, fileRow);
       for (int c = 0; c < 3; ++c) out[c] = float(rgb[c] * inv);
       if (names.empty()) continue;
-      float* a = aovImage->pixel(i, fileRow);
-      int ch = 0;
-      if (aovs_.depth) a[ch++] = hits ? float(z / hits) : std::numeric_limits<float>::infinity();
-      if (aovs_.normal) {
-        const glm::dvec3 mean = normalizeOrZero(glm::dvec3(n[0], n[1], n[2]));
-        a[ch++] = float(mean.x);
-        a[ch++] = float(mean.y);
-        a[ch++] = float(mean.z);
-      }
-      if (aovs_.primid) a[ch++] = float(id);
-      if (aovs_.coverage) a[ch++] = float(hits * inv);
-      if (aovs_.windowDepth) a[ch++] = float(zw * inv);
+      PixelAovSums sums;
+      sums.hits = hits;
+      sums.eyeDistanceSum = z;
+      sums.normalSum = glm::dvec3(n[0], n[1], n[2]);
+      sums.firstPrimid = id;
+      sums.coverage = hits * inv;
+      sums.windowDepth = zw * inv;
+      writePixelAovs(layout, sums, aovImage->pixel(i, fileRow));
     }
   }
 }

@@ -5,12 +5,10 @@
 //    to +infinity rather than GL's 1.0, so a fragment whose depth rounds to 1.0f in float (a
 //    far object under a huge far/near ratio) is still drawn; otherwise as GL.
 //  * Colour clears to scene.state.background.
-//  * Resolve (box filter): colour = mean of the pixel's samples; coverage = fraction of its
-//    samples hit; Z = mean |pEye| over the hit samples (+inf when none); N = normalised mean of
-//    the hit samples' normals; primid = that of the first hit sample in pattern order
-//    (samplePattern), -1 when none: the tracer's rules, so masks built from either agree;
-//    windowdepth = mean over the samples of the depth buffer (the tested z_w clamped to [0, 1],
-//    GL's 1.0 where no fragment was written).
+//  * Resolve (box filter): colour = mean of the pixel's samples; the AOVs by the rules the
+//    tracer's film shares (src/core/image/aov_resolve.h: coverage, Z, N, primid, windowdepth),
+//    so masks built from either agree; the depth buffer's value of a sample is the tested z_w
+//    clamped to [0, 1], GL's 1.0 where no fragment was written.
 //    GL rows become file rows (top first).
 //
 // Storage: sample row r (GL rows, from the bottom) is stored at row rows - 1 - r, i.e. the
