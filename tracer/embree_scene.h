@@ -18,7 +18,8 @@
 // Conventions: a front face is counter-clockwise seen from the eye, i.e. its geometric normal
 // (v1 - v0) x (v2 - v0) points against the ray. Embree's own Ng is never used for facing.
 //
-// What this does not do: shading, sampling or threading; see shading.h and tracer.cpp.
+// What this does not do: shading, sampling or threading; see shading.h, primary_rays.h and
+// tracer.cpp.
 #pragma once
 
 #include <embree3/rtcore.h>

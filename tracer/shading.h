@@ -15,7 +15,8 @@
 // clamp -> fog from the exact eye-space point. The tracer's own part is the lit colour:
 // unclamped = punctual terms (shadowed lights darkened) + integrated area lights.
 //
-// What this does not do: tracing primary rays (tracer.cpp) or building geometry.
+// What this does not do: tracing primary rays (primary_rays.h, primary_hits.h) or building
+// geometry.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,9 @@
-// The tile loop of the ground truth: primary rays per 16 x 16 tile, traced as Embree streams
-// (rtcIntersect1M, one call per tile row), resolved per sample, shaded in batches of up to 256
-// samples (shadeSamples: one tile row, or several at low spp), box-filtered per pixel.
+// The tile loop of the ground truth, split as pbrt-v4 splits ImageTileIntegrator::Render,
+// its pixel sample evaluation and Film::AddSample (cpu/integrators.cpp, film.h): primary rays
+// per 16 x 16 tile (primary_rays.h), traced as Embree streams, one call per tile row, and
+// resolved per sample (primary_hits.h), shaded in batches of up to 256 samples (shadeSamples in
+// shading.h: one tile row, or several at low spp), box-filtered per pixel by the film (film.h).
+// Also inspectPixel and traceWindowSample: one primary ray through the same steps.
 //
 // Determinism: every pixel is computed from its own samples only, in the fixed order of
 // samplePattern(), with no cross-pixel reduction, so the output is bit-identical for any
@@ -28,12 +31,15 @@
 #include <sstream>
 
 #include "src/core/camera/camera.h"
+#include "src/core/shading/features.h"
+#include "src/core/util/error.h"
+#include "src/core/util/progress.h"
 #include "tracer/embree_scene.h"
+#include "tracer/film.h"
+#include "tracer/primary_hits.h"
+#include "tracer/primary_rays.h"
 #include "tracer/render_loop.h"
 #include "tracer/shading.h"
-#include "src/core/util/error.h"
-#include "src/core/shading/features.h"
-#include "src/core/util/progress.h"
 
 namespace shadelab::tracer {
 
@@ -73,35 +79,6 @@ void validateTraceOptions(const TraceOptions& o) {
 
 namespace {
 
-// The primary ray of window sample (xw, yw) as a float Embree ray plus its exact record.
-void makePrimaryRay(const Camera& camera, const EyeRayGenerator& eyeRay, double xw, double yw, unsigned id,
-                    RTCRayHit* rh, RayRecord* rec) {
-  const EyeRay eye = eyeRay(xw, yw);
-  *rec = RayRecord{};
-  rec->eye = {eye.origin, eye.direction};
-  // direction.z = -1: t is the eye-plane depth, so GL's near and far planes are t bounds.
-  rec->tMin = camera.znear;
-  rec->tMax = camera.zfar;
-  RTCRay& r = rh->ray;
-  r.org_x = float(eye.origin.x);
-  r.org_y = float(eye.origin.y);
-  r.org_z = float(eye.origin.z);
-  r.dir_x = float(eye.direction.x);
-  r.dir_y = float(eye.direction.y);
-  r.dir_z = float(eye.direction.z);
-  // A little wider than [znear, zfar] in float: the filters and exact intersectors decide the
-  // bounds in double.
-  r.tnear = float(camera.znear * (1.0 - 1e-6));
-  r.tfar = camera.hasFarPlane() ? float(camera.zfar * (1.0 + 1e-6)) : std::numeric_limits<float>::infinity();
-  r.time = 0.0f;
-  r.mask = 0xFFFFFFFFu;
-  r.id = id;
-  r.flags = 0;
-  rh->hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh->hit.primID = RTC_INVALID_GEOMETRY_ID;
-  rh->hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-}
-
 template <typename T>
 struct ThreadScratch {
   std::vector<RTCRayHit> rays;
@@ -110,50 +87,119 @@ struct ThreadScratch {
   std::vector<std::uint8_t> isHit;
   std::vector<ShadeResult> shaded;
   ShadingScratch<T> shading;
+
+  void resize(std::size_t samples) {
+    rays.resize(samples);
+    records.resize(samples);
+    hits.resize(samples);
+    isHit.resize(samples);
+    shaded.resize(samples);
+  }
 };
 
-struct Channels {
-  int z = -1, nx = -1, primid = -1, coverage = -1, windowDepth = -1;
+// What every tile of one render reads, and the film they all write.
+template <typename T>
+struct TracePass {
+  const Scene& scene;
+  const EmbreeScene& es;
+  const ShadingSetup<T>& setup;
+  const std::vector<glm::dvec2>& pattern;
+  const EyeRayGenerator& eyeRay;
+  Film& film;
 };
 
-// GL's depth-buffer value of an eye-space point: window z of its clip-space position, clamped
-// to [0, 1] as a depth buffer stores it (the windowdepth AOV).
-double windowDepthOf(const glm::dmat4& clipFromEye, const Viewport& vp, const glm::dvec3& pEye) {
-  const glm::dvec4 clip = clipFromEye * glm::dvec4(pEye, 1.0);
-  return std::clamp(windowFromNdc(glm::dvec3(clip) / clip.w, vp).z, 0.0, 1.0);
+// A tile's pixels [x0, x1) x [y0, y1), in window coordinates (GL rows, from the bottom).
+struct TileBounds {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+TileBounds tileBounds(int tile, int tilesX, const Viewport& vp) {
+  TileBounds b;
+  b.x0 = (tile % tilesX) * kTileSize;
+  b.y0 = (tile / tilesX) * kTileSize;
+  b.x1 = std::min(vp.width, b.x0 + kTileSize);
+  b.y1 = std::min(vp.height, b.y0 + kTileSize);
+  return b;
 }
 
+// One tile, as pbrt-v4's ImageTileIntegrator::Render runs its pixels, but in batches: each row
+// is traced as one Embree stream, and the rays are shaded kBatchRays at a time (several rows at
+// low spp) so the shading batches stay long; then the film takes each pixel's samples. Returns
+// the rays re-traced past a rejected hit.
+template <typename T>
+std::int64_t renderTile(const TracePass<T>& pass, const TileBounds& tile, ThreadScratch<T>& scratch) {
+  const int spp = int(pass.pattern.size());
+  const int rowPixels = tile.x1 - tile.x0;
+  const unsigned m = unsigned(rowPixels * spp);  // rays per row
+  const int rowsPerBatch = std::max(1, int(kBatchRays / m));
+  scratch.resize(std::size_t(rowsPerBatch) * m);
+  std::int64_t retraces = 0;
+  for (int batchRow = tile.y0; batchRow < tile.y1; batchRow += rowsPerBatch) {
+    const int rows = std::min(rowsPerBatch, tile.y1 - batchRow);
+    for (int r = 0; r < rows; ++r) {
+      RTCRayHit* rays = scratch.rays.data() + std::size_t(r) * m;
+      RayRecord* records = scratch.records.data() + std::size_t(r) * m;
+      makeRowRays(pass.scene.camera, pass.eyeRay, pass.pattern, tile.x0, rowPixels, batchRow + r, rays,
+                  records);
+      retraces += traceStream(pass.es, rays, records, m);
+    }
+    // The batch's hits, then their colours (batched by material), then the pixels.
+    const std::size_t n = std::size_t(rows) * m;
+    resolveHits(pass.es, scratch.rays.data(), scratch.records.data(), n, scratch.hits.data(),
+                scratch.isHit.data());
+    shadeSamples(pass.setup, scratch.hits.data(), scratch.isHit.data(), n, scratch.shading,
+                 scratch.shaded.data());
+    for (int r = 0; r < rows; ++r)
+      for (int px = 0; px < rowPixels; ++px) {
+        const std::size_t first = std::size_t(r) * m + std::size_t(px * spp);
+        pass.film.addPixel(tile.x0 + px, batchRow + r, scratch.hits.data() + first,
+                           scratch.isHit.data() + first, scratch.shaded.data() + first);
+      }
+  }
+  return retraces;
+}
+
+// The summary line of a render: size, samples, geometry, precision, the rays traced (primary,
+// shadow and re-traced past rejected triangle hits) and their rate.
+std::string traceSummary(const Scene& scene, const TraceOptions& o, const EmbreeScene& es, int spp,
+                         std::int64_t rays, double seconds, std::int64_t unconverged) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "trace: %dx%d, spp %d, geometry %s, precision %s, %lld rays in %.3f s (%.2f Mrays/s)",
+                o.viewport.width, o.viewport.height, spp,
+                es.usesExactSurfaces() || es.usesSubdivision() ? "exact" : "mesh",
+                o.precision == Precision::Float ? "float" : "double", static_cast<long long>(rays), seconds,
+                seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0);
+  std::string summary = buf;
+  if (es.usesSubdivision()) summary += ", subdivision level " + std::to_string(o.subdivisionLevel);
+  if (!scene.areaLights.empty()) {
+    std::snprintf(buf, sizeof buf, ", area tolerance %g", o.areaTolerance);
+    summary += buf;
+  }
+  if (unconverged > 0)
+    summary += "; warning: " + std::to_string(unconverged) +
+               " samples stopped at the area-integration cap before reaching the tolerance";
+  return summary;
+}
+
+// The tile loop: tiles in parallel, each with its thread's scratch.
 template <typename T>
 RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeScene& es) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const ShadingSetup<T> setup = makeShadingSetup<T>(scene, es, o);
   const Viewport vp = o.viewport;
-  const int W = vp.width, H = vp.height;
   const std::vector<glm::dvec2> pattern = samplePattern(o.spp);
   const int spp = int(pattern.size());
+  const EyeRayGenerator eyeRay(scene.camera, vp);
+  Film film(scene, o);
+  const TracePass<T> pass{scene, es, setup, pattern, eyeRay, film};
 
-  RenderOutput out;
-  out.color = Image::rgb(W, H);
-  Channels ch;
-  if (o.aovs.any()) {
-    out.aovs = Image(W, H, o.aovs.channelNames());
-    ch.z = out.aovs.channelIndex("Z");
-    ch.nx = out.aovs.channelIndex("N.X");
-    ch.primid = out.aovs.channelIndex("primid");
-    ch.coverage = out.aovs.channelIndex("coverage");
-    ch.windowDepth = out.aovs.channelIndex("windowdepth");
-  }
-  const glm::dmat4 clipFromEye = scene.camera.clipFromEye(vp);
-
-  if (o.colorDouble) o.colorDouble->assign(std::size_t(W) * H, glm::dvec3(0.0));
-  const int tilesX = (W + kTileSize - 1) / kTileSize, tilesY = (H + kTileSize - 1) / kTileSize;
+  const int tilesX = (vp.width + kTileSize - 1) / kTileSize, tilesY = (vp.height + kTileSize - 1) / kTileSize;
   std::unique_ptr<ProgressBar> progress;
   if (o.progress) progress = std::make_unique<ProgressBar>("trace", std::int64_t(tilesX) * tilesY);
   tbb::enumerable_thread_specific<ThreadScratch<T>> scratchPerThread;
   std::atomic<std::int64_t> shadowRays{0}, unconverged{0}, retracedRays{0};
-  const EyeRayGenerator eyeRay(scene.camera, vp);
-
   tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& range) {
     ScopedFlushDenormals denormals;
     ThreadScratch<T>& scratch = scratchPerThread.local();
@@ -161,92 +207,7 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
     const std::int64_t unconvergedBefore = scratch.shading.unconvergedAreaSamples;
     std::int64_t retraces = 0;
     for (int tile = range.begin(); tile != range.end(); ++tile) {
-      const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
-      const int x1 = std::min(W, x0 + kTileSize), y1 = std::min(H, y0 + kTileSize);
-      const int rowPixels = x1 - x0;
-      const unsigned m = unsigned(rowPixels * spp);
-      // Rows are traced one Embree stream each and shaded kBatchRays at a time (several rows
-      // at low spp), so the shading batches stay long.
-      const int rowsPerBatch = std::max(1, int(kBatchRays / m));
-      const std::size_t batchRays = std::size_t(rowsPerBatch) * m;
-      scratch.rays.resize(batchRays);
-      scratch.records.resize(batchRays);
-      scratch.hits.resize(batchRays);
-      scratch.isHit.resize(batchRays);
-      scratch.shaded.resize(batchRays);
-      for (int batchRow = y0; batchRow < y1; batchRow += rowsPerBatch) {
-        const int rows = std::min(rowsPerBatch, y1 - batchRow);
-        for (int r = 0; r < rows; ++r) {
-          RTCRayHit* rays = scratch.rays.data() + std::size_t(r) * m;
-          RayRecord* records = scratch.records.data() + std::size_t(r) * m;
-          for (int px = 0; px < rowPixels; ++px)
-            for (int s = 0; s < spp; ++s) {
-              const unsigned id = unsigned(px * spp + s);
-              makePrimaryRay(scene.camera, eyeRay, x0 + px + pattern[s].x, batchRow + r + pattern[s].y, id,
-                             &rays[id], &records[id]);
-            }
-          TraceContext ctx;
-          initTraceContext(&ctx, records, true);
-          rtcIntersect1M(es.handle(), &ctx.rtc, rays, m, sizeof(RTCRayHit));
-          for (unsigned k = 0; k < m; ++k) retraces += finishClosestHit(es, rays[k], records[k], &ctx.rtc);
-        }
-        // The batch's hits, then their colours (batched by material), then the pixels.
-        const std::size_t n = std::size_t(rows) * m;
-        for (std::size_t k = 0; k < n; ++k) {
-          scratch.hits[k] = SurfaceSample{};
-          scratch.isHit[k] = resolveHit(es, scratch.rays[k], scratch.records[k], &scratch.hits[k]) ? 1 : 0;
-        }
-        shadeSamples(setup, scratch.hits.data(), scratch.isHit.data(), n, scratch.shading,
-                     scratch.shaded.data());
-
-        for (int r = 0; r < rows; ++r) {
-          const int glRow = batchRow + r;
-          const std::size_t rowBase = std::size_t(r) * m;
-          const int fileRow = fileRowFromGlRow(glRow, H);
-          for (int px = 0; px < rowPixels; ++px) {
-            glm::dvec3 colorSum(0.0), normalSum(0.0);
-            double depthSum = 0.0, windowDepthSum = 0.0;
-            int hits = 0;
-            std::int64_t primid = -1;
-            for (int s = 0; s < spp; ++s) {
-              const std::size_t id = rowBase + std::size_t(px * spp + s);
-              if (!scratch.isHit[id]) {
-                colorSum += scene.state.background;
-                windowDepthSum += 1.0;  // the cleared depth
-                continue;
-              }
-              const SurfaceSample& hit = scratch.hits[id];
-              const ShadeResult& r = scratch.shaded[id];
-              colorSum += r.color;
-              normalSum += r.normalUsed;
-              if (ch.z >= 0) depthSum += glm::length(hit.pEye);
-              if (ch.windowDepth >= 0) windowDepthSum += windowDepthOf(clipFromEye, vp, hit.pEye);
-              if (hits == 0) primid = hit.sceneTriangle;
-              ++hits;
-            }
-            const int x = x0 + px;
-            float* c = out.color.pixel(x, fileRow);
-            const glm::dvec3 mean = colorSum / double(spp);
-            c[0] = float(mean.x);
-            c[1] = float(mean.y);
-            c[2] = float(mean.z);
-            if (o.colorDouble) (*o.colorDouble)[std::size_t(fileRow) * W + x] = mean;
-            if (!out.aovs.empty()) {
-              float* a = out.aovs.pixel(x, fileRow);
-              if (ch.z >= 0) a[ch.z] = hits ? float(depthSum / hits) : std::numeric_limits<float>::infinity();
-              if (ch.nx >= 0) {
-                const glm::dvec3 n = normalizeOrZero(normalSum);
-                a[ch.nx] = float(n.x);
-                a[ch.nx + 1] = float(n.y);
-                a[ch.nx + 2] = float(n.z);
-              }
-              if (ch.primid >= 0) a[ch.primid] = float(primid);
-              if (ch.coverage >= 0) a[ch.coverage] = float(double(hits) / double(spp));
-              if (ch.windowDepth >= 0) a[ch.windowDepth] = float(windowDepthSum / double(spp));
-            }
-          }
-        }
-      }
+      retraces += renderTile(pass, tileBounds(tile, tilesX, vp), scratch);
       if (progress) progress->advance();
     }
     shadowRays += scratch.shading.shadowRays - shadowBefore;
@@ -256,23 +217,10 @@ RenderOutput renderWith(const Scene& scene, const TraceOptions& o, const EmbreeS
   if (progress) progress->done();
 
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  // Re-traces past rejected triangle hits count as rays too.
-  const std::int64_t rays = std::int64_t(W) * H * spp + shadowRays.load() + retracedRays.load();
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "trace: %dx%d, spp %d, geometry %s, precision %s, %lld rays in %.3f s (%.2f Mrays/s)", W, H,
-                spp, es.usesExactSurfaces() || es.usesSubdivision() ? "exact" : "mesh",
-                o.precision == Precision::Float ? "float" : "double", static_cast<long long>(rays), seconds,
-                seconds > 0.0 ? double(rays) / seconds * 1e-6 : 0.0);
-  out.summary = buf;
-  if (es.usesSubdivision()) out.summary += ", subdivision level " + std::to_string(o.subdivisionLevel);
-  if (!scene.areaLights.empty()) {
-    std::snprintf(buf, sizeof buf, ", area tolerance %g", o.areaTolerance);
-    out.summary += buf;
-  }
-  if (unconverged.load() > 0)
-    out.summary += "; warning: " + std::to_string(unconverged.load()) +
-                   " samples stopped at the area-integration cap before reaching the tolerance";
+  const std::int64_t rays =
+      std::int64_t(vp.width) * vp.height * spp + shadowRays.load() + retracedRays.load();
+  RenderOutput out = film.takeOutput();
+  out.summary = traceSummary(scene, o, es, spp, rays, seconds, unconverged.load());
   return out;
 }
 

@@ -9,8 +9,10 @@
 //
 // Files: embree_scene.h (device, geometry, double hit decisions), exact_surfaces.h (sphere,
 // cylinder, torus, bilinear patch in double), shading.h (hit -> colour), shade_batch.h (a
-// batch of hits, vectorised), area_light.h (adaptive integration), render_loop.h + tracer.cpp
-// (tiles, threads, summary, inspect).
+// batch of hits, vectorised), area_light.h (adaptive integration), primary_rays.h (ray
+// generation), primary_hits.h (Embree streams, hits resolved in double), film.h (box filter and
+// AOV writes, by the rules src/core/image/aov_resolve.h shares with the rasterizer),
+// render_loop.h + tracer.cpp (tiles, threads, summary, inspect).
 //
 // Depth range: a sample sees a surface only at eye-plane depth t in [znear, zfar], decided in
 // double (GL's near and far clip planes for perspective). Precision::Float evaluates the
