@@ -87,6 +87,11 @@ TEST(mesh_broken, WrittenFiles) {
       {"bad_word.stl", "line 2", "'facett' where a 'facet' or 'endsolid' belongs"},
       {"huge.off", "line 3", "the file ends at vertex 1 of the 100000000 that line 2 declares"},
       {"bad_index.off", "line 6", "face 0: vertex index 7 >= 3 vertices"},
+      // assimp reads only one of two face elements: 2 faces come back of the 3 declared.
+      {"two_face_elements.ply", "", "returned 2 of the 3 faces of 3 or more vertices the file declares"},
+      {"faces_and_strips.ply", "header", "has both face and tristrips elements"},
+      {"strip_index.ply", "element tristrips 0 (line 13)",
+       "strip vertex index 3 is not one of the 3 vertices"},
   };
   const std::string ply =
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
@@ -115,6 +120,22 @@ TEST(mesh_broken, WrittenFiles) {
   writeMesh("bad_word.stl", "solid x\nfacett normal 0 0 1\n");
   writeMesh("huge.off", "OFF\n100000000 1 0\n0 0 0\n");
   writeMesh("bad_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  const std::string quad =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n";
+  writeMesh("two_face_elements.ply",
+            quad +
+                "element face 2\nproperty list uchar int vertex_indices\nelement face 1\n"
+                "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+                "3 0 1 2\n3 0 2 3\n3 1 2 3\n");
+  writeMesh("faces_and_strips.ply",
+            quad +
+                "element face 1\nproperty list uchar int vertex_indices\nelement tristrips 1\n"
+                "property list int int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+                "3 0 1 2\n4 0 1 3 2\n");
+  writeMesh("strip_index.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nelement tristrips 1\nproperty list int int vertex_indices\nend_header\n"
+            "0 0 0\n1 0 0\n0 1 0\n4 0 1 2 3\n");
   for (const Broken& c : cases) {
     SCOPED_TRACE(c.file);
     const std::string path = (tempDir("mesh-broken-tests") / c.file).string();

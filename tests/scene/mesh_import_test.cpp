@@ -256,6 +256,88 @@ TEST(mesh_import, StlPositionsByValueAsciiAndBinary) {
   }
 }
 
+// ---- PLY triangle strips (element tristrips, -1 restarts): decoded by shadelab ----
+
+// A ribbon of 12 vertices, 2k at (k, 1, 0) and 2k + 1 at (k, 0, 0), so that the strip
+// 0 1 2 3 ... winds counter-clockwise seen from +Z. Two strip lists: the first restarts after
+// one triangle (0 1 2 -1 2 3 4 5: after the restart, (2, 3, 4) is an even triangle again); the
+// second joins two runs with the usual zero-area stitch (7 7 8 8), whose four degenerate
+// triangles are dropped while still counting for the parity.
+const std::vector<std::vector<int>> kStripLists = {{0, 1, 2, -1, 2, 3, 4, 5},
+                                                   {4, 5, 6, 7, 7, 8, 8, 9, 10, 11}};
+// The triangles GL_TRIANGLE_STRIP draws from them, odd ones stored (t+1, t, t+2).
+const std::vector<std::uint32_t> kStripTriangles = {0, 1, 2, 2, 3, 4, 4,  3,  5, 4, 5,
+                                                    6, 6, 5, 7, 8, 9, 10, 10, 9, 11};
+// Which of them are odd in their run (their first vertex is corner 1).
+const std::vector<bool> kStripOdd = {false, false, true, false, true, false, true};
+
+glm::dvec3 ribbonVertex(int i) {
+  return {double(i / 2), i % 2 == 0 ? 1.0 : 0.0, 0.0};
+}
+
+std::string stripPlyHeader(const std::string& format, const std::string& countType) {
+  return "ply\nformat " + format +
+         " 1.0\nelement vertex 12\nproperty float x\nproperty float y\nproperty float z\n"
+         "element tristrips 2\nproperty list " +
+         countType + " int vertex_indices\nend_header\n";
+}
+
+std::string asciiStripPly() {
+  std::string f = stripPlyHeader("ascii", "int");
+  for (int i = 0; i < 12; ++i) {
+    const glm::dvec3 p = ribbonVertex(i);
+    f += std::to_string(int(p.x)) + " " + std::to_string(int(p.y)) + " 0\n";
+  }
+  for (const std::vector<int>& list : kStripLists) {
+    f += std::to_string(list.size());
+    for (int v : list) f += " " + std::to_string(v);
+    f += "\n";
+  }
+  return f;
+}
+
+std::string binaryStripPly(bool bigEndian) {
+  std::string f = stripPlyHeader(bigEndian ? "binary_big_endian" : "binary_little_endian", "uchar");
+  for (int i = 0; i < 12; ++i)
+    for (int a = 0; a < 3; ++a) f += floatBytes(float(ribbonVertex(i)[a]), bigEndian);
+  for (const std::vector<int>& list : kStripLists) {
+    f += intBytes(std::uint32_t(list.size()), 1, bigEndian);
+    for (int v : list) f += intBytes(std::uint32_t(v), 4, bigEndian);  // -1 as its 32 bits
+  }
+  return f;
+}
+
+TEST(mesh_import, PlyTriangleStripsAreDecodedWithGlWindingAndRestarts) {
+  const std::pair<const char*, std::string> files[] = {{"strips_ascii.ply", asciiStripPly()},
+                                                       {"strips_le.ply", binaryStripPly(false)},
+                                                       {"strips_be.ply", binaryStripPly(true)}};
+  std::vector<glm::dvec3> ribbon;
+  for (int i = 0; i < 12; ++i) ribbon.push_back(ribbonVertex(i));
+  for (const auto& [name, text] : files) {
+    SCOPED_TRACE(name);
+    const std::string path = writeMesh(name, text);
+    const std::vector<ImportedMesh> m = importMeshFile(path);
+    ASSERT_EQ(m.size(), 1u);
+    expectExactly(m[0].positions, ribbon);
+    EXPECT_EQ(m[0].indices, kStripTriangles);
+    // Every triangle keeps the strip's counter-clockwise orientation: facet normal +Z.
+    const Scene scene = loadScene(path);
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    ASSERT_EQ(scene.triangleCount(), 7u);
+    const glm::dvec3 plusZEye =
+        glm::normalize(transformVector(glm::inverse(scene.camera.worldFromEye), glm::dvec3(0.0, 0.0, 1.0)));
+    for (std::size_t t = 0; t < 7; ++t) expectNear(scene.meshes[0].facetNormalsEye[t], plusZEye);
+    // Flat shading: vertex t+2 (corner 2) last; vertex t (corner 0, or 1 when odd) first.
+    LoadOptions firstVertex;
+    firstVertex.adjustState = [](SceneState& s) { s.provokingVertex = ProvokingVertex::First; };
+    const Scene first = loadScene(path, firstVertex);
+    for (std::size_t t = 0; t < 7; ++t) {
+      EXPECT_EQ(scene.meshes[0].triangles[t].provoking, 2u) << "triangle " << t;
+      EXPECT_EQ(first.meshes[0].triangles[t].provoking, kStripOdd[t] ? 1u : 0u) << "triangle " << t;
+    }
+  }
+}
+
 TEST(mesh_import, ExtensionsAreCaseInsensitive) {
   EXPECT_TRUE(isMeshFilePath("a/B.OBJ"));
   EXPECT_TRUE(isMeshFilePath("x.Ply"));

@@ -1662,8 +1662,12 @@ Scene loadMeshScene(const std::string& path, const LoadOptions& options) {
     mesh.colors.reserve(in.colors.size());
     for (const glm::dvec4& c : in.colors) mesh.colors.push_back(baseColor * c);
     mesh.triangles.reserve(in.indices.size() / 3);
-    for (std::size_t i = 0; i + 2 < in.indices.size(); i += 3)
-      mesh.triangles.push_back({{in.indices[i], in.indices[i + 1], in.indices[i + 2]}, first ? 0u : 2u});
+    for (std::size_t i = 0; i + 2 < in.indices.size(); i += 3) {
+      // An independent triangle's last or first corner, or a strip triangle's (mesh_import.h).
+      const std::uint32_t provoking =
+          in.provokingCorners.empty() ? (first ? 0u : 2u) : in.provokingCorners[i / 3][first ? 1 : 0];
+      mesh.triangles.push_back({{in.indices[i], in.indices[i + 1], in.indices[i + 2]}, provoking});
+    }
     mesh.facetNormalsEye.reserve(mesh.triangles.size());
     for (const Triangle& t : mesh.triangles) {
       const glm::dvec3& a = mesh.positionsEye[t.v[0]];

@@ -96,9 +96,24 @@ std::vector<std::string> splitWhitespace(const std::string& line) {
   return out;
 }
 
+// What the structural walk of a file learned, for checking what assimp gives back.
+struct FileFacts {
+  // The faces of three or more vertices the file declares (OBJ `f` lines, PLY `face`
+  // elements, STL facets, OFF faces). assimp must return at least as many: some files (a PLY
+  // with two face elements, for one) come back with faces missing and no error.
+  std::uint64_t polygons = 0;
+  // PLY only: the file has an `element tristrips` with a vertex_indices list, which assimp
+  // does not read (it returns one wrong triangle); `strips` holds those lists one after the
+  // other, each restart and the end of each list written as -1.
+  bool hasStrips = false;
+  std::vector<std::int64_t> strips;
+  std::uint64_t plyVertices = 0;  // the vertex element's count
+};
+
 // ---- OBJ: every index in range and every number finite, by line, before assimp reads it ----
 
-void checkObj(const std::string& file, const std::string& text) {
+FileFacts checkObj(const std::string& file, const std::string& text) {
+  FileFacts facts;
   std::size_t counts[3] = {0, 0, 0};  // v, vt, vn defined so far
   static const char* kKinds[3] = {"vertex", "texture coordinate", "normal"};
   static const char* kLines[3] = {"v", "vt", "vn"};
@@ -144,6 +159,7 @@ void checkObj(const std::string& file, const std::string& text) {
     } else if (key == "vt") {
       ++counts[1];
     } else if (key == "f" || key == "l" || key == "p") {
+      if (key == "f" && tok.size() >= 4) ++facts.polygons;
       for (std::size_t k = 1; k < tok.size(); ++k) {
         // v, v/vt, v//vn or v/vt/vn
         std::vector<std::string> parts{""};
@@ -182,6 +198,7 @@ void checkObj(const std::string& file, const std::string& text) {
       }
     }
   }
+  return facts;
 }
 
 // ---- PLY: the header, and the body walked against it (ascii or binary) ----
@@ -241,11 +258,18 @@ double plyValue(const unsigned char* p, int size, bool isFloat, bool isSigned, b
   return double(u);
 }
 
+bool isIndexList(const PlyProperty& p) {
+  return p.countSize > 0 && (p.name == "vertex_indices" || p.name == "vertex_index");
+}
 bool isVertexIndexList(const PlyElement& e, const PlyProperty& p) {
-  return e.name == "face" && p.countSize > 0 && (p.name == "vertex_indices" || p.name == "vertex_index");
+  return e.name == "face" && isIndexList(p);
+}
+bool isStripList(const PlyElement& e, const PlyProperty& p) {
+  return e.name == "tristrips" && isIndexList(p);
 }
 
-void checkPly(const std::string& file, const std::string& text) {
+FileFacts checkPly(const std::string& file, const std::string& text) {
+  FileFacts facts;
   // The header: lines up to end_header.
   std::size_t pos = 0, lineNo = 0;
   std::vector<PlyElement> elements;
@@ -308,8 +332,11 @@ void checkPly(const std::string& file, const std::string& text) {
   if (!ended) throw InputError(file, "header", "has no 'end_header' line (truncated?)");
   if (format.empty()) throw InputError(file, "header", "has no 'format' line");
   std::uint64_t vertexCount = 0;
-  for (const PlyElement& e : elements)
+  for (const PlyElement& e : elements) {
     if (e.name == "vertex") vertexCount = e.count;
+    for (const PlyProperty& p : e.properties) facts.hasStrips = facts.hasStrips || isStripList(e, p);
+  }
+  facts.plyVertices = vertexCount;
 
   const auto elementLabel = [](const PlyElement& e, std::uint64_t i) {
     return "element " + e.name + " " + std::to_string(i);
@@ -325,6 +352,22 @@ void checkPly(const std::string& file, const std::string& text) {
       throw InputError(file, elementLabel(e, i) + (lineOfValue ? " (" + lineLabel(lineOfValue) + ")" : ""),
                        "vertex index " + std::to_string((long long)v) + " >= " + std::to_string(vertexCount) +
                            " vertices; every index must be below the vertex count");
+  };
+  // A strip's item: -1 restarts the strip (as does the all-ones value of an unsigned item
+  // type, the same bits); anything else is a vertex index.
+  const auto stripItem = [&](const PlyElement& e, std::uint64_t i, const PlyProperty& p, double v,
+                             std::size_t lineOfValue) {
+    const bool restart = v == -1.0 || (!p.isSigned && !p.isFloat && v == std::ldexp(1.0, 8 * p.size) - 1.0);
+    if (restart) {
+      facts.strips.push_back(-1);
+      return;
+    }
+    if (v < 0 || v >= double(vertexCount) || v != std::floor(v))
+      throw InputError(file, elementLabel(e, i) + (lineOfValue ? " (" + lineLabel(lineOfValue) + ")" : ""),
+                       "strip vertex index " + std::to_string((long long)v) + " is not one of the " +
+                           std::to_string(vertexCount) +
+                           " vertices; a strip lists vertex indices from 0, and -1 to restart it");
+    facts.strips.push_back(std::int64_t(v));
   };
 
   if (format == "ascii") {
@@ -358,6 +401,7 @@ void checkPly(const std::string& file, const std::string& text) {
             throw InputError(
                 file, elementLabel(e, k) + " (" + lineLabel(tokenLine) + ")",
                 "list count '" + token + "' of " + p.name + " must be a whole number from 0 to 1e6");
+          if (isVertexIndexList(e, p) && v >= 3) ++facts.polygons;
           for (std::uint64_t n = 0; n < std::uint64_t(v); ++n) {
             if (!next(token, tokenLine)) truncated(e, k, " inside its " + p.name + " list");
             double item = 0;
@@ -365,10 +409,12 @@ void checkPly(const std::string& file, const std::string& text) {
               throw InputError(file, elementLabel(e, k) + " (" + lineLabel(tokenLine) + ")",
                                "'" + token + "' is not a number (list " + p.name + ")");
             if (isVertexIndexList(e, p)) checkIndex(e, k, item, tokenLine);
+            if (isStripList(e, p)) stripItem(e, k, p, item, tokenLine);
           }
+          if (isStripList(e, p)) facts.strips.push_back(-1);
         }
     }
-    return;
+    return facts;
   }
 
   const bool big = format == "binary_big_endian";
@@ -397,20 +443,25 @@ void checkPly(const std::string& file, const std::string& text) {
         at += std::size_t(p.countSize);
         if (n < 0) throw InputError(file, elementLabel(e, k), "list " + p.name + " has a negative count");
         if (double(text.size() - at) < n * p.size) truncated(e, k, " inside its " + p.name + " list");
+        if (isVertexIndexList(e, p) && n >= 3) ++facts.polygons;
         for (std::uint64_t m = 0; m < std::uint64_t(n); ++m) {
           if (isVertexIndexList(e, p))
             checkIndex(e, k, plyValue(data + at, p.size, p.isFloat, p.isSigned, big), 0);
+          if (isStripList(e, p))
+            stripItem(e, k, p, plyValue(data + at, p.size, p.isFloat, p.isSigned, big), 0);
           at += std::size_t(p.size);
         }
+        if (isStripList(e, p)) facts.strips.push_back(-1);
       }
   }
+  return facts;
 }
 
 // ---- STL: which of the two encodings, and a binary one's size against its count ----
 
 // The ASCII grammar, token by token with lines: assimp's reader leaks its half-built mesh
 // when it gives up on a truncated file, so it only sees complete ones.
-void checkAsciiStl(const std::string& file, const std::string& text) {
+FileFacts checkAsciiStl(const std::string& file, const std::string& text) {
   std::size_t i = 0, line = 1;
   std::string token;
   const auto next = [&]() {
@@ -445,7 +496,7 @@ void checkAsciiStl(const std::string& file, const std::string& text) {
                        "facet " + std::to_string(facets) + ": '" + token + "' is not a finite number");
   };
   while (next()) {
-    if (token == "endsolid") return;
+    if (token == "endsolid") break;
     if (token != "facet")
       throw InputError(file, lineLabel(line), "'" + token + "' where a 'facet' or 'endsolid' belongs");
     expect("normal");
@@ -460,13 +511,20 @@ void checkAsciiStl(const std::string& file, const std::string& text) {
     expect("endfacet");
     ++facets;
   }
+  FileFacts facts;
+  facts.polygons = facets;
+  return facts;
 }
 
-void checkStl(const std::string& file, const std::string& bytes) {
+FileFacts checkStl(const std::string& file, const std::string& bytes) {
   if (bytes.size() >= 84) {
     std::uint32_t n = 0;
     std::memcpy(&n, bytes.data() + 80, 4);
-    if (84 + 50 * std::uint64_t(n) == bytes.size()) return;  // binary
+    if (84 + 50 * std::uint64_t(n) == bytes.size()) {  // binary
+      FileFacts facts;
+      facts.polygons = n;
+      return facts;
+    }
   }
   std::size_t i = 0;
   while (i < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[i]))) ++i;
@@ -493,7 +551,8 @@ void checkStl(const std::string& file, const std::string& bytes) {
 // assimp's OFF importer replaces an out-of-range vertex index by the last vertex without a
 // word, so the indices are checked here, with their lines.
 
-void checkOff(const std::string& file, const std::string& text) {
+FileFacts checkOff(const std::string& file, const std::string& text) {
+  FileFacts facts;
   std::size_t pos = 0, lineNo = 0;
   // The next line with content (comments after '#' removed), split; false at the end.
   const auto nextLine = [&](std::vector<std::string>& tok) {
@@ -552,7 +611,9 @@ void checkOff(const std::string& file, const std::string& text) {
                              " >= " + std::to_string(nv) +
                              " vertices; indices count from 0 and must be below the vertex count");
     }
+    if (n >= 3) ++facts.polygons;
   }
+  return facts;
 }
 
 // ---- after assimp ----
@@ -575,8 +636,9 @@ std::string meshLabel(const aiMesh& m, unsigned index) {
   return name.empty() ? "mesh " + std::to_string(index) : "mesh '" + name + "'";
 }
 
-// The raw scene: the file's faces, each index in range, every value finite.
-void checkRaw(const std::string& file, Format format, const aiScene& s) {
+// The raw scene: the file's faces, each index in range, every value finite. `faces` false
+// skips the faces, for a PLY whose strips replace what assimp made of them.
+void checkRaw(const std::string& file, Format format, const aiScene& s, bool faces) {
   // PLY and OFF keep the file's vertex and face order, so their messages can name it.
   const bool fileOrder = (format == Format::Ply || format == Format::Off) && s.mNumMeshes == 1;
   for (unsigned mi = 0; mi < s.mNumMeshes; ++mi) {
@@ -610,7 +672,7 @@ void checkRaw(const std::string& file, Format format, const aiScene& s) {
     }
     if (m->mNumFaces > 0 && !m->mFaces)
       throw InputError(file, label, "has faces but no face data; the file is malformed");
-    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+    for (unsigned f = 0; f < m->mNumFaces && faces; ++f) {
       const aiFace& face = m->mFaces[f];
       if (face.mNumIndices > 0 && !face.mIndices)
         throw InputError(file, faceWhere(f), "has no indices; the file is malformed");
@@ -625,12 +687,47 @@ void checkRaw(const std::string& file, Format format, const aiScene& s) {
   }
 }
 
+// Every face of three or more vertices assimp returned, over all its meshes.
+std::uint64_t polygonsOf(const aiScene& s) {
+  std::uint64_t n = 0;
+  for (unsigned mi = 0; mi < s.mNumMeshes; ++mi)
+    for (unsigned f = 0; f < s.mMeshes[mi]->mNumFaces; ++f) n += s.mMeshes[mi]->mFaces[f].mNumIndices >= 3;
+  return n;
+}
+
+// The triangles of GL_TRIANGLE_STRIP (GL 2.1 §2.6.1) for the PLY strips, into mesh.indices:
+// triangle t of a run takes its vertices t, t+1, t+2, and every odd one is stored
+// (t+1, t, t+2) so that all keep the orientation of the run's first triangle. A -1 (a
+// restart, or the end of a list) begins a new run, whose parity starts again at even.
+// Triangles that repeat a vertex (the zero-area stitches strip writers put between runs) are
+// dropped, their place still counted for the parity. Provoking vertices follow GL's table
+// 2.12 for strips: vertex t+2 (corner 2) last, vertex t (corner 0 even, 1 odd) first.
+void appendStripTriangles(const std::vector<std::int64_t>& strips, ImportedMesh& mesh) {
+  std::int64_t before = -1, last = -1;  // the run's two previous vertices
+  std::uint64_t inRun = 0;
+  for (const std::int64_t v : strips) {
+    if (v < 0) {
+      inRun = 0;
+      continue;
+    }
+    if (inRun >= 2 && before != last && last != v && before != v) {
+      const bool odd = (inRun - 2) % 2 == 1;
+      const auto a = std::uint32_t(before), b = std::uint32_t(last), c = std::uint32_t(v);
+      mesh.indices.insert(mesh.indices.end(), {odd ? b : a, odd ? a : b, c});
+      mesh.provokingCorners.push_back({2, std::uint8_t(odd ? 1 : 0)});
+    }
+    before = last;
+    last = v;
+    ++inRun;
+  }
+}
+
 struct NodeAt {
   const aiNode* node;
   glm::dmat4 worldFromNode;
 };
 
-ImportedFile flatten(const std::string& file, Format format, const aiScene& s) {
+ImportedFile flatten(const std::string& file, Format format, const aiScene& s, const FileFacts& facts) {
   ImportedFile out;
   std::size_t points = 0, lines = 0;
   if (!s.mRootNode) throw InputError(file, "", "assimp returned no node tree; the file is malformed");
@@ -655,7 +752,16 @@ ImportedFile flatten(const std::string& file, Format format, const aiScene& s) {
       const aiMesh& m = *s.mMeshes[mi];
       ImportedMesh mesh;
       mesh.name = meshLabel(m, mi);
-      for (unsigned f = 0; f < m.mNumFaces; ++f) {
+      if (facts.hasStrips) {
+        // The faces assimp made of the strips are wrong; the walk's own reading replaces them.
+        appendStripTriangles(facts.strips, mesh);
+        if (mirrored)
+          for (std::size_t t = 0; t < mesh.provokingCorners.size(); ++t) {
+            std::swap(mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]);
+            for (std::uint8_t& c : mesh.provokingCorners[t]) c = c == 0 ? 0 : std::uint8_t(3 - c);
+          }
+      }
+      for (unsigned f = 0; f < m.mNumFaces && !facts.hasStrips; ++f) {
         const aiFace& face = m.mFaces[f];
         if (face.mNumIndices == 1) ++points;
         if (face.mNumIndices == 2) ++lines;
@@ -739,12 +845,17 @@ ImportedFile importMeshFileWithWarnings(const std::string& path) {
     throw InputError(path, "",
                      std::string("holds a glTF scene, not ") + nameOf(*format) +
                          "; rename it .gltf (JSON) or .glb (binary)");
+  FileFacts facts;
   switch (*format) {
-    case Format::Obj: checkObj(path, bytes); break;
-    case Format::Ply: checkPly(path, bytes); break;
-    case Format::Stl: checkStl(path, bytes); break;
-    case Format::Off: checkOff(path, bytes); break;
+    case Format::Obj: facts = checkObj(path, bytes); break;
+    case Format::Ply: facts = checkPly(path, bytes); break;
+    case Format::Stl: facts = checkStl(path, bytes); break;
+    case Format::Off: facts = checkOff(path, bytes); break;
   }
+  if (facts.hasStrips && facts.polygons > 0)
+    throw InputError(path, "header",
+                     "has both face and tristrips elements; shadelab reads a PLY's triangles from one "
+                     "of them: write the strips' triangles as faces, or the faces as strips");
 
   // From memory, so assimp parses exactly the bytes checked above, and opens no other file
   // (an OBJ's mtllib is not read: materials come from the scene state).
@@ -766,8 +877,23 @@ ImportedFile importMeshFileWithWarnings(const std::string& path) {
                          (failure.empty() ? "no reason given" : failure) + "; check that it is a valid " +
                          nameOf(*format) + " file");
   }
-  checkRaw(path, *format, *scene);
-  return flatten(path, *format, *scene);
+  checkRaw(path, *format, *scene, !facts.hasStrips);
+  if (facts.hasStrips) {
+    // The strips index the file's vertex list, which assimp must have kept whole and in order.
+    if (scene->mNumMeshes != 1 || scene->mMeshes[0]->mNumVertices != facts.plyVertices)
+      throw InputError(path, "element vertex",
+                       "the PLY importer (assimp) returned " + std::to_string(scene->mNumMeshes) +
+                           " mesh(es), not the one mesh of " + std::to_string(facts.plyVertices) +
+                           " vertices the triangle strips index; write the strips' triangles as faces");
+  } else if (const std::uint64_t got = polygonsOf(*scene); got < facts.polygons) {
+    throw InputError(path, "",
+                     std::string("the ") + nameOf(*format) + " importer (assimp) returned " +
+                         std::to_string(got) + " of the " + std::to_string(facts.polygons) +
+                         " faces of 3 or more vertices the file declares; shadelab refuses rather than draw "
+                         "part of the mesh: rewrite the file with its faces in one element (PLY) or one "
+                         "list, or convert it with another tool");
+  }
+  return flatten(path, *format, *scene, facts);
 }
 
 std::vector<ImportedMesh> importMeshFile(const std::string& path) {

@@ -11,6 +11,9 @@
 //     the parser with counts it cannot satisfy;
 //   - after assimp: every face's indices in range, every value finite, at least one triangle;
 //     assimp's own failures (null scene, exceptions) become InputError;
+//   - decodes a PLY's `element tristrips` (vertex index lists, -1 restarts) itself as
+//     GL_TRIANGLE_STRIP triangles, since assimp reads them as one wrong triangle; and refuses
+//     a file when assimp returns fewer faces than the walk counted, rather than draw a part;
 //   - triangulates polygons as fans (v0, vi, vi+1), GL's GL_POLYGON and docs/SCENE_FORMAT.md
 //     §2.1's rule (not aiProcess_Triangulate: Debian's assimp has its assertions compiled in,
 //     and that step aborts on some malformed files), and drops points and lines with a warning;
@@ -26,6 +29,7 @@
 // nothing and prints nothing (assimp's logger is never created).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,6 +44,11 @@ struct ImportedMesh {
   std::vector<glm::dvec3> normals;     // world space; empty when the file has none
   std::vector<glm::dvec4> colors;      // RGBA in [0, 1] for 8-bit files; empty when none
   std::vector<std::uint32_t> indices;  // triangles, three per triangle, counter-clockwise front
+  // Per triangle, the corner (0 to 2) holding its provoking vertex (GL 2.1 §2.14.7, table 2.12)
+  // under the last-vertex rule and under the first-vertex rule. Empty when every triangle is an
+  // independent triangle (corners 2 and 0); set for PLY triangle strips, whose odd triangles
+  // are stored (t+1, t, t+2) to keep the strip's orientation.
+  std::vector<std::array<std::uint8_t, 2>> provokingCorners;
 };
 
 struct ImportedFile {
