@@ -3,9 +3,12 @@
 // path listed for it in tests/data/broken/EXPECTED.tsv (written by make_broken_corpus.py).
 // Each line there also names the section of docs/SCENE_FORMAT.md whose rule the file breaks;
 // that section must exist as a heading, so the corpus and the contract cannot drift apart.
+// A line whose fourth column is "warned" is a flaw the contract loads with a warning (it
+// changes no image): the file must load, and one warning must name the file and the path.
 // (Paths are built from SHADELAB_SOURCE_DIR.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -26,10 +29,11 @@ const std::filesystem::path kBroken =
 const std::filesystem::path kContract =
     std::filesystem::path(SHADELAB_SOURCE_DIR) / "docs" / "SCENE_FORMAT.md";
 
-// One line of EXPECTED.tsv: file, JSON path, section ("§2.1"). A line with only two columns
-// keeps an empty section, which SectionProblems reports.
+// One line of EXPECTED.tsv: file, JSON path, section ("§2.1"), and optionally "warned". A
+// line with only two columns keeps an empty section, which SectionProblems reports.
 struct ExpectedRow {
   std::string file, path, section;
+  bool warned = false;
 };
 
 std::vector<ExpectedRow> parseExpected(std::istream& in) {
@@ -44,7 +48,13 @@ std::vector<ExpectedRow> parseExpected(std::istream& in) {
     row.file = line.substr(0, tab);
     const auto tab2 = line.find('\t', tab + 1);
     row.path = line.substr(tab + 1, tab2 == std::string::npos ? std::string::npos : tab2 - tab - 1);
-    if (tab2 != std::string::npos) row.section = line.substr(tab2 + 1);
+    if (tab2 != std::string::npos) {
+      const auto tab3 = line.find('\t', tab2 + 1);
+      row.section = line.substr(tab2 + 1, tab3 == std::string::npos ? std::string::npos : tab3 - tab2 - 1);
+      const std::string outcome = tab3 == std::string::npos ? "" : line.substr(tab3 + 1);
+      // Anything but "warned" (a typo too) is read as a refusal, which such a file then fails.
+      row.warned = outcome == "warned";
+    }
     rows.push_back(row);
   }
   return rows;
@@ -55,9 +65,9 @@ std::vector<ExpectedRow> expectedRows() {
   return parseExpected(in);
 }
 
-std::map<std::string, std::string> expectedPaths() {
-  std::map<std::string, std::string> out;
-  for (const ExpectedRow& row : expectedRows()) out[row.file] = row.path;
+std::map<std::string, ExpectedRow> expectedByFile() {
+  std::map<std::string, ExpectedRow> out;
+  for (const ExpectedRow& row : expectedRows()) out[row.file] = row;
   return out;
 }
 
@@ -107,11 +117,11 @@ std::set<std::string> corpusFiles() {
 }
 
 TEST(scene_broken, CorpusIsLargeAndEveryFileHasAnExpectedPath) {
-  const auto expected = expectedPaths();
+  const auto expected = expectedByFile();
   const auto files = corpusFiles();
   EXPECT_GE(files.size(), 30u);
   for (const auto& f : files) EXPECT_TRUE(expected.count(f)) << f << " has no line in EXPECTED.tsv";
-  for (const auto& [f, path] : expected) EXPECT_TRUE(files.count(f)) << f << " is listed but missing";
+  for (const auto& [f, row] : expected) EXPECT_TRUE(files.count(f)) << f << " is listed but missing";
 }
 
 TEST(scene_broken, EveryFileNamesASectionOfTheContract) {
@@ -139,12 +149,17 @@ TEST(scene_broken, SectionCheckReportsMissingAndUnknownSections) {
       "two_columns.gltf\tasset\n"
       "empty.gltf\tasset\t\n"
       "no_sign.gltf\tasset\t2.1\n"
-      "unknown.gltf\tasset\t§7\n");
-  const std::vector<ExpectedRow> rows = parseExpected(tsv);
-  ASSERT_EQ(rows.size(), 5u);
+      "unknown.gltf\tasset\t§7\n"
+      "warned.gltf\taccessors[7]\t§2\twarned\n");
+  std::vector<ExpectedRow> rows = parseExpected(tsv);
+  ASSERT_EQ(rows.size(), 6u);
   EXPECT_EQ(rows[0].path, "asset");
+  EXPECT_FALSE(rows[0].warned);
   EXPECT_EQ(rows[1].path, "asset");
   EXPECT_EQ(rows[1].section, "");
+  EXPECT_EQ(rows[5].section, "§2");
+  EXPECT_TRUE(rows[5].warned);
+  rows.pop_back();
   const std::vector<std::string> problems = sectionProblems(rows, headings);
   ASSERT_EQ(problems.size(), 4u);
   EXPECT_NE(problems[0].find("two_columns.gltf"), std::string::npos);
@@ -156,10 +171,19 @@ TEST(scene_broken, SectionCheckReportsMissingAndUnknownSections) {
 class BrokenFile : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BrokenFile, IsRefusedNamingFileAndJsonPath) {
-  const auto expected = expectedPaths();
+  const auto expected = expectedByFile();
   const std::string name = GetParam();
   ASSERT_TRUE(expected.count(name));
   const std::string path = (kBroken / name).string();
+  const ExpectedRow& row = expected.at(name);
+  if (row.warned) {
+    const Scene scene = loadScene(path);
+    const std::string prefix = path + ": " + row.path;
+    EXPECT_TRUE(std::any_of(scene.warnings.begin(), scene.warnings.end(),
+                            [&](const std::string& w) { return w.rfind(prefix, 0) == 0; }))
+        << name << ": no warning starts with '" << prefix << "'";
+    return;
+  }
   try {
     (void)loadScene(path);
     ADD_FAILURE() << name << " loaded without an error";
@@ -168,8 +192,8 @@ TEST_P(BrokenFile, IsRefusedNamingFileAndJsonPath) {
     EXPECT_NE(msg.find(path), std::string::npos) << msg;
     EXPECT_EQ(e.file(), path);
     // The path is the error's own `where` (or starts it), not just somewhere in the text.
-    EXPECT_EQ(e.where().rfind(expected.at(name), 0), 0u)
-        << name << ": expected the path '" << expected.at(name) << "', got '" << e.where() << "' in: " << msg;
+    EXPECT_EQ(e.where().rfind(row.path, 0), 0u)
+        << name << ": expected the path '" << row.path << "', got '" << e.where() << "' in: " << msg;
     EXPECT_FALSE(e.problem().empty());
   }
 }

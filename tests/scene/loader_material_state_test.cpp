@@ -62,6 +62,27 @@ TEST(scene_material, PlainGltfMapsBaseColorAndEmission) {
   EXPECT_EQ(gl.front.shininess, 0.0);
 }
 
+// KHR_materials_emissive_strength multiplies a plain material's emissiveFactor (the file
+// may list it in extensionsRequired); a fixed-function material takes its emission from its
+// own extension, so there the strength is unused, with a warning.
+TEST(scene_material, EmissiveStrengthScalesThePlainEmission) {
+  GltfBuilder b;
+  const Json strength = {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}};
+  const int plain = b.addMaterial({{"emissiveFactor", {0.5, 0.25, 0.0}}, {"extensions", strength}});
+  Json ff = strength;
+  ff[kFF] = {{"emission", {0.1, 0.2, 0.3, 1.0}}};
+  const int fixed = b.addMaterial({{"emissiveFactor", {0.5, 0.25, 0.0}}, {"extensions", ff}});
+  b.doc["extensionsRequired"] = {"KHR_materials_emissive_strength"};
+  const Scene s = loadWithMaterials(b, {plain, fixed}, false, "mat_emissive_strength.gltf");
+  for (const MaterialFace* f : {&s.materials.at(0).front, &s.materials.at(0).back})
+    expectNear(f->emission, {2.0, 1.0, 0.0, 1.0});
+  expectNear(s.materials.at(1).front.emission, {0.1, 0.2, 0.3, 1.0});
+  EXPECT_EQ(countWarnings(
+                s, "materials[1].extensions.KHR_materials_emissive_strength.emissiveStrength is not used"),
+            1);
+  EXPECT_EQ(countWarnings(s, "materials[0].extensions.KHR_materials_emissive_strength"), 0);
+}
+
 TEST(scene_material, ExtensionFrontBackShorthandAndGlDefaults) {
   GltfBuilder b;
   const int both = b.addMaterial({{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.5, 0.5, 1}}}},
@@ -261,6 +282,43 @@ TEST(scene_polygons, FanTrianglesBecomePolygonsWithFirstVertexProvoking) {
   EXPECT_EQ(m.triangles[2].v[1], 3u);
   EXPECT_EQ(m.triangles[2].v[2], 4u);
   EXPECT_TRUE(featuresOf(s).has(kFeaturePolygons));
+}
+
+// The polygons extension takes counts of any unsigned integer width (§2.1), not only 32 bits.
+TEST(scene_polygons, CountsOfEveryUnsignedWidthGiveTheSamePolygons) {
+  for (const int width : {8, 16, 32}) {
+    SCOPED_TRACE(width);
+    GltfBuilder b;
+    addIdentityCamera(b);
+    const int pos = b.addVec3({0, 0, -2, 2, 0, -2, 2, 2, -2, 0, 2, -2, 5, 0, -2, 6, 0, -2, 5, 1, -2});
+    const int ind = b.addIndices({0, 1, 2, 0, 2, 3, 4, 5, 6});
+    const int counts =
+        width == 8 ? b.addIndices8({4, 3}) : (width == 16 ? b.addIndices({4, 3}) : b.addIndices32({4, 3}));
+    b.addNode({{"mesh", b.addMesh(Json::array({{{"attributes", {{"POSITION", pos}}},
+                                                {"indices", ind},
+                                                {"extensions", {{kFF, {{"polygons", counts}}}}}}}))}});
+    const Scene s = load(b, "polygon_counts_" + std::to_string(width) + ".gltf");
+    const Mesh& m = s.meshes.at(0);
+    ASSERT_EQ(m.polygons.size(), 2u);
+    EXPECT_EQ(m.polygons[0].count, 4u);
+    EXPECT_EQ(m.polygons[1].count, 3u);
+  }
+  // Counts are whole numbers: a normalized accessor (4 read as 4 / 255) is refused as such.
+  GltfBuilder b;
+  addIdentityCamera(b);
+  const int pos = b.addVec3({0, 0, -2, 2, 0, -2, 2, 2, -2, 0, 2, -2});
+  const int ind = b.addIndices({0, 1, 2, 0, 2, 3});
+  const std::uint8_t four = 4;
+  const int counts = b.addAccessor(b.addView(&four, 1), 5121, 1, "SCALAR", true);
+  b.addNode({{"mesh", b.addMesh(Json::array({{{"attributes", {{"POSITION", pos}}},
+                                              {"indices", ind},
+                                              {"extensions", {{kFF, {{"polygons", counts}}}}}}}))}});
+  const InputError e = loadError(b, "polygon_counts_normalized.gltf");
+  EXPECT_EQ(e.where(), "meshes[0].primitives[0].extensions.SHADELAB_fixed_function.polygons");
+  EXPECT_NE(e.problem().find("SCALAR of normalized unsigned byte; polygons must be a SCALAR accessor of "
+                             "unsigned byte, unsigned short or unsigned int (not normalized)"),
+            std::string::npos)
+      << e.what();
 }
 
 TEST(scene_polygons, ConsecutiveVertexListsAreAcceptedToo) {

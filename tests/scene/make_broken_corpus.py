@@ -4,6 +4,8 @@
 Each broken file is the valid base scene (tests/data/scenes/base_everything.gltf) with ONE
 contract rule broken; EXPECTED.tsv beside them names, per file, the JSON path the loader's
 InputError must cite and the section of docs/SCENE_FORMAT.md whose rule the file breaks.
+A fourth column "warned" marks a file the contract loads with a warning instead (a flaw that
+changes no image, such as NaN in a mesh no node draws): the warning must name that path.
 loader_broken_test.cpp loads every file, checks that message, and checks that every section
 named exists as a heading of docs/SCENE_FORMAT.md.
 
@@ -162,20 +164,20 @@ def main():
     def section(s):
         current["section"] = s
 
-    def text(name, content, path):
+    def text(name, content, path, outcome=None):
         assert current["section"], "call section() before writing " + name
         with open(os.path.join(BROKEN, name), "wb") as f:
             f.write(content if isinstance(content, bytes) else content.encode())
-        expected.append((name, path, current["section"]))
+        expected.append((name, path, current["section"], outcome))
 
-    def mutate(name, path, edit=None, edit_data=None, byte_length=None):
+    def mutate(name, path, edit=None, edit_data=None, byte_length=None, outcome=None):
         d = copy.deepcopy(doc)
         b = bytearray(data)
         if edit:
             edit(d)
         if edit_data:
             edit_data(b)
-        text(name, json.dumps(with_buffer(d, b, byte_length), indent=1), path)
+        text(name, json.dumps(with_buffer(d, b, byte_length), indent=1), path, outcome)
 
     def setp(d, path, value):
         """Sets d[path] for a path like 'nodes[1].extensions.X.surface.radius'; None deletes."""
@@ -288,6 +290,17 @@ def main():
     mutate("triangles_count_not_multiple_of_3.gltf", P0 + ".indices", setter("accessors[3].count", 5))
     mutate("mesh_without_primitives.gltf", "meshes[1].primitives", setter("meshes[1].primitives", []))
 
+    # A third mesh that no node draws, its POSITION (a new accessor 7 after the buffer's end)
+    # holding a NaN: the Khronos validator reports it, the image does not change: a warning.
+    def undrawn_mesh(d):
+        d["bufferViews"].append({"buffer": 0, "byteOffset": len(data), "byteLength": 36})
+        d["accessors"].append({"bufferView": len(d["bufferViews"]) - 1, "componentType": 5126, "count": 3,
+                               "type": "VEC3"})
+        d["meshes"].append({"name": "Undrawn", "primitives": [{"attributes": {"POSITION": 7}}]})
+    def undrawn_nan(b):
+        b += struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, float("nan"), 0)
+    mutate("undrawn_mesh_position_nan.gltf", "accessors[7]", undrawn_mesh, undrawn_nan, outcome="warned")
+
     # -- polygons --
     section("§2.1")
     def poly_positions(coords):
@@ -309,6 +322,9 @@ def main():
     e, dd = poly_counts([5], 1)
     mutate("polygon_counts_do_not_sum.gltf", POLY, e, dd)
     mutate("polygon_accessor_float.gltf", POLY, setter("meshes[0].primitives[1].extensions." + FF + ".polygons", 0))
+    # Counts are plain unsigned integers: a normalized unsigned byte would read 4 as 4 / 255.
+    mutate("polygon_counts_normalized.gltf", POLY,
+           lambda d: d["accessors"][6].update({"componentType": 5121, "normalized": True}))
 
     # -- surfaces and area lights --
     section("§2.2")
@@ -346,6 +362,11 @@ def main():
            setter("extensions.KHR_lights_punctual.lights[1].spot", None))
     mutate("light_outer_cone_too_wide.gltf", "extensions.KHR_lights_punctual.lights[1].spot.outerConeAngle",
            setter("extensions.KHR_lights_punctual.lights[1].spot.outerConeAngle", 2.0))
+    # KHR_lights_punctual: innerConeAngle < outerConeAngle (the base's outer cone is 0.5).
+    mutate("light_inner_cone_equals_outer.gltf", "extensions.KHR_lights_punctual.lights[1].spot.innerConeAngle",
+           setter("extensions.KHR_lights_punctual.lights[1].spot.innerConeAngle", 0.5))
+    mutate("light_outer_cone_zero.gltf", "extensions.KHR_lights_punctual.lights[1].spot.outerConeAngle",
+           setter("extensions.KHR_lights_punctual.lights[1].spot.outerConeAngle", 0))
 
     # -- materials --
     section("§3")
@@ -354,6 +375,23 @@ def main():
     mutate("material_shininess_too_big.gltf", M + ".shininess", setter(M + ".shininess", 1e7))
     mutate("material_diffuse_three_values.gltf", M + ".back.diffuse", setter(M + ".back.diffuse", [0, 0, 1]))
     mutate("material_front_not_object.gltf", M + ".front", setter(M + ".front", [1, 2]))
+    # glTF's material schema bounds both factors to [0, 1] (materials[1] is the plain one).
+    mutate("material_base_color_above_one.gltf", "materials[1].pbrMetallicRoughness.baseColorFactor[0]",
+           setter("materials[1].pbrMetallicRoughness.baseColorFactor", [1.5, 0.5, 0.5, 1]))
+    mutate("material_emissive_negative.gltf", "materials[1].emissiveFactor[2]",
+           setter("materials[1].emissiveFactor", [0.5, 0.5, -0.25]))
+    ES = "KHR_materials_emissive_strength"
+    def emissive_strength(value):
+        def f(d):
+            d["extensionsUsed"].append(ES)
+            d["extensionsRequired"] = [ES]
+            d["materials"][1]["emissiveFactor"] = [1, 0.5, 0]
+            d["materials"][1]["extensions"] = {ES: {"emissiveStrength": value}}
+        return f
+    mutate("material_emissive_strength_negative.gltf", "materials[1].extensions." + ES + ".emissiveStrength",
+           emissive_strength(-2))
+    mutate("material_emissive_strength_string.gltf", "materials[1].extensions." + ES + ".emissiveStrength",
+           emissive_strength("bright"))
 
     # -- root state --
     section("§5")
@@ -437,8 +475,8 @@ def main():
     with open(os.path.join(BROKEN, "EXPECTED.tsv"), "w", encoding="utf-8", newline="\n") as f:
         f.write("# file\tJSON path the InputError must name\tsection of docs/SCENE_FORMAT.md the file "
                 "breaks (written by tests/scene/make_broken_corpus.py)\n")
-        for name, path, sec in expected:
-            f.write("%s\t%s\t%s\n" % (name, path, sec))
+        for name, path, sec, outcome in expected:
+            f.write("%s\t%s\t%s%s\n" % (name, path, sec, "\t" + outcome if outcome else ""))
     print("wrote %d broken files" % len(expected))
 
 

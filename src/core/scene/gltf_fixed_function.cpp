@@ -49,6 +49,20 @@ void readGlLightKeys(const JsonNode& o, Light& l) {
   }
 }
 
+// A colour factor of glTF's material schema, whose components it bounds to [0, 1].
+template <class Vec>
+Vec unitFactor(const JsonNode& node, const Vec& fallback) {
+  Vec v = fallback;
+  if constexpr (Vec::length() == 4)
+    v = node.vec4Or(fallback);
+  else
+    v = node.vec3Or(fallback);
+  for (int i = 0; i < Vec::length(); ++i)
+    if (!(v[i] >= 0.0 && v[i] <= 1.0))
+      node[std::size_t(i)].numberIn(0.0, 1.0, "in [0, 1] (the glTF 2.0 material schema's bounds)");
+  return v;
+}
+
 }  // namespace
 
 MaterialInfo readMaterial(const JsonNode& m, std::vector<std::string>& warnings) {
@@ -59,8 +73,15 @@ MaterialInfo readMaterial(const JsonNode& m, std::vector<std::string>& warnings)
   mat.doubleSided = m["doubleSided"].booleanOr(false);
   const JsonNode pbr = m["pbrMetallicRoughness"];
   pbr.expectObjectIfPresent();
-  info.baseColorFactor = pbr["baseColorFactor"].vec4Or(glm::dvec4(1.0));
-  const glm::dvec3 emissive = m["emissiveFactor"].vec3Or(glm::dvec3(0.0));
+  info.baseColorFactor = unitFactor(pbr["baseColorFactor"], glm::dvec4(1.0));
+  const glm::dvec3 emissiveFactor = unitFactor(m["emissiveFactor"], glm::dvec3(0.0));
+  // KHR_materials_emissive_strength scales the emissive factor past glTF's [0, 1] bound.
+  const JsonNode strengthExt = m["extensions"][kEmissiveStrengthExtension];
+  strengthExt.expectObjectIfPresent();
+  const JsonNode strength = strengthExt["emissiveStrength"];
+  const glm::dvec3 emissive =
+      emissiveFactor *
+      (strength.present() ? strength.numberIn(0.0, 1e300, ">= 0 (KHR_materials_emissive_strength)") : 1.0);
   info.usesTextures = pbr.has("baseColorTexture") || pbr.has("metallicRoughnessTexture") ||
                       m.has("normalTexture") || m.has("occlusionTexture") || m.has("emissiveTexture");
 
@@ -79,6 +100,10 @@ MaterialInfo readMaterial(const JsonNode& m, std::vector<std::string>& warnings)
   }
   ext.expectObject();
   ext.warnUnknownKeys({"front", "back", "ambient", "diffuse", "specular", "emission", "shininess"}, warnings);
+  if (strength.present())
+    warnings.push_back(strength.file() + ": " + strength.path() +
+                       " is not used: a material with the SHADELAB_fixed_function extension takes its "
+                       "emission from the extension");
   mat.hasExtension = true;
   // GL defaults, then the keys meaning both faces, then the front's own; the back starts from
   // the resolved front (§3: keys absent from back come from front).
@@ -119,10 +144,20 @@ PunctualLightInfo readPunctualLight(const JsonNode& o, std::vector<std::string>&
           "missing; KHR_lights_punctual requires a spot object on a spot light (write "
           "\"spot\": {} for the default cone of pi/4)");
     spot.expectObject();
-    if (spot["innerConeAngle"].present())
-      spot["innerConeAngle"].numberIn(0.0, kPi / 2, "in [0, pi/2] radians");
-    if (spot["outerConeAngle"].present())
-      outerConeDegrees = spot["outerConeAngle"].numberIn(0.0, kPi / 2, "in [0, pi/2] radians") * 180.0 / kPi;
+    const JsonNode inner = spot["innerConeAngle"], outer = spot["outerConeAngle"];
+    const double innerRadians = inner.present() ? inner.numberIn(0.0, kPi / 2, "in [0, pi/2] radians") : 0.0;
+    const double outerRadians =
+        outer.present() ? outer.numberIn(0.0, kPi / 2, "in [0, pi/2] radians") : kPi / 4;
+    // KHR_lights_punctual: 0 <= innerConeAngle < outerConeAngle <= pi/2.
+    if (!(innerRadians < outerRadians)) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "is %.9g, not below outerConeAngle %.9g%s", innerRadians, outerRadians,
+                    outer.present() ? "" : " (its default, pi/4)");
+      (inner.present() ? inner : outer)
+          .fail(std::string(inner.present() ? buf : "is 0, but innerConeAngle (0) must be below it") +
+                "; KHR_lights_punctual requires 0 <= innerConeAngle < outerConeAngle <= pi/2");
+    }
+    outerConeDegrees = outerRadians * 180.0 / kPi;
   }
 
   const JsonNode ext = o["extensions"][kExtension];

@@ -4,7 +4,9 @@
 // These readers see one JSON object each and know nothing of nodes or eye space: the loader
 // (gltf_loader.cpp) places lights and area lights, and decides which material a primitive uses.
 //
-// What this does not do: read textures (the caller warns once), KHR_materials_* extensions.
+// Of the KHR_materials_* extensions it reads only KHR_materials_emissive_strength (a factor on
+// a plain material's emission). What this does not do: read textures (the caller warns once),
+// the other KHR_materials_* extensions.
 #pragma once
 
 #include <string>
@@ -17,6 +19,7 @@ namespace shadelab::gltf {
 
 inline constexpr const char* kExtension = "SHADELAB_fixed_function";
 inline constexpr const char* kLightsExtension = "KHR_lights_punctual";
+inline constexpr const char* kEmissiveStrengthExtension = "KHR_materials_emissive_strength";
 
 // A glTF material resolved for both faces, plus its baseColorFactor (which scales COLOR_0).
 struct MaterialInfo {

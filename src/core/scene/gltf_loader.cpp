@@ -494,6 +494,7 @@ class Loader {
                        "the scene has no node with a mesh, so there is nothing to render; add a "
                        "mesh node to the scene's node tree");
     decodeAll();
+    warnNonFiniteInUndrawnMeshes();
     // Every accessor is decoded: the buffers' bytes are no longer needed.
     bufferBytes_.clear();
     model_ = tinygltf::Model();
@@ -608,7 +609,7 @@ class Loader {
     for (std::size_t i = 0, n = required.arraySizeIfPresent(); i < n; ++i) {
       const std::string e = required[i].string();
       if (e != gltf::kLightsExtension && e != gltf::kExtension && e != "KHR_texture_transform" &&
-          e != "KHR_materials_emissive_strength")
+          e != gltf::kEmissiveStrengthExtension)
         required[i].fail("\"" + e + "\" is required by the file but shadelab does not support it");
     }
     if (root()["textures"].arraySizeIfPresent() > 0 || root()["images"].arraySizeIfPresent() > 0)
@@ -1003,7 +1004,8 @@ class Loader {
             const gltf::AccessorInfo& a = layout_.accessors[polys.index(accessorCount, "accessors")];
             if (a.typeName != "SCALAR" || !a.isUnsignedInteger() || a.normalized)
               polys.fail(a.path + " is " + a.describe() +
-                         "; polygons must be a SCALAR unsigned-int accessor of vertex counts");
+                         "; polygons must be a SCALAR accessor of unsigned byte, unsigned short or "
+                         "unsigned int (not normalized) holding the vertex counts");
             if (mode.present() && mode.unsignedInteger(1000) != 4)
               polys.fail(
                   "the polygons extension needs mode 4 (TRIANGLES): the primitive's "
@@ -1096,6 +1098,49 @@ class Loader {
       if (!prims.empty()) continue;
       const std::size_t np = meshes[inst.mesh]["primitives"].arraySizeIfPresent();
       for (std::size_t p = 0; p < np; ++p) prims.push_back(decodePrimitive(inst.mesh, p));
+    }
+  }
+
+  // The Khronos glTF validator reports a non-finite float in any accessor. Those of the drawn
+  // meshes are refused where they are decoded; those of meshes no drawn node uses change no
+  // image, so they are a warning (one per accessor) naming the accessor, not a refusal.
+  void warnNonFiniteInUndrawnMeshes() {
+    const JsonNode meshes = root()["meshes"];
+    std::vector<bool> seen(layout_.accessors.size(), false);
+    const auto attributesOf = [&](std::size_t m, auto&& visit) {
+      for (std::size_t p = 0, np = meshes[m]["primitives"].arraySizeIfPresent(); p < np; ++p) {
+        const JsonNode attrs = meshes[m]["primitives"][p]["attributes"];
+        for (auto it = attrs.raw()->begin(); it != attrs.raw()->end(); ++it) visit(attrs[it.key()]);
+      }
+    };
+    // A drawn mesh's accessors are proved finite (or were refused) already.
+    for (std::size_t m = 0; m < local_.size(); ++m)
+      if (!local_[m].empty())
+        attributesOf(m, [&](const JsonNode& ref) { seen[ref.index(seen.size(), "accessors")] = true; });
+    for (std::size_t m = 0; m < local_.size(); ++m) {
+      if (!local_[m].empty()) continue;
+      attributesOf(m, [&](const JsonNode& ref) {
+        const std::size_t a = ref.index(seen.size(), "accessors");
+        if (seen[a] || !layout_.accessors[a].isFloat()) return;
+        seen[a] = true;
+        const std::string& path = layout_.accessors[a].path;
+        const std::string notDrawn = " (" + ref.path() + ", a mesh no node of the scene draws)";
+        std::vector<double> values;
+        try {
+          values = gltf::decodeAccessor(layout_, bufferBytes_, a, file_, ref.path());
+        } catch (const InputError& e) {
+          warn(file_ + ": " + path + notDrawn + " cannot be decoded: " + e.problem());
+          return;
+        }
+        const std::size_t components = std::size_t(std::max(layout_.accessors[a].components, 1));
+        for (std::size_t i = 0; i < values.size(); ++i)
+          if (!std::isfinite(values[i])) {
+            warn(file_ + ": " + path + notDrawn + ": element " + std::to_string(i / components) +
+                 " is not finite (NaN or infinity); glTF requires finite values and other tools refuse "
+                 "the file: fix the data or remove the mesh");
+            return;
+          }
+      });
     }
   }
 
