@@ -11,7 +11,8 @@ add_library(shadelab_core STATIC
   image/image.cpp image/image_io.cpp image/aov.cpp image/png_writer.cpp image/exr_writer.cpp
   image/png_reader.cpp image/exr_reader.cpp
   image/oiio_module_loader.cpp
-  scene/scene.cpp scene/gltf_loader.cpp scene/gltf_json.cpp
+  scene/scene.cpp scene/gltf_loader.cpp scene/gltf_container.cpp scene/gltf_validate.cpp
+  scene/gltf_decode.cpp scene/gltf_assemble.cpp scene/mesh_scene.cpp scene/gltf_json.cpp
   scene/gltf_accessor.cpp scene/gltf_fixed_function.cpp scene/gltf_polygon.cpp
   scene/retessellate.cpp scene/scene_lint.cpp scene/float_precision.cpp scene/mesh_import.cpp
   scene/caselist.cpp

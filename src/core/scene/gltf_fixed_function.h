@@ -2,7 +2,7 @@
 // into the render-ready types with every default of docs/SCENE_FORMAT.md §3 to §5 applied.
 //
 // These readers see one JSON object each and know nothing of nodes or eye space: the loader
-// (gltf_loader.cpp) places lights and area lights, and decides which material a primitive uses.
+// (gltf_assemble.cpp) places lights and area lights, and decides which material a primitive uses.
 //
 // Of the KHR_materials_* extensions it reads only KHR_materials_emissive_strength (a factor on
 // a plain material's emission). What this does not do: read textures (the caller warns once),

@@ -6,7 +6,8 @@
 // whose `...Or(default)` reads return the default; reading a required value from an absent
 // node fails with "missing".
 //
-// What this does not do: know anything about glTF semantics (gltf_loader.cpp does), or
+// What this does not do: know anything about glTF semantics (the loader's files do:
+// gltf_loader_state.h), or
 // recurse over arbitrary JSON (depth is bounded when the document is parsed).
 #pragma once
 

@@ -29,6 +29,11 @@
 //
 // What it does not do: textures, animation, skins, morph targets (ignored with a warning where
 // the file has them), KHR_mesh_quantization, Draco, meshopt (refused when required).
+//
+// The steps live by concept, one file each (gltf_loader_state.h lists them): the bytes
+// (gltf_container.cpp), the JSON alone (gltf_validate.cpp), the accessors (gltf_decode.cpp),
+// eye space (gltf_assemble.cpp), the mesh-file path (mesh_scene.cpp); gltf_loader.cpp orders
+// them.
 #pragma once
 
 #include <functional>
