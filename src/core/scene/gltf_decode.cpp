@@ -17,6 +17,36 @@
 
 namespace shadelab::gltf {
 
+namespace {
+
+// The triangles of mode 4, 5 or 6 over the element sequence, wound as GL draws them
+// (GL 2.1 §2.6.1: a strip's odd triangles turned round). GL 2.1 table 2.12: the last vertex of
+// each triangle (i + 2 of strips and fans), or with provokingVertex "first": the first of an
+// independent triangle, vertex i of a strip, vertex i + 1 of a fan. `provoking` is the corner
+// of v[] that holds it.
+std::vector<Triangle> trianglesOf(int mode, const std::vector<std::uint32_t>& seq, bool first) {
+  const std::size_t n = seq.size();
+  std::vector<Triangle> out;
+  out.reserve(mode == 4 ? n / 3 : n - 2);
+  if (mode == 4) {
+    for (std::size_t i = 0; i + 2 < n; i += 3)
+      out.push_back({{seq[i], seq[i + 1], seq[i + 2]}, first ? 0u : 2u});
+  } else if (mode == 5) {
+    for (std::size_t i = 0; i + 2 < n; ++i) {
+      if (i % 2 == 0)
+        out.push_back({{seq[i], seq[i + 1], seq[i + 2]}, first ? 0u : 2u});
+      else
+        out.push_back({{seq[i + 1], seq[i], seq[i + 2]}, first ? 1u : 2u});
+    }
+  } else {
+    for (std::size_t i = 0; i + 2 < n; ++i)
+      out.push_back({{seq[0], seq[i + 1], seq[i + 2]}, first ? 1u : 2u});
+  }
+  return out;
+}
+
+}  // namespace
+
 void Loader::decodeAll() {
   const JsonNode meshes = root()["meshes"];
   local_.resize(meshes.arraySizeIfPresent());
@@ -101,6 +131,24 @@ void Loader::requireFinite(const std::vector<double>& values, std::size_t compon
   requireFinite(values.data(), values.size(), components, ref);
 }
 
+// The element sequence of a primitive: its indices, each checked below the vertex count, or
+// without indices the vertices in order.
+std::vector<std::uint32_t> Loader::elementSequence(const JsonNode& ind, std::size_t vertexCount) {
+  std::vector<std::uint32_t> seq;
+  if (ind.present()) {
+    seq = gltf::decodeUnsigned(layout_, bufferBytes_, ind.index(layout_.accessors.size(), "accessors"), file_,
+                               ind.path());
+    for (std::size_t i = 0; i < seq.size(); ++i)
+      if (!(seq[i] < vertexCount))
+        ind.fail("index " + std::to_string(i) + " is " + std::to_string(seq[i]) + ", past the " +
+                 std::to_string(vertexCount) + " vertices of POSITION");
+  } else {
+    seq.resize(vertexCount);
+    for (std::size_t i = 0; i < vertexCount; ++i) seq[i] = std::uint32_t(i);
+  }
+  return seq;
+}
+
 LocalPrimitive Loader::decodePrimitive(std::size_t m, std::size_t p) {
   const JsonNode prim = root()["meshes"][m]["primitives"][p];
   const JsonNode attrs = prim["attributes"];
@@ -124,8 +172,6 @@ LocalPrimitive Loader::decodePrimitive(std::size_t m, std::size_t p) {
     }
   }
 
-  // The element sequence: indices, or the vertices in order.
-  std::vector<std::uint32_t> seq;
   const JsonNode ind = prim["indices"];
   const JsonNode countRef = ind.present() ? ind : attrs["POSITION"];
   const int mode = prim["mode"].present() ? int(prim["mode"].unsignedInteger(1000)) : 4;
@@ -152,17 +198,7 @@ LocalPrimitive Loader::decodePrimitive(std::size_t m, std::size_t p) {
       return out;
     }
   }
-  if (ind.present()) {
-    seq = gltf::decodeUnsigned(layout_, bufferBytes_, ind.index(layout_.accessors.size(), "accessors"), file_,
-                               ind.path());
-    for (std::size_t i = 0; i < seq.size(); ++i)
-      if (!(seq[i] < vertexCount))
-        ind.fail("index " + std::to_string(i) + " is " + std::to_string(seq[i]) + ", past the " +
-                 std::to_string(vertexCount) + " vertices of POSITION");
-  } else {
-    seq.resize(vertexCount);
-    for (std::size_t i = 0; i < vertexCount; ++i) seq[i] = std::uint32_t(i);
-  }
+  const std::vector<std::uint32_t> seq = elementSequence(ind, vertexCount);
 
   const std::size_t n = seq.size();
   const char* modeName = mode == 4 ? "TRIANGLES" : (mode == 5 ? "TRIANGLE_STRIP" : "TRIANGLE_FAN");
@@ -176,24 +212,7 @@ LocalPrimitive Loader::decodePrimitive(std::size_t m, std::size_t p) {
     return out;
   }
 
-  // GL 2.1 table 2.12: the last vertex of each triangle (i + 2 of strips and fans), or with
-  // provokingVertex "first": the first of an independent triangle, vertex i of a strip,
-  // vertex i + 1 of a fan. `provoking` is the corner of v[] that holds it.
-  out.triangles.reserve(mode == 4 ? n / 3 : n - 2);
-  if (mode == 4) {
-    for (std::size_t i = 0; i + 2 < n; i += 3)
-      out.triangles.push_back({{seq[i], seq[i + 1], seq[i + 2]}, first ? 0u : 2u});
-  } else if (mode == 5) {
-    for (std::size_t i = 0; i + 2 < n; ++i) {
-      if (i % 2 == 0)
-        out.triangles.push_back({{seq[i], seq[i + 1], seq[i + 2]}, first ? 0u : 2u});
-      else
-        out.triangles.push_back({{seq[i + 1], seq[i], seq[i + 2]}, first ? 1u : 2u});
-    }
-  } else {
-    for (std::size_t i = 0; i + 2 < n; ++i)
-      out.triangles.push_back({{seq[0], seq[i + 1], seq[i + 2]}, first ? 1u : 2u});
-  }
+  out.triangles = trianglesOf(mode, seq, first);
   return out;
 }
 

@@ -131,6 +131,9 @@ class Loader {
   std::vector<glm::dvec3> decodeVec3(const JsonNode& ref);
   void requireFinite(const double* values, std::size_t n, std::size_t components, const JsonNode& ref);
   void requireFinite(const std::vector<double>& values, std::size_t components, const JsonNode& ref);
+  // The element sequence: the indices, each checked below the vertex count, or the vertices
+  // in order.
+  std::vector<std::uint32_t> elementSequence(const JsonNode& ind, std::size_t vertexCount);
   LocalPrimitive decodePrimitive(std::size_t m, std::size_t p);
   // §2.1. The primitive's elements are either the fan triangles of the polygons (what a plain
   // glTF viewer draws) or, accepted too, each polygon's vertices listed once in order. The
