@@ -75,8 +75,9 @@ using SceneReloader = std::function<Scene(const std::function<void(SceneState&)>
 // agrees with the entry at three quarters or more of the pixels the entry changes. The figures
 // behind it (tests/verify/diagnosis_test.cpp at 128 x 128, tests/oracle/verify_mesa_test.cpp at
 // 96 x 96): every real mistake of the catalogue explains 128 to 10,118 violating pixels, and
-// its entry agrees at 1.000 when the rasterizer draws it (0.88 or more with GL's coarsest 4
-// subpixel bits) and at 0.98 or more when Mesa does (llvmpipe, softpipe); a correct image with
+// its entry agrees at 0.997 or more when the rasterizer draws it, each mistake made without the
+// catalogue's own switches (tests/verify/independent_mistakes.h; 0.88 or more with GL's coarsest
+// 4 subpixel bits), and at 0.978 or more when Mesa does (llvmpipe, softpipe); a correct image with
 // 1 to 10 pixels perturbed (at edges, inside, or set to a mistake's own value) gives its best
 // match at most 10 pixels and an agreement of 0.004 at most; and on a real mistake every other
 // entry (one that draws part of the image alike) agrees at 0.68 at most, so that without the

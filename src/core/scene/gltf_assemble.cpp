@@ -248,13 +248,7 @@ void Loader::buildMeshes() {
             t.provoking = t.provoking == 1 ? 2 : (t.provoking == 2 ? 1 : 0);
           }
       }
-      mesh.facetNormalsEye.reserve(mesh.triangles.size());
-      for (const Triangle& t : mesh.triangles) {
-        const glm::dvec3& a = mesh.positionsEye[t.v[0]];
-        const glm::dvec3& b = mesh.positionsEye[t.v[1]];
-        const glm::dvec3& c = mesh.positionsEye[t.v[2]];
-        mesh.facetNormalsEye.push_back(normalizeOrZero(glm::cross(b - a, c - a)));
-      }
+      mesh.computeFacetNormals();
       if (prim["material"].present())
         mesh.material = int(prim["material"].index(materials_.size(), "materials"));
       mesh.vertexColorDrivesMaterial = mesh.material >= 0 &&

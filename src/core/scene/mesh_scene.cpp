@@ -114,13 +114,7 @@ Scene loadMeshScene(const std::string& path, const LoadOptions& options) {
           in.provokingCorners.empty() ? (first ? 0u : 2u) : in.provokingCorners[i / 3][first ? 1 : 0];
       mesh.triangles.push_back({{in.indices[i], in.indices[i + 1], in.indices[i + 2]}, provoking});
     }
-    mesh.facetNormalsEye.reserve(mesh.triangles.size());
-    for (const Triangle& t : mesh.triangles) {
-      const glm::dvec3& a = mesh.positionsEye[t.v[0]];
-      const glm::dvec3& b = mesh.positionsEye[t.v[1]];
-      const glm::dvec3& c = mesh.positionsEye[t.v[2]];
-      mesh.facetNormalsEye.push_back(normalizeOrZero(glm::cross(b - a, c - a)));
-    }
+    mesh.computeFacetNormals();
     mesh.material = stateMaterial ? 0 : -1;
     // The plain-glTF rule of docs/SCENE_FORMAT.md §3, as for a primitive with COLOR_0.
     mesh.vertexColorDrivesMaterial = stateMaterial && !stateMaterial->hasExtension &&

@@ -142,9 +142,7 @@ Mesh retessellateMesh(const Mesh& old, int segments, const SceneState& state) {
       for (std::size_t k = 1; k + 1 < cell.size(); ++k)
         m.triangles.push_back({{cell[0], cell[k], cell[k + 1]}, lastOrFirst});
   }
-  for (const Triangle& t : m.triangles)
-    m.facetNormalsEye.push_back(normalizeOrZero(glm::cross(m.positionsEye[t.v[1]] - m.positionsEye[t.v[0]],
-                                                           m.positionsEye[t.v[2]] - m.positionsEye[t.v[0]])));
+  m.computeFacetNormals();
   return m;
 }
 

@@ -21,6 +21,17 @@ std::vector<Light> AreaLight::emulation() const {
   return lights;
 }
 
+void Mesh::computeFacetNormals() {
+  facetNormalsEye.clear();
+  facetNormalsEye.reserve(triangles.size());
+  for (const Triangle& t : triangles) {
+    const glm::dvec3& a = positionsEye[t.v[0]];
+    const glm::dvec3& b = positionsEye[t.v[1]];
+    const glm::dvec3& c = positionsEye[t.v[2]];
+    facetNormalsEye.push_back(normalizeOrZero(glm::cross(b - a, c - a)));
+  }
+}
+
 std::optional<std::array<std::uint32_t, 4>> quadOfTrianglePair(const Triangle& first,
                                                                const Triangle& second) {
   const auto& A = first.v;

@@ -148,6 +148,10 @@ struct Mesh {
 
   bool hasVertexNormals() const { return !normalsEye.empty(); }
   bool hasVertexColors() const { return !colors.empty(); }
+  // Fills facetNormalsEye anew from positionsEye and the triangles' winding: the unit
+  // (b - a) x (c - a) of each, or zero for a degenerate triangle. Every path that builds a mesh
+  // (the glTF loader, the mesh-file path, re-tessellation) calls this once its triangles are final.
+  void computeFacetNormals();
   // The normal at corner c (0..2) of triangle t: the vertex normal, or the facet normal.
   glm::dvec3 cornerNormalEye(std::size_t t, int c) const {
     return hasVertexNormals() ? normalsEye[triangles[t].v[c]] : facetNormalsEye[t];
